@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.16)
+project(holdfast VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Fixturing and grasping points on 2D and 3D free-form objects")
+
+# C++17, not 20: the libqhullcpp 2020.2 headers do not compile as C++20 with gcc 12.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HOLDFAST_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HOLDFAST_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(HOLDFAST_BUILD_DATASETS "Build the generator of the reference objects" ON)
+option(HOLDFAST_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+include(GNUInstallDirs)
+
+# Every dependency is a Debian package found by CMake; nothing is downloaded.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Qhull CONFIG REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)          # no version file in Debian's 9.0: give none
+find_package(NLopt CONFIG REQUIRED)             # for the refinement solver (later)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # for the LP check (later); no CMake config in 3.11
+find_package(Threads REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3.2 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+
+add_library(holdfast_warnings INTERFACE)
+target_compile_options(holdfast_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${HOLDFAST_WARNINGS_AS_ERRORS}>:-Werror>)
+
+add_subdirectory(src)
+add_subdirectory(solvers)
+add_subdirectory(src/cli)
+
+if(HOLDFAST_BUILD_DATASETS)
+  add_subdirectory(datasets)
+endif()
+if(HOLDFAST_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(HOLDFAST_BUILD_BENCHMARKS)
+  find_package(benchmark CONFIG REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# Package config, so that another project can find_package(holdfast) and link holdfast::core.
+include(CMakePackageConfigHelpers)
+set(HOLDFAST_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/holdfast)
+install(EXPORT holdfastTargets NAMESPACE holdfast:: DESTINATION ${HOLDFAST_CMAKE_DIR})
+configure_package_config_file(cmake/holdfastConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/holdfastConfig.cmake INSTALL_DESTINATION ${HOLDFAST_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/holdfastConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/holdfastConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/holdfastConfigVersion.cmake
+        DESTINATION ${HOLDFAST_CMAKE_DIR})

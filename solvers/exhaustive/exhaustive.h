@@ -1,0 +1,43 @@
+// exhaustive: every m-subset of the candidates, the best by the problem's score (Q1 or Q2 among
+// force-closure sets). Ties, within kQualityTolerance, go to the lexicographically smallest set,
+// whatever the number of threads. The true optimum on small models, the yardstick for heuristics.
+#pragma once
+
+#include <holdfast/solver.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace holdfast {
+
+struct ExhaustiveOptions {
+  // Refuse problems with more subsets than this (they would run for hours).
+  std::uint64_t max_subsets = 2'000'000;
+  int threads = 0;  // 0 = every hardware thread
+  std::uint64_t seed = 1;  // unused (the search is deterministic), but printed with every result
+
+  void validate() const;
+  ParamList to_params() const;
+  // Settings: max-subsets, threads, seed.
+  static ExhaustiveOptions from_params(const ParamMap& params);
+  static std::vector<std::string> setting_names();
+};
+
+// C(n, k), saturated at UINT64_MAX.
+std::uint64_t binomial(std::uint64_t n, std::uint64_t k);
+
+class ExhaustiveSolver : public Solver {
+ public:
+  explicit ExhaustiveSolver(ExhaustiveOptions options = {});
+
+  std::string name() const override { return "exhaustive"; }
+  // Throws std::invalid_argument when the number of subsets exceeds max_subsets.
+  Result solve(const Problem& problem, const Termination& termination) override;
+  ParamList settings() const override { return options_.to_params(); }
+
+ private:
+  ExhaustiveOptions options_;
+};
+
+}  // namespace holdfast

@@ -1,0 +1,35 @@
+# holdfast::core, the kernel: models, wrenches, quality measures, distances, sampling and the
+# solver interface. It never includes anything from solvers/.
+add_library(holdfast_core
+  holdfast/errors.cpp
+  holdfast/text_parsing.cpp
+  holdfast/model.cpp
+  holdfast/polygon_io.cpp
+  holdfast/mesh_io.cpp
+  holdfast/model_io.cpp
+  holdfast/contact.cpp
+  holdfast/wrench.cpp
+  holdfast/min_norm_point.cpp
+  holdfast/quality.cpp
+  holdfast/problem.cpp
+  holdfast/termination.cpp
+  holdfast/element_graph.cpp
+  holdfast/sampling.cpp
+  holdfast/solver.cpp
+)
+add_library(holdfast::core ALIAS holdfast_core)
+set_target_properties(holdfast_core PROPERTIES OUTPUT_NAME holdfast EXPORT_NAME core
+                      POSITION_INDEPENDENT_CODE ON)
+target_include_directories(holdfast_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(holdfast_core PUBLIC cxx_std_17)
+target_link_libraries(holdfast_core
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE Qhull::qhullcpp OpenMeshCore $<BUILD_INTERFACE:holdfast_warnings>)
+
+install(TARGETS holdfast_core EXPORT holdfastTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY holdfast/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/holdfast
+        FILES_MATCHING PATTERN "*.h")

@@ -1,0 +1,13 @@
+# The command-line program. Its logic is a library so that tests can run commands in-process.
+add_library(holdfast_app STATIC app.cpp commands.cpp output.cpp progress.cpp)
+target_include_directories(holdfast_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(holdfast_app
+  PUBLIC holdfast::core holdfast::solvers
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holdfast_warnings)
+target_compile_definitions(holdfast_app PRIVATE HOLDFAST_VERSION="${PROJECT_VERSION}")
+
+add_executable(holdfast main.cpp)
+target_link_libraries(holdfast PRIVATE holdfast_app holdfast_warnings)
+# SPEC section 5: the program sits at the build folder's root.
+set_target_properties(holdfast PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+install(TARGETS holdfast RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

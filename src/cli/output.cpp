@@ -1,0 +1,117 @@
+#include "output.h"
+
+#include <fmt/core.h>
+
+namespace holdfast::cli {
+
+nlohmann::json point_json(const Eigen::Vector3d& point, int dimension) {
+  nlohmann::json json = nlohmann::json::array({point.x(), point.y()});
+  if (dimension == 3) json.push_back(point.z());
+  return json;
+}
+
+nlohmann::json model_json(const Model& model, int refine) {
+  const bool two_d = model.dimension() == 2;
+  double smallest = model.element_size(0), largest = smallest, total = 0.0;
+  for (int e = 0; e < model.element_count(); ++e) {
+    smallest = std::min(smallest, model.element_size(e));
+    largest = std::max(largest, model.element_size(e));
+    total += model.element_size(e);
+  }
+  Eigen::Vector3d lo = model.vertices().front(), hi = lo;
+  for (const auto& v : model.vertices()) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return {
+      {"model", model.source()},
+      {"refine", refine},
+      {"dimension", model.dimension()},
+      {"elements", model.element_count()},
+      {"element_kind", two_d ? "segment" : "triangle"},
+      {"vertices", model.vertex_count()},
+      {"closed", true},
+      {"orientation", two_d ? (model.reversed() ? "clockwise" : "counter-clockwise")
+                            : (model.reversed() ? "inward" : "outward")},
+      {two_d ? "area" : "volume", model.content()},
+      {two_d ? "perimeter" : "surface_area", total},
+      {"centroid", point_json(model.centroid(), model.dimension())},
+      {"rho", model.radius_about(model.centroid())},
+      {"bounding_box", {{"min", point_json(lo, model.dimension())}, {"max", point_json(hi, model.dimension())}}},
+      {two_d ? "segment_length" : "triangle_area", {{"min", smallest}, {"max", largest}}},
+  };
+}
+
+nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& frame, int dimension) {
+  nlohmann::json json = {
+      {"mu", settings.mu},
+      {"cone_edges", settings.cone_edges},
+      {"edges_per_contact", settings.mu == 0.0 ? 1 : dimension == 2 ? 2 : settings.cone_edges},
+      {"cone_norm", to_string(settings.cone_norm)},
+      {"lambda", frame.lambda},
+      {"lambda_setting", frame.lambda_auto ? "auto" : "explicit"},
+      {"rho", frame.rho},
+      {"torque_origin", point_json(frame.origin, dimension)},
+      {"torque_origin_setting", frame.origin_at_centroid ? "centroid" : "explicit"},
+  };
+  return json;
+}
+
+nlohmann::json quality_json(const Quality& quality) {
+  return {{"q1", quality.q1},
+          {"q2", quality.q2},
+          {"q3", quality.q3},
+          {"signed_q1", quality.signed_q1},
+          {"force_closure", quality.force_closure}};
+}
+
+nlohmann::json trace_json(const std::vector<TracePoint>& trace) {
+  nlohmann::json json = nlohmann::json::array();
+  for (const auto& point : trace) {
+    json.push_back({{"seconds", point.seconds},
+                    {"evaluations", point.evaluations},
+                    {"force_closure", point.force_closure},
+                    {"value", point.value}});
+  }
+  return json;
+}
+
+nlohmann::json result_json(const Result& result) {
+  nlohmann::json json = quality_json(result.quality);
+  json["elements"] = result.elements;
+  json["status"] = to_string(result.status);
+  json["evaluations"] = result.evaluations;
+  json["visited"] = result.visits;
+  json["seconds"] = result.seconds;
+  json["start"] = result.start;
+  json["start_element"] = result.start_element >= 0 ? nlohmann::json(result.start_element) : nlohmann::json();
+  json["seed"] = result.seed;
+  json["trace"] = trace_json(result.trace);
+  return json;
+}
+
+std::string human(double value) { return fmt::format("{:.10g}", value); }
+
+std::string human_point(const Eigen::Vector3d& point, int dimension) {
+  return dimension == 2 ? fmt::format("({}, {})", human(point.x()), human(point.y()))
+                        : fmt::format("({}, {}, {})", human(point.x()), human(point.y()), human(point.z()));
+}
+
+std::string join_ids(const std::vector<int>& ids) {
+  std::string text;
+  for (int id : ids) text += (text.empty() ? "" : " ") + std::to_string(id);
+  return text;
+}
+
+std::string contact_summary(const ContactSettings& settings, const TorqueFrame& frame, int dimension) {
+  const std::string cone = settings.mu == 0.0 ? "frictionless"
+                           : dimension == 2   ? fmt::format("mu {}, 2 cone edges", human(settings.mu))
+                                              : fmt::format("mu {}, {} cone edges", human(settings.mu), settings.cone_edges);
+  const std::string lambda = frame.lambda_auto ? fmt::format("lambda auto = 1/rho = {} (rho {})", human(frame.lambda), human(frame.rho))
+                                               : fmt::format("lambda {}", human(frame.lambda));
+  const std::string origin = frame.origin_at_centroid ? "torque origin centroid " + human_point(frame.origin, dimension)
+                                                      : "torque origin " + human_point(frame.origin, dimension);
+  return fmt::format("{} ({}), {}, {}", cone, to_string(settings.cone_norm), lambda, origin);
+}
+
+}  // namespace holdfast::cli

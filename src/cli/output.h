@@ -1,0 +1,31 @@
+// JSON and human-readable renderings of models, settings, qualities and results.
+#pragma once
+
+#include <holdfast/contact.h>
+#include <holdfast/model.h>
+#include <holdfast/quality.h>
+#include <holdfast/result.h>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace holdfast::cli {
+
+nlohmann::json point_json(const Eigen::Vector3d& point, int dimension);
+nlohmann::json model_json(const Model& model, int refine);
+// mu, cone_edges, cone_norm, lambda (the value used), lambda_setting, rho, torque_origin, ...
+nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& frame, int dimension);
+nlohmann::json quality_json(const Quality& quality);
+nlohmann::json trace_json(const std::vector<TracePoint>& trace);
+// elements, qualities, status, evaluations, visited, seconds, start, seed, trace.
+nlohmann::json result_json(const Result& result);
+
+// Ten significant digits: what a person reads; --json carries every digit.
+std::string human(double value);
+std::string human_point(const Eigen::Vector3d& point, int dimension);
+std::string join_ids(const std::vector<int>& ids);
+std::string contact_summary(const ContactSettings& settings, const TorqueFrame& frame, int dimension);
+
+}  // namespace holdfast::cli

@@ -1,0 +1,85 @@
+#include "holdfast/contact.h"
+
+#include "holdfast/errors.h"
+#include "holdfast/text_parsing.h"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace holdfast {
+
+std::string to_string(ConeNorm norm) { return norm == ConeNorm::unit_normal ? "unit-normal" : "unit-edge"; }
+
+ConeNorm cone_norm_from_string(const std::string& name) {
+  if (name == "unit-normal") return ConeNorm::unit_normal;
+  if (name == "unit-edge") return ConeNorm::unit_edge;
+  throw std::invalid_argument("unknown cone normalisation '" + name + "' (expected unit-normal or unit-edge)");
+}
+
+void ContactSettings::validate() const {
+  if (!(mu >= 0.0) || !std::isfinite(mu)) {
+    throw std::invalid_argument("friction coefficient mu must be a finite number >= 0, got " + format_number(mu));
+  }
+  if (cone_edges < 3) {
+    throw std::invalid_argument("a friction cone needs at least 3 edges, got " + std::to_string(cone_edges));
+  }
+  if (cone_edges > 1024) {
+    throw std::invalid_argument("at most 1024 cone edges, got " + std::to_string(cone_edges));
+  }
+  if (lambda && (!(*lambda > 0.0) || !std::isfinite(*lambda))) {
+    throw std::invalid_argument("lambda must be a finite number > 0 (or auto), got " + format_number(*lambda));
+  }
+  if (torque_origin && !torque_origin->allFinite()) {
+    throw std::invalid_argument("the torque origin must have finite coordinates");
+  }
+}
+
+std::vector<Contact> element_contacts(const Model& model) {
+  std::vector<Contact> contacts(model.element_count());
+  for (int e = 0; e < model.element_count(); ++e) contacts[e] = {model.centre(e), model.inward_normal(e)};
+  return contacts;
+}
+
+std::vector<Contact> read_contacts(const std::string& path, int dimension) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "cannot open the contacts file");
+  LineReader reader(in, path);
+  const std::size_t expected = dimension == 2 ? 4 : 6;
+  const char* layout = dimension == 2 ? "x,y,nx,ny" : "x,y,z,nx,ny,nz";
+  std::vector<Contact> contacts;
+  std::string line;
+  while (reader.next(line)) {
+    const auto fields = split_fields(line, /*commas_separate=*/true);
+    const long at = reader.line_number();
+    if (fields.size() != expected) {
+      throw InputError(path, at, "expected " + std::to_string(expected) + " numbers (" + layout + ") for a " +
+                                     std::to_string(dimension) + "D contact, found " + std::to_string(fields.size()));
+    }
+    std::vector<double> v;
+    for (const auto& field : fields) v.push_back(parse_number(field, path, at, "a contact coordinate"));
+    Contact contact;
+    const int d = dimension;
+    contact.point = Eigen::Vector3d(v[0], v[1], d == 3 ? v[2] : 0.0);
+    contact.normal = Eigen::Vector3d(v[d], v[d + 1], d == 3 ? v[d + 2] : 0.0);
+    const double length = contact.normal.norm();
+    if (!(length > 1e-300)) throw InputError(path, at, "the contact normal is zero");
+    contact.normal /= length;
+    contacts.push_back(contact);
+  }
+  if (contacts.empty()) throw InputError(path, 0, std::string("no contacts found (expected lines ") + layout + ")");
+  return contacts;
+}
+
+TorqueFrame torque_frame(const Model& model, const ContactSettings& settings) {
+  TorqueFrame frame;
+  frame.origin_at_centroid = !settings.torque_origin.has_value();
+  frame.origin = settings.torque_origin.value_or(model.centroid());
+  if (model.dimension() == 2) frame.origin.z() = 0.0;
+  frame.rho = model.radius_about(frame.origin);
+  frame.lambda_auto = !settings.lambda.has_value();
+  frame.lambda = settings.lambda.value_or(1.0 / frame.rho);
+  return frame;
+}
+
+}  // namespace holdfast

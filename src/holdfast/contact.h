@@ -1,0 +1,56 @@
+// Contacts and the settings that turn them into wrenches (SPEC section 2).
+#pragma once
+
+#include "holdfast/model.h"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace holdfast {
+
+// How the cone edges are scaled: normal component 1 (edge length sqrt(1 + mu^2), as GraspIt!
+// and Dex-Net), or each edge of unit length (as OpenRAVE and Simox).
+enum class ConeNorm { unit_normal, unit_edge };
+
+std::string to_string(ConeNorm norm);
+ConeNorm cone_norm_from_string(const std::string& name);  // throws std::invalid_argument
+
+struct ContactSettings {
+  double mu = 0.1;                               // Coulomb friction, equal at every contact
+  int cone_edges = 8;                            // edges of the polyhedral cone (3D only)
+  ConeNorm cone_norm = ConeNorm::unit_normal;
+  std::optional<double> lambda;                  // torque scale; empty = auto = 1 / rho
+  std::optional<Eigen::Vector3d> torque_origin;  // empty = the object's centroid
+
+  // Throws std::invalid_argument naming the bad value.
+  void validate() const;
+};
+
+// A point on the object's surface with the inward unit normal (the direction a fixture pushes).
+struct Contact {
+  Eigen::Vector3d point;
+  Eigen::Vector3d normal;
+};
+
+// The candidate contact of every element: its centre and inward normal, in element order.
+std::vector<Contact> element_contacts(const Model& model);
+
+// Reads "x,y,nx,ny" (2D) or "x,y,z,nx,ny,nz" (3D) per line; normals are normalised.
+std::vector<Contact> read_contacts(const std::string& path, int dimension);
+
+// Where torques are taken and how they are scaled, resolved against a model.
+struct TorqueFrame {
+  Eigen::Vector3d origin;
+  double rho = 0.0;     // largest distance from the origin to a vertex of the model
+  double lambda = 0.0;  // the torque scale used
+  bool lambda_auto = true;
+  bool origin_at_centroid = true;
+};
+
+TorqueFrame torque_frame(const Model& model, const ContactSettings& settings);
+
+}  // namespace holdfast

@@ -1,0 +1,23 @@
+#include "holdfast/errors.h"
+
+namespace holdfast {
+namespace {
+
+std::string format_message(const std::string& file, long line, const std::string& problem) {
+  if (file.empty()) return problem;
+  if (line > 0) return file + ":" + std::to_string(line) + ": " + problem;
+  return file + ": " + problem;
+}
+
+}  // namespace
+
+InputError::InputError(std::string file, long line, std::string problem)
+    : std::runtime_error(format_message(file, line, problem)),
+      file_(std::move(file)),
+      line_(line),
+      problem_(std::move(problem)) {}
+
+InputError::InputError(std::string problem)
+    : std::runtime_error(problem), problem_(std::move(problem)) {}
+
+}  // namespace holdfast

@@ -1,0 +1,37 @@
+// Triangle-mesh files. Internal to model_io; exposed for tests.
+//
+// Text formats (OFF, OBJ, ASCII PLY, ASCII STL) and binary PLY are parsed here, in double
+// precision and with the line of every problem: OpenMesh 9.0's readers round coordinates to float
+// and silently drop faces they dislike, which would shift element ids. Binary STL (float by
+// definition), OpenMesh's own .om and any other format OpenMesh knows go through OpenMesh.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace holdfast {
+
+class Model;
+
+// A mesh as read: vertices, triangles after fan splitting, and the file line of each triangle's
+// face (0 where the format has no lines).
+struct RawMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<long> triangle_lines;
+};
+
+RawMesh read_mesh_file(const std::string& path);
+
+// Reads through OpenMesh's IOManager, keeping faces in file order (no topology is built).
+// Coordinates come back rounded to float, as OpenMesh 9.0 reads them.
+RawMesh read_mesh_with_openmesh(const std::string& path);
+
+// Text output with round-trip precision; `format` is off, obj, ply or stl.
+void write_mesh(const Model& model, std::ostream& out, const std::string& format);
+
+}  // namespace holdfast

@@ -1,0 +1,74 @@
+#include "holdfast/problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace holdfast {
+namespace {
+
+std::shared_ptr<const WrenchTable> element_wrenches(const Model& model, const ContactSettings& contact) {
+  contact.validate();
+  return std::make_shared<const WrenchTable>(element_contacts(model), model.dimension(), contact,
+                                             torque_frame(model, contact));
+}
+
+}  // namespace
+
+std::string to_string(NonClosureRanking ranking) {
+  return ranking == NonClosureRanking::signed_q1 ? "signed-q1" : "zero";
+}
+
+NonClosureRanking nonclosure_ranking_from_string(const std::string& name) {
+  if (name == "signed-q1") return NonClosureRanking::signed_q1;
+  if (name == "zero") return NonClosureRanking::zero;
+  throw std::invalid_argument("unknown ranking of non-closure sets '" + name + "' (expected signed-q1 or zero)");
+}
+
+bool is_better(const Score& a, const Score& b) {
+  if (a.force_closure != b.force_closure) return a.force_closure;
+  return a.value - b.value > kQualityTolerance * std::max(std::abs(a.value), std::abs(b.value));
+}
+
+Problem::Problem(std::shared_ptr<const Model> model, const ContactSettings& contact, int points, Measure measure,
+                 std::vector<int> candidates, NonClosureRanking ranking)
+    : model_(std::move(model)),
+      wrenches_(element_wrenches(*model_, contact)),
+      evaluator_(wrenches_),
+      points_(points),
+      measure_(measure),
+      candidates_(std::move(candidates)),
+      all_candidates_(candidates_.empty()),
+      ranking_(ranking) {
+  const int n = model_->element_count();
+  if (all_candidates_) {
+    candidates_.resize(n);
+    std::iota(candidates_.begin(), candidates_.end(), 0);
+  }
+  std::vector<bool> seen(n, false);
+  for (int id : candidates_) {
+    if (id < 0 || id >= n) {
+      throw std::invalid_argument("candidate element " + std::to_string(id) + " is out of range (the model has " +
+                                  std::to_string(n) + " elements, ids 0 to " + std::to_string(n - 1) + ")");
+    }
+    if (seen[id]) throw std::invalid_argument("candidate element " + std::to_string(id) + " is repeated");
+    seen[id] = true;
+  }
+  if (points_ < 1) throw std::invalid_argument("the number of points must be >= 1, got " + std::to_string(points_));
+  if (points_ > static_cast<int>(candidates_.size())) {
+    throw std::invalid_argument("cannot choose " + std::to_string(points_) + " points from " +
+                                std::to_string(candidates_.size()) + " candidate elements");
+  }
+}
+
+Quality Problem::evaluate(const std::vector<int>& elements) const {
+  return evaluator_.evaluate(elements, measure_ == Measure::q1 ? QualityParts::ball_only : QualityParts::all);
+}
+
+Score Problem::score(const Quality& quality) const {
+  if (quality.force_closure) return {true, measure_ == Measure::q1 ? quality.q1 : quality.q2};
+  return {false, ranking_ == NonClosureRanking::signed_q1 ? quality.signed_q1 : 0.0};
+}
+
+}  // namespace holdfast

@@ -1,0 +1,74 @@
+// A fixturing problem: which model, how contacts behave, how many points, which measure, which
+// elements may be chosen. Solvers see the kernel only through it.
+#pragma once
+
+#include "holdfast/contact.h"
+#include "holdfast/model.h"
+#include "holdfast/quality.h"
+#include "holdfast/wrench.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace holdfast {
+
+// How sets that are not force closure rank among themselves. Force-closure sets always rank
+// above them.
+enum class NonClosureRanking {
+  signed_q1,  // by signed Q1 (minus the distance to force closure), so a search can climb
+  zero,       // all equal, as in the paper (every such set counts as quality 0)
+};
+std::string to_string(NonClosureRanking ranking);
+NonClosureRanking nonclosure_ranking_from_string(const std::string& name);
+
+// How good a set is for a search. Compare with is_better().
+struct Score {
+  bool force_closure = false;
+  double value = 0.0;  // the measure for force-closure sets, else per NonClosureRanking
+};
+
+// Relative margin within which two qualities count as equal: rounding, not a better set.
+constexpr double kQualityTolerance = 1e-12;
+
+// True when `a` is strictly better than `b` by more than rounding.
+bool is_better(const Score& a, const Score& b);
+
+class Problem {
+ public:
+  // `candidates` empty = every element, ascending. Throws std::invalid_argument (or InputError)
+  // naming a bad setting: an id out of range or repeated, points < 1 or > candidates, ...
+  Problem(std::shared_ptr<const Model> model, const ContactSettings& contact, int points,
+          Measure measure = Measure::q1, std::vector<int> candidates = {},
+          NonClosureRanking ranking = NonClosureRanking::signed_q1);
+
+  const Model& model() const { return *model_; }
+  const ContactSettings& contact_settings() const { return wrenches_->settings(); }
+  const TorqueFrame& frame() const { return wrenches_->frame(); }
+  int points() const { return points_; }
+  Measure measure() const { return measure_; }
+  NonClosureRanking ranking() const { return ranking_; }
+  // In the order given (the manual sampling order); every element ascending by default.
+  const std::vector<int>& candidates() const { return candidates_; }
+  bool all_elements_are_candidates() const { return all_candidates_; }
+  const WrenchTable& wrenches() const { return *wrenches_; }
+
+  // Counted evaluation of a set of element ids, computing what the measure needs.
+  Quality evaluate(const std::vector<int>& elements) const;
+  // Every measure of a chosen set, for the result (not counted).
+  Quality report(const std::vector<int>& elements) const { return evaluator_.report(elements); }
+  Score score(const Quality& quality) const;
+  long long evaluations() const { return evaluator_.evaluations(); }
+
+ private:
+  std::shared_ptr<const Model> model_;
+  std::shared_ptr<const WrenchTable> wrenches_;
+  Evaluator evaluator_;
+  int points_;
+  Measure measure_;
+  std::vector<int> candidates_;
+  bool all_candidates_;
+  NonClosureRanking ranking_;
+};
+
+}  // namespace holdfast

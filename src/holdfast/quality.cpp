@@ -1,0 +1,137 @@
+#include "holdfast/quality.h"
+
+#include "holdfast/min_norm_point.h"
+
+#include <libqhullcpp/Qhull.h>
+#include <libqhullcpp/QhullError.h>
+#include <libqhullcpp/QhullFacet.h>
+#include <libqhullcpp/QhullFacetList.h>
+#include <libqhullcpp/QhullHyperplane.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace holdfast {
+namespace {
+
+// Distances below this fraction of the largest wrench norm count as zero: the origin is then on
+// the hull's boundary, not strictly inside.
+constexpr double kZeroDistance = 1e-12;
+
+// qhull error codes that mean "the points do not span the space", i.e. not force closure.
+bool is_flat_input_error(int code) {
+  return code == 6154    // initial simplex is flat
+         || code == 6214  // not enough points for the dimension
+         || code == 6050; // fewer points than dimension + 1
+}
+
+struct HullFacts {
+  bool spans = false;
+  double min_facet_distance = 0.0;  // signed: > 0 when the origin is inside
+  double volume = 0.0;
+};
+
+HullFacts hull_facts(const Eigen::MatrixXd& wrenches, bool with_volume, const char* options) {
+  HullFacts facts;
+  orgQhull::Qhull qhull;
+  std::ostringstream quiet;
+  qhull.setErrorStream(&quiet);
+  qhull.setOutputStream(&quiet);
+  qhull.runQhull("", static_cast<int>(wrenches.rows()), static_cast<int>(wrenches.cols()), wrenches.data(),
+                 options);
+  facts.spans = true;
+  double min_distance = std::numeric_limits<double>::infinity();
+  for (const auto& facet : qhull.facetList()) {
+    // Facet hyperplanes are n.x + offset = 0 with outward unit n: the origin is -offset inside.
+    min_distance = std::min(min_distance, -facet.hyperplane().offset());
+  }
+  facts.min_facet_distance = min_distance;
+  if (with_volume) facts.volume = qhull.volume();
+  return facts;
+}
+
+}  // namespace
+
+std::string to_string(Measure measure) { return measure == Measure::q1 ? "q1" : "q2"; }
+
+Measure measure_from_string(const std::string& name) {
+  if (name == "q1" || name == "Q1") return Measure::q1;
+  if (name == "q2" || name == "Q2") return Measure::q2;
+  throw std::invalid_argument("unknown measure '" + name + "' (expected q1 or q2)");
+}
+
+Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts) {
+  Quality quality;
+  const Eigen::Index d = wrenches.rows();
+  if (wrenches.cols() == 0) return quality;
+  const double scale = std::sqrt(wrenches.colwise().squaredNorm().maxCoeff());
+  const double zero = kZeroDistance * std::max(scale, 1e-300);
+  const bool with_volume = parts == QualityParts::all;
+
+  // The nearest point of H costs microseconds where the hull costs milliseconds. When it is away
+  // from the origin and every wrench lies strictly beyond the plane through it, the origin is
+  // outside H: not force closure, and the hull is needed only for the volume.
+  const MinNormPoint nearest = min_norm_point(wrenches);
+  const bool separated = nearest.distance > zero &&
+                         (wrenches.transpose() * nearest.point).minCoeff() > kZeroDistance * nearest.distance * scale;
+  if (separated) quality.signed_q1 = -nearest.distance;
+  if (separated && !with_volume) return quality;
+
+  HullFacts facts;
+  if (wrenches.cols() >= d + 1) {
+    try {
+      facts = hull_facts(wrenches, with_volume, "");
+    } catch (const orgQhull::QhullError& error) {
+      if (!is_flat_input_error(error.errorCode())) {
+        // A precision failure on nearly degenerate input: joggling moves points by ~1e-11
+        // relative, far below the 1e-9 the measures promise.
+        try {
+          facts = hull_facts(wrenches, with_volume, "QJ");
+        } catch (const orgQhull::QhullError& second) {
+          if (!is_flat_input_error(second.errorCode())) {
+            throw std::runtime_error(std::string("qhull failed: ") + second.what());
+          }
+        }
+      }
+    }
+  }
+
+  if (!separated && facts.spans && facts.min_facet_distance > zero) {
+    quality.force_closure = true;
+    quality.q1 = facts.min_facet_distance;
+    quality.signed_q1 = quality.q1;
+  } else if (!separated) {
+    // On the boundary of H (or H is flat and holds the origin): the distance is zero.
+    quality.signed_q1 = nearest.distance > zero ? -nearest.distance : 0.0;
+  }
+  if (facts.spans && with_volume) {
+    quality.q2 = facts.volume;
+    quality.q3 = quality.q2 > 0.0 ? quality.q1 / quality.q2 : 0.0;
+  }
+  return quality;
+}
+
+Quality Evaluator::evaluate(const std::vector<int>& contacts, QualityParts parts) const {
+  evaluations_.fetch_add(1, std::memory_order_relaxed);
+  return compute_set_quality(contacts, parts);
+}
+
+Quality Evaluator::report(const std::vector<int>& contacts) const {
+  return compute_set_quality(contacts, QualityParts::all);
+}
+
+Quality Evaluator::compute_set_quality(const std::vector<int>& contacts, QualityParts parts) const {
+  // Wrenches in ascending contact order: the same set gives bit-identical qualities whichever
+  // solver asks, and in whatever order it lists the set.
+  thread_local std::vector<int> sorted;
+  thread_local Eigen::MatrixXd buffer;
+  sorted.assign(contacts.begin(), contacts.end());
+  std::sort(sorted.begin(), sorted.end());
+  table_->gather(sorted, buffer);
+  return compute_quality(buffer, parts);
+}
+
+}  // namespace holdfast

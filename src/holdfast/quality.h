@@ -1,0 +1,61 @@
+// Grasp quality measures (SPEC section 3) and the one place that computes them.
+//
+// W is the set of cone-edge wrenches of the chosen contacts and H = conv(W):
+//   Q1  radius of the largest origin-centred ball inside H (0 unless the origin is strictly inside)
+//   Q2  volume of H (0 when W does not span the wrench space)
+//   Q3  Q1 / Q2 (0 when Q2 is 0)
+//   signed Q1 = min over unit u of max over w in W of u.w: Q1 when positive, otherwise minus the
+//   distance from the origin to H (which ranks sets that are not force closure).
+#pragma once
+
+#include "holdfast/wrench.h"
+
+#include <Eigen/Core>
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace holdfast {
+
+struct Quality {
+  double q1 = 0.0;
+  double q2 = 0.0;  // 0 also when not computed (see QualityParts)
+  double q3 = 0.0;
+  double signed_q1 = 0.0;
+  bool force_closure = false;  // the origin lies strictly inside H
+};
+
+enum class Measure { q1, q2 };
+std::string to_string(Measure measure);
+Measure measure_from_string(const std::string& name);  // throws std::invalid_argument
+
+// What to compute: the volume costs extra, and a Q1 search does not need it.
+enum class QualityParts { ball_only, all };
+
+// Quality of the wrenches given as columns (3 x n for 2D objects, 6 x n for 3D ones), through a
+// full qhull hull. Thread-safe: each call owns its qhull object; qhull never prints.
+Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts = QualityParts::all);
+
+// Evaluates contact sets against a wrench table and counts every evaluation, so that
+// "evaluations" means the same for every solver. Thread-safe.
+class Evaluator {
+ public:
+  explicit Evaluator(std::shared_ptr<const WrenchTable> table) : table_(std::move(table)) {}
+
+  Quality evaluate(const std::vector<int>& contacts, QualityParts parts = QualityParts::all) const;
+  // All measures of a set already chosen, for reporting; not counted, since no search decision
+  // depends on it.
+  Quality report(const std::vector<int>& contacts) const;
+  long long evaluations() const { return evaluations_.load(std::memory_order_relaxed); }
+  const WrenchTable& table() const { return *table_; }
+
+ private:
+  Quality compute_set_quality(const std::vector<int>& contacts, QualityParts parts) const;
+
+  std::shared_ptr<const WrenchTable> table_;
+  mutable std::atomic<long long> evaluations_{0};
+};
+
+}  // namespace holdfast

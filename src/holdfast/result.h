@@ -1,0 +1,37 @@
+// What a solver returns: the chosen set, its quality, why the search stopped, what it cost, and
+// the trace of improvements (the quality-versus-time curve).
+#pragma once
+
+#include "holdfast/quality.h"
+#include "holdfast/termination.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace holdfast {
+
+// One improvement of the best set.
+struct TracePoint {
+  double seconds = 0.0;        // since the solve began
+  long long evaluations = 0;   // since the solve began
+  bool force_closure = false;
+  double value = 0.0;          // the score's value (see Problem::score)
+};
+
+struct Result {
+  std::string solver;          // registry id
+  std::vector<int> elements;   // the chosen elements, ascending
+  Quality quality;             // every measure of `elements`
+  Status status = Status::exhausted;
+  long long evaluations = 0;
+  long long visits = 0;        // elements visited (walk-based solvers)
+  double seconds = 0.0;
+  std::uint64_t seed = 0;
+  std::string start;           // how the walk began: closest, furthest, random, an id, manual
+  int start_element = -1;      // the element it began from (-1 when there is none)
+  std::vector<TracePoint> trace;
+  std::vector<Result> runs;    // one per start, for multi-start solvers
+};
+
+}  // namespace holdfast

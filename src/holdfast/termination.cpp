@@ -1,0 +1,56 @@
+#include "holdfast/termination.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace holdfast {
+
+std::string to_string(Status status) {
+  switch (status) {
+    case Status::exhausted: return "exhausted";
+    case Status::target_reached: return "target-reached";
+    case Status::stalled: return "stalled";
+    case Status::visit_limit: return "visit-limit";
+    case Status::time_limit: return "time-limit";
+    case Status::evaluation_limit: return "evaluation-limit";
+    case Status::proved_optimal: return "proved-optimal";
+    case Status::cancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
+void Termination::validate() const {
+  if (target_quality && !std::isfinite(*target_quality)) {
+    throw std::invalid_argument("the target quality must be a finite number");
+  }
+  if (max_visits && *max_visits < 1) {
+    throw std::invalid_argument("max visits must be >= 1, got " + std::to_string(*max_visits));
+  }
+  if (max_stall && *max_stall < 1) {
+    throw std::invalid_argument("max visits without improvement must be >= 1, got " + std::to_string(*max_stall));
+  }
+  if (max_evaluations && *max_evaluations < 1) {
+    throw std::invalid_argument("max evaluations must be >= 1, got " + std::to_string(*max_evaluations));
+  }
+  if (time_limit && !(*time_limit > 0.0 && std::isfinite(*time_limit))) {
+    throw std::invalid_argument("the time limit must be a positive number of seconds");
+  }
+}
+
+std::optional<Status> Termination::budget_exhausted(long long evaluations, double seconds) const {
+  if (cancel && cancel->load(std::memory_order_relaxed)) return Status::cancelled;
+  if (time_limit && seconds >= *time_limit) return Status::time_limit;
+  if (max_evaluations && evaluations >= *max_evaluations) return Status::evaluation_limit;
+  return std::nullopt;
+}
+
+std::optional<Status> Termination::should_stop(const SearchState& state) const {
+  if (target_quality && state.best_force_closure && state.best_measure >= *target_quality) {
+    return Status::target_reached;
+  }
+  if (max_stall && state.stall >= *max_stall) return Status::stalled;
+  if (max_visits && state.visits >= *max_visits) return Status::visit_limit;
+  return budget_exhausted(state.evaluations, state.seconds);
+}
+
+}  // namespace holdfast

@@ -1,0 +1,74 @@
+#include "holdfast/text_parsing.h"
+
+#include "holdfast/errors.h"
+
+#include <charconv>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace holdfast {
+
+std::vector<std::string> split_fields(const std::string& text, bool commas_separate) {
+  std::vector<std::string> fields;
+  std::string current;
+  for (char c : text) {
+    const bool separator = c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' ||
+                           (commas_separate && c == ',');
+    if (separator) {
+      if (!current.empty()) fields.push_back(std::move(current));
+      current.clear();
+    } else {
+      current.push_back(c);
+    }
+  }
+  if (!current.empty()) fields.push_back(std::move(current));
+  return fields;
+}
+
+double parse_number(const std::string& token, const std::string& file, long line, const char* what) {
+  const char* begin = token.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(begin, &end);
+  if (end == begin || *end != '\0') {
+    throw InputError(file, line, std::string("expected a number for ") + what + ", found '" + token + "'");
+  }
+  if (!std::isfinite(value)) {
+    throw InputError(file, line, std::string(what) + " must be a finite number, found '" + token + "'");
+  }
+  return value;
+}
+
+long long parse_integer(const std::string& token, const std::string& file, long line, const char* what) {
+  const char* begin = token.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(begin, &end, 10);
+  if (end == begin || *end != '\0') {
+    throw InputError(file, line, std::string("expected an integer for ") + what + ", found '" + token + "'");
+  }
+  if (errno == ERANGE) throw InputError(file, line, std::string(what) + " is out of range: '" + token + "'");
+  return value;
+}
+
+std::string format_number(double value) {
+  char buffer[64];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, end);
+}
+
+bool LineReader::next(std::string& line) {
+  while (std::getline(in_, line)) {
+    ++line_number_;
+    if (strip_comments_) {
+      const auto hash = line.find('#');
+      if (hash != std::string::npos) line.erase(hash);
+    }
+    if (line.find_first_not_of(" \t\r\v\f") != std::string::npos) return true;
+  }
+  if (in_.bad()) throw InputError(file_, line_number_, "read error");
+  return false;
+}
+
+}  // namespace holdfast

@@ -1,0 +1,38 @@
+// Small helpers for the line-oriented text formats: numbers parsed exactly (strtod), messages
+// that name the file and line.
+#pragma once
+
+#include <istream>
+#include <string>
+#include <vector>
+
+namespace holdfast {
+
+// Splits on white space, and also on commas when `commas_separate`.
+std::vector<std::string> split_fields(const std::string& text, bool commas_separate = false);
+
+// Parses the whole of `token` as a finite double / an integer, or throws InputError(file, line).
+double parse_number(const std::string& token, const std::string& file, long line, const char* what);
+long long parse_integer(const std::string& token, const std::string& file, long line, const char* what);
+
+// The shortest text that reads back as exactly `value` ("0.1", not "0.10000000000000001").
+std::string format_number(double value);
+
+// Reads lines, dropping '#' comments, trailing '\r' and blank lines; counts lines from 1.
+class LineReader {
+ public:
+  LineReader(std::istream& in, std::string file, bool strip_comments = true)
+      : in_(in), file_(std::move(file)), strip_comments_(strip_comments) {}
+  // Next non-blank line (comment removed); false at the end of the input.
+  bool next(std::string& line);
+  long line_number() const { return line_number_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::istream& in_;
+  std::string file_;
+  bool strip_comments_;
+  long line_number_ = 0;
+};
+
+}  // namespace holdfast
