@@ -2,6 +2,8 @@
 
 #include "holdfast/min_norm_point.h"
 
+#include <Eigen/SVD>
+
 #include <libqhullcpp/Qhull.h>
 #include <libqhullcpp/QhullError.h>
 #include <libqhullcpp/QhullFacet.h>
@@ -20,6 +22,17 @@ namespace {
 // Distances below this fraction of the largest wrench norm count as zero: the origin is then on
 // the hull's boundary, not strictly inside.
 constexpr double kZeroDistance = 1e-12;
+
+// Singular values of the centred wrenches below this fraction of the largest mean W is flat.
+constexpr double kFlatRatio = 1e-12;
+
+// Whether W spans its whole space affinely. qhull does not always notice exactly flat input
+// (it may return a sliver of volume 1e-11), so the rank is checked first.
+bool spans_space(const Eigen::MatrixXd& wrenches) {
+  const Eigen::MatrixXd centred = wrenches.colwise() - wrenches.rowwise().mean();
+  const Eigen::VectorXd singular = Eigen::JacobiSVD<Eigen::MatrixXd>(centred).singularValues();
+  return singular.size() == wrenches.rows() && singular(singular.size() - 1) > kFlatRatio * singular(0);
+}
 
 // qhull error codes that mean "the points do not span the space", i.e. not force closure.
 bool is_flat_input_error(int code) {
@@ -81,7 +94,7 @@ Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts) {
   if (separated && !with_volume) return quality;
 
   HullFacts facts;
-  if (wrenches.cols() >= d + 1) {
+  if (wrenches.cols() >= d + 1 && spans_space(wrenches)) {
     try {
       facts = hull_facts(wrenches, with_volume, "");
     } catch (const orgQhull::QhullError& error) {
