@@ -131,6 +131,7 @@ Result walk(SolveContext& context, const Walk& plan, std::uint64_t seed) {
 }  // namespace
 
 void SwapOptions::validate() const {
+  if (sampling == Sampling::manual) return;  // the candidate list is the whole sequence
   if (starts.empty()) throw std::invalid_argument("at least one start is needed");
   for (const auto& start : starts) {
     if (start != "closest" && start != "furthest" && start != "random" && !is_element_id(start)) {
