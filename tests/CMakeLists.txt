@@ -1,1 +1,43 @@
+# One GoogleTest file per unit (mirroring src/holdfast and solvers/), one executable.
+include(GoogleTest)
 
+set(HOLDFAST_SHARED_MESHES "${PROJECT_SOURCE_DIR}/../shared/meshes" CACHE PATH
+    "Folder of the third-party test meshes (tests that need them skip when it is missing)")
+
+add_executable(holdfast_tests
+  test_support.cpp
+  test_model.cpp
+  test_model_io.cpp
+  test_wrench.cpp
+  test_min_norm_point.cpp
+  test_quality.cpp
+  test_invariance.cpp
+  test_element_graph.cpp
+  test_sampling.cpp
+  test_termination.cpp
+  test_swap.cpp
+  test_exhaustive.cpp
+  test_registry.cpp
+  test_cli.cpp
+)
+target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast_app GTest::gtest_main
+                      holdfast_warnings)
+target_compile_definitions(holdfast_tests PRIVATE
+  HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"
+  HOLDFAST_SHARED_MESHES_DIR="${HOLDFAST_SHARED_MESHES}"
+  HOLDFAST_CLI="$<TARGET_FILE:holdfast>")
+add_dependencies(holdfast_tests holdfast)
+gtest_discover_tests(holdfast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The committed reference objects are exactly what the generator writes.
+add_test(NAME datasets.regenerate_identical
+         COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:holdfast-datasets>
+                 -DDATASETS=${PROJECT_SOURCE_DIR}/datasets -DWORK=${CMAKE_CURRENT_BINARY_DIR}/regenerated
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/regenerate_datasets.cmake)
+
+# Another project finds the installed package and links holdfast::core.
+add_test(NAME install.consumer_project
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DDATASETS=${PROJECT_SOURCE_DIR}/datasets
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(install.consumer_project PROPERTIES TIMEOUT 600)

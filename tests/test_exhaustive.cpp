@@ -1,0 +1,166 @@
+#include "test_support.h"
+
+#include <exhaustive/exhaustive.h>
+#include <holdfast/model_io.h>
+#include <holdfast/problem.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <memory>
+
+using namespace holdfast;
+
+namespace {
+
+std::shared_ptr<const Model> shared(const std::string& name, int refinement = 0) {
+  return std::make_shared<const Model>(refine(load_model(test::dataset(name)), refinement));
+}
+
+ContactSettings settings(double mu, int edges = 8) {
+  ContactSettings s;
+  s.mu = mu;
+  s.cone_edges = edges;
+  return s;
+}
+
+// Every m-subset in lexicographic order, scored straight from compute_quality (through
+// Problem::report), keeping the first of the best: an independent brute force.
+std::pair<std::vector<int>, double> brute_force_best(const Problem& problem) {
+  std::vector<int> candidates = problem.candidates();
+  std::sort(candidates.begin(), candidates.end());
+  const int n = static_cast<int>(candidates.size()), m = problem.points();
+  std::vector<int> positions(m), subset(m), best;
+  double best_q1 = -1.0;
+  std::function<void(int, int)> recurse = [&](int position, int from) {
+    if (position == m) {
+      for (int i = 0; i < m; ++i) subset[i] = candidates[positions[i]];
+      const double q1 = problem.report(subset).q1;
+      if (q1 > best_q1 * (1 + 1e-12) + 1e-300 || best.empty()) {
+        best_q1 = q1;
+        best = subset;
+      }
+      return;
+    }
+    for (int i = from; i <= n - (m - position); ++i) {
+      positions[position] = i;
+      recurse(position + 1, i + 1);
+    }
+  };
+  recurse(0, 0);
+  return {best, best_q1};
+}
+
+ExhaustiveOptions threads(int count) {
+  ExhaustiveOptions options;
+  options.threads = count;
+  return options;
+}
+
+}  // namespace
+
+TEST(Exhaustive, Binomial) {
+  EXPECT_EQ(binomial(5, 2), 10u);
+  EXPECT_EQ(binomial(60, 7), 386206920u);
+  EXPECT_EQ(binomial(3, 5), 0u);
+  EXPECT_EQ(binomial(67, 33), 14226520737620288370ull);
+  EXPECT_EQ(binomial(200, 100), UINT64_MAX);
+}
+
+TEST(Exhaustive, FindsTheBruteForceOptimum) {
+  struct Case {
+    std::string name;
+    int refinement;
+    double mu;
+    int edges, points;
+    std::vector<int> candidates;
+  };
+  const std::vector<int> some_sides = {0, 2, 5, 7, 9, 10, 12, 14, 15};
+  for (const Case& c : {Case{"triangle.xy", 1, 0.3, 8, 3, {}}, Case{"lshape.xy", 0, 0.2, 8, 4, {}},
+                        Case{"rectangle-3x1.xy", 0, 0.1, 8, 3, {}}, Case{"rectangle-3x1.xy", 1, 0.0, 8, 4, {}},
+                        Case{"tetrahedron.off", 1, 0.0, 8, 7, {}},
+                        Case{"rectangle-3x1.xy", 1, 0.3, 8, 3, some_sides}, Case{"cube.off", 0, 0.3, 4, 4, {}},
+                        Case{"tetrahedron.off", 1, 0.2, 3, 4, {}}}) {
+    const Problem problem(shared(c.name, c.refinement), settings(c.mu, c.edges), c.points, Measure::q1,
+                          c.candidates);
+    const auto [expected_set, expected_q1] = brute_force_best(problem);
+    const Result result = ExhaustiveSolver(threads(2)).solve(problem, Termination{});
+    EXPECT_EQ(result.status, Status::proved_optimal);
+    EXPECT_EQ(result.evaluations, static_cast<long long>(binomial(problem.candidates().size(), c.points)));
+    EXPECT_NEAR(result.quality.q1, expected_q1, 1e-9 * expected_q1) << c.name;
+    EXPECT_EQ(result.elements, expected_set) << c.name;
+    EXPECT_GT(expected_q1, 0.0) << c.name << ": the case should have force-closure sets";
+  }
+}
+
+TEST(Exhaustive, ThreadCountDoesNotChangeTheResult) {
+  const Problem problem(shared("lshape.xy", 1), settings(0.15), 4);
+  const Result one = ExhaustiveSolver(threads(1)).solve(problem, Termination{});
+  const Result two = ExhaustiveSolver(threads(2)).solve(problem, Termination{});
+  const Result three = ExhaustiveSolver(threads(3)).solve(problem, Termination{});
+  EXPECT_EQ(one.elements, two.elements);
+  EXPECT_EQ(one.elements, three.elements);
+  EXPECT_EQ(one.quality.q1, two.quality.q1);
+  EXPECT_EQ(one.evaluations, two.evaluations);
+}
+
+// The square's four 3-subsets are rotations of each other: all tie, and the lexicographically
+// smallest set wins.
+TEST(Exhaustive, TiesGoToTheLexicographicallySmallestSet) {
+  const Problem problem(shared("square.xy"), settings(0.5), 3);
+  const Result result = ExhaustiveSolver(threads(2)).solve(problem, Termination{});
+  EXPECT_EQ(result.elements, (std::vector<int>{0, 1, 2}));
+  EXPECT_TRUE(result.quality.force_closure);
+  const Quality rotated = problem.report({1, 2, 3});
+  EXPECT_NEAR(rotated.q1, result.quality.q1, 1e-12);
+}
+
+TEST(Exhaustive, CandidatesRestrictTheSearch) {
+  const Problem problem(shared("rectangle-3x1.xy", 1), settings(0.2), 3, Measure::q1, {15, 2, 9, 4, 11});
+  const Result result = ExhaustiveSolver().solve(problem, Termination{});
+  EXPECT_EQ(result.evaluations, 10);
+  for (int e : result.elements) EXPECT_TRUE(e == 15 || e == 2 || e == 9 || e == 4 || e == 11);
+}
+
+TEST(Exhaustive, RefusesTooManySubsetsWithAClearMessage) {
+  const Problem problem(shared("pawn-312.off"), settings(0.1), 7);
+  try {
+    ExhaustiveSolver().solve(problem, Termination{});
+    FAIL() << "C(312, 7) subsets accepted";
+  } catch (const std::invalid_argument& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find(std::to_string(binomial(312, 7))), std::string::npos) << message;
+    EXPECT_NE(message.find("--candidates"), std::string::npos) << message;
+    EXPECT_NE(message.find("--refine"), std::string::npos) << message;
+  }
+  ExhaustiveOptions raised;
+  raised.max_subsets = 10;
+  const Problem small(shared("lshape.xy"), settings(0.1), 3);  // C(6, 3) = 20
+  EXPECT_THROW(ExhaustiveSolver(raised).solve(small, Termination{}), std::invalid_argument);
+  raised.max_subsets = 20;
+  EXPECT_NO_THROW(ExhaustiveSolver(raised).solve(small, Termination{}));
+}
+
+TEST(Exhaustive, BudgetLimitsStopEarlyWithTheirStatus) {
+  const Problem problem(shared("ellipse-2x1-400.xy"), settings(0.1), 3);
+  ExhaustiveOptions options;
+  options.max_subsets = 20'000'000;
+  Termination evaluations;
+  evaluations.max_evaluations = 300;
+  const Result stopped = ExhaustiveSolver(options).solve(problem, evaluations);
+  EXPECT_EQ(stopped.status, Status::evaluation_limit);
+  EXPECT_LT(stopped.evaluations, 300 + 2 * 64 + 2);
+  EXPECT_EQ(static_cast<int>(stopped.elements.size()), 3);
+  Termination time;
+  time.time_limit = 0.05;
+  EXPECT_EQ(ExhaustiveSolver(options).solve(problem, time).status, Status::time_limit);
+}
+
+TEST(Exhaustive, OptionsFromParams) {
+  const ExhaustiveOptions options = ExhaustiveOptions::from_params({{"max-subsets", "123"}, {"threads", "1"}});
+  EXPECT_EQ(options.max_subsets, 123u);
+  EXPECT_EQ(options.threads, 1);
+  EXPECT_THROW(ExhaustiveOptions::from_params({{"threads", "-2"}}), std::invalid_argument);
+  EXPECT_THROW(ExhaustiveOptions::from_params({{"sampling", "random"}}), std::invalid_argument);
+}

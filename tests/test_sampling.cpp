@@ -1,0 +1,161 @@
+#include "test_support.h"
+
+#include <holdfast/element_graph.h>
+#include <holdfast/model_io.h>
+#include <holdfast/sampling.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+using namespace holdfast;
+
+namespace {
+
+std::vector<int> all_elements(const Model& model) {
+  std::vector<int> ids(model.element_count());
+  std::iota(ids.begin(), ids.end(), 0);
+  return ids;
+}
+
+// Farthest-point order straight from the definition, over precomputed all-pairs distances.
+std::vector<int> naive_farthest_point(const Model& model, const ElementGraph& graph, int start) {
+  const int n = model.element_count();
+  std::vector<std::vector<double>> d(n);
+  for (int e = 0; e < n; ++e) d[e] = graph.distances_from(e);
+  std::vector<int> order = {start};
+  std::vector<bool> used(n, false);
+  used[start] = true;
+  while (static_cast<int>(order.size()) < n) {
+    double best = -1;
+    int chosen = -1;
+    for (int x = 0; x < n; ++x) {
+      if (used[x]) continue;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (int s : order) nearest = std::min(nearest, d[s][x]);
+      if (nearest > best * (1 + 1e-12)) {  // ties (within rounding) keep the lower id
+        best = nearest;
+        chosen = x;
+      }
+    }
+    order.push_back(chosen);
+    used[chosen] = true;
+  }
+  return order;
+}
+
+}  // namespace
+
+// The square's segments 0..3 from segment 0: segment 2 is two steps away; then 1 and 3 tie at
+// one step and the lower id goes first.
+TEST(Sampling, FarthestPointOnTheSquareByHand) {
+  const Model square = load_model(test::dataset("square.xy"));
+  for (auto kind : {DistanceKind::discrete, DistanceKind::euclidean}) {
+    const ElementGraph graph(square, Neighborhood::extended, kind);
+    EXPECT_EQ(farthest_point_order(graph, all_elements(square), 0), (std::vector<int>{0, 2, 1, 3}));
+    EXPECT_EQ(farthest_point_order(graph, all_elements(square), 3), (std::vector<int>{3, 1, 0, 2}));
+  }
+}
+
+// The 3 x 1 rectangle's 8 segments (bottom 0-2, right 3, top 4-6, left 7) from segment 0.
+// Discrete: 4 is 4 steps away; then 2 and 6 tie at 2 (2 first); then 6; then the rest at 1.
+// Euclidean: the corner steps (3-4 type) cost sqrt(1/2) < 1, so after 0, 4, 2, 6 the segments
+// 1 and 5 (at 1) come before 3 and 7 (at sqrt(1/2)).
+TEST(Sampling, FarthestPointOnTheRectangleByHand) {
+  const Model rectangle = load_model(test::dataset("rectangle-3x1.xy"));
+  const ElementGraph discrete(rectangle, Neighborhood::extended, DistanceKind::discrete);
+  EXPECT_EQ(farthest_point_order(discrete, all_elements(rectangle), 0), (std::vector<int>{0, 4, 2, 6, 1, 3, 5, 7}));
+  const ElementGraph euclidean(rectangle, Neighborhood::extended, DistanceKind::euclidean);
+  EXPECT_EQ(farthest_point_order(euclidean, all_elements(rectangle), 0), (std::vector<int>{0, 4, 2, 6, 1, 5, 3, 7}));
+}
+
+TEST(Sampling, FarthestPointMatchesTheDefinitionOnTheRefinedTetrahedron) {
+  const Model tetrahedron = refine(load_model(test::dataset("tetrahedron.off")), 1);
+  ASSERT_EQ(tetrahedron.element_count(), 16);
+  std::vector<std::vector<int>> orders;
+  for (auto neighborhood : {Neighborhood::standard, Neighborhood::extended}) {
+    for (auto kind : {DistanceKind::discrete, DistanceKind::euclidean}) {
+      const ElementGraph graph(tetrahedron, neighborhood, kind);
+      for (int start : {0, 3, 13}) {
+        const auto order = farthest_point_order(graph, all_elements(tetrahedron), start);
+        EXPECT_EQ(order, naive_farthest_point(tetrahedron, graph, start));
+        if (start == 0) orders.push_back(order);
+      }
+    }
+  }
+  // The neighbourhood changes the sequence: the standard and extended discrete orders differ.
+  EXPECT_NE(orders[0], orders[2]);
+}
+
+TEST(Sampling, FarthestPointOverCandidatesOnly) {
+  const Model model = refine(load_model(test::dataset("cube.off")), 1);
+  const ElementGraph graph(model, Neighborhood::extended, DistanceKind::euclidean);
+  const std::vector<int> candidates = {40, 3, 17, 25, 8};
+  const auto order = farthest_point_order(graph, candidates, 17);
+  ASSERT_EQ(order.size(), candidates.size());
+  EXPECT_EQ(order.front(), 17);
+  EXPECT_TRUE(std::is_permutation(order.begin(), order.end(), candidates.begin()));
+  // The second element maximises the distance from the start among the candidates.
+  const auto from = graph.distances_from(17);
+  for (int c : candidates) EXPECT_LE(from[c], from[order[1]] * (1 + 1e-12));
+  EXPECT_THROW(farthest_point_order(graph, candidates, 5), std::invalid_argument);
+  // Lazy and whole agree.
+  FarthestPointSequence lazy(graph, candidates, 17);
+  for (int expected : order) EXPECT_EQ(lazy.next(), expected);
+  EXPECT_EQ(lazy.next(), -1);
+}
+
+TEST(Sampling, RandomOrderIsASeededPermutation) {
+  const Model ellipse = load_model(test::dataset("ellipse-2x1-400.xy"));
+  const auto ids = all_elements(ellipse);
+  Rng a(5), b(5), c(6);
+  const auto first = random_order(ids, 17, a);
+  const auto again = random_order(ids, 17, b);
+  const auto other = random_order(ids, 17, c);
+  EXPECT_EQ(first.front(), 17);
+  EXPECT_TRUE(std::is_permutation(first.begin(), first.end(), ids.begin()));
+  EXPECT_EQ(first, again);
+  EXPECT_NE(first, other);
+  // Only the seed matters, not the order the candidates come in.
+  auto shuffled = ids;
+  std::reverse(shuffled.begin(), shuffled.end());
+  Rng d(5);
+  EXPECT_EQ(random_order(shuffled, 17, d), first);
+}
+
+TEST(Sampling, RngIsPlatformIndependent) {
+  // std::mt19937_64's 10000th output is fixed by the C++ standard; ours is derived from it.
+  std::mt19937_64 engine(5489u);
+  engine.discard(9999);
+  EXPECT_EQ(engine(), 9981545732273789042ull);
+  Rng rng(123);
+  for (int i = 0; i < 1000; ++i) {
+    const auto value = rng.below(7);
+    ASSERT_LT(value, 7u);
+  }
+  EXPECT_NE(derive_seed(1, 0), derive_seed(1, 1));
+  EXPECT_NE(derive_seed(1, 0), derive_seed(2, 0));
+}
+
+// Rectangle centred at the origin: segments 1 and 5 (bottom and top middle) are closest at 0.5;
+// segments 3 and 7 (the short sides) furthest at 1.5. Ties go to the lower id.
+TEST(Sampling, ClosestAndFurthestByHand) {
+  const Model rectangle = load_model(test::dataset("rectangle-3x1.xy"));
+  const auto ids = all_elements(rectangle);
+  EXPECT_EQ(closest_element(rectangle, ids, rectangle.centroid()), 1);
+  EXPECT_EQ(furthest_element(rectangle, ids, rectangle.centroid()), 3);
+  EXPECT_EQ(closest_element(rectangle, {7, 5, 2}, rectangle.centroid()), 5);
+  EXPECT_EQ(furthest_element(rectangle, {7, 5, 2}, rectangle.centroid()), 7);
+}
+
+TEST(Sampling, TiesWithinRoundingGoToTheLowestId) {
+  std::vector<double> values = {1.0, 3.0, 3.0 - 1e-15, 2.0};
+  EXPECT_EQ(argmax_lowest_id({3, 2, 1, 0}, values), 1);
+  values[2] = 3.0 + 1e-15;
+  EXPECT_EQ(argmax_lowest_id({0, 1, 2, 3}, values), 1);
+  values[2] = 3.0 + 1e-9;
+  EXPECT_EQ(argmax_lowest_id({0, 1, 2, 3}, values), 2);
+  EXPECT_EQ(argmax_lowest_id({}, values), -1);
+}

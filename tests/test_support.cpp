@@ -1,0 +1,262 @@
+#include "test_support.h"
+
+#include "app.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace holdfast::test {
+
+std::string dataset(const std::string& name) { return std::string(HOLDFAST_DATASETS_DIR) + "/" + name; }
+
+std::string shared_mesh(const std::string& name) {
+  const std::string path = std::string(HOLDFAST_SHARED_MESHES_DIR) + "/" + name;
+  return fs::exists(path) ? path : std::string();
+}
+
+namespace {
+struct TempRoot {
+  fs::path path;
+  TempRoot() {
+    std::string pattern = (fs::temp_directory_path() / "holdfast-tests-XXXXXX").string();
+    path = ::mkdtemp(pattern.data());
+  }
+  ~TempRoot() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+}  // namespace
+
+std::string temp_dir() {
+  static TempRoot root;
+  static int counter = 0;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "test";
+  std::replace(name.begin(), name.end(), '/', '_');
+  const fs::path dir = root.path / (name + "-" + std::to_string(counter++));
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+std::vector<std::string> list_dir(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+CliRun run_cli(const std::vector<std::string>& args) {
+  std::vector<const char*> argv = {"holdfast"};
+  for (const auto& arg : args) argv.push_back(arg.c_str());
+  std::ostringstream out, err;
+  CliRun run;
+  run.status = cli::run(static_cast<int>(argv.size()), argv.data(), out, err);
+  run.out = out.str();
+  run.err = err.str();
+  return run;
+}
+
+CliRun run_cli_process(const std::vector<std::string>& args) {
+  const std::string dir = temp_dir();
+  std::string command = std::string("'") + HOLDFAST_CLI + "'";
+  for (const auto& arg : args) command += " '" + arg + "'";
+  command += " >'" + dir + "/out' 2>'" + dir + "/err' </dev/null";
+  const int raw = std::system(command.c_str());
+  CliRun run;
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  run.out = read_text(dir + "/out");
+  run.err = read_text(dir + "/err");
+  return run;
+}
+
+namespace {
+
+// Calls visit(indices) for every k-subset of {0..n-1}.
+void for_each_subset(int n, int k, const std::function<void(const std::vector<int>&)>& visit) {
+  std::vector<int> subset(k);
+  std::function<void(int, int)> recurse = [&](int position, int from) {
+    if (position == k) {
+      visit(subset);
+      return;
+    }
+    for (int i = from; i <= n - (k - position); ++i) {
+      subset[position] = i;
+      recurse(position + 1, i + 1);
+    }
+  };
+  recurse(0, 0);
+}
+
+struct Plane {
+  Eigen::VectorXd normal;  // unit
+  double offset = 0.0;     // normal . x = offset on the plane
+};
+
+// The hyperplane through the given d points, if they are affinely independent.
+bool plane_through(const Eigen::MatrixXd& points, Plane& plane) {
+  const Eigen::Index d = points.rows();
+  Eigen::MatrixXd differences(d, d - 1);
+  for (Eigen::Index i = 1; i < d; ++i) differences.col(i - 1) = points.col(i) - points.col(0);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(differences.transpose(), Eigen::ComputeFullV);
+  const auto& s = svd.singularValues();
+  if (s.size() < d - 1 || s(d - 2) < 1e-10 * std::max(1.0, s(0))) return false;
+  plane.normal = svd.matrixV().col(d - 1);
+  plane.offset = plane.normal.dot(points.col(0));
+  return true;
+}
+
+// Supporting planes of conv(W) with outward normals, deduplicated; none when W is flat.
+std::vector<Plane> supporting_planes(const Eigen::MatrixXd& w) {
+  const int d = static_cast<int>(w.rows()), n = static_cast<int>(w.cols());
+  const double scale = std::sqrt(w.colwise().squaredNorm().maxCoeff());
+  const double tolerance = 1e-9 * scale;
+  std::vector<Plane> planes;
+  if (n < d) return planes;
+  bool flat = false;
+  for_each_subset(n, d, [&](const std::vector<int>& subset) {
+    Eigen::MatrixXd points(d, d);
+    for (int i = 0; i < d; ++i) points.col(i) = w.col(subset[i]);
+    Plane plane;
+    if (!plane_through(points, plane)) return;
+    const Eigen::VectorXd values = w.transpose() * plane.normal;
+    const double above = values.maxCoeff() - plane.offset, below = plane.offset - values.minCoeff();
+    if (above <= tolerance && below <= tolerance) flat = true;  // every point on one hyperplane
+    if (above > tolerance && below > tolerance) return;  // points on both sides: not supporting
+    if (above > tolerance) {                              // all below: flip to an outward normal
+      plane.normal = -plane.normal;
+      plane.offset = -plane.offset;
+    }
+    for (const auto& known : planes) {
+      if ((known.normal - plane.normal).norm() < 1e-9 && std::abs(known.offset - plane.offset) < tolerance) return;
+    }
+    planes.push_back(plane);
+  });
+  if (flat) planes.clear();  // conv(W) has no interior: no facets, no ball, no volume
+  return planes;
+}
+
+}  // namespace
+
+double brute_force_q1(const Eigen::MatrixXd& wrenches) {
+  const auto planes = supporting_planes(wrenches);
+  if (planes.empty()) return 0.0;
+  double q1 = std::numeric_limits<double>::infinity();
+  for (const auto& plane : planes) q1 = std::min(q1, plane.offset);  // distance of the origin inside
+  const double scale = std::sqrt(wrenches.colwise().squaredNorm().maxCoeff());
+  return q1 > 1e-12 * scale ? q1 : 0.0;
+}
+
+double brute_force_volume_3d(const Eigen::MatrixXd& w) {
+  if (w.rows() != 3) throw std::invalid_argument("brute_force_volume_3d takes 3 x n points");
+  const auto planes = supporting_planes(w);
+  if (planes.empty()) return 0.0;
+  const Eigen::Vector3d inside = w.rowwise().mean();
+  const double scale = std::sqrt(w.colwise().squaredNorm().maxCoeff());
+  double volume = 0.0;
+  for (const auto& plane : planes) {
+    // The facet polygon: points on the plane, ordered by angle about their mean.
+    std::vector<Eigen::Vector3d> on_plane;
+    for (Eigen::Index i = 0; i < w.cols(); ++i) {
+      if (std::abs(plane.normal.dot(w.col(i)) - plane.offset) < 1e-9 * scale) on_plane.push_back(w.col(i));
+    }
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const auto& p : on_plane) centre += p;
+    centre /= static_cast<double>(on_plane.size());
+    const Eigen::Vector3d n = plane.normal;
+    const Eigen::Vector3d u = (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(n).normalized();
+    const Eigen::Vector3d v = n.cross(u);
+    std::vector<std::array<double, 2>> flat;
+    for (const auto& p : on_plane) flat.push_back({(p - centre).dot(u), (p - centre).dot(v)});
+    // 2D convex hull (monotone chain) of the facet's points, then its area.
+    std::sort(flat.begin(), flat.end());
+    auto cross = [](const std::array<double, 2>& o, const std::array<double, 2>& a, const std::array<double, 2>& b) {
+      return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    };
+    std::vector<std::array<double, 2>> hull(2 * flat.size());
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < flat.size(); ++i) {
+      while (k >= 2 && cross(hull[k - 2], hull[k - 1], flat[i]) <= 0) --k;
+      hull[k++] = flat[i];
+    }
+    for (std::size_t i = flat.size() - 1, t = k + 1; i > 0; --i) {
+      while (k >= t && cross(hull[k - 2], hull[k - 1], flat[i - 1]) <= 0) --k;
+      hull[k++] = flat[i - 1];
+    }
+    hull.resize(k > 0 ? k - 1 : 0);
+    double area = 0.0;
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      const auto& a = hull[i];
+      const auto& b = hull[(i + 1) % hull.size()];
+      area += a[0] * b[1] - a[1] * b[0];
+    }
+    volume += std::abs(area) / 2.0 * (plane.offset - n.dot(inside)) / 3.0;
+  }
+  return volume;
+}
+
+Model transformed(const Model& model, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation,
+                  double scale) {
+  if (model.dimension() == 2) {
+    std::vector<Eigen::Vector2d> vertices;
+    for (const auto& v : model.vertices()) {
+      vertices.push_back(scale * rotation.topLeftCorner<2, 2>() * v.head<2>() + translation.head<2>());
+    }
+    return Model::polygon(vertices, model.source());
+  }
+  std::vector<Eigen::Vector3d> vertices;
+  for (const auto& v : model.vertices()) vertices.push_back(scale * rotation * v + translation);
+  return Model::mesh(vertices, model.triangles(), model.source());
+}
+
+Model reversed(const Model& model) {
+  if (model.dimension() == 2) {
+    std::vector<Eigen::Vector2d> vertices;
+    for (auto it = model.vertices().rbegin(); it != model.vertices().rend(); ++it) vertices.push_back(it->head<2>());
+    return Model::polygon(vertices, model.source());
+  }
+  auto triangles = model.triangles();
+  for (auto& t : triangles) std::swap(t[1], t[2]);
+  return Model::mesh(model.vertices(), triangles, model.source());
+}
+
+int reversed_id(const Model& model, int e) {
+  // Reversed vertex j is old vertex n-1-j, so reversed segment j (j -> j+1) is old segment
+  // n-2-j (n-1-j <- n-2-j) for j < n-1, and reversed segment n-1 is old segment n-1.
+  if (model.dimension() == 3) return e;
+  const int n = model.element_count();
+  return e == n - 1 ? n - 1 : n - 2 - e;
+}
+
+Eigen::Matrix3d rotation(double angle, const Eigen::Vector3d& axis) {
+  return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+}
+
+}  // namespace holdfast::test

@@ -1,0 +1,59 @@
+// Shared helpers for the tests: data paths, temporary files, the command line in-process, and
+// independent (brute-force) computations of the quality measures to check the kernel against.
+#pragma once
+
+#include <holdfast/model.h>
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace holdfast::test {
+
+// datasets/NAME in the source tree.
+std::string dataset(const std::string& name);
+// ../shared/meshes/NAME; empty when the folder is missing (tests then GTEST_SKIP).
+std::string shared_mesh(const std::string& name);
+
+// A fresh folder for the running test, removed at the end of the program.
+std::string temp_dir();
+void write_text(const std::string& path, const std::string& text);
+std::string read_text(const std::string& path);
+std::vector<std::string> list_dir(const std::string& dir);
+
+struct CliRun {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+// Runs `holdfast ARGS...` in-process (fast); `run_cli_process` spawns the built program.
+CliRun run_cli(const std::vector<std::string>& args);
+CliRun run_cli_process(const std::vector<std::string>& args);
+
+// --- Independent computations, deliberately naive -------------------------------------------
+
+// Q1 by enumerating every hyperplane through d affinely independent points of W (d x n) and
+// keeping the supporting ones: Q1 = the smallest distance from the origin to a supporting
+// hyperplane with the origin strictly inside, and 0 when the origin is on or beyond one (or W
+// does not span the space). Exponential in n: for small sets only.
+double brute_force_q1(const Eigen::MatrixXd& wrenches);
+
+// Volume of conv(W) for 3 x n points (the wrench space of 2D objects), from the supporting
+// planes found by enumeration: each facet's polygon area times its distance from an interior
+// point, over 3.
+double brute_force_volume_3d(const Eigen::MatrixXd& wrenches);
+
+// The same model with every vertex mapped by x -> scale * R x + t (2D models use the top-left
+// 2 x 2 block of R and t's first two entries).
+Model transformed(const Model& model, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation,
+                  double scale = 1.0);
+// The same model with its orientation reversed: 2D vertex order reversed (element i becomes
+// n - 1 - i), 3D triangles rewound (ids kept).
+Model reversed(const Model& model);
+// Element id in reversed(model) of element `e` of `model`.
+int reversed_id(const Model& model, int e);
+
+Eigen::Matrix3d rotation(double angle, const Eigen::Vector3d& axis);
+
+}  // namespace holdfast::test

@@ -1,0 +1,261 @@
+#include "test_support.h"
+
+#include <exhaustive/exhaustive.h>
+#include <holdfast/model_io.h>
+#include <holdfast/problem.h>
+#include <swap/swap.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+
+using namespace holdfast;
+
+namespace {
+
+std::shared_ptr<const Model> shared(const std::string& name, int refinement = 0) {
+  return std::make_shared<const Model>(refine(load_model(test::dataset(name)), refinement));
+}
+
+ContactSettings settings(double mu, int edges = 8) {
+  ContactSettings s;
+  s.mu = mu;
+  s.cone_edges = edges;
+  return s;
+}
+
+SwapOptions options_with(Sampling sampling, std::vector<std::string> starts, std::uint64_t seed = 1) {
+  SwapOptions options;
+  options.sampling = sampling;
+  options.starts = std::move(starts);
+  options.seed = seed;
+  return options;
+}
+
+}  // namespace
+
+// Midpoint contacts of the square have no torque, so the normal-wrench directions are the
+// normals: an incoming left side (normal +x) is orthogonal to the bottom (+y) and top (-y)
+// sides and opposite the right side (-x): bottom and top tie, the lower id (0) is replaced.
+TEST(Swap, MemberToReplaceByHandWithTie) {
+  const Problem problem(shared("square.xy"), settings(0.3), 3);
+  const std::vector<int> set = {2, 1, 0};
+  EXPECT_EQ(set[SwapSolver::member_to_replace(problem, set, 3)], 0);
+  const std::vector<int> others = {1, 2, 3};
+  EXPECT_EQ(others[SwapSolver::member_to_replace(problem, others, 0)], 1);
+}
+
+TEST(Swap, MemberToReplaceHasTheLargestCosine) {
+  const Problem problem(shared("pawn-312.off"), settings(0.1), 5);
+  const Eigen::MatrixXd& directions = problem.wrenches().normal_wrench_directions();
+  const std::vector<int> set = {10, 60, 140, 220, 300};
+  for (int incoming : {0, 33, 99, 180, 250, 311}) {
+    const int chosen = set[SwapSolver::member_to_replace(problem, set, incoming)];
+    for (int member : set) {
+      EXPECT_GE(directions.col(chosen).dot(directions.col(incoming)),
+                directions.col(member).dot(directions.col(incoming)) - 1e-12);
+    }
+    // Independent of the order the set is listed in.
+    std::vector<int> reversed(set.rbegin(), set.rend());
+    EXPECT_EQ(reversed[SwapSolver::member_to_replace(problem, reversed, incoming)], chosen);
+  }
+}
+
+TEST(Swap, VisitsEveryCandidateByDefault) {
+  const Problem problem(shared("rectangle-3x1.xy", 2), settings(0.2), 4);
+  const Result result = SwapSolver(options_with(Sampling::deterministic, {"closest"})).solve(problem, Termination{});
+  EXPECT_EQ(result.status, Status::exhausted);
+  EXPECT_EQ(result.visits, 32);
+  // One evaluation for the initial set, one per later visit.
+  EXPECT_EQ(result.evaluations, 1 + 32 - 4);
+  EXPECT_TRUE(std::is_sorted(result.elements.begin(), result.elements.end()));
+  EXPECT_EQ(result.quality.q1, problem.report(result.elements).q1);
+}
+
+TEST(Swap, EveryStoppingCondition) {
+  const Problem problem(shared("ellipse-2x1-400.xy"), settings(0.1), 4);
+  SwapSolver solver(options_with(Sampling::deterministic, {"closest"}));
+
+  Termination visits;
+  visits.max_visits = 37;
+  Result r = solver.solve(problem, visits);
+  EXPECT_EQ(r.status, Status::visit_limit);
+  EXPECT_EQ(r.visits, 37);
+
+  Termination stall;
+  stall.max_stall = 5;
+  r = solver.solve(problem, stall);
+  EXPECT_EQ(r.status, Status::stalled);
+  ASSERT_FALSE(r.runs.empty());
+  // The last improvement happened 5 evaluations before the end.
+  EXPECT_EQ(r.runs[0].trace.back().evaluations + 5, r.evaluations);
+
+  Termination target;
+  const double full = solver.solve(problem, Termination{}).quality.q1;
+  target.target_quality = 0.5 * full;
+  r = solver.solve(problem, target);
+  EXPECT_EQ(r.status, Status::target_reached);
+  EXPECT_GE(r.quality.q1, 0.5 * full);
+  EXPECT_LT(r.visits, 400);
+
+  Termination evaluations;
+  evaluations.max_evaluations = 9;
+  r = solver.solve(problem, evaluations);
+  EXPECT_EQ(r.status, Status::evaluation_limit);
+  EXPECT_EQ(r.evaluations, 9);
+
+  Termination time;
+  time.time_limit = 1e-9;
+  r = solver.solve(problem, time);
+  EXPECT_EQ(r.status, Status::time_limit);
+
+  std::atomic<bool> cancel{true};
+  Termination cancelled;
+  cancelled.cancel = &cancel;
+  EXPECT_EQ(solver.solve(problem, cancelled).status, Status::cancelled);
+}
+
+TEST(Swap, TargetReachedSkipsTheRemainingStarts) {
+  const Problem problem(shared("lshape.xy", 1), settings(0.3), 4);
+  Termination target;
+  target.target_quality = 1e-6;
+  const Result r = SwapSolver().solve(problem, target);
+  EXPECT_EQ(r.status, Status::target_reached);
+  EXPECT_EQ(r.runs.size(), 1u);
+}
+
+TEST(Swap, KeepsTheBestOfTheThreeStarts) {
+  const Problem problem(shared("pawn-312.off"), settings(0.2), 5);
+  Termination limits;
+  limits.max_visits = 40;
+  const Result r = SwapSolver().solve(problem, limits);
+  ASSERT_EQ(r.runs.size(), 3u);
+  EXPECT_EQ(r.runs[0].start, "closest");
+  EXPECT_EQ(r.runs[1].start, "furthest");
+  EXPECT_EQ(r.runs[2].start, "random");
+  for (const auto& run : r.runs) {
+    EXPECT_GE(r.quality.q1, run.quality.q1);
+    EXPECT_EQ(run.visits, 40);
+  }
+  EXPECT_EQ(r.visits, 120);
+  EXPECT_EQ(r.evaluations, r.runs[0].evaluations + r.runs[1].evaluations + r.runs[2].evaluations);
+  // The overall trace only ever improves.
+  for (std::size_t i = 1; i < r.trace.size(); ++i) {
+    EXPECT_TRUE(is_better({r.trace[i].force_closure, r.trace[i].value},
+                          {r.trace[i - 1].force_closure, r.trace[i - 1].value}));
+  }
+}
+
+TEST(Swap, NeverBeatsTheExhaustiveOptimum) {
+  struct Case {
+    std::string name;
+    int refinement;
+    double mu;
+    int edges, points;
+  };
+  for (const Case& c : {Case{"triangle.xy", 1, 0.3, 8, 3}, Case{"lshape.xy", 1, 0.2, 8, 4},
+                        Case{"rectangle-3x1.xy", 1, 0.1, 8, 3}, Case{"ellipse-2x1-400.xy", 0, 0.1, 8, 2},
+                        Case{"tetrahedron.off", 1, 0.2, 3, 4}, Case{"cube.off", 0, 0.3, 4, 4}}) {
+    const Problem problem(shared(c.name, c.refinement), settings(c.mu, c.edges), c.points);
+    ExhaustiveOptions options;
+    options.max_subsets = 100'000;
+    const Result optimum = ExhaustiveSolver(options).solve(problem, Termination{});
+    const Result heuristic = SwapSolver().solve(problem, Termination{});
+    EXPECT_LE(heuristic.quality.q1, optimum.quality.q1 * (1 + 1e-12)) << c.name;
+    EXPECT_GT(heuristic.quality.q1, 0.0) << c.name;
+  }
+}
+
+// Every 3-subset of the square's sides is a rotation of {0, 1, 2}: whatever the swap does, it
+// ends at the optimum.
+TEST(Swap, EqualsTheOptimumWhereEverySetIsEquivalent) {
+  const Problem problem(shared("square.xy"), settings(0.5), 3);
+  const Result optimum = ExhaustiveSolver().solve(problem, Termination{});
+  for (const auto& start : {"closest", "furthest", "random", "2"}) {
+    const Result heuristic = SwapSolver(options_with(Sampling::deterministic, {start})).solve(problem, Termination{});
+    EXPECT_NEAR(heuristic.quality.q1, optimum.quality.q1, 1e-12);
+  }
+  // And with all candidates chosen there is a single set.
+  const Problem all(shared("lshape.xy"), settings(0.3), 6);
+  EXPECT_EQ(SwapSolver().solve(all, Termination{}).quality.q1, ExhaustiveSolver().solve(all, Termination{}).quality.q1);
+}
+
+TEST(Swap, SameSeedSameResult) {
+  const Problem problem(shared("pawn-312.off"), settings(0.1), 5);
+  Termination limits;
+  limits.max_visits = 60;
+  for (Sampling sampling : {Sampling::deterministic, Sampling::random}) {
+    const Result a = SwapSolver(options_with(sampling, {"random", "closest"}, 42)).solve(problem, limits);
+    const Result b = SwapSolver(options_with(sampling, {"random", "closest"}, 42)).solve(problem, limits);
+    EXPECT_EQ(a.elements, b.elements);
+    EXPECT_EQ(a.quality.q1, b.quality.q1);
+    EXPECT_EQ(a.evaluations, b.evaluations);
+    ASSERT_EQ(a.trace.size(), b.trace.size());
+    for (std::size_t i = 0; i < a.trace.size(); ++i) {
+      EXPECT_EQ(a.trace[i].evaluations, b.trace[i].evaluations);
+      EXPECT_EQ(a.trace[i].value, b.trace[i].value);
+    }
+    EXPECT_EQ(a.runs[0].start_element, b.runs[0].start_element);
+    EXPECT_EQ(a.seed, 42u);
+  }
+  // Another seed moves the random start.
+  std::set<int> starts;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    starts.insert(SwapSolver(options_with(Sampling::random, {"random"}, seed)).solve(problem, limits).start_element);
+  }
+  EXPECT_GT(starts.size(), 1u);
+}
+
+TEST(Swap, ManualSamplingFollowsTheCandidateList) {
+  const std::vector<int> candidates = {9, 3, 27, 14, 30, 1};
+  const Problem problem(shared("rectangle-3x1.xy", 2), settings(0.3), 3, Measure::q1, candidates);
+  Termination initial_only;
+  initial_only.max_visits = 3;
+  const Result r = SwapSolver(options_with(Sampling::manual, {})).solve(problem, initial_only);
+  EXPECT_EQ(r.elements, (std::vector<int>{3, 9, 27}));
+  EXPECT_EQ(r.start, "manual");
+  const Result all = SwapSolver(options_with(Sampling::manual, {})).solve(problem, Termination{});
+  EXPECT_EQ(all.visits, 6);
+  for (int e : all.elements) EXPECT_NE(std::find(candidates.begin(), candidates.end(), e), candidates.end());
+}
+
+TEST(Swap, PaperRankingOnlyClimbsThroughForceClosure) {
+  // Frictionless 2D needs 4 points; with 3 no set is force closure, so under the paper's ranking
+  // no swap is ever kept, while signed Q1 still climbs towards closure.
+  const Problem paper(shared("lshape.xy", 2), settings(0.0), 3, Measure::q1, {}, NonClosureRanking::zero);
+  const Problem signed_rank(shared("lshape.xy", 2), settings(0.0), 3);
+  const SwapOptions options = options_with(Sampling::deterministic, {"closest"});
+  const Result flat = SwapSolver(options).solve(paper, Termination{});
+  const Result climbing = SwapSolver(options).solve(signed_rank, Termination{});
+  EXPECT_EQ(flat.runs[0].trace.size(), 1u);
+  EXPECT_GT(climbing.runs[0].trace.size(), 1u);
+  EXPECT_GE(climbing.quality.signed_q1, flat.quality.signed_q1);
+}
+
+TEST(Swap, MeasureQ2MaximisesTheVolume) {
+  const Problem q2(shared("rectangle-3x1.xy", 1), settings(0.2), 4, Measure::q2);
+  const Result r = SwapSolver().solve(q2, Termination{});
+  ASSERT_TRUE(r.quality.force_closure);
+  const Result best = ExhaustiveSolver().solve(q2, Termination{});
+  EXPECT_LE(r.quality.q2, best.quality.q2 * (1 + 1e-12));
+  // Exhaustive under Q2 finds at least the volume of the Q1 optimum.
+  const Problem q1(shared("rectangle-3x1.xy", 1), settings(0.2), 4);
+  EXPECT_GE(best.quality.q2, ExhaustiveSolver().solve(q1, Termination{}).quality.q2 * (1 - 1e-12));
+}
+
+TEST(Swap, BadSettingsAreRefused) {
+  const Problem problem(shared("square.xy"), settings(0.3), 3);
+  Termination too_few;
+  too_few.max_visits = 2;
+  EXPECT_THROW(SwapSolver().solve(problem, too_few), std::invalid_argument);
+  EXPECT_THROW(SwapSolver(options_with(Sampling::deterministic, {"middle"})), std::invalid_argument);
+  const Problem restricted(shared("square.xy"), settings(0.3), 2, Measure::q1, {0, 1});
+  EXPECT_THROW(SwapSolver(options_with(Sampling::deterministic, {"3"})).solve(restricted, Termination{}),
+               std::invalid_argument);
+  EXPECT_THROW(SwapOptions::from_params({{"distance", "manhattan"}}), std::invalid_argument);
+  EXPECT_THROW(SwapOptions::from_params({{"max-subsets", "5"}}), std::invalid_argument);
+  const SwapOptions parsed = SwapOptions::from_params({{"starts", "furthest, 12"}, {"seed", "99"}});
+  EXPECT_EQ(parsed.starts, (std::vector<std::string>{"furthest", "12"}));
+  EXPECT_EQ(parsed.seed, 99u);
+}
