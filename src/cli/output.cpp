@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
+
 namespace holdfast::cli {
 
 nlohmann::json point_json(const Eigen::Vector3d& point, int dimension) {
@@ -92,7 +94,13 @@ nlohmann::json result_json(const Result& result) {
 
 std::string human(double value) { return fmt::format("{:.10g}", value); }
 
-std::string human_point(const Eigen::Vector3d& point, int dimension) {
+std::string human_point(const Eigen::Vector3d& raw, int dimension) {
+  // Rounding residue (a centroid at 1e-17 of a symmetric model) reads as 0; JSON keeps it.
+  Eigen::Vector3d point = raw;
+  const double size = point.cwiseAbs().maxCoeff();
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(point[i]) < 1e-12 * size) point[i] = 0.0;
+  }
   return dimension == 2 ? fmt::format("({}, {})", human(point.x()), human(point.y()))
                         : fmt::format("({}, {}, {})", human(point.x()), human(point.y()), human(point.z()));
 }
