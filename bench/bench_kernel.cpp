@@ -1,6 +1,7 @@
 // Costs of the kernel's hot paths and of the reference solver. Each family has a baseline
 // measured in the same run, so that a change reads as a ratio, not as machine-dependent times.
 #include <holdfast/element_graph.h>
+#include <holdfast/min_norm_point.h>
 #include <holdfast/model_io.h>
 #include <holdfast/problem.h>
 #include <holdfast/random.h>
@@ -65,6 +66,21 @@ BENCHMARK(BM_Quality_FullHull_RandomSets)->Arg(4)->Arg(8)->Unit(benchmark::kMicr
 BENCHMARK(BM_Quality_BallOnly_RandomSets)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Quality_FullHull_ClosureSets)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Quality_BallOnly_ClosureSets)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
+
+// Wolfe's nearest point alone: what a set that is not force closure costs in a Q1 search.
+void BM_NearestPoint_RandomSets(benchmark::State& state) {
+  ContactSettings contact;
+  contact.cone_edges = static_cast<int>(state.range(0));
+  const Problem problem(model("pawn-312.off"), contact, 7);
+  const auto sets = random_sets(problem.model(), 7, 40, 1);
+  Eigen::MatrixXd wrenches;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    problem.wrenches().gather(sets[i++ % sets.size()], wrenches);
+    benchmark::DoNotOptimize(min_norm_point(wrenches));
+  }
+}
+BENCHMARK(BM_NearestPoint_RandomSets)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
 
 void BM_Quality_Planar(benchmark::State& state) {
   ContactSettings contact;

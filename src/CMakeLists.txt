@@ -33,3 +33,7 @@ install(TARGETS holdfast_core EXPORT holdfastTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY holdfast/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/holdfast
         FILES_MATCHING PATTERN "*.h")
+
+# GCC 12 reports a false -Wmaybe-uninitialized inside OpenMesh's property vectors (an inlined
+# std::vector push_back of a default-constructed point); it is OpenMesh's code, not ours.
+set_source_files_properties(holdfast/mesh_io.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

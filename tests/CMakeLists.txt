@@ -21,12 +21,14 @@ add_executable(holdfast_tests
   test_cli.cpp
 )
 target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast_app GTest::gtest_main
-                      holdfast_warnings)
+                      OpenMeshCore holdfast_warnings)
 target_compile_definitions(holdfast_tests PRIVATE
   HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"
   HOLDFAST_SHARED_MESHES_DIR="${HOLDFAST_SHARED_MESHES}"
   HOLDFAST_CLI="$<TARGET_FILE:holdfast>")
 add_dependencies(holdfast_tests holdfast)
+# The same false OpenMesh warning as in src/CMakeLists.txt (this file builds an OpenMesh mesh).
+set_source_files_properties(test_model_io.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 gtest_discover_tests(holdfast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The committed reference objects are exactly what the generator writes.

@@ -1,1 +1,526 @@
-// (tests to come)
+// The command line (SPEC section 5): exit codes, one-line errors, help, and the JSON of info,
+// evaluate, refine and search checked against values worked out by hand.
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using holdfast::test::CliRun;
+using holdfast::test::dataset;
+using holdfast::test::list_dir;
+using holdfast::test::run_cli;
+using holdfast::test::run_cli_process;
+using holdfast::test::shared_mesh;
+using holdfast::test::temp_dir;
+using holdfast::test::write_text;
+using nlohmann::json;
+
+namespace {
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::string joined(const std::vector<std::string>& args) {
+  std::string text = "holdfast";
+  for (const auto& arg : args) text += " " + arg;
+  return text;
+}
+
+// Exit status 2, nothing on standard output, exactly one line on standard error containing
+// every one of `parts`.
+void expect_usage_error(const CliRun& run, const std::vector<std::string>& parts, const std::string& what) {
+  EXPECT_EQ(run.status, 2) << what << "\nerr: " << run.err;
+  EXPECT_TRUE(run.out.empty()) << what << "\nout: " << run.out;
+  ASSERT_FALSE(run.err.empty()) << what;
+  EXPECT_EQ(run.err.back(), '\n') << what << "\nerr: " << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << what << "\nerr: " << run.err;
+  for (const auto& part : parts) EXPECT_TRUE(contains(run.err, part)) << what << ": '" << part << "' not in: " << run.err;
+}
+
+void expect_usage_error(const std::vector<std::string>& args, const std::vector<std::string>& parts) {
+  expect_usage_error(run_cli(args), parts, joined(args));
+}
+
+json run_json(const std::vector<std::string>& args) {
+  const CliRun run = run_cli(args);
+  EXPECT_EQ(run.status, 0) << joined(args) << "\nerr: " << run.err;
+  EXPECT_TRUE(run.err.empty()) << joined(args) << "\nerr: " << run.err;
+  try {
+    return json::parse(run.out);
+  } catch (const std::exception& error) {
+    ADD_FAILURE() << joined(args) << ": output is not one JSON object: " << error.what() << "\n" << run.out;
+    return json::object();
+  }
+}
+
+// Drops every "seconds" entry, at any depth (timings differ between runs).
+void drop_seconds(json& value) {
+  if (value.is_object()) {
+    value.erase("seconds");
+    for (auto& [key, item] : value.items()) drop_seconds(item);
+  } else if (value.is_array()) {
+    for (auto& item : value) drop_seconds(item);
+  }
+}
+
+const double kSqrt2 = std::sqrt(2.0);
+
+}  // namespace
+
+// ------------------------------------------------------------------------ one-line errors
+
+TEST(CliErrors, MissingModelFile) {
+  const std::string path = temp_dir() + "/no-such-model.xy";
+  expect_usage_error({"info", path}, {path, "cannot open"});
+  expect_usage_error({"evaluate", path, "--elements", "0,1"}, {path});
+  expect_usage_error({"search", path, "--points", "2"}, {path});
+  const std::string mesh = temp_dir() + "/no-such-model.off";
+  expect_usage_error({"info", mesh}, {mesh});
+}
+
+TEST(CliErrors, BadPolygonLinesNameFileAndLine) {
+  const std::string dir = temp_dir();
+  write_text(dir + "/three.xy", "0 0\n1 0\n1 1 1\n0 1\n");
+  expect_usage_error({"info", dir + "/three.xy"}, {dir + "/three.xy:3:", "2 numbers"});
+  expect_usage_error({"evaluate", dir + "/three.xy", "--elements", "0,1"}, {dir + "/three.xy:3:"});
+  write_text(dir + "/nan.xy", "# x y\n0 0\n1 0\n1 nan\n0 1\n");
+  expect_usage_error({"info", dir + "/nan.xy"}, {dir + "/nan.xy:4:", "finite"});
+  write_text(dir + "/inf.xy", "0 0\n-inf 0\n1 1\n");
+  expect_usage_error({"info", dir + "/inf.xy"}, {dir + "/inf.xy:2:"});
+  write_text(dir + "/line.xy", "0 0\n1 0\n");
+  expect_usage_error({"info", dir + "/line.xy"}, {dir + "/line.xy", "3 vertices"});
+}
+
+TEST(CliErrors, BadMeshFilesNameFileAndLine) {
+  const std::string dir = temp_dir();
+  write_text(dir + "/bad.off", "OFF\n4 4 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 0 2 9\n3 1 3 2\n");
+  expect_usage_error({"info", dir + "/bad.off"}, {dir + "/bad.off:9:", "vertex 9"});
+  write_text(dir + "/open.off", "OFF\n4 3 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 0 2 3\n");
+  expect_usage_error({"info", dir + "/open.off"}, {dir + "/open.off"});
+}
+
+TEST(CliErrors, ElementIds) {
+  const std::string square = dataset("square.xy");
+  expect_usage_error({"evaluate", square, "--elements", "0,99"}, {"--elements", "99", "4 elements"});
+  expect_usage_error({"evaluate", square, "--elements", "0,4"}, {"4"});
+  expect_usage_error({"evaluate", square, "--elements", "0,1,0"}, {"--elements", "repeated"});
+  expect_usage_error({"evaluate", square, "--elements", "0,-1"}, {"--elements", "-1"});
+  expect_usage_error({"evaluate", square, "--elements", "0,x"}, {"--elements", "x"});
+  expect_usage_error({"search", square, "--points", "2", "--candidates", "0,9"}, {"--candidates", "9"});
+}
+
+TEST(CliErrors, ContactSettings) {
+  const std::string square = dataset("square.xy"), cube = dataset("cube.off");
+  expect_usage_error({"evaluate", square, "--elements", "0,1", "--mu", "-1"}, {"mu", "-1"});
+  expect_usage_error({"evaluate", square, "--elements", "0,1", "--mu", "nan"}, {"mu"});
+  expect_usage_error({"evaluate", cube, "--elements", "0,1", "--cone-edges", "2"}, {"2", "cone"});
+  expect_usage_error({"evaluate", square, "--elements", "0,1", "--lambda", "-1"}, {"lambda", "-1"});
+  expect_usage_error({"evaluate", square, "--elements", "0,1", "--lambda", "0"}, {"lambda"});
+  expect_usage_error({"evaluate", square, "--elements", "0,1", "--lambda", "abc"}, {"lambda", "abc"});
+  expect_usage_error({"evaluate", square, "--elements", "0,1", "--torque-origin", "1,2,3"}, {"--torque-origin", "1,2,3"});
+  expect_usage_error({"evaluate", cube, "--elements", "0,1", "--torque-origin", "1,2"}, {"--torque-origin", "1,2"});
+  expect_usage_error({"evaluate", square, "--elements", "0,1", "--torque-origin", "1,nan"}, {"--torque-origin"});
+  expect_usage_error({"evaluate", square, "--elements", "0,1", "--cone-norm", "unit"}, {"unit"});
+  expect_usage_error({"search", square, "--points", "2", "--mu", "-0.5"}, {"mu"});
+}
+
+TEST(CliErrors, ElementsOrContactsExactlyOne) {
+  const std::string dir = temp_dir();
+  write_text(dir + "/c.csv", "0.5,0,0,1\n");
+  const std::string square = dataset("square.xy");
+  expect_usage_error({"evaluate", square, "--elements", "0,1", "--contacts", dir + "/c.csv"}, {"--elements", "--contacts"});
+  expect_usage_error({"evaluate", square}, {"--elements", "--contacts"});
+}
+
+TEST(CliErrors, CommandLineShape) {
+  expect_usage_error({}, {});
+  expect_usage_error({"info"}, {"MODEL"});
+  expect_usage_error({"evaluate"}, {"MODEL"});
+  expect_usage_error({"search", dataset("square.xy")}, {"--points"});
+  expect_usage_error({"refine", dataset("square.xy"), "-o", temp_dir() + "/x.xy"}, {"--times"});
+  expect_usage_error({"info", dataset("square.xy"), "--no-such-flag"}, {"--no-such-flag"});
+  expect_usage_error({"evaluate", dataset("square.xy"), "--elements", "0,1", "--mu", "abc"}, {"abc"});
+}
+
+TEST(CliErrors, UnknownSubcommandIsNamed) {
+  // SPEC 5: one clear line that says what is wrong. The word the user typed should appear.
+  expect_usage_error({"frobnicate", dataset("square.xy")}, {"frobnicate"});
+}
+
+TEST(CliErrors, SearchSettings) {
+  const std::string square = dataset("square.xy");
+  expect_usage_error({"search", square, "--points", "0"}, {"--points", "0"});
+  expect_usage_error({"search", square, "--points", "5"}, {"5", "4"});
+  expect_usage_error({"search", square, "--points", "2", "--solver", "magic"}, {"magic"});
+  expect_usage_error({"search", square, "--points", "2", "--solver", "exhaustive", "--sampling", "random"},
+                     {"exhaustive", "sampling"});
+  expect_usage_error({"search", square, "--points", "2", "--sampling", "sideways"}, {"sideways"});
+  expect_usage_error({"search", square, "--points", "2", "--starts", "nowhere"}, {"nowhere"});
+  expect_usage_error({"search", square, "--points", "2", "--measure", "q9"}, {"q9"});
+  expect_usage_error({"search", square, "--points", "2", "--seed", "-3"}, {"seed"});
+  expect_usage_error({"search", square, "--points", "2", "--sampling", "manual"}, {"--candidates"});
+}
+
+TEST(CliErrors, RefineLevels) {
+  expect_usage_error({"info", dataset("square.xy"), "--refine", "13"}, {"--refine", "13"});
+  expect_usage_error({"info", dataset("square.xy"), "--refine", "-1"}, {"--refine", "-1"});
+}
+
+TEST(CliErrors, OpenMeshIsRefused) {
+  const std::string teapot = shared_mesh("teapot.obj");
+  if (teapot.empty()) GTEST_SKIP() << "../shared/meshes is missing";
+  expect_usage_error({"info", teapot}, {teapot, "not closed", "1036"});
+  expect_usage_error({"evaluate", teapot, "--elements", "0,1,2"}, {teapot, "not closed"});
+}
+
+TEST(CliErrors, ContactsFileWithABadLine) {
+  const std::string dir = temp_dir();
+  const std::string square = dataset("square.xy");
+  write_text(dir + "/fields.csv", "# x,y,nx,ny\n0.5,0,0,1\n1,0.5,-1\n");
+  expect_usage_error({"evaluate", square, "--contacts", dir + "/fields.csv"}, {dir + "/fields.csv:3:", "4 numbers"});
+  write_text(dir + "/word.csv", "0.5,0,0,1\n\n1,0.5,minus one,0\n");
+  expect_usage_error({"evaluate", square, "--contacts", dir + "/word.csv"}, {dir + "/word.csv:3:"});
+  write_text(dir + "/zero.csv", "0.5,0,0,1\n1,0.5,0,0\n");
+  expect_usage_error({"evaluate", square, "--contacts", dir + "/zero.csv"}, {dir + "/zero.csv:2:", "zero"});
+  write_text(dir + "/empty.csv", "# nothing\n");
+  expect_usage_error({"evaluate", square, "--contacts", dir + "/empty.csv"}, {dir + "/empty.csv"});
+  expect_usage_error({"evaluate", square, "--contacts", dir + "/missing.csv"}, {dir + "/missing.csv"});
+  // 3D wants six numbers.
+  expect_usage_error({"evaluate", dataset("cube.off"), "--contacts", dir + "/fields.csv"}, {dir + "/fields.csv:2:", "6"});
+}
+
+// ------------------------------------------------------------------------------------ help
+
+TEST(CliHelp, TopLevelHelpListsTheCommands) {
+  const CliRun run = run_cli({"--help"});
+  EXPECT_EQ(run.status, 0);
+  for (const char* command : {"info", "refine", "evaluate", "search", "solvers"}) {
+    EXPECT_TRUE(contains(run.out, command)) << command << " missing from:\n" << run.out;
+  }
+}
+
+TEST(CliHelp, SearchHelpMentionsEveryFlagOfTheSpec) {
+  const CliRun run = run_cli({"search", "--help"});
+  EXPECT_EQ(run.status, 0);
+  for (const char* flag : {"MODEL", "--points", "--mu", "--solver", "--measure", "--sampling", "--candidates",
+                           "--distance", "--neighborhood", "--starts", "--max-visited", "--max-stall", "--target",
+                           "--time-limit", "--seed", "--refine", "--json", "--cone-edges", "--cone-norm", "--lambda",
+                           "--torque-origin"}) {
+    EXPECT_TRUE(contains(run.out, flag)) << flag << " missing from:\n" << run.out;
+  }
+}
+
+TEST(CliHelp, OtherCommandsMentionTheirFlags) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
+      {"info", {"MODEL", "--refine", "--json"}},
+      {"refine", {"MODEL", "--times", "-o"}},
+      {"evaluate",
+       {"MODEL", "--elements", "--contacts", "--mu", "--cone-edges", "--cone-norm", "unit-normal", "unit-edge",
+        "--lambda", "--torque-origin", "--refine", "--json"}}};
+  for (const auto& [command, flags] : commands) {
+    const CliRun run = run_cli({command, "--help"});
+    EXPECT_EQ(run.status, 0) << command;
+    for (const auto& flag : flags) EXPECT_TRUE(contains(run.out, flag)) << command << ": " << flag << "\n" << run.out;
+  }
+}
+
+TEST(CliHelp, SolversListsTheRegistry) {
+  const CliRun run = run_cli({"solvers"});
+  EXPECT_EQ(run.status, 0);
+  EXPECT_TRUE(contains(run.out, "swap"));
+  EXPECT_TRUE(contains(run.out, "exhaustive"));
+  EXPECT_TRUE(contains(run.out, "--sampling"));
+}
+
+// ------------------------------------------------------------------------------------ info
+
+TEST(CliInfo, JsonForTheSquare) {
+  const json info = run_json({"info", dataset("square.xy"), "--json"});
+  EXPECT_EQ(info.at("dimension"), 2);
+  EXPECT_EQ(info.at("elements"), 4);
+  EXPECT_EQ(info.at("vertices"), 4);
+  EXPECT_EQ(info.at("closed"), true);
+  ASSERT_EQ(info.at("centroid").size(), 2u);
+  EXPECT_NEAR(info["centroid"][0].get<double>(), 0.5, 1e-15);
+  EXPECT_NEAR(info["centroid"][1].get<double>(), 0.5, 1e-15);
+  EXPECT_NEAR(info.at("rho").get<double>(), kSqrt2 / 2, 1e-15);  // centre to a corner
+}
+
+TEST(CliInfo, JsonForTheCube) {
+  const json info = run_json({"info", dataset("cube.off"), "--json"});
+  EXPECT_EQ(info.at("dimension"), 3);
+  EXPECT_EQ(info.at("elements"), 12);
+  EXPECT_EQ(info.at("vertices"), 8);
+  EXPECT_EQ(info.at("closed"), true);
+  ASSERT_EQ(info.at("centroid").size(), 3u);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(info["centroid"][k].get<double>(), 0.0, 1e-15);
+  EXPECT_NEAR(info.at("rho").get<double>(), std::sqrt(3.0), 1e-15);  // 0 to (1,1,1)
+}
+
+TEST(CliInfo, RefineMultipliesElements) {
+  const json square = run_json({"info", dataset("square.xy"), "--refine", "3", "--json"});
+  EXPECT_EQ(square.at("elements"), 32);
+  EXPECT_NEAR(square.at("rho").get<double>(), kSqrt2 / 2, 1e-15);
+  const json cube = run_json({"info", dataset("cube.off"), "--refine", "2", "--json"});
+  EXPECT_EQ(cube.at("elements"), 12 * 16);
+  // 8 + 18 edges, then 26 + 12 * 4 * 3 / 2 = 26 + 72 = 98.
+  EXPECT_EQ(cube.at("vertices"), 98);
+}
+
+TEST(CliInfo, HumanOutputSaysOrientation) {
+  const std::string dir = temp_dir();
+  write_text(dir + "/cw.xy", "0 0\n0 1\n1 1\n1 0\n");
+  const CliRun cw = run_cli({"info", dir + "/cw.xy"});
+  EXPECT_EQ(cw.status, 0);
+  EXPECT_TRUE(contains(cw.out, "clockwise"));
+  EXPECT_FALSE(contains(cw.out, "counter-clockwise"));
+  const CliRun ccw = run_cli({"info", dataset("square.xy")});
+  EXPECT_TRUE(contains(ccw.out, "counter-clockwise"));
+}
+
+// -------------------------------------------------------------------------------- evaluate
+
+// Square [0,1]^2, centroid (1/2,1/2), rho = sqrt2/2, lambda = sqrt2, contacts at the four
+// midpoints. Each contact gives (n +- mu t, -+ mu lambda / 2): the hull is an antiprism between two
+// squares of area 2(1 + mu^2) = 2.5 at torque -+a, a = mu lambda / 2 = sqrt2/4. Q1 = a (the flat
+// facets); Q2 = (2a/6)(2.5 + 2.5 + 4 * 3) = 17a/3 (prismatoid; mid-section area 3); Q3 = 3/17.
+TEST(CliEvaluate, SquareMidpointsByHand) {
+  const json result = run_json({"evaluate", dataset("square.xy"), "--elements", "0,1,2,3", "--mu", "0.5", "--json"});
+  for (const char* key : {"q1", "q2", "q3", "signed_q1", "force_closure", "elements", "mu", "cone_edges", "cone_norm",
+                          "lambda", "torque_origin"}) {
+    EXPECT_TRUE(result.contains(key)) << key;
+  }
+  const double a = kSqrt2 / 4;
+  EXPECT_NEAR(result.at("q1").get<double>(), a, 1e-12);
+  EXPECT_NEAR(result.at("q2").get<double>(), 17 * kSqrt2 / 12, 1e-12);
+  EXPECT_NEAR(result.at("q3").get<double>(), 3.0 / 17, 1e-12);
+  EXPECT_NEAR(result.at("signed_q1").get<double>(), a, 1e-12);
+  EXPECT_EQ(result.at("force_closure"), true);
+  EXPECT_EQ(result.at("elements"), json::array({0, 1, 2, 3}));
+  EXPECT_EQ(result.at("mu").get<double>(), 0.5);
+  EXPECT_EQ(result.at("cone_edges"), 8);  // the default, printed even in 2D
+  EXPECT_EQ(result.at("cone_norm"), "unit-normal");
+  EXPECT_NEAR(result.at("lambda").get<double>(), kSqrt2, 1e-15);
+  ASSERT_EQ(result.at("torque_origin").size(), 2u);
+  EXPECT_NEAR(result["torque_origin"][0].get<double>(), 0.5, 1e-15);
+  EXPECT_NEAR(result["torque_origin"][1].get<double>(), 0.5, 1e-15);
+}
+
+TEST(CliEvaluate, FrictionlessSquareIsNotForceClosure) {
+  // mu = 0: four normals through the centroid, no torque: W spans only the force plane.
+  const json result = run_json({"evaluate", dataset("square.xy"), "--elements", "0,1,2,3", "--mu", "0", "--json"});
+  EXPECT_EQ(result.at("force_closure"), false);
+  EXPECT_EQ(result.at("q1").get<double>(), 0.0);
+  EXPECT_EQ(result.at("q2").get<double>(), 0.0);
+  EXPECT_EQ(result.at("q3").get<double>(), 0.0);
+  // The origin lies in the flat hull: distance 0.
+  EXPECT_NEAR(result.at("signed_q1").get<double>(), 0.0, 1e-12);
+}
+
+TEST(CliEvaluate, ExplicitLambdaAndTorqueOrigin) {
+  // lambda 2 (instead of sqrt2) scales the torque half-height: a = mu * 2 / 2 = 0.5 for mu 0.5.
+  // The flat facets are then at distance 0.5; Q1 is the smaller of that and the side facets.
+  // Q2 scales linearly with lambda (one axis): 17 sqrt2/12 * 2 / sqrt2 = 17/6.
+  const json result = run_json({"evaluate", dataset("square.xy"), "--elements", "0,1,2,3", "--mu", "0.5", "--lambda",
+                                "2", "--json"});
+  EXPECT_NEAR(result.at("lambda").get<double>(), 2.0, 0.0);
+  EXPECT_NEAR(result.at("q2").get<double>(), 17.0 / 6, 1e-12);
+  EXPECT_LE(result.at("q1").get<double>(), 0.5 + 1e-12);
+  // Torque origin given as the centroid's coordinates: same numbers as the default.
+  const json at = run_json({"evaluate", dataset("square.xy"), "--elements", "0,1,2,3", "--mu", "0.5",
+                            "--torque-origin", "0.5,0.5", "--json"});
+  EXPECT_NEAR(at.at("q1").get<double>(), kSqrt2 / 4, 1e-12);
+  EXPECT_NEAR(at.at("q2").get<double>(), 17 * kSqrt2 / 12, 1e-12);
+}
+
+TEST(CliEvaluate, ContactsFileMatchesElements) {
+  const std::string dir = temp_dir();
+  // The four midpoints with inward normals, deliberately not of unit length.
+  write_text(dir + "/mid.csv", "# x,y,nx,ny\n0.5,0,0,2\n1,0.5,-3,0\r\n0.5, 1, 0, -0.25\n0 0.5 7 0\n");
+  const json from_file =
+      run_json({"evaluate", dataset("square.xy"), "--contacts", dir + "/mid.csv", "--mu", "0.5", "--json"});
+  const json from_ids = run_json({"evaluate", dataset("square.xy"), "--elements", "0,1,2,3", "--mu", "0.5", "--json"});
+  for (const char* key : {"q1", "q2", "q3", "signed_q1"}) {
+    const double expected = from_ids.at(key).get<double>();
+    EXPECT_NEAR(from_file.at(key).get<double>(), expected, 1e-12 * std::abs(expected)) << key;
+  }
+  EXPECT_EQ(from_file.at("force_closure"), true);
+  EXPECT_NEAR(from_file.at("q1").get<double>(), kSqrt2 / 4, 1e-12);
+}
+
+TEST(CliEvaluate, RefineMakesIdsReferToTheRefinedModel) {
+  const std::string square = dataset("square.xy");
+  const CliRun valid = run_cli({"evaluate", square, "--refine", "1", "--elements", "0,1,2,3,4,5,6,7", "--json"});
+  EXPECT_EQ(valid.status, 0) << valid.err;
+  expect_usage_error({"evaluate", square, "--refine", "1", "--elements", "0,8"}, {"8", "8 elements"});
+  // Refined element 2e is the first half of segment e, centred at its first quarter point:
+  // (0.25,0) (1,0.25) (0.75,1) (0,0.75), the normals of the parents.
+  const std::string dir = temp_dir();
+  write_text(dir + "/quarters.csv", "0.25,0,0,1\n1,0.25,-1,0\n0.75,1,0,-1\n0,0.75,1,0\n");
+  const json ids = run_json({"evaluate", square, "--refine", "1", "--elements", "0,2,4,6", "--mu", "0.3", "--json"});
+  const json file = run_json({"evaluate", square, "--contacts", dir + "/quarters.csv", "--mu", "0.3", "--json"});
+  EXPECT_EQ(ids.at("elements"), json::array({0, 2, 4, 6}));
+  for (const char* key : {"q1", "q2", "signed_q1"}) {
+    EXPECT_NEAR(ids.at(key).get<double>(), file.at(key).get<double>(), 1e-12) << key;
+  }
+  // The quarter points form a pinwheel: every contact's torque is negative. Bottom contact,
+  // r = (-1/4, -1/2): r x n = -1/4 and r x t = -1/2, so the edges have torques
+  // lambda (-1/4 -+ 0.3/2) = lambda * (-0.4, -0.1); the others are the same by symmetry. No
+  // wrench can resist a negative torque: not force closure, signed Q1 <= -0.1 lambda.
+  EXPECT_EQ(ids.at("force_closure"), false);
+  EXPECT_EQ(ids.at("q1").get<double>(), 0.0);
+  EXPECT_LE(ids.at("signed_q1").get<double>(), -0.1 * kSqrt2 + 1e-12);
+}
+
+// ---------------------------------------------------------------------------------- refine
+
+TEST(CliRefine, WritesTheRefinedModel) {
+  const std::string dir = temp_dir();
+  const std::string out = dir + "/cube-2.off";
+  const CliRun run = run_cli({"refine", dataset("cube.off"), "--times", "2", "-o", out});
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(run.err.empty());
+  EXPECT_EQ(list_dir(dir), std::vector<std::string>{"cube-2.off"});  // no temporary left
+  const json info = run_json({"info", out, "--json"});
+  EXPECT_EQ(info.at("elements"), 12 * 16);
+  EXPECT_EQ(info.at("closed"), true);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(info["centroid"][k].get<double>(), 0.0, 1e-15);
+
+  // 2D to .csv, with --json.
+  const json polygon = run_json({"refine", dataset("triangle.xy"), "--times", "3", "-o", dir + "/t.csv", "--json"});
+  EXPECT_EQ(polygon.at("elements"), 24);
+  EXPECT_EQ(run_json({"info", dir + "/t.csv", "--json"}).at("elements"), 24);
+}
+
+TEST(CliRefine, UnwritableOutputLeavesNothing) {
+  ASSERT_FALSE(std::filesystem::exists("/nonexistent-dir"));
+  expect_usage_error({"refine", dataset("cube.off"), "--times", "1", "-o", "/nonexistent-dir/x.off"},
+                     {"/nonexistent-dir/x.off"});
+  EXPECT_FALSE(std::filesystem::exists("/nonexistent-dir"));
+
+  // The output path is an existing folder: the final rename fails, the temporary is removed.
+  const std::string dir = temp_dir();
+  std::filesystem::create_directory(dir + "/taken.off");
+  expect_usage_error({"refine", dataset("cube.off"), "--times", "1", "-o", dir + "/taken.off"}, {dir + "/taken.off"});
+  EXPECT_EQ(list_dir(dir), std::vector<std::string>{"taken.off"});
+  EXPECT_TRUE(std::filesystem::is_empty(dir + "/taken.off"));
+
+  // A 3D model cannot be written as a polygon file, and nothing is created.
+  expect_usage_error({"refine", dataset("cube.off"), "--times", "1", "-o", dir + "/cube.xy"}, {dir + "/cube.xy"});
+  EXPECT_EQ(list_dir(dir), std::vector<std::string>{"taken.off"});
+}
+
+// ---------------------------------------------------------------------------------- search
+
+TEST(CliSearch, JsonHasTheSpecKeysAndTheObviousAnswer) {
+  const json result = run_json({"search", dataset("square.xy"), "--points", "4", "--mu", "0.5", "--json"});
+  for (const char* key : {"solver", "q1", "q2", "q3", "elements", "evaluations", "visited", "seconds", "status", "start",
+                          "seed", "mu", "cone_edges", "cone_norm", "lambda", "torque_origin", "sampling", "distance",
+                          "neighborhood", "starts", "measure"}) {
+    EXPECT_TRUE(result.contains(key)) << key;
+  }
+  EXPECT_EQ(result.at("solver"), "swap");
+  // Four points out of four segments: the only set, evaluated by hand above.
+  EXPECT_EQ(result.at("elements"), json::array({0, 1, 2, 3}));
+  EXPECT_NEAR(result.at("q1").get<double>(), kSqrt2 / 4, 1e-12);
+  EXPECT_NEAR(result.at("q2").get<double>(), 17 * kSqrt2 / 12, 1e-12);
+  EXPECT_EQ(result.at("seed"), 1);  // the default
+  EXPECT_GE(result.at("evaluations").get<long long>(), 1);
+  EXPECT_GE(result.at("seconds").get<double>(), 0.0);
+}
+
+TEST(CliSearch, ElementsAreSortedAscending) {
+  const json result = run_json({"search", dataset("ellipse-2x1-400.xy"), "--points", "3", "--mu", "0.2",
+                                "--max-visited", "40", "--json"});
+  const auto elements = result.at("elements").get<std::vector<int>>();
+  ASSERT_EQ(elements.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(elements.begin(), elements.end()));
+  EXPECT_EQ(std::adjacent_find(elements.begin(), elements.end()), elements.end());
+  for (int e : elements) EXPECT_LT(e, 400);
+}
+
+TEST(CliSearch, SeededRandomStartIsReproducible) {
+  const std::vector<std::string> args = {"search", dataset("square.xy"), "--refine", "2", "--points", "3", "--mu",
+                                         "0.3", "--seed", "7", "--starts", "random", "--json"};
+  json first = run_json(args);
+  json second = run_json(args);
+  EXPECT_EQ(first.at("seed"), 7);
+  EXPECT_EQ(first.at("start"), "random");
+  drop_seconds(first);
+  drop_seconds(second);
+  EXPECT_EQ(first, second) << first.dump(1) << "\n" << second.dump(1);
+  EXPECT_FALSE(first.contains("seconds"));
+}
+
+TEST(CliSearch, ExhaustiveAgreesOnTheSquare) {
+  const json result = run_json({"search", dataset("square.xy"), "--points", "4", "--mu", "0.5", "--solver",
+                                "exhaustive", "--json"});
+  EXPECT_EQ(result.at("solver"), "exhaustive");
+  EXPECT_EQ(result.at("elements"), json::array({0, 1, 2, 3}));
+  EXPECT_NEAR(result.at("q1").get<double>(), kSqrt2 / 4, 1e-12);
+}
+
+// ----------------------------------------------------------------- the program as a process
+
+TEST(CliProcess, ExitCodesOfTheRealProgram) {
+  const CliRun help = run_cli_process({"--help"});
+  EXPECT_EQ(help.status, 0);
+  EXPECT_TRUE(contains(help.out, "search"));
+
+  const CliRun ok = run_cli_process({"evaluate", dataset("square.xy"), "--elements", "0,1,2,3", "--mu", "0.5", "--json"});
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NEAR(json::parse(ok.out).at("q1").get<double>(), kSqrt2 / 4, 1e-12);
+
+  const std::string missing = temp_dir() + "/missing.off";
+  const CliRun bad = run_cli_process({"info", missing});
+  expect_usage_error(bad, {missing}, "process: missing file");
+
+  const CliRun usage = run_cli_process({"evaluate", dataset("square.xy")});
+  expect_usage_error(usage, {"--elements"}, "process: no elements");
+}
+
+TEST(CliProcess, MalformedFilesNeverCrash) {
+  const std::string dir = temp_dir();
+  // Deterministic garbage, and some near-misses of each format.
+  std::string garbage;
+  unsigned state = 12345;
+  for (int i = 0; i < 2000; ++i) {
+    state = state * 1103515245u + 12345u;
+    garbage.push_back(static_cast<char>(state >> 24));
+  }
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"garbage.stl", garbage},
+      {"garbage.ply", garbage},
+      {"garbage.off", garbage},
+      {"garbage.obj", garbage},
+      {"garbage.xy", garbage},
+      {"garbage.om", garbage},
+      {"header.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\nproperty float "
+                     "y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"},
+      {"counts.off", "OFF\n2000000000 2000000000 0\n0 0 0\n"},
+      {"solid.stl", "solid\n"},
+      {"binary-nan.stl", [] {
+         std::string bytes(80, ' ');
+         const std::uint32_t count = 4;
+         bytes.append(reinterpret_cast<const char*>(&count), 4);
+         const float nan = std::nanf("");
+         for (int f = 0; f < 4; ++f) {
+           for (int k = 0; k < 12; ++k) bytes.append(reinterpret_cast<const char*>(&nan), 4);
+           bytes.append(2, '\0');
+         }
+         return bytes;
+       }()},
+  };
+  for (const auto& [name, text] : files) {
+    write_text(dir + "/" + name, text);
+    const CliRun run = run_cli_process({"info", dir + "/" + name});
+    expect_usage_error(run, {dir + "/" + name}, "process: " + name);
+  }
+}

@@ -21,7 +21,7 @@
 #include <vector>
 
 using namespace holdfast;
-using holdfast::testing::dataset;
+using holdfast::test::dataset;
 
 namespace {
 
@@ -105,11 +105,11 @@ TEST(Model2d, ClockwiseSquareStillHasInwardNormals) {
 
 TEST(Model2d, ReversedHelperFlipsOrientationAndKeepsNormalsInward) {
   const Model lshape = load_model(dataset("lshape.xy"));
-  const Model flipped = holdfast::testing::reversed(lshape);
+  const Model flipped = holdfast::test::reversed(lshape);
   EXPECT_FALSE(lshape.reversed());
   EXPECT_TRUE(flipped.reversed());
   for (int e = 0; e < lshape.element_count(); ++e) {
-    const int r = holdfast::testing::reversed_id(lshape, e);
+    const int r = holdfast::test::reversed_id(lshape, e);
     EXPECT_TRUE(flipped.inward_normal(r).isApprox(lshape.inward_normal(e), 1e-15)) << e;
     EXPECT_TRUE(flipped.centre(r).isApprox(lshape.centre(e), 1e-15)) << e;
   }
@@ -206,7 +206,7 @@ TEST(Model3d, CubeNormalsPointInwardVolumeAndCentroid) {
 
 TEST(Model3d, RewoundCubeHasTheSameInwardNormals) {
   const Model cube = load_model(dataset("cube.off"));
-  const Model rewound = holdfast::testing::reversed(cube);
+  const Model rewound = holdfast::test::reversed(cube);
   EXPECT_TRUE(rewound.reversed());
   EXPECT_NEAR(rewound.content(), 8.0, 1e-14);
   EXPECT_NEAR(rewound.centroid().norm(), 0.0, 1e-15);
@@ -238,7 +238,7 @@ TEST(Model3d, TetrahedronVolumeIsEightThirds) {
 TEST(Model3d, TranslatedMeshKeepsVolumeAndMovesCentroid) {
   const Model tetra = load_model(dataset("tetrahedron.off"));
   const Eigen::Vector3d shift(1000.25, -2000.5, 3.75);
-  const Model moved = holdfast::testing::transformed(tetra, Eigen::Matrix3d::Identity(), shift);
+  const Model moved = holdfast::test::transformed(tetra, Eigen::Matrix3d::Identity(), shift);
   EXPECT_NEAR(moved.content(), 8.0 / 3.0, 1e-12);
   EXPECT_NEAR((moved.centroid() - shift).norm(), 0.0, 1e-11);
 }
@@ -489,7 +489,7 @@ TEST(ModelRefine, KeepsContentAndCentroid) {
 }
 
 TEST(ModelRefine, RewoundMeshStaysRewound) {
-  const Model cube = holdfast::testing::reversed(load_model(dataset("cube.off")));
+  const Model cube = holdfast::test::reversed(load_model(dataset("cube.off")));
   const Model fine = refine(cube, 1);
   EXPECT_TRUE(fine.reversed());
   for (int t = 0; t < fine.element_count(); ++t) {
@@ -516,8 +516,8 @@ TEST(ModelRefine, TwoDimensionalChildrenAreTheHalves) {
 }
 
 TEST(ModelRefine, ThreeDimensionalChildrenSplitTheParent) {
-  const Model octa = holdfast::testing::transformed(load_model(dataset("octahedron.off")),
-                                                    holdfast::testing::rotation(0.3, {1, 2, 3}), {0.5, -2, 3}, 1.7);
+  const Model octa = holdfast::test::transformed(load_model(dataset("octahedron.off")),
+                                                    holdfast::test::rotation(0.3, {1, 2, 3}), {0.5, -2, 3}, 1.7);
   const Model fine = refine(octa, 1);
   ASSERT_EQ(fine.element_count(), 32);
   // The old vertices keep their ids; new ones come after.

@@ -7,6 +7,8 @@
 #include <holdfast/model.h>
 #include <holdfast/model_io.h>
 
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -22,12 +24,12 @@
 #include <vector>
 
 using namespace holdfast;
-using holdfast::testing::dataset;
-using holdfast::testing::list_dir;
-using holdfast::testing::read_text;
-using holdfast::testing::shared_mesh;
-using holdfast::testing::temp_dir;
-using holdfast::testing::write_text;
+using holdfast::test::dataset;
+using holdfast::test::list_dir;
+using holdfast::test::read_text;
+using holdfast::test::shared_mesh;
+using holdfast::test::temp_dir;
+using holdfast::test::write_text;
 
 namespace {
 
@@ -605,29 +607,20 @@ TEST(MeshIo, UnknownExtensionDirectoryAndUnreadablePaths) {
 }
 
 TEST(MeshIo, OpenMeshNativeOmFileIsRead) {
-  // octahedron.off written by OpenMesh 9.0's OM writer (TriMesh, no extra properties). SPEC 1
-  // and model_io.h promise that .om is read.
-  static const unsigned char bytes[] = {
-      0x4f, 0x4d, 0x54, 0x42, 0x06, 0x00, 0x00, 0x00, 0x08, 0x00, 0x00, 0x00, 0x0c, 0x00, 0x00, 0x00, 0x00, 0x16,
-      0x00, 0x00, 0x80, 0x3f, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x80, 0xbf, 0x00, 0x00,
-      0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x80, 0x3f, 0x00, 0x00, 0x00, 0x00,
-      0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x80, 0xbf, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
-      0x00, 0x00, 0x00, 0x00, 0x80, 0x3f, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x80, 0xbf,
-      0xf8, 0x16, 0x02, 0x02, 0x00, 0x10, 0x00, 0x04, 0x04, 0x04, 0x00, 0x06, 0x02, 0x01, 0x00, 0x00, 0x00, 0x0d,
-      0x04, 0x03, 0x08, 0x01, 0x01, 0x13, 0x02, 0x05, 0x03, 0x04, 0x01, 0x0a, 0x01, 0x02, 0x0c, 0x03, 0x02, 0x15,
-      0x01, 0x06, 0x09, 0x04, 0x02, 0x0e, 0x03, 0x03, 0x05, 0x00, 0x03, 0x17, 0x03, 0x07, 0x12, 0x05, 0x04, 0x0f,
-      0x00, 0x07, 0x01, 0x02, 0x04, 0x14, 0x05, 0x05, 0x07, 0x01, 0x05, 0x16, 0x05, 0x06, 0x0b, 0x03, 0x06, 0x11,
-      0x05, 0x07, 0xe0, 0x06, 0x0f, 0x15, 0x13, 0x17, 0x0d, 0x11, 0xe8, 0x06, 0x04, 0x03, 0x09, 0x0d, 0x12, 0x14,
-      0x16, 0x11, 0x1c, 0x00};
+  // SPEC 1 and model_io.h promise that .om is read: OpenMesh itself writes the octahedron.
+  const Model reference = load_model(dataset("octahedron.off"));
+  OpenMesh::TriMesh_ArrayKernelT<> written;
+  std::vector<OpenMesh::VertexHandle> handles;
+  for (const auto& v : reference.vertices()) handles.push_back(written.add_vertex({v.x(), v.y(), v.z()}));
+  for (const auto& t : reference.triangles()) written.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);
   const std::string path = temp_dir() + "/octahedron.om";
-  write_text(path, std::string(reinterpret_cast<const char*>(bytes), sizeof bytes));
+  ASSERT_TRUE(OpenMesh::IO::write_mesh(written, path, OpenMesh::IO::Options::Binary));
   Model model = load_model(dataset("octahedron.off"));  // replaced below when .om is read
   try {
     model = load_model(path);
   } catch (const std::exception& error) {
     FAIL() << "a valid OpenMesh .om file is refused: " << error.what();
   }
-  const Model reference = load_model(dataset("octahedron.off"));
   ASSERT_EQ(model.element_count(), 8);
   EXPECT_EQ(model.vertices(), reference.vertices());
   EXPECT_NEAR(model.content(), 4.0 / 3.0, 1e-15);
@@ -720,8 +713,8 @@ TEST(ModelIo, SaveAndLoadRoundTripsEveryDataset) {
 
 TEST(ModelIo, SavedFilesAreValidForOpenMeshToo) {
   const std::string dir = temp_dir();
-  const Model model = holdfast::testing::transformed(load_model(dataset("pawn-312.off")),
-                                                     holdfast::testing::rotation(0.7, {1, 1, 0}), {0.1, 0.2, 0.3});
+  const Model model = holdfast::test::transformed(load_model(dataset("pawn-312.off")),
+                                                     holdfast::test::rotation(0.7, {1, 1, 0}), {0.1, 0.2, 0.3});
   for (const char* extension : {"obj", "ply", "stl"}) {
     const std::string path = dir + "/pawn." + extension;
     save_model(model, path);

@@ -313,7 +313,9 @@ TEST(Quality, CoplanarWrenchesAreFlatEvenWhereQhullIsNot) {
   // The origin lies off their plane: minus a distance between that to the plane and that to
   // the nearest wrench.
   const Eigen::MatrixXd w = set_wrenches(problem, {0, 3, 4, 5});
-  const Eigen::Vector3d normal = (w.col(1) - w.col(0)).cross(w.col(2) - w.col(0)).normalized();
+  const Eigen::Vector3d u = w.col(1) - w.col(0);
+  const Eigen::Vector3d v = w.col(2) - w.col(0);
+  const Eigen::Vector3d normal = u.cross(v).normalized();
   EXPECT_NEAR(normal.dot(w.col(3) - w.col(0)), 0.0, 1e-14);  // coplanar indeed
   const double to_plane = std::abs(normal.dot(w.col(0)));
   EXPECT_LE(q.signed_q1, -to_plane + 1e-12);

@@ -71,6 +71,32 @@ TEST(Sampling, FarthestPointOnTheRectangleByHand) {
   EXPECT_EQ(farthest_point_order(euclidean, all_elements(rectangle), 0), (std::vector<int>{0, 4, 2, 6, 1, 5, 3, 7}));
 }
 
+// The tetrahedron refined once: face 0 = (v0, v1, v2) becomes elements 0..3, element 3 its
+// central triangle. Seen from it, the three corner triangles at the opposite vertex v3 are
+// furthest: 4 steps across edges (own corners 1, the six corners across face 0's edges 2, the
+// other faces' centres 3), 2 through shared vertices (the other centres touch face 0's edge
+// midpoints). They are element 5 (face (v0, v3, v1), corner at v3), 10 and 13; 5 comes first.
+TEST(Sampling, FarthestPointOnTheRefinedTetrahedronByHand) {
+  const Model tetrahedron = refine(load_model(test::dataset("tetrahedron.off")), 1);
+  const ElementGraph standard(tetrahedron, Neighborhood::standard, DistanceKind::discrete);
+  const ElementGraph extended(tetrahedron, Neighborhood::extended, DistanceKind::discrete);
+  const auto by_edge = standard.distances_from(3), by_vertex = extended.distances_from(3);
+  for (int apex_corner : {5, 10, 13}) {
+    EXPECT_EQ(by_edge[apex_corner], 4.0);
+    EXPECT_EQ(by_vertex[apex_corner], 2.0);
+  }
+  EXPECT_EQ(*std::max_element(by_edge.begin(), by_edge.end()), 4.0);
+  EXPECT_EQ(*std::max_element(by_vertex.begin(), by_vertex.end()), 2.0);
+  EXPECT_EQ(std::count(by_edge.begin(), by_edge.end(), 2.0), 6);
+  for (auto neighborhood : {Neighborhood::standard, Neighborhood::extended}) {
+    for (auto kind : {DistanceKind::discrete, DistanceKind::euclidean}) {
+      const ElementGraph graph(tetrahedron, neighborhood, kind);
+      const auto order = farthest_point_order(graph, all_elements(tetrahedron), 3, 2);
+      EXPECT_EQ(order, (std::vector<int>{3, 5}));
+    }
+  }
+}
+
 TEST(Sampling, FarthestPointMatchesTheDefinitionOnTheRefinedTetrahedron) {
   const Model tetrahedron = refine(load_model(test::dataset("tetrahedron.off")), 1);
   ASSERT_EQ(tetrahedron.element_count(), 16);

@@ -125,6 +125,12 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     out << std::string("holdfast ") + HOLDFAST_VERSION << '\n';
     return 0;
   } catch (const CLI::ParseError& error) {
+    // CLI11 reports a mistyped command as a missing one; name the word the user typed instead.
+    if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-') {
+      err << "holdfast: unknown command '" << argv[1] << "' (expected info, refine, evaluate, search or solvers; "
+          << "see 'holdfast --help')\n";
+      return 2;
+    }
     const auto subs = app.get_subcommands();
     const std::string where = subs.empty() ? "holdfast" : "holdfast " + subs.front()->get_name();
     err << "holdfast: " << error.what() << " (see '" << where << " --help')\n";

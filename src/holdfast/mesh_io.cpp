@@ -8,6 +8,7 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/IO/IOManager.hh>
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <Eigen/Geometry>
@@ -486,6 +487,39 @@ std::uintmax_t file_size(std::istream& in) {
 
 }  // namespace
 
+namespace {
+
+// The native format stores halfedge topology, which only a real OpenMesh mesh can take in; the
+// faces come back with their vertex order (and so their orientation) as stored.
+RawMesh read_om_with_openmesh(const std::string& path) {
+  struct DoubleTraits : OpenMesh::DefaultTraits {
+    using Point = OpenMesh::Vec3d;
+  };
+  OpenMesh::PolyMesh_ArrayKernelT<DoubleTraits> polymesh;
+  bool ok = false;
+  {
+    std::lock_guard<std::mutex> lock(openmesh_mutex);
+    omerr().disable();
+    omlog().disable();
+    omout().disable();
+    ok = OpenMesh::IO::read_mesh(polymesh, path);
+  }
+  if (!ok) throw InputError(path, 0, "OpenMesh could not read this file as a mesh");
+  RawMesh mesh;
+  for (const auto& v : polymesh.vertices()) {
+    const auto& p = polymesh.point(v);
+    mesh.vertices.emplace_back(p[0], p[1], p[2]);
+  }
+  for (const auto& f : polymesh.faces()) {
+    std::vector<long long> face;
+    for (const auto& v : polymesh.fv_range(f)) face.push_back(v.idx());
+    add_polygon(mesh, face, path, 0);
+  }
+  return mesh;
+}
+
+}  // namespace
+
 RawMesh read_mesh_with_openmesh(const std::string& path) {
   RawImporter importer;
   OpenMesh::IO::Options options;
@@ -505,6 +539,17 @@ RawMesh read_mesh_with_openmesh(const std::string& path) {
   }
   return mesh;
 }
+
+namespace {
+
+// IOManager::can_read("om") opens a file named after the format to look at its header, so it
+// says no to formats it reads; the registered filter list is what the readers declare.
+bool openmesh_reads_extension(const std::string& extension) {
+  const std::string filters = OpenMesh::IO::IOManager().qt_read_filters();
+  return !extension.empty() && filters.find("*." + extension + " ") != std::string::npos;
+}
+
+}  // namespace
 
 RawMesh read_mesh_file(const std::string& path) {
   const std::string extension = file_extension(path);
@@ -543,7 +588,9 @@ RawMesh read_mesh_file(const std::string& path) {
                                     std::to_string(declared) + " facets (it drops degenerate ones)");
     }
     return mesh;
-  } else if (!OpenMesh::IO::IOManager().can_read(extension)) {
+  } else if (extension == "om") {
+    return read_om_with_openmesh(path);
+  } else if (!openmesh_reads_extension(extension)) {
     throw InputError(path, 0,
                      "unknown model format '." + extension + "' (expected .xy, .csv, .off, .obj, .ply, .stl or .om)");
   }
