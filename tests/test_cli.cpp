@@ -171,6 +171,31 @@ TEST(CliErrors, SearchSettings) {
 TEST(CliErrors, RefineLevels) {
   expect_usage_error({"info", dataset("square.xy"), "--refine", "13"}, {"--refine", "13"});
   expect_usage_error({"info", dataset("square.xy"), "--refine", "-1"}, {"--refine", "-1"});
+  // 1248 * 4^7 = 20 million triangles would not fit in memory with their wrenches.
+  expect_usage_error({"info", dataset("pawn-1248.off"), "--refine", "7"}, {"pawn-1248.off", "2.04e+07", "1e7"});
+}
+
+TEST(CliErrors, NumbersTooLargeToComputeWith) {
+  const std::string dir = temp_dir();
+  const std::string cube = dataset("cube.off");
+  expect_usage_error({"evaluate", cube, "--elements", "0,1", "--mu", "1e7"}, {"mu", "1e6"});
+  expect_usage_error({"evaluate", cube, "--elements", "0,1", "--lambda", "1e300"}, {"wrenches", "lambda"});
+  write_text(dir + "/huge.xy", "0 0\n1e300 0\n1e300 1e300\n0 1e300\n");
+  expect_usage_error({"info", dir + "/huge.xy"}, {dir + "/huge.xy", "rescale"});
+  write_text(dir + "/tiny.xy", "0 0\n1e-300 0\n1e-300 1e-300\n0 1e-300\n");
+  expect_usage_error({"evaluate", dir + "/tiny.xy", "--elements", "0,1,2,3"}, {dir + "/tiny.xy", "rescale"});
+}
+
+// Within the workable range, lambda auto makes the quality independent of the size.
+TEST(CliEvaluate, ExtremeButWorkableSizesGiveTheSquaresQuality) {
+  const std::string dir = temp_dir();
+  for (const char* size : {"1e90", "1e-90"}) {
+    const std::string s = size;
+    write_text(dir + "/square.xy", "0 0\n" + s + " 0\n" + s + " " + s + "\n0 " + s + "\n");
+    const json result = run_json({"evaluate", dir + "/square.xy", "--elements", "0,1,2,3", "--mu", "0.5", "--json"});
+    EXPECT_NEAR(result.value("q1", 0.0), std::sqrt(2.0) / 4, 1e-15) << size;
+    EXPECT_NEAR(result.value("q2", 0.0), 17 * std::sqrt(2.0) / 12, 1e-14) << size;
+  }
 }
 
 TEST(CliErrors, OpenMeshIsRefused) {

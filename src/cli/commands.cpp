@@ -142,11 +142,12 @@ Model load_refined_model(const ModelOptions& options) {
     throw std::invalid_argument("--refine must be from 0 to 12, got " + std::to_string(options.refine));
   }
   const Model model = load_model(options.path);
-  // Refinement multiplies elements by 2 (2D) or 4 (3D) per level; refuse what cannot fit.
+  // Refinement multiplies elements by 2 (2D) or 4 (3D) per level; refuse what cannot fit. A 3D
+  // model with its wrench table takes about 600 bytes per triangle (3.1 million: 1.9 GB).
   const double factor = std::pow(model.dimension() == 2 ? 2.0 : 4.0, options.refine);
-  if (model.element_count() * factor > 5e7) {
-    throw std::invalid_argument(fmt::format("--refine {} would make {:.3g} elements (at most 5e7)", options.refine,
-                                            model.element_count() * factor));
+  if (model.element_count() * factor > 1e7) {
+    throw std::invalid_argument(fmt::format("{}: --refine {} would make {:.3g} elements (at most 1e7)", options.path,
+                                            options.refine, model.element_count() * factor));
   }
   return refine(model, options.refine);
 }

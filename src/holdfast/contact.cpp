@@ -21,6 +21,8 @@ void ContactSettings::validate() const {
   if (!(mu >= 0.0) || !std::isfinite(mu)) {
     throw std::invalid_argument("friction coefficient mu must be a finite number >= 0, got " + format_number(mu));
   }
+  // Beyond this a cone is a half-space to every digit the hull can resolve.
+  if (mu > 1e6) throw std::invalid_argument("friction coefficient mu must be at most 1e6, got " + format_number(mu));
   if (cone_edges < 3) {
     throw std::invalid_argument("a friction cone needs at least 3 edges, got " + std::to_string(cone_edges));
   }

@@ -1,6 +1,7 @@
 #include "holdfast/model.h"
 
 #include "holdfast/errors.h"
+#include "holdfast/text_parsing.h"
 
 #include <Eigen/Geometry>
 
@@ -24,7 +25,17 @@ double bounding_box_diagonal(const std::vector<Eigen::Vector3d>& points) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  return (hi - lo).norm();
+  return (hi - lo).stableNorm();
+}
+
+// Products of coordinates (areas, volumes, torques) must neither overflow nor underflow.
+double workable_size(const std::vector<Eigen::Vector3d>& points, const std::string& source) {
+  const double diagonal = bounding_box_diagonal(points);
+  if (!(diagonal >= 1e-100 && diagonal <= 1e100)) {
+    throw InputError(source, 0, "the model's size (bounding-box diagonal " + format_number(diagonal) +
+                                    ") is outside 1e-100 to 1e100; rescale its coordinates");
+  }
+  return diagonal;
 }
 
 Adjacency make_adjacency(std::vector<std::vector<int>> lists) {
@@ -99,7 +110,7 @@ void Model::build_polygon(const std::vector<long>& vertex_lines) {
   for (const auto& v : vertices_) {
     if (!v.allFinite()) throw InputError(source_, 0, "vertex coordinates must be finite numbers");
   }
-  const double scale = bounding_box_diagonal(vertices_);
+  const double scale = workable_size(vertices_, source_);
   for (int i = 0; i < n; ++i) {
     const int j = (i + 1) % n;
     if ((vertices_[j] - vertices_[i]).norm() <= kDegenerate * scale) {
@@ -201,7 +212,7 @@ void Model::build_mesh(const std::vector<long>& triangle_lines) {
                          " edges are traversed in the same direction by both of their triangles");
   }
 
-  const double scale = bounding_box_diagonal(vertices_);
+  const double scale = workable_size(vertices_, source_);
   centres_.resize(nt);
   normals_.resize(nt);
   sizes_.resize(nt);

@@ -1,5 +1,7 @@
 #include "holdfast/wrench.h"
 
+#include "holdfast/text_parsing.h"
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -66,6 +68,12 @@ WrenchTable::WrenchTable(const std::vector<Contact>& contacts, int dimension, co
           wrench(edges.col(j), contacts[c].point, dimension, frame);
     }
     normal_directions_.col(c) = wrench(contacts[c].normal, contacts[c].point, dimension, frame).normalized();
+  }
+  // The hull takes products of up to six components: keep them far from overflow.
+  const double largest = wrenches_.size() ? wrenches_.cwiseAbs().maxCoeff() : 0.0;
+  if (!(largest <= 1e50) || !normal_directions_.allFinite()) {
+    throw std::invalid_argument("the contact wrenches are too large to compute with (largest component " +
+                                format_number(largest) + ", at most 1e50): lower lambda");
   }
 }
 
