@@ -14,16 +14,6 @@ using namespace holdfast;
 
 namespace {
 
-std::shared_ptr<const Model> shared(const std::string& name, int refinement = 0) {
-  return std::make_shared<const Model>(refine(load_model(test::dataset(name)), refinement));
-}
-
-ContactSettings settings(double mu, int edges = 8) {
-  ContactSettings s;
-  s.mu = mu;
-  s.cone_edges = edges;
-  return s;
-}
 
 // Every m-subset in lexicographic order, scored straight from compute_quality (through
 // Problem::report), keeping the first of the best: an independent brute force.
@@ -82,7 +72,7 @@ TEST(Exhaustive, FindsTheBruteForceOptimum) {
                         Case{"tetrahedron.off", 1, 0.0, 8, 7, {}},
                         Case{"rectangle-3x1.xy", 1, 0.3, 8, 3, some_sides}, Case{"cube.off", 0, 0.3, 4, 4, {}},
                         Case{"tetrahedron.off", 1, 0.2, 3, 4, {}}}) {
-    const Problem problem(shared(c.name, c.refinement), settings(c.mu, c.edges), c.points, Measure::q1,
+    const Problem problem(test::shared_dataset(c.name, c.refinement), test::contact_settings(c.mu, c.edges), c.points, Measure::q1,
                           c.candidates);
     const auto [expected_set, expected_q1] = brute_force_best(problem);
     const Result result = ExhaustiveSolver(threads(2)).solve(problem, Termination{});
@@ -95,7 +85,7 @@ TEST(Exhaustive, FindsTheBruteForceOptimum) {
 }
 
 TEST(Exhaustive, ThreadCountDoesNotChangeTheResult) {
-  const Problem problem(shared("lshape.xy", 1), settings(0.15), 4);
+  const Problem problem(test::shared_dataset("lshape.xy", 1), test::contact_settings(0.15), 4);
   const Result one = ExhaustiveSolver(threads(1)).solve(problem, Termination{});
   const Result two = ExhaustiveSolver(threads(2)).solve(problem, Termination{});
   const Result three = ExhaustiveSolver(threads(3)).solve(problem, Termination{});
@@ -108,7 +98,7 @@ TEST(Exhaustive, ThreadCountDoesNotChangeTheResult) {
 // The square's four 3-subsets are rotations of each other: all tie, and the lexicographically
 // smallest set wins.
 TEST(Exhaustive, TiesGoToTheLexicographicallySmallestSet) {
-  const Problem problem(shared("square.xy"), settings(0.5), 3);
+  const Problem problem(test::shared_dataset("square.xy"), test::contact_settings(0.5), 3);
   const Result result = ExhaustiveSolver(threads(2)).solve(problem, Termination{});
   EXPECT_EQ(result.elements, (std::vector<int>{0, 1, 2}));
   EXPECT_TRUE(result.quality.force_closure);
@@ -117,14 +107,14 @@ TEST(Exhaustive, TiesGoToTheLexicographicallySmallestSet) {
 }
 
 TEST(Exhaustive, CandidatesRestrictTheSearch) {
-  const Problem problem(shared("rectangle-3x1.xy", 1), settings(0.2), 3, Measure::q1, {15, 2, 9, 4, 11});
+  const Problem problem(test::shared_dataset("rectangle-3x1.xy", 1), test::contact_settings(0.2), 3, Measure::q1, {15, 2, 9, 4, 11});
   const Result result = ExhaustiveSolver().solve(problem, Termination{});
   EXPECT_EQ(result.evaluations, 10);
   for (int e : result.elements) EXPECT_TRUE(e == 15 || e == 2 || e == 9 || e == 4 || e == 11);
 }
 
 TEST(Exhaustive, RefusesTooManySubsetsWithAClearMessage) {
-  const Problem problem(shared("pawn-312.off"), settings(0.1), 7);
+  const Problem problem(test::shared_dataset("pawn-312.off"), test::contact_settings(0.1), 7);
   try {
     ExhaustiveSolver().solve(problem, Termination{});
     FAIL() << "C(312, 7) subsets accepted";
@@ -136,14 +126,14 @@ TEST(Exhaustive, RefusesTooManySubsetsWithAClearMessage) {
   }
   ExhaustiveOptions raised;
   raised.max_subsets = 10;
-  const Problem small(shared("lshape.xy"), settings(0.1), 3);  // C(6, 3) = 20
+  const Problem small(test::shared_dataset("lshape.xy"), test::contact_settings(0.1), 3);  // C(6, 3) = 20
   EXPECT_THROW(ExhaustiveSolver(raised).solve(small, Termination{}), std::invalid_argument);
   raised.max_subsets = 20;
   EXPECT_NO_THROW(ExhaustiveSolver(raised).solve(small, Termination{}));
 }
 
 TEST(Exhaustive, BudgetLimitsStopEarlyWithTheirStatus) {
-  const Problem problem(shared("ellipse-2x1-400.xy"), settings(0.1), 3);
+  const Problem problem(test::shared_dataset("ellipse-2x1-400.xy"), test::contact_settings(0.1), 3);
   ExhaustiveOptions options;
   options.max_subsets = 20'000'000;
   Termination evaluations;

@@ -43,11 +43,6 @@ std::vector<std::vector<int>> sets_for(const Model& model, int m, std::uint64_t 
   return sets;
 }
 
-ContactSettings settings(double mu) {
-  ContactSettings s;
-  s.mu = mu;
-  return s;
-}
 
 void expect_same(const Quality& a, const Quality& b, const std::string& what) {
   EXPECT_EQ(a.force_closure, b.force_closure) << what;
@@ -60,8 +55,8 @@ void expect_same(const Quality& a, const Quality& b, const std::string& what) {
 // Compares every set's quality on `original` and `changed` (ids mapped by `map`).
 template <typename Map>
 int compare(const Model& original, const Model& changed, double mu, int m, Map map, const std::string& what) {
-  const Problem a(std::make_shared<const Model>(original), settings(mu), m);
-  const Problem b(std::make_shared<const Model>(changed), settings(mu), m);
+  const Problem a(std::make_shared<const Model>(original), test::contact_settings(mu), m);
+  const Problem b(std::make_shared<const Model>(changed), test::contact_settings(mu), m);
   int closures = 0;
   for (const auto& set : sets_for(original, m, 99)) {
     std::vector<int> mapped;
@@ -126,8 +121,8 @@ TEST(Invariance, RotationWithFrictionMovesTheConeApproximation) {
   const Model turned = test::transformed(model, test::rotation(0.4, Eigen::Vector3d(1, 1, 0)),
                                             Eigen::Vector3d::Zero());
   const std::vector<int> set = {0, 5, 10, 15, 20, 25, 30};
-  const Problem a(std::make_shared<const Model>(model), settings(0.5), 7);
-  const Problem b(std::make_shared<const Model>(turned), settings(0.5), 7);
+  const Problem a(std::make_shared<const Model>(model), test::contact_settings(0.5), 7);
+  const Problem b(std::make_shared<const Model>(turned), test::contact_settings(0.5), 7);
   const Quality qa = a.report(set), qb = b.report(set);
   ASSERT_TRUE(qa.force_closure);
   EXPECT_GT(std::abs(qa.q1 - qb.q1), 1e-6 * qa.q1);
@@ -147,11 +142,11 @@ TEST(Invariance, FileFormatsGiveIdenticalResults) {
   const std::string dir = test::temp_dir();
   for (const std::string name : {"pawn-312.off", "dodecahedron-60.off"}) {
     const Model model = load_model(test::dataset(name));
-    const Problem reference(std::make_shared<const Model>(model), settings(0.2), 6);
+    const Problem reference(std::make_shared<const Model>(model), test::contact_settings(0.2), 6);
     for (const std::string format : {"obj", "ply", "stl", "off"}) {
       const std::string path = dir + "/model." + format;
       save_model(model, path);
-      const Problem other(std::make_shared<const Model>(load_model(path)), settings(0.2), 6);
+      const Problem other(std::make_shared<const Model>(load_model(path)), test::contact_settings(0.2), 6);
       for (const auto& set : sets_for(model, 6, 5)) {
         const Quality a = reference.report(set), b = other.report(set);
         // STL numbers vertices in facet order, so sums over vertices round differently: the

@@ -38,16 +38,6 @@ Eigen::MatrixXd cross_polytope(int d) {
   return points;
 }
 
-std::shared_ptr<const Model> shared(const std::string& name) {
-  return std::make_shared<const Model>(load_model(test::dataset(name)));
-}
-
-ContactSettings with_mu(double mu, int edges = 8) {
-  ContactSettings settings;
-  settings.mu = mu;
-  settings.cone_edges = edges;
-  return settings;
-}
 
 Eigen::MatrixXd set_wrenches(const Problem& problem, const std::vector<int>& set) {
   Eigen::MatrixXd w;
@@ -164,7 +154,7 @@ TEST(Quality, BallOnlySkipsTheVolumeButNotTheBall) {
 // SPEC example: a frictionless square held at its four edge midpoints is not force closure
 // (all four normal forces pass through the centre: no torque can be resisted).
 TEST(Quality, FrictionlessSquareAtMidpointsIsNotForceClosure) {
-  const Problem problem(shared("square.xy"), with_mu(0.0), 4);
+  const Problem problem(test::shared_dataset("square.xy"), test::contact_settings(0.0), 4);
   const Quality q = problem.report({0, 1, 2, 3});
   EXPECT_FALSE(q.force_closure);
   EXPECT_EQ(q.q1, 0.0);
@@ -179,7 +169,7 @@ TEST(Quality, FrictionlessSquareAtMidpointsIsNotForceClosure) {
 // nearest (the slanted ones are at 3a / sqrt(10 a^2 + 1/4) = 0.866), so Q1 = a. The prismatoid
 // formula V = h/6 (A_low + A_high + 4 A_mid), with A_mid = 3, gives Q2 = (2a/6)(17) = 17a/3.
 TEST(Quality, FrictionalSquareAtMidpointsClosedForm) {
-  const Problem problem(shared("square.xy"), with_mu(0.5), 4);
+  const Problem problem(test::shared_dataset("square.xy"), test::contact_settings(0.5), 4);
   const Quality q = problem.report({0, 1, 2, 3});
   const double a = std::sqrt(2.0) / 4.0;
   EXPECT_TRUE(q.force_closure);
@@ -205,7 +195,7 @@ TEST(Quality, FrictionlessCubeFreeSumClosedForm) {
       contacts.push_back({Eigen::Vector3d(t, 0, s), Eigen::Vector3d(0, 0, -s)});
     }
   }
-  const ContactSettings settings = with_mu(0.0);
+  const ContactSettings settings = test::contact_settings(0.0);
   auto table = std::make_shared<const WrenchTable>(contacts, 3, settings, torque_frame(cube, settings));
   std::vector<int> all(contacts.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
@@ -220,10 +210,10 @@ TEST(Quality, AgreesWithBruteForceOnPlanarModels) {
   Rng rng(11);
   int closures = 0, checks = 0;
   for (const std::string name : {"square.xy", "triangle.xy", "lshape.xy", "rectangle-3x1.xy", "ellipse-2x1-400.xy"}) {
-    const auto model = shared(name);
+    const auto model = test::shared_dataset(name);
     for (double mu : {0.0, 0.1, 0.4}) {
       const int m = std::min(4, model->element_count());
-      const Problem problem(model, with_mu(mu), m);
+      const Problem problem(model, test::contact_settings(mu), m);
       for (int trial = 0; trial < 12; ++trial) {
         const auto set = random_set(rng, model->element_count(), 2 + static_cast<int>(rng.below(m - 1)));
         const Quality q = problem.report(set);
@@ -251,8 +241,8 @@ TEST(Quality, AgreesWithBruteForceOnMeshes) {
   for (const Case& c : {Case{"octahedron.off", 0.0, 3, 8}, Case{"cube.off", 0.0, 3, 9}, Case{"pawn-312.off", 0.0, 3, 8},
                         Case{"cube.off", 0.3, 3, 4}, Case{"tetrahedron.off", 0.5, 4, 4},
                         Case{"dodecahedron-60.off", 0.2, 3, 4}}) {
-    const auto model = shared(c.name);
-    const Problem problem(model, with_mu(c.mu, c.edges), c.points);
+    const auto model = test::shared_dataset(c.name);
+    const Problem problem(model, test::contact_settings(c.mu, c.edges), c.points);
     for (int trial = 0; trial < 6; ++trial) {
       const auto set = random_set(rng, model->element_count(), c.points);
       const Quality q = problem.report(set);
@@ -265,7 +255,7 @@ TEST(Quality, AgreesWithBruteForceOnMeshes) {
 }
 
 TEST(Quality, EvaluatorCountsEvaluationsButNotReports) {
-  const Problem problem(shared("square.xy"), with_mu(0.5), 3);
+  const Problem problem(test::shared_dataset("square.xy"), test::contact_settings(0.5), 3);
   EXPECT_EQ(problem.evaluations(), 0);
   problem.evaluate({0, 1, 2});
   problem.evaluate({1, 2, 3});
@@ -274,7 +264,7 @@ TEST(Quality, EvaluatorCountsEvaluationsButNotReports) {
 }
 
 TEST(Quality, OrderOfTheSetDoesNotChangeABit) {
-  const Problem problem(shared("pawn-312.off"), with_mu(0.1), 6);
+  const Problem problem(test::shared_dataset("pawn-312.off"), test::contact_settings(0.1), 6);
   const Quality a = problem.report({5, 80, 120, 200, 260, 300});
   const Quality b = problem.report({300, 120, 5, 260, 80, 200});
   EXPECT_EQ(a.q1, b.q1);
@@ -283,7 +273,7 @@ TEST(Quality, OrderOfTheSetDoesNotChangeABit) {
 }
 
 TEST(Quality, ScoresRankForceClosureFirst) {
-  const Problem signed_problem(shared("square.xy"), with_mu(0.5), 2);
+  const Problem signed_problem(test::shared_dataset("square.xy"), test::contact_settings(0.5), 2);
   Quality closure;
   closure.force_closure = true;
   closure.q1 = 0.01;
@@ -293,7 +283,7 @@ TEST(Quality, ScoresRankForceClosureFirst) {
   far.signed_q1 = -0.5;
   EXPECT_TRUE(is_better(signed_problem.score(closure), signed_problem.score(near)));
   EXPECT_TRUE(is_better(signed_problem.score(near), signed_problem.score(far)));
-  const Problem paper(shared("square.xy"), with_mu(0.5), 2, Measure::q1, {}, NonClosureRanking::zero);
+  const Problem paper(test::shared_dataset("square.xy"), test::contact_settings(0.5), 2, Measure::q1, {}, NonClosureRanking::zero);
   EXPECT_FALSE(is_better(paper.score(near), paper.score(far)));
   EXPECT_FALSE(is_better(paper.score(far), paper.score(near)));
   // Differences within rounding do not count as better.
@@ -305,7 +295,7 @@ TEST(Quality, ScoresRankForceClosureFirst) {
 // 0 and 3 and between 4 and 5 cross at (0, 0, 0.174), so the four wrenches are coplanar. qhull
 // alone returns a sliver hull here (Q1 0.167 with no interior); the kernel must not.
 TEST(Quality, CoplanarWrenchesAreFlatEvenWhereQhullIsNot) {
-  const Problem problem(shared("lshape.xy"), with_mu(0.0), 4);
+  const Problem problem(test::shared_dataset("lshape.xy"), test::contact_settings(0.0), 4);
   const Quality q = problem.report({0, 3, 4, 5});
   EXPECT_FALSE(q.force_closure);
   EXPECT_EQ(q.q1, 0.0);

@@ -2,6 +2,8 @@
 
 #include "app.h"
 
+#include <holdfast/model_io.h>
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -23,6 +25,17 @@ namespace fs = std::filesystem;
 namespace holdfast::test {
 
 std::string dataset(const std::string& name) { return std::string(HOLDFAST_DATASETS_DIR) + "/" + name; }
+
+std::shared_ptr<const Model> shared_dataset(const std::string& name, int refinement) {
+  return std::make_shared<const Model>(refine(load_model(dataset(name)), refinement));
+}
+
+ContactSettings contact_settings(double mu, int cone_edges) {
+  ContactSettings settings;
+  settings.mu = mu;
+  settings.cone_edges = cone_edges;
+  return settings;
+}
 
 std::string shared_mesh(const std::string& name) {
   const std::string path = std::string(HOLDFAST_SHARED_MESHES_DIR) + "/" + name;

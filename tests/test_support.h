@@ -2,10 +2,12 @@
 // independent (brute-force) computations of the quality measures to check the kernel against.
 #pragma once
 
+#include <holdfast/contact.h>
 #include <holdfast/model.h>
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,10 @@ namespace holdfast::test {
 
 // datasets/NAME in the source tree.
 std::string dataset(const std::string& name);
+// datasets/NAME loaded and refined `refinement` times, ready for a Problem.
+std::shared_ptr<const Model> shared_dataset(const std::string& name, int refinement = 0);
+// Default contact settings with the given friction and cone size.
+ContactSettings contact_settings(double mu, int cone_edges = 8);
 // ../shared/meshes/NAME; empty when the folder is missing (tests then GTEST_SKIP).
 std::string shared_mesh(const std::string& name);
 

@@ -14,16 +14,6 @@ using namespace holdfast;
 
 namespace {
 
-std::shared_ptr<const Model> shared(const std::string& name, int refinement = 0) {
-  return std::make_shared<const Model>(refine(load_model(test::dataset(name)), refinement));
-}
-
-ContactSettings settings(double mu, int edges = 8) {
-  ContactSettings s;
-  s.mu = mu;
-  s.cone_edges = edges;
-  return s;
-}
 
 SwapOptions options_with(Sampling sampling, std::vector<std::string> starts, std::uint64_t seed = 1) {
   SwapOptions options;
@@ -39,7 +29,7 @@ SwapOptions options_with(Sampling sampling, std::vector<std::string> starts, std
 // normals: an incoming left side (normal +x) is orthogonal to the bottom (+y) and top (-y)
 // sides and opposite the right side (-x): bottom and top tie, the lower id (0) is replaced.
 TEST(Swap, MemberToReplaceByHandWithTie) {
-  const Problem problem(shared("square.xy"), settings(0.3), 3);
+  const Problem problem(test::shared_dataset("square.xy"), test::contact_settings(0.3), 3);
   const std::vector<int> set = {2, 1, 0};
   EXPECT_EQ(set[SwapSolver::member_to_replace(problem, set, 3)], 0);
   const std::vector<int> others = {1, 2, 3};
@@ -47,7 +37,7 @@ TEST(Swap, MemberToReplaceByHandWithTie) {
 }
 
 TEST(Swap, MemberToReplaceHasTheLargestCosine) {
-  const Problem problem(shared("pawn-312.off"), settings(0.1), 5);
+  const Problem problem(test::shared_dataset("pawn-312.off"), test::contact_settings(0.1), 5);
   const Eigen::MatrixXd& directions = problem.wrenches().normal_wrench_directions();
   const std::vector<int> set = {10, 60, 140, 220, 300};
   for (int incoming : {0, 33, 99, 180, 250, 311}) {
@@ -63,7 +53,7 @@ TEST(Swap, MemberToReplaceHasTheLargestCosine) {
 }
 
 TEST(Swap, VisitsEveryCandidateByDefault) {
-  const Problem problem(shared("rectangle-3x1.xy", 2), settings(0.2), 4);
+  const Problem problem(test::shared_dataset("rectangle-3x1.xy", 2), test::contact_settings(0.2), 4);
   const Result result = SwapSolver(options_with(Sampling::deterministic, {"closest"})).solve(problem, Termination{});
   EXPECT_EQ(result.status, Status::exhausted);
   EXPECT_EQ(result.visits, 32);
@@ -74,7 +64,7 @@ TEST(Swap, VisitsEveryCandidateByDefault) {
 }
 
 TEST(Swap, EveryStoppingCondition) {
-  const Problem problem(shared("ellipse-2x1-400.xy"), settings(0.1), 4);
+  const Problem problem(test::shared_dataset("ellipse-2x1-400.xy"), test::contact_settings(0.1), 4);
   SwapSolver solver(options_with(Sampling::deterministic, {"closest"}));
 
   Termination visits;
@@ -117,7 +107,7 @@ TEST(Swap, EveryStoppingCondition) {
 }
 
 TEST(Swap, TargetReachedSkipsTheRemainingStarts) {
-  const Problem problem(shared("lshape.xy", 1), settings(0.3), 4);
+  const Problem problem(test::shared_dataset("lshape.xy", 1), test::contact_settings(0.3), 4);
   Termination target;
   target.target_quality = 1e-6;
   const Result r = SwapSolver().solve(problem, target);
@@ -126,7 +116,7 @@ TEST(Swap, TargetReachedSkipsTheRemainingStarts) {
 }
 
 TEST(Swap, KeepsTheBestOfTheThreeStarts) {
-  const Problem problem(shared("pawn-312.off"), settings(0.2), 5);
+  const Problem problem(test::shared_dataset("pawn-312.off"), test::contact_settings(0.2), 5);
   Termination limits;
   limits.max_visits = 40;
   const Result r = SwapSolver().solve(problem, limits);
@@ -157,7 +147,7 @@ TEST(Swap, NeverBeatsTheExhaustiveOptimum) {
   for (const Case& c : {Case{"triangle.xy", 1, 0.3, 8, 3}, Case{"lshape.xy", 1, 0.2, 8, 4},
                         Case{"rectangle-3x1.xy", 1, 0.1, 8, 3}, Case{"ellipse-2x1-400.xy", 0, 0.1, 8, 2},
                         Case{"tetrahedron.off", 1, 0.2, 3, 4}, Case{"cube.off", 0, 0.3, 4, 4}}) {
-    const Problem problem(shared(c.name, c.refinement), settings(c.mu, c.edges), c.points);
+    const Problem problem(test::shared_dataset(c.name, c.refinement), test::contact_settings(c.mu, c.edges), c.points);
     ExhaustiveOptions options;
     options.max_subsets = 100'000;
     const Result optimum = ExhaustiveSolver(options).solve(problem, Termination{});
@@ -170,19 +160,19 @@ TEST(Swap, NeverBeatsTheExhaustiveOptimum) {
 // Every 3-subset of the square's sides is a rotation of {0, 1, 2}: whatever the swap does, it
 // ends at the optimum.
 TEST(Swap, EqualsTheOptimumWhereEverySetIsEquivalent) {
-  const Problem problem(shared("square.xy"), settings(0.5), 3);
+  const Problem problem(test::shared_dataset("square.xy"), test::contact_settings(0.5), 3);
   const Result optimum = ExhaustiveSolver().solve(problem, Termination{});
   for (const auto& start : {"closest", "furthest", "random", "2"}) {
     const Result heuristic = SwapSolver(options_with(Sampling::deterministic, {start})).solve(problem, Termination{});
     EXPECT_NEAR(heuristic.quality.q1, optimum.quality.q1, 1e-12);
   }
   // And with all candidates chosen there is a single set.
-  const Problem all(shared("lshape.xy"), settings(0.3), 6);
+  const Problem all(test::shared_dataset("lshape.xy"), test::contact_settings(0.3), 6);
   EXPECT_EQ(SwapSolver().solve(all, Termination{}).quality.q1, ExhaustiveSolver().solve(all, Termination{}).quality.q1);
 }
 
 TEST(Swap, SameSeedSameResult) {
-  const Problem problem(shared("pawn-312.off"), settings(0.1), 5);
+  const Problem problem(test::shared_dataset("pawn-312.off"), test::contact_settings(0.1), 5);
   Termination limits;
   limits.max_visits = 60;
   for (Sampling sampling : {Sampling::deterministic, Sampling::random}) {
@@ -209,7 +199,7 @@ TEST(Swap, SameSeedSameResult) {
 
 TEST(Swap, ManualSamplingFollowsTheCandidateList) {
   const std::vector<int> candidates = {9, 3, 27, 14, 30, 1};
-  const Problem problem(shared("rectangle-3x1.xy", 2), settings(0.3), 3, Measure::q1, candidates);
+  const Problem problem(test::shared_dataset("rectangle-3x1.xy", 2), test::contact_settings(0.3), 3, Measure::q1, candidates);
   Termination initial_only;
   initial_only.max_visits = 3;
   const Result r = SwapSolver(options_with(Sampling::manual, {})).solve(problem, initial_only);
@@ -223,8 +213,8 @@ TEST(Swap, ManualSamplingFollowsTheCandidateList) {
 TEST(Swap, PaperRankingOnlyClimbsThroughForceClosure) {
   // Frictionless 2D needs 4 points; with 3 no set is force closure, so under the paper's ranking
   // no swap is ever kept, while signed Q1 still climbs towards closure.
-  const Problem paper(shared("lshape.xy", 2), settings(0.0), 3, Measure::q1, {}, NonClosureRanking::zero);
-  const Problem signed_rank(shared("lshape.xy", 2), settings(0.0), 3);
+  const Problem paper(test::shared_dataset("lshape.xy", 2), test::contact_settings(0.0), 3, Measure::q1, {}, NonClosureRanking::zero);
+  const Problem signed_rank(test::shared_dataset("lshape.xy", 2), test::contact_settings(0.0), 3);
   const SwapOptions options = options_with(Sampling::deterministic, {"closest"});
   const Result flat = SwapSolver(options).solve(paper, Termination{});
   const Result climbing = SwapSolver(options).solve(signed_rank, Termination{});
@@ -234,23 +224,23 @@ TEST(Swap, PaperRankingOnlyClimbsThroughForceClosure) {
 }
 
 TEST(Swap, MeasureQ2MaximisesTheVolume) {
-  const Problem q2(shared("rectangle-3x1.xy", 1), settings(0.2), 4, Measure::q2);
+  const Problem q2(test::shared_dataset("rectangle-3x1.xy", 1), test::contact_settings(0.2), 4, Measure::q2);
   const Result r = SwapSolver().solve(q2, Termination{});
   ASSERT_TRUE(r.quality.force_closure);
   const Result best = ExhaustiveSolver().solve(q2, Termination{});
   EXPECT_LE(r.quality.q2, best.quality.q2 * (1 + 1e-12));
   // Exhaustive under Q2 finds at least the volume of the Q1 optimum.
-  const Problem q1(shared("rectangle-3x1.xy", 1), settings(0.2), 4);
+  const Problem q1(test::shared_dataset("rectangle-3x1.xy", 1), test::contact_settings(0.2), 4);
   EXPECT_GE(best.quality.q2, ExhaustiveSolver().solve(q1, Termination{}).quality.q2 * (1 - 1e-12));
 }
 
 TEST(Swap, BadSettingsAreRefused) {
-  const Problem problem(shared("square.xy"), settings(0.3), 3);
+  const Problem problem(test::shared_dataset("square.xy"), test::contact_settings(0.3), 3);
   Termination too_few;
   too_few.max_visits = 2;
   EXPECT_THROW(SwapSolver().solve(problem, too_few), std::invalid_argument);
   EXPECT_THROW(SwapSolver(options_with(Sampling::deterministic, {"middle"})), std::invalid_argument);
-  const Problem restricted(shared("square.xy"), settings(0.3), 2, Measure::q1, {0, 1});
+  const Problem restricted(test::shared_dataset("square.xy"), test::contact_settings(0.3), 2, Measure::q1, {0, 1});
   EXPECT_THROW(SwapSolver(options_with(Sampling::deterministic, {"3"})).solve(restricted, Termination{}),
                std::invalid_argument);
   EXPECT_THROW(SwapOptions::from_params({{"distance", "manhattan"}}), std::invalid_argument);
