@@ -114,6 +114,11 @@ TEST(CliErrors, ElementIds) {
   expect_usage_error({"evaluate", square, "--elements", "0,-1"}, {"--elements", "-1"});
   expect_usage_error({"evaluate", square, "--elements", "0,x"}, {"--elements", "x"});
   expect_usage_error({"search", square, "--points", "2", "--candidates", "0,9"}, {"--candidates", "9"});
+  const std::string file = temp_dir() + "/candidates.txt";
+  write_text(file, "0\n# two more\n1, 7\n");
+  expect_usage_error({"search", square, "--points", "2", "--candidates", file}, {file, "7", "out of range"});
+  write_text(file, "0\n1 x\n");
+  expect_usage_error({"search", square, "--points", "2", "--candidates", file}, {file + ":2:", "x"});
 }
 
 TEST(CliErrors, ContactSettings) {

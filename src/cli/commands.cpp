@@ -54,11 +54,14 @@ void check_ids(const std::vector<int>& ids, const Model& model, int refine, cons
   }
 }
 
+// True for "1,2,3"; anything else given to --candidates is a file name.
+bool is_id_list(const std::string& text) {
+  return std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) || c == ',' || c == ' '; });
+}
+
 // "--candidates 1,2,3" or "--candidates FILE" (ids separated by commas, spaces or lines; '#' comments).
 std::vector<int> parse_candidates(const std::string& text) {
-  const bool looks_like_list =
-      std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) || c == ',' || c == ' '; });
-  if (looks_like_list) return parse_ids(text, "--candidates");
+  if (is_id_list(text)) return parse_ids(text, "--candidates");
   std::ifstream in(text);
   if (!in) throw InputError(text, 0, "cannot open the candidates file (--candidates takes ids like 1,2,3 or a file)");
   LineReader reader(in, text);
@@ -254,7 +257,8 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   std::vector<int> candidates;
   if (!options.candidates.empty()) {
     candidates = parse_candidates(options.candidates);
-    check_ids(candidates, *model, options.model.refine, "--candidates");
+    check_ids(candidates, *model, options.model.refine,
+              is_id_list(options.candidates) ? std::string("--candidates") : "--candidates file " + options.candidates);
   }
   if (options.points < 1) throw std::invalid_argument("--points must be >= 1, got " + std::to_string(options.points));
   const Problem problem(model, settings, options.points, measure_from_string(options.measure), candidates,
