@@ -383,6 +383,15 @@ TEST(CliEvaluate, ContactsFileMatchesElements) {
   }
   EXPECT_EQ(from_file.at("force_closure"), true);
   EXPECT_NEAR(from_file.at("q1").get<double>(), kSqrt2 / 4, 1e-12);
+
+  // A header line naming the columns in this layout is skipped; any other is an error.
+  write_text(dir + "/header.csv", "x,y,nx,ny\n0.5,0,0,2\n1,0.5,-3,0\n0.5,1,0,-0.25\n0,0.5,7,0\n");
+  const json with_header =
+      run_json({"evaluate", dataset("square.xy"), "--contacts", dir + "/header.csv", "--mu", "0.5", "--json"});
+  EXPECT_EQ(with_header.at("q1"), from_file.at("q1"));
+  write_text(dir + "/header3d.csv", "x,y,z,nx,ny,nz\n0.5,0,0,1\n");
+  expect_usage_error({"evaluate", dataset("square.xy"), "--contacts", dir + "/header3d.csv"},
+                     {dir + "/header3d.csv:1:", "4 numbers"});
 }
 
 TEST(CliEvaluate, RefineMakesIdsReferToTheRefinedModel) {
