@@ -71,7 +71,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_model_options(*evaluate_cmd, evaluate.model);
   evaluate_cmd->add_option("--elements", evaluate.elements, "element ids, e.g. 3,17,42 (contact at each centre)");
   evaluate_cmd->add_option("--contacts", evaluate.contacts,
-                           "CSV file of contacts: x,y,nx,ny (2D) or x,y,z,nx,ny,nz (3D), inward normals; a first line naming these columns is skipped");
+                           "CSV file of contacts: x,y,nx,ny (2D) or x,y,z,nx,ny,nz (3D), inward normals; "
+                           "a first line naming these columns is skipped");
   add_contact_options(*evaluate_cmd, evaluate.contact);
 
   SearchOptions search;
