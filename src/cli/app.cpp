@@ -40,8 +40,9 @@ void add_contact_options(CLI::App& command, ContactOptions& options) {
 }
 
 template <typename T>
-void add_optional(CLI::App& command, const std::string& flag, std::optional<T>& target, const std::string& help) {
-  command.add_option_function<T>(flag, [&target](const T& value) { target = value; }, help);
+CLI::Option* add_optional(CLI::App& command, const std::string& flag, std::optional<T>& target,
+                          const std::string& help) {
+  return command.add_option_function<T>(flag, [&target](const T& value) { target = value; }, help);
 }
 
 }  // namespace
@@ -107,10 +108,13 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_optional(*search_cmd, "--time-limit", search.time_limit, "stop the whole search after S seconds");
   add_optional(*search_cmd, "--max-evaluations", search.max_evaluations, "stop the whole search after N evaluations");
   add_optional(*search_cmd, "--max-subsets", search.max_subsets,
-               "exhaustive: refuse problems with more subsets than N [default: 2000000]");
-  add_optional(*search_cmd, "--threads", search.threads, "exhaustive: threads to use [default: all cores]");
+               "exhaustive: refuse problems with more subsets than N [default: 2000000]")
+      ->type_name("N");
+  add_optional(*search_cmd, "--threads", search.threads, "exhaustive: threads to use [default: all cores]")
+      ->type_name("N");
   search_cmd->add_option("--seed", search.seed, "seed of every random choice (printed with the result)")
-      ->default_val("1");
+      ->default_val("1")
+      ->type_name("N");
   search_cmd->add_flag("--quiet", search.quiet, "no progress line on standard error");
 
   app.add_subcommand("solvers", "list the solvers and their settings");
