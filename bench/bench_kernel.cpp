@@ -10,6 +10,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <map>
+#include <cmath>
+#include <cstdint>
+#include <map>
 #include <memory>
 #include <numeric>
 #include <string>
@@ -100,6 +105,18 @@ void BM_FarthestPointSequence(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(farthest_point_order(graph, all, 0));
 }
 BENCHMARK(BM_FarthestPointSequence)->Unit(benchmark::kMillisecond);
+
+// Building a model: validation, normals, centroid and both adjacencies, for the cube refined to
+// 12 * 4^K triangles. The time per triangle should stay flat from K = 4 to K = 8 (the build
+// sorts; it must scale linearly up to the logarithm).
+void BM_RefineAndBuildMesh(benchmark::State& state) {
+  const auto cube = model("cube.off");
+  const int levels = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(refine(*cube, levels).element_count());
+  state.counters["triangles"] = 12.0 * std::pow(4.0, levels);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * 12 * std::pow(4.0, levels)));
+}
+BENCHMARK(BM_RefineAndBuildMesh)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond);
 
 // The reference solver as the paper ran it on the pawn: 7 points, mu 0.1, 300 visits per start.
 void BM_SwapPawn(benchmark::State& state) {

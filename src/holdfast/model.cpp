@@ -51,6 +51,62 @@ Adjacency make_adjacency(std::vector<std::vector<int>> lists) {
   return adjacency;
 }
 
+// Triangles sharing an edge, from the pairs of triangles on each edge: sorted, without repeats.
+Adjacency edge_adjacency(int triangle_count, const std::vector<std::array<int, 2>>& pairs) {
+  std::vector<int> degree(triangle_count + 1, 0);
+  for (const auto& [a, b] : pairs) {
+    ++degree[a + 1];
+    ++degree[b + 1];
+  }
+  for (int t = 0; t < triangle_count; ++t) degree[t + 1] += degree[t];
+  std::vector<int> slots(degree[triangle_count]);
+  std::vector<int> fill(degree.begin(), degree.end() - 1);
+  for (const auto& [a, b] : pairs) {
+    slots[fill[a]++] = b;
+    slots[fill[b]++] = a;
+  }
+  Adjacency adjacency;
+  adjacency.offsets.reserve(triangle_count + 1);
+  adjacency.offsets.push_back(0);
+  for (int t = 0; t < triangle_count; ++t) {
+    auto first = slots.begin() + degree[t], last = slots.begin() + degree[t + 1];
+    std::sort(first, last);
+    adjacency.neighbors.insert(adjacency.neighbors.end(), first, std::unique(first, last));
+    adjacency.offsets.push_back(static_cast<int>(adjacency.neighbors.size()));
+  }
+  return adjacency;
+}
+
+// Triangles sharing at least one vertex: sorted, without repeats, each triangle itself left out.
+Adjacency vertex_adjacency(int vertex_count, const std::vector<std::array<int, 3>>& triangles) {
+  // Triangles of each vertex, in ascending order (a counting sort over the vertex ids).
+  std::vector<int> start(vertex_count + 1, 0);
+  for (const auto& tri : triangles) {
+    for (int v : tri) ++start[v + 1];
+  }
+  for (int v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
+  std::vector<int> faces(start[vertex_count]);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int t = 0; t < static_cast<int>(triangles.size()); ++t) {
+    for (int v : triangles[t]) faces[fill[v]++] = t;
+  }
+  Adjacency adjacency;
+  adjacency.offsets.reserve(triangles.size() + 1);
+  adjacency.offsets.push_back(0);
+  std::vector<int> around;
+  for (int t = 0; t < static_cast<int>(triangles.size()); ++t) {
+    around.clear();
+    for (int v : triangles[t]) around.insert(around.end(), faces.begin() + start[v], faces.begin() + start[v + 1]);
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+    for (int other : around) {
+      if (other != t) adjacency.neighbors.push_back(other);
+    }
+    adjacency.offsets.push_back(static_cast<int>(adjacency.neighbors.size()));
+  }
+  return adjacency;
+}
+
 std::uint64_t edge_key(int from, int to) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) |
          static_cast<std::uint32_t>(to);
@@ -183,23 +239,40 @@ void Model::build_mesh(const std::vector<long>& triangle_lines) {
     }
   }
 
-  // Closed and consistently oriented: every edge used exactly once in each direction.
-  std::unordered_map<std::uint64_t, int> directed_uses;
-  directed_uses.reserve(3 * static_cast<std::size_t>(nt));
-  for (const auto& tri : triangles_) {
-    for (int k = 0; k < 3; ++k) ++directed_uses[edge_key(tri[k], tri[(k + 1) % 3])];
-  }
-  long open_edges = 0, misoriented_edges = 0;
-  for (const auto& [key, uses] : directed_uses) {
-    const int from = static_cast<int>(key >> 32), to = static_cast<int>(key & 0xffffffffu);
-    const auto reverse = directed_uses.find(edge_key(to, from));
-    const int reverse_uses = reverse == directed_uses.end() ? 0 : reverse->second;
-    if (from > to && reverse_uses > 0) continue;  // counted from the other direction
-    if (uses + reverse_uses != 2) {
-      ++open_edges;
-    } else if (uses != 1) {
-      ++misoriented_edges;
+  // Closed and consistently oriented: every undirected edge used by exactly two triangles, once
+  // in each direction. Sorting the edge uses (rather than hashing them) keeps this fast on
+  // meshes of millions of triangles, and the pairs found give the standard adjacency.
+  struct EdgeUse {
+    std::uint64_t key;  // the undirected edge (lower vertex id first)
+    int triangle;
+    bool forward;  // traversed from the lower vertex id to the higher
+    bool operator<(const EdgeUse& other) const {
+      return key != other.key ? key < other.key : triangle < other.triangle;
     }
+  };
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * static_cast<std::size_t>(nt));
+  for (int t = 0; t < nt; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = triangles_[t][k], b = triangles_[t][(k + 1) % 3];
+      uses.push_back({edge_key(std::min(a, b), std::max(a, b)), t, a < b});
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  long open_edges = 0, misoriented_edges = 0;
+  std::vector<std::array<int, 2>> edge_pairs;
+  edge_pairs.reserve(uses.size() / 2);
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i + 1;
+    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    if (j - i != 2) {
+      ++open_edges;
+    } else if (uses[i].forward == uses[i + 1].forward) {
+      ++misoriented_edges;
+    } else {
+      edge_pairs.push_back({uses[i].triangle, uses[i + 1].triangle});
+    }
+    i = j;
   }
   if (open_edges > 0) {
     throw InputError(source_, 0,
@@ -258,30 +331,8 @@ void Model::build_mesh(const std::vector<long>& triangle_lines) {
     normals_[t] = reversed_ ? unit : -unit;
   }
 
-  std::unordered_map<std::uint64_t, int> first_face_of_edge;
-  first_face_of_edge.reserve(3 * static_cast<std::size_t>(nt));
-  std::vector<std::vector<int>> by_edge(nt), by_vertex(nt), faces_of_vertex(nv);
-  for (int t = 0; t < nt; ++t) {
-    const auto& tri = triangles_[t];
-    for (int k = 0; k < 3; ++k) {
-      faces_of_vertex[tri[k]].push_back(t);
-      const int u = std::min(tri[k], tri[(k + 1) % 3]), w = std::max(tri[k], tri[(k + 1) % 3]);
-      const auto [it, inserted] = first_face_of_edge.emplace(edge_key(u, w), t);
-      if (!inserted) {
-        by_edge[t].push_back(it->second);
-        by_edge[it->second].push_back(t);
-      }
-    }
-  }
-  for (int t = 0; t < nt; ++t) {
-    for (int v : triangles_[t]) {
-      for (int other : faces_of_vertex[v]) {
-        if (other != t) by_vertex[t].push_back(other);
-      }
-    }
-  }
-  standard_adjacency_ = make_adjacency(std::move(by_edge));
-  extended_adjacency_ = make_adjacency(std::move(by_vertex));
+  standard_adjacency_ = edge_adjacency(nt, edge_pairs);
+  extended_adjacency_ = vertex_adjacency(nv, triangles_);
 }
 
 Model refine(const Model& model, int times) {
@@ -289,35 +340,48 @@ Model refine(const Model& model, int times) {
   if (times == 0) return model;
   if (times > 12) throw std::invalid_argument("refinement level " + std::to_string(times) + " is too large (at most 12)");
 
+  // Every level works on the bare geometry; the model (and its checks) is built once at the end.
   if (model.dimension() == 2) {
     std::vector<Eigen::Vector2d> vertices;
-    const int n = model.vertex_count();
-    vertices.reserve(2 * static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      vertices.push_back(model.vertices()[i].head<2>());
-      vertices.push_back(model.centre(i).head<2>());
+    for (const auto& v : model.vertices()) vertices.push_back(v.head<2>());
+    for (int level = 0; level < times; ++level) {
+      const std::size_t n = vertices.size();
+      std::vector<Eigen::Vector2d> finer;
+      finer.reserve(2 * n);
+      for (std::size_t i = 0; i < n; ++i) {
+        finer.push_back(vertices[i]);
+        finer.push_back(0.5 * (vertices[i] + vertices[(i + 1) % n]));  // segment i becomes 2i, 2i + 1
+      }
+      vertices = std::move(finer);
     }
-    return refine(Model::polygon(std::move(vertices), model.source()), times - 1);
+    return Model::polygon(std::move(vertices), model.source());
   }
 
   std::vector<Eigen::Vector3d> vertices = model.vertices();
-  std::vector<std::array<int, 3>> triangles;
-  triangles.reserve(4 * model.triangles().size());
-  std::unordered_map<std::uint64_t, int> midpoint_of_edge;
-  auto midpoint = [&](int a, int b) {
-    const auto [it, inserted] =
-        midpoint_of_edge.emplace(edge_key(std::min(a, b), std::max(a, b)), static_cast<int>(vertices.size()));
-    if (inserted) vertices.push_back(0.5 * (vertices[a] + vertices[b]));
-    return it->second;
-  };
-  for (const auto& [a, b, c] : model.triangles()) {
-    const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-    triangles.push_back({a, ab, ca});
-    triangles.push_back({ab, b, bc});
-    triangles.push_back({ca, bc, c});
-    triangles.push_back({ab, bc, ca});
+  std::vector<std::array<int, 3>> triangles = model.triangles();
+  for (int level = 0; level < times; ++level) {
+    // New vertices are numbered in the order their edges are first met: triangle by triangle,
+    // edges ab, bc, ca.
+    std::unordered_map<std::uint64_t, int> midpoint_of_edge;
+    midpoint_of_edge.reserve(2 * triangles.size());
+    auto midpoint = [&](int a, int b) {
+      const auto [it, inserted] =
+          midpoint_of_edge.emplace(edge_key(std::min(a, b), std::max(a, b)), static_cast<int>(vertices.size()));
+      if (inserted) vertices.push_back(0.5 * (vertices[a] + vertices[b]));
+      return it->second;
+    };
+    std::vector<std::array<int, 3>> finer;
+    finer.reserve(4 * triangles.size());
+    for (const auto& [a, b, c] : triangles) {  // triangle t becomes 4t .. 4t + 3
+      const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+      finer.push_back({a, ab, ca});
+      finer.push_back({ab, b, bc});
+      finer.push_back({ca, bc, c});
+      finer.push_back({ab, bc, ca});
+    }
+    triangles = std::move(finer);
   }
-  return refine(Model::mesh(std::move(vertices), std::move(triangles), model.source()), times - 1);
+  return Model::mesh(std::move(vertices), std::move(triangles), model.source());
 }
 
 }  // namespace holdfast
