@@ -11,8 +11,6 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <map>
-#include <cmath>
 #include <cstdint>
 #include <map>
 #include <memory>

@@ -14,6 +14,7 @@
 #include <vector>
 
 using holdfast::test::CliRun;
+using holdfast::test::contains;
 using holdfast::test::dataset;
 using holdfast::test::list_dir;
 using holdfast::test::run_cli;
@@ -24,8 +25,6 @@ using holdfast::test::write_text;
 using nlohmann::json;
 
 namespace {
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 std::string joined(const std::vector<std::string>& args) {
   std::string text = "holdfast";

@@ -21,7 +21,9 @@
 #include <vector>
 
 using namespace holdfast;
+using holdfast::test::contains;
 using holdfast::test::dataset;
+using holdfast::test::input_error;
 
 namespace {
 
@@ -30,23 +32,6 @@ std::vector<Eigen::Vector2d> points2(std::initializer_list<std::array<double, 2>
   for (const auto& p : list) out.emplace_back(p[0], p[1]);
   return out;
 }
-
-// The message of the InputError `make` throws ("" and a failure when it throws nothing).
-std::string input_error(const std::function<void()>& make, long* line = nullptr) {
-  try {
-    make();
-  } catch (const InputError& error) {
-    if (line) *line = error.line();
-    return error.what();
-  } catch (const std::exception& error) {
-    ADD_FAILURE() << "expected InputError, got another exception: " << error.what();
-    return {};
-  }
-  ADD_FAILURE() << "expected InputError, nothing was thrown";
-  return {};
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // The cube of cube.off, by hand: [-1,1]^3, outward triangles.
 std::vector<Eigen::Vector3d> cube_vertices() {
@@ -246,7 +231,7 @@ TEST(Model3d, TranslatedMeshKeepsVolumeAndMovesCentroid) {
 // -------------------------------------------------------------------------------------- refusals
 
 TEST(ModelRefusals, PolygonNeedsThreeVertices) {
-  const std::string message = input_error([] { Model::polygon(points2({{0, 0}, {1, 0}}), "two.xy"); });
+  const std::string message = input_error([] { Model::polygon(points2({{0, 0}, {1, 0}}), "two.xy"); }).message;
   EXPECT_TRUE(contains(message, "two.xy")) << message;
   EXPECT_TRUE(contains(message, "at least 3 vertices")) << message;
   EXPECT_TRUE(contains(message, "2")) << message;
@@ -255,8 +240,9 @@ TEST(ModelRefusals, PolygonNeedsThreeVertices) {
 TEST(ModelRefusals, RepeatedConsecutiveVertexNamesTheLine) {
   // Line 1 comment, 2 blank, vertices on lines 3, 4, 5 (repeat of 4), 6.
   std::istringstream in("# a square with a doubled corner\n\n0 0\n1 0\n1 0\n1 1\n0 1\n");
-  long line = -1;
-  const std::string message = input_error([&] { read_polygon(in, "dup.xy"); }, &line);
+  const holdfast::test::Caught caught = input_error([&] { read_polygon(in, "dup.xy"); });
+  const long line = caught.line;
+  const std::string& message = caught.message;
   EXPECT_EQ(line, 5);
   EXPECT_TRUE(contains(message, "dup.xy:5:")) << message;
   EXPECT_TRUE(contains(message, "repeats")) << message;
@@ -264,36 +250,37 @@ TEST(ModelRefusals, RepeatedConsecutiveVertexNamesTheLine) {
 
 TEST(ModelRefusals, LastVertexEqualToFirst) {
   std::istringstream in("0 0\n1 0\n1 1\n0 1\n0 0\n");
-  long line = -1;
-  const std::string message = input_error([&] { read_polygon(in, "closed.xy"); }, &line);
+  const holdfast::test::Caught caught = input_error([&] { read_polygon(in, "closed.xy"); });
+  const long line = caught.line;
+  const std::string& message = caught.message;
   EXPECT_EQ(line, 5);
   EXPECT_TRUE(contains(message, "closed.xy:5:")) << message;
   EXPECT_TRUE(contains(message, "last vertex")) << message;
   // Also without a file: the message still says what is wrong.
   const std::string direct =
-      input_error([] { Model::polygon(points2({{0, 0}, {1, 0}, {1, 1}, {0, 0}})); });
+      input_error([] { Model::polygon(points2({{0, 0}, {1, 0}, {1, 1}, {0, 0}})); }).message;
   EXPECT_TRUE(contains(direct, "last vertex")) << direct;
 }
 
 TEST(ModelRefusals, ZeroAreaPolygon) {
-  const std::string message = input_error([] { Model::polygon(points2({{0, 0}, {1, 0}, {2, 0}}), "flat.xy"); });
+  const std::string message = input_error([] { Model::polygon(points2({{0, 0}, {1, 0}, {2, 0}}), "flat.xy"); }).message;
   EXPECT_TRUE(contains(message, "flat.xy")) << message;
   EXPECT_TRUE(contains(message, "zero area")) << message;
   // A figure eight has signed area 0 too: (0,0) (1,1) (1,0) (0,1) -> +1/2 - 1/2.
-  const std::string eight = input_error([] { Model::polygon(points2({{0, 0}, {1, 1}, {1, 0}, {0, 1}})); });
+  const std::string eight = input_error([] { Model::polygon(points2({{0, 0}, {1, 1}, {1, 0}, {0, 1}})); }).message;
   EXPECT_TRUE(contains(eight, "zero area")) << eight;
 }
 
 TEST(ModelRefusals, NonFinitePolygonVertex) {
   const std::string message =
-      input_error([] { Model::polygon(points2({{0, 0}, {1, 0}, {std::nan(""), 1}}), "nan.xy"); });
+      input_error([] { Model::polygon(points2({{0, 0}, {1, 0}, {std::nan(""), 1}}), "nan.xy"); }).message;
   EXPECT_TRUE(contains(message, "finite")) << message;
 }
 
 TEST(ModelRefusals, MeshWithABoundaryCountsThreeEdges) {
   auto triangles = cube_triangles();
   triangles.erase(triangles.begin() + 5);  // the hole's three sides are the only open edges
-  const std::string message = input_error([&] { Model::mesh(cube_vertices(), triangles, "holed.off"); });
+  const std::string message = input_error([&] { Model::mesh(cube_vertices(), triangles, "holed.off"); }).message;
   EXPECT_TRUE(contains(message, "holed.off")) << message;
   EXPECT_TRUE(contains(message, "not closed")) << message;
   EXPECT_TRUE(contains(message, ": 3 ")) << message;
@@ -306,7 +293,7 @@ TEST(ModelRefusals, ThreeTrianglesOnOneEdge) {
   vertices.emplace_back(0, -3, -3);
   auto triangles = cube_triangles();
   triangles.push_back({0, 1, 8});
-  const std::string message = input_error([&] { Model::mesh(vertices, triangles, "fin.off"); });
+  const std::string message = input_error([&] { Model::mesh(vertices, triangles, "fin.off"); }).message;
   EXPECT_TRUE(contains(message, "not closed")) << message;
   EXPECT_TRUE(contains(message, ": 3 ")) << message;
 }
@@ -319,7 +306,7 @@ TEST(ModelRefusals, TwoTetrahedraSharingAnEdgeIsNonManifold) {
                                                {0, 4, 1}, {0, 1, 5}, {1, 4, 5}, {0, 5, 4}};
   // Sanity of the construction: each half alone is a closed tetrahedron.
   ASSERT_NO_THROW(Model::mesh(vertices, {triangles.begin(), triangles.begin() + 4}));
-  const std::string message = input_error([&] { Model::mesh(vertices, triangles, "bowtie.off"); });
+  const std::string message = input_error([&] { Model::mesh(vertices, triangles, "bowtie.off"); }).message;
   EXPECT_TRUE(contains(message, "not closed")) << message;
   EXPECT_TRUE(contains(message, ": 1 ")) << message;
 }
@@ -327,7 +314,7 @@ TEST(ModelRefusals, TwoTetrahedraSharingAnEdgeIsNonManifold) {
 TEST(ModelRefusals, InconsistentOrientationCountsThreeEdges) {
   auto triangles = cube_triangles();
   std::swap(triangles[7][1], triangles[7][2]);  // its 3 edges now run the same way as the neighbours'
-  const std::string message = input_error([&] { Model::mesh(cube_vertices(), triangles, "flip.off"); });
+  const std::string message = input_error([&] { Model::mesh(cube_vertices(), triangles, "flip.off"); }).message;
   EXPECT_TRUE(contains(message, "flip.off")) << message;
   EXPECT_TRUE(contains(message, "not consistently oriented")) << message;
   EXPECT_TRUE(contains(message, ": 3 ")) << message;
@@ -336,11 +323,12 @@ TEST(ModelRefusals, InconsistentOrientationCountsThreeEdges) {
 TEST(ModelRefusals, RepeatedVertexInATriangle) {
   auto triangles = cube_triangles();
   triangles[4] = {0, 1, 1};
-  long line = -1;
   std::vector<long> lines(12);
   for (int t = 0; t < 12; ++t) lines[t] = 20 + t;
-  const std::string message =
-      input_error([&] { Model::mesh(cube_vertices(), triangles, "rep.off", lines); }, &line);
+  const holdfast::test::Caught caught =
+      input_error([&] { Model::mesh(cube_vertices(), triangles, "rep.off", lines); });
+  const long line = caught.line;
+  const std::string& message = caught.message;
   EXPECT_EQ(line, 24);
   EXPECT_TRUE(contains(message, "rep.off:24:")) << message;
   EXPECT_TRUE(contains(message, "triangle 4 repeats a vertex")) << message;
@@ -356,7 +344,7 @@ TEST(ModelRefusals, ZeroAreaTriangleInAClosedMesh) {
   triangles[0] = {0, 8, 1};
   triangles.push_back({8, 2, 1});
   triangles.push_back({0, 2, 8});
-  const std::string message = input_error([&] { Model::mesh(vertices, triangles, "sliver.off"); });
+  const std::string message = input_error([&] { Model::mesh(vertices, triangles, "sliver.off"); }).message;
   EXPECT_TRUE(contains(message, "triangle 13 has zero area")) << message;
   // Without the sliver trick (a proper split of both triangles) the mesh is accepted.
   auto fixed = cube_triangles();
@@ -371,22 +359,22 @@ TEST(ModelRefusals, ZeroAreaTriangleInAClosedMesh) {
 TEST(ModelRefusals, VertexIndexOutOfRange) {
   auto triangles = cube_triangles();
   triangles[11] = {3, 4, 99};
-  const std::string message = input_error([&] { Model::mesh(cube_vertices(), triangles, "range.off"); });
+  const std::string message = input_error([&] { Model::mesh(cube_vertices(), triangles, "range.off"); }).message;
   EXPECT_TRUE(contains(message, "vertex 99")) << message;
   EXPECT_TRUE(contains(message, "8 vertices")) << message;
   triangles[11] = {3, 4, -1};
-  const std::string negative = input_error([&] { Model::mesh(cube_vertices(), triangles, "range.off"); });
+  const std::string negative = input_error([&] { Model::mesh(cube_vertices(), triangles, "range.off"); }).message;
   EXPECT_TRUE(contains(negative, "vertex -1")) << negative;
 }
 
 TEST(ModelRefusals, TooFewTrianglesAndNonFiniteVertices) {
   const std::string few = input_error([] {
     Model::mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 1}}, "two.off");
-  });
+  }).message;
   EXPECT_TRUE(contains(few, "two.off")) << few;
   auto vertices = cube_vertices();
   vertices[3].y() = std::numeric_limits<double>::infinity();
-  const std::string inf = input_error([&] { Model::mesh(vertices, cube_triangles(), "inf.off"); });
+  const std::string inf = input_error([&] { Model::mesh(vertices, cube_triangles(), "inf.off"); }).message;
   EXPECT_TRUE(contains(inf, "finite")) << inf;
 }
 

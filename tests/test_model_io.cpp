@@ -24,7 +24,10 @@
 #include <vector>
 
 using namespace holdfast;
+using holdfast::test::Caught;
+using holdfast::test::contains;
 using holdfast::test::dataset;
+using holdfast::test::input_error;
 using holdfast::test::list_dir;
 using holdfast::test::read_text;
 using holdfast::test::shared_mesh;
@@ -32,34 +35,6 @@ using holdfast::test::temp_dir;
 using holdfast::test::write_text;
 
 namespace {
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-struct Caught {
-  bool thrown = false;
-  std::string message;
-  std::string file;
-  long line = -1;
-};
-
-// Runs `make`, expecting an InputError.
-Caught input_error(const std::function<void()>& make) {
-  Caught caught;
-  try {
-    make();
-  } catch (const InputError& error) {
-    caught.thrown = true;
-    caught.message = error.what();
-    caught.file = error.file();
-    caught.line = error.line();
-    return caught;
-  } catch (const std::exception& error) {
-    ADD_FAILURE() << "expected InputError, got another exception: " << error.what();
-    return caught;
-  }
-  ADD_FAILURE() << "expected InputError, nothing was thrown";
-  return caught;
-}
 
 Caught load_error(const std::string& path) {
   return input_error([&] { load_model(path); });

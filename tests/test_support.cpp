@@ -2,6 +2,7 @@
 
 #include "app.h"
 
+#include <holdfast/errors.h>
 #include <holdfast/model_io.h>
 
 #include <gtest/gtest.h>
@@ -25,6 +26,26 @@ namespace fs = std::filesystem;
 namespace holdfast::test {
 
 std::string dataset(const std::string& name) { return std::string(HOLDFAST_DATASETS_DIR) + "/" + name; }
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+Caught input_error(const std::function<void()>& make) {
+  Caught caught;
+  try {
+    make();
+  } catch (const InputError& error) {
+    caught.thrown = true;
+    caught.message = error.what();
+    caught.file = error.file();
+    caught.line = error.line();
+    return caught;
+  } catch (const std::exception& error) {
+    ADD_FAILURE() << "expected InputError, got another exception: " << error.what();
+    return caught;
+  }
+  ADD_FAILURE() << "expected InputError, nothing was thrown";
+  return caught;
+}
 
 std::shared_ptr<const Model> shared_dataset(const std::string& name, int refinement) {
   return std::make_shared<const Model>(refine(load_model(dataset(name)), refinement));

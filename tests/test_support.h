@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +16,18 @@ namespace holdfast::test {
 
 // datasets/NAME in the source tree.
 std::string dataset(const std::string& name);
+bool contains(const std::string& text, const std::string& part);
+
+// What an InputError thrown by `make` said; a test failure (and thrown = false) when `make`
+// throws something else or nothing.
+struct Caught {
+  bool thrown = false;
+  std::string message;
+  std::string file;
+  long line = -1;
+};
+Caught input_error(const std::function<void()>& make);
+
 // datasets/NAME loaded and refined `refinement` times, ready for a Problem.
 std::shared_ptr<const Model> shared_dataset(const std::string& name, int refinement = 0);
 // Default contact settings with the given friction and cone size.

@@ -131,12 +131,13 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     return 0;
   } catch (const CLI::ParseError& error) {
     // CLI11 reports a mistyped command as a missing one; name the word the user typed instead.
-    if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-') {
-      err << "holdfast: unknown command '" << argv[1] << "' (expected info, refine, evaluate, search or solvers; "
-          << "see 'holdfast --help')\n";
+    const auto subs = app.get_subcommands();
+    if (subs.empty() && argc > 1 && argv[1][0] != '-') {
+      std::string names;
+      for (const CLI::App* command : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + command->get_name();
+      err << "holdfast: unknown command '" << argv[1] << "' (expected one of " << names << "; see 'holdfast --help')\n";
       return 2;
     }
-    const auto subs = app.get_subcommands();
     const std::string where = subs.empty() ? "holdfast" : "holdfast " + subs.front()->get_name();
     err << "holdfast: " << error.what() << " (see '" << where << " --help')\n";
     return 2;

@@ -54,27 +54,29 @@ void check_ids(const std::vector<int>& ids, const Model& model, int refine, cons
   }
 }
 
-// True for "1,2,3"; anything else given to --candidates is a file name.
-bool is_id_list(const std::string& text) {
-  return std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) || c == ',' || c == ' '; });
-}
-
-// "--candidates 1,2,3" or "--candidates FILE" (ids separated by commas, spaces or lines; '#' comments).
-std::vector<int> parse_candidates(const std::string& text) {
-  if (is_id_list(text)) return parse_ids(text, "--candidates");
-  std::ifstream in(text);
-  if (!in) throw InputError(text, 0, "cannot open the candidates file (--candidates takes ids like 1,2,3 or a file)");
-  LineReader reader(in, text);
+// "--candidates 1,2,3" or "--candidates FILE" (ids separated by commas, spaces or lines; '#'
+// comments), checked against the model.
+std::vector<int> read_candidates(const std::string& text, const Model& model, int refine) {
+  const bool is_list =
+      std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) || c == ',' || c == ' '; });
   std::vector<int> ids;
-  std::string line;
-  while (reader.next(line)) {
-    for (const auto& field : split_fields(line, /*commas_separate=*/true)) {
-      const long long id = parse_integer(field, text, reader.line_number(), "an element id");
-      if (id < 0 || id > 1'000'000'000) throw InputError(text, reader.line_number(), "'" + field + "' is not an element id");
-      ids.push_back(static_cast<int>(id));
+  if (is_list) {
+    ids = parse_ids(text, "--candidates");
+  } else {
+    std::ifstream in(text);
+    if (!in) throw InputError(text, 0, "cannot open the candidates file (--candidates takes ids like 1,2,3 or a file)");
+    LineReader reader(in, text);
+    std::string line;
+    while (reader.next(line)) {
+      for (const auto& field : split_fields(line, /*commas_separate=*/true)) {
+        const long long id = parse_integer(field, text, reader.line_number(), "an element id");
+        if (id < 0 || id > 1'000'000'000) throw InputError(text, reader.line_number(), "'" + field + "' is not an element id");
+        ids.push_back(static_cast<int>(id));
+      }
     }
+    if (ids.empty()) throw InputError(text, 0, "no element ids found");
   }
-  if (ids.empty()) throw InputError(text, 0, "no element ids found");
+  check_ids(ids, model, refine, is_list ? std::string("--candidates") : "--candidates file " + text);
   return ids;
 }
 
@@ -256,9 +258,7 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   const ContactSettings settings = options.contact.resolve(model->dimension());
   std::vector<int> candidates;
   if (!options.candidates.empty()) {
-    candidates = parse_candidates(options.candidates);
-    check_ids(candidates, *model, options.model.refine,
-              is_id_list(options.candidates) ? std::string("--candidates") : "--candidates file " + options.candidates);
+    candidates = read_candidates(options.candidates, *model, options.model.refine);
   }
   if (options.points < 1) throw std::invalid_argument("--points must be >= 1, got " + std::to_string(options.points));
   const Problem problem(model, settings, options.points, measure_from_string(options.measure), candidates,

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
 
 namespace holdfast {
 
@@ -43,16 +44,6 @@ std::vector<Contact> element_contacts(const Model& model) {
   return contacts;
 }
 
-namespace {
-
-std::string join_fields(const std::vector<std::string>& fields) {
-  std::string text;
-  for (const auto& field : fields) text += (text.empty() ? "" : ",") + field;
-  return text;
-}
-
-}  // namespace
-
 std::vector<Contact> read_contacts(const std::string& path, int dimension) {
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot open the contacts file");
@@ -60,17 +51,14 @@ std::vector<Contact> read_contacts(const std::string& path, int dimension) {
   const std::size_t expected = dimension == 2 ? 4 : 6;
   const char* layout = dimension == 2 ? "x,y,nx,ny" : "x,y,z,nx,ny,nz";
   std::vector<Contact> contacts;
+  const auto header = split_fields(layout, /*commas_separate=*/true);
   std::string line;
-  bool first = true;
+  bool first_line = true;
   while (reader.next(line)) {
     const auto fields = split_fields(line, /*commas_separate=*/true);
     const long at = reader.line_number();
     // A spreadsheet's header line naming the columns, exactly in this layout, is skipped.
-    if (first && join_fields(fields) == layout) {
-      first = false;
-      continue;
-    }
-    first = false;
+    if (std::exchange(first_line, false) && fields == header) continue;
     if (fields.size() != expected) {
       throw InputError(path, at, "expected " + std::to_string(expected) + " numbers (" + layout + ") for a " +
                                      std::to_string(dimension) + "D contact, found " + std::to_string(fields.size()));

@@ -19,6 +19,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <ostream>
@@ -467,8 +468,20 @@ class RawImporter : public OpenMesh::IO::BaseImporter {
   }
 };
 
-// OpenMesh's streams are global; reads are serialised and its chatter kept off standard error.
-std::mutex openmesh_mutex;
+// Runs one OpenMesh read of `path`, an InputError when it fails. OpenMesh's streams are global:
+// reads are serialised and its chatter kept off standard error.
+void read_quietly_with_openmesh(const std::string& path, const std::function<bool()>& read) {
+  static std::mutex openmesh_mutex;
+  bool ok = false;
+  {
+    std::lock_guard<std::mutex> lock(openmesh_mutex);
+    omerr().disable();
+    omlog().disable();
+    omout().disable();
+    ok = read();
+  }
+  if (!ok) throw InputError(path, 0, "OpenMesh could not read this file as a mesh");
+}
 
 bool is_binary_stl(std::istream& in, std::uintmax_t size, std::uint32_t& declared) {
   char header[84];
@@ -485,10 +498,6 @@ std::uintmax_t file_size(std::istream& in) {
   return size;
 }
 
-}  // namespace
-
-namespace {
-
 // The native format stores halfedge topology, which only a real OpenMesh mesh can take in; the
 // faces come back with their vertex order (and so their orientation) as stored.
 RawMesh read_om_with_openmesh(const std::string& path) {
@@ -496,15 +505,7 @@ RawMesh read_om_with_openmesh(const std::string& path) {
     using Point = OpenMesh::Vec3d;
   };
   OpenMesh::PolyMesh_ArrayKernelT<DoubleTraits> polymesh;
-  bool ok = false;
-  {
-    std::lock_guard<std::mutex> lock(openmesh_mutex);
-    omerr().disable();
-    omlog().disable();
-    omout().disable();
-    ok = OpenMesh::IO::read_mesh(polymesh, path);
-  }
-  if (!ok) throw InputError(path, 0, "OpenMesh could not read this file as a mesh");
+  read_quietly_with_openmesh(path, [&] { return OpenMesh::IO::read_mesh(polymesh, path); });
   RawMesh mesh;
   for (const auto& v : polymesh.vertices()) {
     const auto& p = polymesh.point(v);
@@ -518,30 +519,6 @@ RawMesh read_om_with_openmesh(const std::string& path) {
   return mesh;
 }
 
-}  // namespace
-
-RawMesh read_mesh_with_openmesh(const std::string& path) {
-  RawImporter importer;
-  OpenMesh::IO::Options options;
-  bool ok = false;
-  {
-    std::lock_guard<std::mutex> lock(openmesh_mutex);
-    omerr().disable();
-    omlog().disable();
-    omout().disable();
-    ok = OpenMesh::IO::IOManager().read(path, importer, options);
-  }
-  if (!ok) throw InputError(path, 0, "OpenMesh could not read this file as a mesh");
-  RawMesh mesh;
-  mesh.vertices = std::move(importer.points);
-  for (const auto& face : importer.faces) {
-    add_polygon(mesh, std::vector<long long>(face.begin(), face.end()), path, 0);
-  }
-  return mesh;
-}
-
-namespace {
-
 // IOManager::can_read("om") opens a file named after the format to look at its header, so it
 // says no to formats it reads; the registered filter list is what the readers declare.
 bool openmesh_reads_extension(const std::string& extension) {
@@ -550,6 +527,18 @@ bool openmesh_reads_extension(const std::string& extension) {
 }
 
 }  // namespace
+
+RawMesh read_mesh_with_openmesh(const std::string& path) {
+  RawImporter importer;
+  OpenMesh::IO::Options options;
+  read_quietly_with_openmesh(path, [&] { return OpenMesh::IO::IOManager().read(path, importer, options); });
+  RawMesh mesh;
+  mesh.vertices = std::move(importer.points);
+  for (const auto& face : importer.faces) {
+    add_polygon(mesh, std::vector<long long>(face.begin(), face.end()), path, 0);
+  }
+  return mesh;
+}
 
 RawMesh read_mesh_file(const std::string& path) {
   const std::string extension = file_extension(path);
