@@ -312,3 +312,31 @@ TEST(Quality, CoplanarWrenchesAreFlatEvenWhereQhullIsNot) {
   EXPECT_GE(q.signed_q1, -std::sqrt(w.colwise().squaredNorm().minCoeff()) - 1e-12);
   EXPECT_GT(to_plane, 0.1);
 }
+
+// The critical directions bound signed Q1 from above, and the first one attains it: the nearest
+// facet's normal for force-closure sets, the direction from the nearest point otherwise.
+TEST(Quality, CriticalDirectionsBoundSignedQ1AndTheFirstAttainsIt) {
+  Rng rng(11);
+  int closure = 0, outside = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int d = trial % 2 ? 6 : 3;
+    Eigen::MatrixXd p(d, 3 * d);
+    for (int i = 0; i < p.size(); ++i) p.data()[i] = 2 * rng.uniform() - (trial % 3 ? 1.0 : 0.4);
+    Directions directions;
+    const Quality q = compute_quality(p, QualityParts::ball_only, &directions);
+    ASSERT_FALSE(directions.empty());
+    EXPECT_LE(directions.size(), static_cast<std::size_t>(kMaxCriticalDirections));
+    for (std::size_t k = 0; k < directions.size(); ++k) {
+      EXPECT_NEAR(directions[k].norm(), 1.0, 1e-12);
+      const double support = (p.transpose() * directions[k]).maxCoeff();
+      if (k == 0) {
+        EXPECT_NEAR(support, q.signed_q1, 1e-12);
+      } else {
+        EXPECT_GE(support, q.signed_q1 - 1e-12);
+      }
+    }
+    (q.force_closure ? closure : outside)++;
+  }
+  EXPECT_GT(closure, 5);
+  EXPECT_GT(outside, 5);
+}

@@ -62,8 +62,9 @@ Problem::Problem(std::shared_ptr<const Model> model, const ContactSettings& cont
   }
 }
 
-Quality Problem::evaluate(const std::vector<int>& elements) const {
-  return evaluator_.evaluate(elements, measure_ == Measure::q1 ? QualityParts::ball_only : QualityParts::all);
+Quality Problem::evaluate(const std::vector<int>& elements, Directions* directions) const {
+  return evaluator_.evaluate(elements, measure_ == Measure::q1 ? QualityParts::ball_only : QualityParts::all,
+                             directions);
 }
 
 Score Problem::score(const Quality& quality) const {

@@ -53,8 +53,9 @@ class Problem {
   bool all_elements_are_candidates() const { return all_candidates_; }
   const WrenchTable& wrenches() const { return *wrenches_; }
 
-  // Counted evaluation of a set of element ids, computing what the measure needs.
-  Quality evaluate(const std::vector<int>& elements) const;
+  // Counted evaluation of a set of element ids, computing what the measure needs; `directions`
+  // (optional) receives the set's critical directions (see compute_quality).
+  Quality evaluate(const std::vector<int>& elements, Directions* directions = nullptr) const;
   // Every measure of a chosen set, for the result (not counted).
   Quality report(const std::vector<int>& elements) const { return evaluator_.report(elements); }
   Score score(const Quality& quality) const;

@@ -45,9 +45,20 @@ struct HullFacts {
   bool spans = false;
   double min_facet_distance = 0.0;  // signed: > 0 when the origin is inside
   double volume = 0.0;
+  Directions nearest_normals;       // when asked: outward unit normals, nearest facet first
 };
 
-HullFacts hull_facts(const Eigen::MatrixXd& wrenches, bool with_volume, const char* options) {
+// Keeps the outward normals of the `wanted` facets nearest the origin (a partial sort: a 6D
+// hull has thousands of facets).
+void keep_nearest_normals(std::vector<std::pair<double, Eigen::VectorXd>>& facets, Directions& out) {
+  const std::size_t kept = std::min<std::size_t>(facets.size(), kMaxCriticalDirections);
+  std::partial_sort(facets.begin(), facets.begin() + static_cast<std::ptrdiff_t>(kept), facets.end(),
+                    [](const auto& a, const auto& b) { return a.first < b.first; });
+  out.clear();
+  for (std::size_t i = 0; i < kept; ++i) out.push_back(std::move(facets[i].second));
+}
+
+HullFacts hull_facts(const Eigen::MatrixXd& wrenches, bool with_volume, const char* options, bool with_normals) {
   HullFacts facts;
   orgQhull::Qhull qhull;
   std::ostringstream quiet;
@@ -57,11 +68,17 @@ HullFacts hull_facts(const Eigen::MatrixXd& wrenches, bool with_volume, const ch
                  options);
   facts.spans = true;
   double min_distance = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, Eigen::VectorXd>> facets;
   for (const auto& facet : qhull.facetList()) {
     // Facet hyperplanes are n.x + offset = 0 with outward unit n: the origin is -offset inside.
-    min_distance = std::min(min_distance, -facet.hyperplane().offset());
+    const double distance = -facet.hyperplane().offset();
+    min_distance = std::min(min_distance, distance);
+    if (with_normals) {
+      facets.emplace_back(distance, Eigen::Map<const Eigen::VectorXd>(facet.hyperplane().coordinates(), wrenches.rows()));
+    }
   }
   facts.min_facet_distance = min_distance;
+  if (with_normals) keep_nearest_normals(facets, facts.nearest_normals);
   if (with_volume) facts.volume = qhull.volume();
   return facts;
 }
@@ -76,9 +93,10 @@ Measure measure_from_string(const std::string& name) {
   throw std::invalid_argument("unknown measure '" + name + "' (expected q1 or q2)");
 }
 
-Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts) {
+Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts, Directions* directions) {
   Quality quality;
   const Eigen::Index d = wrenches.rows();
+  if (directions) directions->clear();
   if (wrenches.cols() == 0) return quality;
   const double scale = std::sqrt(wrenches.colwise().squaredNorm().maxCoeff());
   const double zero = kZeroDistance * std::max(scale, 1e-300);
@@ -90,19 +108,23 @@ Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts) {
   const MinNormPoint nearest = min_norm_point(wrenches);
   const bool separated = nearest.distance > zero &&
                          (wrenches.transpose() * nearest.point).minCoeff() > kZeroDistance * nearest.distance * scale;
-  if (separated) quality.signed_q1 = -nearest.distance;
+  if (separated) {
+    quality.signed_q1 = -nearest.distance;
+    if (directions) directions->push_back(-nearest.point / nearest.distance);
+  }
   if (separated && !with_volume) return quality;
 
   HullFacts facts;
+  const bool with_normals = directions && !separated;
   if (wrenches.cols() >= d + 1 && spans_space(wrenches)) {
     try {
-      facts = hull_facts(wrenches, with_volume, "");
+      facts = hull_facts(wrenches, with_volume, "", with_normals);
     } catch (const orgQhull::QhullError& error) {
       if (!is_flat_input_error(error.errorCode())) {
         // A precision failure on nearly degenerate input: joggling moves points by ~1e-11
         // relative, far below the 1e-9 the measures promise.
         try {
-          facts = hull_facts(wrenches, with_volume, "QJ");
+          facts = hull_facts(wrenches, with_volume, "QJ", with_normals);
         } catch (const orgQhull::QhullError& second) {
           if (!is_flat_input_error(second.errorCode())) {
             throw std::runtime_error(std::string("qhull failed: ") + second.what());
@@ -116,9 +138,17 @@ Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts) {
     quality.force_closure = true;
     quality.q1 = facts.min_facet_distance;
     quality.signed_q1 = quality.q1;
+    if (directions) *directions = std::move(facts.nearest_normals);
   } else if (!separated) {
     // On the boundary of H (or H is flat and holds the origin): the distance is zero.
     quality.signed_q1 = nearest.distance > zero ? -nearest.distance : 0.0;
+    if (directions) {
+      if (nearest.distance > zero) {
+        directions->push_back(-nearest.point / nearest.distance);
+      } else {
+        *directions = std::move(facts.nearest_normals);  // empty when H is flat
+      }
+    }
   }
   if (facts.spans && with_volume) {
     quality.q2 = facts.volume;
@@ -127,16 +157,17 @@ Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts) {
   return quality;
 }
 
-Quality Evaluator::evaluate(const std::vector<int>& contacts, QualityParts parts) const {
+Quality Evaluator::evaluate(const std::vector<int>& contacts, QualityParts parts, Directions* directions) const {
   evaluations_.fetch_add(1, std::memory_order_relaxed);
-  return compute_set_quality(contacts, parts);
+  return compute_set_quality(contacts, parts, directions);
 }
 
 Quality Evaluator::report(const std::vector<int>& contacts) const {
-  return compute_set_quality(contacts, QualityParts::all);
+  return compute_set_quality(contacts, QualityParts::all, nullptr);
 }
 
-Quality Evaluator::compute_set_quality(const std::vector<int>& contacts, QualityParts parts) const {
+Quality Evaluator::compute_set_quality(const std::vector<int>& contacts, QualityParts parts,
+                                       Directions* directions) const {
   // Wrenches in ascending contact order: the same set gives bit-identical qualities whichever
   // solver asks, and in whatever order it lists the set.
   thread_local std::vector<int> sorted;
@@ -144,7 +175,7 @@ Quality Evaluator::compute_set_quality(const std::vector<int>& contacts, Quality
   sorted.assign(contacts.begin(), contacts.end());
   std::sort(sorted.begin(), sorted.end());
   table_->gather(sorted, buffer);
-  return compute_quality(buffer, parts);
+  return compute_quality(buffer, parts, directions);
 }
 
 }  // namespace holdfast

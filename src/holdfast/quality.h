@@ -34,9 +34,19 @@ Measure measure_from_string(const std::string& name);  // throws std::invalid_ar
 // What to compute: the volume costs extra, and a Q1 search does not need it.
 enum class QualityParts { ball_only, all };
 
+// Unit directions u along which the support value h(u) = max over w in W of u.w is smallest,
+// nearest first, so that h(first) = signed Q1: for a force-closure set the outward normals of the
+// hull facets nearest the origin; for a set whose nearest point x of H is away from the origin,
+// -x / |x|. Empty for flat sets. Every h(u) bounds signed Q1 from above: searches prune with
+// them, and the LP check shoots rays along them.
+using Directions = std::vector<Eigen::VectorXd>;
+constexpr int kMaxCriticalDirections = 32;
+
 // Quality of the wrenches given as columns (3 x n for 2D objects, 6 x n for 3D ones), through a
 // full qhull hull. Thread-safe: each call owns its qhull object; qhull never prints.
-Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts = QualityParts::all);
+// `directions`, when given, receives up to kMaxCriticalDirections critical directions.
+Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts = QualityParts::all,
+                        Directions* directions = nullptr);
 
 // Evaluates contact sets against a wrench table and counts every evaluation, so that
 // "evaluations" means the same for every solver. Thread-safe.
@@ -44,7 +54,8 @@ class Evaluator {
  public:
   explicit Evaluator(std::shared_ptr<const WrenchTable> table) : table_(std::move(table)) {}
 
-  Quality evaluate(const std::vector<int>& contacts, QualityParts parts = QualityParts::all) const;
+  Quality evaluate(const std::vector<int>& contacts, QualityParts parts = QualityParts::all,
+                   Directions* directions = nullptr) const;
   // All measures of a set already chosen, for reporting; not counted, since no search decision
   // depends on it.
   Quality report(const std::vector<int>& contacts) const;
@@ -52,7 +63,7 @@ class Evaluator {
   const WrenchTable& table() const { return *table_; }
 
  private:
-  Quality compute_set_quality(const std::vector<int>& contacts, QualityParts parts) const;
+  Quality compute_set_quality(const std::vector<int>& contacts, QualityParts parts, Directions* directions) const;
 
   std::shared_ptr<const WrenchTable> table_;
   mutable std::atomic<long long> evaluations_{0};
