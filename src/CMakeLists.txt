@@ -10,6 +10,7 @@ add_library(holdfast_core
   holdfast/contact.cpp
   holdfast/wrench.cpp
   holdfast/min_norm_point.cpp
+  holdfast/inner_polytope.cpp
   holdfast/quality.cpp
   holdfast/problem.cpp
   holdfast/termination.cpp

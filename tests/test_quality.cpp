@@ -323,7 +323,7 @@ TEST(Quality, CriticalDirectionsBoundSignedQ1AndTheFirstAttainsIt) {
     Eigen::MatrixXd p(d, 3 * d);
     for (int i = 0; i < p.size(); ++i) p.data()[i] = 2 * rng.uniform() - (trial % 3 ? 1.0 : 0.4);
     Directions directions;
-    const Quality q = compute_quality(p, QualityParts::ball_only, &directions);
+    const Quality q = compute_quality(p, QualityParts::ball_only, Kernel::hull, &directions);
     ASSERT_FALSE(directions.empty());
     EXPECT_LE(directions.size(), static_cast<std::size_t>(kMaxCriticalDirections));
     for (std::size_t k = 0; k < directions.size(); ++k) {

@@ -32,10 +32,10 @@ bool is_better(const Score& a, const Score& b) {
 }
 
 Problem::Problem(std::shared_ptr<const Model> model, const ContactSettings& contact, int points, Measure measure,
-                 std::vector<int> candidates, NonClosureRanking ranking)
+                 std::vector<int> candidates, NonClosureRanking ranking, Kernel kernel)
     : model_(std::move(model)),
       wrenches_(element_wrenches(*model_, contact)),
-      evaluator_(wrenches_),
+      evaluator_(wrenches_, kernel),
       points_(points),
       measure_(measure),
       candidates_(std::move(candidates)),

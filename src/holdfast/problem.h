@@ -40,7 +40,7 @@ class Problem {
   // naming a bad setting: an id out of range or repeated, points < 1 or > candidates, ...
   Problem(std::shared_ptr<const Model> model, const ContactSettings& contact, int points,
           Measure measure = Measure::q1, std::vector<int> candidates = {},
-          NonClosureRanking ranking = NonClosureRanking::signed_q1);
+          NonClosureRanking ranking = NonClosureRanking::signed_q1, Kernel kernel = Kernel::fast);
 
   const Model& model() const { return *model_; }
   const ContactSettings& contact_settings() const { return wrenches_->settings(); }
@@ -52,6 +52,7 @@ class Problem {
   const std::vector<int>& candidates() const { return candidates_; }
   bool all_elements_are_candidates() const { return all_candidates_; }
   const WrenchTable& wrenches() const { return *wrenches_; }
+  Kernel kernel() const { return evaluator_.kernel(); }
 
   // Counted evaluation of a set of element ids, computing what the measure needs; `directions`
   // (optional) receives the set's critical directions (see compute_quality).

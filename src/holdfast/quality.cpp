@@ -1,5 +1,6 @@
 #include "holdfast/quality.h"
 
+#include "holdfast/inner_polytope.h"
 #include "holdfast/min_norm_point.h"
 
 #include <Eigen/SVD>
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -93,9 +95,82 @@ Measure measure_from_string(const std::string& name) {
   throw std::invalid_argument("unknown measure '" + name + "' (expected q1 or q2)");
 }
 
-Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts, Directions* directions) {
+std::string to_string(Kernel kernel) { return kernel == Kernel::fast ? "fast" : "hull"; }
+
+Kernel kernel_from_string(const std::string& name) {
+  if (name == "fast") return Kernel::fast;
+  if (name == "hull") return Kernel::hull;
+  throw std::invalid_argument("unknown kernel '" + name + "' (expected fast or hull)");
+}
+
+namespace {
+
+// W without the columns that lie within `radius` of an earlier one. Every support value moves by
+// at most `radius`, and so do Q1 and signed Q1.
+Eigen::MatrixXd merge_near_duplicates(const Eigen::MatrixXd& wrenches, double radius) {
+  // Sorted by the first coordinate, near-duplicates sit in a window of width `radius`.
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(wrenches.cols()));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return wrenches(0, a) < wrenches(0, b); });
+  std::vector<Eigen::Index> kept;
+  std::vector<bool> merged(order.size(), false);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    if (merged[i]) continue;
+    kept.push_back(order[i]);
+    for (std::size_t j = i + 1; j < order.size() && wrenches(0, order[j]) - wrenches(0, order[i]) <= radius; ++j) {
+      if (!merged[j] && (wrenches.col(order[j]) - wrenches.col(order[i])).norm() <= radius) merged[j] = true;
+    }
+  }
+  std::sort(kept.begin(), kept.end());  // file order, so the hull sees the points as before
+  Eigen::MatrixXd out(wrenches.rows(), static_cast<Eigen::Index>(kept.size()));
+  for (std::size_t i = 0; i < kept.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = wrenches.col(kept[i]);
+  return out;
+}
+
+// The hull's facts. qhull's precision failures come from nearly coincident points (its
+// "duplicate ridge" error): those are retried with wrenches closer than 1e-12, then 1e-11, 1e-10
+// of the scale merged (which moves Q1 by at most that much), and only then joggled ('QJ', which
+// moves Q1 by up to 1e-7 relative: a last resort). Flat input leaves facts.spans false.
+HullFacts robust_hull_facts(const Eigen::MatrixXd& wrenches, double scale, bool with_volume, bool with_normals) {
+  HullFacts facts;
+  if (wrenches.cols() < wrenches.rows() + 1 || !spans_space(wrenches)) return facts;
+  try {
+    return hull_facts(wrenches, with_volume, "", with_normals);
+  } catch (const orgQhull::QhullError& error) {
+    if (is_flat_input_error(error.errorCode())) return facts;
+  }
+  for (double radius : {1e-12, 1e-11, 1e-10}) {
+    const Eigen::MatrixXd merged = merge_near_duplicates(wrenches, radius * scale);
+    if (merged.cols() == wrenches.cols()) continue;
+    try {
+      return hull_facts(merged, with_volume, "", with_normals);
+    } catch (const orgQhull::QhullError& error) {
+      if (is_flat_input_error(error.errorCode())) return facts;
+    }
+  }
+  try {
+    return hull_facts(wrenches, with_volume, "QJ", with_normals);
+  } catch (const orgQhull::QhullError& error) {
+    if (!is_flat_input_error(error.errorCode())) throw std::runtime_error(std::string("qhull failed: ") + error.what());
+  }
+  return facts;
+}
+
+// The columns that carry the nearest point: for a set holding the origin, a simplex around it.
+std::vector<int> corral_of(const MinNormPoint& nearest) {
+  std::vector<int> corral;
+  for (Eigen::Index i = 0; i < nearest.weights.size(); ++i) {
+    if (nearest.weights(i) > 0.0) corral.push_back(static_cast<int>(i));
+  }
+  std::sort(corral.begin(), corral.end(),
+            [&](int a, int b) { return nearest.weights(a) > nearest.weights(b); });
+  return corral;
+}
+
+}  // namespace
+
+Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts, Kernel kernel, Directions* directions) {
   Quality quality;
-  const Eigen::Index d = wrenches.rows();
   if (directions) directions->clear();
   if (wrenches.cols() == 0) return quality;
   const double scale = std::sqrt(wrenches.colwise().squaredNorm().maxCoeff());
@@ -108,47 +183,46 @@ Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts, Dir
   const MinNormPoint nearest = min_norm_point(wrenches);
   const bool separated = nearest.distance > zero &&
                          (wrenches.transpose() * nearest.point).minCoeff() > kZeroDistance * nearest.distance * scale;
-  if (separated) {
-    quality.signed_q1 = -nearest.distance;
-    if (directions) directions->push_back(-nearest.point / nearest.distance);
-  }
-  if (separated && !with_volume) return quality;
-
-  HullFacts facts;
-  const bool with_normals = directions && !separated;
-  if (wrenches.cols() >= d + 1 && spans_space(wrenches)) {
-    try {
-      facts = hull_facts(wrenches, with_volume, "", with_normals);
-    } catch (const orgQhull::QhullError& error) {
-      if (!is_flat_input_error(error.errorCode())) {
-        // A precision failure on nearly degenerate input: joggling moves points by ~1e-11
-        // relative, far below the 1e-9 the measures promise.
-        try {
-          facts = hull_facts(wrenches, with_volume, "QJ", with_normals);
-        } catch (const orgQhull::QhullError& second) {
-          if (!is_flat_input_error(second.errorCode())) {
-            throw std::runtime_error(std::string("qhull failed: ") + second.what());
-          }
-        }
-      }
-    }
-  }
-
-  if (!separated && facts.spans && facts.min_facet_distance > zero) {
-    quality.force_closure = true;
-    quality.q1 = facts.min_facet_distance;
-    quality.signed_q1 = quality.q1;
-    if (directions) *directions = std::move(facts.nearest_normals);
-  } else if (!separated) {
-    // On the boundary of H (or H is flat and holds the origin): the distance is zero.
+  auto not_force_closure = [&] {
+    // On the boundary of H, or H is flat and holds it: the distance is zero.
     quality.signed_q1 = nearest.distance > zero ? -nearest.distance : 0.0;
-    if (directions) {
-      if (nearest.distance > zero) {
-        directions->push_back(-nearest.point / nearest.distance);
+    if (directions && nearest.distance > zero) *directions = {-nearest.point / nearest.distance};
+  };
+
+  HullFacts facts;  // filled only when a hull is built
+  bool decided = false;
+  if (separated) {
+    not_force_closure();
+    decided = true;
+  } else if (kernel == Kernel::fast) {
+    Directions facet_normals;
+    const InnerBall ball = inner_ball(wrenches, corral_of(nearest), scale, directions ? &facet_normals : nullptr);
+    // A ball this thin is where the hull's flatness test (an SVD) may call W flat: ask it.
+    const bool thin = ball.distance <= 1e-9 * scale;
+    if (ball.outcome == InnerBall::Outcome::supported && (!thin || spans_space(wrenches))) {
+      decided = true;
+      if (ball.distance > zero) {
+        quality.force_closure = true;
+        quality.q1 = quality.signed_q1 = ball.distance;
+        if (directions) *directions = std::move(facet_normals);
       } else {
-        *directions = std::move(facts.nearest_normals);  // empty when H is flat
+        not_force_closure();
+        if (directions && directions->empty()) *directions = std::move(facet_normals);
       }
     }
+  }
+  if (!decided) {
+    facts = robust_hull_facts(wrenches, scale, with_volume, directions != nullptr);
+    if (facts.spans && facts.min_facet_distance > zero) {
+      quality.force_closure = true;
+      quality.q1 = quality.signed_q1 = facts.min_facet_distance;
+      if (directions) *directions = std::move(facts.nearest_normals);
+    } else {
+      not_force_closure();
+      if (directions && directions->empty()) *directions = std::move(facts.nearest_normals);
+    }
+  } else if (with_volume) {
+    facts = robust_hull_facts(wrenches, scale, true, false);
   }
   if (facts.spans && with_volume) {
     quality.q2 = facts.volume;
@@ -175,7 +249,7 @@ Quality Evaluator::compute_set_quality(const std::vector<int>& contacts, Quality
   sorted.assign(contacts.begin(), contacts.end());
   std::sort(sorted.begin(), sorted.end());
   table_->gather(sorted, buffer);
-  return compute_quality(buffer, parts, directions);
+  return compute_quality(buffer, parts, kernel_, directions);
 }
 
 }  // namespace holdfast

@@ -34,6 +34,15 @@ Measure measure_from_string(const std::string& name);  // throws std::invalid_ar
 // What to compute: the volume costs extra, and a Q1 search does not need it.
 enum class QualityParts { ball_only, all };
 
+// How Q1 is computed. Both agree to 1e-9 relative on every set (a test runs 100,000 through both).
+enum class Kernel {
+  fast,  // an inner polytope grown toward the nearest facet (inner_polytope.h), falling back to
+         // the hull on degenerate geometry; the volume, when asked, still comes from a hull
+  hull,  // the full qhull hull of every wrench: the reference
+};
+std::string to_string(Kernel kernel);
+Kernel kernel_from_string(const std::string& name);  // throws std::invalid_argument
+
 // Unit directions u along which the support value h(u) = max over w in W of u.w is smallest,
 // nearest first, so that h(first) = signed Q1: for a force-closure set the outward normals of the
 // hull facets nearest the origin; for a set whose nearest point x of H is away from the origin,
@@ -42,17 +51,18 @@ enum class QualityParts { ball_only, all };
 using Directions = std::vector<Eigen::VectorXd>;
 constexpr int kMaxCriticalDirections = 32;
 
-// Quality of the wrenches given as columns (3 x n for 2D objects, 6 x n for 3D ones), through a
-// full qhull hull. Thread-safe: each call owns its qhull object; qhull never prints.
+// Quality of the wrenches given as columns (3 x n for 2D objects, 6 x n for 3D ones).
+// Thread-safe: each call owns its qhull object and scratch space; qhull never prints.
 // `directions`, when given, receives up to kMaxCriticalDirections critical directions.
 Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts = QualityParts::all,
-                        Directions* directions = nullptr);
+                        Kernel kernel = Kernel::fast, Directions* directions = nullptr);
 
 // Evaluates contact sets against a wrench table and counts every evaluation, so that
 // "evaluations" means the same for every solver. Thread-safe.
 class Evaluator {
  public:
-  explicit Evaluator(std::shared_ptr<const WrenchTable> table) : table_(std::move(table)) {}
+  explicit Evaluator(std::shared_ptr<const WrenchTable> table, Kernel kernel = Kernel::fast)
+      : table_(std::move(table)), kernel_(kernel) {}
 
   Quality evaluate(const std::vector<int>& contacts, QualityParts parts = QualityParts::all,
                    Directions* directions = nullptr) const;
@@ -61,11 +71,13 @@ class Evaluator {
   Quality report(const std::vector<int>& contacts) const;
   long long evaluations() const { return evaluations_.load(std::memory_order_relaxed); }
   const WrenchTable& table() const { return *table_; }
+  Kernel kernel() const { return kernel_; }
 
  private:
   Quality compute_set_quality(const std::vector<int>& contacts, QualityParts parts, Directions* directions) const;
 
   std::shared_ptr<const WrenchTable> table_;
+  Kernel kernel_;
   mutable std::atomic<long long> evaluations_{0};
 };
 

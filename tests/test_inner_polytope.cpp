@@ -1,0 +1,273 @@
+// The fast kernel (inner polytope, inner_polytope.h) against the full-hull reference, on random
+// and degenerate wrench sets: together at least 100,000 sets, each compared to 1e-9 relative
+// (1e-12 of the wrench scale near zero), as SPEC section 3 asks of every implementation.
+#include "test_support.h"
+
+#include <holdfast/inner_polytope.h>
+#include <holdfast/min_norm_point.h>
+#include <holdfast/model_io.h>
+#include <holdfast/problem.h>
+#include <holdfast/quality.h>
+#include <holdfast/random.h>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numeric>
+#include <string>
+#include <vector>
+
+using namespace holdfast;
+
+namespace {
+
+double wrench_scale(const Eigen::MatrixXd& w) { return std::sqrt(w.colwise().squaredNorm().maxCoeff()); }
+
+// Counts the sets compared and checks one: signed Q1 and force closure agree, and with the
+// volume asked for, Q2 is the hull's (the fast kernel takes it from a hull).
+struct Comparison {
+  long long sets = 0, closure = 0;
+
+  void compare(const Eigen::MatrixXd& w, const std::string& what, bool with_volume = false) {
+    ++sets;
+    const QualityParts parts = with_volume ? QualityParts::all : QualityParts::ball_only;
+    const Quality hull = compute_quality(w, parts, Kernel::hull);
+    const Quality fast = compute_quality(w, parts, Kernel::fast);
+    closure += hull.force_closure;
+    const double scale = wrench_scale(w);
+    const double tolerance = 1e-9 * std::max(std::abs(hull.signed_q1), std::abs(fast.signed_q1)) + 1e-12 * scale;
+    EXPECT_NEAR(fast.signed_q1, hull.signed_q1, tolerance) << what;
+    EXPECT_NEAR(fast.q1, hull.q1, tolerance) << what;
+    // Force closure is decided at 1e-12 of the scale: only sets that close to it may differ.
+    if (std::abs(hull.signed_q1) > 1e-11 * scale) {
+      EXPECT_EQ(fast.force_closure, hull.force_closure) << what;
+    }
+    if (with_volume) {
+      EXPECT_EQ(fast.q2, hull.q2) << what;
+      EXPECT_NEAR(fast.q3, hull.q3, 1e-9 * std::max(hull.q3, 1e-300)) << what;
+    }
+  }
+};
+
+struct Source {
+  std::string name;
+  std::shared_ptr<const Model> model;
+};
+
+std::vector<Source> sources(bool three_d) {
+  std::vector<Source> all;
+  const std::vector<std::pair<std::string, int>> planar = {
+      {"square.xy", 1}, {"triangle.xy", 2}, {"lshape.xy", 2}, {"rectangle-3x1.xy", 2}, {"ellipse-2x1-400.xy", 0}};
+  const std::vector<std::pair<std::string, int>> solid = {
+      {"tetrahedron.off", 2}, {"octahedron.off", 1}, {"cube.off", 1}, {"dodecahedron-60.off", 0}, {"pawn-312.off", 0}};
+  for (const auto& [name, refinement] : three_d ? solid : planar) {
+    all.push_back({name, test::shared_dataset(name, refinement)});
+  }
+  return all;
+}
+
+ContactSettings random_settings(Rng& rng, bool three_d) {
+  static const double mus[] = {0.0, 0.01, 0.1, 0.25, 0.5, 1.0, 2.0};
+  ContactSettings settings;
+  settings.mu = mus[rng.below(7)];
+  settings.cone_edges = three_d ? 3 + static_cast<int>(rng.below(3)) : 8;  // 3 to 5: the hull stays cheap
+  settings.cone_norm = rng.below(2) ? ConeNorm::unit_edge : ConeNorm::unit_normal;
+  return settings;
+}
+
+std::vector<int> random_subset(Rng& rng, int n, int m) {
+  std::vector<int> all(n);
+  std::iota(all.begin(), all.end(), 0);
+  rng.shuffle(all);
+  all.resize(m);
+  return all;
+}
+
+// Contact sets of the datasets, m from 1 to `max_points`, random friction and cones.
+void compare_contact_sets(bool three_d, int count, int max_points, std::uint64_t seed, Comparison& comparison) {
+  Rng rng(seed);
+  const auto models = sources(three_d);
+  const int per_table = 50;
+  for (int done = 0; done < count;) {
+    const Source& source = models[rng.below(models.size())];
+    const ContactSettings settings = random_settings(rng, three_d);
+    const Problem problem(source.model, settings, 1);
+    const int n = source.model->element_count();
+    for (int i = 0; i < per_table && done < count; ++i, ++done) {
+      const int m = 1 + static_cast<int>(rng.below(std::min(max_points, n)));
+      Eigen::MatrixXd w;
+      problem.wrenches().gather(random_subset(rng, n, m), w);
+      comparison.compare(w, source.name + " mu " + std::to_string(settings.mu) + " m " + std::to_string(m), i % 25 == 0);
+    }
+  }
+}
+
+// Wrenches of a contact set made degenerate in one of the ways real inputs are.
+Eigen::MatrixXd degenerate(const Eigen::MatrixXd& w, int kind, Rng& rng, int edges_per_contact, std::string& what) {
+  const Eigen::Index d = w.rows();
+  Eigen::MatrixXd out = w;
+  switch (kind) {
+    case 0: {  // one contact repeated: every contact's columns replaced by the first's
+      what = "one contact repeated";
+      for (Eigen::Index c = 0; c < w.cols(); ++c) out.col(c) = w.col(c % edges_per_contact);
+      break;
+    }
+    case 1: {  // a contact doubled, next to the others
+      what = "a contact doubled";
+      out.resize(d, w.cols() + edges_per_contact);
+      out << w, w.leftCols(edges_per_contact);
+      break;
+    }
+    case 2: {  // flat: projected onto a random hyperplane through the origin
+      what = "flat through the origin";
+      Eigen::VectorXd u = Eigen::VectorXd::NullaryExpr(d, [&] { return rng.uniform() - 0.5; }).normalized();
+      out = w - u * (u.transpose() * w);
+      break;
+    }
+    case 3: {  // flat, off the origin
+      what = "flat off the origin";
+      Eigen::VectorXd u = Eigen::VectorXd::NullaryExpr(d, [&] { return rng.uniform() - 0.5; }).normalized();
+      out = (w - u * (u.transpose() * w)).colwise() + 0.3 * u;
+      break;
+    }
+    case 4: {  // the origin on the boundary: moved onto the hull's nearest facet plane
+      what = "origin on a facet";
+      Directions normals;
+      const Quality q = compute_quality(w, QualityParts::ball_only, Kernel::hull, &normals);
+      if (!q.force_closure) return out;
+      out = w.colwise() - q.q1 * normals.front();
+      break;
+    }
+    case 5: {  // near-duplicates, 1e-13 apart
+      what = "near-duplicate wrenches";
+      out.resize(d, 2 * w.cols());
+      Eigen::MatrixXd jitter = Eigen::MatrixXd::NullaryExpr(d, w.cols(), [&] { return rng.uniform() - 0.5; });
+      out << w, w + 1e-13 * wrench_scale(w) * jitter;
+      break;
+    }
+    case 6: {  // tiny and huge: scale must not matter
+      const double factor = rng.below(2) ? 1e-6 : 1e6;
+      what = "scaled by " + std::to_string(factor);
+      out = factor * w;
+      break;
+    }
+    default: {  // a lower-dimensional subspace: two directions removed
+      what = "in a subspace of codimension 2";
+      for (int r = 0; r < 2; ++r) {
+        Eigen::VectorXd u = Eigen::VectorXd::NullaryExpr(d, [&] { return rng.uniform() - 0.5; }).normalized();
+        out = out - u * (u.transpose() * out);
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+void compare_degenerate_sets(bool three_d, int count, std::uint64_t seed, Comparison& comparison) {
+  Rng rng(seed);
+  const auto models = sources(three_d);
+  for (int done = 0; done < count;) {
+    const Source& source = models[rng.below(models.size())];
+    const ContactSettings settings = random_settings(rng, three_d);
+    const Problem problem(source.model, settings, 1);
+    const int n = source.model->element_count();
+    for (int i = 0; i < 20 && done < count; ++i, ++done) {
+      const int m = 2 + static_cast<int>(rng.below(std::min(three_d ? 5 : 7, n - 1)));
+      Eigen::MatrixXd w;
+      problem.wrenches().gather(random_subset(rng, n, m), w);
+      std::string what;
+      const Eigen::MatrixXd bad = degenerate(w, static_cast<int>(rng.below(8)), rng, problem.wrenches().edges_per_contact(), what);
+      comparison.compare(bad, source.name + ": " + what + ", m " + std::to_string(m) + " mu " + std::to_string(settings.mu));
+    }
+  }
+}
+
+// Points not from contacts: Gaussian-like clouds about a random centre, in 3 and 6 dimensions.
+void compare_point_clouds(int count, std::uint64_t seed, Comparison& comparison) {
+  Rng rng(seed);
+  for (int i = 0; i < count; ++i) {
+    const int d = i % 2 ? 6 : 3;
+    const int n = d + 1 + static_cast<int>(rng.below(d == 3 ? 30 : 14));
+    Eigen::MatrixXd w = Eigen::MatrixXd::NullaryExpr(d, n, [&] { return rng.uniform() + rng.uniform() - 1.0; });
+    const Eigen::VectorXd centre = Eigen::VectorXd::NullaryExpr(d, [&] { return 0.6 * (rng.uniform() - 0.5); });
+    w.colwise() += centre;
+    comparison.compare(w, "cloud of " + std::to_string(n) + " points in " + std::to_string(d) + "D");
+  }
+}
+
+}  // namespace
+
+// The four parts below add up to 100,000 sets; each reports its count so that the total can be
+// read in the test log.
+TEST(InnerPolytope, AgreesWithTheHullOnPlanarContactSets) {
+  Comparison comparison;
+  compare_contact_sets(false, 50000, 11, 1, comparison);
+  EXPECT_EQ(comparison.sets, 50000);
+  EXPECT_GT(comparison.closure, 5000);
+  std::printf("planar contact sets: %lld compared, %lld force closure\n", comparison.sets, comparison.closure);
+}
+
+TEST(InnerPolytope, AgreesWithTheHullOnSolidContactSets) {
+  Comparison comparison;
+  compare_contact_sets(true, 15000, 8, 2, comparison);
+  EXPECT_EQ(comparison.sets, 15000);
+  EXPECT_GT(comparison.closure, 1000);
+  std::printf("solid contact sets: %lld compared, %lld force closure\n", comparison.sets, comparison.closure);
+}
+
+TEST(InnerPolytope, AgreesWithTheHullOnDegenerateSets) {
+  Comparison comparison;
+  compare_degenerate_sets(false, 15000, 3, comparison);
+  compare_degenerate_sets(true, 5000, 4, comparison);
+  EXPECT_EQ(comparison.sets, 20000);
+  std::printf("degenerate sets: %lld compared, %lld force closure\n", comparison.sets, comparison.closure);
+}
+
+TEST(InnerPolytope, AgreesWithTheHullOnPointClouds) {
+  Comparison comparison;
+  compare_point_clouds(15000, 5, comparison);
+  EXPECT_EQ(comparison.sets, 15000);
+  EXPECT_GT(comparison.closure, 1000);
+  std::printf("point clouds: %lld compared, %lld force closure\n", comparison.sets, comparison.closure);
+}
+
+// The iteration itself: it settles on a supporting facet, uses only part of W, and its first
+// direction is that facet's normal, along which the support value is Q1.
+TEST(InnerPolytope, StopsOnASupportingFacetUsingPartOfTheWrenches) {
+  const Problem problem(test::shared_dataset("pawn-312.off"), test::contact_settings(0.5, 8), 8);
+  Rng rng(9);
+  int checked = 0;
+  while (checked < 20) {
+    Eigen::MatrixXd w;
+    problem.wrenches().gather(random_subset(rng, problem.model().element_count(), 8), w);
+    const Quality hull = compute_quality(w, QualityParts::ball_only, Kernel::hull);
+    if (!hull.force_closure) continue;
+    ++checked;
+    Directions directions;
+    const InnerBall ball = inner_ball(w, {}, wrench_scale(w), &directions);
+    ASSERT_EQ(ball.outcome, InnerBall::Outcome::supported);
+    EXPECT_NEAR(ball.distance, hull.q1, 1e-12);
+    EXPECT_LT(ball.vertices, w.cols());
+    EXPECT_GT(ball.iterations, 0);
+    ASSERT_FALSE(directions.empty());
+    EXPECT_NEAR((w.transpose() * directions.front()).maxCoeff(), hull.q1, 1e-12);
+  }
+}
+
+TEST(InnerPolytope, FlatSetsAreLeftToTheHull) {
+  Eigen::MatrixXd flat(3, 4);
+  flat << 1, -1, 0, 0, 0, 0, 1, -1, 0, 0, 0, 0;
+  EXPECT_EQ(inner_ball(flat, {}, 1.0).outcome, InnerBall::Outcome::undecided);
+  const Quality q = compute_quality(flat, QualityParts::ball_only, Kernel::fast);
+  EXPECT_FALSE(q.force_closure);
+  EXPECT_EQ(q.signed_q1, 0.0);
+}
+
+TEST(Quality, KernelNamesRoundTrip) {
+  for (Kernel kernel : {Kernel::fast, Kernel::hull}) EXPECT_EQ(kernel_from_string(to_string(kernel)), kernel);
+  EXPECT_THROW(kernel_from_string("qhull"), std::invalid_argument);
+}
