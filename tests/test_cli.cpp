@@ -562,3 +562,25 @@ TEST(CliProcess, MalformedFilesNeverCrash) {
     expect_usage_error(run, {dir + "/" + name}, "process: " + name);
   }
 }
+
+// --kernel fast (the default) and --kernel hull give the same result to 1e-9, and say which ran.
+TEST(Cli, KernelChoiceGivesTheSameQualityAndIsPrinted) {
+  for (const std::string command : {"evaluate", "search"}) {
+    std::vector<std::string> args = {command, dataset("pawn-312.off"), "--mu", "0.3", "--json"};
+    if (command == "evaluate") {
+      args.insert(args.end(), {"--elements", "3,40,77,150,201,260"});
+    } else {
+      args.insert(args.end(), {"--points", "5", "--max-visited", "40"});
+    }
+    const json fast = run_json(args);
+    args.insert(args.end(), {"--kernel", "hull"});
+    const json hull = run_json(args);
+    EXPECT_EQ(fast["kernel"], "fast");
+    EXPECT_EQ(hull["kernel"], "hull");
+    EXPECT_NEAR(fast["q1"].get<double>(), hull["q1"].get<double>(), 1e-9 * hull["q1"].get<double>()) << command;
+    EXPECT_GT(hull["q1"].get<double>(), 0.0) << command;
+    EXPECT_EQ(fast["elements"], hull["elements"]) << command;
+  }
+  expect_usage_error({"evaluate", dataset("square.xy"), "--elements", "0,1,2", "--kernel", "qhull"},
+                     {"kernel", "qhull", "fast or hull"});
+}

@@ -37,6 +37,10 @@ void add_contact_options(CLI::App& command, ContactOptions& options) {
       ->default_val("auto");
   command.add_option("--torque-origin", options.torque_origin, "where torques are taken: centroid, or x,y[,z]")
       ->default_val("centroid");
+  command.add_option("--kernel", options.kernel,
+                     "how Q1 is computed: fast (an inner polytope grown toward the nearest facet) or hull (the "
+                     "full qhull hull, the reference); both agree to 1e-9")
+      ->default_val("fast");
 }
 
 template <typename T>

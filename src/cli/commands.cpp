@@ -215,7 +215,8 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
   auto table = std::make_shared<const WrenchTable>(contacts, model.dimension(), settings, frame);
   std::vector<int> all(contacts.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  const Quality quality = Evaluator(table).evaluate(all);
+  const Kernel kernel = kernel_from_string(options.contact.kernel);
+  const Quality quality = Evaluator(table, kernel).evaluate(all);
 
   if (options.model.json) {
     nlohmann::json json = quality_json(quality);
@@ -228,6 +229,7 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
     json["contacts"] = options.contacts.empty() ? nlohmann::json() : nlohmann::json(options.contacts);
     json["contact_count"] = contacts.size();
     json["wrenches"] = table->wrenches().cols();
+    json["kernel"] = to_string(kernel);
     json.update(contact_json(settings, frame, model.dimension()));
     json["version"] = HOLDFAST_VERSION;
     out << json.dump(2) << '\n';
@@ -240,6 +242,7 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
     out << fmt::format("contacts       {} from {}\n", contacts.size(), options.contacts);
   }
   out << fmt::format("contacts are   {}\n", contact_summary(settings, frame, model.dimension()));
+  out << fmt::format("kernel         {}\n", to_string(kernel));
   print_quality(out, quality);
   return 0;
 }
@@ -262,7 +265,8 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   }
   if (options.points < 1) throw std::invalid_argument("--points must be >= 1, got " + std::to_string(options.points));
   const Problem problem(model, settings, options.points, measure_from_string(options.measure), candidates,
-                        nonclosure_ranking_from_string(options.rank_nonclosure));
+                        nonclosure_ranking_from_string(options.rank_nonclosure),
+                        kernel_from_string(options.contact.kernel));
 
   ParamMap params{{"seed", options.seed}};
   auto pass = [&](const char* name, const std::optional<std::string>& value) {
@@ -309,6 +313,7 @@ int search_command(const SearchOptions& options, std::ostream& out) {
     json["points"] = problem.points();
     json["measure"] = to_string(problem.measure());
     json["rank_nonclosure"] = to_string(problem.ranking());
+    json["kernel"] = to_string(problem.kernel());
     json["candidates"] = problem.all_elements_are_candidates() ? nlohmann::json("all") : nlohmann::json(candidates);
     json["candidate_count"] = problem.candidates().size();
     json.update(contact_json(settings, frame, model->dimension()));
@@ -337,6 +342,7 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   out << fmt::format("search         {} for {} points, measure {}, {} candidates\n", result.solver, problem.points(),
                      to_string(problem.measure()), problem.candidates().size());
   out << fmt::format("contacts are   {}\n", contact_summary(settings, frame, model->dimension()));
+  out << fmt::format("kernel         {}\n", to_string(problem.kernel()));
   std::string solver_settings;
   for (const auto& [name, value] : solver->settings()) {
     solver_settings += (solver_settings.empty() ? "" : ", ") + name + " " + value;

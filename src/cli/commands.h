@@ -24,6 +24,7 @@ struct ContactOptions {
   std::string cone_norm = "unit-normal";
   std::string lambda = "auto";
   std::string torque_origin = "centroid";
+  std::string kernel = "fast";  // how Q1 is computed: fast or hull
 
   ContactSettings resolve(int dimension) const;
 };
