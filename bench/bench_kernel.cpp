@@ -10,6 +10,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -41,8 +43,8 @@ std::vector<std::vector<int>> random_sets(const Model& m, int points, int count,
   return sets;
 }
 
-// Random 7-point sets on the pawn (mostly not force closure) and, separately, force-closure
-// ones: the ball-only path skips qhull for the former.
+// The hull kernel on random 7-point sets on the pawn (mostly not force closure) and, separately,
+// force-closure ones: the ball-only path skips qhull for the former.
 void run_quality(benchmark::State& state, QualityParts parts, bool closure_only) {
   ContactSettings contact;
   contact.cone_edges = static_cast<int>(state.range(0));
@@ -56,7 +58,7 @@ void run_quality(benchmark::State& state, QualityParts parts, bool closure_only)
   std::size_t i = 0;
   for (auto _ : state) {
     problem.wrenches().gather(sets[i++ % sets.size()], wrenches);
-    benchmark::DoNotOptimize(compute_quality(wrenches, parts));
+    benchmark::DoNotOptimize(compute_quality(wrenches, parts, Kernel::hull));
   }
   state.counters["sets"] = static_cast<double>(sets.size());
 }
@@ -127,5 +129,75 @@ void BM_SwapPawn(benchmark::State& state) {
   state.counters["q1"] = q1;
 }
 BENCHMARK(BM_SwapPawn)->Arg(100)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+
+namespace {
+
+// The paper's reference objects, as the benchmarks below index them.
+const char* const kReferenceObjects[] = {"rectangle-3x1-256.xy", "ellipse-2x1-400.xy", "tetrahedron-256.off",
+                                         "dodecahedron-960.off", "pawn-1248.off"};
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// Exact Q1 by the fast kernel against the hull kernel, side by side on the same sets in one run:
+// reference object range(0), m = range(1), force-closure sets only (range(2) = 1) or random
+// sets (0); mu 0.2, 8 cone edges. Counters: median microseconds per set of each kernel and
+// their ratio, hull / fast.
+void BM_Q1_FastAgainstHull(benchmark::State& state) {
+  const char* object = kReferenceObjects[state.range(0)];
+  const int points = static_cast<int>(state.range(1));
+  const bool closure_only = state.range(2) == 1;
+  ContactSettings contact;
+  contact.mu = 0.2;
+  const Problem problem(model(object), contact, points);
+  std::vector<Eigen::MatrixXd> sets;
+  Rng rng(static_cast<std::uint64_t>(100 * state.range(0) + points));
+  for (int tries = 0; sets.size() < 30 && tries < 200000; ++tries) {
+    std::vector<int> all(problem.model().element_count());
+    std::iota(all.begin(), all.end(), 0);
+    rng.shuffle(all);
+    all.resize(points);
+    Eigen::MatrixXd wrenches;
+    problem.wrenches().gather(all, wrenches);
+    if (closure_only && !compute_quality(wrenches, QualityParts::ball_only, Kernel::fast).force_closure) continue;
+    sets.push_back(wrenches);
+  }
+  if (sets.empty()) {
+    state.SkipWithError("no force-closure set found");
+    return;
+  }
+  std::vector<double> hull_us, fast_us;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Eigen::MatrixXd& wrenches = sets[i++ % sets.size()];
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(compute_quality(wrenches, QualityParts::ball_only, Kernel::hull));
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(compute_quality(wrenches, QualityParts::ball_only, Kernel::fast));
+    const auto t2 = std::chrono::steady_clock::now();
+    hull_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    fast_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
+  }
+  const double hull = median(hull_us), fast = median(fast_us);
+  state.counters["hull_us"] = hull;
+  state.counters["fast_us"] = fast;
+  state.counters["ratio"] = hull / fast;
+  state.SetLabel(std::string(object) + (closure_only ? " force closure" : " random"));
+}
+
+void Q1Arguments(benchmark::internal::Benchmark* benchmark) {
+  for (int object = 0; object < 5; ++object) {
+    for (int m = object < 2 ? 3 : 4; m <= 11; ++m) {
+      for (int closure : {1, 0}) benchmark->Args({object, m, closure});
+    }
+  }
+}
+// Each of the 30 sets once per kernel: the medians come from the same sets for every m.
+BENCHMARK(BM_Q1_FastAgainstHull)->Apply(Q1Arguments)->Unit(benchmark::kMicrosecond)->Iterations(30);
 
 }  // namespace
