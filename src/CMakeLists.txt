@@ -12,6 +12,7 @@ add_library(holdfast_core
   holdfast/min_norm_point.cpp
   holdfast/inner_polytope.cpp
   holdfast/quality.cpp
+  holdfast/support_bound.cpp
   holdfast/problem.cpp
   holdfast/termination.cpp
   holdfast/element_graph.cpp

@@ -57,8 +57,9 @@ TEST(Swap, VisitsEveryCandidateByDefault) {
   const Result result = SwapSolver(options_with(Sampling::deterministic, {"closest"})).solve(problem, Termination{});
   EXPECT_EQ(result.status, Status::exhausted);
   EXPECT_EQ(result.visits, 32);
-  // One evaluation for the initial set, one per later visit.
-  EXPECT_EQ(result.evaluations, 1 + 32 - 4);
+  // One evaluation for the initial set, one per later visit that no bound rules out.
+  EXPECT_EQ(result.evaluations + result.pruned, 1 + 32 - 4);
+  EXPECT_GT(result.pruned, 0);
   EXPECT_TRUE(std::is_sorted(result.elements.begin(), result.elements.end()));
   EXPECT_EQ(result.quality.q1, problem.report(result.elements).q1);
 }
@@ -75,11 +76,15 @@ TEST(Swap, EveryStoppingCondition) {
 
   Termination stall;
   stall.max_stall = 5;
-  r = solver.solve(problem, stall);
+  SwapOptions plain = options_with(Sampling::deterministic, {"closest"});
+  plain.prune = false;  // every visit evaluated: visits and evaluations count alike
+  r = SwapSolver(plain).solve(problem, stall);
   EXPECT_EQ(r.status, Status::stalled);
   ASSERT_FALSE(r.runs.empty());
   // The last improvement happened 5 evaluations before the end.
   EXPECT_EQ(r.runs[0].trace.back().evaluations + 5, r.evaluations);
+  // Pruned, the walk stalls at the same visit: a pruned visit is a visit without improvement.
+  EXPECT_EQ(solver.solve(problem, stall).visits, r.visits);
 
   Termination target;
   const double full = solver.solve(problem, Termination{}).quality.q1;
@@ -106,13 +111,20 @@ TEST(Swap, EveryStoppingCondition) {
   EXPECT_EQ(solver.solve(problem, cancelled).status, Status::cancelled);
 }
 
-TEST(Swap, TargetReachedSkipsTheRemainingStarts) {
-  const Problem problem(test::shared_dataset("lshape.xy", 1), test::contact_settings(0.3), 4);
+// The target, like the visit and stall limits, applies to each start's walk: every start stops
+// once it reaches it (so the result does not depend on which start finishes first).
+TEST(Swap, TargetReachedStopsEachStart) {
+  const Problem problem(test::shared_dataset("lshape.xy", 2), test::contact_settings(0.3), 4);
   Termination target;
   target.target_quality = 1e-6;
   const Result r = SwapSolver().solve(problem, target);
   EXPECT_EQ(r.status, Status::target_reached);
-  EXPECT_EQ(r.runs.size(), 1u);
+  ASSERT_EQ(r.runs.size(), 3u);
+  for (const auto& run : r.runs) {
+    EXPECT_EQ(run.status, Status::target_reached);
+    EXPECT_GE(run.quality.q1, 1e-6);
+    EXPECT_LT(run.visits, 24);
+  }
 }
 
 TEST(Swap, KeepsTheBestOfTheThreeStarts) {
@@ -248,4 +260,109 @@ TEST(Swap, BadSettingsAreRefused) {
   const SwapOptions parsed = SwapOptions::from_params({{"starts", "furthest, 12"}, {"seed", "99"}});
   EXPECT_EQ(parsed.starts, (std::vector<std::string>{"furthest", "12"}));
   EXPECT_EQ(parsed.seed, 99u);
+}
+
+namespace {
+
+// Everything a result says about the search, apart from timings.
+void expect_same_search(const Result& a, const Result& b, const std::string& what, bool same_counts) {
+  EXPECT_EQ(a.elements, b.elements) << what;
+  EXPECT_EQ(a.quality.q1, b.quality.q1) << what;
+  EXPECT_EQ(a.quality.q2, b.quality.q2) << what;
+  EXPECT_EQ(a.status, b.status) << what;
+  EXPECT_EQ(a.visits, b.visits) << what;
+  EXPECT_EQ(a.start, b.start) << what;
+  ASSERT_EQ(a.runs.size(), b.runs.size()) << what;
+  for (std::size_t r = 0; r < a.runs.size(); ++r) {
+    EXPECT_EQ(a.runs[r].elements, b.runs[r].elements) << what << " start " << r;
+    EXPECT_EQ(a.runs[r].visits, b.runs[r].visits) << what << " start " << r;
+    ASSERT_EQ(a.runs[r].trace.size(), b.runs[r].trace.size()) << what << " start " << r;
+    for (std::size_t i = 0; i < a.runs[r].trace.size(); ++i) {
+      EXPECT_EQ(a.runs[r].trace[i].value, b.runs[r].trace[i].value) << what;
+    }
+  }
+  if (same_counts) {
+    EXPECT_EQ(a.evaluations, b.evaluations) << what;
+    EXPECT_EQ(a.pruned, b.pruned) << what;
+    EXPECT_EQ(a.bound_evaluations, b.bound_evaluations) << what;
+    ASSERT_EQ(a.trace.size(), b.trace.size()) << what;
+    for (std::size_t i = 0; i < a.trace.size(); ++i) {
+      EXPECT_EQ(a.trace[i].evaluations, b.trace[i].evaluations) << what;
+      EXPECT_EQ(a.trace[i].value, b.trace[i].value) << what;
+    }
+  }
+}
+
+struct SearchCase {
+  std::string model;
+  int refinement, points;
+  double mu;
+  long long visits;  // 0 = every element
+};
+
+const std::vector<SearchCase> kReferenceCases = {
+    {"rectangle-3x1-256.xy", 0, 5, 0.01, 0}, {"rectangle-3x1-256.xy", 0, 5, 0.05, 0},
+    {"ellipse-2x1-400.xy", 0, 4, 0.15, 0},   {"ellipse-2x1-400.xy", 0, 9, 0.25, 0},
+    {"tetrahedron-256.off", 0, 4, 0.1, 0},   {"tetrahedron-256.off", 0, 8, 0.2, 120},
+    {"dodecahedron-960.off", 0, 7, 0.1, 80}, {"pawn-1248.off", 0, 7, 0.1, 60},
+    {"pawn-312.off", 0, 6, 0.0, 60},         {"lshape.xy", 2, 4, 0.0, 0},
+};
+
+}  // namespace
+
+// Pruning never changes what the walk does: the same sets, visits and traces as the plain
+// search, with fewer evaluations.
+TEST(Swap, PruningChoosesWhatThePlainSearchChooses) {
+  long long pruned = 0, evaluated = 0;
+  for (const SearchCase& c : kReferenceCases) {
+    const Problem problem(test::shared_dataset(c.model, c.refinement), test::contact_settings(c.mu), c.points);
+    Termination limits;
+    if (c.visits) limits.max_visits = c.visits;
+    SwapOptions plain, pruning;
+    plain.prune = false;
+    const Result a = SwapSolver(plain).solve(problem, limits);
+    const Result b = SwapSolver(pruning).solve(problem, limits);
+    const std::string what = c.model + " m " + std::to_string(c.points) + " mu " + std::to_string(c.mu);
+    expect_same_search(a, b, what, false);
+    EXPECT_EQ(a.pruned, 0) << what;
+    EXPECT_EQ(b.evaluations + b.pruned, a.evaluations) << what;
+    pruned += b.pruned;
+    evaluated += a.evaluations;
+  }
+  // On these cases the bounds rule out a good share of the trial sets.
+  EXPECT_GT(pruned, evaluated / 5);
+}
+
+// The starts run in parallel, but nothing in the result depends on how many threads ran them.
+TEST(Swap, ResultIndependentOfTheThreadCount) {
+  for (const SearchCase& c : {kReferenceCases[3], kReferenceCases[7]}) {
+    const Problem problem(test::shared_dataset(c.model, c.refinement), test::contact_settings(c.mu), c.points);
+    Termination limits;
+    if (c.visits) limits.max_visits = c.visits;
+    limits.max_evaluations = 100;  // shared between the starts: an equal part each
+    SwapOptions one, two;
+    one.threads = 1;
+    two.threads = 2;
+    const Result a = SwapSolver(one).solve(problem, limits);
+    const Result b = SwapSolver(two).solve(problem, limits);
+    expect_same_search(a, b, c.model, true);
+    EXPECT_LE(a.evaluations, 100);
+  }
+}
+
+// A time limit is shared by the starts: each gets its part, so none is skipped for lack of time
+// that an earlier one used up.
+TEST(Swap, TimeLimitIsSharedByTheStarts) {
+  const Problem problem(test::shared_dataset("pawn-1248.off"), test::contact_settings(0.1), 8);
+  Termination limits;
+  limits.time_limit = 0.3;
+  SwapOptions one;
+  one.threads = 1;
+  const Result r = SwapSolver(one).solve(problem, limits);
+  ASSERT_EQ(r.runs.size(), 3u);
+  for (const auto& run : r.runs) {
+    EXPECT_NE(run.status, Status::skipped);
+    EXPECT_GT(run.visits, problem.points());
+  }
+  EXPECT_EQ(r.status, Status::time_limit);
 }

@@ -1,14 +1,20 @@
 #include "swap/swap.h"
 
 #include <holdfast/random.h>
+#include <holdfast/support_bound.h>
+#include <holdfast/text_parsing.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 
 namespace holdfast {
 namespace {
@@ -47,44 +53,74 @@ struct Walk {
   Sequence sequence;
 };
 
-// State shared by the walks of one solve: the clock, the evaluation baseline and the overall trace.
-struct SolveContext {
-  const Problem& problem;
-  const Termination& termination;
-  Stopwatch clock;
-  long long evaluations_at_start;
-  std::vector<TracePoint> trace;
-  std::optional<Score> best;
-
-  long long evaluations() const { return problem.evaluations() - evaluations_at_start; }
-
-  TracePoint point(const Score& score) const { return {clock.seconds(), evaluations(), score.force_closure, score.value}; }
-
-  void offer(const Score& score) {
-    if (!best || is_better(score, *best)) {
-      best = score;
-      trace.push_back(point(score));
-    }
-  }
+// What one walk may spend: its share of the solve's budgets, so that no walk's course depends on
+// the others (or on how many run at once).
+struct WalkLimits {
+  std::optional<long long> evaluations;
+  std::optional<double> seconds;  // of its own running time
 };
 
-Result walk(SolveContext& context, const Walk& plan, std::uint64_t seed) {
-  const Problem& problem = context.problem;
-  const double started = context.clock.seconds();
-  const long long evaluations_before = context.evaluations();
-
+struct WalkOutcome {
   Result run;
+  // evaluations_after[v]: the walk's evaluations once it had visited v + 1 elements (v >= m - 1).
+  std::vector<long long> evaluations_after;
+  // For each point of run.trace, the number of elements visited when it was recorded.
+  std::vector<long long> trace_visits;
+};
+
+// Progress of every walk of one solve, for the progress line.
+struct SharedProgress {
+  std::atomic<long long> visits{0};
+  std::atomic<int> walks_done{0};
+  std::mutex mutex;
+  std::optional<Score> best;
+};
+
+WalkOutcome walk(const Problem& problem, const Termination& termination, const WalkLimits& limits, const Walk& plan,
+                 std::uint64_t seed, bool prune, const Stopwatch& solve_clock, SharedProgress& shared,
+                 const std::function<void()>& report) {
+  const Stopwatch clock;
+  const double started = solve_clock.seconds();
+  Termination own = termination;  // the walk's limits: its shares of the budgets
+  own.max_evaluations = limits.evaluations;
+  own.time_limit = limits.seconds;
+
+  WalkOutcome outcome;
+  Result& run = outcome.run;
   run.solver = "swap";
   run.seed = seed;
   run.start = plan.label;
   run.start_element = plan.start;
 
+  long long evaluations = 0;
+  auto trace_point = [&](const Score& score, long long visits) {
+    run.trace.push_back({started + clock.seconds(), evaluations, score.force_closure, score.value});
+    outcome.trace_visits.push_back(visits);
+  };
+  auto offer = [&](const Score& score) {
+    std::lock_guard<std::mutex> lock(shared.mutex);
+    if (!shared.best || is_better(score, *shared.best)) shared.best = score;
+  };
+
   std::vector<int> set;
   while (static_cast<int>(set.size()) < problem.points()) set.push_back(plan.sequence());
   long long visits = problem.points();
-  Score score = problem.score(problem.evaluate(set));
-  run.trace.push_back(context.point(score));
-  context.offer(score);
+  shared.visits += visits;
+  Directions directions;
+  Score score = problem.score(problem.evaluate(set, prune ? &directions : nullptr, &evaluations));
+  outcome.evaluations_after.assign(static_cast<std::size_t>(visits), evaluations);
+  trace_point(score, visits);
+  offer(score);
+
+  // The current set's critical directions and its members' support values along them.
+  SupportBounds bounds(problem.wrenches());
+  Eigen::MatrixXd member_supports;
+  Eigen::VectorXd incoming_supports;
+  auto adopt_directions = [&] {
+    bounds.set_directions(directions);
+    bounds.contact_supports(set, member_supports);
+  };
+  if (prune) adopt_directions();
 
   long long stall = 0;
   for (;;) {
@@ -93,9 +129,9 @@ Result walk(SolveContext& context, const Walk& plan, std::uint64_t seed) {
     state.best_measure = score.value;
     state.visits = visits;
     state.stall = stall;
-    state.evaluations = context.evaluations();
-    state.seconds = context.clock.seconds();
-    if (const auto stop = context.termination.should_stop(state)) {
+    state.evaluations = evaluations;
+    state.seconds = clock.seconds();
+    if (const auto stop = own.should_stop(state)) {
       run.status = *stop;
       break;
     }
@@ -105,32 +141,127 @@ Result walk(SolveContext& context, const Walk& plan, std::uint64_t seed) {
       break;
     }
     ++visits;
-    std::vector<int> trial = set;
-    trial[SwapSolver::member_to_replace(problem, set, incoming)] = incoming;
-    const Score trial_score = problem.score(problem.evaluate(trial));
-    if (is_better(trial_score, score)) {
-      set = std::move(trial);
-      score = trial_score;
-      stall = 0;
-      run.trace.push_back(context.point(score));
-      context.offer(score);
-    } else {
-      ++stall;
+    ++shared.visits;
+    const int replaced = SwapSolver::member_to_replace(problem, set, incoming);
+    bool ruled_out = false;
+    if (prune && bounds.direction_count() > 0) {
+      bounds.contact_supports(incoming, incoming_supports);
+      ruled_out = !problem.may_beat(support_bound(member_supports, replaced, &incoming_supports), score);
     }
+    if (ruled_out) {
+      ++run.pruned;
+      ++stall;
+    } else {
+      std::vector<int> trial = set;
+      trial[replaced] = incoming;
+      Directions trial_directions;
+      const Score trial_score =
+          problem.score(problem.evaluate(trial, prune ? &trial_directions : nullptr, &evaluations));
+      if (is_better(trial_score, score)) {
+        set = std::move(trial);
+        score = trial_score;
+        stall = 0;
+        trace_point(score, visits);
+        offer(score);
+        if (prune) {
+          directions = std::move(trial_directions);
+          adopt_directions();
+        }
+      } else {
+        ++stall;
+      }
+    }
+    outcome.evaluations_after.push_back(evaluations);
+    if (visits % 16 == 0) report();
   }
 
   std::sort(set.begin(), set.end());
   run.elements = set;
   run.quality = problem.report(set);
   run.visits = visits;
-  run.evaluations = context.evaluations() - evaluations_before;
-  run.seconds = context.clock.seconds() - started;
-  return run;
+  run.evaluations = evaluations;
+  run.bound_evaluations = bounds.bound_evaluations();
+  run.seconds = clock.seconds();
+  return outcome;
+}
+
+// The starts' traces merged as if the walks ran in lockstep, one visit each in turn: a point
+// recorded at visit v counts every walk's evaluations up to its own visit v. Independent of the
+// threads and of the order the walks finished in.
+std::vector<TracePoint> lockstep_trace(const std::vector<WalkOutcome>& walks) {
+  struct Event {
+    long long visit;
+    std::size_t walk, point;
+  };
+  std::vector<Event> events;
+  for (std::size_t w = 0; w < walks.size(); ++w) {
+    for (std::size_t p = 0; p < walks[w].trace_visits.size(); ++p) events.push_back({walks[w].trace_visits[p], w, p});
+  }
+  std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) {
+    return a.visit != b.visit ? a.visit < b.visit : a.walk < b.walk;
+  });
+  std::vector<TracePoint> trace;
+  std::optional<Score> best;
+  for (const Event& event : events) {
+    const TracePoint& point = walks[event.walk].run.trace[event.point];
+    const Score score{point.force_closure, point.value};
+    if (best && !is_better(score, *best)) continue;
+    best = score;
+    long long evaluations = 0;
+    for (const auto& other : walks) {
+      if (other.evaluations_after.empty()) continue;
+      const std::size_t at = std::min<std::size_t>(static_cast<std::size_t>(event.visit - 1), other.evaluations_after.size() - 1);
+      evaluations += other.evaluations_after[at];
+    }
+    trace.push_back({point.seconds, evaluations, point.force_closure, point.value});
+  }
+  return trace;
+}
+
+// The start element and the sampling sequence of start `label`, the `index`-th of the solve.
+Walk plan_walk(const SwapOptions& options_, const Problem& problem, const ElementGraph* graph, const std::string& label,
+               std::size_t index) {
+  const auto& candidates = problem.candidates();
+  const Model& model = problem.model();
+  auto rng = std::make_shared<Rng>(derive_seed(options_.seed, index));
+  Walk plan;
+  plan.label = label;
+  if (label == "manual") {
+    plan.start = candidates.front();
+  } else if (label == "closest") {
+    plan.start = closest_element(model, candidates, model.centroid());
+  } else if (label == "furthest") {
+    plan.start = furthest_element(model, candidates, model.centroid());
+  } else if (label == "random") {
+    plan.start = candidates[rng->below(candidates.size())];
+  } else {
+    plan.start = std::stoi(label);
+    if (std::find(candidates.begin(), candidates.end(), plan.start) == candidates.end()) {
+      throw std::invalid_argument("the start element " + label + " is not a candidate");
+    }
+  }
+  switch (options_.sampling) {
+    case Sampling::deterministic: {
+      auto sequence = std::make_shared<FarthestPointSequence>(*graph, candidates, plan.start);
+      plan.sequence = [sequence] { return sequence->next(); };
+      break;
+    }
+    case Sampling::random:
+    case Sampling::manual: {
+      auto order = std::make_shared<std::vector<int>>(
+          options_.sampling == Sampling::random ? random_order(candidates, plan.start, *rng) : candidates);
+      auto position = std::make_shared<std::size_t>(0);
+      plan.sequence = [order, position] { return *position < order->size() ? (*order)[(*position)++] : -1; };
+      break;
+    }
+  }
+  return plan;
 }
 
 }  // namespace
 
 void SwapOptions::validate() const {
+  if (threads < 0) throw std::invalid_argument("threads must be >= 0 (0 = all), got " + std::to_string(threads));
   if (sampling == Sampling::manual) return;  // the candidate list is the whole sequence
   if (starts.empty()) throw std::invalid_argument("at least one start is needed");
   for (const auto& start : starts) {
@@ -145,10 +276,14 @@ ParamList SwapOptions::to_params() const {
           {"distance", to_string(distance)},
           {"neighborhood", to_string(neighborhood)},
           {"starts", sampling == Sampling::manual ? "manual" : join(starts)},
-          {"seed", std::to_string(seed)}};
+          {"seed", std::to_string(seed)},
+          {"prune", prune ? "true" : "false"},
+          {"threads", std::to_string(threads)}};
 }
 
-std::vector<std::string> SwapOptions::setting_names() { return {"sampling", "distance", "neighborhood", "starts", "seed"}; }
+std::vector<std::string> SwapOptions::setting_names() {
+  return {"sampling", "distance", "neighborhood", "starts", "seed", "prune", "threads"};
+}
 
 SwapOptions SwapOptions::from_params(const ParamMap& given) {
   ParamMap params = given;
@@ -158,6 +293,11 @@ SwapOptions SwapOptions::from_params(const ParamMap& given) {
   options.neighborhood = neighborhood_from_string(take_param(params, "neighborhood", to_string(options.neighborhood)));
   if (params.count("starts")) options.starts = split_list(take_param(params, "starts", ""));
   options.seed = parse_seed_param(take_param(params, "seed", std::to_string(options.seed)));
+  const std::string prune = take_param(params, "prune", "true");
+  if (prune != "true" && prune != "false") throw std::invalid_argument("prune must be true or false, got '" + prune + "'");
+  options.prune = prune == "true";
+  const std::string threads = take_param(params, "threads", "0");
+  options.threads = threads == "0" ? 0 : static_cast<int>(parse_count_param("threads", threads));
   reject_unknown_params(params, "swap");
   options.validate();
   return options;
@@ -197,78 +337,109 @@ Result SwapSolver::solve(const Problem& problem, const Termination& termination)
     graph = std::make_unique<ElementGraph>(model, options_.neighborhood, options_.distance);
   }
 
-  SolveContext context{problem, termination, Stopwatch(), problem.evaluations(), {}, std::nullopt};
-  std::vector<Result> runs;
-  std::optional<Status> budget_stop;
   const std::vector<std::string> labels =
       options_.sampling == Sampling::manual ? std::vector<std::string>{"manual"} : options_.starts;
-  for (std::size_t r = 0; r < labels.size(); ++r) {
-    if ((budget_stop = termination.budget_exhausted(context.evaluations(), context.clock.seconds()))) break;
-    const std::string& label = labels[r];
-    auto rng = std::make_shared<Rng>(derive_seed(options_.seed, r));
-    Walk plan;
-    plan.label = label;
-    if (label == "manual") {
-      plan.start = candidates.front();
-    } else if (label == "closest") {
-      plan.start = closest_element(model, candidates, model.centroid());
-    } else if (label == "furthest") {
-      plan.start = furthest_element(model, candidates, model.centroid());
-    } else if (label == "random") {
-      plan.start = candidates[rng->below(candidates.size())];
-    } else {
-      plan.start = std::stoi(label);
-      if (std::find(candidates.begin(), candidates.end(), plan.start) == candidates.end()) {
-        throw std::invalid_argument("the start element " + label + " is not a candidate");
-      }
-    }
+  std::vector<Walk> plans;
+  for (std::size_t r = 0; r < labels.size(); ++r) plans.push_back(plan_walk(options_, problem, graph.get(), labels[r], r));
 
-    switch (options_.sampling) {
-      case Sampling::deterministic: {
-        auto sequence = std::make_shared<FarthestPointSequence>(*graph, candidates, plan.start);
-        plan.sequence = [sequence] { return sequence->next(); };
-        break;
-      }
-      case Sampling::random:
-      case Sampling::manual: {
-        auto order = std::make_shared<std::vector<int>>(
-            options_.sampling == Sampling::random ? random_order(candidates, plan.start, *rng) : candidates);
-        auto position = std::make_shared<std::size_t>(0);
-        plan.sequence = [order, position] { return *position < order->size() ? (*order)[(*position)++] : -1; };
-        break;
-      }
+  // Each walk's share of the budgets: an equal part of the evaluations; of the time, what the
+  // walks can each have when `threads` of them run at once.
+  const std::size_t walks = plans.size();
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t threads = std::min<std::size_t>(options_.threads > 0 ? options_.threads : hardware, walks);
+  std::vector<WalkLimits> limits(walks);
+  for (std::size_t r = 0; r < walks; ++r) {
+    if (termination.max_evaluations) {
+      const long long share = *termination.max_evaluations / static_cast<long long>(walks);
+      limits[r].evaluations = std::max(1LL, share + (static_cast<long long>(r) < *termination.max_evaluations % static_cast<long long>(walks) ? 1 : 0));
     }
-    runs.push_back(walk(context, plan, options_.seed));
-    report_progress(static_cast<double>(r + 1) / labels.size(), "swap: start " + label + " done");
-    if (runs.back().status == Status::target_reached) break;  // nothing more to look for
-    if (runs.back().status == Status::time_limit || runs.back().status == Status::evaluation_limit ||
-        runs.back().status == Status::cancelled) {
-      budget_stop = runs.back().status;
-      break;
-    }
+    if (termination.time_limit) limits[r].seconds = *termination.time_limit * static_cast<double>(threads) / static_cast<double>(walks);
   }
+
+  const Stopwatch clock;
+  SharedProgress shared;
+  const long long total_visits = static_cast<long long>(walks) * static_cast<long long>(
+      termination.max_visits ? std::min<long long>(*termination.max_visits, static_cast<long long>(candidates.size()))
+                             : static_cast<long long>(candidates.size()));
+  auto report = [&] {
+    const long long visits = shared.visits.load();
+    const double fraction = std::min(1.0, static_cast<double>(visits) / static_cast<double>(std::max(1LL, total_visits)));
+    const double seconds = clock.seconds();
+    std::string best = "none yet";
+    {
+      std::lock_guard<std::mutex> lock(shared.mutex);
+      if (shared.best) best = (shared.best->force_closure ? "Q1 " : "signed Q1 ") + format_number(shared.best->value);
+    }
+    char line[200];
+    std::snprintf(line, sizeof line, "swap: %d of %zu starts done, %lld of %lld visits, %lld evaluations, best %s, %.0f s, about %.0f s left",
+                  shared.walks_done.load(), walks, visits, total_visits, problem.evaluations(), best.c_str(), seconds,
+                  fraction > 0 ? seconds * (1.0 - fraction) / fraction : 0.0);
+    report_progress(fraction, line);
+  };
+
+  std::vector<WalkOutcome> outcomes(walks);
+  std::vector<std::optional<Status>> never_started(walks);  // why a walk did not run
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (;;) {
+      const std::size_t r = next.fetch_add(1);
+      if (r >= walks) return;
+      // Each walk has its own share of the time, so only a cancelled solve starts no more walks.
+      if (termination.cancel && termination.cancel->load(std::memory_order_relaxed)) {
+        outcomes[r].run.solver = name();
+        outcomes[r].run.seed = options_.seed;
+        outcomes[r].run.start = plans[r].label;
+        outcomes[r].run.start_element = plans[r].start;
+        outcomes[r].run.status = Status::skipped;
+        never_started[r] = Status::cancelled;
+        continue;
+      }
+      outcomes[r] = walk(problem, termination, limits[r], plans[r], options_.seed, options_.prune, clock, shared, report);
+      ++shared.walks_done;
+      report();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& thread : pool) thread.join();
 
   Result result;
   result.solver = name();
   result.seed = options_.seed;
-  if (runs.empty()) {  // the budget was gone before the first start
-    result.status = budget_stop.value_or(Status::exhausted);
+  std::optional<std::size_t> best;
+  for (std::size_t r = 0; r < walks; ++r) {
+    const Result& run = outcomes[r].run;
+    if (run.elements.empty()) continue;  // skipped
+    if (!best || is_better(problem.score(run.quality), problem.score(outcomes[*best].run.quality))) best = r;
+  }
+  for (const auto& outcome : outcomes) {
+    result.visits += outcome.run.visits;
+    result.evaluations += outcome.run.evaluations;
+    result.pruned += outcome.run.pruned;
+    result.bound_evaluations += outcome.run.bound_evaluations;
+    result.runs.push_back(outcome.run);
+  }
+  result.seconds = clock.seconds();
+  if (!best) {  // the budget was gone before the first start
+    result.status = never_started.front().value_or(Status::skipped);
     return result;
   }
-  std::size_t best = 0;
-  for (std::size_t r = 1; r < runs.size(); ++r) {
-    if (is_better(problem.score(runs[r].quality), problem.score(runs[best].quality))) best = r;
+  const Result& chosen = outcomes[*best].run;
+  result.elements = chosen.elements;
+  result.quality = chosen.quality;
+  result.start = chosen.start;
+  result.start_element = chosen.start_element;
+  // A limit of the whole solve that cut any walk short says why the search stopped.
+  result.status = chosen.status;
+  for (std::size_t r = 0; r < walks; ++r) {
+    const Status status = never_started[r].value_or(outcomes[r].run.status);
+    if (status == Status::cancelled || status == Status::time_limit || status == Status::evaluation_limit) {
+      result.status = status;
+      break;
+    }
   }
-  result.elements = runs[best].elements;
-  result.quality = runs[best].quality;
-  result.start = runs[best].start;
-  result.start_element = runs[best].start_element;
-  result.status = budget_stop.value_or(runs[best].status);
-  for (const auto& run : runs) result.visits += run.visits;
-  result.evaluations = context.evaluations();
-  result.seconds = context.clock.seconds();
-  result.trace = context.trace;
-  result.runs = std::move(runs);
+  result.trace = lockstep_trace(outcomes);
   return result;
 }
 

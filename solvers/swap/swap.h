@@ -3,7 +3,14 @@
 // From each start, a sampling sequence over the candidates gives the initial set (its first m
 // elements) and then, one by one, the element to try: it replaces the member whose normal-force
 // wrench direction is closest to its own, and the swap is kept only if the quality strictly grows.
-// Several starts run one after the other; the best result is kept and every start's is reported.
+// The starts run in parallel (one thread each, up to `threads`); the best result is kept and
+// every start's is reported. Results do not depend on the number of threads: each start has its
+// own share of the evaluation and time budgets, and the trace is merged as if the starts ran in
+// lockstep (see solve()).
+//
+// Pruning: a trial set G - i + j is ruled out without an evaluation when its support-value bound
+// (support_bound.h) along the current set's critical directions shows it cannot beat G; the
+// chosen sets are exactly those of the plain search (prune = false).
 #pragma once
 
 #include <holdfast/element_graph.h>
@@ -25,11 +32,13 @@ struct SwapOptions {
   // sequence is the candidate list itself.
   std::vector<std::string> starts = {"closest", "furthest", "random"};
   std::uint64_t seed = 1;
+  bool prune = true;  // rule trial sets out by bounds before evaluating them
+  int threads = 0;    // 0 = every hardware thread; the starts run in parallel
 
   // Throws std::invalid_argument naming a bad value.
   void validate() const;
   ParamList to_params() const;
-  // Settings: sampling, distance, neighborhood, starts (comma-separated), seed.
+  // Settings: sampling, distance, neighborhood, starts (comma-separated), seed, prune, threads.
   static SwapOptions from_params(const ParamMap& params);
   static std::vector<std::string> setting_names();
 };

@@ -114,8 +114,12 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_optional(*search_cmd, "--max-subsets", search.max_subsets,
                "exhaustive: refuse problems with more subsets than N [default: 2000000]")
       ->type_name("N");
-  add_optional(*search_cmd, "--threads", search.threads, "exhaustive: threads to use [default: all cores]")
+  add_optional(*search_cmd, "--threads", search.threads,
+               "threads to use: swap runs its starts in parallel, exhaustive splits the subsets; results do not "
+               "depend on it [default: all cores]")
       ->type_name("N");
+  search_cmd->add_flag("--no-prune", search.no_prune,
+                       "evaluate every set: no pruning by support-value bounds (the chosen set is the same)");
   search_cmd->add_option("--seed", search.seed, "seed of every random choice (printed with the result)")
       ->default_val("1")
       ->type_name("N");

@@ -278,6 +278,7 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   pass("starts", options.starts);
   pass("max-subsets", options.max_subsets);
   pass("threads", options.threads);
+  if (options.no_prune) params["prune"] = "false";
   if (params.count("sampling") && params["sampling"] == "manual" && options.candidates.empty()) {
     throw std::invalid_argument("--sampling manual visits the --candidates list in its order: give --candidates");
   }

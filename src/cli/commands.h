@@ -57,6 +57,7 @@ struct SearchOptions {
   std::optional<long long> max_visited, max_stall, max_evaluations;
   std::optional<double> target, time_limit;
   bool quiet = false;
+  bool no_prune = false;
 };
 
 int info_command(const ModelOptions& options, std::ostream& out);

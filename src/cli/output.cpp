@@ -83,6 +83,8 @@ nlohmann::json result_json(const Result& result) {
   json["elements"] = result.elements;
   json["status"] = to_string(result.status);
   json["evaluations"] = result.evaluations;
+  json["pruned"] = result.pruned;
+  json["bound_evaluations"] = result.bound_evaluations;
   json["visited"] = result.visits;
   json["seconds"] = result.seconds;
   json["start"] = result.start;

@@ -25,7 +25,7 @@ constexpr double kFlatResidual = 1e-9;
 constexpr double kSliverPivot = 1e-9;
 // A facet plane from the pencil of its parents' planes must pass this close (relative to scale)
 // to each of its vertices, or it is recomputed from them.
-constexpr double kPlaneResidual = 1e-13;
+constexpr double kPlaneResidual = 4e-15;
 // ... and the point must stand this far (relative to scale) above the visible parent.
 constexpr double kPencilHeight = 1e-6;
 

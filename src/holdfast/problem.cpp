@@ -62,9 +62,22 @@ Problem::Problem(std::shared_ptr<const Model> model, const ContactSettings& cont
   }
 }
 
-Quality Problem::evaluate(const std::vector<int>& elements, Directions* directions) const {
+Quality Problem::evaluate(const std::vector<int>& elements, Directions* directions, long long* count) const {
+  if (count) ++*count;
   return evaluator_.evaluate(elements, measure_ == Measure::q1 ? QualityParts::ball_only : QualityParts::all,
                              directions);
+}
+
+bool Problem::may_beat(double signed_q1_bound, const Score& current) const {
+  if (measure_ != Measure::q1) return true;
+  // The kernel's Q1 of a set may exceed a bound from the same wrenches by rounding: a margin
+  // well above it keeps every set the plain search would keep.
+  const double margin = kBoundMargin * wrenches_->scale();
+  const double bound = signed_q1_bound + margin;
+  // Force closure needs a positive signed Q1, and beats any set that is not force closure.
+  if (!current.force_closure && bound > 0.0) return true;
+  if (!current.force_closure && ranking_ == NonClosureRanking::zero) return false;
+  return bound - current.value > kQualityTolerance * std::abs(current.value);
 }
 
 Score Problem::score(const Quality& quality) const {

@@ -31,6 +31,9 @@ struct Score {
 // Relative margin within which two qualities count as equal: rounding, not a better set.
 constexpr double kQualityTolerance = 1e-12;
 
+// Margin, relative to the largest wrench norm, by which a pruning bound is widened.
+constexpr double kBoundMargin = 4e-15;
+
 // True when `a` is strictly better than `b` by more than rounding.
 bool is_better(const Score& a, const Score& b);
 
@@ -56,10 +59,17 @@ class Problem {
 
   // Counted evaluation of a set of element ids, computing what the measure needs; `directions`
   // (optional) receives the set's critical directions (see compute_quality).
-  Quality evaluate(const std::vector<int>& elements, Directions* directions = nullptr) const;
+  // `count`, when given, is incremented as well: the own count of a walk or a thread, which the
+  // problem's total (shared by every thread) cannot give.
+  Quality evaluate(const std::vector<int>& elements, Directions* directions = nullptr,
+                   long long* count = nullptr) const;
   // Every measure of a chosen set, for the result (not counted).
   Quality report(const std::vector<int>& elements) const { return evaluator_.report(elements); }
   Score score(const Quality& quality) const;
+  // Whether a set whose signed Q1 is at most `signed_q1_bound` could still rank strictly above
+  // `current` (is_better). False lets a search skip the set without evaluating it; with the
+  // measure Q2, which signed Q1 does not bound, it is always true.
+  bool may_beat(double signed_q1_bound, const Score& current) const;
   long long evaluations() const { return evaluator_.evaluations(); }
 
  private:

@@ -24,7 +24,9 @@ struct Result {
   std::vector<int> elements;   // the chosen elements, ascending
   Quality quality;             // every measure of `elements`
   Status status = Status::exhausted;
-  long long evaluations = 0;
+  long long evaluations = 0;        // exact evaluations (counted by Problem::evaluate)
+  long long pruned = 0;             // sets ruled out by a bound, never evaluated
+  long long bound_evaluations = 0;  // support-value bounds computed (support_bound.h)
   long long visits = 0;        // elements visited (walk-based solvers)
   double seconds = 0.0;
   std::uint64_t seed = 0;

@@ -15,6 +15,7 @@ std::string to_string(Status status) {
     case Status::evaluation_limit: return "evaluation-limit";
     case Status::proved_optimal: return "proved-optimal";
     case Status::cancelled: return "cancelled";
+    case Status::skipped: return "skipped";
   }
   return "unknown";
 }

@@ -17,6 +17,7 @@ enum class Status {
   evaluation_limit,
   proved_optimal,    // exhaustive search: no better set exists
   cancelled,
+  skipped,           // one start of a multi-start search that never ran: the budget was spent
 };
 
 std::string to_string(Status status);

@@ -69,6 +69,7 @@ WrenchTable::WrenchTable(const std::vector<Contact>& contacts, int dimension, co
     }
     normal_directions_.col(c) = wrench(contacts[c].normal, contacts[c].point, dimension, frame).normalized();
   }
+  scale_ = wrenches_.size() ? std::sqrt(wrenches_.colwise().squaredNorm().maxCoeff()) : 0.0;
   // The hull takes products of up to six components: keep them far from overflow.
   const double largest = wrenches_.size() ? wrenches_.cwiseAbs().maxCoeff() : 0.0;
   if (!(largest <= 1e50) || !normal_directions_.allFinite()) {

@@ -31,6 +31,7 @@ class WrenchTable {
   int wrench_dimension() const { return dimension_ == 2 ? 3 : 6; }
   int edges_per_contact() const { return edges_per_contact_; }
   int contact_count() const { return contact_count_; }
+  double scale() const { return scale_; }  // the largest wrench norm
   const ContactSettings& settings() const { return settings_; }
   const TorqueFrame& frame() const { return frame_; }
 
@@ -53,6 +54,7 @@ class WrenchTable {
   TorqueFrame frame_;
   Eigen::MatrixXd wrenches_;
   Eigen::MatrixXd normal_directions_;
+  double scale_ = 0.0;
 };
 
 }  // namespace holdfast
