@@ -75,11 +75,23 @@ TEST(Exhaustive, FindsTheBruteForceOptimum) {
     const Problem problem(test::shared_dataset(c.name, c.refinement), test::contact_settings(c.mu, c.edges), c.points, Measure::q1,
                           c.candidates);
     const auto [expected_set, expected_q1] = brute_force_best(problem);
-    const Result result = ExhaustiveSolver(threads(2)).solve(problem, Termination{});
-    EXPECT_EQ(result.status, Status::proved_optimal);
-    EXPECT_EQ(result.evaluations, static_cast<long long>(binomial(problem.candidates().size(), c.points)));
-    EXPECT_NEAR(result.quality.q1, expected_q1, 1e-9 * expected_q1) << c.name;
-    EXPECT_EQ(result.elements, expected_set) << c.name;
+    const long long subsets = static_cast<long long>(binomial(problem.candidates().size(), c.points));
+    for (bool prune : {false, true}) {
+      ExhaustiveOptions options = threads(2);
+      options.prune = prune;
+      const Result result = ExhaustiveSolver(options).solve(problem, Termination{});
+      EXPECT_EQ(result.status, Status::proved_optimal);
+      if (prune) {
+        // Every subset is either evaluated or ruled out (the incumbent's search adds a few).
+        EXPECT_LE(result.pruned, subsets) << c.name;
+        EXPECT_GE(result.evaluations + result.pruned, subsets) << c.name;
+      } else {
+        EXPECT_EQ(result.evaluations, subsets) << c.name;
+        EXPECT_EQ(result.pruned, 0) << c.name;
+      }
+      EXPECT_NEAR(result.quality.q1, expected_q1, 1e-9 * expected_q1) << c.name;
+      EXPECT_EQ(result.elements, expected_set) << c.name << (prune ? " pruned" : " plain");
+    }
     EXPECT_GT(expected_q1, 0.0) << c.name << ": the case should have force-closure sets";
   }
 }
@@ -93,6 +105,41 @@ TEST(Exhaustive, ThreadCountDoesNotChangeTheResult) {
   EXPECT_EQ(one.elements, three.elements);
   EXPECT_EQ(one.quality.q1, two.quality.q1);
   EXPECT_EQ(one.evaluations, two.evaluations);
+  EXPECT_EQ(one.pruned, three.pruned);
+  EXPECT_EQ(one.bound_evaluations, two.bound_evaluations);
+  ASSERT_EQ(one.trace.size(), three.trace.size());
+  for (std::size_t i = 0; i < one.trace.size(); ++i) {
+    EXPECT_EQ(one.trace[i].evaluations, three.trace[i].evaluations);
+    EXPECT_EQ(one.trace[i].value, three.trace[i].value);
+  }
+}
+
+// Branch and bound returns the plain enumeration's optimum, ties included, on the reference
+// objects, whose symmetries make many sets tie.
+TEST(Exhaustive, PruningKeepsThePlainOptimumAndItsTies) {
+  struct Case {
+    std::string name;
+    int refinement, points;
+    double mu;
+    std::vector<int> candidates;
+  };
+  std::vector<int> every_fourth, first_half;
+  for (int e = 0; e < 256; e += 4) every_fourth.push_back(e);
+  for (int e = 0; e < 30; ++e) first_half.push_back(e);
+  for (const Case& c : {Case{"dodecahedron-60.off", 0, 4, 0.2, first_half}, Case{"tetrahedron.off", 2, 4, 0.1, {}},
+                        Case{"square.xy", 2, 3, 0.3, {}}, Case{"rectangle-3x1-256.xy", 0, 3, 0.05, every_fourth},
+                        Case{"tetrahedron.off", 1, 7, 0.0, {}}, Case{"cube.off", 1, 4, 0.5, {}}}) {
+    const Problem problem(test::shared_dataset(c.name, c.refinement), test::contact_settings(c.mu, 4), c.points,
+                          Measure::q1, c.candidates);
+    ExhaustiveOptions plain;
+    plain.prune = false;
+    const Result a = ExhaustiveSolver(plain).solve(problem, Termination{});
+    const Result b = ExhaustiveSolver().solve(problem, Termination{});
+    EXPECT_EQ(a.elements, b.elements) << c.name;
+    EXPECT_EQ(a.quality.q1, b.quality.q1) << c.name;
+    EXPECT_GT(b.pruned, 0) << c.name;
+    EXPECT_LT(b.evaluations, a.evaluations) << c.name;
+  }
 }
 
 // The square's four 3-subsets are rotations of each other: all tie, and the lexicographically
@@ -108,7 +155,9 @@ TEST(Exhaustive, TiesGoToTheLexicographicallySmallestSet) {
 
 TEST(Exhaustive, CandidatesRestrictTheSearch) {
   const Problem problem(test::shared_dataset("rectangle-3x1.xy", 1), test::contact_settings(0.2), 3, Measure::q1, {15, 2, 9, 4, 11});
-  const Result result = ExhaustiveSolver().solve(problem, Termination{});
+  ExhaustiveOptions plain;
+  plain.prune = false;
+  const Result result = ExhaustiveSolver(plain).solve(problem, Termination{});
   EXPECT_EQ(result.evaluations, 10);
   for (int e : result.elements) EXPECT_TRUE(e == 15 || e == 2 || e == 9 || e == 4 || e == 11);
 }

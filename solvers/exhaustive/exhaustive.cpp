@@ -1,7 +1,14 @@
 #include "exhaustive/exhaustive.h"
 
+#include "swap/swap.h"
+
+#include <holdfast/random.h>
+#include <holdfast/support_bound.h>
+
 #include <algorithm>
 #include <atomic>
+#include <functional>
+#include <memory>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -52,31 +59,6 @@ class Staircase {
   std::vector<Entry> entries_;
 };
 
-// The rank-th m-subset of {0..n-1} in lexicographic order.
-std::vector<int> unrank(std::uint64_t rank, int n, int m) {
-  std::vector<int> subset(m);
-  int next = 0;
-  for (int i = 0; i < m; ++i) {
-    for (;; ++next) {
-      const std::uint64_t with_next = binomial(n - next - 1, m - i - 1);
-      if (rank < with_next) break;
-      rank -= with_next;
-    }
-    subset[i] = next++;
-  }
-  return subset;
-}
-
-bool next_subset(std::vector<int>& subset, int n) {
-  const int m = static_cast<int>(subset.size());
-  int i = m - 1;
-  while (i >= 0 && subset[i] == n - m + i) --i;
-  if (i < 0) return false;
-  ++subset[i];
-  for (int j = i + 1; j < m; ++j) subset[j] = subset[j - 1] + 1;
-  return true;
-}
-
 }  // namespace
 
 std::uint64_t binomial(std::uint64_t n, std::uint64_t k) {
@@ -103,10 +85,10 @@ void ExhaustiveOptions::validate() const {
 
 ParamList ExhaustiveOptions::to_params() const {
   return {{"max-subsets", std::to_string(max_subsets)}, {"threads", std::to_string(threads)},
-          {"seed", std::to_string(seed)}};
+          {"seed", std::to_string(seed)}, {"prune", prune ? "true" : "false"}};
 }
 
-std::vector<std::string> ExhaustiveOptions::setting_names() { return {"max-subsets", "threads", "seed"}; }
+std::vector<std::string> ExhaustiveOptions::setting_names() { return {"max-subsets", "threads", "seed", "prune"}; }
 
 ExhaustiveOptions ExhaustiveOptions::from_params(const ParamMap& given) {
   ParamMap params = given;
@@ -116,12 +98,176 @@ ExhaustiveOptions ExhaustiveOptions::from_params(const ParamMap& given) {
   const std::string threads = take_param(params, "threads", "0");
   options.threads = threads == "0" ? 0 : static_cast<int>(parse_count_param("threads", threads));
   options.seed = parse_seed_param(take_param(params, "seed", std::to_string(options.seed)));
+  const std::string prune = take_param(params, "prune", "true");
+  if (prune != "true" && prune != "false") throw std::invalid_argument("prune must be true or false, got '" + prune + "'");
+  options.prune = prune == "true";
   reject_unknown_params(params, "exhaustive");
   options.validate();
   return options;
 }
 
 ExhaustiveSolver::ExhaustiveSolver(ExhaustiveOptions options) : options_(options) { options_.validate(); }
+
+namespace {
+
+// Support values of every candidate along the bounding directions (one column per candidate
+// position, one row per direction), and their suffix maxima: suffix(k, p) is the largest
+// support along direction k of the candidates at positions p and after.
+struct SupportTable {
+  Eigen::MatrixXd values;
+  Eigen::MatrixXd suffix;
+};
+
+SupportTable support_table(const Problem& problem, const std::vector<int>& candidates, const Directions& directions,
+                           long long& bound_evaluations) {
+  SupportBounds bounds(problem.wrenches());
+  bounds.set_directions(directions);
+  SupportTable table;
+  bounds.contact_supports(candidates, table.values);
+  bound_evaluations += bounds.bound_evaluations();
+  const Eigen::Index n = table.values.cols(), k = table.values.rows();
+  table.suffix.resize(k, n + 1);
+  table.suffix.col(n).setConstant(-std::numeric_limits<double>::infinity());
+  for (Eigen::Index p = n - 1; p >= 0; --p) table.suffix.col(p) = table.values.col(p).cwiseMax(table.suffix.col(p + 1));
+  return table;
+}
+
+// Directions to bound with: the incumbent's critical directions, and a fixed spread of random
+// ones (seeded, so every run bounds alike), since any unit direction bounds every set.
+Directions bounding_directions(const Directions& incumbent, int dimension) {
+  Directions directions = incumbent;
+  Rng rng(0x5eed);
+  while (directions.size() < 96) {
+    Eigen::VectorXd u(dimension);
+    for (int r = 0; r < dimension; ++r) u(r) = rng.uniform() + rng.uniform() + rng.uniform() - 1.5;
+    if (u.norm() > 1e-3) directions.push_back(u.normalized());
+  }
+  return directions;
+}
+
+// One improvement found inside a chunk, kept to build the solve's trace in rank order.
+struct Improvement {
+  std::uint64_t rank;
+  Score score;
+  long long evaluations;  // the chunk's own, when it was found
+  double seconds;
+};
+
+struct ChunkOutcome {
+  std::vector<Entry> staircase;
+  std::vector<Improvement> improvements;
+  long long evaluations = 0, pruned = 0, bound_evaluations = 0;
+  std::uint64_t covered = 0;  // subsets evaluated or ruled out
+  bool complete = false;
+};
+
+// The subsets of one chunk (all m-subsets with a given prefix of positions), depth first in
+// lexicographic order, whole subtrees ruled out where the bound from the chosen positions and
+// the suffix maxima of the rest shows they cannot reach the best known score.
+class ChunkSearch {
+ public:
+  ChunkSearch(const Problem& problem, const std::vector<int>& candidates, const SupportTable* table,
+              std::optional<Score> incumbent, const Termination& termination, const Stopwatch& clock,
+              const std::function<long long()>& solve_evaluations)
+      : problem_(problem),
+        candidates_(candidates),
+        table_(table),
+        best_(incumbent),
+        termination_(termination),
+        clock_(clock),
+        solve_evaluations_(solve_evaluations),
+        n_(static_cast<int>(candidates.size())),
+        m_(problem.points()) {}
+
+  ChunkOutcome run(const std::vector<int>& prefix, std::uint64_t first_rank) {
+    positions_.assign(m_, 0);
+    set_.assign(m_, 0);
+    rank_ = first_rank;
+    const int k = table_ ? static_cast<int>(table_->values.rows()) : 0;
+    heights_.assign(m_ + 1, Eigen::VectorXd::Constant(k, -std::numeric_limits<double>::infinity()));
+    for (std::size_t d = 0; d < prefix.size(); ++d) choose(static_cast<int>(d), prefix[d]);
+    outcome_.complete = descend(static_cast<int>(prefix.size()), prefix.empty() ? 0 : prefix.back() + 1);
+    outcome_.staircase = std::move(staircase_.entries());
+    return std::move(outcome_);
+  }
+
+ private:
+  void choose(int depth, int position) {
+    positions_[depth] = position;
+    set_[depth] = candidates_[position];
+    if (table_) heights_[depth + 1] = heights_[depth].cwiseMax(table_->values.col(position));
+  }
+
+  // The bound on every subset that completes positions_[0..depth] from positions after
+  // positions_[depth]; at a leaf (depth = m - 1), the bound of the subset itself.
+  double bound(int depth) {
+    ++outcome_.bound_evaluations;
+    const int next = positions_[depth] + 1;
+    if (depth == m_ - 1) return heights_[depth + 1].minCoeff();
+    return heights_[depth + 1].cwiseMax(table_->suffix.col(next)).minCoeff();
+  }
+
+  bool descend(int depth, int from) {
+    for (int p = from; p <= n_ - (m_ - depth); ++p) {
+      choose(depth, p);
+      const std::uint64_t below = binomial(n_ - p - 1, m_ - depth - 1);  // subsets in this subtree
+      if (table_ && best_ && !problem_.may_reach(bound(depth), *best_)) {
+        outcome_.pruned += static_cast<long long>(below);
+        outcome_.covered += below;
+        rank_ += below;
+        continue;
+      }
+      if (depth < m_ - 1) {
+        if (!descend(depth + 1, p + 1)) return false;
+        continue;
+      }
+      if (outcome_.evaluations % 64 == 63 &&
+          (stop_ = termination_.budget_exhausted(solve_evaluations_(), clock_.seconds()))) {
+        return false;
+      }
+      const Score score = problem_.score(problem_.evaluate(set_, nullptr, &outcome_.evaluations));
+      if (!best_ || is_better(score, *best_)) {
+        best_ = score;
+        outcome_.improvements.push_back({rank_, score, outcome_.evaluations, clock_.seconds()});
+      }
+      staircase_.feed({rank_, score, set_});
+      ++rank_;
+      ++outcome_.covered;
+    }
+    return true;
+  }
+
+ public:
+  std::optional<Status> stop_;  // the budget limit that cut the chunk short
+
+ private:
+  const Problem& problem_;
+  const std::vector<int>& candidates_;
+  const SupportTable* table_;
+  std::optional<Score> best_;
+  const Termination& termination_;
+  const Stopwatch& clock_;
+  const std::function<long long()>& solve_evaluations_;
+  int n_, m_;
+  std::vector<int> positions_, set_;
+  std::vector<Eigen::VectorXd> heights_;  // heights_[d]: the largest support of the first d positions
+  std::uint64_t rank_ = 0;
+  Staircase staircase_;
+  ChunkOutcome outcome_;
+};
+
+// The rank (lexicographic, among all m-subsets of n) of the first subset with this prefix.
+std::uint64_t first_rank_with_prefix(const std::vector<int>& prefix, int n, int m) {
+  std::uint64_t rank = 0;
+  int next = 0;
+  for (std::size_t i = 0; i < prefix.size(); ++i) {
+    for (; next < prefix[i]; ++next) rank += binomial(n - next - 1, m - static_cast<int>(i) - 1);
+    ++next;
+  }
+  return rank;
+}
+
+}  // namespace
 
 Result ExhaustiveSolver::solve(const Problem& problem, const Termination& termination) {
   termination.validate();
@@ -141,97 +287,131 @@ Result ExhaustiveSolver::solve(const Problem& problem, const Termination& termin
 
   const Stopwatch clock;
   const long long evaluations_at_start = problem.evaluations();
-  const std::uint64_t chunks = (total + kChunk - 1) / kChunk;
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned thread_count = static_cast<unsigned>(
-      std::min<std::uint64_t>(options_.threads > 0 ? options_.threads : hardware, std::max<std::uint64_t>(chunks, 1)));
+  const std::function<long long()> solve_evaluations = [&] { return problem.evaluations() - evaluations_at_start; };
+  Result result;
+  result.solver = name();
+  result.seed = options_.seed;
 
-  std::atomic<std::uint64_t> next_chunk{0};
-  std::atomic<std::uint64_t> done{0};
-  std::mutex mutex;  // guards everything below
-  std::vector<Entry> staircase_entries;
-  std::optional<Score> best_so_far;
-  std::vector<TracePoint> trace;
+  // A good set first makes the bounds bite: the paper's swap, on one thread, its evaluations
+  // counted with the search's. Only a Q1 search can be bounded.
+  const bool bounded = options_.prune && problem.measure() == Measure::q1 && m < n;
+  std::optional<Score> incumbent;
+  std::optional<Entry> incumbent_entry;  // so that a search cut short still returns it
+  std::vector<TracePoint> incumbent_trace;
+  std::unique_ptr<SupportTable> table;
+  if (bounded) {
+    SwapOptions swap;
+    swap.threads = 1;
+    swap.prune = true;
+    const Result start = SwapSolver(swap).solve(problem, termination);
+    result.bound_evaluations += start.bound_evaluations;
+    if (!start.elements.empty()) {
+      Directions directions;
+      incumbent = problem.score(problem.evaluate(start.elements, &directions));
+      std::vector<int> positions;
+      for (int e : start.elements) {
+        positions.push_back(static_cast<int>(std::lower_bound(candidates.begin(), candidates.end(), e) - candidates.begin()));
+      }
+      incumbent_entry = Entry{first_rank_with_prefix(positions, n, m), *incumbent, start.elements};
+      incumbent_trace.push_back({clock.seconds(), solve_evaluations(), incumbent->force_closure, incumbent->value});
+      table = std::make_unique<SupportTable>(
+          support_table(problem, candidates, bounding_directions(directions, problem.wrenches().wrench_dimension()),
+                        result.bound_evaluations));
+    }
+  }
+  const long long evaluations_before_chunks = solve_evaluations();
+
+  // Chunks: every prefix of min(2, m - 1) positions, in rank order, so that each is a subtree
+  // searched on its own (with its own improving best) whatever thread takes it.
+  const int prefix_length = std::min(2, m - 1);
+  std::vector<std::vector<int>> prefixes;
+  std::vector<int> prefix(prefix_length);
+  std::function<void(int, int)> enumerate_prefixes = [&](int depth, int from) {
+    if (depth == prefix_length) {
+      prefixes.push_back(prefix);
+      return;
+    }
+    for (int p = from; p <= n - (m - depth); ++p) {
+      prefix[depth] = p;
+      enumerate_prefixes(depth + 1, p + 1);
+    }
+  };
+  enumerate_prefixes(0, 0);
+
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned thread_count =
+      static_cast<unsigned>(std::min<std::size_t>(options_.threads > 0 ? options_.threads : hardware, prefixes.size()));
+  std::vector<ChunkOutcome> outcomes(prefixes.size());
+  std::atomic<std::size_t> next_chunk{0};
+  std::atomic<std::uint64_t> covered{0};
+  std::mutex mutex;  // guards `stopped` and progress
   std::optional<Status> stopped;
   double last_progress = 0.0;
-
   auto work = [&] {
-    std::vector<int> set(m);
     for (;;) {
-      if (const auto stop = termination.budget_exhausted(problem.evaluations() - evaluations_at_start, clock.seconds())) {
+      if (const auto stop = termination.budget_exhausted(solve_evaluations(), clock.seconds())) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!stopped) stopped = stop;
         return;
       }
-      const std::uint64_t chunk = next_chunk.fetch_add(1);
-      if (chunk >= chunks) return;
-      const std::uint64_t first = chunk * kChunk, last = std::min(total, first + kChunk);
-      std::vector<int> positions = unrank(first, n, m);
-      Staircase local;
-      std::optional<Score> local_best;
-      std::uint64_t rank = first;
-      for (; rank < last; ++rank) {
-        if ((rank - first) % 64 == 63) {
-          if (const auto stop =
-                  termination.budget_exhausted(problem.evaluations() - evaluations_at_start, clock.seconds())) {
-            std::lock_guard<std::mutex> lock(mutex);
-            if (!stopped) stopped = stop;
-            break;
-          }
-        }
-        for (int i = 0; i < m; ++i) set[i] = candidates[positions[i]];
-        const Score score = problem.score(problem.evaluate(set));
-        if (!local_best || is_better(score, *local_best)) {
-          local_best = score;
-          std::lock_guard<std::mutex> lock(mutex);
-          if (!best_so_far || is_better(score, *best_so_far)) {
-            best_so_far = score;
-            trace.push_back({clock.seconds(), problem.evaluations() - evaluations_at_start, score.force_closure,
-                             score.value});
-          }
-        }
-        local.feed({rank, score, set});
-        next_subset(positions, n);
-      }
-      const std::uint64_t finished = done.fetch_add(rank - first) + (rank - first);
+      const std::size_t c = next_chunk.fetch_add(1);
+      if (c >= prefixes.size()) return;
+      ChunkSearch search(problem, candidates, table.get(), incumbent, termination, clock, solve_evaluations);
+      outcomes[c] = search.run(prefixes[c], first_rank_with_prefix(prefixes[c], n, m));
+      const std::uint64_t done = covered.fetch_add(outcomes[c].covered) + outcomes[c].covered;
       std::lock_guard<std::mutex> lock(mutex);
-      for (auto& entry : local.entries()) staircase_entries.push_back(std::move(entry));
+      if (search.stop_ && !stopped) stopped = search.stop_;
       const double now = clock.seconds();
       if (now - last_progress >= 0.2) {
         last_progress = now;
-        const double fraction = static_cast<double>(finished) / static_cast<double>(total);
-        const double left = fraction > 0 ? now * (1.0 - fraction) / fraction : 0.0;
-        char line[160];
-        std::snprintf(line, sizeof line, "exhaustive: %llu of %llu subsets (%.0f%%), about %.0f s left",
-                      static_cast<unsigned long long>(finished), static_cast<unsigned long long>(total),
-                      100.0 * fraction, left);
+        const double fraction = static_cast<double>(done) / static_cast<double>(total);
+        char line[200];
+        std::snprintf(line, sizeof line, "exhaustive: %llu of %llu subsets (%.0f%%), %lld evaluated, about %.0f s left",
+                      static_cast<unsigned long long>(done), static_cast<unsigned long long>(total), 100.0 * fraction,
+                      solve_evaluations(), fraction > 0 ? now * (1.0 - fraction) / fraction : 0.0);
         report_progress(fraction, line);
       }
     }
   };
-
   std::vector<std::thread> threads;
   for (unsigned t = 1; t < thread_count; ++t) threads.emplace_back(work);
   work();
   for (auto& thread : threads) thread.join();
 
-  // The merged staircase picks the same set whatever the chunks' order of completion.
-  std::sort(staircase_entries.begin(), staircase_entries.end(),
-            [](const Entry& a, const Entry& b) { return a.rank < b.rank; });
+  // Chunks in rank order: the merged staircase, the counts and the trace do not depend on the
+  // order the chunks finished in. A trace point counts the evaluations of every chunk before it.
+  // The incumbent joins at its rank: a complete search evaluates it there again, so the winner
+  // is unchanged, and a search cut short returns at least the incumbent.
+  std::vector<Entry> entries;
+  if (incumbent_entry) entries.push_back(*incumbent_entry);
+  for (auto& outcome : outcomes) {
+    for (auto& entry : outcome.staircase) entries.push_back(std::move(entry));
+  }
+  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.rank < b.rank; });
   Staircase merged;
-  for (auto& entry : staircase_entries) merged.feed(std::move(entry));
+  for (auto& entry : entries) merged.feed(std::move(entry));
+  std::optional<Score> best = incumbent;
+  std::vector<TracePoint> trace = incumbent_trace;
+  long long evaluations_so_far = evaluations_before_chunks;
+  for (auto& outcome : outcomes) {
+    for (const Improvement& improvement : outcome.improvements) {
+      if (best && !is_better(improvement.score, *best)) continue;
+      best = improvement.score;
+      trace.push_back({improvement.seconds, evaluations_so_far + improvement.evaluations,
+                       improvement.score.force_closure, improvement.score.value});
+    }
+    evaluations_so_far += outcome.evaluations;
+    result.pruned += outcome.pruned;
+    result.bound_evaluations += outcome.bound_evaluations;
+  }
 
-  Result result;
-  result.solver = name();
-  result.seed = options_.seed;
   result.status = stopped.value_or(Status::proved_optimal);
-  result.evaluations = problem.evaluations() - evaluations_at_start;
+  result.evaluations = solve_evaluations();
   result.visits = result.evaluations;
   if (const Entry* winner = merged.winner()) {
     result.elements = winner->set;
     result.quality = problem.report(result.elements);
   }
-  std::sort(trace.begin(), trace.end(), [](const TracePoint& a, const TracePoint& b) { return a.seconds < b.seconds; });
   result.trace = std::move(trace);
   result.seconds = clock.seconds();
   return result;

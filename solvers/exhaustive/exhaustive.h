@@ -1,6 +1,13 @@
 // exhaustive: every m-subset of the candidates, the best by the problem's score (Q1 or Q2 among
 // force-closure sets). Ties, within kQualityTolerance, go to the lexicographically smallest set,
 // whatever the number of threads. The true optimum on small models, the yardstick for heuristics.
+//
+// Branch and bound (Q1): a swap result is the first incumbent; the subsets are searched depth
+// first in rank order, in chunks of a fixed prefix, and a subtree is skipped when, along some
+// stored direction, the largest support of its chosen contacts and of every later candidate
+// (support_bound.h) cannot reach the best known score within the tie tolerance. So the
+// optimum, ties and all, is that of the plain enumeration (prune = false). Each chunk improves
+// its own best, so counts and results do not depend on the thread count.
 #pragma once
 
 #include <holdfast/solver.h>
@@ -15,6 +22,7 @@ struct ExhaustiveOptions {
   // Refuse problems with more subsets than this (they would run for hours).
   std::uint64_t max_subsets = 2'000'000;
   int threads = 0;  // 0 = every hardware thread
+  bool prune = true;  // branch and bound: subtrees that cannot reach the best known set are skipped
   std::uint64_t seed = 1;  // unused (the search is deterministic), but printed with every result
 
   void validate() const;

@@ -80,6 +80,15 @@ bool Problem::may_beat(double signed_q1_bound, const Score& current) const {
   return bound - current.value > kQualityTolerance * std::abs(current.value);
 }
 
+bool Problem::may_reach(double signed_q1_bound, const Score& best) const {
+  if (measure_ != Measure::q1) return true;
+  const double bound = signed_q1_bound + kBoundMargin * wrenches_->scale();
+  if (!best.force_closure && (bound > 0.0 || ranking_ == NonClosureRanking::zero)) return true;
+  // is_better(best, set) needs best - set > tolerance * max(|best|, |set|); twice the tolerance
+  // covers the larger magnitude of a set below a negative best.
+  return best.value - bound <= 2.0 * kQualityTolerance * std::abs(best.value);
+}
+
 Score Problem::score(const Quality& quality) const {
   if (quality.force_closure) return {true, measure_ == Measure::q1 ? quality.q1 : quality.q2};
   return {false, ranking_ == NonClosureRanking::signed_q1 ? quality.signed_q1 : 0.0};

@@ -70,6 +70,9 @@ class Problem {
   // `current` (is_better). False lets a search skip the set without evaluating it; with the
   // measure Q2, which signed Q1 does not bound, it is always true.
   bool may_beat(double signed_q1_bound, const Score& current) const;
+  // Whether such a set could rank at least level with `best` (not strictly below it, within
+  // kQualityTolerance): what an exhaustive search that breaks ties by rank must keep looking at.
+  bool may_reach(double signed_q1_bound, const Score& best) const;
   long long evaluations() const { return evaluator_.evaluations(); }
 
  private:
