@@ -2,6 +2,7 @@
 # solver interface. It never includes anything from solvers/.
 add_library(holdfast_core
   holdfast/errors.cpp
+  holdfast/name_table.cpp
   holdfast/text_parsing.cpp
   holdfast/model.cpp
   holdfast/polygon_io.cpp

@@ -10,13 +10,14 @@
 
 namespace holdfast {
 
-std::string to_string(ConeNorm norm) { return norm == ConeNorm::unit_normal ? "unit-normal" : "unit-edge"; }
-
-ConeNorm cone_norm_from_string(const std::string& name) {
-  if (name == "unit-normal") return ConeNorm::unit_normal;
-  if (name == "unit-edge") return ConeNorm::unit_edge;
-  throw std::invalid_argument("unknown cone normalisation '" + name + "' (expected unit-normal or unit-edge)");
+const NameTable<ConeNorm>& cone_norm_names() {
+  static const NameTable<ConeNorm> names("cone normalisation",
+                                         {{ConeNorm::unit_normal, "unit-normal"}, {ConeNorm::unit_edge, "unit-edge"}});
+  return names;
 }
+
+std::string to_string(ConeNorm norm) { return cone_norm_names().to_string(norm); }
+ConeNorm cone_norm_from_string(const std::string& name) { return cone_norm_names().from_string(name); }
 
 void ContactSettings::validate() const {
   if (!(mu >= 0.0) || !std::isfinite(mu)) {

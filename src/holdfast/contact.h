@@ -2,6 +2,7 @@
 #pragma once
 
 #include "holdfast/model.h"
+#include "holdfast/name_table.h"
 
 #include <Eigen/Core>
 
@@ -16,6 +17,7 @@ namespace holdfast {
 // and Dex-Net), or each edge of unit length (as OpenRAVE and Simox).
 enum class ConeNorm { unit_normal, unit_edge };
 
+const NameTable<ConeNorm>& cone_norm_names();
 std::string to_string(ConeNorm norm);
 ConeNorm cone_norm_from_string(const std::string& name);  // throws std::invalid_argument
 

@@ -8,13 +8,14 @@
 
 namespace holdfast {
 
-std::string to_string(DistanceKind kind) { return kind == DistanceKind::euclidean ? "euclidean" : "discrete"; }
-
-DistanceKind distance_kind_from_string(const std::string& name) {
-  if (name == "euclidean") return DistanceKind::euclidean;
-  if (name == "discrete") return DistanceKind::discrete;
-  throw std::invalid_argument("unknown distance '" + name + "' (expected euclidean or discrete)");
+const NameTable<DistanceKind>& distance_kind_names() {
+  static const NameTable<DistanceKind> names("distance",
+                                             {{DistanceKind::euclidean, "euclidean"}, {DistanceKind::discrete, "discrete"}});
+  return names;
 }
+
+std::string to_string(DistanceKind kind) { return distance_kind_names().to_string(kind); }
+DistanceKind distance_kind_from_string(const std::string& name) { return distance_kind_names().from_string(name); }
 
 ElementGraph::ElementGraph(const Model& model, Neighborhood neighborhood, DistanceKind kind)
     : adjacency_(model.adjacency(neighborhood)) {

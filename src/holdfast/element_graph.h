@@ -3,6 +3,7 @@
 #pragma once
 
 #include "holdfast/model.h"
+#include "holdfast/name_table.h"
 
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 namespace holdfast {
 
 enum class DistanceKind { euclidean, discrete };
+const NameTable<DistanceKind>& distance_kind_names();
 std::string to_string(DistanceKind kind);
 DistanceKind distance_kind_from_string(const std::string& name);  // throws std::invalid_argument
 

@@ -114,15 +114,14 @@ std::uint64_t edge_key(int from, int to) {
 
 }  // namespace
 
-std::string to_string(Neighborhood neighborhood) {
-  return neighborhood == Neighborhood::standard ? "standard" : "extended";
+const NameTable<Neighborhood>& neighborhood_names() {
+  static const NameTable<Neighborhood> names("neighborhood",
+                                             {{Neighborhood::standard, "standard"}, {Neighborhood::extended, "extended"}});
+  return names;
 }
 
-Neighborhood neighborhood_from_string(const std::string& name) {
-  if (name == "standard") return Neighborhood::standard;
-  if (name == "extended") return Neighborhood::extended;
-  throw std::invalid_argument("unknown neighborhood '" + name + "' (expected standard or extended)");
-}
+std::string to_string(Neighborhood neighborhood) { return neighborhood_names().to_string(neighborhood); }
+Neighborhood neighborhood_from_string(const std::string& name) { return neighborhood_names().from_string(name); }
 
 Model Model::polygon(std::vector<Eigen::Vector2d> vertices, std::string source,
                      std::vector<long> vertex_lines) {

@@ -6,6 +6,8 @@
 // orientation of the input is accepted; the normals always point into the object.
 #pragma once
 
+#include "holdfast/name_table.h"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -17,6 +19,7 @@ namespace holdfast {
 // Which elements count as neighbours in 3D (in 2D, always the previous and the next segment).
 enum class Neighborhood { standard, extended };  // share an edge / share at least one vertex
 
+const NameTable<Neighborhood>& neighborhood_names();
 std::string to_string(Neighborhood neighborhood);
 Neighborhood neighborhood_from_string(const std::string& name);  // throws std::invalid_argument
 

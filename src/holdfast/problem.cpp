@@ -16,14 +16,15 @@ std::shared_ptr<const WrenchTable> element_wrenches(const Model& model, const Co
 
 }  // namespace
 
-std::string to_string(NonClosureRanking ranking) {
-  return ranking == NonClosureRanking::signed_q1 ? "signed-q1" : "zero";
+const NameTable<NonClosureRanking>& nonclosure_ranking_names() {
+  static const NameTable<NonClosureRanking> names(
+      "ranking of non-closure sets", {{NonClosureRanking::signed_q1, "signed-q1"}, {NonClosureRanking::zero, "zero"}});
+  return names;
 }
 
+std::string to_string(NonClosureRanking ranking) { return nonclosure_ranking_names().to_string(ranking); }
 NonClosureRanking nonclosure_ranking_from_string(const std::string& name) {
-  if (name == "signed-q1") return NonClosureRanking::signed_q1;
-  if (name == "zero") return NonClosureRanking::zero;
-  throw std::invalid_argument("unknown ranking of non-closure sets '" + name + "' (expected signed-q1 or zero)");
+  return nonclosure_ranking_names().from_string(name);
 }
 
 bool is_better(const Score& a, const Score& b) {

@@ -4,6 +4,7 @@
 
 #include "holdfast/contact.h"
 #include "holdfast/model.h"
+#include "holdfast/name_table.h"
 #include "holdfast/quality.h"
 #include "holdfast/wrench.h"
 
@@ -19,6 +20,7 @@ enum class NonClosureRanking {
   signed_q1,  // by signed Q1 (minus the distance to force closure), so a search can climb
   zero,       // all equal, as in the paper (every such set counts as quality 0)
 };
+const NameTable<NonClosureRanking>& nonclosure_ranking_names();
 std::string to_string(NonClosureRanking ranking);
 NonClosureRanking nonclosure_ranking_from_string(const std::string& name);
 

@@ -85,13 +85,14 @@ HullFacts hull_facts(const Eigen::MatrixXd& wrenches, bool with_volume, const ch
 
 }  // namespace
 
-std::string to_string(Measure measure) { return measure == Measure::q1 ? "q1" : "q2"; }
-
-Measure measure_from_string(const std::string& name) {
-  if (name == "q1" || name == "Q1") return Measure::q1;
-  if (name == "q2" || name == "Q2") return Measure::q2;
-  throw std::invalid_argument("unknown measure '" + name + "' (expected q1 or q2)");
+const NameTable<Measure>& measure_names() {
+  static const NameTable<Measure> names("measure", {{Measure::q1, "q1"}, {Measure::q2, "q2"}},
+                                        {{Measure::q1, "Q1"}, {Measure::q2, "Q2"}});
+  return names;
 }
+
+std::string to_string(Measure measure) { return measure_names().to_string(measure); }
+Measure measure_from_string(const std::string& name) { return measure_names().from_string(name); }
 
 Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts, Directions* directions) {
   Quality quality;

@@ -8,6 +8,7 @@
 //   distance from the origin to H (which ranks sets that are not force closure).
 #pragma once
 
+#include "holdfast/name_table.h"
 #include "holdfast/wrench.h"
 
 #include <Eigen/Core>
@@ -28,6 +29,7 @@ struct Quality {
 };
 
 enum class Measure { q1, q2 };
+const NameTable<Measure>& measure_names();  // q1, q2 (Q1, Q2 also accepted)
 std::string to_string(Measure measure);
 Measure measure_from_string(const std::string& name);  // throws std::invalid_argument
 

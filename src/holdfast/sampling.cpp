@@ -7,21 +7,14 @@
 
 namespace holdfast {
 
-std::string to_string(Sampling sampling) {
-  switch (sampling) {
-    case Sampling::deterministic: return "deterministic";
-    case Sampling::random: return "random";
-    case Sampling::manual: return "manual";
-  }
-  return "unknown";
+const NameTable<Sampling>& sampling_names() {
+  static const NameTable<Sampling> names(
+      "sampling", {{Sampling::deterministic, "deterministic"}, {Sampling::random, "random"}, {Sampling::manual, "manual"}});
+  return names;
 }
 
-Sampling sampling_from_string(const std::string& name) {
-  if (name == "deterministic") return Sampling::deterministic;
-  if (name == "random") return Sampling::random;
-  if (name == "manual") return Sampling::manual;
-  throw std::invalid_argument("unknown sampling '" + name + "' (expected deterministic, random or manual)");
-}
+std::string to_string(Sampling sampling) { return sampling_names().to_string(sampling); }
+Sampling sampling_from_string(const std::string& name) { return sampling_names().from_string(name); }
 
 int argmax_lowest_id(const std::vector<int>& ids, const std::vector<double>& value_by_id) {
   if (ids.empty()) return -1;

@@ -3,6 +3,7 @@
 
 #include "holdfast/element_graph.h"
 #include "holdfast/model.h"
+#include "holdfast/name_table.h"
 #include "holdfast/random.h"
 
 #include <Eigen/Core>
@@ -17,6 +18,7 @@ namespace holdfast {
 constexpr double kTieTolerance = 1e-12;
 
 enum class Sampling { deterministic, random, manual };
+const NameTable<Sampling>& sampling_names();
 std::string to_string(Sampling sampling);
 Sampling sampling_from_string(const std::string& name);  // throws std::invalid_argument
 

@@ -5,19 +5,19 @@
 
 namespace holdfast {
 
-std::string to_string(Status status) {
-  switch (status) {
-    case Status::exhausted: return "exhausted";
-    case Status::target_reached: return "target-reached";
-    case Status::stalled: return "stalled";
-    case Status::visit_limit: return "visit-limit";
-    case Status::time_limit: return "time-limit";
-    case Status::evaluation_limit: return "evaluation-limit";
-    case Status::proved_optimal: return "proved-optimal";
-    case Status::cancelled: return "cancelled";
-  }
-  return "unknown";
+const NameTable<Status>& status_names() {
+  static const NameTable<Status> names("status", {{Status::exhausted, "exhausted"},
+                                                  {Status::target_reached, "target-reached"},
+                                                  {Status::stalled, "stalled"},
+                                                  {Status::visit_limit, "visit-limit"},
+                                                  {Status::time_limit, "time-limit"},
+                                                  {Status::evaluation_limit, "evaluation-limit"},
+                                                  {Status::proved_optimal, "proved-optimal"},
+                                                  {Status::cancelled, "cancelled"}});
+  return names;
 }
+
+std::string to_string(Status status) { return status_names().to_string(status); }
 
 void Termination::validate() const {
   if (target_quality && !std::isfinite(*target_quality)) {

@@ -2,6 +2,8 @@
 // function, so every main loop reads `while (!term.should_stop(state))`.
 #pragma once
 
+#include "holdfast/name_table.h"
+
 #include <atomic>
 #include <optional>
 #include <string>
@@ -19,6 +21,7 @@ enum class Status {
   cancelled,
 };
 
+const NameTable<Status>& status_names();
 std::string to_string(Status status);
 
 // What a solver reports about its run so far.
