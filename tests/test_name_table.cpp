@@ -76,6 +76,8 @@ TEST(NameTable, EveryKernelEnumHasACompleteTable) {
   expect_complete(status_names(), {Status::exhausted, Status::target_reached, Status::stalled, Status::visit_limit,
                                    Status::time_limit, Status::evaluation_limit, Status::proved_optimal,
                                    Status::cancelled});
+  expect_complete(limit_names(),
+                  {Limit::target, Limit::max_visits, Limit::max_stall, Limit::max_evaluations, Limit::time_limit});
 
   EXPECT_EQ(to_string(Sampling::random), "random");
   EXPECT_EQ(sampling_from_string("manual"), Sampling::manual);
@@ -85,6 +87,7 @@ TEST(NameTable, EveryKernelEnumHasACompleteTable) {
   EXPECT_EQ(measure_from_string("Q2"), Measure::q2);  // the capital alias
   EXPECT_EQ(measure_names().names(), (std::vector<std::string>{"q1", "q2"}));
   EXPECT_EQ(to_string(NonClosureRanking::signed_q1), "signed-q1");
+  EXPECT_EQ(limit_names().to_string(Limit::max_visits), "max-visited");  // the flag's name
 
   // Messages name the value and list the allowed ones, as before the tables.
   try {

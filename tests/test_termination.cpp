@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <string>
+#include <utility>
+#include <vector>
+
 using namespace holdfast;
 
 TEST(Termination, NoLimitsNeverStop) {
@@ -73,4 +78,48 @@ TEST(Termination, StatusNames) {
   EXPECT_EQ(to_string(Status::evaluation_limit), "evaluation-limit");
   EXPECT_EQ(to_string(Status::proved_optimal), "proved-optimal");
   EXPECT_EQ(to_string(Status::cancelled), "cancelled");
+}
+
+TEST(Termination, GivenLimitsInTheOrderOfLimit) {
+  EXPECT_TRUE(Termination{}.given_limits().empty());
+  Termination some;
+  some.time_limit = 1.0;
+  some.target_quality = 0.1;
+  some.max_stall = 3;
+  EXPECT_EQ(some.given_limits(), (std::vector<Limit>{Limit::target, Limit::max_stall, Limit::time_limit}));
+  std::atomic<bool> cancel{false};
+  Termination cancellable;
+  cancellable.cancel = &cancel;
+  EXPECT_TRUE(cancellable.given_limits().empty());  // every solver honours the cancel flag
+}
+
+TEST(Termination, ALimitASolverDoesNotHonourIsRefusedByName) {
+  const std::vector<Limit> budget_only = {Limit::time_limit, Limit::max_evaluations};
+  Termination budget;
+  budget.time_limit = 2.0;
+  budget.max_evaluations = 10;
+  EXPECT_NO_THROW(require_honoured_limits(budget, "exhaustive", budget_only));
+  EXPECT_NO_THROW(require_honoured_limits(Termination{}, "none", {}));
+  for (const auto& [limit, flag] : std::vector<std::pair<Limit, std::string>>{
+           {Limit::target, "--target"}, {Limit::max_visits, "--max-visited"}, {Limit::max_stall, "--max-stall"}}) {
+    Termination walk = budget;
+    if (limit == Limit::target) walk.target_quality = 0.5;
+    if (limit == Limit::max_visits) walk.max_visits = 5;
+    if (limit == Limit::max_stall) walk.max_stall = 5;
+    try {
+      require_honoured_limits(walk, "exhaustive", budget_only);
+      FAIL() << flag << " accepted";
+    } catch (const std::invalid_argument& error) {
+      EXPECT_EQ(std::string(error.what()),
+                flag + " does not apply to --solver exhaustive (it honours --time-limit and --max-evaluations)");
+    }
+  }
+  Termination any;
+  any.time_limit = 1.0;
+  try {
+    require_honoured_limits(any, "oracle", {});
+    FAIL();
+  } catch (const std::invalid_argument& error) {
+    EXPECT_EQ(std::string(error.what()), "--time-limit does not apply to --solver oracle (it honours no limit)");
+  }
 }

@@ -1,5 +1,6 @@
 #include "holdfast/termination.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -18,6 +19,37 @@ const NameTable<Status>& status_names() {
 }
 
 std::string to_string(Status status) { return status_names().to_string(status); }
+
+const NameTable<Limit>& limit_names() {
+  static const NameTable<Limit> names("limit", {{Limit::target, "target"},
+                                                {Limit::max_visits, "max-visited"},
+                                                {Limit::max_stall, "max-stall"},
+                                                {Limit::max_evaluations, "max-evaluations"},
+                                                {Limit::time_limit, "time-limit"}});
+  return names;
+}
+
+std::vector<Limit> Termination::given_limits() const {
+  std::vector<Limit> given;
+  if (target_quality) given.push_back(Limit::target);
+  if (max_visits) given.push_back(Limit::max_visits);
+  if (max_stall) given.push_back(Limit::max_stall);
+  if (max_evaluations) given.push_back(Limit::max_evaluations);
+  if (time_limit) given.push_back(Limit::time_limit);
+  return given;
+}
+
+void require_honoured_limits(const Termination& termination, const std::string& solver,
+                             const std::vector<Limit>& honoured) {
+  for (const Limit limit : termination.given_limits()) {
+    if (std::find(honoured.begin(), honoured.end(), limit) != honoured.end()) continue;
+    std::vector<std::string> flags;
+    for (const Limit other : honoured) flags.push_back("--" + limit_names().to_string(other));
+    const std::string honours = flags.empty() ? "it honours no limit" : "it honours " + join_alternatives(flags, "and");
+    throw std::invalid_argument("--" + limit_names().to_string(limit) + " does not apply to --solver " + solver + " (" +
+                                honours + ")");
+  }
+}
 
 void Termination::validate() const {
   if (target_quality && !std::isfinite(*target_quality)) {

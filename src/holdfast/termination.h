@@ -7,6 +7,7 @@
 #include <atomic>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace holdfast {
 
@@ -34,6 +35,11 @@ struct SearchState {
   double seconds = 0.0;         // since the solve began
 };
 
+// The limits of a Termination, each named by the flag that sets it. Every solver declares which
+// it honours, and a limit it does not honour is refused rather than silently ignored.
+enum class Limit { target, max_visits, max_stall, max_evaluations, time_limit };
+const NameTable<Limit>& limit_names();  // target, max-visited, max-stall, max-evaluations, time-limit
+
 struct Termination {
   std::optional<double> target_quality;    // stop once a force-closure set reaches it
   std::optional<long long> max_visits;     // per walk (each start of a multi-start search)
@@ -45,6 +51,10 @@ struct Termination {
   // Throws std::invalid_argument naming a bad limit.
   void validate() const;
 
+  // The limits that are set, in the order of Limit (the cancel flag is no limit: every solver
+  // honours it).
+  std::vector<Limit> given_limits() const;
+
   // The first limit that `state` meets (the target, then the walk's limits, then the budget);
   // empty to go on.
   std::optional<Status> should_stop(const SearchState& state) const;
@@ -52,5 +62,11 @@ struct Termination {
   // Only the limits that bound the whole solve (time, evaluations, cancel).
   std::optional<Status> budget_exhausted(long long evaluations, double seconds) const;
 };
+
+// Throws std::invalid_argument naming the first limit set in `termination` that `solver` does not
+// honour: "--target does not apply to --solver exhaustive (it honours --time-limit and
+// --max-evaluations)". The command line and the benchmark harness both check through it.
+void require_honoured_limits(const Termination& termination, const std::string& solver,
+                             const std::vector<Limit>& honoured);
 
 }  // namespace holdfast
