@@ -17,6 +17,8 @@ add_library(holdfast_core
   holdfast/element_graph.cpp
   holdfast/sampling.cpp
   holdfast/solver.cpp
+  holdfast/settings.cpp
+  holdfast/run_settings.cpp
 )
 add_library(holdfast::core ALIAS holdfast_core)
 set_target_properties(holdfast_core PROPERTIES OUTPUT_NAME holdfast EXPORT_NAME core

@@ -7,6 +7,7 @@ set(HOLDFAST_SHARED_MESHES "${PROJECT_SOURCE_DIR}/../shared/meshes" CACHE PATH
 add_executable(holdfast_tests
   test_support.cpp
   test_name_table.cpp
+  test_settings.cpp
   test_model.cpp
   test_model_io.cpp
   test_wrench.cpp
