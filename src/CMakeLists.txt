@@ -1,5 +1,6 @@
-# holdfast::core, the kernel: models, wrenches, quality measures, distances, sampling and the
-# solver interface. It never includes anything from solvers/.
+# holdfast::core, the kernel: models, wrenches, quality measures, distances, sampling, the
+# solver interface, settings declarations and the JSON of results. It never includes anything
+# from solvers/. nlohmann_json is public: result_json.h hands out nlohmann::json objects.
 add_library(holdfast_core
   holdfast/errors.cpp
   holdfast/name_table.cpp
@@ -19,6 +20,7 @@ add_library(holdfast_core
   holdfast/solver.cpp
   holdfast/settings.cpp
   holdfast/run_settings.cpp
+  holdfast/result_json.cpp
 )
 add_library(holdfast::core ALIAS holdfast_core)
 set_target_properties(holdfast_core PROPERTIES OUTPUT_NAME holdfast EXPORT_NAME core
@@ -28,7 +30,7 @@ target_include_directories(holdfast_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(holdfast_core PUBLIC cxx_std_17)
 target_link_libraries(holdfast_core
-  PUBLIC Eigen3::Eigen Threads::Threads
+  PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
   PRIVATE Qhull::qhullcpp OpenMeshCore $<BUILD_INTERFACE:holdfast_warnings>)
 
 install(TARGETS holdfast_core EXPORT holdfastTargets

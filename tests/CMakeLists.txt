@@ -8,6 +8,7 @@ add_executable(holdfast_tests
   test_support.cpp
   test_name_table.cpp
   test_settings.cpp
+  test_result_json.cpp
   test_model.cpp
   test_model_io.cpp
   test_wrench.cpp

@@ -59,39 +59,6 @@ nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& 
   return json;
 }
 
-nlohmann::json quality_json(const Quality& quality) {
-  return {{"q1", quality.q1},
-          {"q2", quality.q2},
-          {"q3", quality.q3},
-          {"signed_q1", quality.signed_q1},
-          {"force_closure", quality.force_closure}};
-}
-
-nlohmann::json trace_json(const std::vector<TracePoint>& trace) {
-  nlohmann::json json = nlohmann::json::array();
-  for (const auto& point : trace) {
-    json.push_back({{"seconds", point.seconds},
-                    {"evaluations", point.evaluations},
-                    {"force_closure", point.force_closure},
-                    {"value", point.value}});
-  }
-  return json;
-}
-
-nlohmann::json result_json(const Result& result) {
-  nlohmann::json json = quality_json(result.quality);
-  json["elements"] = result.elements;
-  json["status"] = to_string(result.status);
-  json["evaluations"] = result.evaluations;
-  json["visited"] = result.visits;
-  json["seconds"] = result.seconds;
-  json["start"] = result.start;
-  json["start_element"] = result.start_element >= 0 ? nlohmann::json(result.start_element) : nlohmann::json();
-  json["seed"] = result.seed;
-  json["trace"] = trace_json(result.trace);
-  return json;
-}
-
 std::string human(double value) { return fmt::format("{:.10g}", value); }
 
 std::string human_point(const Eigen::Vector3d& raw, int dimension) {

@@ -1,10 +1,12 @@
-// JSON and human-readable renderings of models, settings, qualities and results.
+// JSON and human-readable renderings of models, contact settings, qualities and results (the
+// JSON of qualities and results is the library's: holdfast/result_json.h).
 #pragma once
 
 #include <holdfast/contact.h>
 #include <holdfast/model.h>
 #include <holdfast/quality.h>
 #include <holdfast/result.h>
+#include <holdfast/result_json.h>
 
 #include <nlohmann/json.hpp>
 
@@ -17,10 +19,6 @@ nlohmann::json point_json(const Eigen::Vector3d& point, int dimension);
 nlohmann::json model_json(const Model& model, int refine);
 // mu, cone_edges, cone_norm, lambda (the value used), lambda_setting, rho, torque_origin, ...
 nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& frame, int dimension);
-nlohmann::json quality_json(const Quality& quality);
-nlohmann::json trace_json(const std::vector<TracePoint>& trace);
-// elements, qualities, status, evaluations, visited, seconds, start, seed, trace.
-nlohmann::json result_json(const Result& result);
 
 // Ten significant digits: what a person reads; --json carries every digit.
 std::string human(double value);

@@ -1,0 +1,105 @@
+#include "holdfast/result_json.h"
+
+#include <algorithm>
+
+namespace holdfast {
+
+nlohmann::json quality_json(const Quality& quality) {
+  return {{"q1", quality.q1},
+          {"q2", quality.q2},
+          {"q3", quality.q3},
+          {"signed_q1", quality.signed_q1},
+          {"force_closure", quality.force_closure}};
+}
+
+nlohmann::json trace_json(const std::vector<TracePoint>& trace) {
+  nlohmann::json json = nlohmann::json::array();
+  for (const auto& point : trace) {
+    json.push_back({{"seconds", point.seconds},
+                    {"evaluations", point.evaluations},
+                    {"force_closure", point.force_closure},
+                    {"value", point.value}});
+  }
+  return json;
+}
+
+nlohmann::json result_json(const Result& result) {
+  nlohmann::json json = quality_json(result.quality);
+  json["elements"] = result.elements;
+  json["status"] = to_string(result.status);
+  json["evaluations"] = result.evaluations;
+  json["visited"] = result.visits;
+  json["seconds"] = result.seconds;
+  json["start"] = result.start;
+  json["start_element"] = result.start_element >= 0 ? nlohmann::json(result.start_element) : nlohmann::json();
+  json["seed"] = result.seed;
+  json["trace"] = trace_json(result.trace);
+  return json;
+}
+
+std::string json_key(const std::string& setting_name) {
+  std::string key = setting_name;
+  std::replace(key.begin(), key.end(), '-', '_');
+  return key;
+}
+
+nlohmann::json setting_data_json(const SettingData& data) {
+  return std::visit([](const auto& value) { return nlohmann::json(value); }, data);
+}
+
+nlohmann::json settings_json(const SettingValues& settings) {
+  nlohmann::json json = nlohmann::json::object();
+  for (const auto& setting : settings) json[json_key(setting.name)] = setting_data_json(setting.data);
+  return json;
+}
+
+nlohmann::json limits_json(const Termination& termination) {
+  const auto optional = [](const auto& value) { return value ? nlohmann::json(*value) : nlohmann::json(); };
+  const NameTable<Limit>& names = limit_names();
+  return {{json_key(names.to_string(Limit::target)), optional(termination.target_quality)},
+          {json_key(names.to_string(Limit::max_visits)), optional(termination.max_visits)},
+          {json_key(names.to_string(Limit::max_stall)), optional(termination.max_stall)},
+          {json_key(names.to_string(Limit::max_evaluations)), optional(termination.max_evaluations)},
+          {json_key(names.to_string(Limit::time_limit)), optional(termination.time_limit)}};
+}
+
+nlohmann::json run_settings_json(const RunSettings& run) {
+  return {{"seed", run.seed}, {"threads", run.thread_count()}};
+}
+
+nlohmann::json solve_json(const Result& result, const SettingValues& settings, const Termination& termination,
+                          const RunSettings& run) {
+  nlohmann::json json = result_json(result);
+  json["solver"] = result.solver;
+  json.update(run_settings_json(run));
+  const nlohmann::json solver_settings = settings_json(settings);
+  for (const auto& [key, value] : solver_settings.items()) {
+    if (!json.contains(key)) json[key] = value;  // the result's own keys win; solver_settings keeps all
+  }
+  json["solver_settings"] = solver_settings;
+  json["limits"] = limits_json(termination);
+  nlohmann::json runs = nlohmann::json::array();
+  for (const auto& one : result.runs) runs.push_back(result_json(one));
+  json["runs"] = runs;
+  return json;
+}
+
+nlohmann::json setting_json(const Setting& setting) {
+  nlohmann::json json = {{"name", setting.name},
+                         {"kind", setting_kind_names().to_string(setting.kind)},
+                         {"default", setting_data_json(setting.default_value)},
+                         {"help", setting.help}};
+  if (setting.kind == SettingKind::choice) json["choices"] = setting.choices;
+  if (setting.kind == SettingKind::list) {
+    json["items"] = setting.choices;
+    if (!setting.other_items.empty()) json["other_items"] = setting.other_items;
+  }
+  if (setting.minimum) json["minimum"] = setting_data_json(*setting.minimum);
+  if (setting.maximum) json["maximum"] = setting_data_json(*setting.maximum);
+  if (setting.condition) {
+    json["only_with"] = {{"setting", setting.condition->setting}, {"values", setting.condition->values}};
+  }
+  return json;
+}
+
+}  // namespace holdfast

@@ -1,0 +1,45 @@
+// The JSON form of results and settings, in the library so that the command line and the
+// benchmark harness write the same objects. Numbers are numbers; choices and lists are strings.
+#pragma once
+
+#include "holdfast/quality.h"
+#include "holdfast/result.h"
+#include "holdfast/run_settings.h"
+#include "holdfast/settings.h"
+#include "holdfast/termination.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace holdfast {
+
+// q1, q2, q3, signed_q1, force_closure.
+nlohmann::json quality_json(const Quality& quality);
+// [{seconds, evaluations, force_closure, value}, ...]: the quality-versus-time curve.
+nlohmann::json trace_json(const std::vector<TracePoint>& trace);
+// The qualities and elements, status, evaluations, visited, seconds, start, start_element,
+// seed, trace (not the runs: see solve_json).
+nlohmann::json result_json(const Result& result);
+
+// A setting's name as a JSON key: "max-subsets" -> "max_subsets".
+std::string json_key(const std::string& setting_name);
+nlohmann::json setting_data_json(const SettingData& data);
+// {"sampling": "deterministic", "max_subsets": 2000000, ...}
+nlohmann::json settings_json(const SettingValues& settings);
+// {"target", "max_visited", "max_stall", "max_evaluations", "time_limit"}: null when not set.
+nlohmann::json limits_json(const Termination& termination);
+// {"seed", "threads"}: threads as used (one per hardware thread for 0).
+nlohmann::json run_settings_json(const RunSettings& run);
+
+// One solve: result_json, plus solver, seed and threads, solver_settings (each also at the top
+// level, as SPEC section 5 lists them), limits, and runs (one result_json per start).
+nlohmann::json solve_json(const Result& result, const SettingValues& settings, const Termination& termination,
+                          const RunSettings& run);
+
+// A declared setting, for listings: name, kind, default, help, and as they apply choices,
+// minimum, maximum, items, only_with.
+nlohmann::json setting_json(const Setting& setting);
+
+}  // namespace holdfast
