@@ -268,6 +268,14 @@ TEST(CliHelp, SolversListsTheRegistry) {
   EXPECT_TRUE(contains(run.out, "--sampling"));
 }
 
+TEST(CliHelp, UsageLinesBeginWithHoldfast) {
+  for (const std::string command : {"info", "refine", "evaluate", "search", "solvers"}) {
+    const CliRun run = run_cli({command, "--help"});
+    EXPECT_EQ(run.status, 0) << command;
+    EXPECT_TRUE(contains(run.out, "Usage: holdfast " + command + " ")) << run.out;
+  }
+}
+
 // ------------------------------------------------------------------------------------ info
 
 TEST(CliInfo, JsonForTheSquare) {

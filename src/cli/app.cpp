@@ -1,11 +1,14 @@
 #include "app.h"
 
 #include "commands.h"
+#include "help_format.h"
 
 #include <holdfast/errors.h>
+#include <holdfast/problem.h>
 
 #include <CLI/CLI.hpp>
 
+#include <memory>
 #include <new>
 #include <ostream>
 #include <stdexcept>
@@ -19,24 +22,31 @@ void add_model_options(CLI::App& command, ModelOptions& options) {
   command.add_option("--refine", options.refine,
                      "refine the model K times first (each level halves segments or splits triangles in 4); "
                      "element ids refer to the refined model")
-      ->default_val(0);
+      ->type_name("K")
+      ->capture_default_str();
   command.add_flag("--json", options.json, "print one JSON object on standard output");
 }
 
+// The defaults shown are the values `options` starts with (those of ContactSettings).
 void add_contact_options(CLI::App& command, ContactOptions& options) {
   command.add_option("--mu", options.mu, "Coulomb friction coefficient at every contact (0 = frictionless)")
-      ->default_val(0.1);
+      ->type_name("X")
+      ->capture_default_str();
   command.add_option("--cone-edges", options.cone_edges, "edges of the polyhedral friction cone (3D; at least 3)")
-      ->default_val(8);
+      ->type_name("N")
+      ->capture_default_str();
   command.add_option("--cone-norm", options.cone_norm,
                      "unit-normal: normal component 1 (GraspIt!, Dex-Net); unit-edge: unit edges (OpenRAVE, Simox)")
-      ->default_val("unit-normal");
+      ->type_name(cone_norm_names().choices())
+      ->capture_default_str();
   command.add_option("--lambda", options.lambda,
                      "torque scale: auto = 1/rho (rho = largest distance from the torque origin to a vertex), "
                      "or a number > 0")
-      ->default_val("auto");
+      ->type_name("auto|X")
+      ->capture_default_str();
   command.add_option("--torque-origin", options.torque_origin, "where torques are taken: centroid, or x,y[,z]")
-      ->default_val("centroid");
+      ->type_name("centroid|x,y[,z]")
+      ->capture_default_str();
 }
 
 template <typename T>
@@ -51,6 +61,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   CLI::App app{"holdfast: finds and evaluates fixturing (grasping) points on 2D and 3D objects.\n"
                "Run 'holdfast COMMAND --help' for a command's options.",
                "holdfast"};
+  app.formatter(std::make_shared<HelpFormatter>());  // before the subcommands, which inherit it
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("holdfast ") + HOLDFAST_VERSION);
 
@@ -61,36 +72,45 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   RefineOptions refine;
   auto* refine_cmd = app.add_subcommand("refine", "write a refined copy of a model");
   refine_cmd->add_option("MODEL", refine.path, "model file")->required();
-  refine_cmd->add_option("--times", refine.times, "levels of refinement")->required();
+  refine_cmd->add_option("--times", refine.times, "levels of refinement")->type_name("K")->required();
   refine_cmd->add_option("-o,--output", refine.output, "output file; its extension picks the format "
                                                        "(.xy/.csv, .off/.obj/.ply/.stl)")
+      ->type_name("OUT")
       ->required();
   refine_cmd->add_flag("--json", refine.json, "print one JSON object on standard output");
 
   EvaluateOptions evaluate;
   auto* evaluate_cmd = app.add_subcommand("evaluate", "quality (Q1, Q2, Q3, signed Q1) of a given set of contacts");
   add_model_options(*evaluate_cmd, evaluate.model);
-  evaluate_cmd->add_option("--elements", evaluate.elements, "element ids, e.g. 3,17,42 (contact at each centre)");
+  evaluate_cmd->add_option("--elements", evaluate.elements,
+                           "element ids, e.g. 3,17,42 (contact at each centre); this or --contacts is required")
+      ->type_name("IDS");
   evaluate_cmd->add_option("--contacts", evaluate.contacts,
                            "CSV file of contacts: x,y,nx,ny (2D) or x,y,z,nx,ny,nz (3D), inward normals; "
-                           "a first line naming these columns is skipped");
+                           "a first line naming these columns is skipped; this or --elements is required")
+      ->type_name("FILE");
   add_contact_options(*evaluate_cmd, evaluate.contact);
 
   SearchOptions search;
   auto* search_cmd = app.add_subcommand("search", "choose the best set of contact points");
   add_model_options(*search_cmd, search.model);
-  search_cmd->add_option("--points", search.points, "number of fixturing points m")->required();
+  search_cmd->add_option("--points", search.points, "number of fixturing points m")->type_name("M")->required();
   add_contact_options(*search_cmd, search.contact);
   search_cmd->add_option("--solver", search.solver, "swap (the paper's heuristic) or exhaustive (every m-subset); "
                                                     "'holdfast solvers' lists them")
-      ->default_val("swap");
-  search_cmd->add_option("--measure", search.measure, "q1 (largest ball) or q2 (hull volume)")->default_val("q1");
+      ->type_name("ID")
+      ->capture_default_str();
+  search_cmd->add_option("--measure", search.measure, "q1 (largest ball) or q2 (hull volume)")
+      ->type_name(measure_names().choices())
+      ->capture_default_str();
   search_cmd->add_option("--rank-nonclosure", search.rank_nonclosure,
                          "how sets that are not force closure rank: signed-q1 (by distance to force closure, so "
                          "the search can climb) or zero (all equal, as in the paper)")
-      ->default_val("signed-q1");
-  search_cmd->add_option("--candidates", search.candidates,
-                         "elements that may be chosen: ids like 1,2,3 or a file of ids (default: all)");
+      ->type_name(nonclosure_ranking_names().choices())
+      ->capture_default_str();
+  search_cmd->add_option("--candidates", search.candidates, "elements that may be chosen: ids like 1,2,3 or a file of ids")
+      ->type_name("IDS|FILE")
+      ->default_str("all");
   add_optional(*search_cmd, "--sampling", search.sampling,
                "swap: deterministic (farthest point), random (seeded) or manual (the --candidates order) "
                "[default: deterministic]");
@@ -122,9 +142,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
-    const CLI::App* target = &app;
-    for (auto* sub : app.get_subcommands()) target = sub;
-    out << target->help();
+    out << app.help();  // the chosen command's help, its usage line beginning "holdfast COMMAND"
     return 0;
   } catch (const CLI::CallForVersion&) {
     out << std::string("holdfast ") + HOLDFAST_VERSION << '\n';

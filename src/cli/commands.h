@@ -17,11 +17,12 @@ struct ModelOptions {
   bool json = false;
 };
 
-// Contact settings as typed on the command line, before they are checked.
+// Contact settings as typed on the command line, before they are checked; the defaults are
+// ContactSettings'.
 struct ContactOptions {
-  double mu = 0.1;
-  int cone_edges = 8;
-  std::string cone_norm = "unit-normal";
+  double mu = ContactSettings{}.mu;
+  int cone_edges = ContactSettings{}.cone_edges;
+  std::string cone_norm = to_string(ContactSettings{}.cone_norm);
   std::string lambda = "auto";
   std::string torque_origin = "centroid";
 
