@@ -8,24 +8,25 @@
 namespace holdfast {
 
 const std::vector<SolverEntry>& solver_registry() {
+  // One line per solver.
   static const std::vector<SolverEntry> entries = {
-      {"swap", "the paper's one-point swap heuristic (reference solver)", SwapOptions::setting_names(),
-       [](const ParamMap& params) { return std::make_unique<SwapSolver>(SwapOptions::from_params(params)); }},
-      {"exhaustive", "every m-subset of the candidates: the proved optimum", ExhaustiveOptions::setting_names(),
-       [](const ParamMap& params) {
-         return std::make_unique<ExhaustiveSolver>(ExhaustiveOptions::from_params(params));
-       }},
+      solver_entry<SwapSolver>(),
+      solver_entry<ExhaustiveSolver>(),
   };
   return entries;
 }
 
-std::unique_ptr<Solver> make_solver(const std::string& id, const ParamMap& params) {
-  std::string known;
+const SolverEntry& find_solver(const std::string& id) {
+  std::vector<std::string> known;
   for (const auto& entry : solver_registry()) {
-    if (entry.id == id) return entry.make(params);
-    known += (known.empty() ? "" : ", ") + entry.id;
+    if (entry.id == id) return entry;
+    known.push_back(entry.id);
   }
-  throw std::invalid_argument("unknown solver '" + id + "' (available: " + known + ")");
+  throw std::invalid_argument("unknown solver '" + id + "' (expected " + join_alternatives(known) + ")");
+}
+
+std::unique_ptr<Solver> make_solver(const std::string& id, const ParamMap& params, const RunSettings& run) {
+  return find_solver(id).make(params, run);
 }
 
 }  // namespace holdfast

@@ -17,7 +17,6 @@ add_library(holdfast_core
   holdfast/termination.cpp
   holdfast/element_graph.cpp
   holdfast/sampling.cpp
-  holdfast/solver.cpp
   holdfast/settings.cpp
   holdfast/run_settings.cpp
   holdfast/result_json.cpp

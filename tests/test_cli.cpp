@@ -2,6 +2,11 @@
 // evaluate, refine and search checked against values worked out by hand.
 #include "test_support.h"
 
+#include <exhaustive/exhaustive.h>
+#include <holdfast/run_settings.h>
+#include <registry.h>
+#include <swap/swap.h>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -9,10 +14,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cctype>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
+using holdfast::RunSettings;
+using holdfast::Setting;
+using holdfast::solver_registry;
 using holdfast::test::CliRun;
 using holdfast::test::contains;
 using holdfast::test::dataset;
@@ -70,6 +80,16 @@ void drop_seconds(json& value) {
 }
 
 const double kSqrt2 = std::sqrt(2.0);
+
+// Help text with every run of white space made one space: wrapping must not hide a phrase.
+std::string unwrapped(const std::string& text) {
+  std::string flat;
+  for (const char c : text) {
+    const bool space = std::isspace(static_cast<unsigned char>(c));
+    if (!space || (!flat.empty() && flat.back() != ' ')) flat.push_back(space ? ' ' : c);
+  }
+  return flat;
+}
 
 }  // namespace
 
@@ -170,6 +190,46 @@ TEST(CliErrors, SearchSettings) {
   expect_usage_error({"search", square, "--points", "2", "--measure", "q9"}, {"q9"});
   expect_usage_error({"search", square, "--points", "2", "--seed", "-3"}, {"seed"});
   expect_usage_error({"search", square, "--points", "2", "--sampling", "manual"}, {"--candidates"});
+}
+
+TEST(CliErrors, LimitsTheSolverDoesNotHonourAreRefusedByName) {
+  const std::string square = dataset("square.xy");
+  for (const auto& [flag, value] : std::vector<std::pair<std::string, std::string>>{
+           {"--target", "0.1"}, {"--max-visited", "5"}, {"--max-stall", "5"}}) {
+    const CliRun run = run_cli({"search", square, "--points", "2", "--solver", "exhaustive", flag, value});
+    expect_usage_error(run, {}, flag);
+    EXPECT_EQ(run.err, "holdfast: " + flag +
+                           " does not apply to --solver exhaustive (it honours --time-limit and --max-evaluations)\n");
+  }
+  EXPECT_EQ(run_cli({"search", square, "--points", "2", "--solver", "exhaustive", "--time-limit", "5",
+                     "--max-evaluations", "100"})
+                .status,
+            0);
+}
+
+TEST(CliErrors, SolverFlagsForAnotherSolverAreRefused) {
+  const std::string square = dataset("square.xy");
+  const CliRun sampling = run_cli({"search", square, "--points", "2", "--solver", "exhaustive", "--sampling", "random"});
+  expect_usage_error(sampling, {}, "--sampling for exhaustive");
+  EXPECT_EQ(sampling.err, "holdfast: --sampling does not apply to --solver exhaustive (its settings: --max-subsets)\n");
+  const CliRun subsets = run_cli({"search", square, "--points", "2", "--max-subsets", "10"});
+  expect_usage_error(subsets, {}, "--max-subsets for swap");
+  EXPECT_EQ(subsets.err, "holdfast: --max-subsets does not apply to --solver swap (its settings: --sampling, "
+                         "--distance, --neighborhood, --starts)\n");
+}
+
+TEST(CliErrors, SettingsThatDoNotApplyToTheSampling) {
+  const std::string square = dataset("square.xy");
+  const CliRun starts =
+      run_cli({"search", square, "--points", "2", "--sampling", "manual", "--candidates", "0,1,2", "--starts", "closest"});
+  expect_usage_error(starts, {}, "--starts with manual sampling");
+  EXPECT_EQ(starts.err,
+            "holdfast: --starts does not apply to --sampling manual, which visits the --candidates list in order\n");
+  expect_usage_error({"search", square, "--points", "2", "--sampling", "random", "--distance", "discrete"},
+                     {"--distance", "--sampling random"});
+  expect_usage_error({"search", square, "--points", "2", "--max-subsets", "0", "--solver", "exhaustive"},
+                     {"--max-subsets", "'0'", ">= 1"});
+  expect_usage_error({"search", square, "--points", "2", "--threads", "-1"}, {"--threads", "-1"});
 }
 
 TEST(CliErrors, RefineLevels) {
@@ -274,6 +334,94 @@ TEST(CliHelp, UsageLinesBeginWithHoldfast) {
     EXPECT_EQ(run.status, 0) << command;
     EXPECT_TRUE(contains(run.out, "Usage: holdfast " + command + " ")) << run.out;
   }
+}
+
+// Every declared setting of every solver is a flag of search, with the declaration's
+// placeholder, and the default of its default-constructed Options: a default changed in the
+// struct changes the help.
+TEST(CliHelp, SearchHelpIsDerivedFromTheDeclarations) {
+  const CliRun run = run_cli({"search", "--help"});
+  ASSERT_EQ(run.status, 0);
+  const std::string help = unwrapped(run.out);
+  for (const char* group : {"model and contacts:", "search:", "limits:", "swap settings:", "exhaustive settings:",
+                            "output:"}) {
+    EXPECT_TRUE(contains(help, group)) << group;
+  }
+  std::vector<Setting> declared = RunSettings::declaration().settings();
+  for (const auto& entry : solver_registry()) declared.insert(declared.end(), entry.settings.begin(), entry.settings.end());
+  for (const auto& setting : declared) {
+    EXPECT_TRUE(contains(help, "--" + setting.name + " " + setting.placeholder() + " ")) << setting.name << "\n" << help;
+    EXPECT_TRUE(contains(help, "[default: " + setting.default_setting().text() + "]")) << setting.name;
+  }
+  EXPECT_TRUE(contains(help, "--max-subsets N"));
+  EXPECT_TRUE(contains(help, "[default: " + std::to_string(holdfast::ExhaustiveOptions{}.max_subsets) + "]"));
+  EXPECT_TRUE(contains(help, "--sampling deterministic|random|manual"));
+  EXPECT_TRUE(contains(help, "[default: " + holdfast::to_string(holdfast::SwapOptions{}.sampling) + "]"));
+  EXPECT_TRUE(contains(help, "--seed N"));
+  EXPECT_TRUE(contains(help, "[default: " + std::to_string(holdfast::RunSettings{}.seed) + "]"));
+  EXPECT_TRUE(contains(help, "--cone-norm unit-normal|unit-edge"));
+  EXPECT_TRUE(contains(help, "--measure q1|q2"));
+}
+
+TEST(CliSolvers, TextListsEverySolverItsSettingsAndLimits) {
+  const CliRun run = run_cli({"solvers"});
+  ASSERT_EQ(run.status, 0);
+  ASSERT_FALSE(run.out.empty());
+  EXPECT_EQ(run.out.back(), '\n');
+  const std::string text = unwrapped(run.out);
+  for (const auto& entry : solver_registry()) {
+    EXPECT_TRUE(contains(text, entry.id + ": " + entry.summary)) << entry.id;
+    for (const auto& setting : entry.settings) {
+      EXPECT_TRUE(contains(text, "--" + setting.name + " " + setting.placeholder() + " [default: " +
+                                     setting.default_setting().text() + "]"))
+          << setting.name << "\n" << text;
+    }
+  }
+  EXPECT_TRUE(contains(text, "exhaustive: every m-subset of the candidates: the proved optimum deterministic: every "
+                             "seed gives the same result"));
+  EXPECT_TRUE(contains(text, "limits it honours: --time-limit and --max-evaluations"));
+  EXPECT_TRUE(contains(text, "--seed N [default: 1]"));
+  EXPECT_TRUE(contains(text, "--threads N [default: 0]"));
+}
+
+TEST(CliSolvers, JsonListsTheSolversWithTheDefaultsOfTheirOptions) {
+  const json listing = run_json({"solvers", "--json"});
+  ASSERT_TRUE(listing.contains("solvers"));
+  std::map<std::string, json> by_id;
+  for (const auto& solver : listing.at("solvers")) by_id[solver.at("id")] = solver;
+  ASSERT_TRUE(by_id.count("swap"));
+  ASSERT_TRUE(by_id.count("exhaustive"));
+  EXPECT_EQ(by_id.size(), holdfast::solver_registry().size());
+
+  const json& exhaustive = by_id["exhaustive"];
+  EXPECT_EQ(exhaustive.at("deterministic"), true);
+  EXPECT_EQ(exhaustive.at("limits"), json::array({"time-limit", "max-evaluations"}));
+  ASSERT_EQ(exhaustive.at("settings").size(), 1u);
+  const json& subsets = exhaustive["settings"][0];
+  EXPECT_EQ(subsets.at("name"), "max-subsets");
+  EXPECT_EQ(subsets.at("kind"), "integer");
+  EXPECT_EQ(subsets.at("default"), holdfast::ExhaustiveOptions{}.max_subsets);  // a number
+  EXPECT_EQ(subsets.at("minimum"), 1);
+  EXPECT_FALSE(subsets.at("help").get<std::string>().empty());
+
+  const json& swap = by_id["swap"];
+  EXPECT_EQ(swap.at("deterministic"), false);
+  EXPECT_EQ(swap.at("limits").size(), 5u);
+  const json& sampling = swap.at("settings").at(0);
+  EXPECT_EQ(sampling.at("name"), "sampling");
+  EXPECT_EQ(sampling.at("kind"), "choice");
+  EXPECT_EQ(sampling.at("default"), holdfast::to_string(holdfast::SwapOptions{}.sampling));
+  EXPECT_EQ(sampling.at("choices"), json::array({"deterministic", "random", "manual"}));
+  const json& starts = swap.at("settings").at(3);
+  EXPECT_EQ(starts.at("name"), "starts");
+  EXPECT_EQ(starts.at("kind"), "list");
+  EXPECT_EQ(starts.at("default"), "closest,furthest,random");
+  EXPECT_EQ(starts.at("only_with").at("setting"), "sampling");
+
+  ASSERT_EQ(listing.at("run_settings").size(), 2u);
+  EXPECT_EQ(listing["run_settings"][0].at("name"), "seed");
+  EXPECT_EQ(listing["run_settings"][0].at("default"), holdfast::RunSettings{}.seed);
+  EXPECT_EQ(listing["run_settings"][1].at("name"), "threads");
 }
 
 // ------------------------------------------------------------------------------------ info
@@ -503,6 +651,28 @@ TEST(CliSearch, SeededRandomStartIsReproducible) {
   drop_seconds(second);
   EXPECT_EQ(first, second) << first.dump(1) << "\n" << second.dump(1);
   EXPECT_FALSE(first.contains("seconds"));
+}
+
+TEST(CliSearch, SolverSettingsAreTypedAndRunSettingsPrinted) {
+  const json exhaustive = run_json({"search", dataset("square.xy"), "--points", "3", "--solver", "exhaustive",
+                                    "--max-subsets", "1000", "--threads", "1", "--seed", "5", "--json"});
+  ASSERT_TRUE(exhaustive.contains("solver_settings"));
+  EXPECT_EQ(exhaustive.at("solver_settings"), (json{{"max_subsets", 1000}}));
+  EXPECT_TRUE(exhaustive["solver_settings"]["max_subsets"].is_number_integer());
+  EXPECT_EQ(exhaustive.at("max_subsets"), 1000);
+  EXPECT_EQ(exhaustive.at("threads"), 1);
+  EXPECT_EQ(exhaustive.at("seed"), 5);
+  EXPECT_EQ(exhaustive.at("runs"), json::array());
+
+  const json swap = run_json({"search", dataset("square.xy"), "--points", "3", "--sampling", "random", "--json"});
+  EXPECT_EQ(swap.at("solver_settings"), (json{{"sampling", "random"}, {"starts", "closest,furthest,random"}}));
+  EXPECT_FALSE(swap.contains("distance"));  // random sampling measures no distances
+  EXPECT_GE(swap.at("threads").get<int>(), 1);
+
+  const CliRun text = run_cli({"search", dataset("square.xy"), "--points", "3", "--threads", "1", "--quiet"});
+  EXPECT_TRUE(contains(text.out, "settings       sampling deterministic, distance euclidean, neighborhood extended, "
+                                 "starts closest,furthest,random; seed 1, threads 1\n"))
+      << text.out;
 }
 
 TEST(CliSearch, ExhaustiveAgreesOnTheSquare) {

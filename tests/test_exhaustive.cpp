@@ -42,10 +42,10 @@ std::pair<std::vector<int>, double> brute_force_best(const Problem& problem) {
   return {best, best_q1};
 }
 
-ExhaustiveOptions threads(int count) {
-  ExhaustiveOptions options;
-  options.threads = count;
-  return options;
+RunSettings threads(int count) {
+  RunSettings run;
+  run.threads = count;
+  return run;
 }
 
 }  // namespace
@@ -75,7 +75,7 @@ TEST(Exhaustive, FindsTheBruteForceOptimum) {
     const Problem problem(test::shared_dataset(c.name, c.refinement), test::contact_settings(c.mu, c.edges), c.points, Measure::q1,
                           c.candidates);
     const auto [expected_set, expected_q1] = brute_force_best(problem);
-    const Result result = ExhaustiveSolver(threads(2)).solve(problem, Termination{});
+    const Result result = ExhaustiveSolver({}, threads(2)).solve(problem, Termination{});
     EXPECT_EQ(result.status, Status::proved_optimal);
     EXPECT_EQ(result.evaluations, static_cast<long long>(binomial(problem.candidates().size(), c.points)));
     EXPECT_NEAR(result.quality.q1, expected_q1, 1e-9 * expected_q1) << c.name;
@@ -86,9 +86,9 @@ TEST(Exhaustive, FindsTheBruteForceOptimum) {
 
 TEST(Exhaustive, ThreadCountDoesNotChangeTheResult) {
   const Problem problem(test::shared_dataset("lshape.xy", 1), test::contact_settings(0.15), 4);
-  const Result one = ExhaustiveSolver(threads(1)).solve(problem, Termination{});
-  const Result two = ExhaustiveSolver(threads(2)).solve(problem, Termination{});
-  const Result three = ExhaustiveSolver(threads(3)).solve(problem, Termination{});
+  const Result one = ExhaustiveSolver({}, threads(1)).solve(problem, Termination{});
+  const Result two = ExhaustiveSolver({}, threads(2)).solve(problem, Termination{});
+  const Result three = ExhaustiveSolver({}, threads(3)).solve(problem, Termination{});
   EXPECT_EQ(one.elements, two.elements);
   EXPECT_EQ(one.elements, three.elements);
   EXPECT_EQ(one.quality.q1, two.quality.q1);
@@ -99,7 +99,7 @@ TEST(Exhaustive, ThreadCountDoesNotChangeTheResult) {
 // smallest set wins.
 TEST(Exhaustive, TiesGoToTheLexicographicallySmallestSet) {
   const Problem problem(test::shared_dataset("square.xy"), test::contact_settings(0.5), 3);
-  const Result result = ExhaustiveSolver(threads(2)).solve(problem, Termination{});
+  const Result result = ExhaustiveSolver({}, threads(2)).solve(problem, Termination{});
   EXPECT_EQ(result.elements, (std::vector<int>{0, 1, 2}));
   EXPECT_TRUE(result.quality.force_closure);
   const Quality rotated = problem.report({1, 2, 3});
@@ -148,9 +148,30 @@ TEST(Exhaustive, BudgetLimitsStopEarlyWithTheirStatus) {
 }
 
 TEST(Exhaustive, OptionsFromParams) {
-  const ExhaustiveOptions options = ExhaustiveOptions::from_params({{"max-subsets", "123"}, {"threads", "1"}});
+  const auto& declared = ExhaustiveOptions::declaration();
+  const ExhaustiveOptions options = declared.parse({{"max-subsets", "123"}}, "--solver exhaustive");
   EXPECT_EQ(options.max_subsets, 123u);
-  EXPECT_EQ(options.threads, 1);
-  EXPECT_THROW(ExhaustiveOptions::from_params({{"threads", "-2"}}), std::invalid_argument);
-  EXPECT_THROW(ExhaustiveOptions::from_params({{"sampling", "random"}}), std::invalid_argument);
+  EXPECT_THROW(declared.parse({{"max-subsets", "0"}}, "--solver exhaustive"), std::invalid_argument);
+  EXPECT_THROW(declared.parse({{"threads", "1"}}, "--solver exhaustive"), std::invalid_argument);  // a run setting
+  EXPECT_THROW(declared.parse({{"sampling", "random"}}, "--solver exhaustive"), std::invalid_argument);
+  EXPECT_THROW(RunSettings::declaration().parse({{"threads", "-2"}}, "a run"), std::invalid_argument);
+}
+
+TEST(Exhaustive, RefusesTheLimitsOfAWalk) {
+  const Problem problem(test::shared_dataset("lshape.xy"), test::contact_settings(0.1), 3);
+  Termination target;
+  target.target_quality = 0.01;
+  try {
+    ExhaustiveSolver().solve(problem, target);
+    FAIL() << "--target accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "--target does not apply to --solver exhaustive (it honours --time-limit and --max-evaluations)");
+  }
+  Termination visits;
+  visits.max_visits = 10;
+  EXPECT_THROW(ExhaustiveSolver().solve(problem, visits), std::invalid_argument);
+  Termination stall;
+  stall.max_stall = 10;
+  EXPECT_THROW(ExhaustiveSolver().solve(problem, stall), std::invalid_argument);
 }

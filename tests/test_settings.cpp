@@ -156,6 +156,8 @@ TEST(Settings, ASettingOutsideItsConditionIsRefusedAndNotListed) {
   const auto declared = ToyOptions::declaration().settings();
   ASSERT_TRUE(declared.back().condition.has_value());
   EXPECT_EQ(declared.back().condition_text(), "only with --order random");
+  EXPECT_EQ(declared.back().help_text(), "a signed one (only with --order random)");
+  EXPECT_EQ(declared.front().help_text(), "how many");
 }
 
 TEST(Settings, ValuesAreTypedAndInDeclarationOrder) {

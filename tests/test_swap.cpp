@@ -15,12 +15,17 @@ using namespace holdfast;
 namespace {
 
 
-SwapOptions options_with(Sampling sampling, std::vector<std::string> starts, std::uint64_t seed = 1) {
+SwapOptions options_with(Sampling sampling, std::vector<std::string> starts) {
   SwapOptions options;
   options.sampling = sampling;
   options.starts = std::move(starts);
-  options.seed = seed;
   return options;
+}
+
+RunSettings seeded(std::uint64_t seed) {
+  RunSettings run;
+  run.seed = seed;
+  return run;
 }
 
 }  // namespace
@@ -176,8 +181,8 @@ TEST(Swap, SameSeedSameResult) {
   Termination limits;
   limits.max_visits = 60;
   for (Sampling sampling : {Sampling::deterministic, Sampling::random}) {
-    const Result a = SwapSolver(options_with(sampling, {"random", "closest"}, 42)).solve(problem, limits);
-    const Result b = SwapSolver(options_with(sampling, {"random", "closest"}, 42)).solve(problem, limits);
+    const Result a = SwapSolver(options_with(sampling, {"random", "closest"}), seeded(42)).solve(problem, limits);
+    const Result b = SwapSolver(options_with(sampling, {"random", "closest"}), seeded(42)).solve(problem, limits);
     EXPECT_EQ(a.elements, b.elements);
     EXPECT_EQ(a.quality.q1, b.quality.q1);
     EXPECT_EQ(a.evaluations, b.evaluations);
@@ -192,7 +197,8 @@ TEST(Swap, SameSeedSameResult) {
   // Another seed moves the random start.
   std::set<int> starts;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    starts.insert(SwapSolver(options_with(Sampling::random, {"random"}, seed)).solve(problem, limits).start_element);
+    starts.insert(
+        SwapSolver(options_with(Sampling::random, {"random"}), seeded(seed)).solve(problem, limits).start_element);
   }
   EXPECT_GT(starts.size(), 1u);
 }
@@ -243,9 +249,49 @@ TEST(Swap, BadSettingsAreRefused) {
   const Problem restricted(test::shared_dataset("square.xy"), test::contact_settings(0.3), 2, Measure::q1, {0, 1});
   EXPECT_THROW(SwapSolver(options_with(Sampling::deterministic, {"3"})).solve(restricted, Termination{}),
                std::invalid_argument);
-  EXPECT_THROW(SwapOptions::from_params({{"distance", "manhattan"}}), std::invalid_argument);
-  EXPECT_THROW(SwapOptions::from_params({{"max-subsets", "5"}}), std::invalid_argument);
-  const SwapOptions parsed = SwapOptions::from_params({{"starts", "furthest, 12"}, {"seed", "99"}});
+  const auto& declared = SwapOptions::declaration();
+  EXPECT_THROW(declared.parse({{"distance", "manhattan"}}, "--solver swap"), std::invalid_argument);
+  EXPECT_THROW(declared.parse({{"max-subsets", "5"}}, "--solver swap"), std::invalid_argument);
+  EXPECT_THROW(declared.parse({{"seed", "99"}}, "--solver swap"), std::invalid_argument);  // a run setting
+  const SwapOptions parsed = declared.parse({{"starts", "furthest, 12"}}, "--solver swap");
   EXPECT_EQ(parsed.starts, (std::vector<std::string>{"furthest", "12"}));
-  EXPECT_EQ(parsed.seed, 99u);
+}
+
+// The rules that belong to swap are swap's: checked against the Problem at solve time, or by its
+// settings declaration, not by the command line.
+TEST(Swap, ManualSamplingNeedsACandidateList) {
+  const Problem everything(test::shared_dataset("square.xy"), test::contact_settings(0.3), 2);
+  try {
+    SwapSolver(options_with(Sampling::manual, {})).solve(everything, Termination{});
+    FAIL() << "manual sampling ran without a candidate list";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "--sampling manual visits the --candidates list in its order: give --candidates");
+  }
+}
+
+TEST(Swap, SettingsThatDoNotApplyToTheSamplingAreRefused) {
+  const auto& declared = SwapOptions::declaration();
+  try {
+    declared.parse({{"sampling", "manual"}, {"starts", "closest"}}, "--solver swap");
+    FAIL();
+  } catch (const std::invalid_argument& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "--starts does not apply to --sampling manual, which visits the --candidates list in order");
+  }
+  for (const char* sampling : {"random", "manual"}) {
+    for (const char* setting : {"distance", "neighborhood"}) {
+      EXPECT_THROW(declared.parse({{"sampling", sampling}, {setting, "standard"}}, "--solver swap"),
+                   std::invalid_argument)
+          << sampling << " " << setting;
+    }
+  }
+  EXPECT_NO_THROW(declared.parse({{"sampling", "random"}, {"starts", "random,3"}}, "--solver swap"));
+  // And the settings in effect leave them out.
+  std::vector<std::string> names;
+  for (const auto& value : declared.values(options_with(Sampling::manual, {}))) names.push_back(value.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"sampling"}));
+  names.clear();
+  for (const auto& value : declared.values(options_with(Sampling::random, {"random"}))) names.push_back(value.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"sampling", "starts"}));
 }

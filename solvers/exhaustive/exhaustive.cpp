@@ -96,35 +96,20 @@ std::uint64_t binomial(std::uint64_t n, std::uint64_t k) {
   return result;
 }
 
-void ExhaustiveOptions::validate() const {
-  if (max_subsets < 1) throw std::invalid_argument("max-subsets must be >= 1");
-  if (threads < 0) throw std::invalid_argument("threads must be >= 0 (0 = all), got " + std::to_string(threads));
+const SettingsDeclaration<ExhaustiveOptions>& ExhaustiveOptions::declaration() {
+  static const auto declared = SettingsDeclaration<ExhaustiveOptions>().integer(
+      "max-subsets", &ExhaustiveOptions::max_subsets, std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max(),
+      "refuse problems with more m-subsets than N (they would run for hours)");
+  return declared;
 }
 
-ParamList ExhaustiveOptions::to_params() const {
-  return {{"max-subsets", std::to_string(max_subsets)}, {"threads", std::to_string(threads)},
-          {"seed", std::to_string(seed)}};
+ExhaustiveSolver::ExhaustiveSolver(ExhaustiveOptions options, RunSettings run) : Solver(run), options_(options) {
+  options_.validate();
 }
-
-std::vector<std::string> ExhaustiveOptions::setting_names() { return {"max-subsets", "threads", "seed"}; }
-
-ExhaustiveOptions ExhaustiveOptions::from_params(const ParamMap& given) {
-  ParamMap params = given;
-  ExhaustiveOptions options;
-  options.max_subsets = static_cast<std::uint64_t>(
-      parse_count_param("max-subsets", take_param(params, "max-subsets", std::to_string(options.max_subsets))));
-  const std::string threads = take_param(params, "threads", "0");
-  options.threads = threads == "0" ? 0 : static_cast<int>(parse_count_param("threads", threads));
-  options.seed = parse_seed_param(take_param(params, "seed", std::to_string(options.seed)));
-  reject_unknown_params(params, "exhaustive");
-  options.validate();
-  return options;
-}
-
-ExhaustiveSolver::ExhaustiveSolver(ExhaustiveOptions options) : options_(options) { options_.validate(); }
 
 Result ExhaustiveSolver::solve(const Problem& problem, const Termination& termination) {
   termination.validate();
+  require_honoured_limits(termination, kId, honoured_limits());
   std::vector<int> candidates = problem.candidates();
   std::sort(candidates.begin(), candidates.end());
   const int n = static_cast<int>(candidates.size());
@@ -142,9 +127,8 @@ Result ExhaustiveSolver::solve(const Problem& problem, const Termination& termin
   const Stopwatch clock;
   const long long evaluations_at_start = problem.evaluations();
   const std::uint64_t chunks = (total + kChunk - 1) / kChunk;
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   const unsigned thread_count = static_cast<unsigned>(
-      std::min<std::uint64_t>(options_.threads > 0 ? options_.threads : hardware, std::max<std::uint64_t>(chunks, 1)));
+      std::min<std::uint64_t>(run_settings().thread_count(), std::max<std::uint64_t>(chunks, 1)));
 
   std::atomic<std::uint64_t> next_chunk{0};
   std::atomic<std::uint64_t> done{0};
@@ -223,7 +207,7 @@ Result ExhaustiveSolver::solve(const Problem& problem, const Termination& termin
 
   Result result;
   result.solver = name();
-  result.seed = options_.seed;
+  result.seed = run_settings().seed;
   result.status = stopped.value_or(Status::proved_optimal);
   result.evaluations = problem.evaluations() - evaluations_at_start;
   result.visits = result.evaluations;

@@ -14,14 +14,11 @@ namespace holdfast {
 struct ExhaustiveOptions {
   // Refuse problems with more subsets than this (they would run for hours).
   std::uint64_t max_subsets = 2'000'000;
-  int threads = 0;  // 0 = every hardware thread
-  std::uint64_t seed = 1;  // unused (the search is deterministic), but printed with every result
 
-  void validate() const;
-  ParamList to_params() const;
-  // Settings: max-subsets, threads, seed.
-  static ExhaustiveOptions from_params(const ParamMap& params);
-  static std::vector<std::string> setting_names();
+  // max-subsets.
+  static const SettingsDeclaration<ExhaustiveOptions>& declaration();
+  // Throws std::invalid_argument naming a bad value.
+  void validate() const { declaration().validate(*this); }
 };
 
 // C(n, k), saturated at UINT64_MAX.
@@ -29,12 +26,21 @@ std::uint64_t binomial(std::uint64_t n, std::uint64_t k);
 
 class ExhaustiveSolver : public Solver {
  public:
-  explicit ExhaustiveSolver(ExhaustiveOptions options = {});
+  using Options = ExhaustiveOptions;
+  static constexpr const char* kId = "exhaustive";
+  static constexpr const char* kSummary = "every m-subset of the candidates: the proved optimum";
+  static constexpr bool kDeterministic = true;
+  // A walk's limits (target, visits, stall) mean nothing to an enumeration.
+  static std::vector<Limit> honoured_limits() { return {Limit::time_limit, Limit::max_evaluations}; }
 
-  std::string name() const override { return "exhaustive"; }
-  // Throws std::invalid_argument when the number of subsets exceeds max_subsets.
+  // Runs on `run.thread_count()` threads; the result does not depend on them.
+  explicit ExhaustiveSolver(ExhaustiveOptions options = {}, RunSettings run = {});
+
+  std::string name() const override { return kId; }
+  // Throws std::invalid_argument when the number of subsets exceeds max_subsets, or for a limit
+  // it does not honour.
   Result solve(const Problem& problem, const Termination& termination) override;
-  ParamList settings() const override { return options_.to_params(); }
+  SettingValues settings() const override { return ExhaustiveOptions::declaration().values(options_); }
 
  private:
   ExhaustiveOptions options_;

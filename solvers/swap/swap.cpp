@@ -13,29 +13,10 @@
 namespace holdfast {
 namespace {
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::string item;
-  for (char c : text) {
-    if (c == ',') {
-      items.push_back(item);
-      item.clear();
-    } else if (c != ' ') {
-      item.push_back(c);
-    }
-  }
-  items.push_back(item);
-  return items;
-}
-
-std::string join(const std::vector<std::string>& items) {
-  std::string text;
-  for (const auto& item : items) text += (text.empty() ? "" : ",") + item;
-  return text;
-}
-
+// Nine digits at most: every id fits an int, and no model has a billion elements.
 bool is_element_id(const std::string& text) {
-  return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
+  return !text.empty() && text.size() <= 9 &&
+         std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
 // Hands out a sampling sequence one element at a time.
@@ -130,40 +111,34 @@ Result walk(SolveContext& context, const Walk& plan, std::uint64_t seed) {
 
 }  // namespace
 
-void SwapOptions::validate() const {
-  if (sampling == Sampling::manual) return;  // the candidate list is the whole sequence
-  if (starts.empty()) throw std::invalid_argument("at least one start is needed");
-  for (const auto& start : starts) {
-    if (start != "closest" && start != "furthest" && start != "random" && !is_element_id(start)) {
-      throw std::invalid_argument("unknown start '" + start + "' (expected closest, furthest, random or an element id)");
-    }
-  }
+const SettingsDeclaration<SwapOptions>& SwapOptions::declaration() {
+  static const auto declared =
+      SettingsDeclaration<SwapOptions>()
+          .choice("sampling", &SwapOptions::sampling, sampling_names(),
+                  "the order in which a walk tries elements: deterministic (farthest point first), random "
+                  "(seeded) or manual (the --candidates order)")
+          .choice("distance", &SwapOptions::distance, distance_kind_names(),
+                  "farthest-point distance: shortest paths over neighbours, each step the distance between "
+                  "centres (euclidean) or 1 (discrete)")
+          .only_with("sampling", {"deterministic"}, "which measures no distances")
+          .choice("neighborhood", &SwapOptions::neighborhood, neighborhood_names(),
+                  "3D neighbours for those paths: triangles sharing an edge (standard) or a vertex (extended)")
+          .only_with("sampling", {"deterministic"}, "which measures no distances")
+          .list("starts", &SwapOptions::starts,
+                ListItems{{"closest", "furthest", "random"}, "element ids", is_element_id},
+                "one walk from each start (closest to or furthest from the centroid, seeded random, or an "
+                "element); the best result is kept")
+          .only_with("sampling", {"deterministic", "random"}, "which visits the --candidates list in order");
+  return declared;
 }
 
-ParamList SwapOptions::to_params() const {
-  return {{"sampling", to_string(sampling)},
-          {"distance", to_string(distance)},
-          {"neighborhood", to_string(neighborhood)},
-          {"starts", sampling == Sampling::manual ? "manual" : join(starts)},
-          {"seed", std::to_string(seed)}};
+std::vector<Limit> SwapSolver::honoured_limits() {
+  return {Limit::target, Limit::max_visits, Limit::max_stall, Limit::max_evaluations, Limit::time_limit};
 }
 
-std::vector<std::string> SwapOptions::setting_names() { return {"sampling", "distance", "neighborhood", "starts", "seed"}; }
-
-SwapOptions SwapOptions::from_params(const ParamMap& given) {
-  ParamMap params = given;
-  SwapOptions options;
-  options.sampling = sampling_from_string(take_param(params, "sampling", to_string(options.sampling)));
-  options.distance = distance_kind_from_string(take_param(params, "distance", to_string(options.distance)));
-  options.neighborhood = neighborhood_from_string(take_param(params, "neighborhood", to_string(options.neighborhood)));
-  if (params.count("starts")) options.starts = split_list(take_param(params, "starts", ""));
-  options.seed = parse_seed_param(take_param(params, "seed", std::to_string(options.seed)));
-  reject_unknown_params(params, "swap");
-  options.validate();
-  return options;
+SwapSolver::SwapSolver(SwapOptions options, RunSettings run) : Solver(run), options_(std::move(options)) {
+  options_.validate();
 }
-
-SwapSolver::SwapSolver(SwapOptions options) : options_(std::move(options)) { options_.validate(); }
 
 int SwapSolver::member_to_replace(const Problem& problem, const std::vector<int>& set, int incoming) {
   const Eigen::MatrixXd& directions = problem.wrenches().normal_wrench_directions();
@@ -183,6 +158,9 @@ int SwapSolver::member_to_replace(const Problem& problem, const std::vector<int>
 
 Result SwapSolver::solve(const Problem& problem, const Termination& termination) {
   termination.validate();
+  if (options_.sampling == Sampling::manual && problem.all_elements_are_candidates()) {
+    throw std::invalid_argument("--sampling manual visits the --candidates list in its order: give --candidates");
+  }
   const auto& candidates = problem.candidates();
   const Model& model = problem.model();
   if (termination.max_visits && *termination.max_visits < problem.points()) {
@@ -205,7 +183,7 @@ Result SwapSolver::solve(const Problem& problem, const Termination& termination)
   for (std::size_t r = 0; r < labels.size(); ++r) {
     if ((budget_stop = termination.budget_exhausted(context.evaluations(), context.clock.seconds()))) break;
     const std::string& label = labels[r];
-    auto rng = std::make_shared<Rng>(derive_seed(options_.seed, r));
+    auto rng = std::make_shared<Rng>(derive_seed(run_settings().seed, r));
     Walk plan;
     plan.label = label;
     if (label == "manual") {
@@ -238,7 +216,7 @@ Result SwapSolver::solve(const Problem& problem, const Termination& termination)
         break;
       }
     }
-    runs.push_back(walk(context, plan, options_.seed));
+    runs.push_back(walk(context, plan, run_settings().seed));
     report_progress(static_cast<double>(r + 1) / labels.size(), "swap: start " + label + " done");
     if (runs.back().status == Status::target_reached) break;  // nothing more to look for
     if (runs.back().status == Status::time_limit || runs.back().status == Status::evaluation_limit ||
@@ -250,7 +228,7 @@ Result SwapSolver::solve(const Problem& problem, const Termination& termination)
 
   Result result;
   result.solver = name();
-  result.seed = options_.seed;
+  result.seed = run_settings().seed;
   if (runs.empty()) {  // the budget was gone before the first start
     result.status = budget_stop.value_or(Status::exhausted);
     return result;

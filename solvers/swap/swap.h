@@ -19,28 +19,34 @@ namespace holdfast {
 
 struct SwapOptions {
   Sampling sampling = Sampling::deterministic;
+  // The distance of farthest-point (deterministic) sampling; the other samplings measure none.
   DistanceKind distance = DistanceKind::euclidean;
   Neighborhood neighborhood = Neighborhood::extended;
-  // Each "closest", "furthest", "random" or an element id. Ignored with manual sampling, whose
-  // sequence is the candidate list itself.
+  // Each "closest", "furthest", "random" or an element id. Not with manual sampling, whose
+  // sequence is the candidate list itself (ignored there when set in code).
   std::vector<std::string> starts = {"closest", "furthest", "random"};
-  std::uint64_t seed = 1;
 
+  // sampling, distance, neighborhood, starts.
+  static const SettingsDeclaration<SwapOptions>& declaration();
   // Throws std::invalid_argument naming a bad value.
-  void validate() const;
-  ParamList to_params() const;
-  // Settings: sampling, distance, neighborhood, starts (comma-separated), seed.
-  static SwapOptions from_params(const ParamMap& params);
-  static std::vector<std::string> setting_names();
+  void validate() const { declaration().validate(*this); }
 };
 
 class SwapSolver : public Solver {
  public:
-  explicit SwapSolver(SwapOptions options = {});
+  using Options = SwapOptions;
+  static constexpr const char* kId = "swap";
+  static constexpr const char* kSummary = "the paper's one-point swap heuristic (reference solver)";
+  static constexpr bool kDeterministic = false;  // random starts and random sampling draw from the seed
+  static std::vector<Limit> honoured_limits();
 
-  std::string name() const override { return "swap"; }
+  // `run.threads` is kept for the starts to run in parallel; they run one after the other today.
+  explicit SwapSolver(SwapOptions options = {}, RunSettings run = {});
+
+  std::string name() const override { return kId; }
+  // Throws std::invalid_argument for manual sampling without a candidate list.
   Result solve(const Problem& problem, const Termination& termination) override;
-  ParamList settings() const override { return options_.to_params(); }
+  SettingValues settings() const override { return SwapOptions::declaration().values(options_); }
 
   // The member of `set` that an incoming element replaces: the largest cosine between
   // normal-force wrench directions, ties to the lowest element id. Returns its position in `set`.

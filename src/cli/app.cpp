@@ -2,12 +2,15 @@
 
 #include "commands.h"
 #include "help_format.h"
+#include "setting_flags.h"
 
 #include <holdfast/errors.h>
-#include <holdfast/problem.h>
+#include <holdfast/run_settings.h>
+#include <registry.h>
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <memory>
 #include <new>
 #include <ostream>
@@ -55,6 +58,90 @@ CLI::Option* add_optional(CLI::App& command, const std::string& flag, std::optio
   return command.add_option_function<T>(flag, [&target](const T& value) { target = value; }, help);
 }
 
+// The ids of the solvers that honour `limit`, for its help.
+std::string honoured_by(Limit limit) {
+  std::vector<std::string> ids;
+  for (const auto& entry : solver_registry()) {
+    const auto& honoured = entry.honoured_limits;
+    if (std::find(honoured.begin(), honoured.end(), limit) != honoured.end()) ids.push_back(entry.id);
+  }
+  return " (honoured by " + join_alternatives(ids, "and") + ")";
+}
+
+std::string solver_ids() {
+  std::string ids;
+  for (const auto& entry : solver_registry()) ids += (ids.empty() ? "" : "|") + entry.id;
+  return ids;
+}
+
+// Each limit's flag is the name Termination gives it; its help says which solvers honour it.
+void add_limit_options(CLI::App& command, SearchOptions& search) {
+  const std::string limits = "limits";
+  const auto flag = [](Limit limit) { return "--" + limit_names().to_string(limit); };
+  add_optional(command, flag(Limit::max_visits), search.max_visited,
+               "stop each walk after N visited elements, the m initial ones included" + honoured_by(Limit::max_visits))
+      ->type_name("N")
+      ->default_str("all")
+      ->group(limits);
+  add_optional(command, flag(Limit::max_stall), search.max_stall,
+               "stop each walk after N visits without improvement" + honoured_by(Limit::max_stall))
+      ->type_name("N")
+      ->group(limits);
+  add_optional(command, flag(Limit::target), search.target,
+               "stop once a force-closure set reaches quality Q" + honoured_by(Limit::target))
+      ->type_name("Q")
+      ->group(limits);
+  add_optional(command, flag(Limit::time_limit), search.time_limit,
+               "stop the whole search after S seconds" + honoured_by(Limit::time_limit))
+      ->type_name("S")
+      ->group(limits);
+  add_optional(command, flag(Limit::max_evaluations), search.max_evaluations,
+               "stop the whole search after N evaluations" + honoured_by(Limit::max_evaluations))
+      ->type_name("N")
+      ->group(limits);
+}
+
+// search --help in groups: model and contacts, search, limits, one per solver, output.
+void add_search_options(CLI::App& command, SearchOptions& search) {
+  add_model_options(command, search.model);
+  add_contact_options(command, search.contact);
+  for (CLI::Option* option : command.get_options()) {
+    if (option != command.get_help_ptr()) option->group("model and contacts");
+  }
+
+  const std::string group = "search";
+  command.add_option("--points", search.points, "number of fixturing points m")->type_name("M")->required()->group(group);
+  command.add_option("--solver", search.solver, "the search method; 'holdfast solvers' describes each")
+      ->type_name(solver_ids())
+      ->capture_default_str()
+      ->group(group);
+  command.add_option("--measure", search.measure, "what the search maximises: q1 (largest ball) or q2 (hull volume)")
+      ->type_name(measure_names().choices())
+      ->capture_default_str()
+      ->group(group);
+  command.add_option("--rank-nonclosure", search.rank_nonclosure,
+                     "how sets that are not force closure rank: signed-q1 (by distance to force closure, so "
+                     "the search can climb) or zero (all equal, as in the paper)")
+      ->type_name(nonclosure_ranking_names().choices())
+      ->capture_default_str()
+      ->group(group);
+  command.add_option("--candidates", search.candidates,
+                     "elements that may be chosen: ids like 1,2,3 or a file of ids")
+      ->type_name("IDS|FILE")
+      ->default_str("all")
+      ->group(group);
+  add_setting_flags(command, RunSettings::declaration().settings(), group, search.run_settings);
+
+  add_limit_options(command, search);
+  add_solver_flags(command, search.solver_settings);
+
+  // CLI11 lists groups in the order of their first option: add_model_options' --json moves last.
+  const std::string json_help = command.get_option("--json")->get_description();
+  command.remove_option(command.get_option("--json"));
+  command.add_flag("--json", search.model.json, json_help)->group("output");
+  command.add_flag("--quiet", search.quiet, "no progress line on standard error")->group("output");
+}
+
 }  // namespace
 
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -93,51 +180,11 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 
   SearchOptions search;
   auto* search_cmd = app.add_subcommand("search", "choose the best set of contact points");
-  add_model_options(*search_cmd, search.model);
-  search_cmd->add_option("--points", search.points, "number of fixturing points m")->type_name("M")->required();
-  add_contact_options(*search_cmd, search.contact);
-  search_cmd->add_option("--solver", search.solver, "swap (the paper's heuristic) or exhaustive (every m-subset); "
-                                                    "'holdfast solvers' lists them")
-      ->type_name("ID")
-      ->capture_default_str();
-  search_cmd->add_option("--measure", search.measure, "q1 (largest ball) or q2 (hull volume)")
-      ->type_name(measure_names().choices())
-      ->capture_default_str();
-  search_cmd->add_option("--rank-nonclosure", search.rank_nonclosure,
-                         "how sets that are not force closure rank: signed-q1 (by distance to force closure, so "
-                         "the search can climb) or zero (all equal, as in the paper)")
-      ->type_name(nonclosure_ranking_names().choices())
-      ->capture_default_str();
-  search_cmd->add_option("--candidates", search.candidates, "elements that may be chosen: ids like 1,2,3 or a file of ids")
-      ->type_name("IDS|FILE")
-      ->default_str("all");
-  add_optional(*search_cmd, "--sampling", search.sampling,
-               "swap: deterministic (farthest point), random (seeded) or manual (the --candidates order) "
-               "[default: deterministic]");
-  add_optional(*search_cmd, "--distance", search.distance,
-               "swap: euclidean (between centres) or discrete (1 per step) [default: euclidean]");
-  add_optional(*search_cmd, "--neighborhood", search.neighborhood,
-               "swap, 3D: standard (triangles sharing an edge) or extended (sharing a vertex) [default: extended]");
-  add_optional(*search_cmd, "--starts", search.starts,
-               "swap: comma-separated starts, each closest, furthest, random or an element id; the best result "
-               "is kept [default: closest,furthest,random]");
-  add_optional(*search_cmd, "--max-visited", search.max_visited,
-               "stop each start after N visited elements, the m initial ones included [default: all]");
-  add_optional(*search_cmd, "--max-stall", search.max_stall, "stop each start after N visits without improvement");
-  add_optional(*search_cmd, "--target", search.target, "stop once a force-closure set reaches this quality");
-  add_optional(*search_cmd, "--time-limit", search.time_limit, "stop the whole search after S seconds");
-  add_optional(*search_cmd, "--max-evaluations", search.max_evaluations, "stop the whole search after N evaluations");
-  add_optional(*search_cmd, "--max-subsets", search.max_subsets,
-               "exhaustive: refuse problems with more subsets than N [default: 2000000]")
-      ->type_name("N");
-  add_optional(*search_cmd, "--threads", search.threads, "exhaustive: threads to use [default: all cores]")
-      ->type_name("N");
-  search_cmd->add_option("--seed", search.seed, "seed of every random choice (printed with the result)")
-      ->default_val("1")
-      ->type_name("N");
-  search_cmd->add_flag("--quiet", search.quiet, "no progress line on standard error");
+  add_search_options(*search_cmd, search);
 
-  app.add_subcommand("solvers", "list the solvers and their settings");
+  SolversOptions solvers;
+  auto* solvers_cmd = app.add_subcommand("solvers", "list the solvers, their settings and the limits they honour");
+  solvers_cmd->add_flag("--json", solvers.json, "print one JSON object on standard output");
 
   try {
     app.parse(argc, argv);
@@ -166,7 +213,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (refine_cmd->parsed()) return refine_command(refine, out);
     if (evaluate_cmd->parsed()) return evaluate_command(evaluate, out);
     if (search_cmd->parsed()) return search_command(search, out);
-    return solvers_command(out);
+    return solvers_command(solvers, out);
   } catch (const InputError& error) {
     err << "holdfast: " << error.what() << '\n';
     return 2;

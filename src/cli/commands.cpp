@@ -1,5 +1,6 @@
 #include "commands.h"
 
+#include "help_format.h"
 #include "output.h"
 #include "progress.h"
 
@@ -7,6 +8,7 @@
 #include <holdfast/model_io.h>
 #include <holdfast/problem.h>
 #include <holdfast/quality.h>
+#include <holdfast/result_json.h>
 #include <holdfast/text_parsing.h>
 #include <holdfast/wrench.h>
 #include <registry.h>
@@ -96,17 +98,72 @@ class InterruptGuard {
   void (*previous_)(int);
 };
 
-nlohmann::json optional_json(const std::optional<long long>& value) {
-  return value ? nlohmann::json(*value) : nlohmann::json();
-}
-nlohmann::json optional_json(const std::optional<double>& value) {
-  return value ? nlohmann::json(*value) : nlohmann::json();
-}
-
 std::string describe_model(const Model& model, int refine) {
   return fmt::format("{} ({}D, {} {}{})", model.source(), model.dimension(), model.element_count(),
                      model.dimension() == 2 ? "segments" : "triangles",
                      refine > 0 ? fmt::format(", refined {} times", refine) : "");
+}
+
+Termination search_limits(const SearchOptions& options) {
+  Termination termination;
+  termination.max_visits = options.max_visited;
+  termination.max_stall = options.max_stall;
+  termination.max_evaluations = options.max_evaluations;
+  termination.target_quality = options.target;
+  termination.time_limit = options.time_limit;
+  termination.cancel = &interrupted;
+  termination.validate();
+  return termination;
+}
+
+// "sampling deterministic, ..., starts closest,furthest,random; seed 1, threads 2"
+std::string settings_line(const SettingValues& settings, const RunSettings& run) {
+  std::string line;
+  for (const auto& setting : settings) line += (line.empty() ? "" : ", ") + setting.name + " " + setting.text();
+  return line + (line.empty() ? "" : "; ") + fmt::format("seed {}, threads {}", run.seed, run.thread_count());
+}
+
+void print_setting(std::ostream& out, const Setting& setting) {
+  out << fmt::format("  --{} {}  [default: {}]\n", setting.name, setting.placeholder(), setting.default_setting().text());
+  out << indented_paragraph(setting.help_text(), 6);
+}
+
+std::vector<std::string> limit_flags(const std::vector<Limit>& limits) {
+  std::vector<std::string> flags;
+  for (const Limit limit : limits) flags.push_back("--" + limit_names().to_string(limit));
+  return flags;
+}
+
+void print_solvers(std::ostream& out) {
+  for (const auto& entry : solver_registry()) {
+    out << fmt::format("{}: {}\n", entry.id, entry.summary);
+    if (entry.deterministic) out << "  deterministic: every seed gives the same result\n";
+    const auto limits = limit_flags(entry.honoured_limits);
+    out << indented_paragraph("limits it honours: " + (limits.empty() ? "none" : join_alternatives(limits, "and")), 2);
+    if (entry.settings.empty()) out << "  no settings of its own\n";
+    for (const auto& setting : entry.settings) print_setting(out, setting);
+    out << '\n';
+  }
+  out << "settings of the run, taken by every solver:\n";
+  for (const auto& setting : RunSettings::declaration().settings()) print_setting(out, setting);
+}
+
+nlohmann::json solvers_json() {
+  nlohmann::json solvers = nlohmann::json::array();
+  for (const auto& entry : solver_registry()) {
+    nlohmann::json settings = nlohmann::json::array();
+    for (const auto& setting : entry.settings) settings.push_back(setting_json(setting));
+    std::vector<std::string> limits;
+    for (const Limit limit : entry.honoured_limits) limits.push_back(limit_names().to_string(limit));
+    solvers.push_back({{"id", entry.id},
+                       {"summary", entry.summary},
+                       {"deterministic", entry.deterministic},
+                       {"limits", limits},
+                       {"settings", settings}});
+  }
+  nlohmann::json run = nlohmann::json::array();
+  for (const auto& setting : RunSettings::declaration().settings()) run.push_back(setting_json(setting));
+  return {{"solvers", solvers}, {"run_settings", run}, {"version", HOLDFAST_VERSION}};
 }
 
 void print_quality(std::ostream& out, const Quality& quality) {
@@ -244,104 +301,37 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
   return 0;
 }
 
-int solvers_command(std::ostream& out) {
-  for (const auto& entry : solver_registry()) {
-    std::string settings;
-    for (const auto& name : entry.settings) settings += (settings.empty() ? "" : ", ") + ("--" + name);
-    out << fmt::format("{:<11} {}\n            settings: {}\n", entry.id, entry.summary, settings);
-  }
-  return 0;
+namespace {
+
+// The result of a search with everything it used: solver, settings, limits, model, contacts.
+nlohmann::json search_json(const SearchOptions& options, const Problem& problem, const Solver& solver,
+                           const Result& result, const Termination& termination) {
+  const Model& model = problem.model();
+  nlohmann::json json = solve_json(result, solver.settings(), termination, solver.run_settings());
+  json["command"] = "search";
+  json["model"] = options.model.path;
+  json["refine"] = options.model.refine;
+  json["dimension"] = model.dimension();
+  json["element_count"] = model.element_count();
+  json["points"] = problem.points();
+  json["measure"] = to_string(problem.measure());
+  json["rank_nonclosure"] = to_string(problem.ranking());
+  json["candidates"] =
+      problem.all_elements_are_candidates() ? nlohmann::json("all") : nlohmann::json(problem.candidates());
+  json["candidate_count"] = problem.candidates().size();
+  json.update(contact_json(problem.contact_settings(), problem.frame(), model.dimension()));
+  json["version"] = HOLDFAST_VERSION;
+  return json;
 }
 
-int search_command(const SearchOptions& options, std::ostream& out) {
-  auto model = std::make_shared<const Model>(load_refined_model(options.model));
-  const ContactSettings settings = options.contact.resolve(model->dimension());
-  std::vector<int> candidates;
-  if (!options.candidates.empty()) {
-    candidates = read_candidates(options.candidates, *model, options.model.refine);
-  }
-  if (options.points < 1) throw std::invalid_argument("--points must be >= 1, got " + std::to_string(options.points));
-  const Problem problem(model, settings, options.points, measure_from_string(options.measure), candidates,
-                        nonclosure_ranking_from_string(options.rank_nonclosure));
-
-  ParamMap params{{"seed", options.seed}};
-  auto pass = [&](const char* name, const std::optional<std::string>& value) {
-    if (value) params[name] = *value;
-  };
-  pass("sampling", options.sampling);
-  pass("distance", options.distance);
-  pass("neighborhood", options.neighborhood);
-  pass("starts", options.starts);
-  pass("max-subsets", options.max_subsets);
-  pass("threads", options.threads);
-  if (params.count("sampling") && params["sampling"] == "manual" && options.candidates.empty()) {
-    throw std::invalid_argument("--sampling manual visits the --candidates list in its order: give --candidates");
-  }
-  const auto solver = make_solver(options.solver, params);
-
-  Termination termination;
-  termination.max_visits = options.max_visited;
-  termination.max_stall = options.max_stall;
-  termination.max_evaluations = options.max_evaluations;
-  termination.target_quality = options.target;
-  termination.time_limit = options.time_limit;
-  termination.cancel = &interrupted;
-  termination.validate();
-
-  ProgressLine progress(!options.quiet && ProgressLine::stderr_is_terminal());
-  solver->set_progress([&](double, const std::string& line) { progress.update(line); });
-  Result result;
-  {
-    InterruptGuard guard;
-    result = solver->solve(problem, termination);
-  }
-  progress.finish();
-
-  const TorqueFrame& frame = problem.frame();
-  if (options.model.json) {
-    nlohmann::json json = result_json(result);
-    json["command"] = "search";
-    json["solver"] = result.solver;
-    json["model"] = options.model.path;
-    json["refine"] = options.model.refine;
-    json["dimension"] = model->dimension();
-    json["element_count"] = model->element_count();
-    json["points"] = problem.points();
-    json["measure"] = to_string(problem.measure());
-    json["rank_nonclosure"] = to_string(problem.ranking());
-    json["candidates"] = problem.all_elements_are_candidates() ? nlohmann::json("all") : nlohmann::json(candidates);
-    json["candidate_count"] = problem.candidates().size();
-    json.update(contact_json(settings, frame, model->dimension()));
-    nlohmann::json solver_settings = nlohmann::json::object();
-    for (const auto& [name, value] : solver->settings()) {
-      std::string key = name;
-      std::replace(key.begin(), key.end(), '-', '_');
-      if (key != "seed") json[key] = value;
-      solver_settings[key] = value;
-    }
-    json["solver_settings"] = solver_settings;
-    json["limits"] = {{"max_visited", optional_json(options.max_visited)},
-                      {"max_stall", optional_json(options.max_stall)},
-                      {"max_evaluations", optional_json(options.max_evaluations)},
-                      {"target", optional_json(options.target)},
-                      {"time_limit", optional_json(options.time_limit)}};
-    nlohmann::json runs = nlohmann::json::array();
-    for (const auto& run : result.runs) runs.push_back(result_json(run));
-    json["runs"] = runs;
-    json["version"] = HOLDFAST_VERSION;
-    out << json.dump(2) << '\n';
-    return 0;
-  }
-
-  out << fmt::format("model          {}\n", describe_model(*model, options.model.refine));
+void print_search(std::ostream& out, const SearchOptions& options, const Problem& problem, const Solver& solver,
+                  const Result& result) {
+  const Model& model = problem.model();
+  out << fmt::format("model          {}\n", describe_model(model, options.model.refine));
   out << fmt::format("search         {} for {} points, measure {}, {} candidates\n", result.solver, problem.points(),
                      to_string(problem.measure()), problem.candidates().size());
-  out << fmt::format("contacts are   {}\n", contact_summary(settings, frame, model->dimension()));
-  std::string solver_settings;
-  for (const auto& [name, value] : solver->settings()) {
-    solver_settings += (solver_settings.empty() ? "" : ", ") + name + " " + value;
-  }
-  out << fmt::format("settings       {}\n", solver_settings);
+  out << fmt::format("contacts are   {}\n", contact_summary(problem.contact_settings(), problem.frame(), model.dimension()));
+  out << fmt::format("settings       {}\n", settings_line(solver.settings(), solver.run_settings()));
   out << fmt::format("elements       {}\n", result.elements.empty() ? "(none)" : join_ids(result.elements));
   print_quality(out, result.quality);
   out << fmt::format("status         {} after {} visits, {} evaluations, {:.3f} s\n", to_string(result.status),
@@ -352,6 +342,51 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   for (const auto& run : result.runs) {
     out << fmt::format("  start {:<9} element {:<6} Q1 {:<16} {} after {} visits\n", run.start, run.start_element,
                        human(run.quality.q1), to_string(run.status), run.visits);
+  }
+}
+
+}  // namespace
+
+int solvers_command(const SolversOptions& options, std::ostream& out) {
+  if (options.json) {
+    out << solvers_json().dump(2) << '\n';
+  } else {
+    print_solvers(out);
+  }
+  return 0;
+}
+
+int search_command(const SearchOptions& options, std::ostream& out) {
+  // Settings first: a wrong flag is refused before a large model is read.
+  const SolverEntry& entry = find_solver(options.solver);
+  const RunSettings run = RunSettings::declaration().parse(options.run_settings, "a run");
+  const Termination termination = search_limits(options);
+  entry.require_honoured(termination);
+  const auto solver = entry.make(options.solver_settings, run);
+
+  auto model = std::make_shared<const Model>(load_refined_model(options.model));
+  const ContactSettings settings = options.contact.resolve(model->dimension());
+  std::vector<int> candidates;
+  if (!options.candidates.empty()) {
+    candidates = read_candidates(options.candidates, *model, options.model.refine);
+  }
+  if (options.points < 1) throw std::invalid_argument("--points must be >= 1, got " + std::to_string(options.points));
+  const Problem problem(model, settings, options.points, measure_from_string(options.measure), candidates,
+                        nonclosure_ranking_from_string(options.rank_nonclosure));
+
+  ProgressLine progress(!options.quiet && ProgressLine::stderr_is_terminal());
+  solver->set_progress([&](double, const std::string& line) { progress.update(line); });
+  Result result;
+  {
+    InterruptGuard guard;
+    result = solver->solve(problem, termination);
+  }
+  progress.finish();
+
+  if (options.model.json) {
+    out << search_json(options, problem, *solver, result, termination).dump(2) << '\n';
+  } else {
+    print_search(out, options, problem, *solver, result);
   }
   return 0;
 }

@@ -4,6 +4,7 @@
 
 #include <holdfast/contact.h>
 #include <holdfast/model.h>
+#include <holdfast/settings.h>
 
 #include <iosfwd>
 #include <optional>
@@ -51,19 +52,24 @@ struct SearchOptions {
   std::string measure = "q1";
   std::string rank_nonclosure = "signed-q1";
   std::string candidates;  // "1,2,3" or a file of ids
-  // Solver settings given on the command line (flags left out keep the solver's defaults).
-  std::optional<std::string> sampling, distance, neighborhood, starts, max_subsets, threads;
-  std::string seed = "1";
+  // Settings given on the command line, by name, as typed: those of the solvers (checked against
+  // the chosen one) and those of the run (seed, threads). Flags left out keep the defaults.
+  ParamMap solver_settings;
+  ParamMap run_settings;
   std::optional<long long> max_visited, max_stall, max_evaluations;
   std::optional<double> target, time_limit;
   bool quiet = false;
+};
+
+struct SolversOptions {
+  bool json = false;
 };
 
 int info_command(const ModelOptions& options, std::ostream& out);
 int refine_command(const RefineOptions& options, std::ostream& out);
 int evaluate_command(const EvaluateOptions& options, std::ostream& out);
 int search_command(const SearchOptions& options, std::ostream& out);
-int solvers_command(std::ostream& out);
+int solvers_command(const SolversOptions& options, std::ostream& out);
 
 // The model at `options.path`, refined `options.refine` times.
 Model load_refined_model(const ModelOptions& options);

@@ -102,6 +102,10 @@ std::string Setting::condition_text() const {
   return "only with --" + condition->setting + " " + join_alternatives(condition->values);
 }
 
+std::string Setting::help_text() const {
+  return condition ? help + " (" + condition_text() + ")" : help;
+}
+
 namespace settings_detail {
 
 void refuse(const Setting& setting, const std::string& bad) {

@@ -92,6 +92,7 @@ struct Setting {
   std::string placeholder() const;     // N, X, a|b|c, LIST or TEXT
   std::string allowed() const;         // "a whole number >= 1", "deterministic, random or manual", ...
   std::string condition_text() const;  // "only with --sampling deterministic", or empty
+  std::string help_text() const;       // the help, then the condition in brackets
   SettingValue default_setting() const { return {name, kind, default_value}; }
 };
 

@@ -3,32 +3,38 @@
 
 #include "holdfast/problem.h"
 #include "holdfast/result.h"
+#include "holdfast/run_settings.h"
+#include "holdfast/settings.h"
 #include "holdfast/termination.h"
 
 #include <chrono>
 #include <functional>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace holdfast {
 
-// Settings as name-value text: what a solver was built from, and what it lists in logs.
-using ParamMap = std::map<std::string, std::string>;
-using ParamList = std::vector<std::pair<std::string, std::string>>;
-
 // Called now and then by long solves: the fraction done (0..1, or < 0 when unknown) and a short
 // line saying where the solve is.
 using ProgressCallback = std::function<void(double fraction, const std::string& line)>;
 
+// Every solver derives from Solver and, for the registry (solvers/registry.cpp), declares:
+//   using Options = ...;                       // with static declaration() (see settings.h)
+//   static constexpr const char* kId = "...";  // the stable id of --solver, CSV rows, reports
+//   static constexpr const char* kSummary = "...";
+//   static constexpr bool kDeterministic = ...;   // no random choice: every seed, same result
+//   static std::vector<Limit> honoured_limits();  // the Termination limits it obeys
+//   Solver(Options, RunSettings)
 class Solver {
  public:
+  explicit Solver(RunSettings run = {}) : run_(run) { run_.validate(); }
   virtual ~Solver() = default;
   virtual std::string name() const = 0;  // the registry id
   virtual Result solve(const Problem& problem, const Termination& termination) = 0;
-  // The options in effect, in a stable order, for logs and reports.
-  virtual ParamList settings() const = 0;
+  // The options in effect, in declaration order, typed (see SettingsDeclaration::values).
+  virtual SettingValues settings() const = 0;
+  const RunSettings& run_settings() const { return run_; }
 
   void set_progress(ProgressCallback callback) { progress_ = std::move(callback); }
 
@@ -38,6 +44,7 @@ class Solver {
   }
 
  private:
+  RunSettings run_;
   ProgressCallback progress_;
 };
 
@@ -51,12 +58,5 @@ class Stopwatch {
  private:
   std::chrono::steady_clock::time_point start_;
 };
-
-// Reads "a,b,c" settings of a ParamMap with messages that name the setting.
-std::string take_param(ParamMap& params, const std::string& name, const std::string& fallback);
-long long parse_count_param(const std::string& name, const std::string& value);
-std::uint64_t parse_seed_param(const std::string& value);
-// Throws std::invalid_argument when `params` still holds settings `solver` does not take.
-void reject_unknown_params(const ParamMap& params, const std::string& solver);
 
 }  // namespace holdfast

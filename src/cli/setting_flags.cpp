@@ -1,0 +1,71 @@
+#include "setting_flags.h"
+
+#include <registry.h>
+
+#include <map>
+#include <stdexcept>
+
+namespace holdfast::cli {
+namespace {
+
+CLI::Option* add_setting_flag(CLI::App& command, const Setting& setting, const std::string& help, ParamMap& given) {
+  const std::string flag = "--" + setting.name;
+  if (command.get_option_no_throw(flag) != nullptr) {
+    throw std::logic_error("setting " + setting.name + " is already a flag of '" + command.get_name() + "'");
+  }
+  const std::string name = setting.name;
+  return command
+      .add_option_function<std::string>(
+          flag, [&given, name](const std::string& text) { given[name] = text; }, help)
+      ->type_name(setting.placeholder())
+      ->default_str(setting.default_setting().text());
+}
+
+}  // namespace
+
+void add_setting_flags(CLI::App& command, const std::vector<Setting>& settings, const std::string& group,
+                       ParamMap& given) {
+  for (const auto& setting : settings) add_setting_flag(command, setting, setting.help_text(), given)->group(group);
+}
+
+void add_solver_flags(CLI::App& command, ParamMap& given) {
+  struct Flag {
+    Setting setting;  // as the first solver declaring it declares it
+    std::vector<std::string> solvers, helps, defaults;  // per solver
+  };
+  std::vector<Flag> flags;
+  std::map<std::string, std::size_t> by_name;
+  for (const auto& entry : solver_registry()) {
+    for (const auto& setting : entry.settings) {
+      const auto [seen, first] = by_name.emplace(setting.name, flags.size());
+      if (first) flags.push_back({setting, {}, {}, {}});
+      Flag& flag = flags[seen->second];
+      // One flag serves every solver that declares the name: it must take the same kind of value.
+      if (flag.setting.kind != setting.kind) {
+        throw std::logic_error("solvers declare --" + setting.name + " with different kinds (" +
+                               setting_kind_names().to_string(flag.setting.kind) + ", " +
+                               setting_kind_names().to_string(setting.kind) + ")");
+      }
+      flag.solvers.push_back(entry.id);
+      flag.helps.push_back(setting.help_text());
+      flag.defaults.push_back(setting.default_setting().text());
+    }
+  }
+  for (const auto& flag : flags) {
+    // A shared flag says what it means, and its default, to each solver.
+    std::string help = flag.helps.front(), defaults = flag.defaults.front();
+    if (flag.solvers.size() > 1) {
+      help.clear();
+      defaults.clear();
+      for (std::size_t i = 0; i < flag.solvers.size(); ++i) {
+        help += (i ? "; " : "") + flag.solvers[i] + ": " + flag.helps[i];
+        defaults += (i ? ", " : "") + flag.defaults[i] + " for " + flag.solvers[i];
+      }
+    }
+    add_setting_flag(command, flag.setting, help, given)
+        ->group(flag.solvers.front() + " settings")
+        ->default_str(defaults);
+  }
+}
+
+}  // namespace holdfast::cli
