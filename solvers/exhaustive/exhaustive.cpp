@@ -78,35 +78,22 @@ std::uint64_t binomial(std::uint64_t n, std::uint64_t k) {
   return result;
 }
 
-void ExhaustiveOptions::validate() const {
-  if (max_subsets < 1) throw std::invalid_argument("max-subsets must be >= 1");
-  if (threads < 0) throw std::invalid_argument("threads must be >= 0 (0 = all), got " + std::to_string(threads));
+const SettingsDeclaration<ExhaustiveOptions>& ExhaustiveOptions::declaration() {
+  static const auto declared =
+      SettingsDeclaration<ExhaustiveOptions>()
+          .integer("max-subsets", &ExhaustiveOptions::max_subsets, std::uint64_t{1},
+                   std::numeric_limits<std::uint64_t>::max(),
+                   "refuse problems with more m-subsets than N (they would run for hours)")
+          .flag("prune", &ExhaustiveOptions::prune,
+                "evaluate every subset instead of branch and bound (from a swap result, skipping the subsets "
+                "whose support-value bound cannot reach the best known set); the optimum, ties included, is "
+                "the same either way");
+  return declared;
 }
 
-ParamList ExhaustiveOptions::to_params() const {
-  return {{"max-subsets", std::to_string(max_subsets)}, {"threads", std::to_string(threads)},
-          {"seed", std::to_string(seed)}, {"prune", prune ? "true" : "false"}};
+ExhaustiveSolver::ExhaustiveSolver(ExhaustiveOptions options, RunSettings run) : Solver(run), options_(options) {
+  options_.validate();
 }
-
-std::vector<std::string> ExhaustiveOptions::setting_names() { return {"max-subsets", "threads", "seed", "prune"}; }
-
-ExhaustiveOptions ExhaustiveOptions::from_params(const ParamMap& given) {
-  ParamMap params = given;
-  ExhaustiveOptions options;
-  options.max_subsets = static_cast<std::uint64_t>(
-      parse_count_param("max-subsets", take_param(params, "max-subsets", std::to_string(options.max_subsets))));
-  const std::string threads = take_param(params, "threads", "0");
-  options.threads = threads == "0" ? 0 : static_cast<int>(parse_count_param("threads", threads));
-  options.seed = parse_seed_param(take_param(params, "seed", std::to_string(options.seed)));
-  const std::string prune = take_param(params, "prune", "true");
-  if (prune != "true" && prune != "false") throw std::invalid_argument("prune must be true or false, got '" + prune + "'");
-  options.prune = prune == "true";
-  reject_unknown_params(params, "exhaustive");
-  options.validate();
-  return options;
-}
-
-ExhaustiveSolver::ExhaustiveSolver(ExhaustiveOptions options) : options_(options) { options_.validate(); }
 
 namespace {
 
@@ -271,6 +258,7 @@ std::uint64_t first_rank_with_prefix(const std::vector<int>& prefix, int n, int 
 
 Result ExhaustiveSolver::solve(const Problem& problem, const Termination& termination) {
   termination.validate();
+  require_honoured_limits(termination, kId, honoured_limits());
   std::vector<int> candidates = problem.candidates();
   std::sort(candidates.begin(), candidates.end());
   const int n = static_cast<int>(candidates.size());
@@ -290,7 +278,7 @@ Result ExhaustiveSolver::solve(const Problem& problem, const Termination& termin
   const std::function<long long()> solve_evaluations = [&] { return problem.evaluations() - evaluations_at_start; };
   Result result;
   result.solver = name();
-  result.seed = options_.seed;
+  result.seed = run_settings().seed;
 
   // A good set first makes the bounds bite: the paper's swap, on one thread, its evaluations
   // counted with the search's. Only a Q1 search can be bounded.
@@ -300,10 +288,9 @@ Result ExhaustiveSolver::solve(const Problem& problem, const Termination& termin
   std::vector<TracePoint> incumbent_trace;
   std::unique_ptr<SupportTable> table;
   if (bounded) {
-    SwapOptions swap;
-    swap.threads = 1;
-    swap.prune = true;
-    const Result start = SwapSolver(swap).solve(problem, termination);
+    RunSettings one_thread = run_settings();
+    one_thread.threads = 1;
+    const Result start = SwapSolver(SwapOptions{}, one_thread).solve(problem, termination);
     result.bound_evaluations += start.bound_evaluations;
     if (!start.elements.empty()) {
       Directions directions;
@@ -338,9 +325,8 @@ Result ExhaustiveSolver::solve(const Problem& problem, const Termination& termin
   };
   enumerate_prefixes(0, 0);
 
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   const unsigned thread_count =
-      static_cast<unsigned>(std::min<std::size_t>(options_.threads > 0 ? options_.threads : hardware, prefixes.size()));
+      static_cast<unsigned>(std::min<std::size_t>(run_settings().thread_count(), prefixes.size()));
   std::vector<ChunkOutcome> outcomes(prefixes.size());
   std::atomic<std::size_t> next_chunk{0};
   std::atomic<std::uint64_t> covered{0};

@@ -19,29 +19,10 @@
 namespace holdfast {
 namespace {
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::string item;
-  for (char c : text) {
-    if (c == ',') {
-      items.push_back(item);
-      item.clear();
-    } else if (c != ' ') {
-      item.push_back(c);
-    }
-  }
-  items.push_back(item);
-  return items;
-}
-
-std::string join(const std::vector<std::string>& items) {
-  std::string text;
-  for (const auto& item : items) text += (text.empty() ? "" : ",") + item;
-  return text;
-}
-
+// Nine digits at most: every id fits an int, and no model has a billion elements.
 bool is_element_id(const std::string& text) {
-  return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
+  return !text.empty() && text.size() <= 9 &&
+         std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
 // Hands out a sampling sequence one element at a time.
@@ -219,11 +200,11 @@ std::vector<TracePoint> lockstep_trace(const std::vector<WalkOutcome>& walks) {
 }
 
 // The start element and the sampling sequence of start `label`, the `index`-th of the solve.
-Walk plan_walk(const SwapOptions& options_, const Problem& problem, const ElementGraph* graph, const std::string& label,
-               std::size_t index) {
+Walk plan_walk(const SwapOptions& options_, std::uint64_t seed, const Problem& problem, const ElementGraph* graph,
+               const std::string& label, std::size_t index) {
   const auto& candidates = problem.candidates();
   const Model& model = problem.model();
-  auto rng = std::make_shared<Rng>(derive_seed(options_.seed, index));
+  auto rng = std::make_shared<Rng>(derive_seed(seed, index));
   Walk plan;
   plan.label = label;
   if (label == "manual") {
@@ -260,50 +241,37 @@ Walk plan_walk(const SwapOptions& options_, const Problem& problem, const Elemen
 
 }  // namespace
 
-void SwapOptions::validate() const {
-  if (threads < 0) throw std::invalid_argument("threads must be >= 0 (0 = all), got " + std::to_string(threads));
-  if (sampling == Sampling::manual) return;  // the candidate list is the whole sequence
-  if (starts.empty()) throw std::invalid_argument("at least one start is needed");
-  for (const auto& start : starts) {
-    if (start != "closest" && start != "furthest" && start != "random" && !is_element_id(start)) {
-      throw std::invalid_argument("unknown start '" + start + "' (expected closest, furthest, random or an element id)");
-    }
-  }
+const SettingsDeclaration<SwapOptions>& SwapOptions::declaration() {
+  static const auto declared =
+      SettingsDeclaration<SwapOptions>()
+          .choice("sampling", &SwapOptions::sampling, sampling_names(),
+                  "the order in which a walk tries elements: deterministic (farthest point first), random "
+                  "(seeded) or manual (the --candidates order)")
+          .choice("distance", &SwapOptions::distance, distance_kind_names(),
+                  "farthest-point distance: shortest paths over neighbours, each step the distance between "
+                  "centres (euclidean) or 1 (discrete)")
+          .only_with("sampling", {"deterministic"}, "which measures no distances")
+          .choice("neighborhood", &SwapOptions::neighborhood, neighborhood_names(),
+                  "3D neighbours for those paths: triangles sharing an edge (standard) or a vertex (extended)")
+          .only_with("sampling", {"deterministic"}, "which measures no distances")
+          .list("starts", &SwapOptions::starts,
+                ListItems{{"closest", "furthest", "random"}, "element ids", is_element_id},
+                "one walk from each start (closest to or furthest from the centroid, seeded random, or an "
+                "element); the best result is kept")
+          .only_with("sampling", {"deterministic", "random"}, "which visits the --candidates list in order")
+          .flag("prune", &SwapOptions::prune,
+                "evaluate every trial set instead of ruling out, unevaluated, those whose support-value bound "
+                "shows they cannot beat the current set; the walk and its result are the same either way");
+  return declared;
 }
 
-ParamList SwapOptions::to_params() const {
-  return {{"sampling", to_string(sampling)},
-          {"distance", to_string(distance)},
-          {"neighborhood", to_string(neighborhood)},
-          {"starts", sampling == Sampling::manual ? "manual" : join(starts)},
-          {"seed", std::to_string(seed)},
-          {"prune", prune ? "true" : "false"},
-          {"threads", std::to_string(threads)}};
+std::vector<Limit> SwapSolver::honoured_limits() {
+  return {Limit::target, Limit::max_visits, Limit::max_stall, Limit::max_evaluations, Limit::time_limit};
 }
 
-std::vector<std::string> SwapOptions::setting_names() {
-  return {"sampling", "distance", "neighborhood", "starts", "seed", "prune", "threads"};
+SwapSolver::SwapSolver(SwapOptions options, RunSettings run) : Solver(run), options_(std::move(options)) {
+  options_.validate();
 }
-
-SwapOptions SwapOptions::from_params(const ParamMap& given) {
-  ParamMap params = given;
-  SwapOptions options;
-  options.sampling = sampling_from_string(take_param(params, "sampling", to_string(options.sampling)));
-  options.distance = distance_kind_from_string(take_param(params, "distance", to_string(options.distance)));
-  options.neighborhood = neighborhood_from_string(take_param(params, "neighborhood", to_string(options.neighborhood)));
-  if (params.count("starts")) options.starts = split_list(take_param(params, "starts", ""));
-  options.seed = parse_seed_param(take_param(params, "seed", std::to_string(options.seed)));
-  const std::string prune = take_param(params, "prune", "true");
-  if (prune != "true" && prune != "false") throw std::invalid_argument("prune must be true or false, got '" + prune + "'");
-  options.prune = prune == "true";
-  const std::string threads = take_param(params, "threads", "0");
-  options.threads = threads == "0" ? 0 : static_cast<int>(parse_count_param("threads", threads));
-  reject_unknown_params(params, "swap");
-  options.validate();
-  return options;
-}
-
-SwapSolver::SwapSolver(SwapOptions options) : options_(std::move(options)) { options_.validate(); }
 
 int SwapSolver::member_to_replace(const Problem& problem, const std::vector<int>& set, int incoming) {
   const Eigen::MatrixXd& directions = problem.wrenches().normal_wrench_directions();
@@ -323,6 +291,9 @@ int SwapSolver::member_to_replace(const Problem& problem, const std::vector<int>
 
 Result SwapSolver::solve(const Problem& problem, const Termination& termination) {
   termination.validate();
+  if (options_.sampling == Sampling::manual && problem.all_elements_are_candidates()) {
+    throw std::invalid_argument("--sampling manual visits the --candidates list in its order: give --candidates");
+  }
   const auto& candidates = problem.candidates();
   const Model& model = problem.model();
   if (termination.max_visits && *termination.max_visits < problem.points()) {
@@ -340,13 +311,13 @@ Result SwapSolver::solve(const Problem& problem, const Termination& termination)
   const std::vector<std::string> labels =
       options_.sampling == Sampling::manual ? std::vector<std::string>{"manual"} : options_.starts;
   std::vector<Walk> plans;
-  for (std::size_t r = 0; r < labels.size(); ++r) plans.push_back(plan_walk(options_, problem, graph.get(), labels[r], r));
+  for (std::size_t r = 0; r < labels.size(); ++r) plans.push_back(plan_walk(options_, run_settings().seed, problem, graph.get(), labels[r], r));
 
   // Each walk's share of the budgets: an equal part of the evaluations; of the time, what the
   // walks can each have when `threads` of them run at once.
   const std::size_t walks = plans.size();
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t threads = std::min<std::size_t>(options_.threads > 0 ? options_.threads : hardware, walks);
+  const std::size_t threads = std::min<std::size_t>(run_settings().threads > 0 ? run_settings().threads : hardware, walks);
   std::vector<WalkLimits> limits(walks);
   for (std::size_t r = 0; r < walks; ++r) {
     if (termination.max_evaluations) {
@@ -387,14 +358,14 @@ Result SwapSolver::solve(const Problem& problem, const Termination& termination)
       // Each walk has its own share of the time, so only a cancelled solve starts no more walks.
       if (termination.cancel && termination.cancel->load(std::memory_order_relaxed)) {
         outcomes[r].run.solver = name();
-        outcomes[r].run.seed = options_.seed;
+        outcomes[r].run.seed = run_settings().seed;
         outcomes[r].run.start = plans[r].label;
         outcomes[r].run.start_element = plans[r].start;
         outcomes[r].run.status = Status::skipped;
         never_started[r] = Status::cancelled;
         continue;
       }
-      outcomes[r] = walk(problem, termination, limits[r], plans[r], options_.seed, options_.prune, clock, shared, report);
+      outcomes[r] = walk(problem, termination, limits[r], plans[r], run_settings().seed, options_.prune, clock, shared, report);
       ++shared.walks_done;
       report();
     }
@@ -406,7 +377,7 @@ Result SwapSolver::solve(const Problem& problem, const Termination& termination)
 
   Result result;
   result.solver = name();
-  result.seed = options_.seed;
+  result.seed = run_settings().seed;
   std::optional<std::size_t> best;
   for (std::size_t r = 0; r < walks; ++r) {
     const Result& run = outcomes[r].run;

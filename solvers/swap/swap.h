@@ -26,30 +26,35 @@ namespace holdfast {
 
 struct SwapOptions {
   Sampling sampling = Sampling::deterministic;
+  // The distance of farthest-point (deterministic) sampling; the other samplings measure none.
   DistanceKind distance = DistanceKind::euclidean;
   Neighborhood neighborhood = Neighborhood::extended;
-  // Each "closest", "furthest", "random" or an element id. Ignored with manual sampling, whose
-  // sequence is the candidate list itself.
+  // Each "closest", "furthest", "random" or an element id. Not with manual sampling, whose
+  // sequence is the candidate list itself (ignored there when set in code).
   std::vector<std::string> starts = {"closest", "furthest", "random"};
-  std::uint64_t seed = 1;
   bool prune = true;  // rule trial sets out by bounds before evaluating them
-  int threads = 0;    // 0 = every hardware thread; the starts run in parallel
 
+  // sampling, distance, neighborhood, starts, prune.
+  static const SettingsDeclaration<SwapOptions>& declaration();
   // Throws std::invalid_argument naming a bad value.
-  void validate() const;
-  ParamList to_params() const;
-  // Settings: sampling, distance, neighborhood, starts (comma-separated), seed, prune, threads.
-  static SwapOptions from_params(const ParamMap& params);
-  static std::vector<std::string> setting_names();
+  void validate() const { declaration().validate(*this); }
 };
 
 class SwapSolver : public Solver {
  public:
-  explicit SwapSolver(SwapOptions options = {});
+  using Options = SwapOptions;
+  static constexpr const char* kId = "swap";
+  static constexpr const char* kSummary = "the paper's one-point swap heuristic (reference solver)";
+  static constexpr bool kDeterministic = false;  // random starts and random sampling draw from the seed
+  static std::vector<Limit> honoured_limits();
 
-  std::string name() const override { return "swap"; }
+  // The starts run in parallel on `run.threads` threads (0 = every core).
+  explicit SwapSolver(SwapOptions options = {}, RunSettings run = {});
+
+  std::string name() const override { return kId; }
+  // Throws std::invalid_argument for manual sampling without a candidate list.
   Result solve(const Problem& problem, const Termination& termination) override;
-  ParamList settings() const override { return options_.to_params(); }
+  SettingValues settings() const override { return SwapOptions::declaration().values(options_); }
 
   // The member of `set` that an incoming element replaces: the largest cosine between
   // normal-force wrench directions, ties to the lowest element id. Returns its position in `set`.

@@ -1,11 +1,17 @@
 #include "app.h"
 
 #include "commands.h"
+#include "help_format.h"
+#include "setting_flags.h"
 
 #include <holdfast/errors.h>
+#include <holdfast/run_settings.h>
+#include <registry.h>
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <memory>
 #include <new>
 #include <ostream>
 #include <stdexcept>
@@ -19,28 +25,36 @@ void add_model_options(CLI::App& command, ModelOptions& options) {
   command.add_option("--refine", options.refine,
                      "refine the model K times first (each level halves segments or splits triangles in 4); "
                      "element ids refer to the refined model")
-      ->default_val(0);
+      ->type_name("K")
+      ->capture_default_str();
   command.add_flag("--json", options.json, "print one JSON object on standard output");
 }
 
+// The defaults shown are the values `options` starts with (those of ContactSettings).
 void add_contact_options(CLI::App& command, ContactOptions& options) {
   command.add_option("--mu", options.mu, "Coulomb friction coefficient at every contact (0 = frictionless)")
-      ->default_val(0.1);
+      ->type_name("X")
+      ->capture_default_str();
   command.add_option("--cone-edges", options.cone_edges, "edges of the polyhedral friction cone (3D; at least 3)")
-      ->default_val(8);
+      ->type_name("N")
+      ->capture_default_str();
   command.add_option("--cone-norm", options.cone_norm,
                      "unit-normal: normal component 1 (GraspIt!, Dex-Net); unit-edge: unit edges (OpenRAVE, Simox)")
-      ->default_val("unit-normal");
+      ->type_name(cone_norm_names().choices())
+      ->capture_default_str();
   command.add_option("--lambda", options.lambda,
                      "torque scale: auto = 1/rho (rho = largest distance from the torque origin to a vertex), "
                      "or a number > 0")
-      ->default_val("auto");
+      ->type_name("auto|X")
+      ->capture_default_str();
   command.add_option("--torque-origin", options.torque_origin, "where torques are taken: centroid, or x,y[,z]")
-      ->default_val("centroid");
+      ->type_name("centroid|x,y[,z]")
+      ->capture_default_str();
   command.add_option("--kernel", options.kernel,
                      "how Q1 is computed: fast (an inner polytope grown toward the nearest facet) or hull (the "
                      "full qhull hull, the reference); both agree to 1e-9")
-      ->default_val("fast");
+      ->type_name(kernel_names().choices())
+      ->capture_default_str();
 }
 
 template <typename T>
@@ -49,12 +63,97 @@ CLI::Option* add_optional(CLI::App& command, const std::string& flag, std::optio
   return command.add_option_function<T>(flag, [&target](const T& value) { target = value; }, help);
 }
 
+// The ids of the solvers that honour `limit`, for its help.
+std::string honoured_by(Limit limit) {
+  std::vector<std::string> ids;
+  for (const auto& entry : solver_registry()) {
+    const auto& honoured = entry.honoured_limits;
+    if (std::find(honoured.begin(), honoured.end(), limit) != honoured.end()) ids.push_back(entry.id);
+  }
+  return " (honoured by " + join_alternatives(ids, "and") + ")";
+}
+
+std::string solver_ids() {
+  std::string ids;
+  for (const auto& entry : solver_registry()) ids += (ids.empty() ? "" : "|") + entry.id;
+  return ids;
+}
+
+// Each limit's flag is the name Termination gives it; its help says which solvers honour it.
+void add_limit_options(CLI::App& command, SearchOptions& search) {
+  const std::string limits = "limits";
+  const auto flag = [](Limit limit) { return "--" + limit_names().to_string(limit); };
+  add_optional(command, flag(Limit::max_visits), search.max_visited,
+               "stop each walk after N visited elements, the m initial ones included" + honoured_by(Limit::max_visits))
+      ->type_name("N")
+      ->default_str("all")
+      ->group(limits);
+  add_optional(command, flag(Limit::max_stall), search.max_stall,
+               "stop each walk after N visits without improvement" + honoured_by(Limit::max_stall))
+      ->type_name("N")
+      ->group(limits);
+  add_optional(command, flag(Limit::target), search.target,
+               "stop once a force-closure set reaches quality Q" + honoured_by(Limit::target))
+      ->type_name("Q")
+      ->group(limits);
+  add_optional(command, flag(Limit::time_limit), search.time_limit,
+               "stop the whole search after S seconds" + honoured_by(Limit::time_limit))
+      ->type_name("S")
+      ->group(limits);
+  add_optional(command, flag(Limit::max_evaluations), search.max_evaluations,
+               "stop the whole search after N evaluations" + honoured_by(Limit::max_evaluations))
+      ->type_name("N")
+      ->group(limits);
+}
+
+// search --help in groups: model and contacts, search, limits, one per solver, output.
+void add_search_options(CLI::App& command, SearchOptions& search) {
+  add_model_options(command, search.model);
+  add_contact_options(command, search.contact);
+  for (CLI::Option* option : command.get_options()) {
+    if (option != command.get_help_ptr()) option->group("model and contacts");
+  }
+
+  const std::string group = "search";
+  command.add_option("--points", search.points, "number of fixturing points m")->type_name("M")->required()->group(group);
+  command.add_option("--solver", search.solver, "the search method; 'holdfast solvers' describes each")
+      ->type_name(solver_ids())
+      ->capture_default_str()
+      ->group(group);
+  command.add_option("--measure", search.measure, "what the search maximises: q1 (largest ball) or q2 (hull volume)")
+      ->type_name(measure_names().choices())
+      ->capture_default_str()
+      ->group(group);
+  command.add_option("--rank-nonclosure", search.rank_nonclosure,
+                     "how sets that are not force closure rank: signed-q1 (by distance to force closure, so "
+                     "the search can climb) or zero (all equal, as in the paper)")
+      ->type_name(nonclosure_ranking_names().choices())
+      ->capture_default_str()
+      ->group(group);
+  command.add_option("--candidates", search.candidates,
+                     "elements that may be chosen: ids like 1,2,3 or a file of ids")
+      ->type_name("IDS|FILE")
+      ->default_str("all")
+      ->group(group);
+  add_setting_flags(command, RunSettings::declaration().settings(), group, search.run_settings);
+
+  add_limit_options(command, search);
+  add_solver_flags(command, search.solver_settings);
+
+  // CLI11 lists groups in the order of their first option: add_model_options' --json moves last.
+  const std::string json_help = command.get_option("--json")->get_description();
+  command.remove_option(command.get_option("--json"));
+  command.add_flag("--json", search.model.json, json_help)->group("output");
+  command.add_flag("--quiet", search.quiet, "no progress line on standard error")->group("output");
+}
+
 }  // namespace
 
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"holdfast: finds and evaluates fixturing (grasping) points on 2D and 3D objects.\n"
                "Run 'holdfast COMMAND --help' for a command's options.",
                "holdfast"};
+  app.formatter(std::make_shared<HelpFormatter>());  // before the subcommands, which inherit it
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("holdfast ") + HOLDFAST_VERSION);
 
@@ -65,74 +164,37 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   RefineOptions refine;
   auto* refine_cmd = app.add_subcommand("refine", "write a refined copy of a model");
   refine_cmd->add_option("MODEL", refine.path, "model file")->required();
-  refine_cmd->add_option("--times", refine.times, "levels of refinement")->required();
+  refine_cmd->add_option("--times", refine.times, "levels of refinement")->type_name("K")->required();
   refine_cmd->add_option("-o,--output", refine.output, "output file; its extension picks the format "
                                                        "(.xy/.csv, .off/.obj/.ply/.stl)")
+      ->type_name("OUT")
       ->required();
   refine_cmd->add_flag("--json", refine.json, "print one JSON object on standard output");
 
   EvaluateOptions evaluate;
   auto* evaluate_cmd = app.add_subcommand("evaluate", "quality (Q1, Q2, Q3, signed Q1) of a given set of contacts");
   add_model_options(*evaluate_cmd, evaluate.model);
-  evaluate_cmd->add_option("--elements", evaluate.elements, "element ids, e.g. 3,17,42 (contact at each centre)");
+  evaluate_cmd->add_option("--elements", evaluate.elements,
+                           "element ids, e.g. 3,17,42 (contact at each centre); this or --contacts is required")
+      ->type_name("IDS");
   evaluate_cmd->add_option("--contacts", evaluate.contacts,
                            "CSV file of contacts: x,y,nx,ny (2D) or x,y,z,nx,ny,nz (3D), inward normals; "
-                           "a first line naming these columns is skipped");
+                           "a first line naming these columns is skipped; this or --elements is required")
+      ->type_name("FILE");
   add_contact_options(*evaluate_cmd, evaluate.contact);
 
   SearchOptions search;
   auto* search_cmd = app.add_subcommand("search", "choose the best set of contact points");
-  add_model_options(*search_cmd, search.model);
-  search_cmd->add_option("--points", search.points, "number of fixturing points m")->required();
-  add_contact_options(*search_cmd, search.contact);
-  search_cmd->add_option("--solver", search.solver, "swap (the paper's heuristic) or exhaustive (every m-subset); "
-                                                    "'holdfast solvers' lists them")
-      ->default_val("swap");
-  search_cmd->add_option("--measure", search.measure, "q1 (largest ball) or q2 (hull volume)")->default_val("q1");
-  search_cmd->add_option("--rank-nonclosure", search.rank_nonclosure,
-                         "how sets that are not force closure rank: signed-q1 (by distance to force closure, so "
-                         "the search can climb) or zero (all equal, as in the paper)")
-      ->default_val("signed-q1");
-  search_cmd->add_option("--candidates", search.candidates,
-                         "elements that may be chosen: ids like 1,2,3 or a file of ids (default: all)");
-  add_optional(*search_cmd, "--sampling", search.sampling,
-               "swap: deterministic (farthest point), random (seeded) or manual (the --candidates order) "
-               "[default: deterministic]");
-  add_optional(*search_cmd, "--distance", search.distance,
-               "swap: euclidean (between centres) or discrete (1 per step) [default: euclidean]");
-  add_optional(*search_cmd, "--neighborhood", search.neighborhood,
-               "swap, 3D: standard (triangles sharing an edge) or extended (sharing a vertex) [default: extended]");
-  add_optional(*search_cmd, "--starts", search.starts,
-               "swap: comma-separated starts, each closest, furthest, random or an element id; the best result "
-               "is kept [default: closest,furthest,random]");
-  add_optional(*search_cmd, "--max-visited", search.max_visited,
-               "stop each start after N visited elements, the m initial ones included [default: all]");
-  add_optional(*search_cmd, "--max-stall", search.max_stall, "stop each start after N visits without improvement");
-  add_optional(*search_cmd, "--target", search.target, "stop once a force-closure set reaches this quality");
-  add_optional(*search_cmd, "--time-limit", search.time_limit, "stop the whole search after S seconds");
-  add_optional(*search_cmd, "--max-evaluations", search.max_evaluations, "stop the whole search after N evaluations");
-  add_optional(*search_cmd, "--max-subsets", search.max_subsets,
-               "exhaustive: refuse problems with more subsets than N [default: 2000000]")
-      ->type_name("N");
-  add_optional(*search_cmd, "--threads", search.threads,
-               "threads to use: swap runs its starts in parallel, exhaustive splits the subsets; results do not "
-               "depend on it [default: all cores]")
-      ->type_name("N");
-  search_cmd->add_flag("--no-prune", search.no_prune,
-                       "evaluate every set: no pruning by support-value bounds (the chosen set is the same)");
-  search_cmd->add_option("--seed", search.seed, "seed of every random choice (printed with the result)")
-      ->default_val("1")
-      ->type_name("N");
-  search_cmd->add_flag("--quiet", search.quiet, "no progress line on standard error");
+  add_search_options(*search_cmd, search);
 
-  app.add_subcommand("solvers", "list the solvers and their settings");
+  SolversOptions solvers;
+  auto* solvers_cmd = app.add_subcommand("solvers", "list the solvers, their settings and the limits they honour");
+  solvers_cmd->add_flag("--json", solvers.json, "print one JSON object on standard output");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
-    const CLI::App* target = &app;
-    for (auto* sub : app.get_subcommands()) target = sub;
-    out << target->help();
+    out << app.help();  // the chosen command's help, its usage line beginning "holdfast COMMAND"
     return 0;
   } catch (const CLI::CallForVersion&) {
     out << std::string("holdfast ") + HOLDFAST_VERSION << '\n';
@@ -156,7 +218,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (refine_cmd->parsed()) return refine_command(refine, out);
     if (evaluate_cmd->parsed()) return evaluate_command(evaluate, out);
     if (search_cmd->parsed()) return search_command(search, out);
-    return solvers_command(out);
+    return solvers_command(solvers, out);
   } catch (const InputError& error) {
     err << "holdfast: " << error.what() << '\n';
     return 2;
