@@ -18,6 +18,7 @@ add_library(holdfast_core
   holdfast/problem.cpp
   holdfast/termination.cpp
   holdfast/element_graph.cpp
+  holdfast/solver.cpp
   holdfast/sampling.cpp
   holdfast/settings.cpp
   holdfast/run_settings.cpp

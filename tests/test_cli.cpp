@@ -764,3 +764,30 @@ TEST(Cli, KernelChoiceGivesTheSameQualityAndIsPrinted) {
   expect_usage_error({"evaluate", dataset("square.xy"), "--elements", "0,1,2", "--kernel", "qhull"},
                      {"kernel", "qhull", "fast or hull"});
 }
+
+// Every result gives each chosen contact's pose (point, inward normal, element); --contacts-out
+// writes them in the --contacts format, which evaluates to the same quality.
+TEST(CliResults, ContactPosesInEveryResultAndAsCsv) {
+  const std::string dir = temp_dir();
+  const std::string csv = dir + "/chosen.csv";
+  const json search = run_json({"search", dataset("pawn-312.off"), "--points", "5", "--mu", "0.2", "--max-visited",
+                                "40", "--contacts-out", csv, "--json"});
+  ASSERT_EQ(search.at("contacts").size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const json& contact = search["contacts"][i];
+    EXPECT_EQ(contact.at("element"), search["elements"][i]);
+    EXPECT_EQ(contact.at("point").size(), 3u);
+    double length = 0;
+    for (const auto& c : contact.at("normal")) length += c.get<double>() * c.get<double>();
+    EXPECT_NEAR(length, 1.0, 1e-12);
+  }
+  for (const auto& run : search.at("runs")) EXPECT_EQ(run.at("contacts").size(), 5u);
+  const json again = run_json({"evaluate", dataset("pawn-312.off"), "--contacts", csv, "--mu", "0.2", "--json"});
+  EXPECT_EQ(again.at("q1"), search.at("q1"));
+  EXPECT_EQ(again.at("contacts_file"), csv);
+  EXPECT_EQ(again.at("contacts")[2].at("point"), search.at("contacts")[2].at("point"));
+  const json by_ids = run_json({"evaluate", dataset("square.xy"), "--elements", "0,2", "--json"});
+  EXPECT_EQ(by_ids.at("contacts")[1], (json{{"element", 2}, {"point", {0.5, 1.0}}, {"normal", {0.0, -1.0}}}));
+  const CliRun text = run_cli({"evaluate", dataset("square.xy"), "--elements", "0,2"});
+  EXPECT_TRUE(contains(text.out, "      2  (0.5, 1)")) << text.out;
+}

@@ -256,7 +256,7 @@ std::uint64_t first_rank_with_prefix(const std::vector<int>& prefix, int n, int 
 
 }  // namespace
 
-Result ExhaustiveSolver::solve(const Problem& problem, const Termination& termination) {
+Result ExhaustiveSolver::search(const Problem& problem, const Termination& termination) {
   termination.validate();
   require_honoured_limits(termination, kId, honoured_limits());
   std::vector<int> candidates = problem.candidates();

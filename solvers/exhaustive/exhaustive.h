@@ -45,10 +45,12 @@ class ExhaustiveSolver : public Solver {
   explicit ExhaustiveSolver(ExhaustiveOptions options = {}, RunSettings run = {});
 
   std::string name() const override { return kId; }
+  SettingValues settings() const override { return ExhaustiveOptions::declaration().values(options_); }
+
+ protected:
   // Throws std::invalid_argument when the number of subsets exceeds max_subsets, or for a limit
   // it does not honour.
-  Result solve(const Problem& problem, const Termination& termination) override;
-  SettingValues settings() const override { return ExhaustiveOptions::declaration().values(options_); }
+  Result search(const Problem& problem, const Termination& termination) override;
 
  private:
   ExhaustiveOptions options_;

@@ -289,7 +289,7 @@ int SwapSolver::member_to_replace(const Problem& problem, const std::vector<int>
   return chosen;
 }
 
-Result SwapSolver::solve(const Problem& problem, const Termination& termination) {
+Result SwapSolver::search(const Problem& problem, const Termination& termination) {
   termination.validate();
   if (options_.sampling == Sampling::manual && problem.all_elements_are_candidates()) {
     throw std::invalid_argument("--sampling manual visits the --candidates list in its order: give --candidates");

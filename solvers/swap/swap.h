@@ -52,13 +52,15 @@ class SwapSolver : public Solver {
   explicit SwapSolver(SwapOptions options = {}, RunSettings run = {});
 
   std::string name() const override { return kId; }
-  // Throws std::invalid_argument for manual sampling without a candidate list.
-  Result solve(const Problem& problem, const Termination& termination) override;
   SettingValues settings() const override { return SwapOptions::declaration().values(options_); }
 
   // The member of `set` that an incoming element replaces: the largest cosine between
   // normal-force wrench directions, ties to the lowest element id. Returns its position in `set`.
   static int member_to_replace(const Problem& problem, const std::vector<int>& set, int incoming);
+
+ protected:
+  // Throws std::invalid_argument for manual sampling without a candidate list.
+  Result search(const Problem& problem, const Termination& termination) override;
 
  private:
   SwapOptions options_;

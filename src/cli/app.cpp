@@ -31,6 +31,13 @@ void add_model_options(CLI::App& command, ModelOptions& options) {
 }
 
 // The defaults shown are the values `options` starts with (those of ContactSettings).
+void add_contacts_out_option(CLI::App& command, std::string& path) {
+  command.add_option("--contacts-out", path,
+                     "write the contacts' poses to FILE as CSV in the --contacts format (point, inward normal; "
+                     "the host element as a comment)")
+      ->type_name("FILE");
+}
+
 void add_contact_options(CLI::App& command, ContactOptions& options) {
   command.add_option("--mu", options.mu, "Coulomb friction coefficient at every contact (0 = frictionless)")
       ->type_name("X")
@@ -145,6 +152,8 @@ void add_search_options(CLI::App& command, SearchOptions& search) {
   command.remove_option(command.get_option("--json"));
   command.add_flag("--json", search.model.json, json_help)->group("output");
   command.add_flag("--quiet", search.quiet, "no progress line on standard error")->group("output");
+  add_contacts_out_option(command, search.contacts_out);
+  command.get_option("--contacts-out")->group("output");
 }
 
 }  // namespace
@@ -182,6 +191,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                            "a first line naming these columns is skipped; this or --elements is required")
       ->type_name("FILE");
   add_contact_options(*evaluate_cmd, evaluate.contact);
+  add_contacts_out_option(*evaluate_cmd, evaluate.contacts_out);
 
   SearchOptions search;
   auto* search_cmd = app.add_subcommand("search", "choose the best set of contact points");

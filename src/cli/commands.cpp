@@ -166,6 +166,23 @@ nlohmann::json solvers_json() {
   return {{"solvers", solvers}, {"run_settings", run}, {"version", HOLDFAST_VERSION}};
 }
 
+// The contacts' poses, in six significant digits (what a person reads; JSON and --contacts-out
+// carry every digit).
+void print_contacts(std::ostream& out, const std::vector<Contact>& contacts, int dimension) {
+  if (contacts.empty()) return;
+  auto coordinates = [dimension](const Eigen::Vector3d& raw) {
+    const Eigen::Vector3d v = raw.array() + 0.0;  // -0 reads as 0
+    return dimension == 2 ? fmt::format("({:.6g}, {:.6g})", v.x(), v.y())
+                          : fmt::format("({:.6g}, {:.6g}, {:.6g})", v.x(), v.y(), v.z());
+  };
+  out << fmt::format("contacts       {:>7}  {:<36} {}\n", "element", "point", "inward normal");
+  for (const auto& contact : contacts) {
+    out << fmt::format("               {:>7}  {:<36} {}\n",
+                       contact.element >= 0 ? std::to_string(contact.element) : std::string("-"),
+                       coordinates(contact.point), coordinates(contact.normal));
+  }
+}
+
 void print_quality(std::ostream& out, const Quality& quality) {
   out << fmt::format("force closure  {}\n", quality.force_closure ? "yes" : "no");
   out << fmt::format("Q1             {}\n", human(quality.q1));
@@ -265,7 +282,7 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
   if (!options.elements.empty()) {
     ids = parse_ids(options.elements, "--elements");
     check_ids(ids, model, options.model.refine, "--elements");
-    for (int id : ids) contacts.push_back({model.centre(id), model.inward_normal(id)});
+    for (int id : ids) contacts.push_back({model.centre(id), model.inward_normal(id), id});
   } else {
     contacts = read_contacts(options.contacts, model.dimension());
   }
@@ -274,6 +291,7 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   const Kernel kernel = kernel_from_string(options.contact.kernel);
   const Quality quality = Evaluator(table, kernel).evaluate(all);
+  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, contacts, model.dimension());
 
   if (options.model.json) {
     nlohmann::json json = quality_json(quality);
@@ -283,7 +301,8 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
     json["dimension"] = model.dimension();
     json["element_count"] = model.element_count();
     json["elements"] = options.elements.empty() ? nlohmann::json() : nlohmann::json(ids);
-    json["contacts"] = options.contacts.empty() ? nlohmann::json() : nlohmann::json(options.contacts);
+    json["contacts"] = contacts_json(contacts, model.dimension());
+    json["contacts_file"] = options.contacts.empty() ? nlohmann::json() : nlohmann::json(options.contacts);
     json["contact_count"] = contacts.size();
     json["wrenches"] = table->wrenches().cols();
     json["kernel"] = to_string(kernel);
@@ -300,6 +319,7 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
   }
   out << fmt::format("contacts are   {}\n", contact_summary(settings, frame, model.dimension()));
   out << fmt::format("kernel         {}\n", to_string(kernel));
+  print_contacts(out, contacts, model.dimension());
   print_quality(out, quality);
   return 0;
 }
@@ -338,6 +358,7 @@ void print_search(std::ostream& out, const SearchOptions& options, const Problem
   out << fmt::format("kernel         {}\n", to_string(problem.kernel()));
   out << fmt::format("settings       {}\n", settings_line(solver.settings(), solver.run_settings()));
   out << fmt::format("elements       {}\n", result.elements.empty() ? "(none)" : join_ids(result.elements));
+  print_contacts(out, result.contacts, model.dimension());
   print_quality(out, result.quality);
   out << fmt::format("status         {} after {} visits, {} evaluations, {:.3f} s\n", to_string(result.status),
                      result.visits, result.evaluations, result.seconds);
@@ -389,6 +410,7 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   }
   progress.finish();
 
+  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, result.contacts, model->dimension());
   if (options.model.json) {
     out << search_json(options, problem, *solver, result, termination).dump(2) << '\n';
   } else {

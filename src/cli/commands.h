@@ -43,6 +43,7 @@ struct EvaluateOptions {
   ContactOptions contact;
   std::string elements;  // "3,17,42"
   std::string contacts;  // a CSV file of contacts
+  std::string contacts_out;  // where to write the contacts' poses (CSV), if anywhere
 };
 
 struct SearchOptions {
@@ -53,6 +54,7 @@ struct SearchOptions {
   std::string measure = "q1";
   std::string rank_nonclosure = "signed-q1";
   std::string candidates;  // "1,2,3" or a file of ids
+  std::string contacts_out;  // where to write the chosen contacts' poses (CSV), if anywhere
   // Settings given on the command line, by name, as typed: those of the solvers (checked against
   // the chosen one) and those of the run (seed, threads). Flags left out keep the defaults.
   ParamMap solver_settings;

@@ -1,6 +1,7 @@
 #include "holdfast/contact.h"
 
 #include "holdfast/errors.h"
+#include "holdfast/model_io.h"
 #include "holdfast/text_parsing.h"
 
 #include <cmath>
@@ -41,7 +42,7 @@ void ContactSettings::validate() const {
 
 std::vector<Contact> element_contacts(const Model& model) {
   std::vector<Contact> contacts(model.element_count());
-  for (int e = 0; e < model.element_count(); ++e) contacts[e] = {model.centre(e), model.inward_normal(e)};
+  for (int e = 0; e < model.element_count(); ++e) contacts[e] = {model.centre(e), model.inward_normal(e), e};
   return contacts;
 }
 
@@ -77,6 +78,22 @@ std::vector<Contact> read_contacts(const std::string& path, int dimension) {
   }
   if (contacts.empty()) throw InputError(path, 0, std::string("no contacts found (expected lines ") + layout + ")");
   return contacts;
+}
+
+void write_contacts(const std::string& path, const std::vector<Contact>& contacts, int dimension) {
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << (dimension == 2 ? "x,y,nx,ny\n" : "x,y,z,nx,ny,nz\n");
+    for (const auto& contact : contacts) {
+      std::string line;
+      // + 0.0 turns -0 into 0.
+      for (int i = 0; i < dimension; ++i) line += format_number(contact.point[i] + 0.0) + ",";
+      for (int i = 0; i < dimension; ++i) {
+        line += format_number(contact.normal[i] + 0.0) + (i + 1 < dimension ? "," : "");
+      }
+      if (contact.element >= 0) line += "  # element " + std::to_string(contact.element);
+      out << line << '\n';
+    }
+  });
 }
 
 TorqueFrame torque_frame(const Model& model, const ContactSettings& settings) {

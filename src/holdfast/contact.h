@@ -32,10 +32,12 @@ struct ContactSettings {
   void validate() const;
 };
 
-// A point on the object's surface with the inward unit normal (the direction a fixture pushes).
+// A point on the object's surface with the inward unit normal (the direction a fixture pushes),
+// and the element it lies on (-1 when not known, as for contacts read from a file).
 struct Contact {
   Eigen::Vector3d point;
   Eigen::Vector3d normal;
+  int element = -1;
 };
 
 // The candidate contact of every element: its centre and inward normal, in element order.
@@ -43,6 +45,9 @@ std::vector<Contact> element_contacts(const Model& model);
 
 // Reads "x,y,nx,ny" (2D) or "x,y,z,nx,ny,nz" (3D) per line; normals are normalised.
 std::vector<Contact> read_contacts(const std::string& path, int dimension);
+// Writes contacts in the format read_contacts reads (a header line naming the columns, every
+// digit, the host element as a comment), through a temporary file renamed at the end.
+void write_contacts(const std::string& path, const std::vector<Contact>& contacts, int dimension);
 
 // Where torques are taken and how they are scaled, resolved against a model.
 struct TorqueFrame {

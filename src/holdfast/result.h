@@ -2,6 +2,7 @@
 // the trace of improvements (the quality-versus-time curve).
 #pragma once
 
+#include "holdfast/contact.h"
 #include "holdfast/quality.h"
 #include "holdfast/termination.h"
 
@@ -22,6 +23,10 @@ struct TracePoint {
 struct Result {
   std::string solver;          // registry id
   std::vector<int> elements;   // the chosen elements, ascending
+  // The chosen contacts in model coordinates (point, inward normal, host element), in the order
+  // of `elements`: their centres for a discrete solver.
+  std::vector<Contact> contacts;
+  int dimension = 3;           // of the model: contacts print 2 or 3 coordinates
   Quality quality;             // every measure of `elements`
   Status status = Status::exhausted;
   long long evaluations = 0;        // exact evaluations (counted by Problem::evaluate)

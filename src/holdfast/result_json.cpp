@@ -23,9 +23,27 @@ nlohmann::json trace_json(const std::vector<TracePoint>& trace) {
   return json;
 }
 
+nlohmann::json contact_pose_json(const Contact& contact, int dimension) {
+  auto coordinates = [dimension](const Eigen::Vector3d& v) {
+    nlohmann::json json = nlohmann::json::array({v.x(), v.y()});
+    if (dimension == 3) json.push_back(v.z());
+    return json;
+  };
+  return {{"element", contact.element >= 0 ? nlohmann::json(contact.element) : nlohmann::json()},
+          {"point", coordinates(contact.point)},
+          {"normal", coordinates(contact.normal)}};
+}
+
+nlohmann::json contacts_json(const std::vector<Contact>& contacts, int dimension) {
+  nlohmann::json json = nlohmann::json::array();
+  for (const auto& contact : contacts) json.push_back(contact_pose_json(contact, dimension));
+  return json;
+}
+
 nlohmann::json result_json(const Result& result) {
   nlohmann::json json = quality_json(result.quality);
   json["elements"] = result.elements;
+  json["contacts"] = contacts_json(result.contacts, result.dimension);
   json["status"] = to_string(result.status);
   json["evaluations"] = result.evaluations;
   json["pruned"] = result.pruned;

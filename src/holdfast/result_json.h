@@ -19,7 +19,10 @@ namespace holdfast {
 nlohmann::json quality_json(const Quality& quality);
 // [{seconds, evaluations, force_closure, value}, ...]: the quality-versus-time curve.
 nlohmann::json trace_json(const std::vector<TracePoint>& trace);
-// The qualities and elements, status, evaluations (exact), pruned, bound_evaluations, visited,
+// {element, point, normal}: a chosen contact in model coordinates, the normal inward.
+nlohmann::json contact_pose_json(const Contact& contact, int dimension);
+nlohmann::json contacts_json(const std::vector<Contact>& contacts, int dimension);
+// The qualities and elements, contacts, status, evaluations (exact), pruned, bound_evaluations, visited,
 // seconds, start, start_element,
 // seed, trace (not the runs: see solve_json).
 nlohmann::json result_json(const Result& result);

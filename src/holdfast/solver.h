@@ -31,7 +31,9 @@ class Solver {
   explicit Solver(RunSettings run = {}) : run_(run) { run_.validate(); }
   virtual ~Solver() = default;
   virtual std::string name() const = 0;  // the registry id
-  virtual Result solve(const Problem& problem, const Termination& termination) = 0;
+  // The search, then what every result carries whichever solver made it: the chosen contacts'
+  // poses (the element centres, unless the solver moved them).
+  Result solve(const Problem& problem, const Termination& termination);
   // The options in effect, in declaration order, typed (see SettingsDeclaration::values).
   virtual SettingValues settings() const = 0;
   const RunSettings& run_settings() const { return run_; }
@@ -39,6 +41,9 @@ class Solver {
   void set_progress(ProgressCallback callback) { progress_ = std::move(callback); }
 
  protected:
+  // What each solver implements. Sets `elements` (ascending) and, if its contacts are not the
+  // elements' centres, `contacts`.
+  virtual Result search(const Problem& problem, const Termination& termination) = 0;
   void report_progress(double fraction, const std::string& line) const {
     if (progress_) progress_(fraction, line);
   }
