@@ -1,6 +1,9 @@
-# Micro-benchmarks of the kernel and the solvers (Google Benchmark):
-#   ./bench/holdfast_bench --benchmark_filter=Quality
+# Google Benchmark programs, each measuring against a baseline in the same run:
+#   build/bench/holdfast_bench --benchmark_filter=Q1_FastAgainstHull     the kernel
+#   build/bench/holdfast_bench_solvers --benchmark_filter=Swap           whole searches
 add_executable(holdfast_bench bench_kernel.cpp)
-target_link_libraries(holdfast_bench PRIVATE holdfast::core holdfast::solvers benchmark::benchmark_main
-                      holdfast_warnings)
-target_compile_definitions(holdfast_bench PRIVATE HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets")
+add_executable(holdfast_bench_solvers bench_solvers.cpp)
+foreach(target holdfast_bench holdfast_bench_solvers)
+  target_link_libraries(${target} PRIVATE holdfast::core holdfast::solvers benchmark::benchmark_main holdfast_warnings)
+  target_compile_definitions(${target} PRIVATE HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets")
+endforeach()

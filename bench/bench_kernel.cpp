@@ -1,4 +1,4 @@
-// Costs of the kernel's hot paths and of the reference solver. Each family has a baseline
+// Costs of the kernel's hot paths. Each family has a baseline
 // measured in the same run, so that a change reads as a ratio, not as machine-dependent times.
 #include <holdfast/element_graph.h>
 #include <holdfast/min_norm_point.h>
@@ -6,7 +6,8 @@
 #include <holdfast/problem.h>
 #include <holdfast/random.h>
 #include <holdfast/sampling.h>
-#include <swap/swap.h>
+
+#include "bench_support.h"
 
 #include <benchmark/benchmark.h>
 
@@ -20,15 +21,9 @@
 #include <string>
 
 using namespace holdfast;
+using holdfast::bench::model;
 
 namespace {
-
-std::shared_ptr<const Model> model(const std::string& name) {
-  static std::map<std::string, std::shared_ptr<const Model>> cache;
-  auto& slot = cache[name];
-  if (!slot) slot = std::make_shared<const Model>(load_model(std::string(HOLDFAST_DATASETS_DIR) + "/" + name));
-  return slot;
-}
 
 std::vector<std::vector<int>> random_sets(const Model& m, int points, int count, std::uint64_t seed) {
   Rng rng(seed);
@@ -118,38 +113,16 @@ void BM_RefineAndBuildMesh(benchmark::State& state) {
 }
 BENCHMARK(BM_RefineAndBuildMesh)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond);
 
-// The reference solver as the paper ran it on the pawn: 7 points, mu 0.1, 300 visits per start.
-void BM_SwapPawn(benchmark::State& state) {
-  ContactSettings contact;
-  const Problem problem(model("pawn-1248.off"), contact, 7);
-  Termination termination;
-  termination.max_visits = state.range(0);
-  double q1 = 0;
-  for (auto _ : state) q1 = SwapSolver().solve(problem, termination).quality.q1;
-  state.counters["q1"] = q1;
-}
-BENCHMARK(BM_SwapPawn)->Arg(100)->Unit(benchmark::kSecond)->Iterations(1);
-
 }  // namespace
 
 namespace {
-
-// The paper's reference objects, as the benchmarks below index them.
-const char* const kReferenceObjects[] = {"rectangle-3x1-256.xy", "ellipse-2x1-400.xy", "tetrahedron-256.off",
-                                         "dodecahedron-960.off", "pawn-1248.off"};
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
 
 // Exact Q1 by the fast kernel against the hull kernel, side by side on the same sets in one run:
 // reference object range(0), m = range(1), force-closure sets only (range(2) = 1) or random
 // sets (0); mu 0.2, 8 cone edges. Counters: median microseconds per set of each kernel and
 // their ratio, hull / fast.
 void BM_Q1_FastAgainstHull(benchmark::State& state) {
-  const char* object = kReferenceObjects[state.range(0)];
+  const std::string& object = bench::reference_objects()[state.range(0)];
   const int points = static_cast<int>(state.range(1));
   const bool closure_only = state.range(2) == 1;
   ContactSettings contact;
@@ -183,11 +156,11 @@ void BM_Q1_FastAgainstHull(benchmark::State& state) {
     hull_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     fast_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
   }
-  const double hull = median(hull_us), fast = median(fast_us);
+  const double hull = bench::median(hull_us), fast = bench::median(fast_us);
   state.counters["hull_us"] = hull;
   state.counters["fast_us"] = fast;
   state.counters["ratio"] = hull / fast;
-  state.SetLabel(std::string(object) + (closure_only ? " force closure" : " random"));
+  state.SetLabel(object + (closure_only ? " force closure" : " random"));
 }
 
 void Q1Arguments(benchmark::internal::Benchmark* benchmark) {

@@ -103,6 +103,7 @@ namespace {
 struct SupportTable {
   Eigen::MatrixXd values;
   Eigen::MatrixXd suffix;
+  Eigen::MatrixXd candidate_wrenches;  // the candidates' cone edges side by side, in position order
 };
 
 SupportTable support_table(const Problem& problem, const std::vector<int>& candidates, const Directions& directions,
@@ -116,6 +117,7 @@ SupportTable support_table(const Problem& problem, const std::vector<int>& candi
   table.suffix.resize(k, n + 1);
   table.suffix.col(n).setConstant(-std::numeric_limits<double>::infinity());
   for (Eigen::Index p = n - 1; p >= 0; --p) table.suffix.col(p) = table.values.col(p).cwiseMax(table.suffix.col(p + 1));
+  problem.wrenches().gather(candidates, table.candidate_wrenches);
   return table;
 }
 
@@ -185,6 +187,36 @@ class ChunkSearch {
     if (table_) heights_[depth + 1] = heights_[depth].cwiseMax(table_->values.col(position));
   }
 
+  // A set just evaluated and found wanting is weak along its critical direction, and so are most
+  // sets that keep the contacts supporting it: the next leaves (which differ in the last
+  // position) are bounded along the last kLearned such directions too.
+  static constexpr int kLearned = 16;
+
+  void learn(const Eigen::VectorXd& direction) {
+    if (learned_.cols() == 0) learned_.resize(kLearned, n_);
+    const int edges = problem_.wrenches().edges_per_contact();
+    heights_row_.noalias() = direction.transpose() * table_->candidate_wrenches;
+    for (int p = 0; p < n_; ++p) {
+      learned_(next_learned_, p) = heights_row_.segment(static_cast<Eigen::Index>(p) * edges, edges).maxCoeff();
+    }
+    next_learned_ = (next_learned_ + 1) % kLearned;
+    learned_count_ = std::min(learned_count_ + 1, kLearned);
+    ++outcome_.bound_evaluations;
+  }
+
+  // The leaf's bound along the learned directions (infinite before any is learned).
+  double learned_bound() {
+    double bound = std::numeric_limits<double>::infinity();
+    if (learned_count_ == 0) return bound;
+    ++outcome_.bound_evaluations;
+    for (int k = 0; k < learned_count_; ++k) {
+      double height = -std::numeric_limits<double>::infinity();
+      for (int d = 0; d < m_; ++d) height = std::max(height, learned_(k, positions_[d]));
+      bound = std::min(bound, height);
+    }
+    return bound;
+  }
+
   // The bound on every subset that completes positions_[0..depth] from positions after
   // positions_[depth]; at a leaf (depth = m - 1), the bound of the subset itself.
   double bound(int depth) {
@@ -208,14 +240,24 @@ class ChunkSearch {
         if (!descend(depth + 1, p + 1)) return false;
         continue;
       }
+      if (table_ && best_ && !problem_.may_reach(learned_bound(), *best_)) {
+        ++outcome_.pruned;
+        ++outcome_.covered;
+        ++rank_;
+        continue;
+      }
       if (outcome_.evaluations % 64 == 63 &&
           (stop_ = termination_.budget_exhausted(solve_evaluations_(), clock_.seconds()))) {
         return false;
       }
-      const Score score = problem_.score(problem_.evaluate(set_, nullptr, &outcome_.evaluations));
+      Directions directions;
+      const Score score =
+          problem_.score(problem_.evaluate(set_, table_ ? &directions : nullptr, &outcome_.evaluations));
       if (!best_ || is_better(score, *best_)) {
         best_ = score;
         outcome_.improvements.push_back({rank_, score, outcome_.evaluations, clock_.seconds()});
+      } else if (table_ && score.force_closure && !directions.empty()) {
+        learn(directions.front());  // sets that are not force closure cost little to evaluate
       }
       staircase_.feed({rank_, score, set_});
       ++rank_;
@@ -238,6 +280,9 @@ class ChunkSearch {
   int n_, m_;
   std::vector<int> positions_, set_;
   std::vector<Eigen::VectorXd> heights_;  // heights_[d]: the largest support of the first d positions
+  Eigen::MatrixXd learned_;  // support of each candidate position along each learned direction
+  Eigen::RowVectorXd heights_row_;
+  int next_learned_ = 0, learned_count_ = 0;
   std::uint64_t rank_ = 0;
   Staircase staircase_;
   ChunkOutcome outcome_;
