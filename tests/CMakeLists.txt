@@ -15,6 +15,7 @@ add_executable(holdfast_tests
   test_min_norm_point.cpp
   test_quality.cpp
   test_inner_polytope.cpp
+  test_degenerate_geometry.cpp
   test_invariance.cpp
   test_element_graph.cpp
   test_sampling.cpp
