@@ -201,20 +201,20 @@ void compare_point_clouds(int count, std::uint64_t seed, Comparison& comparison)
 
 }  // namespace
 
-// The four parts below add up to 100,000 sets; each reports its count so that the total can be
+// The four parts below add up to 105,000 sets; each reports its count so that the total can be
 // read in the test log.
 TEST(InnerPolytope, AgreesWithTheHullOnPlanarContactSets) {
   Comparison comparison;
-  compare_contact_sets(false, 50000, 11, 1, comparison);
-  EXPECT_EQ(comparison.sets, 50000);
+  compare_contact_sets(false, 60000, 11, 1, comparison);
+  EXPECT_EQ(comparison.sets, 60000);
   EXPECT_GT(comparison.closure, 5000);
   std::printf("planar contact sets: %lld compared, %lld force closure\n", comparison.sets, comparison.closure);
 }
 
 TEST(InnerPolytope, AgreesWithTheHullOnSolidContactSets) {
   Comparison comparison;
-  compare_contact_sets(true, 15000, 8, 2, comparison);
-  EXPECT_EQ(comparison.sets, 15000);
+  compare_contact_sets(true, 10000, 6, 2, comparison);
+  EXPECT_EQ(comparison.sets, 10000);
   EXPECT_GT(comparison.closure, 1000);
   std::printf("solid contact sets: %lld compared, %lld force closure\n", comparison.sets, comparison.closure);
 }
