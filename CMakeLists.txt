@@ -23,7 +23,7 @@ find_package(Qhull CONFIG REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)          # no version file in Debian's 9.0: give none
 find_package(NLopt CONFIG REQUIRED)             # for the refinement solver (later)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # for the LP check (later); no CMake config in 3.11
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # for the LP check (src/check); no CMake config in 3.11
 find_package(Threads REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.2 CONFIG REQUIRED)
@@ -35,6 +35,7 @@ target_compile_options(holdfast_warnings INTERFACE -Wall -Wextra -Wpedantic
 
 add_subdirectory(src)
 add_subdirectory(solvers)
+add_subdirectory(src/check)
 add_subdirectory(src/cli)
 
 if(HOLDFAST_BUILD_DATASETS)
