@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -70,6 +71,13 @@ void drop_seconds(json& value) {
 }
 
 const double kSqrt2 = std::sqrt(2.0);
+
+// Every digit, so that a value read back is the value written.
+std::string fmt_double(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
 
 }  // namespace
 
@@ -230,7 +238,7 @@ TEST(CliErrors, ContactsFileWithABadLine) {
 TEST(CliHelp, TopLevelHelpListsTheCommands) {
   const CliRun run = run_cli({"--help"});
   EXPECT_EQ(run.status, 0);
-  for (const char* command : {"info", "refine", "evaluate", "search", "solvers"}) {
+  for (const char* command : {"info", "refine", "evaluate", "search", "check", "solvers"}) {
     EXPECT_TRUE(contains(run.out, command)) << command << " missing from:\n" << run.out;
   }
 }
@@ -252,7 +260,11 @@ TEST(CliHelp, OtherCommandsMentionTheirFlags) {
       {"refine", {"MODEL", "--times", "-o"}},
       {"evaluate",
        {"MODEL", "--elements", "--contacts", "--mu", "--cone-edges", "--cone-norm", "unit-normal", "unit-edge",
-        "--lambda", "--torque-origin", "--refine", "--json"}}};
+        "--lambda", "--torque-origin", "--refine", "--json", "--verify"}},
+      {"check",
+       {"MODEL", "--elements", "--contacts", "--q1", "--mu", "--cone-edges", "--cone-norm", "--lambda",
+        "--torque-origin", "--refine", "--json"}},
+      {"search", {"--verify"}}};
   for (const auto& [command, flags] : commands) {
     const CliRun run = run_cli({command, "--help"});
     EXPECT_EQ(run.status, 0) << command;
@@ -505,6 +517,158 @@ TEST(CliSearch, ExhaustiveAgreesOnTheSquare) {
   EXPECT_NEAR(result.at("q1").get<double>(), kSqrt2 / 4, 1e-12);
 }
 
+// ----------------------------------------------------------------------------------- check
+
+namespace {
+
+// The square's four midpoints with mu 0.5 (Q1 = sqrt2/4, worked out above), and a force-closure
+// set on the cube: one triangle on each face.
+const std::vector<std::string> kSquareSet = {"--elements", "0,1,2,3", "--mu", "0.5"};
+const std::vector<std::string> kCubeSet = {"--elements", "0,2,4,6,8,10", "--mu", "0.5", "--cone-edges", "4"};
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+// The check's JSON, with its exit status.
+std::pair<int, json> run_check_json(const std::vector<std::string>& args) {
+  const CliRun run = run_cli(with(args, {"--json"}));
+  EXPECT_TRUE(run.err.empty()) << joined(args) << "\nerr: " << run.err;
+  try {
+    return {run.status, json::parse(run.out)};
+  } catch (const std::exception& error) {
+    ADD_FAILURE() << joined(args) << ": output is not one JSON object: " << error.what() << "\n" << run.out;
+    return {run.status, json::object()};
+  }
+}
+
+}  // namespace
+
+TEST(CliCheck, AgreesWithTheKernelOnTheSquare) {
+  const auto [status, result] = run_check_json(with({"check", dataset("square.xy")}, kSquareSet));
+  EXPECT_EQ(status, 0);
+  for (const char* key : {"claimed_q1", "kernel_q1", "lp_q1", "critical_distance", "disagreement", "tolerance",
+                          "closure", "rays", "ipopt", "agrees", "verdict", "elements", "mu", "lambda"}) {
+    EXPECT_TRUE(result.contains(key)) << key;
+  }
+  EXPECT_EQ(result.at("agrees"), true);
+  EXPECT_EQ(result.at("claim_source"), "kernel");
+  EXPECT_NEAR(result.at("claimed_q1").get<double>(), kSqrt2 / 4, 1e-12);
+  EXPECT_NEAR(result.at("lp_q1").get<double>(), kSqrt2 / 4, 1e-12);
+  EXPECT_NEAR(result.at("critical_distance").get<double>(), kSqrt2 / 4, 1e-12);
+  EXPECT_LE(std::abs(result.at("disagreement").get<double>()), result.at("tolerance").get<double>());
+  EXPECT_NEAR(result.at("tolerance").get<double>(), 1e-7 * kSqrt2 / 4, 1e-15);
+  EXPECT_GE(result["rays"].at("count").get<int>(), result["rays"].at("random").get<int>());
+  EXPECT_EQ(result["rays"].at("random"), 64);
+  EXPECT_EQ(result["closure"].at("status"), "optimal");
+  EXPECT_GT(result["closure"].at("s").get<double>(), 0.0);
+  EXPECT_EQ(result["ipopt"].at("tol"), 1e-13);
+
+  const CliRun text = run_cli(with({"check", dataset("square.xy")}, kSquareSet));
+  EXPECT_EQ(text.status, 0) << text.err;
+  for (const char* part : {"claimed Q1", "LP Q1", "r(u*)", "closure LP", "disagreement", "rays", "AGREE"}) {
+    EXPECT_TRUE(contains(text.out, part)) << part << " missing from:\n" << text.out;
+  }
+}
+
+TEST(CliCheck, CatchesAQ1OnePercentOffIn2DAnd3D) {
+  for (const auto& set : {with({"check", dataset("square.xy")}, kSquareSet), with({"check", dataset("cube.off")}, kCubeSet)}) {
+    const auto [status, kernel] = run_check_json(set);
+    ASSERT_EQ(status, 0) << joined(set);
+    const double q1 = kernel.at("kernel_q1").get<double>();
+    ASSERT_GT(q1, 0.0);
+    for (const double factor : {1.01, 0.99}) {
+      const auto [wrong_status, wrong] = run_check_json(with(set, {"--q1", fmt_double(factor * q1)}));
+      EXPECT_EQ(wrong_status, 1) << joined(set) << " x " << factor;
+      EXPECT_EQ(wrong.at("agrees"), false);
+      EXPECT_EQ(wrong.at("claim_source"), "given");
+      EXPECT_NEAR(wrong.at("lp_q1").get<double>(), q1, 1e-9 * q1);
+      EXPECT_NEAR(wrong.at("disagreement").get<double>(), (1 - factor) * q1, 1e-9 * q1);
+      EXPECT_TRUE(contains(wrong.at("verdict").get<std::string>(), factor > 1 ? "too large" : "too small"))
+          << wrong.at("verdict");
+    }
+    // The kernel's own value, given as a number, agrees.
+    const auto [same_status, same] = run_check_json(with(set, {"--q1", fmt_double(q1)}));
+    EXPECT_EQ(same_status, 0) << same.at("verdict");
+  }
+  // Text output says so too, and the exit status is 1.
+  const CliRun text = run_cli(with({"check", dataset("square.xy")}, with(kSquareSet, {"--q1", "0.36"})));
+  EXPECT_EQ(text.status, 1);
+  EXPECT_TRUE(contains(text.out, "DISAGREE")) << text.out;
+  EXPECT_TRUE(contains(text.out, "kernel Q1")) << text.out;
+}
+
+TEST(CliCheck, NotForceClosureSets) {
+  // Frictionless midpoints of the square: a flat H around the origin. The pinwheel of quarter
+  // points of the refined square: every torque negative, the origin outside H.
+  const std::vector<std::vector<std::string>> sets = {
+      {"check", dataset("square.xy"), "--elements", "0,1,2,3", "--mu", "0"},
+      {"check", dataset("square.xy"), "--refine", "1", "--elements", "0,2,4,6", "--mu", "0.3"},
+      {"check", dataset("cube.off"), "--elements", "0,1", "--mu", "0.3"}};
+  for (const auto& set : sets) {
+    const auto [status, result] = run_check_json(set);
+    EXPECT_EQ(status, 0) << joined(set) << ": " << result.value("verdict", "");
+    EXPECT_EQ(result.at("kernel_force_closure"), false);
+    EXPECT_EQ(result.at("lp_force_closure"), false);
+    EXPECT_LT(result.at("lp_q1").get<double>(), 1e-12);
+    // Any positive claim for them is wrong.
+    const auto [wrong_status, wrong] = run_check_json(with(set, {"--q1", "0.01"}));
+    EXPECT_EQ(wrong_status, 1) << joined(set);
+    EXPECT_EQ(wrong.at("agrees"), false);
+  }
+}
+
+TEST(CliCheck, ContactsFileIsCheckedLikeElements) {
+  const std::string dir = temp_dir();
+  write_text(dir + "/mid.csv", "x,y,nx,ny\n0.5,0,0,1\n1,0.5,-1,0\n0.5,1,0,-1\n0,0.5,1,0\n");
+  const auto [status, result] =
+      run_check_json({"check", dataset("square.xy"), "--contacts", dir + "/mid.csv", "--mu", "0.5"});
+  EXPECT_EQ(status, 0);
+  EXPECT_NEAR(result.at("lp_q1").get<double>(), kSqrt2 / 4, 1e-12);
+  EXPECT_EQ(result.at("contacts"), dir + "/mid.csv");
+}
+
+TEST(CliCheck, BadUsageIsOneLineAndExitTwo) {
+  const std::string square = dataset("square.xy");
+  expect_usage_error({"check", square}, {"--elements", "--contacts"});
+  expect_usage_error({"check", square, "--elements", "0,1", "--contacts", "x.csv"}, {"--elements", "--contacts"});
+  expect_usage_error({"check", square, "--elements", "0,1,9"}, {"--elements", "9"});
+  expect_usage_error({"check", square, "--elements", "0,1,2,3", "--q1", "-0.1"}, {"--q1", "-0.1"});
+  expect_usage_error({"check", square, "--elements", "0,1,2,3", "--q1", "abc"}, {"--q1"});
+  expect_usage_error({"check", square, "--elements", "0,1,2,3", "--q1", "nan"}, {"--q1"});
+  expect_usage_error({"check", square, "--elements", "0,1,2,3", "--mu", "-1"}, {"mu"});
+  expect_usage_error({"check"}, {"MODEL"});
+  expect_usage_error({"check", temp_dir() + "/none.xy", "--elements", "0"}, {"none.xy"});
+}
+
+TEST(CliVerify, EvaluateReportsTheCheck) {
+  const json result = run_json(with({"evaluate", dataset("cube.off")}, with(kCubeSet, {"--verify", "--json"})));
+  ASSERT_TRUE(result.contains("verify"));
+  const json& verify = result.at("verify");
+  EXPECT_EQ(verify.at("agrees"), true);
+  EXPECT_EQ(verify.at("claimed_q1"), result.at("q1"));
+  EXPECT_NEAR(verify.at("lp_q1").get<double>(), result.at("q1").get<double>(), 1e-9 * result.at("q1").get<double>());
+  const CliRun text = run_cli(with({"evaluate", dataset("square.xy")}, with(kSquareSet, {"--verify"})));
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_TRUE(contains(text.out, "Q2")) << text.out;
+  EXPECT_TRUE(contains(text.out, "LP check")) << text.out;
+  EXPECT_TRUE(contains(text.out, "AGREE")) << text.out;
+  // Without --verify, no check.
+  EXPECT_FALSE(run_json(with({"evaluate", dataset("square.xy")}, with(kSquareSet, {"--json"}))).contains("verify"));
+}
+
+TEST(CliVerify, SearchReportsTheCheckOfItsResult) {
+  const json result = run_json({"search", dataset("lshape.xy"), "--refine", "1", "--points", "4", "--mu", "0.3",
+                                "--max-visited", "20", "--verify", "--json"});
+  ASSERT_TRUE(result.contains("verify"));
+  EXPECT_EQ(result["verify"].at("agrees"), true);
+  EXPECT_EQ(result["verify"].at("claimed_q1"), result.at("q1"));
+  const CliRun text = run_cli({"search", dataset("square.xy"), "--points", "4", "--mu", "0.5", "--verify"});
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_TRUE(contains(text.out, "AGREE")) << text.out;
+}
+
 // ----------------------------------------------------------------- the program as a process
 
 TEST(CliProcess, ExitCodesOfTheRealProgram) {
@@ -522,6 +686,12 @@ TEST(CliProcess, ExitCodesOfTheRealProgram) {
 
   const CliRun usage = run_cli_process({"evaluate", dataset("square.xy")});
   expect_usage_error(usage, {"--elements"}, "process: no elements");
+
+  // The LP check: 0 when it agrees, 1 when the value checked is wrong.
+  EXPECT_EQ(run_cli_process({"check", dataset("square.xy"), "--elements", "0,1,2,3", "--mu", "0.5"}).status, 0);
+  EXPECT_EQ(run_cli_process({"check", dataset("square.xy"), "--elements", "0,1,2,3", "--mu", "0.5", "--q1", "0.36"})
+                .status,
+            1);
 }
 
 TEST(CliProcess, MalformedFilesNeverCrash) {

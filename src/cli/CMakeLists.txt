@@ -1,8 +1,8 @@
 # The command-line program. Its logic is a library so that tests can run commands in-process.
-add_library(holdfast_app STATIC app.cpp commands.cpp output.cpp progress.cpp)
+add_library(holdfast_app STATIC app.cpp commands.cpp check_command.cpp output.cpp progress.cpp)
 target_include_directories(holdfast_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(holdfast_app
-  PUBLIC holdfast::core holdfast::solvers
+  PUBLIC holdfast::core holdfast::solvers holdfast::check
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holdfast_warnings)
 target_compile_definitions(holdfast_app PRIVATE HOLDFAST_VERSION="${PROJECT_VERSION}")
 

@@ -23,6 +23,18 @@ void add_model_options(CLI::App& command, ModelOptions& options) {
   command.add_flag("--json", options.json, "print one JSON object on standard output");
 }
 
+void add_contact_set_options(CLI::App& command, EvaluateOptions& options) {
+  command.add_option("--elements", options.elements, "element ids, e.g. 3,17,42 (contact at each centre)");
+  command.add_option("--contacts", options.contacts,
+                     "CSV file of contacts: x,y,nx,ny (2D) or x,y,z,nx,ny,nz (3D), inward normals; "
+                     "a first line naming these columns is skipped");
+}
+
+void add_verify_flag(CLI::App& command, bool& verify) {
+  command.add_flag("--verify", verify,
+                   "also check the result's Q1 with the LP check of 'holdfast check' (exit 1 when they disagree)");
+}
+
 void add_contact_options(CLI::App& command, ContactOptions& options) {
   command.add_option("--mu", options.mu, "Coulomb friction coefficient at every contact (0 = frictionless)")
       ->default_val(0.1);
@@ -70,11 +82,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   EvaluateOptions evaluate;
   auto* evaluate_cmd = app.add_subcommand("evaluate", "quality (Q1, Q2, Q3, signed Q1) of a given set of contacts");
   add_model_options(*evaluate_cmd, evaluate.model);
-  evaluate_cmd->add_option("--elements", evaluate.elements, "element ids, e.g. 3,17,42 (contact at each centre)");
-  evaluate_cmd->add_option("--contacts", evaluate.contacts,
-                           "CSV file of contacts: x,y,nx,ny (2D) or x,y,z,nx,ny,nz (3D), inward normals; "
-                           "a first line naming these columns is skipped");
+  add_contact_set_options(*evaluate_cmd, evaluate);
   add_contact_options(*evaluate_cmd, evaluate.contact);
+  add_verify_flag(*evaluate_cmd, evaluate.verify);
 
   SearchOptions search;
   auto* search_cmd = app.add_subcommand("search", "choose the best set of contact points");
@@ -116,6 +126,17 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->default_val("1")
       ->type_name("N");
   search_cmd->add_flag("--quiet", search.quiet, "no progress line on standard error");
+  add_verify_flag(*search_cmd, search.verify);
+
+  CheckCommandOptions check;
+  auto* check_cmd = app.add_subcommand(
+      "check", "check Q1 of a set of contacts with linear programs solved by Ipopt, independently of the kernel "
+               "(exit 1 when they disagree)");
+  add_model_options(*check_cmd, check.set.model);
+  add_contact_set_options(*check_cmd, check.set);
+  add_contact_options(*check_cmd, check.set.contact);
+  add_optional(*check_cmd, "--q1", check.q1, "check this Q1, computed elsewhere, instead of the kernel's")
+      ->type_name("X");
 
   app.add_subcommand("solvers", "list the solvers and their settings");
 
@@ -148,6 +169,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (refine_cmd->parsed()) return refine_command(refine, out);
     if (evaluate_cmd->parsed()) return evaluate_command(evaluate, out);
     if (search_cmd->parsed()) return search_command(search, out);
+    if (check_cmd->parsed()) return check_command(check, out);
     return solvers_command(out);
   } catch (const InputError& error) {
     err << "holdfast: " << error.what() << '\n';

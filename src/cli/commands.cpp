@@ -1,5 +1,6 @@
 #include "commands.h"
 
+#include "check_command.h"
 #include "output.h"
 #include "progress.h"
 
@@ -195,53 +196,76 @@ int refine_command(const RefineOptions& options, std::ostream& out) {
   return 0;
 }
 
-int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
+std::vector<int> ContactSet::all() const {
+  std::vector<int> indices(contacts.size());
+  for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<int>(i);
+  return indices;
+}
+
+ContactSet read_contact_set(const EvaluateOptions& options) {
   if (options.elements.empty() == options.contacts.empty()) {
     throw std::invalid_argument("give exactly one of --elements ID,ID,... and --contacts FILE.csv");
   }
-  const Model model = load_refined_model(options.model);
-  const ContactSettings settings = options.contact.resolve(model.dimension());
-  const TorqueFrame frame = torque_frame(model, settings);
-
-  std::vector<Contact> contacts;
-  std::vector<int> ids;
+  ContactSet set{load_refined_model(options.model), {}, {}, {}, {}, nullptr};
+  set.settings = options.contact.resolve(set.model.dimension());
+  set.frame = torque_frame(set.model, set.settings);
   if (!options.elements.empty()) {
-    ids = parse_ids(options.elements, "--elements");
-    check_ids(ids, model, options.model.refine, "--elements");
-    for (int id : ids) contacts.push_back({model.centre(id), model.inward_normal(id)});
+    set.ids = parse_ids(options.elements, "--elements");
+    check_ids(set.ids, set.model, options.model.refine, "--elements");
+    for (int id : set.ids) set.contacts.push_back({set.model.centre(id), set.model.inward_normal(id)});
   } else {
-    contacts = read_contacts(options.contacts, model.dimension());
+    set.contacts = read_contacts(options.contacts, set.model.dimension());
   }
-  auto table = std::make_shared<const WrenchTable>(contacts, model.dimension(), settings, frame);
-  std::vector<int> all(contacts.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  const Quality quality = Evaluator(table).evaluate(all);
+  set.table = std::make_shared<const WrenchTable>(set.contacts, set.model.dimension(), set.settings, set.frame);
+  return set;
+}
+
+void print_contact_set(std::ostream& out, const ContactSet& set, const EvaluateOptions& options) {
+  out << fmt::format("model          {}\n", describe_model(set.model, options.model.refine));
+  if (!set.ids.empty()) {
+    out << fmt::format("elements       {}\n", join_ids(set.ids));
+  } else {
+    out << fmt::format("contacts       {} from {}\n", set.contacts.size(), options.contacts);
+  }
+  out << fmt::format("contacts are   {}\n", contact_summary(set.settings, set.frame, set.model.dimension()));
+}
+
+nlohmann::json contact_set_json(const ContactSet& set, const EvaluateOptions& options) {
+  nlohmann::json json;
+  json["model"] = options.model.path;
+  json["refine"] = options.model.refine;
+  json["dimension"] = set.model.dimension();
+  json["element_count"] = set.model.element_count();
+  json["elements"] = options.elements.empty() ? nlohmann::json() : nlohmann::json(set.ids);
+  json["contacts"] = options.contacts.empty() ? nlohmann::json() : nlohmann::json(options.contacts);
+  json["contact_count"] = set.contacts.size();
+  json["wrenches"] = set.table->wrenches().cols();
+  json.update(contact_json(set.settings, set.frame, set.model.dimension()));
+  return json;
+}
+
+int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
+  const ContactSet set = read_contact_set(options);
+  Directions directions;
+  const Quality quality =
+      Evaluator(set.table).evaluate(set.all(), QualityParts::all, options.verify ? &directions : nullptr);
+  std::optional<check::CheckResult> verification;
+  if (options.verify) verification = run_check(set.table->wrenches(), claim_of(quality, directions));
+  const int status = verification && !verification->agrees ? 1 : 0;
 
   if (options.model.json) {
     nlohmann::json json = quality_json(quality);
     json["command"] = "evaluate";
-    json["model"] = options.model.path;
-    json["refine"] = options.model.refine;
-    json["dimension"] = model.dimension();
-    json["element_count"] = model.element_count();
-    json["elements"] = options.elements.empty() ? nlohmann::json() : nlohmann::json(ids);
-    json["contacts"] = options.contacts.empty() ? nlohmann::json() : nlohmann::json(options.contacts);
-    json["contact_count"] = contacts.size();
-    json["wrenches"] = table->wrenches().cols();
-    json.update(contact_json(settings, frame, model.dimension()));
+    json.update(contact_set_json(set, options));
+    if (verification) json["verify"] = check_json(*verification);
     json["version"] = HOLDFAST_VERSION;
     out << json.dump(2) << '\n';
-    return 0;
+    return status;
   }
-  out << fmt::format("model          {}\n", describe_model(model, options.model.refine));
-  if (!ids.empty()) {
-    out << fmt::format("elements       {}\n", join_ids(ids));
-  } else {
-    out << fmt::format("contacts       {} from {}\n", contacts.size(), options.contacts);
-  }
-  out << fmt::format("contacts are   {}\n", contact_summary(settings, frame, model.dimension()));
+  print_contact_set(out, set, options);
   print_quality(out, quality);
-  return 0;
+  if (verification) print_check(out, *verification);
+  return status;
 }
 
 int solvers_command(std::ostream& out) {
@@ -296,6 +320,9 @@ int search_command(const SearchOptions& options, std::ostream& out) {
     result = solver->solve(problem, termination);
   }
   progress.finish();
+  std::optional<check::CheckResult> verification;
+  if (options.verify) verification = verify_result(problem, result);
+  const int status = verification && !verification->agrees ? 1 : 0;
 
   const TorqueFrame& frame = problem.frame();
   if (options.model.json) {
@@ -328,9 +355,10 @@ int search_command(const SearchOptions& options, std::ostream& out) {
     nlohmann::json runs = nlohmann::json::array();
     for (const auto& run : result.runs) runs.push_back(result_json(run));
     json["runs"] = runs;
+    if (verification) json["verify"] = check_json(*verification);
     json["version"] = HOLDFAST_VERSION;
     out << json.dump(2) << '\n';
-    return 0;
+    return status;
   }
 
   out << fmt::format("model          {}\n", describe_model(*model, options.model.refine));
@@ -353,7 +381,8 @@ int search_command(const SearchOptions& options, std::ostream& out) {
     out << fmt::format("  start {:<9} element {:<6} Q1 {:<16} {} after {} visits\n", run.start, run.start_element,
                        human(run.quality.q1), to_string(run.status), run.visits);
   }
-  return 0;
+  if (verification) print_check(out, *verification);
+  return status;
 }
 
 }  // namespace holdfast::cli

@@ -4,10 +4,15 @@
 
 #include <holdfast/contact.h>
 #include <holdfast/model.h>
+#include <holdfast/wrench.h>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace holdfast::cli {
 
@@ -40,6 +45,13 @@ struct EvaluateOptions {
   ContactOptions contact;
   std::string elements;  // "3,17,42"
   std::string contacts;  // a CSV file of contacts
+  bool verify = false;   // also run the LP check on the set
+};
+
+// holdfast check: the set as for evaluate, and optionally a Q1 computed elsewhere to check.
+struct CheckCommandOptions {
+  EvaluateOptions set;
+  std::optional<double> q1;
 };
 
 struct SearchOptions {
@@ -56,6 +68,7 @@ struct SearchOptions {
   std::optional<long long> max_visited, max_stall, max_evaluations;
   std::optional<double> target, time_limit;
   bool quiet = false;
+  bool verify = false;  // also run the LP check on the result's set
 };
 
 int info_command(const ModelOptions& options, std::ostream& out);
@@ -63,6 +76,24 @@ int refine_command(const RefineOptions& options, std::ostream& out);
 int evaluate_command(const EvaluateOptions& options, std::ostream& out);
 int search_command(const SearchOptions& options, std::ostream& out);
 int solvers_command(std::ostream& out);
+int check_command(const CheckCommandOptions& options, std::ostream& out);  // check_command.cpp
+
+// The contact set of --elements or --contacts (exactly one), with its model, settings and
+// wrenches (one contact per table entry, in the order given).
+struct ContactSet {
+  Model model;
+  ContactSettings settings;
+  TorqueFrame frame;
+  std::vector<Contact> contacts;
+  std::vector<int> ids;  // the --elements ids; empty for --contacts
+  std::shared_ptr<const WrenchTable> table;
+
+  std::vector<int> all() const;  // 0 .. contacts.size() - 1, the whole set in the table
+};
+ContactSet read_contact_set(const EvaluateOptions& options);
+// What evaluate and check print about the set before their results.
+void print_contact_set(std::ostream& out, const ContactSet& set, const EvaluateOptions& options);
+nlohmann::json contact_set_json(const ContactSet& set, const EvaluateOptions& options);
 
 // The model at `options.path`, refined `options.refine` times.
 Model load_refined_model(const ModelOptions& options);
