@@ -96,8 +96,8 @@ TEST(LpCheckClosedForm, HypercubeRaysAndClosure) {
       const Eigen::VectorXd& u = directions[k];
       const double expected = 1.0 / u.cwiseAbs().maxCoeff();
       EXPECT_EQ(rays[k].status, LpStatus::optimal);
-      EXPECT_NEAR(rays[k].distance, expected, 1e-11 * expected) << "d " << d << " ray " << k;
-      EXPECT_NEAR(rays[k].primal_distance, expected, 1e-10 * expected);
+      EXPECT_NEAR(rays[k].distance, expected, 1e-14 * expected) << "d " << d << " ray " << k;
+      EXPECT_NEAR(rays[k].primal_distance, expected, 1e-10 * expected);  // Ipopt alone
       EXPECT_GE(rays[k].dual_distance, expected * (1 - 1e-15));  // an upper bound by construction
       if (k < 21) {  // a face, not a corner: the hit normal is that face's
         Eigen::Index face;
@@ -106,7 +106,7 @@ TEST(LpCheckClosedForm, HypercubeRaysAndClosure) {
         EXPECT_NEAR(std::abs(rays[k].hit_normal[face]), 1.0, 1e-9) << "d " << d << " ray " << k;
       }
     }
-    EXPECT_NEAR(rays.back().distance, std::sqrt(d), 1e-11);
+    EXPECT_NEAR(rays.back().distance, std::sqrt(d), 1e-10);  // a corner: no unique plane
     const CheckResult result = check::check_q1(cube, check::kernel_claim(cube), quick_options());
     EXPECT_TRUE(result.agrees) << describe(result);
     EXPECT_NEAR(result.lp_q1, 1.0, 1e-12);
@@ -125,7 +125,7 @@ TEST(LpCheckClosedForm, CrossPolytope) {
     const auto rays = check::shoot_rays(octahedron, directions);
     for (std::size_t k = 0; k < rays.size(); ++k) {
       const double expected = 1.0 / directions[k].lpNorm<1>();
-      EXPECT_NEAR(rays[k].distance, expected, 1e-11 * expected) << "d " << d << " ray " << k;
+      EXPECT_NEAR(rays[k].distance, expected, 1e-14 * expected) << "d " << d << " ray " << k;
     }
     // Without the kernel's directions the descent alone must reach a facet: from a random
     // start, the hit plane's normal is (+-1, ..., +-1)/sqrt(d), and the ray along it r = 1/sqrt(d).
@@ -179,11 +179,11 @@ TEST(LpCheckClosedForm, SimplexMatchesLinearAlgebra) {
       for (const auto& a : planes) {
         if (a.dot(directions[k]) > 0) expected = std::min(expected, 1.0 / a.dot(directions[k]));
       }
-      EXPECT_NEAR(rays[k].distance, expected, 1e-10 * expected) << "trial " << trial << " ray " << k;
+      EXPECT_NEAR(rays[k].distance, expected, 1e-13 * expected) << "trial " << trial << " ray " << k;
     }
     const CheckResult result = check::check_q1(p, check::kernel_claim(p), quick_options());
     EXPECT_TRUE(result.agrees) << describe(result);
-    EXPECT_NEAR(result.lp_q1, q1, 1e-10 * q1);
+    EXPECT_NEAR(result.lp_q1, q1, 1e-13 * q1);
   }
 }
 
@@ -250,7 +250,7 @@ TEST(LpCheck, FewerWrenchesThanTheDimensionPlusOneNeedNoLp) {
 
 // Random sets on the reference objects, until both force-closure and other sets have been
 // checked: every verdict agrees, and on force-closure sets the LP estimate and r(u*) match the
-// kernel's Q1 far inside the tolerance (1e-9 here against the stated 1e-7).
+// kernel's Q1 far inside the tolerance (1e-11 here against the stated 1e-7).
 void expect_agreement_on(const std::vector<std::string>& names, double mu, int points, int wanted, std::uint64_t seed) {
   Rng rng(seed);
   for (const auto& name : names) {
@@ -267,8 +267,8 @@ void expect_agreement_on(const std::vector<std::string>& names, double mu, int p
       const CheckResult result = check::check_q1(wrenches, claim, quick_options());
       EXPECT_TRUE(result.agrees) << name << ": " << describe(result);
       if (claim.force_closure) {
-        EXPECT_NEAR(result.lp_q1, claim.q1, 1e-9 * claim.q1) << name;
-        EXPECT_NEAR(result.critical_distance, claim.q1, 1e-9 * claim.q1) << name;
+        EXPECT_NEAR(result.lp_q1, claim.q1, 1e-11 * claim.q1) << name;
+        EXPECT_NEAR(result.critical_distance, claim.q1, 1e-11 * claim.q1) << name;
         EXPECT_TRUE(result.lp_force_closure) << name;
         EXPECT_LT(result.largest_gap, 1e-10) << name;
       } else {
@@ -304,7 +304,7 @@ TEST(LpCheckAgreement, RandomWrenchSets) {
     EXPECT_TRUE(result.agrees) << "trial " << trial << ": " << describe(result);
     if (claim.force_closure) {
       ++closures;
-      EXPECT_NEAR(result.lp_q1, claim.q1, 1e-9 * claim.q1) << "trial " << trial;
+      EXPECT_NEAR(result.lp_q1, claim.q1, 1e-11 * claim.q1) << "trial " << trial;
     }
   }
   EXPECT_GE(closures, 4);

@@ -105,9 +105,47 @@ LinearProgram batched_ray_program(const Eigen::MatrixXd& wrenches, const std::ve
   return lp;
 }
 
-// Ray k of a solved batch: r(u) = t_k, and the dual certificate. Stationarity in t_k gives
-// -1 - u.lambda = 0 and in a^k_i gives w_i.lambda + lambda_last >= 0, so y = -lambda (the
-// block's first d rows) has y.u = 1 and y.w_i <= lambda_last = r(u) at the optimum.
+// Weights below this fraction of the largest are off the face the ray leaves through: an
+// interior-point solution leaves them near tol, against about 1/d for the face's wrenches.
+constexpr double kSupportWeight = 1e-6;
+
+// max_i y.w_i / y.u: the distance along u to the plane y.x = max_i y.w_i, which supports H, so
+// an upper bound on r(u) for every y with y.u > 0 (+infinity for any other y).
+double dual_bound(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& direction, const Eigen::VectorXd& y) {
+  const double along = y.dot(direction);
+  if (!(along > 0.0) || !std::isfinite(y.squaredNorm())) return kInfinity;
+  return (wrenches.transpose() * y).maxCoeff() / along;
+}
+
+// The plane through the wrenches the LP's weights rest on, y.w_i = z for those i, scaled so that
+// y.u = 1 (then z = r(u)): the exact solution of the optimal face's equations, where Ipopt's
+// multipliers are exact only to its tolerance (a simplex method's final basis solve, in short).
+// When the ray leaves through a facet the plane is unique and this y gives r(u) to rounding;
+// through a lower face, or from a wrong support, it gives some y whose bound is merely worse.
+Eigen::VectorXd plane_through_support(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& direction,
+                                      const Eigen::VectorXd& weights) {
+  const Eigen::Index d = wrenches.rows();
+  const double largest = weights.maxCoeff();
+  std::vector<Eigen::Index> support;
+  for (Eigen::Index i = 0; i < weights.size(); ++i) {
+    if (weights[i] > kSupportWeight * largest) support.push_back(i);
+  }
+  if (!(largest > 0.0) || support.empty()) return Eigen::VectorXd();
+  // Rows (w_i, -1) . (y, z) = 0 for the support, and (u, 0) . (y, z) = 1.
+  Eigen::MatrixXd system(static_cast<Eigen::Index>(support.size()) + 1, d + 1);
+  for (std::size_t r = 0; r < support.size(); ++r) {
+    system.row(static_cast<Eigen::Index>(r)) << wrenches.col(support[r]).transpose(), -1.0;
+  }
+  system.bottomRows(1) << direction.transpose(), 0.0;
+  Eigen::VectorXd target = Eigen::VectorXd::Zero(system.rows());
+  target[system.rows() - 1] = 1.0;
+  return system.colPivHouseholderQr().solve(target).head(d);
+}
+
+// Ray k of a solved batch: t_k, and the smaller of two dual bounds. Stationarity in t_k gives
+// -1 - u.lambda = 0 and in a^k_i gives w_i.lambda + lambda_last >= 0, so Ipopt's y = -lambda
+// (the block's first d rows) has y.u = 1 and y.w_i <= lambda_last = r(u) at the optimum; the
+// plane through the support is the same y, solved exactly.
 Ray read_ray(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& direction, const LpSolution& solution,
              Eigen::Index k) {
   const Eigen::Index d = wrenches.rows(), n = wrenches.cols();
@@ -121,11 +159,14 @@ Ray read_ray(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& direction, 
     return ray;
   }
   ray.primal_distance = solution.x[k * (n + 1) + n];
-  const Eigen::VectorXd y = -solution.multipliers.segment(k * (d + 1), d);
-  const double along = y.dot(direction);
-  if (along > 0.0 && std::isfinite(y.squaredNorm())) {
-    ray.dual_distance = (wrenches.transpose() * y).maxCoeff() / along;
-    ray.hit_normal = y.normalized();
+  const Eigen::VectorXd weights = solution.x.segment(k * (n + 1), n);
+  for (const Eigen::VectorXd& y : {Eigen::VectorXd(-solution.multipliers.segment(k * (d + 1), d)),
+                                   plane_through_support(wrenches, direction, weights)}) {
+    const double bound = dual_bound(wrenches, direction, y);
+    if (bound < ray.dual_distance) {
+      ray.dual_distance = bound;
+      ray.hit_normal = y.normalized();
+    }
   }
   ray.distance = std::isfinite(ray.dual_distance) ? ray.dual_distance : ray.primal_distance;
   return ray;

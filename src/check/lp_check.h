@@ -39,11 +39,11 @@ struct CheckOptions {
   int descent_steps = 4;        // rounds of shots along the hit planes' normals after the starts
   std::uint64_t seed = 1;       // of the random directions
   // Allowed |LP estimate - claimed Q1|: max(relative * claimed, absolute * the largest wrench
-  // norm). The LP estimate lands within 1e-10 relative of the kernel's Q1 on every set measured
-  // (README, "LP check"): 1e-7, the project's goal, leaves a wide margin, and the absolute floor
-  // covers claims of 0 and sets whose origin is on H's boundary.
+  // norm). The LP estimate lands within 1e-11 relative of the kernel's Q1 on every set measured
+  // (README, "LP check"), so 1e-7, the project's goal, leaves a wide margin. The absolute floor
+  // covers claims of 0 and origins on H's boundary, where Ipopt's own bounds err by ~1e-13.
   double relative_tolerance = 1e-7;
-  double absolute_tolerance = 1e-9;
+  double absolute_tolerance = 1e-10;
   // Per wrench: the force-closure LP's s (a weight, at most 1/n) counts as positive above
   // closure_tolerance * n and negative below minus that; between, the origin is on H's boundary
   // within the LP's accuracy. Ipopt's s lands about 5e-14 * n below the optimum (README).
