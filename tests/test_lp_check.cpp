@@ -219,6 +219,50 @@ TEST(LpCheck, OriginOffTheAffineHullIsInfeasible) {
   EXPECT_EQ(result.lp_q1, 0.0);
 }
 
+// Seven frictionless contacts on the refined octahedron whose wrenches have rank 5 in 6D (the
+// refined faces share the octahedron's 8 normals): the force-closure LP's equality rows are
+// dependent. Mehrotra's algorithm diverged on it (s -> -1e21); the default strategy solves it.
+TEST(LpCheck, RankDeficientForceClosureLp) {
+  const Problem problem(test::shared_dataset("octahedron.off", 2), test::contact_settings(0.0), 7);
+  Eigen::MatrixXd wrenches;
+  problem.wrenches().gather({32, 43, 61, 68, 74, 118, 120}, wrenches);
+  const check::ClosureLp closure = check::solve_closure_lp(wrenches / wrenches.colwise().norm().maxCoeff());
+  EXPECT_EQ(closure.status, LpStatus::optimal);
+  EXPECT_NEAR(closure.s, -0.1, 1e-12);
+  const CheckResult result = check::check_q1(wrenches, check::kernel_claim(wrenches), quick_options());
+  EXPECT_TRUE(result.agrees) << describe(result);
+  check::IpoptSettings mehrotra;
+  mehrotra.mehrotra = true;
+  // Why it is off by default: it fails at the tolerance (then the retry at 1000 x it succeeds).
+  EXPECT_TRUE(check::solve_closure_lp(wrenches / wrenches.colwise().norm().maxCoeff(), mehrotra).retried);
+  EXPECT_FALSE(closure.retried);
+}
+
+// Degenerate force-closure LPs on which Ipopt fails at some tolerance: frictionless sets on the
+// refined octahedron (dependent rows) and cube (the origin on H's boundary, one weight forced to
+// 0). The check tries again with the other algorithm, then at 1000 x the tolerance, and the rays
+// alone decide when every try fails.
+TEST(LpCheck, FailedSolvesAreTriedAgain) {
+  struct Case {
+    std::string model;
+    std::vector<int> set;
+    double tolerance;
+  };
+  for (const Case& c : {Case{"octahedron.off", {0, 8, 16, 45, 50, 95, 110}, 1e-15},
+                        Case{"cube.off", {7, 16, 21, 26, 38, 39, 47}, 1e-13}}) {
+    const Problem problem(test::shared_dataset(c.model, c.model == "cube.off" ? 1 : 2), test::contact_settings(0.0), 7);
+    Eigen::MatrixXd wrenches;
+    problem.wrenches().gather(c.set, wrenches);
+    CheckOptions options = quick_options();
+    options.ipopt.tolerance = c.tolerance;
+    const CheckResult result = check::check_q1(wrenches, check::kernel_claim(wrenches), options);
+    EXPECT_GE(result.retries, 1) << c.model;
+    EXPECT_NE(result.closure_status, LpStatus::failed) << c.model;
+    EXPECT_TRUE(result.agrees) << c.model << ": " << describe(result);
+    EXPECT_FALSE(result.lp_force_closure) << c.model;
+  }
+}
+
 // A flat H around the origin: s > 0 (the origin is in its relative interior), but every ray
 // leaves at once, so the LP estimate is 0 and agrees with "not force closure".
 TEST(LpCheck, FlatHullAroundTheOriginIsNotForceClosure) {

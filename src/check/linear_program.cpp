@@ -144,9 +144,14 @@ void set_options(Ipopt::OptionsList& options, const IpoptSettings& settings) {
   options.SetStringValue("hessian_constant", "yes");
   options.SetStringValue("jac_c_constant", "yes");
   options.SetStringValue("jac_d_constant", "yes");
-  // Mehrotra's predictor-corrector (which also picks the adaptive mu strategy and a suitable
-  // line search) is what Ipopt recommends for LPs and convex QPs.
-  if (settings.mehrotra) options.SetStringValue("mehrotra_algorithm", "yes");
+  // Ipopt's default path-following (monotone Fiacco-McCormick barrier updates), not the faster
+  // options it offers for LPs: Mehrotra's predictor-corrector took 30 % fewer iterations but
+  // diverged (s -> -1e21) on a force-closure LP whose wrenches have rank 5 in 6D, and left rays
+  // only "acceptable"; the adaptive mu strategy stopped on that LP with a "search direction too
+  // small". The monotone strategy solved every LP of the measurements.
+  // (Mehrotra's algorithm needs the adaptive strategy: Ipopt refuses it with monotone.)
+  options.SetStringValue("mu_strategy", settings.mehrotra ? "adaptive" : "monotone");
+  options.SetStringValue("mehrotra_algorithm", settings.mehrotra ? "yes" : "no");
   // Approximate minimum degree. A ray LP's primal variables each sit in the d + 1 rows of their
   // block: eliminated first, they leave a small dense block per ray. MUMPS's automatic choice
   // (METIS here) ordered otherwise and made a 41-contact 3D check 30 times slower (58 s, not 1.8 s).

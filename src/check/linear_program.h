@@ -30,7 +30,7 @@ struct IpoptSettings {
   double acceptable_tolerance = 1e-9;  // acceptable_tol: accepted (and reported) when tol stalls
   int max_iterations = 300;            // max_iter
   double max_seconds = 60.0;           // max_cpu_time of one LP
-  bool mehrotra = true;                // mehrotra_algorithm: predictor-corrector for LPs and QPs
+  bool mehrotra = false;               // mehrotra_algorithm: faster, less robust (linear_program.cpp)
 
   void validate() const;  // throws std::invalid_argument naming the bad value
 };
@@ -53,6 +53,7 @@ struct LpSolution {
   Eigen::VectorXd multipliers;
   double objective = 0.0;
   int iterations = 0;
+  bool retried = false;       // set by callers that solved it again after a failure
 };
 
 // Solves `lp` with a fresh IpoptApplication, silently: no console output, no options file.

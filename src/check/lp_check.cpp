@@ -105,6 +105,32 @@ LinearProgram batched_ray_program(const Eigen::MatrixXd& wrenches, const std::ve
   return lp;
 }
 
+// On degenerate LPs Ipopt sometimes fails at the tight tolerance: rows that depend on each other
+// (wrenches of rank 5 in 6D), or an optimum with no strictly feasible neighbourhood (an origin
+// on H's boundary with a weight forced to 0). Each strategy fails on some of them where another
+// succeeds, so a failed solve is tried again with the other algorithm (Mehrotra's, or the
+// default), then with the default at 1000 times the tolerance.
+constexpr double kRetryLoosening = 1e3;
+
+LpSolution solve_with_retry(const LinearProgram& lp, const IpoptSettings& settings) {
+  LpSolution solution = solve_linear_program(lp, settings);
+  int iterations = solution.iterations;
+  IpoptSettings other = settings;
+  other.mehrotra = !settings.mehrotra;
+  IpoptSettings looser = settings;
+  looser.mehrotra = false;
+  looser.tolerance = std::min(0.1, settings.tolerance * kRetryLoosening);
+  looser.acceptable_tolerance = std::max(settings.acceptable_tolerance, looser.tolerance);
+  for (const IpoptSettings* retry : {&other, &looser}) {
+    if (solution.status != LpStatus::failed) break;
+    solution = solve_linear_program(lp, *retry);
+    iterations += solution.iterations;
+    solution.retried = true;
+  }
+  solution.iterations = iterations;
+  return solution;
+}
+
 // Weights below this fraction of the largest are off the face the ray leaves through: an
 // interior-point solution leaves them near tol, against about 1/d for the face's wrenches.
 constexpr double kSupportWeight = 1e-6;
@@ -153,6 +179,7 @@ Ray read_ray(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& direction, 
   ray.direction = direction;
   ray.status = solution.status;
   ray.iterations = solution.iterations;
+  ray.retried = solution.retried;
   ray.dual_distance = kInfinity;
   if (solution.status == LpStatus::infeasible) {
     ray.primal_distance = ray.distance = -kInfinity;
@@ -176,7 +203,7 @@ std::vector<Ray> solve_rays(const Eigen::MatrixXd& wrenches, const std::vector<E
                             const IpoptSettings& settings) {
   std::vector<Ray> rays;
   if (directions.empty()) return rays;
-  const LpSolution solution = solve_linear_program(batched_ray_program(wrenches, directions), settings);
+  const LpSolution solution = solve_with_retry(batched_ray_program(wrenches, directions), settings);
   for (std::size_t k = 0; k < directions.size(); ++k) {
     rays.push_back(read_ray(wrenches, directions[k], solution, static_cast<Eigen::Index>(k)));
   }
@@ -215,10 +242,14 @@ void shoot_all(const Eigen::MatrixXd& scaled, double scale, std::vector<Pending>
       rays.clear();
       for (const auto& direction : directions) rays.push_back(solve_rays(scaled, {direction}, options.ipopt).front());
       result.lp_count += static_cast<int>(directions.size());
-      for (const auto& ray : rays) result.ipopt_iterations += ray.iterations;
+      for (const auto& ray : rays) {
+        result.ipopt_iterations += ray.iterations;
+        result.retries += ray.retried ? 1 : 0;
+      }
     } else {
       result.lp_count += 1;
       result.ipopt_iterations += rays.front().iterations;
+      result.retries += rays.front().retried ? 1 : 0;
     }
     std::vector<Pending> next;
     for (std::size_t k = 0; k < rays.size(); ++k) {
@@ -290,19 +321,17 @@ std::string number(double value) { return fmt::format("{:.10g}", value); }
 void judge(CheckResult& result, const CheckOptions& options) {
   const Claim& claim = result.claim;
   const double floor = options.absolute_tolerance * result.scale;
-  result.lp_force_closure = result.closure_s > result.closure_threshold && result.lp_q1 > floor;
+  result.lp_force_closure =
+      (result.closure_status == LpStatus::failed || result.closure_s > result.closure_threshold) && result.lp_q1 > floor;
   result.disagreement = result.lp_q1 - claim.q1;
-  const bool clearly_outside = result.closure_s < -result.closure_threshold;
+  const bool closure_failed = result.closure_status == LpStatus::failed;
+  const bool clearly_outside = !closure_failed && result.closure_s < -result.closure_threshold;
   const std::string claimed = claim.source == "kernel" ? "the kernel's Q1" : "the given Q1";
 
-  if (result.closure_status == LpStatus::failed) {
+  if (result.best_ray < 0 && (closure_failed || !result.rays.empty())) {
     result.agrees = false;
-    result.verdict = "inconclusive: Ipopt failed on the force-closure LP";
-    return;
-  }
-  if (!result.rays.empty() && result.failed_rays == static_cast<int>(result.rays.size())) {
-    result.agrees = false;
-    result.verdict = "inconclusive: Ipopt failed on every ray";
+    result.verdict = closure_failed ? "inconclusive: Ipopt failed on the force-closure LP and on every ray"
+                                    : "inconclusive: Ipopt failed on every ray";
     return;
   }
   if (result.disagreement < -result.tolerance) {
@@ -429,9 +458,10 @@ ClosureLp solve_closure_lp(const Eigen::MatrixXd& wrenches, const IpoptSettings&
   lp.lower[n] = -kInfinity;
   lp.upper = Eigen::VectorXd::Constant(n + 1, kInfinity);
   lp.start = Eigen::VectorXd::Constant(n + 1, 0.5 / static_cast<double>(n));
-  const LpSolution solution = solve_linear_program(lp, settings);
+  const LpSolution solution = solve_with_retry(lp, settings);
   closure.status = solution.status;
   closure.iterations = solution.iterations;
+  closure.retried = solution.retried;
   closure.s = solution.status == LpStatus::infeasible ? -kInfinity : solution.x[n];
   return closure;
 }
@@ -493,15 +523,18 @@ CheckResult check_q1(const Eigen::MatrixXd& wrenches, const Claim& claim, const 
   const Eigen::MatrixXd scaled = wrenches / result.scale;
   const ClosureLp closure = solve_closure_lp(scaled, options.ipopt);
   result.closure_status = closure.status;
-  result.closure_s = closure.s;
+  result.closure_s = closure.status == LpStatus::failed ? std::numeric_limits<double>::quiet_NaN() : closure.s;
   result.lp_count = 1;
   result.ipopt_iterations = closure.iterations;
+  result.retries = closure.retried ? 1 : 0;
 
   // No ray is needed when the origin is clearly outside H (most would be infeasible), nor to
   // confirm "not force closure" when s <= 0 (Ipopt's s errs low, so that is the boundary at
-  // most). Rays run when the claim says force closure, or when s says the origin may be inside.
-  const bool rays_needed = closure.status != LpStatus::failed && closure.s >= -result.closure_threshold &&
-                           (claim.force_closure || closure.s > 0.0);
+  // most). Rays run when the claim says force closure, when s says the origin may be inside, and
+  // when the force-closure LP failed: then they alone measure H.
+  const bool closure_failed = closure.status == LpStatus::failed;
+  const bool rays_needed =
+      closure_failed || (closure.s >= -result.closure_threshold && (claim.force_closure || closure.s > 0.0));
   if (rays_needed) {
     shoot_all(scaled, result.scale, start_directions(claim, wrenches.rows(), options.seed, options.random_directions),
               options, result);

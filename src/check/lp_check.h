@@ -88,6 +88,7 @@ struct Ray {
   double distance = 0.0;
   Eigen::VectorXd hit_normal;      // unit outward normal of the plane the ray hit (empty if none)
   int iterations = 0;
+  bool retried = false;            // its batch failed and was solved again (see `retries`)
 };
 
 struct CheckResult {
@@ -97,7 +98,7 @@ struct CheckResult {
   double tolerance = 0.0;          // the allowed |disagreement|
   // The force-closure LP: skipped when W has at most d columns (H is then flat: Q1 = 0).
   LpStatus closure_status = LpStatus::failed;
-  double closure_s = 0.0;          // -infinity when infeasible, NaN when skipped
+  double closure_s = 0.0;          // -infinity when infeasible, NaN when skipped or failed
   double closure_threshold = 0.0;  // closure_tolerance * n: |s| below it is "on the boundary"
   // The rays in the order shot: the starts (critical, axis, random), then each round of descent.
   std::vector<Ray> rays;
@@ -105,10 +106,12 @@ struct CheckResult {
   int best_ray = -1;               // index of the smallest r(u); -1 when no ray was shot
   double critical_distance = 0.0;  // r(u*) along the first critical direction; NaN when none
   double lp_q1 = 0.0;              // the LP estimate: max(0, smallest r(u)); 0 when no ray was needed
-  bool lp_force_closure = false;   // s > closure_threshold and lp_q1 > the absolute floor
+  bool lp_force_closure = false;   // s > closure_threshold (or the LP failed) and lp_q1 > the floor
   double disagreement = 0.0;       // lp_q1 - claim.q1 (> 0: claim too small; < 0: too large)
   double largest_gap = 0.0;        // max over rays of (dual - primal distance) / scale
-  int lp_count = 0;                // Ipopt solves (a batch of rays is one)
+  int lp_count = 0;                // Ipopt solves (a batch of rays is one), retries not counted
+  int retries = 0;                 // solves that failed and were tried again: with the other
+                                   // algorithm (Mehrotra's or not), then at 1000 x the tolerance
   long long ipopt_iterations = 0;
   double seconds = 0.0;
   bool agrees = false;
@@ -123,6 +126,7 @@ struct ClosureLp {
   LpStatus status = LpStatus::failed;
   double s = 0.0;  // -infinity when infeasible
   int iterations = 0;
+  bool retried = false;  // failed once and was tried again (see CheckResult::retries)
 };
 ClosureLp solve_closure_lp(const Eigen::MatrixXd& wrenches, const IpoptSettings& settings = {});
 Ray shoot_ray(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& direction,

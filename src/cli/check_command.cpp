@@ -28,7 +28,7 @@ std::string closure_summary(const check::CheckResult& result) {
     case check::LpStatus::infeasible:
       return "infeasible: the origin is not even in the wrenches' affine hull";
     case check::LpStatus::failed:
-      return "Ipopt failed";
+      return "Ipopt failed, retries included: the rays alone decide";
     case check::LpStatus::optimal:
     case check::LpStatus::acceptable:
       break;
@@ -128,6 +128,7 @@ nlohmann::json check_json(const check::CheckResult& result) {
         {"best", best}}},
       {"ipopt",
        {{"solves", result.lp_count},
+        {"retries", result.retries},
         {"iterations", result.ipopt_iterations},
         {"largest_gap", result.largest_gap},
         {"tol", options.ipopt.tolerance},
@@ -154,9 +155,11 @@ void print_check(std::ostream& out, const check::CheckResult& result) {
   out << fmt::format("closure LP     {}\n", closure_summary(result));
   out << fmt::format("disagreement   {} (LP - claimed){}\n", short_number(result.disagreement),
                      claim.q1 > 0.0 ? fmt::format(", relative {}", short_number(result.disagreement / claim.q1)) : "");
-  out << fmt::format("LP accuracy    primal-dual gap up to {} x the largest wrench; {} Ipopt solves, {} iterations, "
+  out << fmt::format("LP accuracy    primal-dual gap up to {} x the largest wrench; {} Ipopt solves{}, {} iterations, "
                      "{:.3f} s\n",
-                     short_number(result.largest_gap), result.lp_count, result.ipopt_iterations, result.seconds);
+                     short_number(result.largest_gap), result.lp_count,
+                     result.retries ? fmt::format(" ({} tried again after a failure)", result.retries) : "",
+                     result.ipopt_iterations, result.seconds);
   out << fmt::format("verdict        {}: {}\n", result.agrees ? "AGREE" : "DISAGREE", result.verdict);
 }
 
