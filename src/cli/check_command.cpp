@@ -169,7 +169,8 @@ int check_command(const CheckCommandOptions& options, std::ostream& out) {
   }
   const ContactSet set = read_contact_set(options.set);
   Directions directions;
-  const Quality kernel = Evaluator(set.table).evaluate(set.all(), QualityParts::ball_only, &directions);
+  const Quality kernel = Evaluator(set.table, kernel_from_string(options.set.contact.kernel))
+                             .evaluate(set.all(), QualityParts::ball_only, &directions);
   check::Claim claim = claim_of(kernel, directions);
   if (options.q1) {
     // A value from elsewhere; the kernel's critical directions still aim the first rays.
