@@ -961,3 +961,20 @@ TEST(CliResults, ContactPosesInEveryResultAndAsCsv) {
   const CliRun text = run_cli({"evaluate", dataset("square.xy"), "--elements", "0,2"});
   EXPECT_TRUE(contains(text.out, "      2  (0.5, 1)")) << text.out;
 }
+
+// For every registered solver, the JSON of a search is the same on 1 and 2 threads apart from
+// timings (and the thread count itself): issue 3's promise, kept by every solver.
+TEST(CliSearch, JsonIndependentOfTheThreadCountForEverySolver) {
+  for (const auto& entry : holdfast::solver_registry()) {
+    std::vector<json> runs;
+    for (const char* threads : {"1", "2"}) {
+      std::vector<std::string> args = {"search", dataset("lshape.xy"), "--refine", "1", "--points", "4", "--mu",
+                                       "0.2", "--solver", entry.id, "--threads", threads, "--seed", "3", "--json"};
+      runs.push_back(run_json(args));
+      drop_seconds(runs.back());
+      runs.back().erase("threads");
+    }
+    EXPECT_EQ(runs[0], runs[1]) << entry.id;
+    EXPECT_EQ(runs[0].at("solver"), entry.id);
+  }
+}
