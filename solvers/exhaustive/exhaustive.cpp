@@ -301,6 +301,112 @@ std::uint64_t first_rank_with_prefix(const std::vector<int>& prefix, int n, int 
 
 }  // namespace
 
+namespace {
+
+void refuse_too_many_subsets(int n, int m, std::uint64_t limit) {
+  const std::uint64_t total = binomial(n, m);
+  if (total <= limit) return;
+  const std::string count =
+      total == std::numeric_limits<std::uint64_t>::max() ? "more than 1.8e19" : std::to_string(total);
+  throw std::invalid_argument("exhaustive search over C(" + std::to_string(n) + ", " + std::to_string(m) + ") = " +
+                              count + " subsets exceeds the limit of " + std::to_string(limit) +
+                              "; choose fewer candidates (--candidates), a coarser model (--refine), or raise "
+                              "--max-subsets");
+}
+
+// The first best set, which makes the bounds bite, and the table of bounds built around it.
+struct Incumbent {
+  Score score;
+  Entry entry;  // at its rank, so that a search cut short still returns it
+  TracePoint found;
+  std::unique_ptr<SupportTable> table;
+};
+
+// The paper's swap on one thread (its evaluations counted with the search's), or nothing when
+// the search is not bounded.
+std::optional<Incumbent> find_incumbent(const Problem& problem, const std::vector<int>& candidates,
+                                        const Termination& termination, RunSettings run, const Stopwatch& clock,
+                                        long long evaluations_at_start, long long& bound_evaluations) {
+  run.threads = 1;
+  const Result start = SwapSolver(SwapOptions{}, run).solve(problem, termination);
+  bound_evaluations += start.bound_evaluations;
+  if (start.elements.empty()) return std::nullopt;
+  Directions directions;
+  Incumbent incumbent;
+  incumbent.score = problem.score(problem.evaluate(start.elements, &directions));
+  std::vector<int> positions;
+  for (int e : start.elements) {
+    positions.push_back(static_cast<int>(std::lower_bound(candidates.begin(), candidates.end(), e) - candidates.begin()));
+  }
+  const int n = static_cast<int>(candidates.size());
+  incumbent.entry = Entry{first_rank_with_prefix(positions, n, problem.points()), incumbent.score, start.elements};
+  incumbent.found = {clock.seconds(), problem.evaluations() - evaluations_at_start, incumbent.score.force_closure,
+                     incumbent.score.value};
+  incumbent.table = std::make_unique<SupportTable>(support_table(
+      problem, candidates, bounding_directions(directions, problem.wrenches().wrench_dimension()), bound_evaluations));
+  return incumbent;
+}
+
+// Chunks: every prefix of min(2, m - 1) positions, in rank order, so that each is a subtree
+// searched on its own (with its own improving best) whatever thread takes it.
+std::vector<std::vector<int>> chunk_prefixes(int n, int m) {
+  const int prefix_length = std::min(2, m - 1);
+  std::vector<std::vector<int>> prefixes;
+  std::vector<int> prefix(prefix_length);
+  std::function<void(int, int)> enumerate = [&](int depth, int from) {
+    if (depth == prefix_length) {
+      prefixes.push_back(prefix);
+      return;
+    }
+    for (int p = from; p <= n - (m - depth); ++p) {
+      prefix[depth] = p;
+      enumerate(depth + 1, p + 1);
+    }
+  };
+  enumerate(0, 0);
+  return prefixes;
+}
+
+// The chunks in rank order: the winner, the counts and the trace do not depend on the order the
+// chunks finished in. A trace point counts the evaluations of every chunk before it. The
+// incumbent joins at its rank: a complete search evaluates it there again, so the winner is
+// unchanged, and a search cut short returns at least the incumbent.
+void merge_chunks(std::vector<ChunkOutcome>& outcomes, const std::optional<Incumbent>& incumbent,
+                  long long evaluations_before_chunks, const Problem& problem, Result& result) {
+  std::vector<Entry> entries;
+  if (incumbent) entries.push_back(incumbent->entry);
+  for (auto& outcome : outcomes) {
+    for (auto& entry : outcome.staircase) entries.push_back(std::move(entry));
+  }
+  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.rank < b.rank; });
+  Staircase merged;
+  for (auto& entry : entries) merged.feed(std::move(entry));
+  if (const Entry* winner = merged.winner()) {
+    result.elements = winner->set;
+    result.quality = problem.report(result.elements);
+  }
+
+  std::optional<Score> best;
+  if (incumbent) {
+    best = incumbent->score;
+    result.trace.push_back(incumbent->found);
+  }
+  long long evaluations_so_far = evaluations_before_chunks;
+  for (const auto& outcome : outcomes) {
+    for (const Improvement& improvement : outcome.improvements) {
+      if (best && !is_better(improvement.score, *best)) continue;
+      best = improvement.score;
+      result.trace.push_back({improvement.seconds, evaluations_so_far + improvement.evaluations,
+                              improvement.score.force_closure, improvement.score.value});
+    }
+    evaluations_so_far += outcome.evaluations;
+    result.pruned += outcome.pruned;
+    result.bound_evaluations += outcome.bound_evaluations;
+  }
+}
+
+}  // namespace
+
 Result ExhaustiveSolver::search(const Problem& problem, const Termination& termination) {
   termination.validate();
   require_honoured_limits(termination, kId, honoured_limits());
@@ -308,15 +414,8 @@ Result ExhaustiveSolver::search(const Problem& problem, const Termination& termi
   std::sort(candidates.begin(), candidates.end());
   const int n = static_cast<int>(candidates.size());
   const int m = problem.points();
+  refuse_too_many_subsets(n, m, options_.max_subsets);
   const std::uint64_t total = binomial(n, m);
-  if (total > options_.max_subsets) {
-    const std::string count = total == std::numeric_limits<std::uint64_t>::max() ? "more than 1.8e19"
-                                                                                 : std::to_string(total);
-    throw std::invalid_argument("exhaustive search over C(" + std::to_string(n) + ", " + std::to_string(m) + ") = " +
-                                count + " subsets exceeds the limit of " + std::to_string(options_.max_subsets) +
-                                "; choose fewer candidates (--candidates), a coarser model (--refine), or raise "
-                                "--max-subsets");
-  }
 
   const Stopwatch clock;
   const long long evaluations_at_start = problem.evaluations();
@@ -325,51 +424,17 @@ Result ExhaustiveSolver::search(const Problem& problem, const Termination& termi
   result.solver = name();
   result.seed = run_settings().seed;
 
-  // A good set first makes the bounds bite: the paper's swap, on one thread, its evaluations
-  // counted with the search's. Only a Q1 search can be bounded.
-  const bool bounded = options_.prune && problem.measure() == Measure::q1 && m < n;
-  std::optional<Score> incumbent;
-  std::optional<Entry> incumbent_entry;  // so that a search cut short still returns it
-  std::vector<TracePoint> incumbent_trace;
-  std::unique_ptr<SupportTable> table;
-  if (bounded) {
-    RunSettings one_thread = run_settings();
-    one_thread.threads = 1;
-    const Result start = SwapSolver(SwapOptions{}, one_thread).solve(problem, termination);
-    result.bound_evaluations += start.bound_evaluations;
-    if (!start.elements.empty()) {
-      Directions directions;
-      incumbent = problem.score(problem.evaluate(start.elements, &directions));
-      std::vector<int> positions;
-      for (int e : start.elements) {
-        positions.push_back(static_cast<int>(std::lower_bound(candidates.begin(), candidates.end(), e) - candidates.begin()));
-      }
-      incumbent_entry = Entry{first_rank_with_prefix(positions, n, m), *incumbent, start.elements};
-      incumbent_trace.push_back({clock.seconds(), solve_evaluations(), incumbent->force_closure, incumbent->value});
-      table = std::make_unique<SupportTable>(
-          support_table(problem, candidates, bounding_directions(directions, problem.wrenches().wrench_dimension()),
-                        result.bound_evaluations));
-    }
+  // Only a Q1 search can be bounded (signed Q1 bounds say nothing of the volume).
+  std::optional<Incumbent> incumbent;
+  if (options_.prune && problem.measure() == Measure::q1 && m < n) {
+    incumbent = find_incumbent(problem, candidates, termination, run_settings(), clock, evaluations_at_start,
+                               result.bound_evaluations);
   }
+  const SupportTable* table = incumbent ? incumbent->table.get() : nullptr;
+  const std::optional<Score> first_best = incumbent ? std::optional<Score>(incumbent->score) : std::nullopt;
   const long long evaluations_before_chunks = solve_evaluations();
 
-  // Chunks: every prefix of min(2, m - 1) positions, in rank order, so that each is a subtree
-  // searched on its own (with its own improving best) whatever thread takes it.
-  const int prefix_length = std::min(2, m - 1);
-  std::vector<std::vector<int>> prefixes;
-  std::vector<int> prefix(prefix_length);
-  std::function<void(int, int)> enumerate_prefixes = [&](int depth, int from) {
-    if (depth == prefix_length) {
-      prefixes.push_back(prefix);
-      return;
-    }
-    for (int p = from; p <= n - (m - depth); ++p) {
-      prefix[depth] = p;
-      enumerate_prefixes(depth + 1, p + 1);
-    }
-  };
-  enumerate_prefixes(0, 0);
-
+  const std::vector<std::vector<int>> prefixes = chunk_prefixes(n, m);
   const unsigned thread_count =
       static_cast<unsigned>(std::min<std::size_t>(run_settings().thread_count(), prefixes.size()));
   std::vector<ChunkOutcome> outcomes(prefixes.size());
@@ -378,6 +443,17 @@ Result ExhaustiveSolver::search(const Problem& problem, const Termination& termi
   std::mutex mutex;  // guards `stopped` and progress
   std::optional<Status> stopped;
   double last_progress = 0.0;
+  auto report = [&](std::uint64_t done) {
+    const double now = clock.seconds();
+    if (now - last_progress < 0.2) return;
+    last_progress = now;
+    const double fraction = static_cast<double>(done) / static_cast<double>(total);
+    char line[200];
+    std::snprintf(line, sizeof line, "exhaustive: %llu of %llu subsets (%.0f%%), %lld evaluated, about %.0f s left",
+                  static_cast<unsigned long long>(done), static_cast<unsigned long long>(total), 100.0 * fraction,
+                  solve_evaluations(), fraction > 0 ? now * (1.0 - fraction) / fraction : 0.0);
+    report_progress(fraction, line);
+  };
   auto work = [&] {
     for (;;) {
       if (const auto stop = termination.budget_exhausted(solve_evaluations(), clock.seconds())) {
@@ -387,21 +463,12 @@ Result ExhaustiveSolver::search(const Problem& problem, const Termination& termi
       }
       const std::size_t c = next_chunk.fetch_add(1);
       if (c >= prefixes.size()) return;
-      ChunkSearch search(problem, candidates, table.get(), incumbent, termination, clock, solve_evaluations);
+      ChunkSearch search(problem, candidates, table, first_best, termination, clock, solve_evaluations);
       outcomes[c] = search.run(prefixes[c], first_rank_with_prefix(prefixes[c], n, m));
       const std::uint64_t done = covered.fetch_add(outcomes[c].covered) + outcomes[c].covered;
       std::lock_guard<std::mutex> lock(mutex);
       if (search.stop_ && !stopped) stopped = search.stop_;
-      const double now = clock.seconds();
-      if (now - last_progress >= 0.2) {
-        last_progress = now;
-        const double fraction = static_cast<double>(done) / static_cast<double>(total);
-        char line[200];
-        std::snprintf(line, sizeof line, "exhaustive: %llu of %llu subsets (%.0f%%), %lld evaluated, about %.0f s left",
-                      static_cast<unsigned long long>(done), static_cast<unsigned long long>(total), 100.0 * fraction,
-                      solve_evaluations(), fraction > 0 ? now * (1.0 - fraction) / fraction : 0.0);
-        report_progress(fraction, line);
-      }
+      report(done);
     }
   };
   std::vector<std::thread> threads;
@@ -409,41 +476,10 @@ Result ExhaustiveSolver::search(const Problem& problem, const Termination& termi
   work();
   for (auto& thread : threads) thread.join();
 
-  // Chunks in rank order: the merged staircase, the counts and the trace do not depend on the
-  // order the chunks finished in. A trace point counts the evaluations of every chunk before it.
-  // The incumbent joins at its rank: a complete search evaluates it there again, so the winner
-  // is unchanged, and a search cut short returns at least the incumbent.
-  std::vector<Entry> entries;
-  if (incumbent_entry) entries.push_back(*incumbent_entry);
-  for (auto& outcome : outcomes) {
-    for (auto& entry : outcome.staircase) entries.push_back(std::move(entry));
-  }
-  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.rank < b.rank; });
-  Staircase merged;
-  for (auto& entry : entries) merged.feed(std::move(entry));
-  std::optional<Score> best = incumbent;
-  std::vector<TracePoint> trace = incumbent_trace;
-  long long evaluations_so_far = evaluations_before_chunks;
-  for (auto& outcome : outcomes) {
-    for (const Improvement& improvement : outcome.improvements) {
-      if (best && !is_better(improvement.score, *best)) continue;
-      best = improvement.score;
-      trace.push_back({improvement.seconds, evaluations_so_far + improvement.evaluations,
-                       improvement.score.force_closure, improvement.score.value});
-    }
-    evaluations_so_far += outcome.evaluations;
-    result.pruned += outcome.pruned;
-    result.bound_evaluations += outcome.bound_evaluations;
-  }
-
+  merge_chunks(outcomes, incumbent, evaluations_before_chunks, problem, result);
   result.status = stopped.value_or(Status::proved_optimal);
   result.evaluations = solve_evaluations();
   result.visits = result.evaluations;
-  if (const Entry* winner = merged.winner()) {
-    result.elements = winner->set;
-    result.quality = problem.report(result.elements);
-  }
-  result.trace = std::move(trace);
   result.seconds = clock.seconds();
   return result;
 }
