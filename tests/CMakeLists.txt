@@ -21,6 +21,7 @@ add_executable(holdfast_tests
   test_termination.cpp
   test_swap.cpp
   test_exhaustive.cpp
+  test_problem.cpp
   test_registry.cpp
   test_cli.cpp
 )

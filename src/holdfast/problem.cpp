@@ -14,6 +14,35 @@ std::shared_ptr<const WrenchTable> element_wrenches(const Model& model, const Co
                                              torque_frame(model, contact));
 }
 
+// Host element, then point, then normal: an order that does not depend on how a caller lists
+// the contacts, and that puts element centres in ascending element order (as Evaluator does).
+bool canonically_before(const Contact& a, const Contact& b) {
+  if (a.element != b.element) return a.element < b.element;
+  for (int i = 0; i < 3; ++i) {
+    if (a.point[i] != b.point[i]) return a.point[i] < b.point[i];
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (a.normal[i] != b.normal[i]) return a.normal[i] < b.normal[i];
+  }
+  return false;
+}
+
+// The cone-edge wrenches of `contacts`, side by side, computed as WrenchTable computes them (so
+// that a centre gives the same columns bit for bit), for these contacts only.
+void contact_wrenches(const std::vector<const Contact*>& contacts, int dimension, const ContactSettings& settings,
+                      const TorqueFrame& frame, Eigen::MatrixXd& out) {
+  const Eigen::Index rows = dimension == 2 ? 3 : 6;
+  Eigen::Index column = 0;
+  for (const Contact* contact : contacts) {
+    const Eigen::Matrix3Xd edges = cone_edges(contact->normal, dimension, settings);
+    if (column == 0) out.resize(rows, static_cast<Eigen::Index>(contacts.size()) * edges.cols());
+    for (Eigen::Index j = 0; j < edges.cols(); ++j) {
+      out.col(column++) = wrench(edges.col(j), contact->point, dimension, frame);
+    }
+  }
+  if (contacts.empty()) out.resize(rows, 0);
+}
+
 }  // namespace
 
 const NameTable<NonClosureRanking>& nonclosure_ranking_names() {
@@ -67,6 +96,29 @@ Quality Problem::evaluate(const std::vector<int>& elements, Directions* directio
   if (count) ++*count;
   return evaluator_.evaluate(elements, measure_ == Measure::q1 ? QualityParts::ball_only : QualityParts::all,
                              directions);
+}
+
+Quality Problem::evaluate_contacts(const std::vector<Contact>& contacts, Directions* directions,
+                                   long long* count) const {
+  if (count) ++*count;
+  contact_evaluations_.fetch_add(1, std::memory_order_relaxed);
+  return contact_quality(contacts, measure_ == Measure::q1 ? QualityParts::ball_only : QualityParts::all, directions);
+}
+
+Quality Problem::report_contacts(const std::vector<Contact>& contacts) const {
+  return contact_quality(contacts, QualityParts::all, nullptr);
+}
+
+Quality Problem::contact_quality(const std::vector<Contact>& contacts, QualityParts parts,
+                                 Directions* directions) const {
+  thread_local std::vector<const Contact*> ordered;
+  thread_local Eigen::MatrixXd buffer;
+  ordered.clear();
+  for (const auto& contact : contacts) ordered.push_back(&contact);
+  std::sort(ordered.begin(), ordered.end(),
+            [](const Contact* a, const Contact* b) { return canonically_before(*a, *b); });
+  contact_wrenches(ordered, model_->dimension(), contact_settings(), frame(), buffer);
+  return compute_quality(buffer, parts, kernel(), directions);
 }
 
 bool Problem::may_beat(double signed_q1_bound, const Score& current) const {

@@ -8,6 +8,7 @@
 #include "holdfast/quality.h"
 #include "holdfast/wrench.h"
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,6 +68,15 @@ class Problem {
                    long long* count = nullptr) const;
   // Every measure of a chosen set, for the result (not counted).
   Quality report(const std::vector<int>& elements) const { return evaluator_.report(elements); }
+  // The same for contacts anywhere on the surface (moved off the element centres; unit inward
+  // normals): wrenches built for these contacts alone, with the problem's contact settings and
+  // torque frame, through the problem's kernel; counted like evaluate(). The contacts are taken in a canonical order (host
+  // element, then point, then normal), so any order gives bit-identical qualities, and the
+  // element centres give exactly what evaluate() gives for their elements.
+  Quality evaluate_contacts(const std::vector<Contact>& contacts, Directions* directions = nullptr,
+                            long long* count = nullptr) const;
+  // Every measure of such contacts, for the result (not counted).
+  Quality report_contacts(const std::vector<Contact>& contacts) const;
   Score score(const Quality& quality) const;
   // Whether a set whose signed Q1 is at most `signed_q1_bound` could still rank strictly above
   // `current` (is_better). False lets a search skip the set without evaluating it; with the
@@ -75,12 +85,18 @@ class Problem {
   // Whether such a set could rank at least level with `best` (not strictly below it, within
   // kQualityTolerance): what an exhaustive search that breaks ties by rank must keep looking at.
   bool may_reach(double signed_q1_bound, const Score& best) const;
-  long long evaluations() const { return evaluator_.evaluations(); }
+  // Every counted evaluation so far, of element sets and of contacts.
+  long long evaluations() const {
+    return evaluator_.evaluations() + contact_evaluations_.load(std::memory_order_relaxed);
+  }
 
  private:
+  Quality contact_quality(const std::vector<Contact>& contacts, QualityParts parts, Directions* directions) const;
+
   std::shared_ptr<const Model> model_;
   std::shared_ptr<const WrenchTable> wrenches_;
   Evaluator evaluator_;
+  mutable std::atomic<long long> contact_evaluations_{0};
   int points_;
   Measure measure_;
   std::vector<int> candidates_;
