@@ -22,6 +22,7 @@ add_executable(holdfast_tests
   test_swap.cpp
   test_exhaustive.cpp
   test_problem.cpp
+  test_surface_walk.cpp
   test_registry.cpp
   test_cli.cpp
 )
