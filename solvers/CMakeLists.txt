@@ -6,3 +6,5 @@ add_library(holdfast_solvers registry.cpp ${HOLDFAST_SOLVER_SOURCES})
 add_library(holdfast::solvers ALIAS holdfast_solvers)
 target_include_directories(holdfast_solvers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(holdfast_solvers PUBLIC holdfast::core Threads::Threads PRIVATE holdfast_warnings)
+# polish drives NLopt (found in the top CMakeLists.txt); only its .cpp includes nlopt.hpp.
+target_link_libraries(holdfast_solvers PRIVATE NLopt::nlopt)

@@ -1,6 +1,7 @@
 #include "registry.h"
 
 #include "exhaustive/exhaustive.h"
+#include "polish/polish.h"
 #include "swap/swap.h"
 
 #include <stdexcept>
@@ -12,6 +13,7 @@ const std::vector<SolverEntry>& solver_registry() {
   static const std::vector<SolverEntry> entries = {
       solver_entry<SwapSolver>(),
       solver_entry<ExhaustiveSolver>(),
+      solver_entry<PolishSolver>(),
   };
   return entries;
 }

@@ -23,6 +23,7 @@ add_executable(holdfast_tests
   test_exhaustive.cpp
   test_problem.cpp
   test_surface_walk.cpp
+  test_polish.cpp
   test_registry.cpp
   test_cli.cpp
 )

@@ -39,7 +39,7 @@ TEST(Registry, EverySolverTakesItsListedSettingsAndRefusesOthers) {
 }
 
 // Every registered solver on every small model: a valid result whose reported quality is that
-// of its elements.
+// of its contacts (its elements' centres, unless it moved them).
 TEST(Registry, EverySolverOnEverySmallModel) {
   for (const std::string name : {"square.xy", "triangle.xy", "lshape.xy", "octahedron.off", "tetrahedron.off"}) {
     auto model = std::make_shared<const Model>(refine(load_model(test::dataset(name)), 1));
@@ -54,8 +54,15 @@ TEST(Registry, EverySolverOnEverySmallModel) {
       EXPECT_EQ(result.solver, entry.id);
       ASSERT_EQ(static_cast<int>(result.elements.size()), m) << entry.id << " on " << name;
       EXPECT_TRUE(std::is_sorted(result.elements.begin(), result.elements.end()));
-      EXPECT_TRUE(std::adjacent_find(result.elements.begin(), result.elements.end()) == result.elements.end());
-      const Quality again = problem.report(result.elements);
+      // Distinct elements, unless contacts moved off their centres (polish) share one.
+      const bool at_centres = std::all_of(result.contacts.begin(), result.contacts.end(), [&](const Contact& c) {
+        return c.point == model->centre(c.element);
+      });
+      if (at_centres) {
+        EXPECT_TRUE(std::adjacent_find(result.elements.begin(), result.elements.end()) == result.elements.end());
+        EXPECT_EQ(result.quality.q1, problem.report(result.elements).q1);
+      }
+      const Quality again = problem.report_contacts(result.contacts);
       EXPECT_EQ(result.quality.q1, again.q1);
       EXPECT_EQ(result.quality.q2, again.q2);
       EXPECT_GT(result.evaluations, 0);
