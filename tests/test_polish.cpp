@@ -1,4 +1,5 @@
-// polish (solvers/polish/polish.h): the refinement of discrete results, its settings and limits.
+// polish (solvers/polish/polish.h): the refinement of discrete results, its settings and limits,
+// and --polish on the command line.
 #include "test_support.h"
 
 #include <exhaustive/exhaustive.h>
@@ -9,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <Eigen/Geometry>
 
 #include <atomic>
@@ -18,6 +21,7 @@
 #include <vector>
 
 using namespace holdfast;
+using nlohmann::json;
 
 namespace {
 
@@ -346,4 +350,63 @@ TEST(PolishSolver, HonoursTheEvaluationTimeTargetAndCancelLimits) {
   Termination stall;
   stall.max_stall = 3;
   EXPECT_THROW(find_solver("polish").require_honoured(stall), std::invalid_argument);
+}
+
+// ------------------------------------------------------------------------ the command line
+
+TEST(PolishCli, SearchPolishPrintsBothResults2D) {
+  const test::CliRun run = test::run_cli(
+      {"search", test::dataset("square.xy"), "--points", "4", "--mu", "0", "--polish", "--quiet", "--json"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json result = json::parse(run.out);
+  EXPECT_EQ(result.at("solver"), "swap");
+  EXPECT_EQ(result.at("q1"), 0.0);
+  const json& polished = result.at("polished");
+  EXPECT_EQ(polished.at("solver"), "polish");
+  EXPECT_NEAR(polished.at("q1").get<double>(), 1.0 / std::sqrt(6.0), 1e-3);
+  EXPECT_GT(polished.at("gain").get<double>(), 0.4);
+  EXPECT_TRUE(polished.at("gain_relative").is_null());  // the start scores 0
+  EXPECT_EQ(polished.at("contacts").size(), 4u);
+  EXPECT_EQ(polished.at("settings").at("polish_algorithm"), "sbplx");
+  EXPECT_FALSE(polished.at("settings").contains("init"));
+  EXPECT_GT(polished.at("evaluations").get<long long>(), 0);
+
+  const test::CliRun text =
+      test::run_cli({"search", test::dataset("square.xy"), "--points", "4", "--mu", "0", "--polish", "--quiet"});
+  EXPECT_TRUE(test::contains(text.out, "polished       polish (sbplx): signed Q1 0 -> Q1 0.408")) << text.out;
+}
+
+TEST(PolishCli, SearchPolishIn3DWritesThePolishedContacts) {
+  const std::string out = test::temp_dir() + "/polished.csv";
+  const test::CliRun run = test::run_cli({"search", test::dataset("octahedron.off"), "--points", "8", "--mu", "0",
+                                          "--solver", "exhaustive", "--polish", "--polish-evaluations", "300",
+                                          "--contacts-out", out, "--json"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json result = json::parse(run.out);
+  EXPECT_EQ(result.at("q1"), 0.0);
+  EXPECT_GT(result.at("polished").at("q1").get<double>(), 0.0);
+  EXPECT_EQ(result.at("polished").at("settings").at("polish_evaluations"), 300);
+  EXPECT_LE(result.at("polished").at("evaluations").get<long long>(), 300);
+  const auto written = read_contacts(out, 3);
+  ASSERT_EQ(written.size(), 8u);
+  EXPECT_NEAR(written[0].point.x(), result["polished"]["contacts"][0]["point"][0].get<double>(), 1e-15);
+}
+
+TEST(PolishCli, BadPolishUsageIsOneLineAndExitTwo) {
+  const std::string model = test::dataset("square.xy");
+  const auto expect_refused = [](const std::vector<std::string>& args, const std::string& part) {
+    const test::CliRun run = test::run_cli(args);
+    EXPECT_EQ(run.status, 2) << run.err;
+    EXPECT_TRUE(run.out.empty());
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    EXPECT_TRUE(test::contains(run.err, part)) << run.err;
+  };
+  expect_refused({"search", model, "--points", "3", "--polish", "--polish-step", "0"}, "--polish-step: '0'");
+  expect_refused({"search", model, "--points", "3", "--polish", "--solver", "polish"}, "--polish: --solver polish");
+  expect_refused({"search", model, "--points", "3", "--polish-step", "0.5"},
+                 "--polish-step does not apply to --solver swap");
+  expect_refused({"search", model, "--points", "3", "--solver", "polish", "--max-visited", "5"},
+                 "--max-visited does not apply to --solver polish");
+  expect_refused({"search", model, "--points", "3", "--solver", "polish", "--init", "0,1"},
+                 "--init: 2 element ids given for 3 points");
 }

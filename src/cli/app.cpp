@@ -142,6 +142,10 @@ void add_search_options(CLI::App& command, SearchOptions& search) {
       ->type_name("IDS|FILE")
       ->default_str("all")
       ->group(group);
+  command.add_flag("--polish", search.polish,
+                   "then polish the result: each contact moves over the surface to raise the quality (NLopt), "
+                   "with the --polish-* settings; both results are printed")
+      ->group(group);
   add_setting_flags(command, RunSettings::declaration().settings(), group, search.run_settings);
 
   add_limit_options(command, search);

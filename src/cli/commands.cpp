@@ -11,6 +11,7 @@
 #include <holdfast/result_json.h>
 #include <holdfast/text_parsing.h>
 #include <holdfast/wrench.h>
+#include <polish/polish.h>
 #include <registry.h>
 
 #include <fmt/core.h>
@@ -348,6 +349,33 @@ nlohmann::json search_json(const SearchOptions& options, const Problem& problem,
   return json;
 }
 
+// --polish: the polish settings, taken out of the solver settings given (the rest are the solver's).
+std::optional<PolishOptions> polish_options(const SearchOptions& options, ParamMap& solver_settings) {
+  if (!options.polish) return std::nullopt;
+  if (options.solver == PolishSolver::kId) {
+    throw std::invalid_argument("--polish: --solver polish polishes its result already");
+  }
+  return take_polish_settings(solver_settings);
+}
+
+void print_polished(std::ostream& out, const Problem& problem, const Result& start, const Result& polished,
+                    const PolishOptions& options) {
+  const Score before = problem.score(start.quality), after = problem.score(polished.quality);
+  const auto measure = [&problem](const Score& score) {
+    return !score.force_closure ? "signed Q1" : problem.measure() == Measure::q1 ? "Q1" : "Q2";
+  };
+  const double gain = polish_gain(problem, start, polished);
+  out << fmt::format("polished       {} ({}): {} {} -> {} {}, gain {}{}\n", polished.solver,
+                     polish_algorithm_names().to_string(options.algorithm), measure(before), human(before.value),
+                     measure(after), human(after.value), human(gain),
+                     before.value != 0.0 ? fmt::format(" ({:+.3g} %)", 100.0 * gain / std::abs(before.value)) : "");
+  out << fmt::format("elements       {}\n", join_ids(polished.elements));
+  print_contacts(out, polished.contacts, problem.model().dimension());
+  print_quality(out, polished.quality);
+  out << fmt::format("status         {} after {} evaluations, {:.3f} s\n", to_string(polished.status),
+                     polished.evaluations, polished.seconds);
+}
+
 void print_search(std::ostream& out, const SearchOptions& options, const Problem& problem, const Solver& solver,
                   const Result& result) {
   const Model& model = problem.model();
@@ -388,7 +416,9 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   const RunSettings run = RunSettings::declaration().parse(options.run_settings, "a run");
   const Termination termination = search_limits(options);
   entry.require_honoured(termination);
-  const auto solver = entry.make(options.solver_settings, run);
+  ParamMap solver_settings = options.solver_settings;
+  const std::optional<PolishOptions> polish = polish_options(options, solver_settings);
+  const auto solver = entry.make(solver_settings, run);
 
   auto model = std::make_shared<const Model>(load_refined_model(options.model));
   const ContactSettings settings = options.contact.resolve(model->dimension());
@@ -404,17 +434,26 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   ProgressLine progress(!options.quiet && ProgressLine::stderr_is_terminal());
   solver->set_progress([&](double, const std::string& line) { progress.update(line); });
   Result result;
+  std::optional<Result> polished;
   {
     InterruptGuard guard;
     result = solver->solve(problem, termination);
+    // The search's limits bound the search; the polishing has its own budget (and stops on Ctrl-C).
+    Termination polish_limits;
+    polish_limits.cancel = termination.cancel;
+    if (polish && !result.contacts.empty()) polished = polish_result(problem, result, *polish, polish_limits);
   }
   progress.finish();
 
-  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, result.contacts, model->dimension());
+  const std::vector<Contact>& final_contacts = polished ? polished->contacts : result.contacts;
+  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, final_contacts, model->dimension());
   if (options.model.json) {
-    out << search_json(options, problem, *solver, result, termination).dump(2) << '\n';
+    nlohmann::json json = search_json(options, problem, *solver, result, termination);
+    if (polish) json["polished"] = polished ? polish_json(problem, result, *polished, *polish) : nlohmann::json();
+    out << json.dump(2) << '\n';
   } else {
     print_search(out, options, problem, *solver, result);
+    if (polished) print_polished(out, problem, result, *polished, *polish);
   }
   return 0;
 }

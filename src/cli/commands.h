@@ -63,6 +63,7 @@ struct SearchOptions {
   std::optional<double> target, time_limit;
   bool quiet = false;
   bool no_prune = false;
+  bool polish = false;  // polish the solver's result (solvers/polish), with the polish-* settings
 };
 
 struct SolversOptions {
