@@ -22,6 +22,9 @@ add_executable(holdfast_tests
   test_termination.cpp
   test_swap.cpp
   test_exhaustive.cpp
+  test_problem.cpp
+  test_surface_walk.cpp
+  test_polish.cpp
   test_registry.cpp
   test_lp_check.cpp
   test_cli.cpp

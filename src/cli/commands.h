@@ -75,6 +75,7 @@ struct SearchOptions {
   std::optional<double> target, time_limit;
   bool quiet = false;
   bool verify = false;  // also run the LP check on the result's set
+  bool polish = false;  // polish the solver's result (solvers/polish), with the polish-* settings
 };
 
 struct SolversOptions {
