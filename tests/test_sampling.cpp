@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <numeric>
+#include <random>
+#include <vector>
 
 using namespace holdfast;
 
@@ -151,18 +154,61 @@ TEST(Sampling, RandomOrderIsASeededPermutation) {
   EXPECT_EQ(random_order(shuffled, 17, d), first);
 }
 
+// The outputs are pinned: a change to the mapping from the engine (or a std distribution
+// slipping in) changes the sequences, the random starts and every seeded result.
 TEST(Sampling, RngIsPlatformIndependent) {
   // std::mt19937_64's 10000th output is fixed by the C++ standard; ours is derived from it.
   std::mt19937_64 engine(5489u);
   engine.discard(9999);
   EXPECT_EQ(engine(), 9981545732273789042ull);
-  Rng rng(123);
-  for (int i = 0; i < 1000; ++i) {
-    const auto value = rng.below(7);
-    ASSERT_LT(value, 7u);
-  }
-  EXPECT_NE(derive_seed(1, 0), derive_seed(1, 1));
-  EXPECT_NE(derive_seed(1, 0), derive_seed(2, 0));
+
+  // derive_seed(s, k) is output k + 1 of splitmix64 seeded with s: the reference outputs for
+  // seed 0 (Vigna's splitmix64.c) are e220a8397b1dcdaf, 6e789e6aa1b965f4, 06c45d188009454f.
+  EXPECT_EQ(derive_seed(0, 0), 0xe220a8397b1dcdafull);
+  EXPECT_EQ(derive_seed(0, 1), 0x6e789e6aa1b965f4ull);
+  EXPECT_EQ(derive_seed(0, 2), 0x06c45d188009454full);
+  EXPECT_EQ(derive_seed(1, 0), 0x910a2dec89025cc1ull);
+  EXPECT_EQ(derive_seed(1, 1), 0xbeeb8da1658eec67ull);
+  EXPECT_EQ(derive_seed(42, 7), 0xccf635ee9e9e2fa4ull);
+  EXPECT_EQ(derive_seed(UINT64_MAX, 0), 0xe4d971771b652c20ull);
+
+  // The first outputs of std::mt19937_64(123), fixed by the standard's definition of the engine.
+  const std::vector<std::uint64_t> raw = {5777523539921853504ull, 10256004525803361771ull, 17308305258728183101ull,
+                                          13582745572890801790ull, 3549292889148046380ull, 3599698824668116388ull};
+  std::mt19937_64 reference(123);
+  for (std::uint64_t value : raw) ASSERT_EQ(reference(), value);
+
+  Rng small(123);
+  std::vector<std::uint64_t> sevens;
+  for (int i = 0; i < 10; ++i) sevens.push_back(small.below(7));
+  EXPECT_EQ(sevens, (std::vector<std::uint64_t>{1, 5, 3, 0, 4, 1, 5, 4, 5, 3}));
+  EXPECT_EQ(sevens[0], raw[0] % 7);  // far below the rejection limit: a plain remainder
+
+  // For n = 2^63 + 1 every draw at or above n is rejected (the limit is n itself): raw outputs
+  // 1, 2 and 3 are, so the second value is raw output 4.
+  Rng big(123);
+  const std::uint64_t n = (1ull << 63) + 1;
+  EXPECT_EQ(big.below(n), raw[0]);
+  EXPECT_EQ(big.below(n), raw[4]);
+  EXPECT_EQ(big.below(n), raw[5]);
+
+  Rng primes(123);
+  std::vector<std::uint64_t> large;
+  for (int i = 0; i < 5; ++i) large.push_back(primes.below(1'000'000'007ull));
+  EXPECT_EQ(large, (std::vector<std::uint64_t>{479189011, 11330593, 570047142, 811583451, 302996332}));
+
+  // uniform(): the top 53 bits over 2^53, exactly.
+  Rng unit(123);
+  EXPECT_EQ(unit.uniform(), 0x1.40b78c3219ff6p-2);
+  EXPECT_EQ(unit.uniform(), 0x1.1ca94b8e1e9dap-1);
+  EXPECT_EQ(unit.uniform(), 0x1.e066e7dbe509ap-1);
+  EXPECT_EQ(0x1.40b78c3219ff6p-2, static_cast<double>(raw[0] >> 11) * 0x1.0p-53);
+
+  // Fisher-Yates from the back with below(i).
+  Rng shuffler(123);
+  std::vector<int> values = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
+  shuffler.shuffle(values);
+  EXPECT_EQ(values, (std::vector<int>{9, 2, 1, 7, 8, 6, 0, 5, 3, 4}));
 }
 
 // Rectangle centred at the origin: segments 1 and 5 (bottom and top middle) are closest at 0.5;
