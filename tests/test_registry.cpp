@@ -6,9 +6,22 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <memory>
 
 using namespace holdfast;
+
+namespace {
+
+// A value other than the default for every setting of the solvers known here (solvers added
+// later are checked with their defaults only).
+const std::map<std::string, ParamMap> non_default_settings = {
+    {"swap", {{"sampling", "random"}, {"distance", "discrete"}, {"neighborhood", "standard"},
+              {"starts", "furthest,3"}, {"seed", "77"}}},
+    {"exhaustive", {{"max-subsets", "99"}, {"threads", "1"}, {"seed", "5"}}},
+};
+
+}  // namespace
 
 TEST(Registry, ListsTheSolversByStableId) {
   std::vector<std::string> ids;
@@ -26,10 +39,24 @@ TEST(Registry, EverySolverTakesItsListedSettingsAndRefusesOthers) {
     for (const auto& [name, value] : solver->settings()) {
       listed.push_back(name);
       // Feeding the listed value back is accepted and gives the same settings.
-      EXPECT_NO_THROW(make_solver(entry.id, {{name, value}})) << entry.id << " " << name;
+      EXPECT_EQ(make_solver(entry.id, {{name, value}})->settings(), solver->settings()) << entry.id << " " << name;
     }
     EXPECT_EQ(listed, entry.settings) << entry.id;
     EXPECT_THROW(make_solver(entry.id, {{"no-such-setting", "1"}}), std::invalid_argument);
+    // Non-default values are kept, listed as given, and read back to the same settings: a
+    // setting the solver ignored, or listed under another name, would show here.
+    const auto others = non_default_settings.find(entry.id);
+    if (others == non_default_settings.end()) continue;
+    const auto changed = make_solver(entry.id, others->second);
+    const ParamList settings = changed->settings();
+    for (const auto& [name, value] : others->second) {
+      const auto it = std::find_if(settings.begin(), settings.end(), [&](const auto& item) { return item.first == name; });
+      ASSERT_NE(it, settings.end()) << entry.id << " " << name;
+      EXPECT_EQ(it->second, value) << entry.id << " " << name;
+    }
+    EXPECT_NE(settings, solver->settings()) << entry.id;
+    const ParamMap fed_back(settings.begin(), settings.end());
+    EXPECT_EQ(make_solver(entry.id, fed_back)->settings(), settings) << entry.id;
   }
 }
 
