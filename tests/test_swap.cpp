@@ -121,6 +121,22 @@ TEST(Swap, KeepsTheBestOfTheThreeStarts) {
   limits.max_visits = 40;
   const Result r = SwapSolver().solve(problem, limits);
   ASSERT_EQ(r.runs.size(), 3u);
+  // Pinned: each start's element and result, and the best of them.
+  struct Pinned {
+    int start_element;
+    std::vector<int> elements;
+    double q1;
+  };
+  const std::vector<Pinned> pinned = {{85, {11, 14, 42, 55, 121}, 0.090316263319906415},
+                                      {300, {1, 41, 102, 116, 144}, 0.052157334208659596},
+                                      {55, {43, 55, 133, 145, 303}, 0.0645636694225728}};
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(r.runs[i].start_element, pinned[i].start_element) << r.runs[i].start;
+    EXPECT_EQ(r.runs[i].elements, pinned[i].elements) << r.runs[i].start;
+    EXPECT_NEAR(r.runs[i].quality.q1, pinned[i].q1, 1e-9 * pinned[i].q1) << r.runs[i].start;
+  }
+  EXPECT_EQ(r.start, "closest");
+  EXPECT_EQ(r.elements, pinned[0].elements);
   EXPECT_EQ(r.runs[0].start, "closest");
   EXPECT_EQ(r.runs[1].start, "furthest");
   EXPECT_EQ(r.runs[2].start, "random");
@@ -137,23 +153,61 @@ TEST(Swap, KeepsTheBestOfTheThreeStarts) {
   }
 }
 
+// The swap's result on each small reference object is pinned (elements exactly, Q1 to 1e-9
+// relative), and never above the exhaustive optimum: equal to it on four of the six.
 TEST(Swap, NeverBeatsTheExhaustiveOptimum) {
   struct Case {
     std::string name;
     int refinement;
     double mu;
     int edges, points;
+    std::vector<int> elements;
+    double q1;
+    std::string start;
+    bool optimal;
   };
-  for (const Case& c : {Case{"triangle.xy", 1, 0.3, 8, 3}, Case{"lshape.xy", 1, 0.2, 8, 4},
-                        Case{"rectangle-3x1.xy", 1, 0.1, 8, 3}, Case{"ellipse-2x1-400.xy", 0, 0.1, 8, 2},
-                        Case{"tetrahedron.off", 1, 0.2, 3, 4}, Case{"cube.off", 0, 0.3, 4, 4}}) {
+  for (const Case& c : {Case{"triangle.xy", 1, 0.3, 8, 3, {0, 2, 3}, 0.062221776292957831, "closest", false},
+                        Case{"lshape.xy", 1, 0.2, 8, 4, {1, 2, 9, 10}, 0.4364736061934707, "random", true},
+                        Case{"rectangle-3x1.xy", 1, 0.1, 8, 3, {1, 7, 14}, 0.068752387277115856, "closest", false},
+                        Case{"ellipse-2x1-400.xy", 0, 0.1, 8, 2, {0, 200}, 0.062221426958655193, "furthest", true},
+                        Case{"tetrahedron.off", 1, 0.2, 3, 4, {0, 6, 9, 13}, 0.065196901237953284, "furthest", true},
+                        Case{"cube.off", 0, 0.3, 4, 4, {4, 7, 8, 11}, 0.080178372573727313, "closest", true}}) {
     const Problem problem(test::shared_dataset(c.name, c.refinement), test::contact_settings(c.mu, c.edges), c.points);
     ExhaustiveOptions options;
     options.max_subsets = 100'000;
     const Result optimum = ExhaustiveSolver(options).solve(problem, Termination{});
     const Result heuristic = SwapSolver().solve(problem, Termination{});
+    EXPECT_EQ(heuristic.elements, c.elements) << c.name;
+    EXPECT_NEAR(heuristic.quality.q1, c.q1, 1e-9 * c.q1) << c.name;
+    EXPECT_EQ(heuristic.start, c.start) << c.name;
     EXPECT_LE(heuristic.quality.q1, optimum.quality.q1 * (1 + 1e-12)) << c.name;
-    EXPECT_GT(heuristic.quality.q1, 0.0) << c.name;
+    if (c.optimal) {
+      EXPECT_EQ(heuristic.elements, optimum.elements) << c.name;
+    } else {
+      EXPECT_LT(heuristic.quality.q1, optimum.quality.q1 * (1 - 1e-6)) << c.name;
+    }
+  }
+}
+
+// The README's main job: holdfast search datasets/pawn-1248.off --points 7 --mu 0.1
+// --max-visited 300 (the three starts, 300 visits each).
+TEST(Swap, ReadmeMainJobOnThePawn) {
+  const Problem problem(test::shared_dataset("pawn-1248.off"), test::contact_settings(0.1), 7);
+  Termination limits;
+  limits.max_visits = 300;
+  const Result r = SwapSolver().solve(problem, limits);
+  EXPECT_EQ(r.elements, (std::vector<int>{18, 78, 89, 141, 504, 670, 1030}));
+  EXPECT_NEAR(r.quality.q1, 0.09096008232462442, 1e-9 * 0.09096008232462442);
+  EXPECT_TRUE(r.quality.force_closure);
+  EXPECT_EQ(r.status, Status::visit_limit);
+  EXPECT_EQ(r.start, "random");
+  EXPECT_EQ(r.visits, 900);
+  ASSERT_EQ(r.runs.size(), 3u);
+  const std::vector<int> starts = {341, 1202, 367};  // closest, furthest, random (seed 1)
+  const std::vector<double> q1s = {0.07326241659270025, 0.07187791211937962, 0.09096008232462442};
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(r.runs[i].start_element, starts[i]) << r.runs[i].start;
+    EXPECT_NEAR(r.runs[i].quality.q1, q1s[i], 1e-9 * q1s[i]) << r.runs[i].start;
   }
 }
 
