@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <memory>
 
@@ -14,23 +15,52 @@ using namespace holdfast;
 
 namespace {
 
+// The wrenches of a subset, straight from the problem's table.
+Eigen::MatrixXd subset_wrenches(const Problem& problem, const std::vector<int>& subset) {
+  const WrenchTable& table = problem.wrenches();
+  const Eigen::Index k = table.edges_per_contact();
+  Eigen::MatrixXd w(table.wrench_dimension(), k * static_cast<Eigen::Index>(subset.size()));
+  for (std::size_t i = 0; i < subset.size(); ++i) w.middleCols(k * i, k) = table.wrenches().middleCols(k * subset[i], k);
+  return w;
+}
 
-// Every m-subset in lexicographic order, scored straight from compute_quality (through
-// Problem::report), keeping the first of the best: an independent brute force.
-std::pair<std::vector<int>, double> brute_force_best(const Problem& problem) {
+// True when a direction u with u . w < 0 for every wrench w is found: the open half-space then
+// holds every wrench, so the origin is not in the hull (Q1 = 0). u is minus a point of the hull
+// walked towards the origin by Gilbert's algorithm (the point of the segment from x to the
+// wrench of smallest x . w nearest to the origin). Only a verified u counts; when none is
+// found, the enumeration decides. A cheap proof that spares it most subsets.
+bool separated(const Eigen::MatrixXd& w) {
+  Eigen::VectorXd x = w.col(0);
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    Eigen::Index lowest = 0;
+    const double support = (x.transpose() * w).minCoeff(&lowest);
+    if (support > 0.0) return true;
+    const Eigen::VectorXd step = w.col(lowest) - x;
+    const double length2 = step.squaredNorm();
+    if (!(length2 > 0.0)) return false;
+    const double t = std::clamp(-x.dot(step) / length2, 0.0, 1.0);
+    if (t == 0.0) return false;  // no progress: the origin is (nearly) in the hull
+    x += t * step;
+  }
+  return false;
+}
+
+// The best m-subset by the brute-force oracles of test_support, which share nothing with the
+// kernel but the wrench table. Subsets go in lexicographic order and a later one must win by
+// more than 1e-12 relative, as in the solver. Force-closure sets rank by their enumerated Q1;
+// when there is none, sets rank by minus their distance to the hull (signed Q1), or all equal
+// under the paper's ranking. (Distances are computed only then: they cost far more.)
+std::pair<std::vector<int>, Score> brute_force_best(const Problem& problem) {
   std::vector<int> candidates = problem.candidates();
   std::sort(candidates.begin(), candidates.end());
   const int n = static_cast<int>(candidates.size()), m = problem.points();
-  std::vector<int> positions(m), subset(m), best;
-  double best_q1 = -1.0;
+  std::vector<std::vector<int>> subsets;
+  std::vector<int> positions(m);
   std::function<void(int, int)> recurse = [&](int position, int from) {
     if (position == m) {
+      std::vector<int> subset(m);
       for (int i = 0; i < m; ++i) subset[i] = candidates[positions[i]];
-      const double q1 = problem.report(subset).q1;
-      if (q1 > best_q1 * (1 + 1e-12) + 1e-300 || best.empty()) {
-        best_q1 = q1;
-        best = subset;
-      }
+      subsets.push_back(std::move(subset));
       return;
     }
     for (int i = from; i <= n - (m - position); ++i) {
@@ -39,7 +69,25 @@ std::pair<std::vector<int>, double> brute_force_best(const Problem& problem) {
     }
   };
   recurse(0, 0);
-  return {best, best_q1};
+
+  auto best_by = [&](const std::function<Score(const std::vector<int>&)>& score_of) {
+    std::pair<std::vector<int>, Score> best{subsets.front(), score_of(subsets.front())};
+    for (std::size_t i = 1; i < subsets.size(); ++i) {
+      const Score score = score_of(subsets[i]);
+      if (is_better(score, best.second)) best = {subsets[i], score};
+    }
+    return best;
+  };
+  const auto closure = best_by([&](const std::vector<int>& subset) {
+    const Eigen::MatrixXd w = subset_wrenches(problem, subset);
+    if (separated(w)) return Score{false, 0.0};
+    const double q1 = test::brute_force_q1(w);
+    return Score{q1 > 0.0, q1};
+  });
+  if (closure.second.force_closure || problem.ranking() == NonClosureRanking::zero) return closure;
+  return best_by([&](const std::vector<int>& subset) {
+    return Score{false, -test::brute_force_distance(subset_wrenches(problem, subset))};
+  });
 }
 
 ExhaustiveOptions threads(int count) {
@@ -66,21 +114,50 @@ TEST(Exhaustive, FindsTheBruteForceOptimum) {
     int edges, points;
     std::vector<int> candidates;
   };
+  // The oracle enumerates C(4k, 6) hyperplanes for a force-closure set of 4 contacts with k cone
+  // edges in 3D: 924 for k = 3, 8008 for k = 4 (25 s over the cube's 495 sets).
   const std::vector<int> some_sides = {0, 2, 5, 7, 9, 10, 12, 14, 15};
   for (const Case& c : {Case{"triangle.xy", 1, 0.3, 8, 3, {}}, Case{"lshape.xy", 0, 0.2, 8, 4, {}},
                         Case{"rectangle-3x1.xy", 0, 0.1, 8, 3, {}}, Case{"rectangle-3x1.xy", 1, 0.0, 8, 4, {}},
                         Case{"tetrahedron.off", 1, 0.0, 8, 7, {}},
-                        Case{"rectangle-3x1.xy", 1, 0.3, 8, 3, some_sides}, Case{"cube.off", 0, 0.3, 4, 4, {}},
+                        Case{"rectangle-3x1.xy", 1, 0.3, 8, 3, some_sides}, Case{"cube.off", 0, 0.3, 3, 4, {}},
                         Case{"tetrahedron.off", 1, 0.2, 3, 4, {}}}) {
     const Problem problem(test::shared_dataset(c.name, c.refinement), test::contact_settings(c.mu, c.edges), c.points, Measure::q1,
                           c.candidates);
-    const auto [expected_set, expected_q1] = brute_force_best(problem);
+    const auto [expected_set, expected] = brute_force_best(problem);
     const Result result = ExhaustiveSolver(threads(2)).solve(problem, Termination{});
     EXPECT_EQ(result.status, Status::proved_optimal);
     EXPECT_EQ(result.evaluations, static_cast<long long>(binomial(problem.candidates().size(), c.points)));
-    EXPECT_NEAR(result.quality.q1, expected_q1, 1e-9 * expected_q1) << c.name;
+    ASSERT_TRUE(expected.force_closure) << c.name << ": the case should have force-closure sets";
+    EXPECT_TRUE(result.quality.force_closure) << c.name;
+    EXPECT_NEAR(result.quality.q1, expected.value, 1e-9 * expected.value) << c.name;
     EXPECT_EQ(result.elements, expected_set) << c.name;
-    EXPECT_GT(expected_q1, 0.0) << c.name << ": the case should have force-closure sets";
+  }
+}
+
+// The square refined twice, contacts on the first half of each side (segments 4k and 4k + 1),
+// mu = 0.1: every cone edge has a negative torque (first quarter: r x n = -3/8, r x t = -1/2,
+// so lambda (-3/8 -+ 0.05); second quarter lambda (-1/8 -+ 0.05)), so no set is force closure.
+// The best set is the one nearest to closure (signed Q1), or the lexicographically first (the
+// paper's ranking).
+TEST(Exhaustive, NoSubsetIsForceClosure) {
+  const std::vector<int> first_halves = {0, 1, 4, 5, 8, 9, 12, 13};
+  for (const auto ranking : {NonClosureRanking::signed_q1, NonClosureRanking::zero}) {
+    const Problem problem(test::shared_dataset("square.xy", 2), test::contact_settings(0.1), 3, Measure::q1,
+                          first_halves, ranking);
+    const auto [expected_set, expected] = brute_force_best(problem);
+    ASSERT_FALSE(expected.force_closure);
+    const Result result = ExhaustiveSolver(threads(2)).solve(problem, Termination{});
+    EXPECT_EQ(result.status, Status::proved_optimal);
+    EXPECT_FALSE(result.quality.force_closure);
+    EXPECT_EQ(result.quality.q1, 0.0);
+    EXPECT_EQ(result.elements, expected_set) << to_string(ranking);
+    if (ranking == NonClosureRanking::zero) {
+      EXPECT_EQ(result.elements, (std::vector<int>{0, 1, 4}));
+    } else {
+      EXPECT_LT(expected.value, -1e-3);
+      EXPECT_NEAR(result.quality.signed_q1, expected.value, 1e-9 * std::abs(expected.value));
+    }
   }
 }
 

@@ -1,53 +1,13 @@
+#include "test_support.h"
+
 #include <holdfast/min_norm_point.h>
 #include <holdfast/random.h>
 
 #include <gtest/gtest.h>
 
-#include <Eigen/QR>
-
 #include <cmath>
-#include <functional>
-#include <limits>
 
 using namespace holdfast;
-
-namespace {
-
-// The distance from the origin to conv(P), by brute force: the nearest point lies in the
-// relative interior of the hull of some affinely independent subset, where it is the affine
-// projection of the origin with positive weights.
-double brute_force_distance(const Eigen::MatrixXd& p) {
-  const int n = static_cast<int>(p.cols()), d = static_cast<int>(p.rows());
-  double best = std::numeric_limits<double>::infinity();
-  std::vector<int> subset;
-  std::function<void(int)> recurse = [&](int from) {
-    if (!subset.empty()) {
-      const Eigen::Index s = static_cast<Eigen::Index>(subset.size());
-      Eigen::MatrixXd diff(d, s - 1);
-      for (Eigen::Index i = 1; i < s; ++i) diff.col(i - 1) = p.col(subset[i]) - p.col(subset[0]);
-      Eigen::VectorXd a = Eigen::VectorXd::Zero(s - 1);
-      bool independent = true;
-      if (s > 1) {
-        Eigen::FullPivHouseholderQR<Eigen::MatrixXd> qr(diff);
-        independent = qr.rank() == s - 1;
-        if (independent) a = qr.solve(-Eigen::VectorXd(p.col(subset[0])));
-      }
-      if (independent && 1.0 - a.sum() >= -1e-12 && (a.array() >= -1e-12).all()) {
-        best = std::min(best, (p.col(subset[0]) + diff * a).norm());
-      }
-    }
-    if (static_cast<int>(subset.size()) == d + 1) return;
-    for (int i = from; i < n; ++i) {
-      subset.push_back(i);
-      recurse(i + 1);
-      subset.pop_back();
-    }
-  };
-  recurse(0);
-  return best;
-}
-
-}  // namespace
 
 TEST(MinNormPoint, SegmentNearestPointIsItsMiddle) {
   Eigen::MatrixXd p(2, 2);
@@ -87,6 +47,6 @@ TEST(MinNormPoint, MatchesBruteForceAndCertifiesOptimality) {
     const double x2 = result.point.squaredNorm();
     EXPECT_GE((p.transpose() * result.point).minCoeff(), x2 - 1e-12);
     // ... at the brute-force distance.
-    EXPECT_NEAR(result.distance, brute_force_distance(p), 1e-12) << "trial " << trial;
+    EXPECT_NEAR(result.distance, test::brute_force_distance(p), 1e-12) << "trial " << trial;
   }
 }

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include <algorithm>
@@ -206,6 +207,39 @@ double brute_force_q1(const Eigen::MatrixXd& wrenches) {
   for (const auto& plane : planes) q1 = std::min(q1, plane.offset);  // distance of the origin inside
   const double scale = std::sqrt(wrenches.colwise().squaredNorm().maxCoeff());
   return q1 > 1e-12 * scale ? q1 : 0.0;
+}
+
+// The nearest point lies in the relative interior of the hull of some affinely independent
+// subset, where it is the affine projection of the origin with positive weights.
+double brute_force_distance(const Eigen::MatrixXd& p) {
+  const int n = static_cast<int>(p.cols()), d = static_cast<int>(p.rows());
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<int> subset;
+  std::function<void(int)> recurse = [&](int from) {
+    if (!subset.empty()) {
+      const Eigen::Index s = static_cast<Eigen::Index>(subset.size());
+      Eigen::MatrixXd diff(d, s - 1);
+      for (Eigen::Index i = 1; i < s; ++i) diff.col(i - 1) = p.col(subset[i]) - p.col(subset[0]);
+      Eigen::VectorXd a = Eigen::VectorXd::Zero(s - 1);
+      bool independent = true;
+      if (s > 1) {
+        Eigen::FullPivHouseholderQR<Eigen::MatrixXd> qr(diff);
+        independent = qr.rank() == s - 1;
+        if (independent) a = qr.solve(-Eigen::VectorXd(p.col(subset[0])));
+      }
+      if (independent && 1.0 - a.sum() >= -1e-12 && (a.array() >= -1e-12).all()) {
+        best = std::min(best, (p.col(subset[0]) + diff * a).norm());
+      }
+    }
+    if (static_cast<int>(subset.size()) == d + 1) return;
+    for (int i = from; i < n; ++i) {
+      subset.push_back(i);
+      recurse(i + 1);
+      subset.pop_back();
+    }
+  };
+  recurse(0);
+  return best;
 }
 
 double brute_force_volume_3d(const Eigen::MatrixXd& w) {

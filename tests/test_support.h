@@ -58,6 +58,10 @@ CliRun run_cli_process(const std::vector<std::string>& args);
 // does not span the space). Exponential in n: for small sets only.
 double brute_force_q1(const Eigen::MatrixXd& wrenches);
 
+// The distance from the origin to conv(P), by enumerating the affinely independent subsets of
+// up to d + 1 points. Exponential in n: for small sets only.
+double brute_force_distance(const Eigen::MatrixXd& points);
+
 // Volume of conv(W) for 3 x n points (the wrench space of 2D objects), from the supporting
 // planes found by enumeration: each facet's polygon area times its distance from an interior
 // point, over 3.
