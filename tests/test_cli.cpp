@@ -6,11 +6,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 using holdfast::test::CliRun;
@@ -561,4 +570,126 @@ TEST(CliProcess, MalformedFilesNeverCrash) {
     const CliRun run = run_cli_process({"info", dir + "/" + name});
     expect_usage_error(run, {dir + "/" + name}, "process: " + name);
   }
+}
+
+// --------------------------------------------------------------------------- interruption
+
+namespace {
+
+// Whether process `pid` has a handler installed for `signal_number` (Linux: /proc/PID/status,
+// SigCgt), so that a test sends its signal only once the program is ready for it.
+bool catches(pid_t pid, int signal_number) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("SigCgt:", 0) == 0) {
+      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+      return (mask >> (signal_number - 1)) & 1u;
+    }
+  }
+  return false;
+}
+
+struct Interrupted {
+  bool exited = false;  // false: killed by a signal, or still running after 60 s
+  int status = -1;
+  std::string out, err;
+};
+
+// Runs the program, sends `signal_number` `delay` seconds after its handler is installed, and
+// waits for it to end.
+Interrupted interrupt_run(const std::vector<std::string>& args, int signal_number, double delay) {
+  const std::string dir = temp_dir();
+  const std::string out_path = dir + "/out", err_path = dir + "/err";
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&files, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&files, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  // The child starts with the signals unblocked and at their defaults, whatever the runner set.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none, defaults;
+  sigemptyset(&none);
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGINT);
+  sigaddset(&defaults, SIGTERM);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setsigdefault(&attributes, &defaults);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  std::vector<std::string> words = {HOLDFAST_CLI};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  const int spawned = posix_spawn(&pid, HOLDFAST_CLI, &files, &attributes, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  posix_spawnattr_destroy(&attributes);
+  Interrupted result;
+  if (spawned != 0) {
+    ADD_FAILURE() << "cannot start " << HOLDFAST_CLI;
+    return result;
+  }
+  using clock = std::chrono::steady_clock;
+  const auto deadline = clock::now() + std::chrono::seconds(60);
+  int raw = 0;
+  bool ended = false;
+  while (!catches(pid, signal_number) && clock::now() < deadline) {
+    if (waitpid(pid, &raw, WNOHANG) == pid) {
+      ended = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (!ended) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+    kill(pid, signal_number);
+    while (clock::now() < deadline && !ended) {
+      ended = waitpid(pid, &raw, WNOHANG) == pid;
+      if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (!ended) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &raw, 0);
+      ADD_FAILURE() << "the program did not stop within 60 s of the signal";
+    }
+  }
+  result.exited = ended && WIFEXITED(raw);
+  result.status = result.exited ? WEXITSTATUS(raw) : -1;
+  result.out = holdfast::test::read_text(out_path);
+  result.err = holdfast::test::read_text(err_path);
+  return result;
+}
+
+}  // namespace
+
+// SPEC 5: SIGINT and SIGTERM stop a search at its next step; the best set so far is printed
+// with status "cancelled", and the exit status is 130 or 143. Both searches below would run
+// for minutes (every element of the pawn from three starts; C(312, 7) = 4.6e13 subsets).
+TEST(CliProcess, InterruptedSearchPrintsTheBestSoFarAndSaysSo) {
+  struct Case {
+    int signal_number;
+    int expected_status;
+    std::vector<std::string> args;
+  };
+  const std::vector<std::string> swap = {"search", dataset("pawn-1248.off"), "--points", "7", "--json"};
+  const std::vector<std::string> exhaustive = {"search", dataset("pawn-312.off"), "--points", "7", "--solver",
+                                               "exhaustive", "--max-subsets", "100000000000000", "--json"};
+  for (const Case& c : {Case{SIGINT, 130, swap}, Case{SIGTERM, 143, swap}, Case{SIGTERM, 143, exhaustive},
+                        Case{SIGINT, 130, exhaustive}}) {
+    const std::string what = joined(c.args) + " with signal " + std::to_string(c.signal_number);
+    const Interrupted run = interrupt_run(c.args, c.signal_number, 1.0);
+    ASSERT_TRUE(run.exited) << what << ": ended by the signal instead of handling it\n" << run.err;
+    EXPECT_EQ(run.status, c.expected_status) << what << "\n" << run.err;
+    json result;
+    ASSERT_NO_THROW(result = json::parse(run.out)) << what << "\n" << run.out;
+    EXPECT_EQ(result.at("status"), "cancelled") << what;
+    EXPECT_EQ(result.at("elements").size(), 7u) << what;
+    EXPECT_GE(result.at("evaluations").get<long long>(), 1) << what;
+  }
+  // A search that is not interrupted still exits 0 (the handler leaves no trace).
+  const CliRun finished = run_cli_process({"search", dataset("square.xy"), "--points", "3", "--json"});
+  EXPECT_EQ(finished.status, 0) << finished.err;
+  EXPECT_NE(json::parse(finished.out).at("status"), "cancelled");
 }

@@ -14,10 +14,11 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include <signal.h>  // sigaction (POSIX)
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <csignal>
 #include <fstream>
 #include <memory>
 #include <ostream>
@@ -80,20 +81,46 @@ std::vector<int> read_candidates(const std::string& text, const Model& model, in
   return ids;
 }
 
+// Set from the signal handler: lock-free atomics are the only state it may touch.
 std::atomic<bool> interrupted{false};
-extern "C" void on_interrupt(int) { interrupted.store(true); }
+std::atomic<int> interrupt_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+extern "C" void on_interrupt(int signal_number) {
+  interrupt_signal.store(signal_number);
+  interrupted.store(true);
+}
 
-// Ctrl-C stops a search at the next check; the best set so far is still reported.
+// Ctrl-C (SIGINT) and SIGTERM stop a search at the next check; the best set so far is still
+// reported, and the exit status (128 + the signal: 130, 143) tells a script that the run was
+// cut short. The handler is one-shot: a second signal ends the program the usual way, should
+// the search not reach a check (a long model load, say).
 class InterruptGuard {
  public:
   InterruptGuard() {
     interrupted.store(false);
-    previous_ = std::signal(SIGINT, on_interrupt);
+    interrupt_signal.store(0);
+    struct sigaction action {};
+    action.sa_handler = on_interrupt;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &action, &previous_int_);
+    sigaction(SIGTERM, &action, &previous_term_);
   }
-  ~InterruptGuard() { std::signal(SIGINT, previous_); }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+  // 0 when no signal came, else the exit status that says which one did.
+  static int exit_status() {
+    const int signal_number = interrupt_signal.load();
+    return signal_number == 0 ? 0 : 128 + signal_number;
+  }
 
  private:
-  void (*previous_)(int);
+  struct sigaction previous_int_ {}, previous_term_ {};
 };
 
 nlohmann::json optional_json(const std::optional<long long>& value) {
@@ -254,6 +281,8 @@ int solvers_command(std::ostream& out) {
 }
 
 int search_command(const SearchOptions& options, std::ostream& out) {
+  // From the start, so that a signal during the model's load stops the search before it begins.
+  InterruptGuard guard;
   auto model = std::make_shared<const Model>(load_refined_model(options.model));
   const ContactSettings settings = options.contact.resolve(model->dimension());
   std::vector<int> candidates;
@@ -290,11 +319,7 @@ int search_command(const SearchOptions& options, std::ostream& out) {
 
   ProgressLine progress(!options.quiet && ProgressLine::stderr_is_terminal());
   solver->set_progress([&](double, const std::string& line) { progress.update(line); });
-  Result result;
-  {
-    InterruptGuard guard;
-    result = solver->solve(problem, termination);
-  }
+  const Result result = solver->solve(problem, termination);
   progress.finish();
 
   const TorqueFrame& frame = problem.frame();
@@ -330,7 +355,7 @@ int search_command(const SearchOptions& options, std::ostream& out) {
     json["runs"] = runs;
     json["version"] = HOLDFAST_VERSION;
     out << json.dump(2) << '\n';
-    return 0;
+    return InterruptGuard::exit_status();
   }
 
   out << fmt::format("model          {}\n", describe_model(*model, options.model.refine));
@@ -353,7 +378,7 @@ int search_command(const SearchOptions& options, std::ostream& out) {
     out << fmt::format("  start {:<9} element {:<6} Q1 {:<16} {} after {} visits\n", run.start, run.start_element,
                        human(run.quality.q1), to_string(run.status), run.visits);
   }
-  return 0;
+  return InterruptGuard::exit_status();
 }
 
 }  // namespace holdfast::cli
