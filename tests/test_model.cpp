@@ -6,6 +6,7 @@
 #include <holdfast/model.h>
 #include <holdfast/model_io.h>
 #include <holdfast/polygon_io.h>
+#include <holdfast/random.h>
 
 #include <gtest/gtest.h>
 
@@ -266,9 +267,127 @@ TEST(ModelRefusals, ZeroAreaPolygon) {
   const std::string message = input_error([] { Model::polygon(points2({{0, 0}, {1, 0}, {2, 0}}), "flat.xy"); }).message;
   EXPECT_TRUE(contains(message, "flat.xy")) << message;
   EXPECT_TRUE(contains(message, "zero area")) << message;
-  // A figure eight has signed area 0 too: (0,0) (1,1) (1,0) (0,1) -> +1/2 - 1/2.
+  // A figure eight has signed area 0 too, (0,0) (1,1) (1,0) (0,1) -> +1/2 - 1/2, but what is
+  // wrong with it is that it crosses itself, and that is what it is refused for.
   const std::string eight = input_error([] { Model::polygon(points2({{0, 0}, {1, 1}, {1, 0}, {0, 1}})); }).message;
-  EXPECT_TRUE(contains(eight, "zero area")) << eight;
+  EXPECT_TRUE(contains(eight, "intersects itself: segments 0 and 2 cross")) << eight;
+}
+
+TEST(ModelRefusals, SelfIntersectingPolygonsNameTheSegmentsAndTheLine) {
+  // Vertex 5 lies on segment 0: segments 0 and 4 (which ends there) touch, and so do 0 and 5;
+  // the lowest pair is named, with the file line of the later segment's first vertex.
+  const auto touching = input_error([] {
+    Model::polygon(points2({{0, 0}, {4, 0}, {4, 4}, {2, 4}, {3, 2}, {2, 0}, {0, 4}}), "t.xy", {2, 3, 4, 5, 6, 7, 8});
+  });
+  EXPECT_EQ(touching.message, "t.xy:6: the polygon intersects itself: segments 0 and 4 touch (segment i joins vertex i "
+                              "to vertex i + 1)");
+  // A vertex visited twice (a figure eight through vertex 1 = vertex 4).
+  const auto twice = input_error([] { Model::polygon(points2({{0, 0}, {1, 1}, {2, 0}, {2, 2}, {1, 1}, {0, 2}})); });
+  EXPECT_TRUE(contains(twice.message, "segments 0 and 3 touch")) << twice.message;
+  // Overlapping collinear sides that are not neighbours.
+  const auto overlap = input_error([] { Model::polygon(points2({{0, 0}, {3, 0}, {3, 1}, {2, 1}, {2, 0}, {1, 0}, {1, -1}, {0, -1}})); });
+  EXPECT_TRUE(contains(overlap.message, "intersects itself")) << overlap.message;
+  // A spike: segment 1 goes back along segment 0.
+  const auto spike = input_error([] { Model::polygon(points2({{0, 0}, {2, 0}, {1, 0}, {1, 1}}), "s.xy", {1, 2, 3, 4}); });
+  EXPECT_EQ(spike.message, "s.xy:2: the polygon folds back on itself: segments 0 and 1 overlap at vertex 1");
+  // Within 1e-12 of the size counts as touching, as for repeated vertices; 1e-9 apart does not.
+  EXPECT_TRUE(input_error([] { Model::polygon(points2({{0, 0}, {4, 0}, {4, 4}, {2, 1e-13}, {0, 4}})); }).thrown);
+  EXPECT_NO_THROW(Model::polygon(points2({{0, 0}, {4, 0}, {4, 4}, {2, 1e-8}, {0, 4}})));
+}
+
+namespace {
+
+// The lowest pair (i < j) of non-adjacent sides that cross or come within `tolerance`, over
+// every pair: the oracle for the grid search of Model::polygon.
+std::pair<int, int> brute_force_crossing(const std::vector<Eigen::Vector2d>& v, double tolerance) {
+  const int n = static_cast<int>(v.size());
+  auto distance = [](const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    return (a + t * (b - a) - p).norm();
+  };
+  auto side = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    const double z = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    return (z > 0) - (z < 0);
+  };
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // neighbours across the closing vertex
+      const auto &a = v[i], &b = v[(i + 1) % n], &c = v[j], &d = v[(j + 1) % n];
+      const bool cross = side(a, b, c) * side(a, b, d) < 0 && side(c, d, a) * side(c, d, b) < 0;
+      const double gap = std::min({distance(c, a, b), distance(d, a, b), distance(a, c, d), distance(b, c, d)});
+      if (cross || gap <= tolerance) return {i, j};
+    }
+  }
+  return {-1, -1};
+}
+
+}  // namespace
+
+// Random outlines around a point, many simple and some not; clusters of tiny sides among long
+// ones make the grid search refine its cells. Its answer is the brute force's, pair for pair.
+TEST(ModelRefusals, SelfIntersectionMatchesBruteForceOnRandomPolygons) {
+  Rng rng(2024);
+  int refused = 0, accepted = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 4 + static_cast<int>(rng.below(trial % 3 == 0 ? 400 : 40));
+    std::vector<Eigen::Vector2d> v;
+    for (int i = 0; i < n; ++i) {
+      // Angles in order give a star-shaped (simple) outline; a few swaps make it cross itself.
+      const double angle = 2 * M_PI * (i + 0.5 * rng.uniform()) / n;
+      double radius = 1.0 + rng.uniform();
+      if (trial % 3 == 0 && i > n / 4) radius = 1e-3 * (1.0 + rng.uniform());  // a dense cluster near the middle
+      v.emplace_back(radius * std::cos(angle), radius * std::sin(angle));
+    }
+    for (int swaps = static_cast<int>(rng.below(3)); swaps > 0; --swaps) {
+      std::swap(v[rng.below(n)], v[rng.below(n)]);
+    }
+    double diagonal = 0.0;
+    {
+      Eigen::Vector2d lo = v[0], hi = v[0];
+      for (const auto& p : v) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      diagonal = (hi - lo).norm();
+    }
+    bool degenerate = false;  // repeated vertices and fold-backs are refused before the search
+    for (int i = 0; i < n; ++i) {
+      const auto &a = v[i], &b = v[(i + 1) % n], &c = v[(i + 2) % n];
+      const double t = std::clamp((c - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      if ((b - a).norm() <= 1e-12 * diagonal || (a + t * (b - a) - c).norm() <= 1e-12 * diagonal) degenerate = true;
+      const double u = std::clamp((a - b).dot(c - b) / (c - b).squaredNorm(), 0.0, 1.0);
+      if ((b + u * (c - b) - a).norm() <= 1e-12 * diagonal) degenerate = true;
+    }
+    if (degenerate) continue;
+    const auto [i, j] = brute_force_crossing(v, 1e-12 * diagonal);
+    try {
+      Model::polygon(v, "random.xy");
+      EXPECT_EQ(i, -1) << "trial " << trial << ": sides " << i << " and " << j << " meet, but the polygon was accepted";
+      ++accepted;
+    } catch (const InputError& error) {
+      const std::string expected = "segments " + std::to_string(i) + " and " + std::to_string(j) + " ";
+      EXPECT_TRUE(contains(error.what(), expected)) << "trial " << trial << ": " << error.what() << ", expected "
+                                                    << expected;
+      ++refused;
+    }
+  }
+  EXPECT_GT(accepted, 50);
+  EXPECT_GT(refused, 50);
+}
+
+TEST(ModelRefusals, TwoSeparatePartsAreRefusedWithTheirCount) {
+  // The tetrahedron of tetrahedron.off, twice (the second moved by 10 along x), then three times.
+  std::vector<Eigen::Vector3d> vertices = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  const std::vector<std::array<int, 3>> one = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+  std::vector<std::array<int, 3>> triangles = one;
+  ASSERT_NO_THROW(Model::mesh(vertices, triangles));
+  for (int copy = 1; copy <= 2; ++copy) {
+    for (int k = 0; k < 4; ++k) vertices.push_back(vertices[k] + Eigen::Vector3d(10.0 * copy, 0, 0));
+    for (const auto& t : one) triangles.push_back({t[0] + 4 * copy, t[1] + 4 * copy, t[2] + 4 * copy});
+    const std::string message = input_error([&] { Model::mesh(vertices, triangles, "parts.off"); }).message;
+    EXPECT_EQ(message, "parts.off: the mesh has " + std::to_string(copy + 1) +
+                           " connected parts (closed surfaces that share no edge); holdfast takes one object per file");
+  }
 }
 
 TEST(ModelRefusals, NonFinitePolygonVertex) {
