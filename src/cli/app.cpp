@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <new>
 #include <ostream>
 #include <stdexcept>
@@ -43,6 +44,35 @@ template <typename T>
 CLI::Option* add_optional(CLI::App& command, const std::string& flag, std::optional<T>& target,
                           const std::string& help) {
   return command.add_option_function<T>(flag, [&target](const T& value) { target = value; }, help);
+}
+
+// Numbers on the command line are decimal. CLI11 reads integers with base prefixes (0x10 is 16,
+// 010 is 8, 0b11 is 3) and floating-point numbers with strtold (0x10 is 16): prefixes are
+// refused, and leading zeros read as the decimal number they look like.
+CLI::Validator decimal_number() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        const std::size_t digits = !value.empty() && (value[0] == '+' || value[0] == '-') ? 1 : 0;
+        if (value.size() > digits + 1 && value[digits] == '0' && std::string("xXbBoO").find(value[digits + 1]) !=
+                                                                       std::string::npos) {
+          return "'" + value + "' is not a decimal number";
+        }
+        while (value.size() > digits + 1 && value[digits] == '0' && std::isdigit(static_cast<unsigned char>(value[digits + 1]))) {
+          value.erase(digits, 1);
+        }
+        return {};
+      },
+      "", "decimal number");
+}
+
+// Applies decimal_number() to every option that CLI11 converts to a number itself.
+void check_numbers_are_decimal(CLI::App& app) {
+  for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+    for (CLI::Option* option : command->get_options()) {
+      const std::string type = option->get_type_name();
+      if (type == "INT" || type == "UINT" || type == "FLOAT") option->check(decimal_number());
+    }
+  }
 }
 
 }  // namespace
@@ -118,6 +148,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   search_cmd->add_flag("--quiet", search.quiet, "no progress line on standard error");
 
   app.add_subcommand("solvers", "list the solvers and their settings");
+  check_numbers_are_decimal(app);
 
   try {
     app.parse(argc, argv);

@@ -31,7 +31,9 @@ double parse_number(const std::string& token, const std::string& file, long line
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(begin, &end);
-  if (end == begin || *end != '\0') {
+  // strtod also reads C's hexadecimal notation ("0x10" is 16, "0x1p3" is 8); files hold decimals.
+  const bool hexadecimal = token.find_first_of("xX") != std::string::npos;
+  if (end == begin || *end != '\0' || hexadecimal) {
     throw InputError(file, line, std::string("expected a number for ") + what + ", found '" + token + "'");
   }
   if (!std::isfinite(value)) {

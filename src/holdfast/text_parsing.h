@@ -11,7 +11,8 @@ namespace holdfast {
 // Splits on white space, and also on commas when `commas_separate`.
 std::vector<std::string> split_fields(const std::string& text, bool commas_separate = false);
 
-// Parses the whole of `token` as a finite double / an integer, or throws InputError(file, line).
+// Parses the whole of `token` as a finite decimal double / a decimal integer, or throws
+// InputError(file, line).
 double parse_number(const std::string& token, const std::string& file, long line, const char* what);
 long long parse_integer(const std::string& token, const std::string& file, long line, const char* what);
 
