@@ -175,6 +175,16 @@ PlyType ply_type(const std::string& name, const std::string& file, long line) {
   return it->second;
 }
 
+std::size_t ply_size_of(PlyType type) {
+  switch (type) {
+    case PlyType::int8: case PlyType::uint8: return 1;
+    case PlyType::int16: case PlyType::uint16: return 2;
+    case PlyType::int32: case PlyType::uint32: case PlyType::float32: return 4;
+    case PlyType::float64: return 8;
+  }
+  return 1;
+}
+
 // Reads one binary value of `type` as a double (exact for every PLY type).
 class PlyBinaryInput {
  public:
@@ -183,7 +193,7 @@ class PlyBinaryInput {
 
   double read(PlyType type, const std::string& where) {
     unsigned char bytes[8];
-    const std::size_t size = size_of(type);
+    const std::size_t size = ply_size_of(type);
     if (!in_.read(reinterpret_cast<char*>(bytes), static_cast<std::streamsize>(size))) {
       throw InputError(file_, 0, "file ends early, in " + where);
     }
@@ -208,15 +218,6 @@ class PlyBinaryInput {
     std::memcpy(&first, &probe, 1);
     return first == 0;
   }
-  static std::size_t size_of(PlyType type) {
-    switch (type) {
-      case PlyType::int8: case PlyType::uint8: return 1;
-      case PlyType::int16: case PlyType::uint16: return 2;
-      case PlyType::int32: case PlyType::uint32: case PlyType::float32: return 4;
-      case PlyType::float64: return 8;
-    }
-    return 1;
-  }
   template <typename T>
   static T load(const unsigned char* bytes) {
     T value;
@@ -234,6 +235,33 @@ long long as_index(double value, const std::string& file, long line, const std::
     throw InputError(file, line, "expected an integer in " + where);
   }
   return static_cast<long long>(value);
+}
+
+// The counts of a binary header are refused when the rest of the file cannot hold them (each
+// element takes at least its fixed-size properties and its lists' lengths), before anything is
+// read or reserved on their word.
+void check_binary_ply_size(std::istream& in, const std::vector<PlyElement>& elements, const std::string& file) {
+  const auto data_start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto data_end = in.tellg();
+  in.seekg(data_start);
+  if (data_start < 0 || data_end < data_start) return;  // not seekable: the reads will tell
+  const auto available = static_cast<long double>(data_end - data_start);
+  long double needed = 0.0L;
+  for (const auto& element : elements) {
+    std::size_t smallest = 0;
+    for (const auto& property : element.properties) {
+      smallest += ply_size_of(property.is_list ? property.count_type : property.type);
+    }
+    needed += static_cast<long double>(element.count) * smallest;
+    if (needed > available) {
+      throw InputError(file, 0,
+                       "the header announces " + std::to_string(element.count) + " '" + element.name +
+                           "' elements of at least " + std::to_string(smallest) +
+                           " bytes each, but the file has only " + std::to_string(data_end - data_start) +
+                           " bytes after its header");
+    }
+  }
 }
 
 RawMesh read_ply(std::istream& in, const std::string& file) {
@@ -282,10 +310,12 @@ RawMesh read_ply(std::istream& in, const std::string& file) {
   }
   if (format.empty()) throw InputError(file, 0, "the PLY header has no 'format' line");
 
+  const bool ascii = format == "ascii";
+  if (!ascii) check_binary_ply_size(in, elements, file);
+
   RawMesh mesh;
   bool have_vertices = false, have_faces = false;
   PlyBinaryInput binary(in, format == "binary_big_endian", file);
-  const bool ascii = format == "ascii";
   for (const auto& element : elements) {
     const bool is_vertex = element.name == "vertex";
     const bool is_face = element.name == "face";
@@ -310,6 +340,9 @@ RawMesh read_ply(std::istream& in, const std::string& file) {
       if (indices < 0) throw InputError(file, 0, "the PLY face element lacks a 'vertex_indices' list");
       have_faces = true;
     }
+    // An element without properties holds nothing to read (in binary it takes no bytes, and its
+    // count could be anything).
+    if (element.properties.empty()) continue;
     for (long long i = 0; i < element.count; ++i) {
       const std::string where = "element '" + element.name + "' " + std::to_string(i);
       std::vector<std::string> tokens;
@@ -558,18 +591,22 @@ RawMesh read_mesh_file(const std::string& path) {
     if (!is_binary_stl(in, size, declared)) {
       in.clear();
       in.seekg(0);
-      char start[6] = {};
-      in.read(start, 5);
-      if (std::string(start) == "solid") {
+      // Binary headers often start with "solid" too; text has no NUL bytes, binary facets do
+      // (in their attribute bytes and in most coordinates).
+      std::string start(static_cast<std::size_t>(std::min<std::uintmax_t>(size, 4096)), '\0');
+      in.read(start.data(), static_cast<std::streamsize>(start.size()));
+      const bool text = start.rfind("solid", 0) == 0 && start.find('\0') == std::string::npos;
+      if (text) {
         in.clear();
         in.seekg(0);
         return read_stl_text(in, path);
       }
       throw InputError(path, 0,
-                       "neither ASCII STL (no 'solid' at the start) nor binary STL (the header declares " +
-                           std::to_string(declared) + " triangles, which take " +
-                           std::to_string(84 + 50ull * declared) + " bytes, but the file has " +
-                           std::to_string(size) + ")");
+                       std::string("neither ASCII STL (") +
+                           (start.rfind("solid", 0) == 0 ? "it holds binary data" : "no 'solid' at the start") +
+                           ") nor binary STL (the header declares " + std::to_string(declared) +
+                           " triangles, which take " + std::to_string(84 + 50ull * declared) +
+                           " bytes, but the file has " + std::to_string(size) + ")");
     }
     RawMesh mesh = read_mesh_with_openmesh(path);
     if (mesh.triangles.size() != declared) {
@@ -581,7 +618,9 @@ RawMesh read_mesh_file(const std::string& path) {
     return read_om_with_openmesh(path);
   } else if (!openmesh_reads_extension(extension)) {
     throw InputError(path, 0,
-                     "unknown model format '." + extension + "' (expected .xy, .csv, .off, .obj, .ply, .stl or .om)");
+                     (extension.empty() ? std::string("no file extension to tell the model format")
+                                        : "unknown model format '." + extension + "'") +
+                         " (expected .xy, .csv, .off, .obj, .ply, .stl or .om)");
   }
   return read_mesh_with_openmesh(path);
 }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -25,6 +26,9 @@ std::string file_extension(const std::string& path) {
 }
 
 Model load_model(const std::string& path) {
+  // A folder opens as a stream on Linux and reads as empty: say what it is.
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder, not a model file");
   const std::string extension = file_extension(path);
   if (extension == "xy" || extension == "csv") {
     std::ifstream in(path);
