@@ -15,6 +15,7 @@ namespace holdfast {
 namespace {
 
 constexpr std::uint64_t kChunk = 512;  // subsets a thread takes at a time
+constexpr int kMaxThreads = 1024;
 
 // Exact order of scores (force closure first, then value): survival under the tie margin is
 // monotone in it, which is what the staircase below relies on.
@@ -99,6 +100,11 @@ std::uint64_t binomial(std::uint64_t n, std::uint64_t k) {
 void ExhaustiveOptions::validate() const {
   if (max_subsets < 1) throw std::invalid_argument("max-subsets must be >= 1");
   if (threads < 0) throw std::invalid_argument("threads must be >= 0 (0 = all), got " + std::to_string(threads));
+  // Far beyond any machine's cores; such a count would only exhaust the system's threads.
+  if (threads > kMaxThreads) {
+    throw std::invalid_argument("threads must be at most " + std::to_string(kMaxThreads) + ", got " +
+                                std::to_string(threads));
+  }
 }
 
 ParamList ExhaustiveOptions::to_params() const {
@@ -114,7 +120,11 @@ ExhaustiveOptions ExhaustiveOptions::from_params(const ParamMap& given) {
   options.max_subsets = static_cast<std::uint64_t>(
       parse_count_param("max-subsets", take_param(params, "max-subsets", std::to_string(options.max_subsets))));
   const std::string threads = take_param(params, "threads", "0");
-  options.threads = threads == "0" ? 0 : static_cast<int>(parse_count_param("threads", threads));
+  const long long thread_count = threads == "0" ? 0 : parse_count_param("threads", threads);
+  if (thread_count > kMaxThreads) {  // before the narrowing to int
+    throw std::invalid_argument("threads must be at most " + std::to_string(kMaxThreads) + ", got " + threads);
+  }
+  options.threads = static_cast<int>(thread_count);
   options.seed = parse_seed_param(take_param(params, "seed", std::to_string(options.seed)));
   reject_unknown_params(params, "exhaustive");
   options.validate();

@@ -137,6 +137,11 @@ void SwapOptions::validate() const {
     if (start != "closest" && start != "furthest" && start != "random" && !is_element_id(start)) {
       throw std::invalid_argument("unknown start '" + start + "' (expected closest, furthest, random or an element id)");
     }
+    // Element ids are ints; a longer number is no element of any model (and std::stoi would throw).
+    if (is_element_id(start) && (start.size() > 10 || std::stoll(start) > std::numeric_limits<int>::max())) {
+      throw std::invalid_argument("the start element " + start + " is out of range (element ids go up to " +
+                                  std::to_string(std::numeric_limits<int>::max()) + " at most)");
+    }
   }
 }
 

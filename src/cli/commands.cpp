@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <ostream>
@@ -64,6 +65,8 @@ std::vector<int> read_candidates(const std::string& text, const Model& model, in
   if (is_list) {
     ids = parse_ids(text, "--candidates");
   } else {
+    std::error_code ignored;
+    if (std::filesystem::is_directory(text, ignored)) throw InputError(text, 0, "is a folder, not a candidates file");
     std::ifstream in(text);
     if (!in) throw InputError(text, 0, "cannot open the candidates file (--candidates takes ids like 1,2,3 or a file)");
     LineReader reader(in, text);
@@ -169,16 +172,16 @@ ContactSettings ContactOptions::resolve(int dimension) const {
   return settings;
 }
 
-Model load_refined_model(const ModelOptions& options) {
+Model load_refined_model(const ModelOptions& options, const std::string& flag) {
   if (options.refine < 0 || options.refine > 12) {
-    throw std::invalid_argument("--refine must be from 0 to 12, got " + std::to_string(options.refine));
+    throw std::invalid_argument(flag + " must be from 0 to 12, got " + std::to_string(options.refine));
   }
   const Model model = load_model(options.path);
   // Refinement multiplies elements by 2 (2D) or 4 (3D) per level; refuse what cannot fit. A 3D
   // model with its wrench table takes about 600 bytes per triangle (3.1 million: 1.9 GB).
   const double factor = std::pow(model.dimension() == 2 ? 2.0 : 4.0, options.refine);
   if (model.element_count() * factor > 1e7) {
-    throw std::invalid_argument(fmt::format("{}: --refine {} would make {:.3g} elements (at most 1e7)", options.path,
+    throw std::invalid_argument(fmt::format("{}: {} {} would make {:.3g} elements (at most 1e7)", options.path, flag,
                                             options.refine, model.element_count() * factor));
   }
   return refine(model, options.refine);
@@ -207,7 +210,7 @@ int info_command(const ModelOptions& options, std::ostream& out) {
 }
 
 int refine_command(const RefineOptions& options, std::ostream& out) {
-  const Model model = load_refined_model({options.path, options.times, false});
+  const Model model = load_refined_model({options.path, options.times, false}, "--times");
   save_model(model, options.output);
   if (options.json) {
     out << nlohmann::json{{"model", options.path}, {"times", options.times}, {"output", options.output},

@@ -64,7 +64,7 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out);
 int search_command(const SearchOptions& options, std::ostream& out);
 int solvers_command(std::ostream& out);
 
-// The model at `options.path`, refined `options.refine` times.
-Model load_refined_model(const ModelOptions& options);
+// The model at `options.path`, refined `options.refine` times; messages name the level `flag`.
+Model load_refined_model(const ModelOptions& options, const std::string& flag = "--refine");
 
 }  // namespace holdfast::cli

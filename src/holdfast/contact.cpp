@@ -4,6 +4,7 @@
 #include "holdfast/text_parsing.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <utility>
@@ -45,6 +46,8 @@ std::vector<Contact> element_contacts(const Model& model) {
 }
 
 std::vector<Contact> read_contacts(const std::string& path, int dimension) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder, not a contacts file");
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot open the contacts file");
   LineReader reader(in, path);
@@ -83,6 +86,15 @@ TorqueFrame torque_frame(const Model& model, const ContactSettings& settings) {
   frame.origin_at_centroid = !settings.torque_origin.has_value();
   frame.origin = settings.torque_origin.value_or(model.centroid());
   if (model.dimension() == 2) frame.origin.z() = 0.0;
+  // Torques take p - o: far enough away, rounding in that difference swallows where on the
+  // object the contacts are (at 1e6 radii, they keep 1e-10 of the radius).
+  const double radius = model.radius_about(model.centroid());
+  const double offset = (frame.origin - model.centroid()).stableNorm();
+  if (offset > 1e6 * radius) {
+    throw std::invalid_argument("the torque origin is " + format_number(offset) +
+                                " from the model's centroid, more than 1e6 times the model's radius (" +
+                                format_number(radius) + "): torques would lose the contact positions to rounding");
+  }
   frame.rho = model.radius_about(frame.origin);
   frame.lambda_auto = !settings.lambda.has_value();
   frame.lambda = settings.lambda.value_or(1.0 / frame.rho);
