@@ -163,10 +163,15 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   } catch (const CLI::ParseError& error) {
     // CLI11 reports a mistyped command as a missing one; name the word the user typed instead.
     const auto subs = app.get_subcommands();
-    if (subs.empty() && argc > 1 && argv[1][0] != '-') {
+    if (subs.empty() && argc > 1) {
       std::string names;
       for (const CLI::App* command : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + command->get_name();
-      err << "holdfast: unknown command '" << argv[1] << "' (expected one of " << names << "; see 'holdfast --help')\n";
+      if (argv[1][0] == '-') {
+        err << "holdfast: unknown option '" << argv[1] << "' (a command comes first: one of " << names
+            << "; see 'holdfast --help')\n";
+      } else {
+        err << "holdfast: unknown command '" << argv[1] << "' (expected one of " << names << "; see 'holdfast --help')\n";
+      }
       return 2;
     }
     const std::string where = subs.empty() ? "holdfast" : "holdfast " + subs.front()->get_name();

@@ -40,6 +40,8 @@ Model load_model(const std::string& path) {
 }
 
 void save_model(const Model& model, const std::string& path) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder; name the output file");
   const std::string extension = file_extension(path);
   const bool polygon_format = extension == "xy" || extension == "csv";
   if (polygon_format != (model.dimension() == 2)) {
@@ -48,7 +50,10 @@ void save_model(const Model& model, const std::string& path) {
                                             : "a 3D model is written as .off, .obj, .ply or .stl");
   }
   if (!polygon_format && extension != "off" && extension != "obj" && extension != "ply" && extension != "stl") {
-    throw InputError(path, 0, "cannot write meshes as '." + extension + "' (use .off, .obj, .ply or .stl)");
+    throw InputError(path, 0,
+                     (extension.empty() ? std::string("no file extension to tell the format")
+                                        : "cannot write meshes as '." + extension + "'") +
+                         " (use .off, .obj, .ply or .stl)");
   }
   write_file_atomically(path, [&](std::ostream& out) {
     if (polygon_format) {
