@@ -36,4 +36,5 @@ install(DIRECTORY holdfast/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/holdfast
 
 # GCC 12 reports a false -Wmaybe-uninitialized inside OpenMesh's property vectors (an inlined
 # std::vector push_back of a default-constructed point); it is OpenMesh's code, not ours.
-set_source_files_properties(holdfast/mesh_io.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(holdfast/mesh_io.cpp PROPERTIES COMPILE_OPTIONS
+                            $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
