@@ -19,12 +19,14 @@ add_executable(holdfast_tests
   test_exhaustive.cpp
   test_registry.cpp
   test_cli.cpp
+  test_bad_input.cpp
 )
 target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast_app GTest::gtest_main
                       OpenMeshCore holdfast_warnings)
 target_compile_definitions(holdfast_tests PRIVATE
   HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"
   HOLDFAST_SHARED_MESHES_DIR="${HOLDFAST_SHARED_MESHES}"
+  HOLDFAST_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad-input"
   HOLDFAST_CLI="$<TARGET_FILE:holdfast>")
 add_dependencies(holdfast_tests holdfast)
 # The same false OpenMesh warning as in src/CMakeLists.txt (this file builds an OpenMesh mesh).
@@ -44,3 +46,5 @@ add_test(NAME install.consumer_project
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DDATASETS=${PROJECT_SOURCE_DIR}/datasets
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install.consumer_project PROPERTIES TIMEOUT 600)
+# The bad-input cases are read when the tests are listed: editing them rebuilds and relists.
+set_source_files_properties(test_bad_input.cpp PROPERTIES OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad-input/cases.txt)
