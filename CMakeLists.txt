@@ -14,6 +14,7 @@ option(HOLDFAST_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HOLDFAST_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(HOLDFAST_BUILD_DATASETS "Build the generator of the reference objects" ON)
 option(HOLDFAST_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(HOLDFAST_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only; instruments everything)" OFF)
 
 include(GNUInstallDirs)
 
@@ -28,6 +29,18 @@ find_package(Threads REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.2 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
+
+# The fuzz targets need the code under test instrumented for coverage and checked by ASan and
+# UBSan: every target of the build gets the flags, and tests/fuzz links the libFuzzer driver.
+if(HOLDFAST_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HOLDFAST_BUILD_FUZZERS needs clang (libFuzzer): configure a separate build folder with "
+                        "-DCMAKE_CXX_COMPILER=clang++ (tests/fuzz/run.sh does)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_library(holdfast_warnings INTERFACE)
 target_compile_options(holdfast_warnings INTERFACE -Wall -Wextra -Wpedantic
@@ -48,6 +61,9 @@ endif()
 if(HOLDFAST_BUILD_BENCHMARKS)
   find_package(benchmark CONFIG REQUIRED)
   add_subdirectory(bench)
+endif()
+if(HOLDFAST_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Package config, so that another project can find_package(holdfast) and link holdfast::core.

@@ -56,8 +56,8 @@ void check_ids(const std::vector<int>& ids, const Model& model, int refine, cons
   }
 }
 
-// "--candidates 1,2,3" or "--candidates FILE" (ids separated by commas, spaces or lines; '#'
-// comments), checked against the model.
+}  // namespace
+
 std::vector<int> read_candidates(const std::string& text, const Model& model, int refine) {
   const bool is_list =
       std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) || c == ',' || c == ' '; });
@@ -83,6 +83,8 @@ std::vector<int> read_candidates(const std::string& text, const Model& model, in
   check_ids(ids, model, refine, is_list ? std::string("--candidates") : "--candidates file " + text);
   return ids;
 }
+
+namespace {
 
 // Set from the signal handler: lock-free atomics are the only state it may touch.
 std::atomic<bool> interrupted{false};

@@ -8,6 +8,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace holdfast::cli {
 
@@ -66,5 +67,9 @@ int solvers_command(std::ostream& out);
 
 // The model at `options.path`, refined `options.refine` times; messages name the level `flag`.
 Model load_refined_model(const ModelOptions& options, const std::string& flag = "--refine");
+
+// "--candidates 1,2,3" or "--candidates FILE" (ids separated by commas, spaces or lines; '#'
+// comments), checked against `model` (refined `refine` times, which messages mention).
+std::vector<int> read_candidates(const std::string& text, const Model& model, int refine);
 
 }  // namespace holdfast::cli
