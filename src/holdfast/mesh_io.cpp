@@ -13,16 +13,26 @@
 
 #include <Eigen/Geometry>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/time.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <limits>
 #include <functional>
+#include <limits>
 #include <map>
-#include <mutex>
 #include <ostream>
+#include <stdexcept>
 
 namespace holdfast {
 namespace {
@@ -501,19 +511,163 @@ class RawImporter : public OpenMesh::IO::BaseImporter {
   }
 };
 
-// Runs one OpenMesh read of `path`, an InputError when it fails. OpenMesh's streams are global:
-// reads are serialised and its chatter kept off standard error.
+// Runs one OpenMesh read of `path`, an InputError when it fails, with OpenMesh's chatter kept
+// off standard error.
 void read_quietly_with_openmesh(const std::string& path, const std::function<bool()>& read) {
-  static std::mutex openmesh_mutex;
-  bool ok = false;
-  {
-    std::lock_guard<std::mutex> lock(openmesh_mutex);
-    omerr().disable();
-    omlog().disable();
-    omout().disable();
-    ok = read();
+  omerr().disable();
+  omlog().disable();
+  omout().disable();
+  if (!read()) throw InputError(path, 0, "OpenMesh could not read this file as a mesh");
+}
+
+// ------------------------------------------------------------- OpenMesh in a child process
+
+// OpenMesh's readers trust their input: on malformed files they fail assertions (Debian builds
+// keep them), or loop for billions of iterations on counts the file cannot hold. So every
+// OpenMesh read runs in a child process, with limits on its time (half a second plus one per
+// 20 MB of file) and its memory (4 GB more than the parent has mapped), and sends the mesh back
+// through a pipe; a child that dies, overruns or sends more than the file could hold is a
+// refusal. The child does only this: it has its own copy of OpenMesh's global streams and state.
+void write_all(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t wrote = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (wrote < 0 && errno == EINTR) continue;
+    if (wrote <= 0) return;
+    done += static_cast<std::size_t>(wrote);
   }
-  if (!ok) throw InputError(path, 0, "OpenMesh could not read this file as a mesh");
+}
+
+template <typename T>
+void append(std::string& bytes, const T& value) {
+  bytes.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+std::string serialize(const RawMesh& mesh) {
+  std::string bytes;
+  append(bytes, static_cast<std::uint64_t>(mesh.vertices.size()));
+  for (const auto& v : mesh.vertices) append(bytes, std::array<double, 3>{v.x(), v.y(), v.z()});
+  append(bytes, static_cast<std::uint64_t>(mesh.triangles.size()));
+  for (const auto& t : mesh.triangles) append(bytes, t);
+  return bytes;
+}
+
+RawMesh deserialize(const std::string& bytes, const std::string& path) {
+  std::size_t at = 0;
+  auto take = [&](void* out, std::size_t size) {
+    if (bytes.size() - at < size) throw InputError(path, 0, "OpenMesh's reader sent back an incomplete mesh");
+    std::memcpy(out, bytes.data() + at, size);
+    at += size;
+  };
+  RawMesh mesh;
+  std::uint64_t count = 0;
+  take(&count, sizeof count);
+  if (count > (bytes.size() - at) / 24) throw InputError(path, 0, "OpenMesh's reader sent back an incomplete mesh");
+  mesh.vertices.resize(count);
+  for (auto& v : mesh.vertices) {
+    std::array<double, 3> p;
+    take(p.data(), sizeof p);
+    v = {p[0], p[1], p[2]};
+  }
+  take(&count, sizeof count);
+  if (count != (bytes.size() - at) / 12 || (bytes.size() - at) % 12 != 0) {
+    throw InputError(path, 0, "OpenMesh's reader sent back an incomplete mesh");
+  }
+  mesh.triangles.resize(count);
+  for (auto& t : mesh.triangles) take(t.data(), sizeof t);
+  mesh.triangle_lines.assign(count, 0);
+  return mesh;
+}
+
+// The bytes of address space the process has mapped (with a sanitizer, its shadow too).
+std::uint64_t mapped_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t pages = 0;
+  statm >> pages;
+  return pages * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+}
+
+RawMesh read_in_child_process(const std::string& path, const std::function<RawMesh()>& read) {
+  std::error_code ignored;
+  const std::uintmax_t size = std::filesystem::file_size(path, ignored);
+  const std::uintmax_t file_bytes = size == static_cast<std::uintmax_t>(-1) ? 0 : size;
+  const double seconds = 0.5 + static_cast<double>(file_bytes) / 20e6;
+  const std::uint64_t memory = mapped_bytes() + (4ull << 30);
+  // A mesh as sent back takes 24 bytes per vertex and 12 per triangle: no format stores one in
+  // fewer than a few bytes, so anything beyond this is a reader running away.
+  const std::uintmax_t most = 64 * file_bytes + (1u << 20);
+
+  int fds[2];
+  if (::pipe(fds) != 0) throw std::runtime_error("cannot create a pipe to read " + path);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw std::runtime_error("cannot start a process to read " + path);
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      ::dup2(null, STDOUT_FILENO);
+      ::dup2(null, STDERR_FILENO);
+    }
+    // The parent's handlers (a fuzzer's, a sanitizer's, holdfast's own) are not the child's.
+    for (int signal_number : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGALRM, SIGINT, SIGTERM, SIGPIPE}) {
+      ::signal(signal_number, SIG_DFL);
+    }
+    const rlimit address_space{memory, memory};
+    ::setrlimit(RLIMIT_AS, &address_space);
+    itimerval timer{};
+    timer.it_value.tv_sec = static_cast<time_t>(seconds);
+    timer.it_value.tv_usec = static_cast<suseconds_t>((seconds - static_cast<double>(timer.it_value.tv_sec)) * 1e6);
+    ::setitimer(ITIMER_REAL, &timer, nullptr);
+    int code = 4;
+    std::string payload;
+    try {
+      payload = serialize(read());
+      code = 0;
+    } catch (const InputError& error) {
+      payload = error.problem();
+      code = 3;
+    } catch (...) {
+    }
+    write_all(fds[1], payload);
+    ::_exit(code);
+  }
+
+  ::close(fds[1]);
+  std::string bytes;
+  char buffer[1 << 16];
+  bool overran = false;
+  for (;;) {
+    const ssize_t got = ::read(fds[0], buffer, sizeof buffer);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) break;
+    bytes.append(buffer, static_cast<std::size_t>(got));
+    if (bytes.size() > most) {
+      overran = true;
+      ::kill(pid, SIGKILL);
+      break;
+    }
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (overran) throw InputError(path, 0, "OpenMesh's reader returned more than the file can hold");
+  if (WIFSIGNALED(status)) {
+    const int signal_number = WTERMSIG(status);
+    throw InputError(path, 0,
+                     signal_number == SIGALRM
+                         ? "OpenMesh's reader did not finish in " + format_number(std::round(seconds * 10) / 10) +
+                               " s on this file"
+                         : "OpenMesh's reader failed on this file (signal " + std::to_string(signal_number) + ")");
+  }
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 4;
+  if (code == 3) throw InputError(path, 0, bytes);
+  if (code != 0) throw InputError(path, 0, "OpenMesh could not read this file as a mesh");
+  return deserialize(bytes, path);
 }
 
 bool is_binary_stl(std::istream& in, std::uintmax_t size, std::uint32_t& declared) {
@@ -533,7 +687,7 @@ std::uintmax_t file_size(std::istream& in) {
 
 // The native format stores halfedge topology, which only a real OpenMesh mesh can take in; the
 // faces come back with their vertex order (and so their orientation) as stored.
-RawMesh read_om_with_openmesh(const std::string& path) {
+RawMesh read_om_in_this_process(const std::string& path) {
   struct DoubleTraits : OpenMesh::DefaultTraits {
     using Point = OpenMesh::Vec3d;
   };
@@ -552,6 +706,31 @@ RawMesh read_om_with_openmesh(const std::string& path) {
   return mesh;
 }
 
+// Binary OFF (read by OpenMesh): after the header line, the vertex, face and edge counts as
+// 32-bit little-endian integers (as OpenMesh reads them), then at least 12 bytes per vertex and
+// 16 per face. Counts the file cannot hold are refused before OpenMesh loops over them.
+void check_binary_off_size(std::istream& in, const std::string& path) {
+  const auto data_start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto data_end = in.tellg();
+  in.seekg(0);
+  std::uint32_t counts[3] = {};
+  if (data_start < 0 || data_end - data_start < 12) {
+    throw InputError(path, 0, "binary OFF: the file ends before the vertex, face and edge counts");
+  }
+  in.seekg(data_start);
+  in.read(reinterpret_cast<char*>(counts), sizeof counts);  // little-endian on every machine holdfast targets
+  in.seekg(0);
+  const long double available = static_cast<long double>(data_end - data_start - 12);
+  if (12.0L * counts[0] + 16.0L * counts[1] > available) {
+    throw InputError(path, 0,
+                     "binary OFF: the header announces " + std::to_string(counts[0]) + " vertices and " +
+                         std::to_string(counts[1]) + " faces, which take at least " +
+                         std::to_string(12ull * counts[0] + 16ull * counts[1]) + " bytes, but the file has only " +
+                         std::to_string(data_end - data_start - 12) + " bytes after them");
+  }
+}
+
 // IOManager::can_read("om") opens a file named after the format to look at its header, so it
 // says no to formats it reads; the registered filter list is what the readers declare.
 bool openmesh_reads_extension(const std::string& extension) {
@@ -562,15 +741,17 @@ bool openmesh_reads_extension(const std::string& extension) {
 }  // namespace
 
 RawMesh read_mesh_with_openmesh(const std::string& path) {
-  RawImporter importer;
-  OpenMesh::IO::Options options;
-  read_quietly_with_openmesh(path, [&] { return OpenMesh::IO::IOManager().read(path, importer, options); });
-  RawMesh mesh;
-  mesh.vertices = std::move(importer.points);
-  for (const auto& face : importer.faces) {
-    add_polygon(mesh, std::vector<long long>(face.begin(), face.end()), path, 0);
-  }
-  return mesh;
+  return read_in_child_process(path, [&] {
+    RawImporter importer;
+    OpenMesh::IO::Options options;
+    read_quietly_with_openmesh(path, [&] { return OpenMesh::IO::IOManager().read(path, importer, options); });
+    RawMesh mesh;
+    mesh.vertices = std::move(importer.points);
+    for (const auto& face : importer.faces) {
+      add_polygon(mesh, std::vector<long long>(face.begin(), face.end()), path, 0);
+    }
+    return mesh;
+  });
 }
 
 RawMesh read_mesh_file(const std::string& path) {
@@ -583,8 +764,11 @@ RawMesh read_mesh_file(const std::string& path) {
   if (extension == "off") {
     std::string first;
     std::getline(in, first);
-    in.seekg(0);
-    if (first.find("BINARY") == std::string::npos) return read_off(in, path);
+    if (first.find("BINARY") == std::string::npos) {
+      in.seekg(0);
+      return read_off(in, path);
+    }
+    check_binary_off_size(in, path);
   } else if (extension == "stl") {
     const auto size = file_size(in);
     std::uint32_t declared = 0;
@@ -615,7 +799,7 @@ RawMesh read_mesh_file(const std::string& path) {
     }
     return mesh;
   } else if (extension == "om") {
-    return read_om_with_openmesh(path);
+    return read_in_child_process(path, [&] { return read_om_in_this_process(path); });
   } else if (!openmesh_reads_extension(extension)) {
     throw InputError(path, 0,
                      (extension.empty() ? std::string("no file extension to tell the model format")
