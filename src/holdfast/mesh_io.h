@@ -28,7 +28,11 @@ struct RawMesh {
 RawMesh read_mesh_file(const std::string& path);
 
 // Reads through OpenMesh's IOManager, keeping faces in file order (no topology is built).
-// Coordinates come back rounded to float, as OpenMesh 9.0 reads them.
+// Coordinates come back rounded to float, as OpenMesh 9.0 reads them. Like every OpenMesh read,
+// it runs in a child process (fork) with a time and a memory limit, because OpenMesh's readers
+// can abort or loop on malformed files; a child that fails is an InputError. (A fork while
+// another thread holds a library lock could stall the child until its time limit: the read is
+// then refused, never hung.)
 RawMesh read_mesh_with_openmesh(const std::string& path);
 
 // Text output with round-trip precision; `format` is off, obj, ply or stl.
