@@ -792,6 +792,17 @@ RawMesh read_mesh_file(const std::string& path) {
                            " triangles, which take " + std::to_string(84 + 50ull * declared) +
                            " bytes, but the file has " + std::to_string(size) + ")");
     }
+    // The corners of every facet, floats after its normal: non-finite ones would make OpenMesh
+    // drop the facet without saying why.
+    in.clear();
+    for (std::uint32_t facet = 0; facet < declared; ++facet) {
+      float corners[9];
+      in.seekg(84 + 50 * static_cast<std::streamoff>(facet) + 12);
+      in.read(reinterpret_cast<char*>(corners), sizeof corners);  // little-endian, as the count
+      if (!std::all_of(corners, corners + 9, [](float value) { return std::isfinite(value); })) {
+        throw InputError(path, 0, "facet " + std::to_string(facet) + " has a corner that is not a finite number");
+      }
+    }
     RawMesh mesh = read_mesh_with_openmesh(path);
     if (mesh.triangles.size() != declared) {
       throw InputError(path, 0, "OpenMesh kept " + std::to_string(mesh.triangles.size()) + " of the " +
