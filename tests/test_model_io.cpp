@@ -581,6 +581,28 @@ TEST(MeshIo, UnknownExtensionDirectoryAndUnreadablePaths) {
   }
 }
 
+// Binary OFF is read by holdfast in the layout OpenMesh writes: OpenMesh's own file of the
+// octahedron gives the same vertices (float-rounded) and triangles.
+TEST(MeshIo, OpenMeshBinaryOffIsRead) {
+  const Model reference = load_model(dataset("octahedron.off"));
+  OpenMesh::TriMesh_ArrayKernelT<> written;
+  std::vector<OpenMesh::VertexHandle> handles;
+  for (const auto& v : reference.vertices()) handles.push_back(written.add_vertex({v.x(), v.y(), v.z()}));
+  for (const auto& t : reference.triangles()) written.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);
+  const std::string path = temp_dir() + "/octahedron.off";
+  ASSERT_TRUE(OpenMesh::IO::write_mesh(written, path, OpenMesh::IO::Options::Binary));
+  ASSERT_EQ(read_text(path).rfind("OFF BINARY\n", 0), 0u);
+  const Model model = load_model(path);
+  EXPECT_EQ(model.triangles(), reference.triangles());
+  EXPECT_EQ(model.vertices(), reference.vertices());  // the octahedron's coordinates are floats
+  // Cut short, it is refused with what is missing.
+  const std::string text = read_text(path);
+  write_text(path, text.substr(0, text.size() - 3));
+  const auto caught = input_error([&] { load_model(path); });
+  EXPECT_TRUE(contains(caught.message, "6 vertices and 8 faces, which take at least 200 bytes, but the file has only 197"))
+      << caught.message;
+}
+
 TEST(MeshIo, OpenMeshNativeOmFileIsRead) {
   // SPEC 1 and model_io.h promise that .om is read: OpenMesh itself writes the octahedron.
   const Model reference = load_model(dataset("octahedron.off"));

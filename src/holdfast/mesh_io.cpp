@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -119,6 +120,72 @@ RawMesh read_off(std::istream& in, const std::string& file) {
   if (reader.next(line)) {
     throw InputError(file, reader.line_number(),
                      "unexpected data after the " + std::to_string(nf) + " faces the header announced");
+  }
+  return mesh;
+}
+
+// Binary OFF, laid out as OpenMesh writes and reads it: the line "OFF BINARY", then 32-bit
+// little-endian integers (the vertex, face and edge counts; per face, its vertex count and ids)
+// and 32-bit floats (three per vertex). (OpenMesh's own reader loops over counts the file cannot
+// hold, and reads colours and normals only on its writer's conventions: those are refused.) The
+// stream is positioned after the header line.
+RawMesh read_off_binary(std::istream& in, const std::string& header, const std::string& file) {
+  const auto first = header.find_first_not_of(" \t\r");
+  const auto last = header.find_last_not_of(" \t\r");
+  if (first == std::string::npos || header.substr(first, last - first + 1) != "OFF BINARY") {
+    std::string shown = header.substr(0, 40);
+    for (char& c : shown) {
+      if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+    }
+    throw InputError(file, 1, "binary OFF must start with the line 'OFF BINARY' (colours, normals and texture "
+                              "coordinates are not read), found '" + shown + "'");
+  }
+  const auto data_start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto data_end = in.tellg();
+  in.seekg(data_start);
+  long double left = static_cast<long double>(data_end - data_start);
+  auto take = [&](void* out, std::size_t bytes, const std::string& what) {
+    if (left < bytes || !in.read(static_cast<char*>(out), static_cast<std::streamsize>(bytes))) {
+      throw InputError(file, 0, "binary OFF: the file ends in " + what);
+    }
+    left -= bytes;
+  };
+  std::uint32_t counts[3];
+  take(counts, sizeof counts, "the vertex, face and edge counts");  // little-endian on every target
+  const std::uint32_t nv = counts[0], nf = counts[1];
+  if (12.0L * nv + 16.0L * nf > left) {
+    throw InputError(file, 0,
+                     "binary OFF: the header announces " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                         " faces, which take at least " + std::to_string(12ull * nv + 16ull * nf) +
+                         " bytes, but the file has only " + std::to_string(static_cast<unsigned long long>(left)) +
+                         " bytes after them");
+  }
+  RawMesh mesh;
+  mesh.vertices.reserve(nv);  // bounded by the file's size, just checked
+  for (std::uint32_t i = 0; i < nv; ++i) {
+    float p[3];
+    take(p, sizeof p, "vertex " + std::to_string(i));
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
+      throw InputError(file, 0, "binary OFF: vertex " + std::to_string(i) + " has a coordinate that is not finite");
+    }
+    mesh.vertices.emplace_back(p[0], p[1], p[2]);
+  }
+  std::vector<long long> ids;
+  for (std::uint32_t f = 0; f < nf; ++f) {
+    std::uint32_t count = 0;
+    take(&count, sizeof count, "face " + std::to_string(f));
+    if (4.0L * count > left) {
+      throw InputError(file, 0, "binary OFF: face " + std::to_string(f) + " announces " + std::to_string(count) +
+                                    " vertices, more than the rest of the file holds");
+    }
+    ids.resize(count);
+    for (auto& id : ids) {
+      std::uint32_t value = 0;
+      take(&value, sizeof value, "face " + std::to_string(f));
+      id = value;
+    }
+    add_polygon(mesh, ids, file, 0);
   }
   return mesh;
 }
@@ -706,31 +773,6 @@ RawMesh read_om_in_this_process(const std::string& path) {
   return mesh;
 }
 
-// Binary OFF (read by OpenMesh): after the header line, the vertex, face and edge counts as
-// 32-bit little-endian integers (as OpenMesh reads them), then at least 12 bytes per vertex and
-// 16 per face. Counts the file cannot hold are refused before OpenMesh loops over them.
-void check_binary_off_size(std::istream& in, const std::string& path) {
-  const auto data_start = in.tellg();
-  in.seekg(0, std::ios::end);
-  const auto data_end = in.tellg();
-  in.seekg(0);
-  std::uint32_t counts[3] = {};
-  if (data_start < 0 || data_end - data_start < 12) {
-    throw InputError(path, 0, "binary OFF: the file ends before the vertex, face and edge counts");
-  }
-  in.seekg(data_start);
-  in.read(reinterpret_cast<char*>(counts), sizeof counts);  // little-endian on every machine holdfast targets
-  in.seekg(0);
-  const long double available = static_cast<long double>(data_end - data_start - 12);
-  if (12.0L * counts[0] + 16.0L * counts[1] > available) {
-    throw InputError(path, 0,
-                     "binary OFF: the header announces " + std::to_string(counts[0]) + " vertices and " +
-                         std::to_string(counts[1]) + " faces, which take at least " +
-                         std::to_string(12ull * counts[0] + 16ull * counts[1]) + " bytes, but the file has only " +
-                         std::to_string(data_end - data_start - 12) + " bytes after them");
-  }
-}
-
 // IOManager::can_read("om") opens a file named after the format to look at its header, so it
 // says no to formats it reads; the registered filter list is what the readers declare.
 bool openmesh_reads_extension(const std::string& extension) {
@@ -764,11 +806,9 @@ RawMesh read_mesh_file(const std::string& path) {
   if (extension == "off") {
     std::string first;
     std::getline(in, first);
-    if (first.find("BINARY") == std::string::npos) {
-      in.seekg(0);
-      return read_off(in, path);
-    }
-    check_binary_off_size(in, path);
+    if (first.find("BINARY") != std::string::npos) return read_off_binary(in, first, path);
+    in.seekg(0);
+    return read_off(in, path);
   } else if (extension == "stl") {
     const auto size = file_size(in);
     std::uint32_t declared = 0;
