@@ -41,9 +41,13 @@ add_test(NAME datasets.regenerate_identical
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/regenerate_datasets.cmake)
 
 # Another project finds the installed package and links holdfast::core.
+# It is built with this build's compiler and flags: a sanitizer build's library needs the
+# sanitizer's runtime at link time.
 add_test(NAME install.consumer_project
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DDATASETS=${PROJECT_SOURCE_DIR}/datasets
+                 -DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER} "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                 "-DCONSUMER_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install.consumer_project PROPERTIES TIMEOUT 600)
 # The bad-input cases are read when the tests are listed: editing them rebuilds and relists.
