@@ -375,6 +375,29 @@ TEST(ModelRefusals, SelfIntersectionMatchesBruteForceOnRandomPolygons) {
   EXPECT_GT(refused, 50);
 }
 
+// 200,000 vertices on a circle are accepted. Pushing vertex 3 out past the opposite side makes
+// sides 2 and 3 cross the circle there; nothing crosses sides 0 and 1, so the pair named is side
+// 2 and the first side it crosses, found here by trying every side against side 2.
+TEST(ModelRefusals, SelfIntersectionOnALargePolygon) {
+  const int n = 200'000;
+  std::vector<Eigen::Vector2d> circle(n);
+  for (int i = 0; i < n; ++i) circle[i] = {std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n)};
+  EXPECT_NO_THROW(Model::polygon(circle));
+  circle[3] = -1.5 * circle[3];
+  auto side = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    const double z = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    return (z > 0) - (z < 0);
+  };
+  int first = -1;
+  for (int j = 4; j < n && first < 0; ++j) {
+    const auto &a = circle[2], &b = circle[3], &c = circle[j], &d = circle[(j + 1) % n];
+    if (side(a, b, c) * side(a, b, d) < 0 && side(c, d, a) * side(c, d, b) < 0) first = j;
+  }
+  ASSERT_GT(first, 90'000);
+  const std::string message = input_error([&] { Model::polygon(circle); }).message;
+  EXPECT_TRUE(contains(message, "segments 2 and " + std::to_string(first) + " cross")) << message;
+}
+
 TEST(ModelRefusals, TwoSeparatePartsAreRefusedWithTheirCount) {
   // The tetrahedron of tetrahedron.off, twice (the second moved by 10 along x), then three times.
   std::vector<Eigen::Vector3d> vertices = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
