@@ -504,6 +504,38 @@ RawMesh read_stl_text(std::istream& in, const std::string& file) {
   return mesh;
 }
 
+// Binary STL: an 80-byte header, the triangle count (32-bit little-endian, checked against the
+// file's size by the caller), then per facet a normal, three corners (32-bit floats) and two
+// attribute bytes. Corners with exactly equal coordinates are one vertex, numbered in the order
+// they first appear (as OpenMesh's reader and the ASCII reader number them). Read here rather than
+// by OpenMesh, which drops degenerate facets without a word; here they reach the model's checks,
+// which name them.
+RawMesh read_stl_binary(std::istream& in, std::uint32_t count, const std::string& file) {
+  RawMesh mesh;
+  std::map<std::array<double, 3>, int> vertex_ids;
+  mesh.triangles.reserve(count);  // the file's size holds them (checked by the caller)
+  std::vector<long long> facet(3);
+  for (std::uint32_t f = 0; f < count; ++f) {
+    unsigned char record[50];
+    if (!in.read(reinterpret_cast<char*>(record), sizeof record)) {
+      throw InputError(file, 0, "binary STL: the file ends in facet " + std::to_string(f));
+    }
+    for (int k = 0; k < 3; ++k) {
+      float corner[3];
+      std::memcpy(corner, record + 12 + 12 * k, sizeof corner);  // little-endian on every target
+      if (!std::isfinite(corner[0]) || !std::isfinite(corner[1]) || !std::isfinite(corner[2])) {
+        throw InputError(file, 0, "facet " + std::to_string(f) + " has a corner that is not a finite number");
+      }
+      const std::array<double, 3> p = {corner[0], corner[1], corner[2]};
+      const auto [it, inserted] = vertex_ids.emplace(p, static_cast<int>(mesh.vertices.size()));
+      if (inserted) mesh.vertices.emplace_back(p[0], p[1], p[2]);
+      facet[k] = it->second;
+    }
+    add_polygon(mesh, facet, file, 0);
+  }
+  return mesh;
+}
+
 // ------------------------------------------------------------------------------- via OpenMesh
 
 // Collects vertices and faces exactly as the reader delivers them, without building topology,
@@ -832,23 +864,9 @@ RawMesh read_mesh_file(const std::string& path) {
                            " triangles, which take " + std::to_string(84 + 50ull * declared) +
                            " bytes, but the file has " + std::to_string(size) + ")");
     }
-    // The corners of every facet, floats after its normal: non-finite ones would make OpenMesh
-    // drop the facet without saying why.
     in.clear();
-    for (std::uint32_t facet = 0; facet < declared; ++facet) {
-      float corners[9];
-      in.seekg(84 + 50 * static_cast<std::streamoff>(facet) + 12);
-      in.read(reinterpret_cast<char*>(corners), sizeof corners);  // little-endian, as the count
-      if (!std::all_of(corners, corners + 9, [](float value) { return std::isfinite(value); })) {
-        throw InputError(path, 0, "facet " + std::to_string(facet) + " has a corner that is not a finite number");
-      }
-    }
-    RawMesh mesh = read_mesh_with_openmesh(path);
-    if (mesh.triangles.size() != declared) {
-      throw InputError(path, 0, "OpenMesh kept " + std::to_string(mesh.triangles.size()) + " of the " +
-                                    std::to_string(declared) + " facets (it drops degenerate ones)");
-    }
-    return mesh;
+    in.seekg(84);
+    return read_stl_binary(in, declared, path);
   } else if (extension == "om") {
     return read_in_child_process(path, [&] { return read_om_in_this_process(path); });
   } else if (!openmesh_reads_extension(extension)) {

@@ -1,10 +1,9 @@
 // Triangle-mesh files. Internal to model_io; exposed for tests.
 //
-// Text formats (OFF, OBJ, ASCII PLY, ASCII STL), binary PLY and binary OFF are parsed here, in
+// Text formats (OFF, OBJ, ASCII PLY, ASCII STL) and binary PLY, OFF and STL are parsed here, in
 // double precision and with the line of every problem: OpenMesh 9.0's readers round coordinates
-// to float and silently drop faces they dislike, which would shift element ids. Binary STL (float
-// by definition), OpenMesh's own .om and any other format OpenMesh knows go through OpenMesh, in
-// a child process.
+// to float and silently drop faces they dislike, which would shift element ids. OpenMesh's own
+// .om and any other format OpenMesh knows go through OpenMesh, in a child process.
 #pragma once
 
 #include <Eigen/Core>
