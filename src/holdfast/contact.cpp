@@ -72,7 +72,9 @@ std::vector<Contact> read_contacts(const std::string& path, int dimension) {
     const int d = dimension;
     contact.point = Eigen::Vector3d(v[0], v[1], d == 3 ? v[2] : 0.0);
     contact.normal = Eigen::Vector3d(v[d], v[d + 1], d == 3 ? v[d + 2] : 0.0);
-    const double length = contact.normal.norm();
+    // stableNorm: the squares of components beyond 1e154 overflow (found by fuzz_contacts: a
+    // normal (1e200, 0) came back as zero).
+    const double length = contact.normal.stableNorm();
     if (!(length > 1e-300)) throw InputError(path, at, "the contact normal is zero");
     contact.normal /= length;
     contacts.push_back(contact);

@@ -16,6 +16,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
+#include <sys/syscall.h>
 #include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -678,6 +679,19 @@ RawMesh deserialize(const std::string& bytes, const std::string& path) {
   return mesh;
 }
 
+// rt_sigaction's kernel argument (the same layout on x86-64 and AArch64).
+struct KernelSigaction {
+  void (*handler)(int);
+  unsigned long flags;
+  void (*restorer)();
+  unsigned long mask;
+};
+
+void reset_signal_to_default(int signal_number) {
+  KernelSigaction action{SIG_DFL, 0, nullptr, 0};
+  ::syscall(SYS_rt_sigaction, signal_number, &action, nullptr, sizeof action.mask);
+}
+
 // The bytes of address space the process has mapped (with a sanitizer, its shadow too).
 std::uint64_t mapped_bytes() {
   std::ifstream statm("/proc/self/statm");
@@ -711,9 +725,11 @@ RawMesh read_in_child_process(const std::string& path, const std::function<RawMe
       ::dup2(null, STDOUT_FILENO);
       ::dup2(null, STDERR_FILENO);
     }
-    // The parent's handlers (a fuzzer's, a sanitizer's, holdfast's own) are not the child's.
+    // The parent's handlers (a fuzzer's, a sanitizer's, holdfast's own) are not the child's: a
+    // failure in OpenMesh must end the child, nothing else. Sanitizer runtimes intercept
+    // signal() and sigaction() and keep their own handlers, so the system call is made directly.
     for (int signal_number : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGALRM, SIGINT, SIGTERM, SIGPIPE}) {
-      ::signal(signal_number, SIG_DFL);
+      reset_signal_to_default(signal_number);
     }
     const rlimit address_space{memory, memory};
     ::setrlimit(RLIMIT_AS, &address_space);
