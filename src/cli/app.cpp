@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <memory>
 #include <new>
 #include <ostream>
@@ -178,6 +179,39 @@ void add_search_options(CLI::App& command, SearchOptions& search) {
   command.get_option("--contacts-out")->group("output");
 }
 
+// Numbers on the command line are decimal. CLI11 reads integers with base prefixes (0x10 is 16,
+// 010 is 8, 0b11 is 3) and floating-point numbers with strtold (0x10 is 16): prefixes are
+// refused, and leading zeros read as the decimal number they look like.
+CLI::Validator decimal_number() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        const std::size_t digits = !value.empty() && (value[0] == '+' || value[0] == '-') ? 1 : 0;
+        if (value.size() > digits + 1 && value[digits] == '0' && std::string("xXbBoO").find(value[digits + 1]) !=
+                                                                       std::string::npos) {
+          return "'" + value + "' is not a decimal number";
+        }
+        while (value.size() > digits + 1 && value[digits] == '0' && std::isdigit(static_cast<unsigned char>(value[digits + 1]))) {
+          value.erase(digits, 1);
+        }
+        return {};
+      },
+      "", "decimal number");
+}
+
+// Applies decimal_number() to every option that CLI11 converts to a number itself: those shown
+// with a number's placeholder (the solver settings are strings, parsed by their declarations).
+void check_numbers_are_decimal(CLI::App& app) {
+  static const std::vector<std::string> number_placeholders{"INT", "UINT", "FLOAT", "K", "M", "N", "Q", "S", "X"};
+  for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+    for (CLI::Option* option : command->get_options()) {
+      const std::string type = option->get_type_name();
+      if (std::find(number_placeholders.begin(), number_placeholders.end(), type) != number_placeholders.end()) {
+        option->check(decimal_number());
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -227,6 +261,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   SolversOptions solvers;
   auto* solvers_cmd = app.add_subcommand("solvers", "list the solvers, their settings and the limits they honour");
   solvers_cmd->add_flag("--json", solvers.json, "print one JSON object on standard output");
+  check_numbers_are_decimal(app);
 
   try {
     app.parse(argc, argv);
@@ -239,10 +274,15 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   } catch (const CLI::ParseError& error) {
     // CLI11 reports a mistyped command as a missing one; name the word the user typed instead.
     const auto subs = app.get_subcommands();
-    if (subs.empty() && argc > 1 && argv[1][0] != '-') {
+    if (subs.empty() && argc > 1) {
       std::string names;
       for (const CLI::App* command : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + command->get_name();
-      err << "holdfast: unknown command '" << argv[1] << "' (expected one of " << names << "; see 'holdfast --help')\n";
+      if (argv[1][0] == '-') {
+        err << "holdfast: unknown option '" << argv[1] << "' (a command comes first: one of " << names
+            << "; see 'holdfast --help')\n";
+      } else {
+        err << "holdfast: unknown command '" << argv[1] << "' (expected one of " << names << "; see 'holdfast --help')\n";
+      }
       return 2;
     }
     const std::string where = subs.empty() ? "holdfast" : "holdfast " + subs.front()->get_name();

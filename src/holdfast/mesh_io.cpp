@@ -13,16 +13,28 @@
 
 #include <Eigen/Geometry>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <sys/time.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <limits>
 #include <functional>
+#include <limits>
 #include <map>
-#include <mutex>
 #include <ostream>
+#include <stdexcept>
 
 namespace holdfast {
 namespace {
@@ -113,6 +125,72 @@ RawMesh read_off(std::istream& in, const std::string& file) {
   return mesh;
 }
 
+// Binary OFF, laid out as OpenMesh writes and reads it: the line "OFF BINARY", then 32-bit
+// little-endian integers (the vertex, face and edge counts; per face, its vertex count and ids)
+// and 32-bit floats (three per vertex). (OpenMesh's own reader loops over counts the file cannot
+// hold, and reads colours and normals only on its writer's conventions: those are refused.) The
+// stream is positioned after the header line.
+RawMesh read_off_binary(std::istream& in, const std::string& header, const std::string& file) {
+  const auto first = header.find_first_not_of(" \t\r");
+  const auto last = header.find_last_not_of(" \t\r");
+  if (first == std::string::npos || header.substr(first, last - first + 1) != "OFF BINARY") {
+    std::string shown = header.substr(0, 40);
+    for (char& c : shown) {
+      if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+    }
+    throw InputError(file, 1, "binary OFF must start with the line 'OFF BINARY' (colours, normals and texture "
+                              "coordinates are not read), found '" + shown + "'");
+  }
+  const auto data_start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto data_end = in.tellg();
+  in.seekg(data_start);
+  long double left = static_cast<long double>(data_end - data_start);
+  auto take = [&](void* out, std::size_t bytes, const std::string& what) {
+    if (left < bytes || !in.read(static_cast<char*>(out), static_cast<std::streamsize>(bytes))) {
+      throw InputError(file, 0, "binary OFF: the file ends in " + what);
+    }
+    left -= bytes;
+  };
+  std::uint32_t counts[3];
+  take(counts, sizeof counts, "the vertex, face and edge counts");  // little-endian on every target
+  const std::uint32_t nv = counts[0], nf = counts[1];
+  if (12.0L * nv + 16.0L * nf > left) {
+    throw InputError(file, 0,
+                     "binary OFF: the header announces " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                         " faces, which take at least " + std::to_string(12ull * nv + 16ull * nf) +
+                         " bytes, but the file has only " + std::to_string(static_cast<unsigned long long>(left)) +
+                         " bytes after them");
+  }
+  RawMesh mesh;
+  mesh.vertices.reserve(nv);  // bounded by the file's size, just checked
+  for (std::uint32_t i = 0; i < nv; ++i) {
+    float p[3];
+    take(p, sizeof p, "vertex " + std::to_string(i));
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
+      throw InputError(file, 0, "binary OFF: vertex " + std::to_string(i) + " has a coordinate that is not finite");
+    }
+    mesh.vertices.emplace_back(p[0], p[1], p[2]);
+  }
+  std::vector<long long> ids;
+  for (std::uint32_t f = 0; f < nf; ++f) {
+    std::uint32_t count = 0;
+    take(&count, sizeof count, "face " + std::to_string(f));
+    if (4.0L * count > left) {
+      throw InputError(file, 0, "binary OFF: face " + std::to_string(f) + " announces " + std::to_string(count) +
+                                    " vertices, more than the rest of the file holds");
+    }
+    ids.resize(count);
+    for (auto& id : ids) {
+      std::uint32_t value = 0;
+      take(&value, sizeof value, "face " + std::to_string(f));
+      id = value;
+    }
+    add_polygon(mesh, ids, file, 0);
+  }
+  return mesh;
+}
+
 // ---------------------------------------------------------------------------------------- OBJ
 
 RawMesh read_obj(std::istream& in, const std::string& file) {
@@ -175,6 +253,16 @@ PlyType ply_type(const std::string& name, const std::string& file, long line) {
   return it->second;
 }
 
+std::size_t ply_size_of(PlyType type) {
+  switch (type) {
+    case PlyType::int8: case PlyType::uint8: return 1;
+    case PlyType::int16: case PlyType::uint16: return 2;
+    case PlyType::int32: case PlyType::uint32: case PlyType::float32: return 4;
+    case PlyType::float64: return 8;
+  }
+  return 1;
+}
+
 // Reads one binary value of `type` as a double (exact for every PLY type).
 class PlyBinaryInput {
  public:
@@ -183,7 +271,7 @@ class PlyBinaryInput {
 
   double read(PlyType type, const std::string& where) {
     unsigned char bytes[8];
-    const std::size_t size = size_of(type);
+    const std::size_t size = ply_size_of(type);
     if (!in_.read(reinterpret_cast<char*>(bytes), static_cast<std::streamsize>(size))) {
       throw InputError(file_, 0, "file ends early, in " + where);
     }
@@ -208,15 +296,6 @@ class PlyBinaryInput {
     std::memcpy(&first, &probe, 1);
     return first == 0;
   }
-  static std::size_t size_of(PlyType type) {
-    switch (type) {
-      case PlyType::int8: case PlyType::uint8: return 1;
-      case PlyType::int16: case PlyType::uint16: return 2;
-      case PlyType::int32: case PlyType::uint32: case PlyType::float32: return 4;
-      case PlyType::float64: return 8;
-    }
-    return 1;
-  }
   template <typename T>
   static T load(const unsigned char* bytes) {
     T value;
@@ -234,6 +313,33 @@ long long as_index(double value, const std::string& file, long line, const std::
     throw InputError(file, line, "expected an integer in " + where);
   }
   return static_cast<long long>(value);
+}
+
+// The counts of a binary header are refused when the rest of the file cannot hold them (each
+// element takes at least its fixed-size properties and its lists' lengths), before anything is
+// read or reserved on their word.
+void check_binary_ply_size(std::istream& in, const std::vector<PlyElement>& elements, const std::string& file) {
+  const auto data_start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto data_end = in.tellg();
+  in.seekg(data_start);
+  if (data_start < 0 || data_end < data_start) return;  // not seekable: the reads will tell
+  const auto available = static_cast<long double>(data_end - data_start);
+  long double needed = 0.0L;
+  for (const auto& element : elements) {
+    std::size_t smallest = 0;
+    for (const auto& property : element.properties) {
+      smallest += ply_size_of(property.is_list ? property.count_type : property.type);
+    }
+    needed += static_cast<long double>(element.count) * smallest;
+    if (needed > available) {
+      throw InputError(file, 0,
+                       "the header announces " + std::to_string(element.count) + " '" + element.name +
+                           "' elements of at least " + std::to_string(smallest) +
+                           " bytes each, but the file has only " + std::to_string(data_end - data_start) +
+                           " bytes after its header");
+    }
+  }
 }
 
 RawMesh read_ply(std::istream& in, const std::string& file) {
@@ -282,10 +388,12 @@ RawMesh read_ply(std::istream& in, const std::string& file) {
   }
   if (format.empty()) throw InputError(file, 0, "the PLY header has no 'format' line");
 
+  const bool ascii = format == "ascii";
+  if (!ascii) check_binary_ply_size(in, elements, file);
+
   RawMesh mesh;
   bool have_vertices = false, have_faces = false;
   PlyBinaryInput binary(in, format == "binary_big_endian", file);
-  const bool ascii = format == "ascii";
   for (const auto& element : elements) {
     const bool is_vertex = element.name == "vertex";
     const bool is_face = element.name == "face";
@@ -310,6 +418,9 @@ RawMesh read_ply(std::istream& in, const std::string& file) {
       if (indices < 0) throw InputError(file, 0, "the PLY face element lacks a 'vertex_indices' list");
       have_faces = true;
     }
+    // An element without properties holds nothing to read (in binary it takes no bytes, and its
+    // count could be anything).
+    if (element.properties.empty()) continue;
     for (long long i = 0; i < element.count; ++i) {
       const std::string where = "element '" + element.name + "' " + std::to_string(i);
       std::vector<std::string> tokens;
@@ -394,6 +505,38 @@ RawMesh read_stl_text(std::istream& in, const std::string& file) {
   return mesh;
 }
 
+// Binary STL: an 80-byte header, the triangle count (32-bit little-endian, checked against the
+// file's size by the caller), then per facet a normal, three corners (32-bit floats) and two
+// attribute bytes. Corners with exactly equal coordinates are one vertex, numbered in the order
+// they first appear (as OpenMesh's reader and the ASCII reader number them). Read here rather than
+// by OpenMesh, which drops degenerate facets without a word; here they reach the model's checks,
+// which name them.
+RawMesh read_stl_binary(std::istream& in, std::uint32_t count, const std::string& file) {
+  RawMesh mesh;
+  std::map<std::array<double, 3>, int> vertex_ids;
+  mesh.triangles.reserve(count);  // the file's size holds them (checked by the caller)
+  std::vector<long long> facet(3);
+  for (std::uint32_t f = 0; f < count; ++f) {
+    unsigned char record[50];
+    if (!in.read(reinterpret_cast<char*>(record), sizeof record)) {
+      throw InputError(file, 0, "binary STL: the file ends in facet " + std::to_string(f));
+    }
+    for (int k = 0; k < 3; ++k) {
+      float corner[3];
+      std::memcpy(corner, record + 12 + 12 * k, sizeof corner);  // little-endian on every target
+      if (!std::isfinite(corner[0]) || !std::isfinite(corner[1]) || !std::isfinite(corner[2])) {
+        throw InputError(file, 0, "facet " + std::to_string(f) + " has a corner that is not a finite number");
+      }
+      const std::array<double, 3> p = {corner[0], corner[1], corner[2]};
+      const auto [it, inserted] = vertex_ids.emplace(p, static_cast<int>(mesh.vertices.size()));
+      if (inserted) mesh.vertices.emplace_back(p[0], p[1], p[2]);
+      facet[k] = it->second;
+    }
+    add_polygon(mesh, facet, file, 0);
+  }
+  return mesh;
+}
+
 // ------------------------------------------------------------------------------- via OpenMesh
 
 // Collects vertices and faces exactly as the reader delivers them, without building topology,
@@ -468,19 +611,178 @@ class RawImporter : public OpenMesh::IO::BaseImporter {
   }
 };
 
-// Runs one OpenMesh read of `path`, an InputError when it fails. OpenMesh's streams are global:
-// reads are serialised and its chatter kept off standard error.
+// Runs one OpenMesh read of `path`, an InputError when it fails, with OpenMesh's chatter kept
+// off standard error.
 void read_quietly_with_openmesh(const std::string& path, const std::function<bool()>& read) {
-  static std::mutex openmesh_mutex;
-  bool ok = false;
-  {
-    std::lock_guard<std::mutex> lock(openmesh_mutex);
-    omerr().disable();
-    omlog().disable();
-    omout().disable();
-    ok = read();
+  omerr().disable();
+  omlog().disable();
+  omout().disable();
+  if (!read()) throw InputError(path, 0, "OpenMesh could not read this file as a mesh");
+}
+
+// ------------------------------------------------------------- OpenMesh in a child process
+
+// OpenMesh's readers trust their input: on malformed files they fail assertions (Debian builds
+// keep them), or loop for billions of iterations on counts the file cannot hold. So every
+// OpenMesh read runs in a child process, with limits on its time (half a second plus one per
+// 20 MB of file) and its memory (4 GB more than the parent has mapped), and sends the mesh back
+// through a pipe; a child that dies, overruns or sends more than the file could hold is a
+// refusal. The child does only this: it has its own copy of OpenMesh's global streams and state.
+void write_all(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t wrote = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (wrote < 0 && errno == EINTR) continue;
+    if (wrote <= 0) return;
+    done += static_cast<std::size_t>(wrote);
   }
-  if (!ok) throw InputError(path, 0, "OpenMesh could not read this file as a mesh");
+}
+
+template <typename T>
+void append(std::string& bytes, const T& value) {
+  bytes.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+std::string serialize(const RawMesh& mesh) {
+  std::string bytes;
+  append(bytes, static_cast<std::uint64_t>(mesh.vertices.size()));
+  for (const auto& v : mesh.vertices) append(bytes, std::array<double, 3>{v.x(), v.y(), v.z()});
+  append(bytes, static_cast<std::uint64_t>(mesh.triangles.size()));
+  for (const auto& t : mesh.triangles) append(bytes, t);
+  return bytes;
+}
+
+RawMesh deserialize(const std::string& bytes, const std::string& path) {
+  std::size_t at = 0;
+  auto take = [&](void* out, std::size_t size) {
+    if (bytes.size() - at < size) throw InputError(path, 0, "OpenMesh's reader sent back an incomplete mesh");
+    std::memcpy(out, bytes.data() + at, size);
+    at += size;
+  };
+  RawMesh mesh;
+  std::uint64_t count = 0;
+  take(&count, sizeof count);
+  if (count > (bytes.size() - at) / 24) throw InputError(path, 0, "OpenMesh's reader sent back an incomplete mesh");
+  mesh.vertices.resize(count);
+  for (auto& v : mesh.vertices) {
+    std::array<double, 3> p;
+    take(p.data(), sizeof p);
+    v = {p[0], p[1], p[2]};
+  }
+  take(&count, sizeof count);
+  if (count != (bytes.size() - at) / 12 || (bytes.size() - at) % 12 != 0) {
+    throw InputError(path, 0, "OpenMesh's reader sent back an incomplete mesh");
+  }
+  mesh.triangles.resize(count);
+  for (auto& t : mesh.triangles) take(t.data(), sizeof t);
+  mesh.triangle_lines.assign(count, 0);
+  return mesh;
+}
+
+// rt_sigaction's kernel argument (the same layout on x86-64 and AArch64).
+struct KernelSigaction {
+  void (*handler)(int);
+  unsigned long flags;
+  void (*restorer)();
+  unsigned long mask;
+};
+
+void reset_signal_to_default(int signal_number) {
+  KernelSigaction action{SIG_DFL, 0, nullptr, 0};
+  ::syscall(SYS_rt_sigaction, signal_number, &action, nullptr, sizeof action.mask);
+}
+
+// The bytes of address space the process has mapped (with a sanitizer, its shadow too).
+std::uint64_t mapped_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t pages = 0;
+  statm >> pages;
+  return pages * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+}
+
+RawMesh read_in_child_process(const std::string& path, const std::function<RawMesh()>& read) {
+  std::error_code ignored;
+  const std::uintmax_t size = std::filesystem::file_size(path, ignored);
+  const std::uintmax_t file_bytes = size == static_cast<std::uintmax_t>(-1) ? 0 : size;
+  const double seconds = 0.5 + static_cast<double>(file_bytes) / 20e6;
+  const std::uint64_t memory = mapped_bytes() + (4ull << 30);
+  // A mesh as sent back takes 24 bytes per vertex and 12 per triangle: no format stores one in
+  // fewer than a few bytes, so anything beyond this is a reader running away.
+  const std::uintmax_t most = 64 * file_bytes + (1u << 20);
+
+  int fds[2];
+  if (::pipe(fds) != 0) throw std::runtime_error("cannot create a pipe to read " + path);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw std::runtime_error("cannot start a process to read " + path);
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      ::dup2(null, STDOUT_FILENO);
+      ::dup2(null, STDERR_FILENO);
+    }
+    // The parent's handlers (a fuzzer's, a sanitizer's, holdfast's own) are not the child's: a
+    // failure in OpenMesh must end the child, nothing else. Sanitizer runtimes intercept
+    // signal() and sigaction() and keep their own handlers, so the system call is made directly.
+    for (int signal_number : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGALRM, SIGINT, SIGTERM, SIGPIPE}) {
+      reset_signal_to_default(signal_number);
+    }
+    const rlimit address_space{memory, memory};
+    ::setrlimit(RLIMIT_AS, &address_space);
+    itimerval timer{};
+    timer.it_value.tv_sec = static_cast<time_t>(seconds);
+    timer.it_value.tv_usec = static_cast<suseconds_t>((seconds - static_cast<double>(timer.it_value.tv_sec)) * 1e6);
+    ::setitimer(ITIMER_REAL, &timer, nullptr);
+    int code = 4;
+    std::string payload;
+    try {
+      payload = serialize(read());
+      code = 0;
+    } catch (const InputError& error) {
+      payload = error.problem();
+      code = 3;
+    } catch (...) {
+    }
+    write_all(fds[1], payload);
+    ::_exit(code);
+  }
+
+  ::close(fds[1]);
+  std::string bytes;
+  char buffer[1 << 16];
+  bool overran = false;
+  for (;;) {
+    const ssize_t got = ::read(fds[0], buffer, sizeof buffer);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) break;
+    bytes.append(buffer, static_cast<std::size_t>(got));
+    if (bytes.size() > most) {
+      overran = true;
+      ::kill(pid, SIGKILL);
+      break;
+    }
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (overran) throw InputError(path, 0, "OpenMesh's reader returned more than the file can hold");
+  if (WIFSIGNALED(status)) {
+    const int signal_number = WTERMSIG(status);
+    throw InputError(path, 0,
+                     signal_number == SIGALRM
+                         ? "OpenMesh's reader did not finish in " + format_number(std::round(seconds * 10) / 10) +
+                               " s on this file"
+                         : "OpenMesh's reader failed on this file (signal " + std::to_string(signal_number) + ")");
+  }
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 4;
+  if (code == 3) throw InputError(path, 0, bytes);
+  if (code != 0) throw InputError(path, 0, "OpenMesh could not read this file as a mesh");
+  return deserialize(bytes, path);
 }
 
 bool is_binary_stl(std::istream& in, std::uintmax_t size, std::uint32_t& declared) {
@@ -500,7 +802,7 @@ std::uintmax_t file_size(std::istream& in) {
 
 // The native format stores halfedge topology, which only a real OpenMesh mesh can take in; the
 // faces come back with their vertex order (and so their orientation) as stored.
-RawMesh read_om_with_openmesh(const std::string& path) {
+RawMesh read_om_in_this_process(const std::string& path) {
   struct DoubleTraits : OpenMesh::DefaultTraits {
     using Point = OpenMesh::Vec3d;
   };
@@ -529,15 +831,17 @@ bool openmesh_reads_extension(const std::string& extension) {
 }  // namespace
 
 RawMesh read_mesh_with_openmesh(const std::string& path) {
-  RawImporter importer;
-  OpenMesh::IO::Options options;
-  read_quietly_with_openmesh(path, [&] { return OpenMesh::IO::IOManager().read(path, importer, options); });
-  RawMesh mesh;
-  mesh.vertices = std::move(importer.points);
-  for (const auto& face : importer.faces) {
-    add_polygon(mesh, std::vector<long long>(face.begin(), face.end()), path, 0);
-  }
-  return mesh;
+  return read_in_child_process(path, [&] {
+    RawImporter importer;
+    OpenMesh::IO::Options options;
+    read_quietly_with_openmesh(path, [&] { return OpenMesh::IO::IOManager().read(path, importer, options); });
+    RawMesh mesh;
+    mesh.vertices = std::move(importer.points);
+    for (const auto& face : importer.faces) {
+      add_polygon(mesh, std::vector<long long>(face.begin(), face.end()), path, 0);
+    }
+    return mesh;
+  });
 }
 
 RawMesh read_mesh_file(const std::string& path) {
@@ -550,38 +854,42 @@ RawMesh read_mesh_file(const std::string& path) {
   if (extension == "off") {
     std::string first;
     std::getline(in, first);
+    if (first.find("BINARY") != std::string::npos) return read_off_binary(in, first, path);
     in.seekg(0);
-    if (first.find("BINARY") == std::string::npos) return read_off(in, path);
+    return read_off(in, path);
   } else if (extension == "stl") {
     const auto size = file_size(in);
     std::uint32_t declared = 0;
     if (!is_binary_stl(in, size, declared)) {
       in.clear();
       in.seekg(0);
-      char start[6] = {};
-      in.read(start, 5);
-      if (std::string(start) == "solid") {
+      // Binary headers often start with "solid" too; text has no NUL bytes, binary facets do
+      // (in their attribute bytes and in most coordinates).
+      std::string start(static_cast<std::size_t>(std::min<std::uintmax_t>(size, 4096)), '\0');
+      in.read(start.data(), static_cast<std::streamsize>(start.size()));
+      const bool text = start.rfind("solid", 0) == 0 && start.find('\0') == std::string::npos;
+      if (text) {
         in.clear();
         in.seekg(0);
         return read_stl_text(in, path);
       }
       throw InputError(path, 0,
-                       "neither ASCII STL (no 'solid' at the start) nor binary STL (the header declares " +
-                           std::to_string(declared) + " triangles, which take " +
-                           std::to_string(84 + 50ull * declared) + " bytes, but the file has " +
-                           std::to_string(size) + ")");
+                       std::string("neither ASCII STL (") +
+                           (start.rfind("solid", 0) == 0 ? "it holds binary data" : "no 'solid' at the start") +
+                           ") nor binary STL (the header declares " + std::to_string(declared) +
+                           " triangles, which take " + std::to_string(84 + 50ull * declared) +
+                           " bytes, but the file has " + std::to_string(size) + ")");
     }
-    RawMesh mesh = read_mesh_with_openmesh(path);
-    if (mesh.triangles.size() != declared) {
-      throw InputError(path, 0, "OpenMesh kept " + std::to_string(mesh.triangles.size()) + " of the " +
-                                    std::to_string(declared) + " facets (it drops degenerate ones)");
-    }
-    return mesh;
+    in.clear();
+    in.seekg(84);
+    return read_stl_binary(in, declared, path);
   } else if (extension == "om") {
-    return read_om_with_openmesh(path);
+    return read_in_child_process(path, [&] { return read_om_in_this_process(path); });
   } else if (!openmesh_reads_extension(extension)) {
     throw InputError(path, 0,
-                     "unknown model format '." + extension + "' (expected .xy, .csv, .off, .obj, .ply, .stl or .om)");
+                     (extension.empty() ? std::string("no file extension to tell the model format")
+                                        : "unknown model format '." + extension + "'") +
+                         " (expected .xy, .csv, .off, .obj, .ply, .stl or .om)");
   }
   return read_mesh_with_openmesh(path);
 }

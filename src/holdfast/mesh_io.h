@@ -1,9 +1,9 @@
 // Triangle-mesh files. Internal to model_io; exposed for tests.
 //
-// Text formats (OFF, OBJ, ASCII PLY, ASCII STL) and binary PLY are parsed here, in double
-// precision and with the line of every problem: OpenMesh 9.0's readers round coordinates to float
-// and silently drop faces they dislike, which would shift element ids. Binary STL (float by
-// definition), OpenMesh's own .om and any other format OpenMesh knows go through OpenMesh.
+// Text formats (OFF, OBJ, ASCII PLY, ASCII STL) and binary PLY, OFF and STL are parsed here, in
+// double precision and with the line of every problem: OpenMesh 9.0's readers round coordinates
+// to float and silently drop faces they dislike, which would shift element ids. OpenMesh's own
+// .om and any other format OpenMesh knows go through OpenMesh, in a child process.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,7 +28,11 @@ struct RawMesh {
 RawMesh read_mesh_file(const std::string& path);
 
 // Reads through OpenMesh's IOManager, keeping faces in file order (no topology is built).
-// Coordinates come back rounded to float, as OpenMesh 9.0 reads them.
+// Coordinates come back rounded to float, as OpenMesh 9.0 reads them. Like every OpenMesh read,
+// it runs in a child process (fork) with a time and a memory limit, because OpenMesh's readers
+// can abort or loop on malformed files; a child that fails is an InputError. (A fork while
+// another thread holds a library lock could stall the child until its time limit: the read is
+// then refused, never hung.)
 RawMesh read_mesh_with_openmesh(const std::string& path);
 
 // Text output with round-trip precision; `format` is off, obj, ply or stl.
