@@ -512,7 +512,7 @@ TEST(CliEvaluate, SquareMidpointsByHand) {
   EXPECT_EQ(result.at("force_closure"), true);
   EXPECT_EQ(result.at("elements"), json::array({0, 1, 2, 3}));
   EXPECT_EQ(result.at("mu").get<double>(), 0.5);
-  EXPECT_EQ(result.at("cone_edges"), 8);  // the default, printed even in 2D
+  EXPECT_EQ(result.at("cone_edges"), 2);  // a 2D cone's edges, whatever the 3D default
   EXPECT_EQ(result.at("cone_norm"), "unit-normal");
   EXPECT_NEAR(result.at("lambda").get<double>(), kSqrt2, 1e-15);
   ASSERT_EQ(result.at("torque_origin").size(), 2u);

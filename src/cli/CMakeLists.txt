@@ -1,5 +1,5 @@
 # The command-line program. Its logic is a library so that tests can run commands in-process.
-add_library(holdfast_app STATIC app.cpp check_command.cpp commands.cpp help_format.cpp output.cpp progress.cpp setting_flags.cpp)
+add_library(holdfast_app STATIC app.cpp check_command.cpp commands.cpp help_format.cpp output.cpp parse_errors.cpp progress.cpp setting_flags.cpp)
 target_include_directories(holdfast_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(holdfast_app
   PUBLIC holdfast::core holdfast::solvers holdfast::check

@@ -2,6 +2,7 @@
 
 #include "commands.h"
 #include "help_format.h"
+#include "parse_errors.h"
 #include "setting_flags.h"
 
 #include <holdfast/errors.h>
@@ -59,9 +60,16 @@ void add_contact_options(CLI::App& command, ContactOptions& options) {
   command.add_option("--mu", options.mu, "Coulomb friction coefficient at every contact (0 = frictionless)")
       ->type_name("X")
       ->capture_default_str();
-  command.add_option("--cone-edges", options.cone_edges, "edges of the polyhedral friction cone (3D; at least 3)")
+  command
+      .add_option_function<int>(
+          "--cone-edges",
+          [&options](const int& edges) {
+            options.cone_edges = edges;
+            options.cone_edges_given = true;  // refused on a 2D model, whose cone has 2 edges
+          },
+          "edges of the polyhedral friction cone (3D models only; at least 3)")
       ->type_name("N")
-      ->capture_default_str();
+      ->default_str(std::to_string(options.cone_edges));
   command.add_option("--cone-norm", options.cone_norm,
                      "unit-normal: normal component 1 (GraspIt!, Dex-Net); unit-edge: unit edges (OpenRAVE, Simox)")
       ->type_name(cone_norm_names().choices())
@@ -263,6 +271,19 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   solvers_cmd->add_flag("--json", solvers.json, "print one JSON object on standard output");
   check_numbers_are_decimal(app);
 
+  // An unknown flag is named first, before CLI11 would complain of a missing required one.
+  if (argc > 1) {
+    const CLI::App* command = nullptr;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      if (sub->get_name() == argv[1]) command = sub;
+    }
+    const auto unknown = command != nullptr ? unknown_flag(*command, argc, argv, 2) : std::nullopt;
+    if (unknown) {
+      err << "holdfast: " << *unknown << " (see 'holdfast " << command->get_name() << " --help')\n";
+      return 2;
+    }
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -286,7 +307,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       return 2;
     }
     const std::string where = subs.empty() ? "holdfast" : "holdfast " + subs.front()->get_name();
-    err << "holdfast: " << error.what() << " (see '" << where << " --help')\n";
+    err << "holdfast: " << reworded(error, subs.empty() ? nullptr : subs.front()) << " (see '" << where
+        << " --help')\n";
     return 2;
   }
 

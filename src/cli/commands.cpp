@@ -34,6 +34,15 @@ namespace {
 
 // Element ids typed as "3,17,42" (commas or spaces), each checked to be a whole number.
 std::vector<int> parse_ids(const std::string& text, const std::string& flag) {
+  // "0,,1" or "0,1,": a missing id is a typo, not a separator to skip.
+  std::string squeezed;
+  for (char c : text) {
+    if (c != ' ') squeezed += c;
+  }
+  if (!squeezed.empty() &&
+      (squeezed.front() == ',' || squeezed.back() == ',' || squeezed.find(",,") != std::string::npos)) {
+    throw std::invalid_argument(flag + ": an element id is missing in '" + text + "'");
+  }
   std::vector<int> ids;
   for (const auto& field : split_fields(text, /*commas_separate=*/true)) {
     const bool digits = std::all_of(field.begin(), field.end(), [](unsigned char c) { return std::isdigit(c); });
@@ -228,6 +237,9 @@ void print_quality(std::ostream& out, const Quality& quality) {
 }  // namespace
 
 ContactSettings ContactOptions::resolve(int dimension) const {
+  if (dimension == 2 && cone_edges_given) {
+    throw std::invalid_argument("--cone-edges applies to 3D models only: a 2D contact's friction cone has its 2 edges");
+  }
   ContactSettings settings;
   settings.mu = mu;
   settings.cone_edges = cone_edges;
@@ -480,6 +492,9 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   InterruptGuard guard;
   auto model = std::make_shared<const Model>(load_refined_model(options.model));
   const ContactSettings settings = options.contact.resolve(model->dimension());
+  if (model->dimension() == 2 && options.solver_settings.count("neighborhood") != 0) {
+    throw std::invalid_argument("--neighborhood applies to 3D models only: a contour's segments meet only at their ends");
+  }
   std::vector<int> candidates;
   if (!options.candidates.empty()) {
     candidates = read_candidates(options.candidates, *model, options.model.refine);

@@ -28,6 +28,7 @@ struct ModelOptions {
 struct ContactOptions {
   double mu = ContactSettings{}.mu;
   int cone_edges = ContactSettings{}.cone_edges;
+  bool cone_edges_given = false;  // --cone-edges typed (it means nothing in 2D)
   std::string cone_norm = to_string(ContactSettings{}.cone_norm);
   std::string lambda = "auto";
   std::string torque_origin = "centroid";

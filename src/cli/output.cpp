@@ -47,7 +47,7 @@ nlohmann::json model_json(const Model& model, int refine) {
 nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& frame, int dimension) {
   nlohmann::json json = {
       {"mu", settings.mu},
-      {"cone_edges", settings.cone_edges},
+      {"cone_edges", dimension == 2 ? 2 : settings.cone_edges},  // a 2D cone has its two edges
       {"edges_per_contact", settings.mu == 0.0 ? 1 : dimension == 2 ? 2 : settings.cone_edges},
       {"cone_norm", to_string(settings.cone_norm)},
       {"lambda", frame.lambda},

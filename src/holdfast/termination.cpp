@@ -52,21 +52,26 @@ void require_honoured_limits(const Termination& termination, const std::string& 
   }
 }
 
+// Messages name each limit by its flag (limit_names()), the word the user typed.
 void Termination::validate() const {
+  const auto flag = [](Limit limit) { return "--" + limit_names().to_string(limit); };
   if (target_quality && !std::isfinite(*target_quality)) {
-    throw std::invalid_argument("the target quality must be a finite number");
+    throw std::invalid_argument(flag(Limit::target) + ": the target quality must be a finite number");
   }
   if (max_visits && *max_visits < 1) {
-    throw std::invalid_argument("max visits must be >= 1, got " + std::to_string(*max_visits));
+    throw std::invalid_argument(flag(Limit::max_visits) + " (visits per walk) must be >= 1, got " +
+                                std::to_string(*max_visits));
   }
   if (max_stall && *max_stall < 1) {
-    throw std::invalid_argument("max visits without improvement must be >= 1, got " + std::to_string(*max_stall));
+    throw std::invalid_argument(flag(Limit::max_stall) + " (visits without improvement) must be >= 1, got " +
+                                std::to_string(*max_stall));
   }
   if (max_evaluations && *max_evaluations < 1) {
-    throw std::invalid_argument("max evaluations must be >= 1, got " + std::to_string(*max_evaluations));
+    throw std::invalid_argument(flag(Limit::max_evaluations) + " must be >= 1, got " +
+                                std::to_string(*max_evaluations));
   }
   if (time_limit && !(*time_limit > 0.0 && std::isfinite(*time_limit))) {
-    throw std::invalid_argument("the time limit must be a positive number of seconds");
+    throw std::invalid_argument(flag(Limit::time_limit) + ": the time limit must be a positive number of seconds");
   }
 }
 
