@@ -1112,3 +1112,28 @@ TEST(CliProcess, InterruptedSearchPrintsTheBestSoFarAndSaysSo) {
   EXPECT_EQ(finished.status, 0) << finished.err;
   EXPECT_NE(json::parse(finished.out).at("status"), "cancelled");
 }
+
+// Issue 10.9: a set too small for force closure says why, in the text and the JSON.
+TEST(CliUsability, TooFewContactsForForceClosureGetAHint) {
+  const CliRun text = run_cli({"evaluate", dataset("square.xy"), "--elements", "0,1,2", "--mu", "0"});
+  EXPECT_TRUE(contains(text.out, "hint           force closure needs at least 4 frictionless contacts on a 2D object; "
+                                 "this set has 3"))
+      << text.out;
+  const json cube = run_json({"search", dataset("cube.off"), "--points", "2", "--mu", "0.3", "--json"});
+  EXPECT_EQ(cube.at("force_closure"), false);
+  EXPECT_EQ(cube.at("hint"), "force closure needs at least 3 frictional contacts on a 3D object; this set has 2");
+  // Enough contacts: no hint, force closure or not.
+  EXPECT_FALSE(run_json({"evaluate", dataset("square.xy"), "--elements", "0,1", "--json"}).contains("hint"));
+  EXPECT_FALSE(contains(run_cli({"evaluate", dataset("square.xy"), "--elements", "0,1,2,3", "--mu", "0"}).out, "hint"));
+}
+
+// Issue 10.7 and 10.15: the per-start lines show the measure the search ranked by; counts agree
+// with their nouns.
+TEST(CliUsability, StartLinesShowTheRankedMeasureAndCountsReadWell) {
+  const CliRun q2 = run_cli({"search", dataset("square.xy"), "--points", "4", "--measure", "q2", "--mu", "0.5"});
+  EXPECT_TRUE(contains(q2.out, "  start closest   element 0      Q2 ")) << q2.out;
+  EXPECT_FALSE(contains(q2.out, "      Q1 ")) << q2.out;
+  const CliRun q1 = run_cli({"search", dataset("square.xy"), "--points", "1", "--refine", "1"});
+  EXPECT_TRUE(contains(q1.out, "swap for 1 point, measure q1, 8 candidates")) << q1.out;
+  EXPECT_TRUE(contains(q1.out, "refined 1 time)")) << q1.out;
+}

@@ -60,7 +60,7 @@ void check_ids(const std::vector<int>& ids, const Model& model, int refine, cons
   for (int id : ids) {
     if (id >= model.element_count()) {
       throw std::invalid_argument(flag + ": element " + std::to_string(id) + " is out of range: the model" +
-                                  (refine > 0 ? " refined " + std::to_string(refine) + " times" : "") + " has " +
+                                  (refine > 0 ? " refined " + count_of(refine, "time") : "") + " has " +
                                   std::to_string(model.element_count()) + " elements (ids 0 to " +
                                   std::to_string(model.element_count() - 1) + ")");
     }
@@ -144,7 +144,7 @@ class InterruptGuard {
 std::string describe_model(const Model& model, int refine) {
   return fmt::format("{} ({}D, {} {}{})", model.source(), model.dimension(), model.element_count(),
                      model.dimension() == 2 ? "segments" : "triangles",
-                     refine > 0 ? fmt::format(", refined {} times", refine) : "");
+                     refine > 0 ? ", refined " + count_of(refine, "time") : "");
 }
 
 Termination search_limits(const SearchOptions& options) {
@@ -226,8 +226,9 @@ void print_contacts(std::ostream& out, const std::vector<Contact>& contacts, int
   }
 }
 
-void print_quality(std::ostream& out, const Quality& quality) {
+void print_quality(std::ostream& out, const Quality& quality, const std::string& hint = "") {
   out << fmt::format("force closure  {}\n", quality.force_closure ? "yes" : "no");
+  if (!quality.force_closure && !hint.empty()) out << fmt::format("hint           {}\n", hint);
   out << fmt::format("Q1             {}\n", human(quality.q1));
   out << fmt::format("Q2             {}\n", human(quality.q2));
   out << fmt::format("Q3             {}\n", human(quality.q3));
@@ -308,9 +309,9 @@ int refine_command(const RefineOptions& options, std::ostream& out) {
                .dump(2)
         << '\n';
   } else {
-    out << fmt::format("wrote {}: {} {}, {} vertices ({} refined {} times)\n", options.output, model.element_count(),
-                       model.dimension() == 2 ? "segments" : "triangles", model.vertex_count(), options.path,
-                       options.times);
+    out << fmt::format("wrote {}: {}, {} ({} refined {})\n", options.output,
+                       count_of(model.element_count(), model.dimension() == 2 ? "segment" : "triangle"),
+                       count_of(model.vertex_count(), "vertex", "vertices"), options.path, count_of(options.times, "time"));
   }
   return 0;
 }
@@ -382,13 +383,15 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
     nlohmann::json json = quality_json(quality);
     json["command"] = "evaluate";
     json.update(contact_set_json(set, options));
+    const std::string hint = closure_hint(static_cast<int>(set.contacts.size()), set.model.dimension(), set.settings.mu);
+    if (!quality.force_closure && !hint.empty()) json["hint"] = hint;
     if (verification) json["verify"] = check_json(*verification);
     json["version"] = HOLDFAST_VERSION;
     out << json.dump(2) << '\n';
     return status;
   }
   print_contact_set(out, set, options);
-  print_quality(out, quality);
+  print_quality(out, quality, closure_hint(static_cast<int>(set.contacts.size()), set.model.dimension(), set.settings.mu));
   if (verification) print_check(out, *verification);
   return status;
 }
@@ -413,6 +416,8 @@ nlohmann::json search_json(const SearchOptions& options, const Problem& problem,
       problem.all_elements_are_candidates() ? nlohmann::json("all") : nlohmann::json(problem.candidates());
   json["candidate_count"] = problem.candidates().size();
   json.update(contact_json(problem.contact_settings(), problem.frame(), model.dimension()));
+  const std::string hint = closure_hint(problem.points(), model.dimension(), problem.contact_settings().mu);
+  if (!result.quality.force_closure && !hint.empty()) json["hint"] = hint;
   json["version"] = HOLDFAST_VERSION;
   return json;
 }
@@ -448,22 +453,25 @@ void print_search(std::ostream& out, const SearchOptions& options, const Problem
                   const Result& result) {
   const Model& model = problem.model();
   out << fmt::format("model          {}\n", describe_model(model, options.model.refine));
-  out << fmt::format("search         {} for {} points, measure {}, {} candidates\n", result.solver, problem.points(),
-                     to_string(problem.measure()), problem.candidates().size());
+  out << fmt::format("search         {} for {}, measure {}, {}\n", result.solver, count_of(problem.points(), "point"),
+                     to_string(problem.measure()), count_of(static_cast<long long>(problem.candidates().size()), "candidate"));
   out << fmt::format("contacts are   {}\n", contact_summary(problem.contact_settings(), problem.frame(), model.dimension()));
   out << fmt::format("kernel         {}\n", to_string(problem.kernel()));
   out << fmt::format("settings       {}\n", settings_line(solver.settings(), solver.run_settings()));
   out << fmt::format("elements       {}\n", result.elements.empty() ? "(none)" : join_ids(result.elements));
   print_contacts(out, result.contacts, model.dimension());
-  print_quality(out, result.quality);
+  print_quality(out, result.quality, closure_hint(problem.points(), model.dimension(), problem.contact_settings().mu));
   out << fmt::format("status         {} after {} visits, {} evaluations, {:.3f} s\n", to_string(result.status),
                      result.visits, result.evaluations, result.seconds);
   if (!result.start.empty()) {
     out << fmt::format("best start     {} (element {})\n", result.start, result.start_element);
   }
+  // Each start with the measure the search ranked it by, so the best start is visibly the best.
+  const bool by_volume = problem.measure() == Measure::q2;
   for (const auto& run : result.runs) {
-    out << fmt::format("  start {:<9} element {:<6} Q1 {:<16} {} after {} visits\n", run.start, run.start_element,
-                       human(run.quality.q1), to_string(run.status), run.visits);
+    out << fmt::format("  start {:<9} element {:<6} {} {:<16} {} after {}\n", run.start, run.start_element,
+                       by_volume ? "Q2" : "Q1", human(by_volume ? run.quality.q2 : run.quality.q1), to_string(run.status),
+                       count_of(run.visits, "visit"));
   }
 }
 

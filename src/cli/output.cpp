@@ -61,6 +61,21 @@ nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& 
 
 std::string human(double value) { return fmt::format("{:.10g}", value); }
 
+std::string count_of(long long count, const std::string& singular, const std::string& plural) {
+  return fmt::format("{} {}", count, count == 1 ? singular : plural.empty() ? singular + "s" : plural);
+}
+
+// Force closure needs the wrenches to surround the origin of the d-dimensional wrench space
+// (d = 3 in 2D, 6 in 3D), so at least d + 1 of them: frictionless contacts give one each (4 in 2D,
+// 7 in 3D). With friction, 2 contacts suffice in 2D; in 3D no 2 contacts resist a torque about the
+// line through them (every force they apply meets that line), so 3 are needed.
+std::string closure_hint(int contacts, int dimension, double mu) {
+  const int needed = mu == 0.0 ? (dimension == 2 ? 4 : 7) : (dimension == 2 ? 2 : 3);
+  if (contacts >= needed) return {};
+  return fmt::format("force closure needs at least {} {} contacts on a {}D object; this set has {}", needed,
+                     mu == 0.0 ? "frictionless" : "frictional", dimension, contacts);
+}
+
 std::string human_point(const Eigen::Vector3d& raw, int dimension) {
   // Rounding residue (a centroid at 1e-17 of a symmetric model) reads as 0; JSON keeps it.
   Eigen::Vector3d point = raw;

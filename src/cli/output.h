@@ -22,6 +22,10 @@ nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& 
 
 // Ten significant digits: what a person reads; --json carries every digit.
 std::string human(double value);
+// "1 point", "2 points": a count with its noun in the right number.
+std::string count_of(long long count, const std::string& singular, const std::string& plural = "");
+// A hint when m contacts cannot be force closure in this dimension with this friction, else empty.
+std::string closure_hint(int contacts, int dimension, double mu);
 std::string human_point(const Eigen::Vector3d& point, int dimension);
 std::string join_ids(const std::vector<int>& ids);
 std::string contact_summary(const ContactSettings& settings, const TorqueFrame& frame, int dimension);

@@ -17,7 +17,7 @@ Model read_polygon(std::istream& in, const std::string& source) {
     if (fields.size() != 2) {
       throw InputError(source, reader.line_number(),
                        "expected 2 numbers (x y) per vertex, found " + std::to_string(fields.size()) +
-                           " fields");
+                           (fields.size() == 1 ? " field" : " fields"));
     }
     const double x = parse_number(fields[0], source, reader.line_number(), "x");
     const double y = parse_number(fields[1], source, reader.line_number(), "y");
