@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "help_format.h"
 #include "setting_flags.h"
+#include "sweep_command.h"
 
 #include <holdfast/errors.h>
 #include <holdfast/run_settings.h>
@@ -15,6 +16,8 @@
 #include <new>
 #include <ostream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace holdfast::cli {
 namespace {
@@ -201,6 +204,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   auto* solvers_cmd = app.add_subcommand("solvers", "list the solvers, their settings and the limits they honour");
   solvers_cmd->add_flag("--json", solvers.json, "print one JSON object on standard output");
 
+  HarnessCommands harness(app);  // sweep, sweep merge, recommend
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -228,6 +233,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (refine_cmd->parsed()) return refine_command(refine, out);
     if (evaluate_cmd->parsed()) return evaluate_command(evaluate, out);
     if (search_cmd->parsed()) return search_command(search, out);
+    if (harness.parsed()) return harness.run(std::vector<std::string>(argv, argv + argc), out, err);
     return solvers_command(solvers, out);
   } catch (const InputError& error) {
     err << "holdfast: " << error.what() << '\n';

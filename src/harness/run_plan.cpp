@@ -1,0 +1,257 @@
+#include "harness/run_plan.h"
+
+#include "harness/number_list.h"
+#include "harness/run_row.h"
+
+#include <holdfast/errors.h>
+#include <holdfast/model_io.h>
+#include <holdfast/run_settings.h>
+#include <holdfast/text_parsing.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+#include <tuple>
+
+namespace holdfast::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool declares(const SolverEntry& entry, const std::string& name) {
+  return std::any_of(entry.settings.begin(), entry.settings.end(),
+                     [&](const Setting& setting) { return setting.name == name; });
+}
+
+// The variant's settings with the common settings its solver declares (its own win).
+ParamMap given_settings(const SweepSpec& spec, const SolverVariant& variant, const SolverEntry& entry) {
+  ParamMap params;
+  for (const auto& [name, given] : spec.common_settings) {
+    if (declares(entry, name)) params[name] = given.text;
+  }
+  for (const auto& [name, given] : variant.settings) params[name] = given.text;
+  return params;
+}
+
+// The settings that differ from their defaults, as the solver prints them: what distinguishes
+// one run from another (a setting given at its default value, or one added to a solver later
+// at its default, changes no run id).
+ParamMap canonical_settings(const SolverEntry& entry, const ParamMap& given) {
+  const SettingValues values = entry.make(given, RunSettings{})->settings();
+  ParamMap canonical;
+  for (const auto& value : values) {
+    const auto declared = std::find_if(entry.settings.begin(), entry.settings.end(),
+                                       [&](const Setting& setting) { return setting.name == value.name; });
+    if (declared == entry.settings.end() || declared->default_value != value.data) canonical[value.name] = value.text();
+  }
+  return canonical;
+}
+
+// A path to read a model from that reads well in messages: relative to the current folder when
+// that is shorter.
+std::string readable_path(const std::string& path) {
+  std::error_code error;
+  const fs::path relative = fs::proximate(path, error);
+  return error || relative.empty() ? path : relative.string();
+}
+
+std::shared_ptr<const Model> load(const ModelSpec& spec) {
+  try {
+    Model model = load_model(readable_path(spec.path));
+    const double factor = std::pow(model.dimension() == 2 ? 2.0 : 4.0, spec.refine);
+    if (model.element_count() * factor > 1e7) {
+      spec.origin_of("refine").refuse("refine " + std::to_string(spec.refine) + " would make " +
+                                      format_number(model.element_count() * factor) + " elements of " + spec.name +
+                                      " (at most 1e7)");
+    }
+    return std::make_shared<const Model>(refine(model, spec.refine));
+  } catch (const InputError& error) {
+    if (error.file() == spec.origin.file && !error.file().empty()) throw;  // already names the config
+    spec.origin_of("path").refuse(error.what());
+  }
+}
+
+void check_candidates(const ModelSpec& spec, const Model& model) {
+  std::set<int> seen;
+  for (const int id : spec.candidate_ids) {
+    if (id >= model.element_count()) {
+      spec.origin_of("candidates").refuse("element " + std::to_string(id) + " is beyond the " +
+                                          std::to_string(model.element_count()) + " elements of " + spec.name);
+    }
+    if (!seen.insert(id).second) spec.origin_of("candidates").refuse("element " + std::to_string(id) + " is listed twice");
+  }
+}
+
+void check_points(const SweepSpec& spec, const ModelSpec& model_spec, const Model& model, const std::vector<int>& points) {
+  const std::size_t candidates =
+      model_spec.candidate_ids.empty() ? static_cast<std::size_t>(model.element_count()) : model_spec.candidate_ids.size();
+  for (const int m : points) {
+    if (static_cast<std::size_t>(m) <= candidates) continue;
+    const Origin where = model_spec.points ? model_spec.origin_of("points") : spec.origin_of("points");
+    where.refuse("m = " + std::to_string(m) + " exceeds the " + std::to_string(candidates) +
+                 (model_spec.candidate_ids.empty() ? " elements" : " candidates") + " of " + model_spec.name);
+  }
+}
+
+struct ChainKey {
+  std::size_t model, variant;
+  int cone_edges;
+  std::uint64_t seed;
+  bool operator<(const ChainKey& other) const {
+    return std::tie(model, variant, cone_edges, seed) < std::tie(other.model, other.variant, other.cone_edges, other.seed);
+  }
+};
+
+// Links each warm-started run to the runs of its chain it may start from.
+void link_warm_starts(Plan& plan, const std::map<std::size_t, ChainKey>& chain_of) {
+  std::map<ChainKey, std::map<std::pair<int, double>, std::size_t>> chains;
+  for (const auto& [index, key] : chain_of) {
+    const RunSpec& run = plan.runs[index];
+    chains[key][{run.points, run.mu}] = index;
+  }
+  for (const auto& [index, key] : chain_of) {
+    RunSpec& run = plan.runs[index];
+    const auto& chain = chains.at(key);
+    for (const auto& [case_values, other] : chain) {
+      const auto& [m, mu] = case_values;
+      if (mu == run.mu && m < run.points) run.warm_from_fewer = other;  // the largest smaller m (ascending map)
+      if (m == run.points && mu < run.mu) run.warm_from_lower_mu = other;
+    }
+  }
+}
+
+}  // namespace
+
+Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
+  Plan plan;
+  for (const auto& model_spec : spec.models) {
+    auto& model = plan.models[{model_spec.name, model_spec.refine}];
+    if (!model) model = load(model_spec);
+    check_candidates(model_spec, *model);
+    check_points(spec, model_spec, *model, model_spec.points ? *model_spec.points : spec.points);
+  }
+  std::map<std::size_t, ChainKey> chain_of;  // run index -> its warm-start chain
+  std::map<ChainKey, std::size_t> chain_unit;
+  for (std::size_t m_index = 0; m_index < spec.models.size(); ++m_index) {
+    const ModelSpec& model_spec = spec.models[m_index];
+    const Model& model = *plan.models.at({model_spec.name, model_spec.refine});
+    const auto& points = model_spec.points ? *model_spec.points : spec.points;
+    for (std::size_t e_index = 0; e_index < spec.cone_edges.size(); ++e_index) {
+      for (const int m : points) {
+        for (const double mu : spec.mu) {
+          // 2D cones have two edges, and mu = 0 one: other counts would repeat the same runs.
+          if (e_index > 0 && (model.dimension() == 2 || mu == 0.0)) continue;
+          for (std::size_t v_index = 0; v_index < spec.solvers.size(); ++v_index) {
+            const SolverVariant& variant = spec.solvers[v_index];
+            if (!model_spec.runs(variant.label)) continue;
+            const SolverEntry& entry = find_entry(solvers, variant.id);
+            const std::size_t seed_count = entry.deterministic ? 1 : spec.seeds.size();
+            for (std::size_t s_index = 0; s_index < seed_count; ++s_index) {
+              RunSpec run;
+              run.index = plan.runs.size();
+              run.model = model_spec.name;
+              run.model_path = model_spec.path;
+              run.refine = model_spec.refine;
+              run.candidates = model_spec.candidates;
+              run.candidate_ids = model_spec.candidate_ids;
+              run.points = m;
+              run.mu = mu;
+              run.cone_edges = spec.cone_edges[e_index];
+              run.cone_norm = spec.cone_norm;
+              run.measure = spec.measure;
+              run.rank_nonclosure = spec.rank_nonclosure;
+              run.kernel = spec.kernel;
+              run.label = variant.label;
+              run.solver = variant.id;
+              run.settings = given_settings(spec, variant, entry);
+              run.limits = overlay(overlay(spec.limits, model_spec.limits), variant.limits);
+              run.seed = spec.seeds[s_index];
+              run.threads = spec.threads;
+              run.warm_start = variant.warm_start.value_or(spec.warm_start) && declares(entry, "init");
+              run.run_id = hash_text(run_key(run, entry));
+              if (run.warm_start) {
+                const ChainKey key{m_index, v_index, run.cone_edges, run.seed};
+                chain_of[run.index] = key;
+                const auto [unit, first] = chain_unit.emplace(key, plan.units);
+                if (first) ++plan.units;
+                run.unit = unit->second;
+              } else {
+                run.unit = plan.units++;
+              }
+              plan.runs.push_back(std::move(run));
+            }
+          }
+        }
+      }
+    }
+  }
+  link_warm_starts(plan, chain_of);
+  return plan;
+}
+
+std::string run_key(const RunSpec& run, const SolverEntry& entry) {
+  nlohmann::json settings = nlohmann::json::object();
+  for (const auto& [name, value] : canonical_settings(entry, run.settings)) settings[name] = value;
+  return nlohmann::json::array({run.model, run.refine, run.candidates, run.points, run.mu, run.cone_edges, run.cone_norm,
+                                run.measure, run.rank_nonclosure, run.kernel, run.label, run.solver, settings,
+                                limits_text(run.limits), run.seed, run.warm_start})
+      .dump();
+}
+
+std::vector<std::size_t> shard_runs(const Plan& plan, int shard, int shards) {
+  std::vector<std::size_t> runs;
+  for (const auto& run : plan.runs) {
+    if (static_cast<int>(run.unit % static_cast<std::size_t>(shards)) == shard - 1) runs.push_back(run.index);
+  }
+  return runs;
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  int shard = 0, shards = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    std::size_t used = 0;
+    shard = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("");
+    shards = std::stoi(text.substr(slash + 1), &used);
+    if (used != text.size() - slash - 1) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--shard: '" + text + "' is not I/N (the I-th of N parts, I from 1 to N)");
+  }
+  if (shards < 1 || shard < 1 || shard > shards) {
+    throw std::invalid_argument("--shard: '" + text + "': I must be from 1 to N (shards count from 1)");
+  }
+  return {shard, shards};
+}
+
+RunSpec run_from_row(const RunRow& row, const std::string& root) {
+  RunSpec run;
+  run.index = row.run_index >= 0 ? static_cast<std::size_t>(row.run_index) : 0;
+  run.model = row.model;
+  run.model_path = fs::path(row.model).is_absolute() ? row.model : (fs::path(root) / row.model).lexically_normal().string();
+  run.refine = row.refine;
+  run.candidates = row.candidates;
+  if (!row.candidates.empty()) {
+    for (const long long id : parse_integer_list(row.candidates)) run.candidate_ids.push_back(static_cast<int>(id));
+  }
+  run.points = row.points;
+  run.mu = row.mu;
+  run.cone_edges = row.cone_edges;
+  run.cone_norm = row.cone_norm;
+  run.measure = row.measure;
+  run.rank_nonclosure = row.rank_nonclosure;
+  run.kernel = row.kernel;
+  run.label = row.label;
+  run.solver = row.solver;
+  for (const auto& [name, value] : row.settings) run.settings[name] = value;
+  run.limits = row.limits;
+  run.seed = row.seed;
+  run.threads = row.threads;
+  run.run_id = row.run_id;
+  return run;
+}
+
+}  // namespace holdfast::harness

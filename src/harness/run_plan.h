@@ -1,0 +1,77 @@
+// The runs of a sweep, in a fixed order, each with a stable id derived from its case, so that a
+// resumed sweep, a shard and a merge all name a run the same way. Every model is read (and every
+// m checked against it) before the first run starts.
+#pragma once
+
+#include "harness/run_row.h"
+#include "harness/sweep_spec.h"
+
+#include <holdfast/model.h>
+#include <holdfast/settings.h>
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace holdfast::harness {
+
+struct RunSpec {
+  std::size_t index = 0;  // in the plan of the whole sweep, every shard included
+  std::string run_id;
+  // The case.
+  std::string model;       // name, as written
+  std::string model_path;  // on disk
+  int refine = 0;
+  std::string candidates;  // as given; empty = every element
+  std::vector<int> candidate_ids;
+  int points = 0;
+  double mu = 0.1;
+  int cone_edges = 8;
+  std::string cone_norm = "unit-normal", measure = "q1", rank_nonclosure = "signed-q1", kernel = "fast";
+  // The run.
+  std::string label, solver;
+  ParamMap settings;  // as given, the sweep's common settings that the solver declares included
+  Termination limits;
+  std::uint64_t seed = 1;
+  int threads = 1;
+  bool warm_start = false;  // its initial set comes from the runs below
+  std::optional<std::size_t> warm_from_fewer;     // same chain, the next smaller m, same mu
+  std::optional<std::size_t> warm_from_lower_mu;  // same chain, same m, the next lower mu
+  std::size_t unit = 0;  // what shards split: one run, or a whole warm-start chain
+};
+
+struct Plan {
+  std::vector<RunSpec> runs;
+  // The models read, by (name, refine).
+  std::map<std::pair<std::string, int>, std::shared_ptr<const Model>> models;
+  std::size_t units = 0;
+
+  std::shared_ptr<const Model> model_of(const RunSpec& run) const { return models.at({run.model, run.refine}); }
+};
+
+// Every run of `spec` (which validate() accepted): models in order, then cone edges, m, mu,
+// solver variant and seed. A solver marked deterministic runs with the first seed only; a 2D
+// model, or mu = 0, with the first cone-edge count only (the others would repeat it). Throws
+// InputError naming the model for a file that cannot be read, an m larger than its candidates or
+// a candidate beyond its elements.
+Plan plan_runs(const SweepSpec& spec, const SolverList& solvers);
+
+// The canonical text of a run's case and settings (those that differ from the defaults of
+// `entry`, its solver), which its id hashes.
+std::string run_key(const RunSpec& run, const SolverEntry& entry);
+
+// The indices of the runs of shard `shard` of `shards` (from 1): every shards-th unit, so that
+// each shard gets a like mix of cheap and costly runs and a warm-start chain stays whole.
+std::vector<std::size_t> shard_runs(const Plan& plan, int shard, int shards);
+
+// "2/3" -> {2, 3}; throws std::invalid_argument unless 1 <= i <= N.
+std::pair<int, int> parse_shard(const std::string& text);
+
+// A run built from one row of a run log (a regression table), to be run again.
+RunSpec run_from_row(const RunRow& row, const std::string& root);
+
+}  // namespace holdfast::harness

@@ -1,0 +1,625 @@
+#include "harness/sweep_spec.h"
+
+#include "harness/number_list.h"
+
+#include <holdfast/contact.h>
+#include <holdfast/errors.h>
+#include <holdfast/problem.h>
+#include <holdfast/quality.h>
+#include <holdfast/text_parsing.h>
+
+#include <glob.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+namespace holdfast::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string trimmed(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
+}
+
+// Setting names as declared use dashes; a config may write them with underscores.
+std::string setting_name(std::string name) {
+  std::replace(name.begin(), name.end(), '_', '-');
+  return name;
+}
+
+bool has_glob_characters(const std::string& pattern) { return pattern.find_first_of("*?[") != std::string::npos; }
+
+std::vector<int> to_ints(const std::vector<long long>& values, long long minimum, long long maximum,
+                         const std::string& what) {
+  std::vector<int> ints;
+  for (const long long value : values) {
+    if (value < minimum || value > maximum) {
+      throw std::invalid_argument(what + " must be from " + std::to_string(minimum) + " to " +
+                                  std::to_string(maximum) + ", got " + std::to_string(value));
+    }
+    ints.push_back(static_cast<int>(value));
+  }
+  return ints;
+}
+
+template <typename Parse>
+auto parsed_at(const Origin& origin, Parse parse) {
+  try {
+    return parse();
+  } catch (const std::invalid_argument& error) {
+    origin.refuse(error.what());
+  }
+}
+
+bool declares(const SolverEntry& entry, const std::string& name) {
+  return std::any_of(entry.settings.begin(), entry.settings.end(),
+                     [&](const Setting& setting) { return setting.name == name; });
+}
+
+ParamMap params_of(const GivenSettings& settings) {
+  ParamMap params;
+  for (const auto& [name, given] : settings) params[name] = given.text;
+  return params;
+}
+
+std::string setting_names(const SolverEntry& entry) {
+  std::string names;
+  for (const auto& setting : entry.settings) names += (names.empty() ? "" : ", ") + setting.name;
+  return entry.id + ": " + (names.empty() ? "none" : names);
+}
+
+// The origin of the level that set `limit` for this model and variant: the most specific.
+Origin limit_origin(const SweepSpec& spec, const ModelSpec& model, const SolverVariant& variant, Limit limit) {
+  const std::string name = "limits." + limit_names().to_string(limit);
+  const auto sets = [limit](const Termination& limits) {
+    const auto given = limits.given_limits();
+    return std::find(given.begin(), given.end(), limit) != given.end();
+  };
+  if (sets(variant.limits)) return variant.origin_of(name);
+  if (sets(model.limits)) return model.origin_of(name);
+  return spec.origin_of(name);
+}
+
+void validate_names(const SweepSpec& spec) {
+  parsed_at(spec.origin_of("cone-norm"), [&] { return cone_norm_from_string(spec.cone_norm); });
+  parsed_at(spec.origin_of("measure"), [&] { return measure_from_string(spec.measure); });
+  parsed_at(spec.origin_of("rank-nonclosure"), [&] { return nonclosure_ranking_from_string(spec.rank_nonclosure); });
+  parsed_at(spec.origin_of("kernel"), [&] { return kernel_from_string(spec.kernel); });
+}
+
+void validate_numbers(const SweepSpec& spec) {
+  for (const double mu : spec.mu) {
+    ContactSettings contact;
+    contact.mu = mu;
+    parsed_at(spec.origin_of("mu"), [&] { contact.validate(); return 0; });
+  }
+  for (const int edges : spec.cone_edges) {
+    ContactSettings contact;
+    contact.cone_edges = edges;
+    parsed_at(spec.origin_of("cone-edges"), [&] { contact.validate(); return 0; });
+  }
+  if (spec.mu.empty()) spec.origin_of("mu").refuse("no friction value given");
+  if (spec.cone_edges.empty()) spec.origin_of("cone-edges").refuse("no cone edges given");
+  if (spec.seeds.empty()) spec.origin_of("seeds").refuse("no seed given");
+  if (spec.threads < 0 || spec.threads > 1024) {
+    spec.origin_of("threads").refuse("must be from 0 to 1024, got " + std::to_string(spec.threads));
+  }
+  validate_limits(spec.limits, spec.origin_of("limits"));
+}
+
+void validate_models(const SweepSpec& spec) {
+  for (const auto& model : spec.models) {
+    for (const auto& label : model.solvers) {
+      const bool known = std::any_of(spec.solvers.begin(), spec.solvers.end(),
+                                     [&](const SolverVariant& variant) { return variant.label == label; });
+      if (known) continue;
+      std::vector<std::string> labels;
+      for (const auto& variant : spec.solvers) labels.push_back("'" + variant.label + "'");
+      model.origin_of("solvers").refuse("no solver of this sweep has the label '" + label + "' (expected " +
+                                        join_alternatives(labels) + ")");
+    }
+  }
+  if (spec.models.empty()) {
+    spec.origin_of("model").refuse("no model given (a [[model]] table with a path, or --model FILE)");
+  }
+  for (const auto& model : spec.models) {
+    const auto& points = model.points ? *model.points : spec.points;
+    const Origin where = model.points ? model.origin_of("points") : spec.origin_of("points");
+    if (points.empty()) where.refuse("no number of points given for " + model.name + " (points = \"4-11\", or --points)");
+    validate_limits(model.limits, model.origin_of("limits"));
+  }
+}
+
+// Each setting alone first, so that a bad one is named with its own line; then all together
+// (with the common settings the solver declares), for settings that rule each other out.
+void validate_solver_settings(const SweepSpec& spec, const SolverVariant& variant, const SolverEntry& entry) {
+  GivenSettings all = variant.settings;
+  for (const auto& [name, given] : spec.common_settings) {
+    if (declares(entry, name) && !all.count(name)) all[name] = given;
+  }
+  for (const auto& [name, given] : all) {
+    parsed_at(given.origin, [&] { return entry.make({{name, given.text}}, RunSettings{}); });
+  }
+  parsed_at(variant.origin, [&] { return entry.make(params_of(all), RunSettings{}); });
+}
+
+void validate_warm_start(const SweepSpec& spec, const SolverVariant& variant, const SolverEntry& entry) {
+  const bool warm = variant.warm_start.value_or(spec.warm_start);
+  if (!warm) return;
+  if (variant.warm_start && *variant.warm_start && !declares(entry, "init")) {
+    variant.origin_of("warm-start").refuse("solver " + entry.id +
+                                              " takes no initial set (no 'init' setting), so it cannot be warm-started");
+  }
+  if (variant.settings.count("init") && declares(entry, "init")) {
+    variant.settings.at("init").origin.refuse("a warm-started solver gets its initial set from the sweep; "
+                                              "set warm-start = false for this solver to give one");
+  }
+}
+
+void validate_solvers(const SweepSpec& spec, const SolverList& solvers) {
+  std::map<std::string, const SolverVariant*> labels;
+  for (const auto& variant : spec.solvers) {
+    const auto [seen, first] = labels.emplace(variant.label, &variant);
+    if (!first) {
+      const Origin& other = seen->second->origin;
+      variant.origin_of("label").refuse("label '" + variant.label + "' is also that of " + other.field +
+                                           (other.line > 0 ? " (line " + std::to_string(other.line) + ")" : "") +
+                                           ": give each variant its own label");
+    }
+    const SolverEntry& entry = parsed_at(variant.origin_of("id"), [&]() -> const SolverEntry& {
+      return find_entry(solvers, variant.id);
+    });
+    validate_solver_settings(spec, variant, entry);
+    validate_warm_start(spec, variant, entry);
+    validate_limits(variant.limits, variant.origin_of("limits"));
+    const auto& honoured = entry.honoured_limits;
+    for (const auto& model : spec.models) {
+      if (!model.runs(variant.label)) continue;
+      const Termination limits = overlay(overlay(spec.limits, model.limits), variant.limits);
+      for (const Limit limit : limits.given_limits()) {
+        if (std::find(honoured.begin(), honoured.end(), limit) != honoured.end()) continue;
+        try {
+          entry.require_honoured(limits);  // names the first limit not honoured: this one
+        } catch (const std::invalid_argument& error) {
+          limit_origin(spec, model, variant, limit)
+              .refuse(std::string(error.what()) + ", for " + model.name +
+                      "; set it in the limits of the models or solvers it applies to");
+        }
+      }
+    }
+  }
+  for (const auto& [name, given] : spec.common_settings) {
+    const bool used = std::any_of(spec.solvers.begin(), spec.solvers.end(), [&](const SolverVariant& variant) {
+      return declares(find_entry(solvers, variant.id), name);
+    });
+    if (used) continue;
+    std::string known;
+    for (const auto& variant : spec.solvers) known += (known.empty() ? "" : "; ") + setting_names(find_entry(solvers, variant.id));
+    given.origin.refuse("no solver of this sweep declares a setting '" + name + "' (" + known + ")");
+  }
+}
+
+nlohmann::json given_json(const GivenSettings& settings) {
+  nlohmann::json json = nlohmann::json::object();
+  for (const auto& [name, given] : settings) json[name] = given.text;
+  return json;
+}
+
+GivenSettings given_from_json(const nlohmann::json& json, const Origin& origin) {
+  GivenSettings settings;
+  for (const auto& [name, text] : json.items()) settings[name] = {text.get<std::string>(), origin.child(name)};
+  return settings;
+}
+
+nlohmann::json limits_object(const Termination& limits) {
+  nlohmann::json json = nlohmann::json::object();
+  if (limits.target_quality) json["target"] = *limits.target_quality;
+  if (limits.max_visits) json["max-visited"] = *limits.max_visits;
+  if (limits.max_stall) json["max-stall"] = *limits.max_stall;
+  if (limits.max_evaluations) json["max-evaluations"] = *limits.max_evaluations;
+  if (limits.time_limit) json["time-limit"] = *limits.time_limit;
+  return json;
+}
+
+Termination limits_from_object(const nlohmann::json& json) {
+  Termination limits;
+  if (json.contains("target")) limits.target_quality = json["target"].get<double>();
+  if (json.contains("max-visited")) limits.max_visits = json["max-visited"].get<long long>();
+  if (json.contains("max-stall")) limits.max_stall = json["max-stall"].get<long long>();
+  if (json.contains("max-evaluations")) limits.max_evaluations = json["max-evaluations"].get<long long>();
+  if (json.contains("time-limit")) limits.time_limit = json["time-limit"].get<double>();
+  return limits;
+}
+
+}  // namespace
+
+void Origin::refuse(const std::string& problem) const {
+  throw InputError(file, line, field.empty() ? problem : field + ": " + problem);
+}
+
+Origin Origin::child(const std::string& name, long at_line) const {
+  return {file, at_line >= 0 ? at_line : line, field.empty() ? name : field + "." + name};
+}
+
+Origin ModelSpec::origin_of(const std::string& field) const {
+  const auto it = origins.find(field);
+  return it != origins.end() ? it->second : origin.child(field);
+}
+
+bool ModelSpec::runs(const std::string& label) const {
+  return solvers.empty() || std::find(solvers.begin(), solvers.end(), label) != solvers.end();
+}
+
+Origin SolverVariant::origin_of(const std::string& field) const {
+  const auto it = origins.find(field);
+  return it != origins.end() ? it->second : origin.child(field);
+}
+
+Origin SweepSpec::origin_of(const std::string& field) const {
+  const auto it = origins.find(field);
+  if (it != origins.end()) return it->second;
+  // Not given anywhere: a default, or missing; name the config (or the flag) it belongs in.
+  if (config_file.empty()) return {"", 0, "--" + field};
+  return {config_file, 0, field};
+}
+
+const SolverEntry& find_entry(const SolverList& solvers, const std::string& id) {
+  std::vector<std::string> known;
+  for (const auto& entry : solvers) {
+    if (entry.id == id) return entry;
+    known.push_back(entry.id);
+  }
+  throw std::invalid_argument("unknown solver '" + id + "' (expected " + join_alternatives(known) + ")");
+}
+
+std::string default_label(const std::string& id, const GivenSettings& settings) {
+  std::string label = id;
+  bool first = true;
+  for (const auto& [name, given] : settings) {
+    label += (first ? ":" : ",") + name + "=" + given.text;
+    first = false;
+  }
+  return label;
+}
+
+std::vector<SolverVariant> parse_solver_spec(const std::string& raw, const Origin& origin, const SolverList& solvers) {
+  const std::string text = trimmed(raw);
+  if (text.empty()) origin.refuse("an empty solver (expected ID or LABEL=ID:key=value,...)");
+  const auto colon = text.find(':');
+  const auto equals = text.find('=');
+  std::string label, rest = text;
+  if (equals != std::string::npos && (colon == std::string::npos || equals < colon)) {
+    label = trimmed(text.substr(0, equals));
+    rest = text.substr(equals + 1);
+    if (label.empty()) origin.refuse("'" + text + "': an empty label before '='");
+  }
+  const auto settings_at = rest.find(':');
+  const std::string id = trimmed(rest.substr(0, settings_at));
+  if (id == "*") {
+    if (!label.empty() || settings_at != std::string::npos) origin.refuse("'*' (every solver) takes no label or settings");
+    std::vector<SolverVariant> every;
+    for (const auto& entry : solvers) every.push_back({entry.id, entry.id, {}, {}, std::nullopt, origin, {}});
+    return {every};
+  }
+  parsed_at(origin, [&]() -> const SolverEntry& { return find_entry(solvers, id); });
+  SolverVariant variant{label, id, {}, {}, std::nullopt, origin, {}};
+  if (settings_at != std::string::npos) {
+    std::string last;
+    std::string body = rest.substr(settings_at + 1);
+    std::string::size_type begin = 0;
+    for (;;) {
+      const auto comma = body.find(',', begin);
+      const std::string item = body.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+      const auto eq = item.find('=');
+      if (eq == std::string::npos) {
+        if (last.empty()) origin.refuse("'" + item + "' is not key=value (in '" + text + "')");
+        variant.settings[last].text += "," + item;  // a list value: "starts=closest,furthest"
+      } else {
+        last = setting_name(trimmed(item.substr(0, eq)));
+        if (last.empty()) origin.refuse("'" + item + "': an empty setting name (in '" + text + "')");
+        if (variant.settings.count(last)) origin.refuse("setting '" + last + "' is given twice (in '" + text + "')");
+        variant.settings[last] = {trimmed(item.substr(eq + 1)), origin};
+      }
+      if (comma == std::string::npos) break;
+      begin = comma + 1;
+    }
+  }
+  if (variant.label.empty()) variant.label = default_label(id, variant.settings);
+  return {variant};
+}
+
+std::vector<ModelSpec> expand_models(const std::string& pattern, const std::string& root, const Origin& origin) {
+  if (trimmed(pattern).empty()) origin.refuse("an empty model path");
+  const bool absolute = fs::path(pattern).is_absolute();
+  const std::string prefix = absolute || root.empty() ? std::string() : root + "/";
+  std::vector<std::string> names;
+  if (!has_glob_characters(pattern)) {
+    if (!fs::is_regular_file(prefix + pattern)) {
+      origin.refuse("'" + pattern + "': no such file" + (absolute ? "" : " (relative to " + (root.empty() ? "." : root) + ")"));
+    }
+    names.push_back(pattern);
+  } else {
+    glob_t found{};
+    const int status = ::glob((prefix + pattern).c_str(), GLOB_NOSORT, nullptr, &found);
+    for (std::size_t i = 0; status == 0 && i < found.gl_pathc; ++i) {
+      const std::string match = found.gl_pathv[i];
+      if (fs::is_regular_file(match)) names.push_back(match.substr(prefix.size()));
+    }
+    ::globfree(&found);
+    if (names.empty()) origin.refuse("'" + pattern + "' matches no file" + (absolute ? "" : " (relative to " + (root.empty() ? "." : root) + ")"));
+    std::sort(names.begin(), names.end());
+  }
+  std::vector<ModelSpec> models;
+  for (const auto& name : names) {
+    ModelSpec model;
+    model.name = name;
+    model.path = fs::absolute(prefix + name).lexically_normal().string();
+    model.origin = origin;
+    models.push_back(std::move(model));
+  }
+  return models;
+}
+
+void apply_flags(SweepSpec& spec, const SweepFlags& flags, const std::string& root, const SolverList& solvers) {
+  const auto flag = [](const std::string& name) { return Origin{"", 0, "--" + name}; };
+  if (!flags.models.empty()) {
+    spec.models.clear();
+    for (const auto& pattern : flags.models) {
+      for (auto& model : expand_models(pattern, root, flag("model"))) spec.models.push_back(std::move(model));
+    }
+  }
+  if (flags.refine) {
+    for (auto& model : spec.models) model.refine = *flags.refine;
+    spec.origins["refine"] = flag("refine");
+  }
+  if (!flags.solvers.empty()) {
+    spec.solvers.clear();
+    for (const auto& text : flags.solvers) {
+      for (auto& variant : parse_solver_spec(text, flag("solver"), solvers)) spec.solvers.push_back(std::move(variant));
+    }
+  }
+  for (const auto& item : flags.common_settings) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) flag("set").refuse("'" + item + "' is not key=value");
+    const std::string name = setting_name(trimmed(item.substr(0, eq)));
+    const GivenSettings::mapped_type given{trimmed(item.substr(eq + 1)), flag("set").child(name)};
+    spec.common_settings[name] = given;
+    for (auto& variant : spec.solvers) {
+      if (variant.settings.count(name)) variant.settings[name] = given;
+    }
+  }
+  if (!flags.points.empty()) {
+    spec.points = parsed_at(flag("points"), [&] { return to_ints(parse_integer_list(flags.points), 1, 100000, "m"); });
+    for (auto& model : spec.models) model.points.reset();
+    spec.origins["points"] = flag("points");
+  }
+  if (!flags.mu.empty()) {
+    spec.mu = parsed_at(flag("mu"), [&] { return parse_number_list(flags.mu); });
+    spec.origins["mu"] = flag("mu");
+  }
+  if (!flags.cone_edges.empty()) {
+    spec.cone_edges =
+        parsed_at(flag("cone-edges"), [&] { return to_ints(parse_integer_list(flags.cone_edges), 3, 1000, "cone edges"); });
+    spec.origins["cone-edges"] = flag("cone-edges");
+  }
+  if (!flags.seeds.empty()) {
+    const auto values = parsed_at(flag("seeds"), [&] { return parse_integer_list(flags.seeds); });
+    spec.seeds.clear();
+    // One number is a count (seeds 1..N); a list or a range names the seeds.
+    const bool count = flags.seeds.find_first_of(",-") == std::string::npos;
+    if (count && values.front() < 1) flag("seeds").refuse("a seed count must be >= 1 (or list the seeds: 0,1,2)");
+    if (count) {
+      for (long long seed = 1; seed <= values.front(); ++seed) spec.seeds.push_back(static_cast<std::uint64_t>(seed));
+    } else {
+      for (const long long seed : values) spec.seeds.push_back(static_cast<std::uint64_t>(seed));
+    }
+    spec.origins["seeds"] = flag("seeds");
+  }
+  const auto set_name = [&](const std::optional<std::string>& value, std::string& target, const std::string& name) {
+    if (!value) return;
+    target = *value;
+    spec.origins[name] = flag(name);
+  };
+  set_name(flags.cone_norm, spec.cone_norm, "cone-norm");
+  set_name(flags.measure, spec.measure, "measure");
+  set_name(flags.rank_nonclosure, spec.rank_nonclosure, "rank-nonclosure");
+  set_name(flags.kernel, spec.kernel, "kernel");
+  if (flags.threads) {
+    spec.threads = *flags.threads;
+    spec.origins["threads"] = flag("threads");
+  }
+  if (flags.warm_start) {
+    spec.warm_start = *flags.warm_start;
+    for (auto& variant : spec.solvers) variant.warm_start.reset();
+    spec.origins["warm-start"] = flag("warm-start");
+  }
+  // A limit flag sets that limit for every run.
+  const auto set_limit = [&](const auto& value, auto Termination::*member, Limit limit) {
+    if (!value) return;
+    spec.limits.*member = *value;
+    for (auto& model : spec.models) (model.limits.*member).reset();
+    for (auto& variant : spec.solvers) (variant.limits.*member).reset();
+    const std::string name = limit_names().to_string(limit);
+    spec.origins["limits." + name] = flag(name);
+  };
+  set_limit(flags.target, &Termination::target_quality, Limit::target);
+  set_limit(flags.max_visited, &Termination::max_visits, Limit::max_visits);
+  set_limit(flags.max_stall, &Termination::max_stall, Limit::max_stall);
+  set_limit(flags.max_evaluations, &Termination::max_evaluations, Limit::max_evaluations);
+  set_limit(flags.time_limit, &Termination::time_limit, Limit::time_limit);
+  if (!spec.limits.given_limits().empty() && !spec.origins.count("limits")) spec.origins["limits"] = flag("limits");
+  // No solver named: the reference solver, as for `holdfast search`.
+  if (spec.solvers.empty()) spec.solvers = parse_solver_spec("swap", spec.origin_of("solver"), solvers);
+}
+
+void validate(const SweepSpec& spec, const SolverList& solvers) {
+  validate_names(spec);
+  validate_numbers(spec);
+  validate_models(spec);
+  validate_solvers(spec, solvers);
+}
+
+std::string limits_text(const Termination& limits) {
+  std::string text;
+  const auto add = [&text](Limit limit, const std::string& value) {
+    text += (text.empty() ? "" : " ") + limit_names().to_string(limit) + "=" + value;
+  };
+  if (limits.target_quality) add(Limit::target, format_number(*limits.target_quality));
+  if (limits.max_visits) add(Limit::max_visits, std::to_string(*limits.max_visits));
+  if (limits.max_stall) add(Limit::max_stall, std::to_string(*limits.max_stall));
+  if (limits.max_evaluations) add(Limit::max_evaluations, std::to_string(*limits.max_evaluations));
+  if (limits.time_limit) add(Limit::time_limit, format_number(*limits.time_limit));
+  return text;
+}
+
+Termination limits_from_text(const std::string& text, const Origin& origin) {
+  Termination limits;
+  for (const auto& item : split_fields(text)) {
+    const auto eq = item.find('=');
+    const auto limit = eq == std::string::npos ? std::nullopt : limit_names().find(item.substr(0, eq));
+    if (!limit) origin.refuse("'" + item + "' is not a limit (expected " + join_alternatives(limit_names().names()) + "=VALUE)");
+    const std::string value = item.substr(eq + 1);
+    const auto number = [&] { return parsed_at(origin, [&] { return parse_number(value, "", 0, "a limit"); }); };
+    const auto whole = [&] { return parsed_at(origin, [&] { return parse_integer(value, "", 0, "a limit"); }); };
+    switch (*limit) {
+      case Limit::target: limits.target_quality = number(); break;
+      case Limit::max_visits: limits.max_visits = whole(); break;
+      case Limit::max_stall: limits.max_stall = whole(); break;
+      case Limit::max_evaluations: limits.max_evaluations = whole(); break;
+      case Limit::time_limit: limits.time_limit = number(); break;
+    }
+  }
+  validate_limits(limits, origin);
+  return limits;
+}
+
+Termination overlay(const Termination& base, const Termination& over) {
+  Termination limits = base;
+  if (over.target_quality) limits.target_quality = over.target_quality;
+  if (over.max_visits) limits.max_visits = over.max_visits;
+  if (over.max_stall) limits.max_stall = over.max_stall;
+  if (over.max_evaluations) limits.max_evaluations = over.max_evaluations;
+  if (over.time_limit) limits.time_limit = over.time_limit;
+  return limits;
+}
+
+bool same_limits(const Termination& a, const Termination& b) {
+  return a.target_quality == b.target_quality && a.max_visits == b.max_visits && a.max_stall == b.max_stall &&
+         a.max_evaluations == b.max_evaluations && a.time_limit == b.time_limit;
+}
+
+void validate_limits(const Termination& limits, const Origin& origin) {
+  try {
+    limits.validate();
+  } catch (const std::invalid_argument& error) {
+    origin.refuse(error.what());
+  }
+}
+
+nlohmann::json sweep_json(const SweepSpec& spec) {
+  nlohmann::json models = nlohmann::json::array();
+  for (const auto& model : spec.models) {
+    models.push_back({{"name", model.name},
+                      {"path", model.path},
+                      {"refine", model.refine},
+                      {"points", model.points ? nlohmann::json(*model.points) : nlohmann::json()},
+                      {"candidates", model.candidates.empty() ? nlohmann::json() : nlohmann::json(model.candidates)},
+                      {"limits", limits_object(model.limits)},
+                      {"solvers", model.solvers}});
+  }
+  nlohmann::json solvers = nlohmann::json::array();
+  for (const auto& variant : spec.solvers) {
+    solvers.push_back({{"label", variant.label},
+                       {"id", variant.id},
+                       {"settings", given_json(variant.settings)},
+                       {"limits", limits_object(variant.limits)},
+                       {"warm_start", variant.warm_start ? nlohmann::json(*variant.warm_start) : nlohmann::json()}});
+  }
+  return {{"name", spec.name},
+          {"config_file", spec.config_file},
+          {"models", models},
+          {"solvers", solvers},
+          {"settings", given_json(spec.common_settings)},
+          {"points", spec.points},
+          {"mu", spec.mu},
+          {"cone_edges", spec.cone_edges},
+          {"cone_norm", spec.cone_norm},
+          {"measure", spec.measure},
+          {"rank_nonclosure", spec.rank_nonclosure},
+          {"kernel", spec.kernel},
+          {"seeds", spec.seeds},
+          {"threads", spec.threads},
+          {"warm_start", spec.warm_start},
+          {"limits", limits_object(spec.limits)}};
+}
+
+SweepSpec sweep_from_json(const nlohmann::json& json) {
+  SweepSpec spec;
+  spec.name = json.at("name").get<std::string>();
+  spec.config_file = json.at("config_file").get<std::string>();
+  const Origin origin{"", 0, "experiment.json"};
+  for (const auto& item : json.at("models")) {
+    ModelSpec model;
+    model.name = item.at("name").get<std::string>();
+    model.path = item.at("path").get<std::string>();
+    model.refine = item.at("refine").get<int>();
+    if (!item.at("points").is_null()) model.points = item.at("points").get<std::vector<int>>();
+    if (!item.at("candidates").is_null()) {
+      model.candidates = item.at("candidates").get<std::string>();
+      model.candidate_ids = to_ints(parse_integer_list(model.candidates), 0, 1'000'000'000, "an element id");
+    }
+    model.limits = limits_from_object(item.at("limits"));
+    model.solvers = item.at("solvers").get<std::vector<std::string>>();
+    model.origin = origin.child("models");
+    spec.models.push_back(std::move(model));
+  }
+  for (const auto& item : json.at("solvers")) {
+    SolverVariant variant;
+    variant.label = item.at("label").get<std::string>();
+    variant.id = item.at("id").get<std::string>();
+    variant.origin = origin.child("solvers");
+    variant.settings = given_from_json(item.at("settings"), variant.origin);
+    variant.limits = limits_from_object(item.at("limits"));
+    if (!item.at("warm_start").is_null()) variant.warm_start = item.at("warm_start").get<bool>();
+    spec.solvers.push_back(std::move(variant));
+  }
+  spec.common_settings = given_from_json(json.at("settings"), origin.child("settings"));
+  spec.points = json.at("points").get<std::vector<int>>();
+  spec.mu = json.at("mu").get<std::vector<double>>();
+  spec.cone_edges = json.at("cone_edges").get<std::vector<int>>();
+  spec.cone_norm = json.at("cone_norm").get<std::string>();
+  spec.measure = json.at("measure").get<std::string>();
+  spec.rank_nonclosure = json.at("rank_nonclosure").get<std::string>();
+  spec.kernel = json.at("kernel").get<std::string>();
+  spec.seeds = json.at("seeds").get<std::vector<std::uint64_t>>();
+  spec.threads = json.at("threads").get<int>();
+  spec.warm_start = json.at("warm_start").get<bool>();
+  spec.limits = limits_from_object(json.at("limits"));
+  return spec;
+}
+
+std::string fingerprint(const SweepSpec& spec) {
+  nlohmann::json json = sweep_json(spec);
+  json.erase("config_file");
+  for (auto& model : json["models"]) model.erase("path");
+  return hash_text(json.dump());
+}
+
+std::string hash_text(const std::string& text) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const unsigned char c : text) {
+    hash ^= c;
+    hash *= 1099511628211ull;
+  }
+  static const char digits[] = "0123456789abcdef";
+  std::string hex(16, '0');
+  for (int i = 15; i >= 0; --i, hash >>= 4) hex[i] = digits[hash & 15];
+  return hex;
+}
+
+}  // namespace holdfast::harness

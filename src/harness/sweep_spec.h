@@ -1,0 +1,150 @@
+// What a sweep runs, read from a config file (config_file.h) and/or the command line: models,
+// solver variants, m, mu, cone edges, seeds, limits. Each value keeps where it came from, so
+// that a refusal names the file, the line and the field ("sweep.toml:12: model[2].points: ...")
+// or the flag ("--points: ...").
+#pragma once
+
+#include <holdfast/settings.h>
+#include <holdfast/termination.h>
+#include <registry.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace holdfast::harness {
+
+// Where a value of a sweep came from.
+struct Origin {
+  std::string file;   // the config file; empty for a command-line flag
+  long line = 0;      // 0 when there is none
+  std::string field;  // "model[2].points", "solver[1].settings.cooling", "--points"
+  // Throws InputError(file, line, field + ": " + problem), which the command line turns into
+  // exit status 2 and one line.
+  [[noreturn]] void refuse(const std::string& problem) const;
+  // This origin with ".name" appended to the field.
+  Origin child(const std::string& name, long at_line = -1) const;
+};
+
+// A setting as given, with where it was given.
+struct GivenSetting {
+  std::string text;
+  Origin origin;
+};
+using GivenSettings = std::map<std::string, GivenSetting>;
+
+struct ModelSpec {
+  std::string name;   // as written, relative to the sweep's root: the `model` column, part of run ids
+  std::string path;   // where the file is, absolute
+  int refine = 0;
+  std::optional<std::vector<int>> points;  // this model's m values, instead of the sweep's
+  std::string candidates;                  // element ids that may be chosen ("0-1247:20"); empty = all
+  std::vector<int> candidate_ids;          // parsed from `candidates`
+  Termination limits;                      // over the sweep's limits
+  std::vector<std::string> solvers;        // labels of the variants run on it; empty = every one
+  Origin origin;                           // of the entry: "model[2]"
+  std::map<std::string, Origin> origins;   // of its fields: "points", "limits.max-visited"
+
+  Origin origin_of(const std::string& field) const;
+  bool runs(const std::string& label) const;
+};
+
+struct SolverVariant {
+  std::string label;  // unique in the sweep: the `label` column
+  std::string id;     // registry id
+  GivenSettings settings;  // as given; the sweep's common settings that it declares are added in plan_runs
+  Termination limits;      // over the sweep's and the model's
+  std::optional<bool> warm_start;  // over the sweep's
+  Origin origin;                   // of the entry: "solver[1]" or "--solver"
+  std::map<std::string, Origin> origins;  // of its fields
+
+  Origin origin_of(const std::string& field) const;
+};
+
+struct SweepSpec {
+  std::string name;
+  std::string config_file;  // empty for a sweep given by flags alone
+  std::vector<ModelSpec> models;
+  std::vector<SolverVariant> solvers;
+  GivenSettings common_settings;  // applied to each solver that declares them
+  std::vector<int> points;
+  std::vector<double> mu = {0.1};
+  std::vector<int> cone_edges = {8};
+  std::string cone_norm = "unit-normal";
+  std::string measure = "q1";
+  std::string rank_nonclosure = "signed-q1";
+  std::string kernel = "fast";
+  std::vector<std::uint64_t> seeds = {1};
+  int threads = 1;  // per run; results never depend on it
+  bool warm_start = false;
+  Termination limits;
+  // Where the sweep-level fields came from ("points", "mu", "limits.max-visited", ...).
+  std::map<std::string, Origin> origins;
+
+  Origin origin_of(const std::string& field) const;
+};
+
+// The command line's part of a sweep. Every flag given replaces the config's value, at every
+// level (--points replaces the sweep's and each model's m values; a limit flag sets that limit
+// for every run).
+struct SweepFlags {
+  std::vector<std::string> models;   // --model, files or globs
+  std::optional<int> refine;         // --refine
+  std::vector<std::string> solvers;  // --solver [LABEL=]ID[:key=value,...]
+  std::vector<std::string> common_settings;  // --set key=value
+  std::string points, mu, cone_edges, seeds;  // lists and ranges as typed
+  std::optional<std::string> cone_norm, measure, rank_nonclosure, kernel;
+  std::optional<int> threads;
+  std::optional<bool> warm_start;
+  std::optional<long long> max_visited, max_stall, max_evaluations;
+  std::optional<double> target, time_limit;
+};
+
+// The solvers a sweep may name: the registry, or another list (tests add their own).
+using SolverList = std::vector<SolverEntry>;
+// Throws std::invalid_argument naming the known ids.
+const SolverEntry& find_entry(const SolverList& solvers, const std::string& id);
+
+// "[LABEL=]ID[:key=value,key=value...]". A value may hold commas ("starts=closest,furthest"):
+// an item without '=' continues the value before it. ID "*" stands for every solver of
+// `solvers`, each with its default settings.
+std::vector<SolverVariant> parse_solver_spec(const std::string& text, const Origin& origin, const SolverList& solvers);
+// The label a variant gets when none is given: its id, or "id:key=value,..." with its settings.
+std::string default_label(const std::string& id, const GivenSettings& settings);
+
+// Files matching `pattern` (a file name or a glob), relative to `root` unless absolute; the
+// names are as written (relative to root), sorted. Refuses a pattern that matches no file.
+std::vector<ModelSpec> expand_models(const std::string& pattern, const std::string& root, const Origin& origin);
+
+// The sweep with `flags` applied (see SweepFlags); `root` is where --model paths are relative to.
+void apply_flags(SweepSpec& spec, const SweepFlags& flags, const std::string& root, const SolverList& solvers);
+
+// Refuses (with the origin of the value) what cannot run: no model or no m, a solver or setting
+// that does not exist, a limit a solver does not honour, m beyond a model's candidates, ... The
+// models themselves are read by plan_runs.
+void validate(const SweepSpec& spec, const SolverList& solvers);
+
+// "max-visited=300 time-limit=5" (the limits set, in the order of Limit), and back.
+std::string limits_text(const Termination& limits);
+Termination limits_from_text(const std::string& text, const Origin& origin);
+// `over`'s limits where set, else `base`'s.
+Termination overlay(const Termination& base, const Termination& over);
+bool same_limits(const Termination& a, const Termination& b);
+// Throws through `origin` when a limit is out of range.
+void validate_limits(const Termination& limits, const Origin& origin);
+
+// The sweep as JSON, for experiment.json; sweep_from_json reads it back (for --resume without a
+// config). The fingerprint hashes what decides the runs (not file locations), so that shards on
+// different machines and a resumed sweep can be told to be the same sweep.
+nlohmann::json sweep_json(const SweepSpec& spec);
+SweepSpec sweep_from_json(const nlohmann::json& json);
+std::string fingerprint(const SweepSpec& spec);
+
+// FNV-1a, 64 bits, as 16 hexadecimal digits: run ids and fingerprints.
+std::string hash_text(const std::string& text);
+
+}  // namespace holdfast::harness
