@@ -15,16 +15,21 @@ add_executable(holdfast_tests
   test_min_norm_point.cpp
   test_quality.cpp
   test_inner_polytope.cpp
+  test_degenerate_geometry.cpp
   test_invariance.cpp
   test_element_graph.cpp
   test_sampling.cpp
   test_termination.cpp
   test_swap.cpp
   test_exhaustive.cpp
+  test_problem.cpp
+  test_surface_walk.cpp
+  test_polish.cpp
   test_registry.cpp
+  test_lp_check.cpp
   test_cli.cpp
 )
-target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast_app GTest::gtest_main
+target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast::check holdfast_app GTest::gtest_main
                       OpenMeshCore holdfast_warnings)
 target_compile_definitions(holdfast_tests PRIVATE
   HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"

@@ -399,9 +399,11 @@ TEST(Swap, ResultIndependentOfTheThreadCount) {
 // A time limit is shared by the starts: each gets its part, so none is skipped for lack of time
 // that an earlier one used up.
 TEST(Swap, TimeLimitIsSharedByTheStarts) {
-  const Problem problem(test::shared_dataset("pawn-1248.off"), test::contact_settings(0.1), 8);
+  // The hull kernel keeps every walk far from done within its share.
+  const Problem problem(test::shared_dataset("pawn-1248.off"), test::contact_settings(0.1), 8, Measure::q1, {},
+                        NonClosureRanking::signed_q1, Kernel::hull);
   Termination limits;
-  limits.time_limit = 0.3;
+  limits.time_limit = 1.5;  // half a second for each start, plenty for a few visits on a busy machine
   RunSettings one;
   one.threads = 1;
   const Result r = SwapSolver({}, one).solve(problem, limits);

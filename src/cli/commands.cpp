@@ -1,5 +1,6 @@
 #include "commands.h"
 
+#include "check_command.h"
 #include "help_format.h"
 #include "output.h"
 #include "progress.h"
@@ -11,6 +12,7 @@
 #include <holdfast/result_json.h>
 #include <holdfast/text_parsing.h>
 #include <holdfast/wrench.h>
+#include <polish/polish.h>
 #include <registry.h>
 
 #include <fmt/core.h>
@@ -269,59 +271,82 @@ int refine_command(const RefineOptions& options, std::ostream& out) {
   return 0;
 }
 
-int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
+std::vector<int> ContactSet::all() const {
+  std::vector<int> indices(contacts.size());
+  for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<int>(i);
+  return indices;
+}
+
+ContactSet read_contact_set(const EvaluateOptions& options) {
   if (options.elements.empty() == options.contacts.empty()) {
     throw std::invalid_argument("give exactly one of --elements ID,ID,... and --contacts FILE.csv");
   }
-  const Model model = load_refined_model(options.model);
-  const ContactSettings settings = options.contact.resolve(model.dimension());
-  const TorqueFrame frame = torque_frame(model, settings);
-
-  std::vector<Contact> contacts;
-  std::vector<int> ids;
+  ContactSet set{load_refined_model(options.model), {}, {}, {}, {}, nullptr};
+  set.settings = options.contact.resolve(set.model.dimension());
+  set.frame = torque_frame(set.model, set.settings);
   if (!options.elements.empty()) {
-    ids = parse_ids(options.elements, "--elements");
-    check_ids(ids, model, options.model.refine, "--elements");
-    for (int id : ids) contacts.push_back({model.centre(id), model.inward_normal(id), id});
+    set.ids = parse_ids(options.elements, "--elements");
+    check_ids(set.ids, set.model, options.model.refine, "--elements");
+    for (int id : set.ids) set.contacts.push_back({set.model.centre(id), set.model.inward_normal(id), id});
   } else {
-    contacts = read_contacts(options.contacts, model.dimension());
+    set.contacts = read_contacts(options.contacts, set.model.dimension());
   }
-  auto table = std::make_shared<const WrenchTable>(contacts, model.dimension(), settings, frame);
-  std::vector<int> all(contacts.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  set.table = std::make_shared<const WrenchTable>(set.contacts, set.model.dimension(), set.settings, set.frame);
+  return set;
+}
+
+void print_contact_set(std::ostream& out, const ContactSet& set, const EvaluateOptions& options) {
+  out << fmt::format("model          {}\n", describe_model(set.model, options.model.refine));
+  if (!set.ids.empty()) {
+    out << fmt::format("elements       {}\n", join_ids(set.ids));
+  } else {
+    out << fmt::format("contacts       {} from {}\n", set.contacts.size(), options.contacts);
+  }
+  out << fmt::format("contacts are   {}\n", contact_summary(set.settings, set.frame, set.model.dimension()));
+  out << fmt::format("kernel         {}\n", options.contact.kernel);
+  print_contacts(out, set.contacts, set.model.dimension());
+}
+
+nlohmann::json contact_set_json(const ContactSet& set, const EvaluateOptions& options) {
+  nlohmann::json json;
+  json["model"] = options.model.path;
+  json["refine"] = options.model.refine;
+  json["dimension"] = set.model.dimension();
+  json["element_count"] = set.model.element_count();
+  json["elements"] = options.elements.empty() ? nlohmann::json() : nlohmann::json(set.ids);
+  json["contacts"] = contacts_json(set.contacts, set.model.dimension());
+  json["contacts_file"] = options.contacts.empty() ? nlohmann::json() : nlohmann::json(options.contacts);
+  json["contact_count"] = set.contacts.size();
+  json["wrenches"] = set.table->wrenches().cols();
+  json["kernel"] = options.contact.kernel;
+  json.update(contact_json(set.settings, set.frame, set.model.dimension()));
+  return json;
+}
+
+int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
+  const ContactSet set = read_contact_set(options);
   const Kernel kernel = kernel_from_string(options.contact.kernel);
-  const Quality quality = Evaluator(table, kernel).evaluate(all);
-  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, contacts, model.dimension());
+  Directions directions;
+  const Quality quality =
+      Evaluator(set.table, kernel).evaluate(set.all(), QualityParts::all, options.verify ? &directions : nullptr);
+  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, set.contacts, set.model.dimension());
+  std::optional<check::CheckResult> verification;
+  if (options.verify) verification = run_check(set.table->wrenches(), claim_of(quality, directions));
+  const int status = verification && !verification->agrees ? 1 : 0;
 
   if (options.model.json) {
     nlohmann::json json = quality_json(quality);
     json["command"] = "evaluate";
-    json["model"] = options.model.path;
-    json["refine"] = options.model.refine;
-    json["dimension"] = model.dimension();
-    json["element_count"] = model.element_count();
-    json["elements"] = options.elements.empty() ? nlohmann::json() : nlohmann::json(ids);
-    json["contacts"] = contacts_json(contacts, model.dimension());
-    json["contacts_file"] = options.contacts.empty() ? nlohmann::json() : nlohmann::json(options.contacts);
-    json["contact_count"] = contacts.size();
-    json["wrenches"] = table->wrenches().cols();
-    json["kernel"] = to_string(kernel);
-    json.update(contact_json(settings, frame, model.dimension()));
+    json.update(contact_set_json(set, options));
+    if (verification) json["verify"] = check_json(*verification);
     json["version"] = HOLDFAST_VERSION;
     out << json.dump(2) << '\n';
-    return 0;
+    return status;
   }
-  out << fmt::format("model          {}\n", describe_model(model, options.model.refine));
-  if (!ids.empty()) {
-    out << fmt::format("elements       {}\n", join_ids(ids));
-  } else {
-    out << fmt::format("contacts       {} from {}\n", contacts.size(), options.contacts);
-  }
-  out << fmt::format("contacts are   {}\n", contact_summary(settings, frame, model.dimension()));
-  out << fmt::format("kernel         {}\n", to_string(kernel));
-  print_contacts(out, contacts, model.dimension());
+  print_contact_set(out, set, options);
   print_quality(out, quality);
-  return 0;
+  if (verification) print_check(out, *verification);
+  return status;
 }
 
 namespace {
@@ -346,6 +371,33 @@ nlohmann::json search_json(const SearchOptions& options, const Problem& problem,
   json.update(contact_json(problem.contact_settings(), problem.frame(), model.dimension()));
   json["version"] = HOLDFAST_VERSION;
   return json;
+}
+
+// --polish: the polish settings, taken out of the solver settings given (the rest are the solver's).
+std::optional<PolishOptions> polish_options(const SearchOptions& options, ParamMap& solver_settings) {
+  if (!options.polish) return std::nullopt;
+  if (options.solver == PolishSolver::kId) {
+    throw std::invalid_argument("--polish: --solver polish polishes its result already");
+  }
+  return take_polish_settings(solver_settings);
+}
+
+void print_polished(std::ostream& out, const Problem& problem, const Result& start, const Result& polished,
+                    const PolishOptions& options) {
+  const Score before = problem.score(start.quality), after = problem.score(polished.quality);
+  const auto measure = [&problem](const Score& score) {
+    return !score.force_closure ? "signed Q1" : problem.measure() == Measure::q1 ? "Q1" : "Q2";
+  };
+  const double gain = polish_gain(problem, start, polished);
+  out << fmt::format("polished       {} ({}): {} {} -> {} {}, gain {}{}\n", polished.solver,
+                     polish_algorithm_names().to_string(options.algorithm), measure(before), human(before.value),
+                     measure(after), human(after.value), human(gain),
+                     before.value != 0.0 ? fmt::format(" ({:+.3g} %)", 100.0 * gain / std::abs(before.value)) : "");
+  out << fmt::format("elements       {}\n", join_ids(polished.elements));
+  print_contacts(out, polished.contacts, problem.model().dimension());
+  print_quality(out, polished.quality);
+  out << fmt::format("status         {} after {} evaluations, {:.3f} s\n", to_string(polished.status),
+                     polished.evaluations, polished.seconds);
 }
 
 void print_search(std::ostream& out, const SearchOptions& options, const Problem& problem, const Solver& solver,
@@ -388,7 +440,9 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   const RunSettings run = RunSettings::declaration().parse(options.run_settings, "a run");
   const Termination termination = search_limits(options);
   entry.require_honoured(termination);
-  const auto solver = entry.make(options.solver_settings, run);
+  ParamMap solver_settings = options.solver_settings;
+  const std::optional<PolishOptions> polish = polish_options(options, solver_settings);
+  const auto solver = entry.make(solver_settings, run);
 
   auto model = std::make_shared<const Model>(load_refined_model(options.model));
   const ContactSettings settings = options.contact.resolve(model->dimension());
@@ -404,19 +458,33 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   ProgressLine progress(!options.quiet && ProgressLine::stderr_is_terminal());
   solver->set_progress([&](double, const std::string& line) { progress.update(line); });
   Result result;
+  std::optional<Result> polished;
   {
     InterruptGuard guard;
     result = solver->solve(problem, termination);
+    // The search's limits bound the search; the polishing has its own budget (and stops on Ctrl-C).
+    Termination polish_limits;
+    polish_limits.cancel = termination.cancel;
+    if (polish && !result.contacts.empty()) polished = polish_result(problem, result, *polish, polish_limits);
   }
   progress.finish();
+  std::optional<check::CheckResult> verification;
+  if (options.verify) verification = verify_result(problem, result);
+  const int status = verification && !verification->agrees ? 1 : 0;
 
-  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, result.contacts, model->dimension());
+  const std::vector<Contact>& final_contacts = polished ? polished->contacts : result.contacts;
+  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, final_contacts, model->dimension());
   if (options.model.json) {
-    out << search_json(options, problem, *solver, result, termination).dump(2) << '\n';
+    nlohmann::json json = search_json(options, problem, *solver, result, termination);
+    if (verification) json["verify"] = check_json(*verification);
+    if (polish) json["polished"] = polished ? polish_json(problem, result, *polished, *polish) : nlohmann::json();
+    out << json.dump(2) << '\n';
   } else {
     print_search(out, options, problem, *solver, result);
+    if (polished) print_polished(out, problem, result, *polished, *polish);
+    if (verification) print_check(out, *verification);
   }
-  return 0;
+  return status;
 }
 
 }  // namespace holdfast::cli
