@@ -28,8 +28,9 @@ add_executable(holdfast_tests
   test_registry.cpp
   test_lp_check.cpp
   test_cli.cpp
+  test_harness.cpp
 )
-target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast::check holdfast_app GTest::gtest_main
+target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast::check holdfast::harness holdfast_app GTest::gtest_main
                       OpenMeshCore holdfast_warnings)
 target_compile_definitions(holdfast_tests PRIVATE
   HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"
@@ -52,3 +53,17 @@ add_test(NAME install.consumer_project
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DDATASETS=${PROJECT_SOURCE_DIR}/datasets
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install.consumer_project PROPERTIES TIMEOUT 600)
+
+# The regression table's fast rows, recomputed (reports/README.md: refreshing it on purpose).
+add_test(NAME regression.fast_subset
+         COMMAND holdfast sweep --check ${PROJECT_SOURCE_DIR}/reports/regression/reference.csv
+                 --root ${PROJECT_SOURCE_DIR} --check-max-seconds 0.5 --jobs 2 --quiet)
+set_tests_properties(regression.fast_subset PROPERTIES TIMEOUT 120)
+
+# A sweep in 3 shards as a real Slurm job array on a one-node cluster that the script starts and
+# stops (as root, with munge). Its own label; skipped (exit 77) where Slurm or munge is missing
+# or the cluster does not come up. `ctest -L slurm` runs it alone, `ctest -LE slurm` leaves it out.
+add_test(NAME harness.slurm_job_array
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/run_slurm_test.sh $<TARGET_FILE:holdfast>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm-work)
+set_tests_properties(harness.slurm_job_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)

@@ -53,7 +53,7 @@ void read_json_lines(const std::string& path, std::size_t& torn, Read read) {
     begin = end + 1;
     if (content.find_first_not_of(" \t\r") == std::string::npos) continue;
     try {
-      read(nlohmann::json::parse(content));
+      read(nlohmann::ordered_json::parse(content));
     } catch (const std::exception& error) {
       throw InputError(path, line, std::string("not a run-log line: ") + error.what());
     }
@@ -102,8 +102,9 @@ RunLog read_run_log(const std::string& dir) {
     }
   }
   read_json_lines(path_in(dir, kRunsJsonl), log.torn_lines,
-                  [&](const nlohmann::json& json) { log.rows.push_back(row_from_json(json)); });
-  read_json_lines(path_in(dir, kTraces), log.torn_lines, [&](const nlohmann::json& json) {
+                  [&](const nlohmann::ordered_json& json) { log.rows.push_back(row_from_json(json)); });
+  read_json_lines(path_in(dir, kTraces), log.torn_lines, [&](const nlohmann::ordered_json& line) {
+    const nlohmann::json json = line;
     log.traces[json.at("run_id").get<std::string>()] = trace_from_json(json);
   });
   return log;

@@ -80,16 +80,16 @@ class CsvFields {
 
 nlohmann::json optional_json(const std::optional<double>& value) { return value ? nlohmann::json(*value) : nlohmann::json(); }
 nlohmann::json text_or_null(const std::string& text) { return text.empty() ? nlohmann::json() : nlohmann::json(text); }
-std::string text_from(const nlohmann::json& json) { return json.is_null() ? "" : json.get<std::string>(); }
-std::optional<double> number_from(const nlohmann::json& json) {
+std::string text_from(const nlohmann::ordered_json& json) { return json.is_null() ? "" : json.get<std::string>(); }
+std::optional<double> number_from(const nlohmann::ordered_json& json) {
   return json.is_null() ? std::nullopt : std::optional<double>(json.get<double>());
 }
 
-Termination limits_from_json(const nlohmann::json& json) {
+Termination limits_from_json(const nlohmann::ordered_json& json) {
   Termination limits;
   const NameTable<Limit>& names = limit_names();
   const auto key = [&](Limit limit) { return json_key(names.to_string(limit)); };
-  const auto read = [&](Limit limit) -> const nlohmann::json& { return json.at(key(limit)); };
+  const auto read = [&](Limit limit) -> const nlohmann::ordered_json& { return json.at(key(limit)); };
   if (!read(Limit::target).is_null()) limits.target_quality = read(Limit::target).get<double>();
   if (!read(Limit::max_visits).is_null()) limits.max_visits = read(Limit::max_visits).get<long long>();
   if (!read(Limit::max_stall).is_null()) limits.max_stall = read(Limit::max_stall).get<long long>();
@@ -119,7 +119,7 @@ nlohmann::ordered_json start_json(const StartRow& start) {
   return json;
 }
 
-StartRow start_from_json(const nlohmann::json& json) {
+StartRow start_from_json(const nlohmann::ordered_json& json) {
   StartRow start;
   start.start = json.at("start").get<std::string>();
   start.start_element = json.at("start_element").is_null() ? -1 : json.at("start_element").get<int>();
@@ -344,7 +344,7 @@ nlohmann::ordered_json row_json(const RunRow& row) {
   return json;
 }
 
-RunRow row_from_json(const nlohmann::json& json) {
+RunRow row_from_json(const nlohmann::ordered_json& json) {
   RunRow row;
   row.run_id = json.at("run_id").get<std::string>();
   row.run_index = json.at("run_index").get<long long>();

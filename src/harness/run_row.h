@@ -81,7 +81,8 @@ std::vector<std::string> csv_fields(const RunRow& row);
 nlohmann::ordered_json row_json(const RunRow& row);
 // Throws std::invalid_argument naming the column that is missing or malformed.
 RunRow row_from_csv(const std::vector<std::string>& header, const std::vector<std::string>& fields);
-RunRow row_from_json(const nlohmann::json& json);
+// Settings keep the order of the line (nlohmann::json would sort them).
+RunRow row_from_json(const nlohmann::ordered_json& json);
 
 // "sampling=deterministic starts=closest,furthest,random" and back (values hold no spaces).
 std::string settings_text(const std::vector<std::pair<std::string, std::string>>& settings);
