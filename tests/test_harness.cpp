@@ -225,6 +225,14 @@ TEST(HarnessConfig, BadFlagsAreRefusedByName) {
     EXPECT_TRUE(contains(run.err, named)) << run.err;
   }
   EXPECT_FALSE(fs::exists(out + "/runs.csv"));
+  // A model that cannot be read is refused before any run, naming its file and line.
+  const std::string bad_model = temp_dir() + "/bad.xy";
+  write_text(bad_model, "0 0\n1 0\n1 x\n0 1\n");
+  const auto refused = run_cli({"sweep", "--model", dataset("square.xy"), "--model", bad_model, "--points", "3",
+                                "--output", out});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_TRUE(contains(refused.err, bad_model + ":3")) << refused.err;
+  EXPECT_FALSE(fs::exists(out + "/runs.csv"));
 }
 
 TEST(HarnessConfig, TheNamedConfigsAreValidAndPlanTheirRuns) {
@@ -562,7 +570,10 @@ TEST(HarnessWarmStart, BestQualityNeverFallsAsMOrMuGrows) {
   flags.warm_start = true;
   SweepSpec spec;
   apply_flags(spec, flags, ".", solvers);
-  // swap declares no `init` (yet): it runs cold beside the warm-started variant.
+  // Until swap declares `init`, it runs cold beside the warm-started variant.
+  const auto& swap_settings = holdfast::find_solver("swap").settings;
+  const bool swap_takes_init = std::any_of(swap_settings.begin(), swap_settings.end(),
+                                           [](const holdfast::Setting& setting) { return setting.name == "init"; });
   validate(spec, solvers);
   const Plan plan = plan_runs(spec, solvers);
   SweepOptions options;
@@ -574,8 +585,10 @@ TEST(HarnessWarmStart, BestQualityNeverFallsAsMOrMuGrows) {
   for (const auto& row : outcome.rows) {
     ASSERT_NE(row.status, "error") << row.error;
     if (row.solver == "swap") {
-      EXPECT_FALSE(row.warm_start);
-      EXPECT_TRUE(row.init.empty());
+      EXPECT_EQ(row.warm_start, swap_takes_init);
+      if (!swap_takes_init) {
+        EXPECT_TRUE(row.init.empty());
+      }
       continue;
     }
     by_case[{row.model, row.points, row.mu}] = row;
