@@ -28,6 +28,7 @@ add_executable(holdfast_tests
   test_registry.cpp
   test_lp_check.cpp
   test_cli.cpp
+  test_bad_input.cpp
   test_harness.cpp
 )
 target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast::check holdfast::harness holdfast_app GTest::gtest_main
@@ -35,10 +36,12 @@ target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers ho
 target_compile_definitions(holdfast_tests PRIVATE
   HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"
   HOLDFAST_SHARED_MESHES_DIR="${HOLDFAST_SHARED_MESHES}"
+  HOLDFAST_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad-input"
   HOLDFAST_CLI="$<TARGET_FILE:holdfast>")
 add_dependencies(holdfast_tests holdfast)
 # The same false OpenMesh warning as in src/CMakeLists.txt (this file builds an OpenMesh mesh).
-set_source_files_properties(test_model_io.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(test_model_io.cpp PROPERTIES COMPILE_OPTIONS
+                            $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 gtest_discover_tests(holdfast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The committed reference objects are exactly what the generator writes.
@@ -48,11 +51,17 @@ add_test(NAME datasets.regenerate_identical
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/regenerate_datasets.cmake)
 
 # Another project finds the installed package and links holdfast::core.
+# It is built with this build's compiler and flags: a sanitizer build's library needs the
+# sanitizer's runtime at link time.
 add_test(NAME install.consumer_project
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DDATASETS=${PROJECT_SOURCE_DIR}/datasets
+                 -DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER} "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                 "-DCONSUMER_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install.consumer_project PROPERTIES TIMEOUT 600)
+# The bad-input cases are read when the tests are listed: editing them rebuilds and relists.
+set_source_files_properties(test_bad_input.cpp PROPERTIES OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad-input/cases.txt)
 
 # The regression table's fast rows, recomputed (reports/README.md: refreshing it on purpose).
 add_test(NAME regression.fast_subset
