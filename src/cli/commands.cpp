@@ -2,6 +2,7 @@
 
 #include "check_command.h"
 #include "help_format.h"
+#include "interrupt.h"
 #include "output.h"
 #include "progress.h"
 
@@ -17,8 +18,6 @@
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
-
-#include <signal.h>  // sigaction (POSIX)
 
 #include <algorithm>
 #include <atomic>
@@ -90,48 +89,6 @@ std::vector<int> read_candidates(const std::string& text, const Model& model, in
 
 namespace {
 
-// Set from the signal handler: lock-free atomics are the only state it may touch.
-std::atomic<bool> interrupted{false};
-std::atomic<int> interrupt_signal{0};
-static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
-extern "C" void on_interrupt(int signal_number) {
-  interrupt_signal.store(signal_number);
-  interrupted.store(true);
-}
-
-// Ctrl-C (SIGINT) and SIGTERM stop a search at the next check; the best set so far is still
-// reported, and the exit status (128 + the signal: 130, 143) tells a script that the run was
-// cut short. The handler is one-shot: a second signal ends the program the usual way, should
-// the search not reach a check (a long model load, say).
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    interrupted.store(false);
-    interrupt_signal.store(0);
-    struct sigaction action {};
-    action.sa_handler = on_interrupt;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &action, &previous_int_);
-    sigaction(SIGTERM, &action, &previous_term_);
-  }
-  ~InterruptGuard() {
-    sigaction(SIGINT, &previous_int_, nullptr);
-    sigaction(SIGTERM, &previous_term_, nullptr);
-  }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
-  // 0 when no signal came, else the exit status that says which one did.
-  static int exit_status() {
-    const int signal_number = interrupt_signal.load();
-    return signal_number == 0 ? 0 : 128 + signal_number;
-  }
-
- private:
-  struct sigaction previous_int_ {}, previous_term_ {};
-};
-
 std::string describe_model(const Model& model, int refine) {
   return fmt::format("{} ({}D, {} {}{})", model.source(), model.dimension(), model.element_count(),
                      model.dimension() == 2 ? "segments" : "triangles",
@@ -145,7 +102,7 @@ Termination search_limits(const SearchOptions& options) {
   termination.max_evaluations = options.max_evaluations;
   termination.target_quality = options.target;
   termination.time_limit = options.time_limit;
-  termination.cancel = &interrupted;
+  termination.cancel = InterruptGuard::flag();
   termination.validate();
   return termination;
 }

@@ -1,5 +1,6 @@
 #include "sweep_command.h"
 
+#include "interrupt.h"
 #include "output.h"
 #include "progress.h"
 
@@ -18,7 +19,6 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -30,44 +30,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace holdfast::harness;
-
-// Set from the signal handler: lock-free atomics are safe to store to there.
-std::atomic<bool> stop_requested{false};
-std::atomic<int> stop_signal{0};
-extern "C" void on_stop_signal(int signal) {
-  stop_signal.store(signal);
-  stop_requested.store(true);
-}
-
-// SIGINT and SIGTERM stop the runs at their next step; the finished runs are kept and the
-// command exits with 128 + the signal (130, 143), as SPEC section 5 asks.
-class StopSignals {
- public:
-  StopSignals() {
-    stop_requested.store(false);
-    stop_signal.store(0);
-    struct sigaction action {};
-    action.sa_handler = on_stop_signal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previous_interrupt_);
-    sigaction(SIGTERM, &action, &previous_terminate_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &previous_interrupt_, nullptr);
-    sigaction(SIGTERM, &previous_terminate_, nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
-  const std::atomic<bool>* flag() const { return &stop_requested; }
-  bool stopped() const { return stop_requested.load(); }
-  int exit_status() const { return 128 + stop_signal.load(); }
-  std::string name() const { return stop_signal.load() == SIGTERM ? "SIGTERM" : "SIGINT"; }
-
- private:
-  struct sigaction previous_interrupt_ {};
-  struct sigaction previous_terminate_ {};
-};
 
 template <typename T>
 CLI::Option* add_optional(CLI::App& command, const std::string& flag, std::optional<T>& target, const std::string& help) {
@@ -182,8 +144,8 @@ int check_command(const SweepCommandOptions& options, std::ostream& out, std::os
   check.jobs = options.jobs;
   check.max_row_seconds = options.check_max_seconds;
   check.refresh = options.refresh;
-  StopSignals signals;
-  check.cancel = signals.flag();
+  InterruptGuard interrupt_guard;
+  check.cancel = InterruptGuard::flag();
   ProgressLine progress(!options.quiet && ProgressLine::stderr_is_terminal());
   check.on_progress = [&](const SweepProgress& state) { progress.update("check: " + progress_text(state)); };
   const CheckOutcome outcome = check_regression(check);
@@ -191,9 +153,9 @@ int check_command(const SweepCommandOptions& options, std::ostream& out, std::os
   for (const auto& row : outcome.moved) out << "moved: " << moved_text(row) << '\n';
   out << fmt::format("checked {} of the {} rows of {}: {} moved{}\n", outcome.checked, outcome.table_rows, check.table,
                      outcome.moved.size(), options.refresh && !outcome.interrupted ? " (table refreshed)" : "");
-  if (signals.stopped()) {
-    err << "holdfast: check interrupted by " << signals.name() << '\n';
-    return signals.exit_status();
+  if (InterruptGuard::interrupted()) {
+    err << "holdfast: check interrupted by " << InterruptGuard::signal_name() << '\n';
+    return InterruptGuard::exit_status();
   }
   return outcome.moved.empty() ? 0 : 1;
 }
@@ -282,8 +244,8 @@ int sweep_command(const SweepCommandOptions& options, const std::vector<std::str
   const Plan plan = plan_runs(spec, solver_registry());
   run.invocation = {{"command_line", command_line}, {"folder", fs::current_path().string()}};
 
-  StopSignals signals;
-  run.cancel = signals.flag();
+  InterruptGuard interrupt_guard;
+  run.cancel = InterruptGuard::flag();
   ProgressLine progress(!options.quiet && ProgressLine::stderr_is_terminal());
   run.on_progress = [&](const SweepProgress& state) { progress.update("sweep: " + progress_text(state)); };
   const auto started = std::chrono::steady_clock::now();
@@ -291,11 +253,11 @@ int sweep_command(const SweepCommandOptions& options, const std::vector<std::str
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   print_sweep_summary(out, outcome, options.output, seconds);
-  if (outcome.interrupted && signals.stopped()) {
+  if (outcome.interrupted && InterruptGuard::interrupted()) {
     err << fmt::format("holdfast: sweep interrupted by {}: {} of {} runs recorded; 'holdfast sweep --resume --output {}' "
                        "continues it\n",
-                       signals.name(), outcome.rows.size(), outcome.planned, options.output);
-    return signals.exit_status();
+                       InterruptGuard::signal_name(), outcome.rows.size(), outcome.planned, options.output);
+    return InterruptGuard::exit_status();
   }
   return 0;
 }
@@ -363,9 +325,9 @@ int recommend_command(const RecommendOptions& options, std::ostream& out, std::o
   if (spec.mu.size() != 1) throw std::invalid_argument("--mu: recommend takes one friction value");
   validate(spec, solver_registry());
 
-  StopSignals signals;
+  InterruptGuard interrupt_guard;
   ProgressLine progress(!options.quiet && ProgressLine::stderr_is_terminal());
-  const RecommendOutcome outcome = recommend(spec, options.target, options.jobs, signals.flag(),
+  const RecommendOutcome outcome = recommend(spec, options.target, options.jobs, InterruptGuard::flag(),
                                              [&](const SweepProgress& state) { progress.update("recommend: " + progress_text(state)); });
   progress.finish();
   if (options.json) {
@@ -373,9 +335,9 @@ int recommend_command(const RecommendOptions& options, std::ostream& out, std::o
   } else {
     print_recommendation(out, outcome, spec, options.target);
   }
-  if (signals.stopped()) {
-    err << "holdfast: recommend interrupted by " << signals.name() << '\n';
-    return signals.exit_status();
+  if (InterruptGuard::interrupted()) {
+    err << "holdfast: recommend interrupted by " << InterruptGuard::signal_name() << '\n';
+    return InterruptGuard::exit_status();
   }
   return outcome.points ? 0 : 1;
 }
