@@ -4,6 +4,7 @@
 #include "help_format.h"
 #include "parse_errors.h"
 #include "setting_flags.h"
+#include "sweep_command.h"
 
 #include <holdfast/errors.h>
 #include <holdfast/run_settings.h>
@@ -17,6 +18,8 @@
 #include <new>
 #include <ostream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace holdfast::cli {
 namespace {
@@ -269,6 +272,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   SolversOptions solvers;
   auto* solvers_cmd = app.add_subcommand("solvers", "list the solvers, their settings and the limits they honour");
   solvers_cmd->add_flag("--json", solvers.json, "print one JSON object on standard output");
+  HarnessCommands harness(app);  // sweep, sweep merge, recommend
   check_numbers_are_decimal(app);
 
   // An unknown flag is named first, before CLI11 would complain of a missing required one.
@@ -318,6 +322,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (evaluate_cmd->parsed()) return evaluate_command(evaluate, out);
     if (search_cmd->parsed()) return search_command(search, out);
     if (check_cmd->parsed()) return check_command(check, out);
+    if (harness.parsed()) return harness.run(std::vector<std::string>(argv, argv + argc), out, err);
     return solvers_command(solvers, out);
   } catch (const InputError& error) {
     err << "holdfast: " << error.what() << '\n';
