@@ -7,6 +7,7 @@
 #include <registry.h>
 #include <swap/swap.h>
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -26,6 +27,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -1136,4 +1138,53 @@ TEST(CliUsability, StartLinesShowTheRankedMeasureAndCountsReadWell) {
   const CliRun q1 = run_cli({"search", dataset("square.xy"), "--points", "1", "--refine", "1"});
   EXPECT_TRUE(contains(q1.out, "swap for 1 point, measure q1, 8 candidates")) << q1.out;
   EXPECT_TRUE(contains(q1.out, "refined 1 time)")) << q1.out;
+}
+
+// Issue 10.2: evaluate --sets gives, per line, what evaluate gives for that set alone, in CSV or
+// JSON Lines; a bad line is refused by file and line before any row is written.
+TEST(CliUsability, BatchEvaluationMatchesOneByOne) {
+  const std::string dir = temp_dir();
+  {
+    std::ofstream contacts(dir + "/corners.csv");
+    contacts << "0.5,0,0,1\n0.5,1,0,-1\n0,0.5,1,0\n1,0.5,-1,0\n";
+    std::ofstream sets(dir + "/sets.txt");
+    sets << "0,1,2,3\n# a comment\n0 2\n1,3,2\ncorners.csv\n";
+  }
+  const CliRun csv = run_cli({"evaluate", dataset("square.xy"), "--sets", dir + "/sets.txt", "--mu", "0.5"});
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  std::istringstream lines(csv.out);
+  std::string header, row;
+  std::getline(lines, header);
+  EXPECT_EQ(header, "set,line,elements,contacts_file,contact_count,q1,q2,q3,signed_q1,force_closure");
+  const std::vector<std::vector<std::string>> one_by_one = {
+      {"--elements", "0,1,2,3"}, {"--elements", "0,2"}, {"--elements", "1,3,2"}, {"--contacts", dir + "/corners.csv"}};
+  const json rows = [&] {
+    json all = json::array();
+    std::istringstream jsonl(
+        run_cli({"evaluate", dataset("square.xy"), "--sets", dir + "/sets.txt", "--mu", "0.5", "--json"}).out);
+    std::string line;
+    while (std::getline(jsonl, line)) all.push_back(json::parse(line));
+    return all;
+  }();
+  ASSERT_EQ(rows.size(), 4u);
+  for (std::size_t i = 0; i < one_by_one.size(); ++i) {
+    ASSERT_TRUE(std::getline(lines, row)) << i;
+    std::vector<std::string> args = {"evaluate", dataset("square.xy"), "--mu", "0.5", "--json"};
+    args.insert(args.end(), one_by_one[i].begin(), one_by_one[i].end());
+    const json alone = run_json(args);
+    EXPECT_EQ(rows[i].at("q1"), alone.at("q1")) << i;
+    EXPECT_EQ(rows[i].at("q2"), alone.at("q2")) << i;
+    EXPECT_EQ(rows[i].at("force_closure"), alone.at("force_closure")) << i;
+    EXPECT_TRUE(contains(row, fmt::format("{:.17g}", alone.at("q1").get<double>()))) << row;
+  }
+  EXPECT_EQ(rows[1].at("line"), 3);  // the comment line counts
+  EXPECT_EQ(rows[3].at("contacts_file"), "corners.csv");
+  {
+    std::ofstream bad(dir + "/bad.txt");
+    bad << "0,1\n0,9\n";
+  }
+  const CliRun refused = run_cli({"evaluate", dataset("square.xy"), "--sets", dir + "/bad.txt"});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_TRUE(refused.out.empty()) << refused.out;
+  EXPECT_TRUE(contains(refused.err, dir + "/bad.txt:2: element 9 is out of range")) << refused.err;
 }

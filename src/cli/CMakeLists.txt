@@ -1,5 +1,5 @@
 # The command-line program. Its logic is a library so that tests can run commands in-process.
-add_library(holdfast_app STATIC app.cpp check_command.cpp commands.cpp help_format.cpp interrupt.cpp output.cpp
+add_library(holdfast_app STATIC app.cpp batch_evaluate.cpp check_command.cpp commands.cpp help_format.cpp interrupt.cpp output.cpp
             parse_errors.cpp progress.cpp setting_flags.cpp sweep_command.cpp)
 target_include_directories(holdfast_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(holdfast_app

@@ -251,6 +251,11 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   auto* evaluate_cmd = app.add_subcommand("evaluate", "quality (Q1, Q2, Q3, signed Q1) of a given set of contacts");
   add_model_options(*evaluate_cmd, evaluate.model);
   add_contact_set_options(*evaluate_cmd, evaluate);
+  evaluate_cmd
+      ->add_option("--sets", evaluate.sets,
+                   "evaluate many sets: one per line, element ids (3,17,42) or a contacts file (relative to FILE's "
+                   "folder); one CSV row per set, or JSON Lines with --json; instead of --elements and --contacts")
+      ->type_name("FILE");
   add_contact_options(*evaluate_cmd, evaluate.contact);
   add_contacts_out_option(*evaluate_cmd, evaluate.contacts_out);
   add_verify_flag(*evaluate_cmd, evaluate.verify);

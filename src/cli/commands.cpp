@@ -1,5 +1,6 @@
 #include "commands.h"
 
+#include "batch_evaluate.h"
 #include "check_command.h"
 #include "help_format.h"
 #include "interrupt.h"
@@ -281,7 +282,7 @@ std::vector<int> ContactSet::all() const {
 
 ContactSet read_contact_set(const EvaluateOptions& options) {
   if (options.elements.empty() == options.contacts.empty()) {
-    throw std::invalid_argument("give exactly one of --elements ID,ID,... and --contacts FILE.csv");
+    throw std::invalid_argument("give exactly one of --elements ID,ID,..., --contacts FILE.csv and (evaluate) --sets FILE");
   }
   ContactSet set{load_refined_model(options.model), {}, {}, {}, {}, nullptr};
   set.settings = options.contact.resolve(set.model.dimension());
@@ -326,6 +327,7 @@ nlohmann::json contact_set_json(const ContactSet& set, const EvaluateOptions& op
 }
 
 int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
+  if (!options.sets.empty()) return evaluate_sets_command(options, out);
   const ContactSet set = read_contact_set(options);
   const Kernel kernel = kernel_from_string(options.contact.kernel);
   Directions directions;

@@ -49,6 +49,7 @@ struct EvaluateOptions {
   ContactOptions contact;
   std::string elements;  // "3,17,42"
   std::string contacts;  // a CSV file of contacts
+  std::string sets;      // a file of many sets, one per line (batch evaluation)
   std::string contacts_out;  // where to write the contacts' poses (CSV), if anywhere
   bool verify = false;   // also run the LP check on the set
 };

@@ -1,0 +1,145 @@
+#include "batch_evaluate.h"
+
+#include "output.h"
+
+#include <holdfast/contact.h>
+#include <holdfast/errors.h>
+#include <holdfast/quality.h>
+#include <holdfast/result_json.h>
+#include <holdfast/text_parsing.h>
+#include <holdfast/wrench.h>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace holdfast::cli {
+namespace {
+
+struct SetLine {
+  long line = 0;
+  std::vector<int> ids;       // a set of elements, or
+  std::string contacts_file;  // a contacts file, as written in the sets file
+  std::vector<Contact> contacts;
+};
+
+bool is_id_list(const std::string& text) {
+  return std::all_of(text.begin(), text.end(),
+                     [](unsigned char c) { return std::isdigit(c) || c == ',' || c == ' ' || c == '\t'; });
+}
+
+std::vector<SetLine> read_sets(const std::string& path, const Model& model) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder, not a sets file");
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "cannot open the sets file");
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  LineReader reader(in, path);
+  std::vector<SetLine> sets;
+  std::string line;
+  while (reader.next(line)) {
+    SetLine set;
+    set.line = reader.line_number();
+    const auto where = [&](const std::string& problem) { return InputError(path, set.line, problem); };
+    if (is_id_list(line)) {
+      std::string squeezed;
+      for (char c : line) {
+        if (c != ' ' && c != '\t') squeezed += c;
+      }
+      if (squeezed.front() == ',' || squeezed.back() == ',' || squeezed.find(",,") != std::string::npos) {
+        throw where("an element id is missing in '" + line + "'");
+      }
+      std::vector<bool> seen(model.element_count(), false);
+      for (const auto& field : split_fields(line, /*commas_separate=*/true)) {
+        const long long id = parse_integer(field, path, set.line, "an element id");
+        if (id < 0 || id >= model.element_count()) {
+          throw where(fmt::format("element {} is out of range: the model has {} elements (ids 0 to {})", field,
+                                  model.element_count(), model.element_count() - 1));
+        }
+        if (seen[id]) throw where("element " + field + " is repeated");
+        seen[id] = true;
+        set.ids.push_back(static_cast<int>(id));
+      }
+    } else {
+      set.contacts_file = line;
+      const std::filesystem::path file = std::filesystem::path(line).is_absolute() ? std::filesystem::path(line)
+                                                                                   : folder / line;
+      if (!std::filesystem::exists(file, ignored)) {
+        throw where("'" + line + "' is neither element ids nor an existing contacts file");
+      }
+      set.contacts = read_contacts(file.string(), model.dimension());
+    }
+    sets.push_back(std::move(set));
+  }
+  if (sets.empty()) throw InputError(path, 0, "no sets in the file");
+  return sets;
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+}  // namespace
+
+int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out) {
+  if (!options.elements.empty() || !options.contacts.empty()) {
+    throw std::invalid_argument("--sets evaluates the sets of its file: give it without --elements or --contacts");
+  }
+  if (!options.contacts_out.empty() || options.verify) {
+    throw std::invalid_argument("--sets writes one row per set: --contacts-out and --verify take a single set");
+  }
+  const Model model = load_refined_model(options.model);
+  const ContactSettings settings = options.contact.resolve(model.dimension());
+  const TorqueFrame frame = torque_frame(model, settings);
+  const Kernel kernel = kernel_from_string(options.contact.kernel);
+  const std::vector<SetLine> sets = read_sets(options.sets, model);
+
+  // One table of every element's centre contact serves all id sets.
+  std::vector<Contact> centres;
+  for (int e = 0; e < model.element_count(); ++e) centres.push_back({model.centre(e), model.inward_normal(e), e});
+  const Evaluator elements(std::make_shared<const WrenchTable>(centres, model.dimension(), settings, frame), kernel);
+
+  if (!options.model.json) out << "set,line,elements,contacts_file,contact_count,q1,q2,q3,signed_q1,force_closure\n";
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    const SetLine& set = sets[i];
+    Quality quality;
+    if (set.contacts_file.empty()) {
+      quality = elements.evaluate(set.ids);
+    } else {
+      const Evaluator own(std::make_shared<const WrenchTable>(set.contacts, model.dimension(), settings, frame), kernel);
+      std::vector<int> all(set.contacts.size());
+      for (std::size_t c = 0; c < all.size(); ++c) all[c] = static_cast<int>(c);
+      quality = own.evaluate(all);
+    }
+    const std::size_t count = set.contacts_file.empty() ? set.ids.size() : set.contacts.size();
+    if (options.model.json) {
+      nlohmann::json row = quality_json(quality);
+      row["set"] = i + 1;
+      row["line"] = set.line;
+      row["elements"] = set.contacts_file.empty() ? nlohmann::json(set.ids) : nlohmann::json();
+      row["contacts_file"] = set.contacts_file.empty() ? nlohmann::json() : nlohmann::json(set.contacts_file);
+      row["contact_count"] = count;
+      out << row.dump() << '\n';
+    } else {
+      std::string ids;
+      for (int id : set.ids) ids += (ids.empty() ? "" : " ") + std::to_string(id);
+      out << fmt::format("{},{},{},{},{},{},{},{},{},{}\n", i + 1, set.line, ids, csv_field(set.contacts_file), count,
+                         fmt::format("{:.17g}", quality.q1), fmt::format("{:.17g}", quality.q2),
+                         fmt::format("{:.17g}", quality.q3), fmt::format("{:.17g}", quality.signed_q1),
+                         quality.force_closure ? "true" : "false");
+    }
+  }
+  return 0;
+}
+
+}  // namespace holdfast::cli

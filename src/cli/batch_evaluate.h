@@ -1,0 +1,17 @@
+#pragma once
+
+// evaluate --sets FILE: many contact sets of one model in one process, one output row per set.
+
+#include "commands.h"
+
+#include <ostream>
+
+namespace holdfast::cli {
+
+// Each line of options.sets is one set: element ids ("3,17,42" or "3 17 42") or the path of a
+// contacts file (relative to the sets file's folder). Every line is read and checked before the
+// first row is written, so a bad line (named by file and line) leaves no partial output. Rows
+// are CSV with a header, or JSON Lines with --json.
+int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out);
+
+}  // namespace holdfast::cli
