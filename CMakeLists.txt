@@ -36,6 +36,7 @@ target_compile_options(holdfast_warnings INTERFACE -Wall -Wextra -Wpedantic
 add_subdirectory(src)
 add_subdirectory(solvers)
 add_subdirectory(src/check)
+add_subdirectory(src/report)
 add_subdirectory(src/cli)
 
 if(HOLDFAST_BUILD_DATASETS)

@@ -24,9 +24,10 @@ add_executable(holdfast_tests
   test_exhaustive.cpp
   test_registry.cpp
   test_lp_check.cpp
+  test_pictures.cpp
   test_cli.cpp
 )
-target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast::check holdfast_app GTest::gtest_main
+target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast::check holdfast::report holdfast_app GTest::gtest_main
                       OpenMeshCore holdfast_warnings)
 target_compile_definitions(holdfast_tests PRIVATE
   HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"
@@ -34,7 +35,7 @@ target_compile_definitions(holdfast_tests PRIVATE
   HOLDFAST_CLI="$<TARGET_FILE:holdfast>")
 add_dependencies(holdfast_tests holdfast)
 # The same false OpenMesh warning as in src/CMakeLists.txt (this file builds an OpenMesh mesh).
-set_source_files_properties(test_model_io.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(test_model_io.cpp test_pictures.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 gtest_discover_tests(holdfast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The committed reference objects are exactly what the generator writes.

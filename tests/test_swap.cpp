@@ -414,3 +414,34 @@ TEST(Swap, TimeLimitIsSharedByTheStarts) {
   }
   EXPECT_EQ(r.status, Status::time_limit);
 }
+
+// The visited elements are what each walk took from its sampling sequence: its m initial
+// elements and every later visit, so a capped single walk lists exactly its visit count, and the
+// result the union over the starts.
+TEST(Swap, RecordsTheElementsItsWalksVisited) {
+  const Problem problem(test::shared_dataset("pawn-312.off"), test::contact_settings(0.2), 6);
+  Termination capped;
+  capped.max_visits = 25;
+  const Result one = SwapSolver(options_with(Sampling::deterministic, {"closest"})).solve(problem, capped);
+  ASSERT_EQ(one.visits, 25);
+  EXPECT_EQ(one.visited_elements.size(), 25u);
+  EXPECT_TRUE(std::is_sorted(one.visited_elements.begin(), one.visited_elements.end()));
+  EXPECT_EQ(std::adjacent_find(one.visited_elements.begin(), one.visited_elements.end()), one.visited_elements.end());
+  for (int element : one.elements) {
+    EXPECT_TRUE(std::binary_search(one.visited_elements.begin(), one.visited_elements.end(), element)) << element;
+  }
+  EXPECT_TRUE(std::binary_search(one.visited_elements.begin(), one.visited_elements.end(), one.start_element));
+
+  const Result three =
+      SwapSolver(options_with(Sampling::deterministic, {"closest", "furthest", "random"})).solve(problem, capped);
+  ASSERT_EQ(three.runs.size(), 3u);
+  std::vector<int> expected;
+  for (const auto& run : three.runs) {
+    EXPECT_EQ(run.visited_elements.size(), 25u);
+    expected.insert(expected.end(), run.visited_elements.begin(), run.visited_elements.end());
+  }
+  std::sort(expected.begin(), expected.end());
+  expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+  EXPECT_EQ(three.visited_elements, expected);
+  EXPECT_GT(three.visited_elements.size(), 25u);  // the walks start far apart
+}

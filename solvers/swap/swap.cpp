@@ -85,6 +85,7 @@ WalkOutcome walk(const Problem& problem, const Termination& termination, const W
 
   std::vector<int> set;
   while (static_cast<int>(set.size()) < problem.points()) set.push_back(plan.sequence());
+  run.visited_elements = set;
   long long visits = problem.points();
   shared.visits += visits;
   Directions directions;
@@ -123,6 +124,7 @@ WalkOutcome walk(const Problem& problem, const Termination& termination, const W
     }
     ++visits;
     ++shared.visits;
+    run.visited_elements.push_back(incoming);
     const int replaced = SwapSolver::member_to_replace(problem, set, incoming);
     bool ruled_out = false;
     if (prune && bounds.direction_count() > 0) {
@@ -157,6 +159,7 @@ WalkOutcome walk(const Problem& problem, const Termination& termination, const W
   }
 
   std::sort(set.begin(), set.end());
+  std::sort(run.visited_elements.begin(), run.visited_elements.end());
   run.elements = set;
   run.quality = problem.report(set);
   run.visits = visits;
@@ -389,8 +392,13 @@ Result SwapSolver::search(const Problem& problem, const Termination& termination
     result.evaluations += outcome.run.evaluations;
     result.pruned += outcome.run.pruned;
     result.bound_evaluations += outcome.run.bound_evaluations;
+    result.visited_elements.insert(result.visited_elements.end(), outcome.run.visited_elements.begin(),
+                                   outcome.run.visited_elements.end());
     result.runs.push_back(outcome.run);
   }
+  std::sort(result.visited_elements.begin(), result.visited_elements.end());
+  result.visited_elements.erase(std::unique(result.visited_elements.begin(), result.visited_elements.end()),
+                                result.visited_elements.end());
   result.seconds = clock.seconds();
   if (!best) {  // the budget was gone before the first start
     result.status = never_started.front().value_or(Status::skipped);

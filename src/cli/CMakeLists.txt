@@ -1,8 +1,8 @@
 # The command-line program. Its logic is a library so that tests can run commands in-process.
-add_library(holdfast_app STATIC app.cpp check_command.cpp commands.cpp help_format.cpp output.cpp progress.cpp setting_flags.cpp)
+add_library(holdfast_app STATIC app.cpp check_command.cpp commands.cpp help_format.cpp output.cpp picture_output.cpp progress.cpp setting_flags.cpp)
 target_include_directories(holdfast_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(holdfast_app
-  PUBLIC holdfast::core holdfast::solvers holdfast::check
+  PUBLIC holdfast::core holdfast::solvers holdfast::check holdfast::report
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holdfast_warnings)
 target_compile_definitions(holdfast_app PRIVATE HOLDFAST_VERSION="${PROJECT_VERSION}")
 

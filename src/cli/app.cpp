@@ -4,6 +4,7 @@
 #include "help_format.h"
 #include "setting_flags.h"
 
+#include <holdfast/element_graph.h>
 #include <holdfast/errors.h>
 #include <holdfast/run_settings.h>
 #include <registry.h>
@@ -45,6 +46,18 @@ void add_contact_set_options(CLI::App& command, EvaluateOptions& options) {
   command.add_option("--contacts", options.contacts,
                      "CSV file of contacts: x,y,nx,ny (2D) or x,y,z,nx,ny,nz (3D), inward normals; "
                      "a first line naming these columns is skipped; this or --elements is required")
+      ->type_name("FILE");
+}
+
+// --svg for 2D models, --ply for 3D ones; the other is refused once the model is read.
+void add_picture_options(CLI::App& command, PictureOptions& pictures) {
+  command.add_option("--svg", pictures.svg,
+                     "2D models: draw the result to FILE (SVG): the contour, the candidates, the chosen contacts "
+                     "numbered, with their friction cones")
+      ->type_name("FILE");
+  command.add_option("--ply", pictures.ply,
+                     "3D models: write the mesh to FILE (PLY, for MeshLab or ParaView) with the chosen triangles, "
+                     "the visited ones and the rest in three colours, and an arrow along each contact's inward normal")
       ->type_name("FILE");
 }
 
@@ -172,6 +185,9 @@ void add_search_options(CLI::App& command, SearchOptions& search) {
   command.get_option("--verify")->group("output");
   add_contacts_out_option(command, search.contacts_out);
   command.get_option("--contacts-out")->group("output");
+  add_picture_options(command, search.pictures);
+  command.get_option("--svg")->group("output");
+  command.get_option("--ply")->group("output");
 }
 
 }  // namespace
@@ -184,9 +200,26 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("holdfast ") + HOLDFAST_VERSION);
 
-  ModelOptions info;
-  auto* info_cmd = app.add_subcommand("info", "describe a model: elements, centroid, rho, orientation");
-  add_model_options(*info_cmd, info);
+  InfoOptions info;
+  auto* info_cmd = app.add_subcommand("info", "describe a model: elements, centroid, rho, orientation; "
+                                              "optionally draw a map of distances from one element");
+  add_model_options(*info_cmd, info.model);
+  auto* distance_map = info_cmd->add_option(
+      "--distance-map", info.distance_map,
+      "colour every element by its distance from --from, as a sampling walk measures it: FILE is an SVG (2D model) "
+      "or a PLY (3D model)")->type_name("FILE");
+  auto* from = add_optional(*info_cmd, "--from", info.from, "the element the distance map measures from")
+                   ->type_name("ELEMENT");
+  distance_map->needs(from);
+  from->needs(distance_map);
+  info_cmd->add_option("--neighborhood", info.neighborhood,
+                       "for the distance map: 3D neighbours share an edge (standard) or a vertex (extended)")
+      ->type_name(neighborhood_names().choices())
+      ->capture_default_str();
+  info_cmd->add_option("--distance", info.distance,
+                       "for the distance map: each step costs the distance between centres (euclidean) or 1 (discrete)")
+      ->type_name(distance_kind_names().choices())
+      ->capture_default_str();
 
   RefineOptions refine;
   auto* refine_cmd = app.add_subcommand("refine", "write a refined copy of a model");
@@ -204,6 +237,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_contact_set_options(*evaluate_cmd, evaluate);
   add_contact_options(*evaluate_cmd, evaluate.contact);
   add_contacts_out_option(*evaluate_cmd, evaluate.contacts_out);
+  add_picture_options(*evaluate_cmd, evaluate.pictures);
   add_verify_flag(*evaluate_cmd, evaluate.verify);
 
   SearchOptions search;

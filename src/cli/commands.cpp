@@ -3,6 +3,7 @@
 #include "check_command.h"
 #include "help_format.h"
 #include "output.h"
+#include "picture_output.h"
 #include "progress.h"
 
 #include <holdfast/errors.h>
@@ -232,9 +233,12 @@ Model load_refined_model(const ModelOptions& options) {
   return refine(model, options.refine);
 }
 
-int info_command(const ModelOptions& options, std::ostream& out) {
+int info_command(const InfoOptions& info, std::ostream& out) {
+  const ModelOptions& options = info.model;
+  check_distance_map_options(info, nullptr);
   const Model model = load_refined_model(options);
-  const nlohmann::json json = model_json(model, options.refine);
+  nlohmann::json json = model_json(model, options.refine);
+  if (!info.distance_map.empty()) json["distance_map"] = write_distance_map(info, model);
   if (options.json) {
     out << json.dump(2) << '\n';
     return 0;
@@ -251,6 +255,12 @@ int info_command(const ModelOptions& options, std::ostream& out) {
   const auto& sizes = json[two_d ? "segment_length" : "triangle_area"];
   out << fmt::format("{}  {} to {}\n", two_d ? "segment len" : "triangle ar", human(sizes["min"].get<double>()),
                      human(sizes["max"].get<double>()));
+  if (json.contains("distance_map")) {
+    const auto& map = json["distance_map"];
+    out << fmt::format("distance map {}: from element {}, {} distance, {} neighborhood, largest {}\n",
+                       info.distance_map, *info.from, info.distance, info.neighborhood,
+                       human(map["largest_distance"].get<double>()));
+  }
   return 0;
 }
 
@@ -324,11 +334,17 @@ nlohmann::json contact_set_json(const ContactSet& set, const EvaluateOptions& op
 
 int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
   const ContactSet set = read_contact_set(options);
+  refuse_wrong_dimension(options.pictures, set.model);
   const Kernel kernel = kernel_from_string(options.contact.kernel);
   Directions directions;
   const Quality quality =
       Evaluator(set.table, kernel).evaluate(set.all(), QualityParts::all, options.verify ? &directions : nullptr);
   if (!options.contacts_out.empty()) write_contacts(options.contacts_out, set.contacts, set.model.dimension());
+  Result evaluated;
+  evaluated.contacts = set.contacts;
+  evaluated.quality = quality;
+  write_pictures(options.pictures, set.model,
+                 result_picture(options.model, evaluated, set.settings.mu, {}, "evaluated as given"));
   std::optional<check::CheckResult> verification;
   if (options.verify) verification = run_check(set.table->wrenches(), claim_of(quality, directions));
   const int status = verification && !verification->agrees ? 1 : 0;
@@ -370,6 +386,20 @@ nlohmann::json search_json(const SearchOptions& options, const Problem& problem,
   json.update(contact_json(problem.contact_settings(), problem.frame(), model.dimension()));
   json["version"] = HOLDFAST_VERSION;
   return json;
+}
+
+// The picture's second line: how the set was found.
+std::string search_picture_line(const Result& result, const Problem& problem) {
+  std::string line = fmt::format("{} search, {} after {} evaluations", result.solver, to_string(result.status),
+                                 result.evaluations);
+  if (result.visits > 0) {
+    line += fmt::format(", {} visits over {} start{}", result.visits, std::max<std::size_t>(1, result.runs.size()),
+                        result.runs.size() == 1 ? "" : "s");
+  }
+  if (!result.visited_elements.empty()) {
+    line += fmt::format(" ({} of {} candidates visited)", result.visited_elements.size(), problem.candidates().size());
+  }
+  return line;
 }
 
 void print_search(std::ostream& out, const SearchOptions& options, const Problem& problem, const Solver& solver,
@@ -415,6 +445,7 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   const auto solver = entry.make(options.solver_settings, run);
 
   auto model = std::make_shared<const Model>(load_refined_model(options.model));
+  refuse_wrong_dimension(options.pictures, *model);
   const ContactSettings settings = options.contact.resolve(model->dimension());
   std::vector<int> candidates;
   if (!options.candidates.empty()) {
@@ -438,6 +469,8 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   const int status = verification && !verification->agrees ? 1 : 0;
 
   if (!options.contacts_out.empty()) write_contacts(options.contacts_out, result.contacts, model->dimension());
+  write_pictures(options.pictures, *model, result_picture(options.model, result, settings.mu, candidates,
+                                                          search_picture_line(result, problem)));
   if (options.model.json) {
     nlohmann::json json = search_json(options, problem, *solver, result, termination);
     if (verification) json["verify"] = check_json(*verification);

@@ -36,6 +36,21 @@ struct ContactOptions {
   ContactSettings resolve(int dimension) const;
 };
 
+// Pictures of the result (picture_output.cpp): an SVG for a 2D model, a PLY for a 3D one.
+struct PictureOptions {
+  std::string svg;
+  std::string ply;
+};
+
+// info, and optionally a map of every element's distance from one (the paper's figure 5).
+struct InfoOptions {
+  ModelOptions model;
+  std::string distance_map;  // the map's file: .svg for a 2D model, .ply for a 3D one
+  std::optional<int> from;   // the element distances are measured from
+  std::string neighborhood = "extended";  // as swap's settings
+  std::string distance = "euclidean";
+};
+
 struct RefineOptions {
   std::string path;
   int times = 1;
@@ -49,6 +64,7 @@ struct EvaluateOptions {
   std::string elements;  // "3,17,42"
   std::string contacts;  // a CSV file of contacts
   std::string contacts_out;  // where to write the contacts' poses (CSV), if anywhere
+  PictureOptions pictures;
   bool verify = false;   // also run the LP check on the set
 };
 
@@ -67,6 +83,7 @@ struct SearchOptions {
   std::string rank_nonclosure = "signed-q1";
   std::string candidates;  // "1,2,3" or a file of ids
   std::string contacts_out;  // where to write the chosen contacts' poses (CSV), if anywhere
+  PictureOptions pictures;
   // Settings given on the command line, by name, as typed: those of the solvers (checked against
   // the chosen one) and those of the run (seed, threads). Flags left out keep the defaults.
   ParamMap solver_settings;
@@ -81,7 +98,7 @@ struct SolversOptions {
   bool json = false;
 };
 
-int info_command(const ModelOptions& options, std::ostream& out);
+int info_command(const InfoOptions& options, std::ostream& out);
 int refine_command(const RefineOptions& options, std::ostream& out);
 int evaluate_command(const EvaluateOptions& options, std::ostream& out);
 int search_command(const SearchOptions& options, std::ostream& out);

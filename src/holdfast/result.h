@@ -33,6 +33,10 @@ struct Result {
   long long pruned = 0;             // sets ruled out by a bound, never evaluated
   long long bound_evaluations = 0;  // support-value bounds computed (support_bound.h)
   long long visits = 0;        // elements visited (walk-based solvers)
+  // Which elements the search visited, ascending, for pictures: a walk-based solver's visits
+  // (swap: the union over its walks). Empty when the solver does not record them; exhaustive
+  // enumerates subsets of every candidate and visits none in this sense.
+  std::vector<int> visited_elements;
   double seconds = 0.0;
   std::uint64_t seed = 0;
   std::string start;           // how the walk began: closest, furthest, random, an id, manual

@@ -1,0 +1,94 @@
+#!/bin/sh
+# Renders a PLY picture written by holdfast (search/evaluate --ply, info --distance-map) to a
+# PNG with gnuplot (Debian's gnuplot-nox): a lit, depth-sorted view of its coloured faces, with
+# the picture's title, a key of its colours, or the colour bar of a distance map.
+#
+#   reports/pictures/render-ply.sh IN.ply OUT.png [ELEVATION AZIMUTH [ZOOM]]
+#
+# ELEVATION and AZIMUTH are gnuplot's `set view` angles in degrees (default 70 and 30: a little
+# from above, as one looks at a part on a table). The PNG is written to OUT.png.tmp and renamed.
+# Only holdfast's own ASCII PLY is read: "3 a b c r g b" faces after x y z vertices.
+set -eu
+
+if [ $# -lt 2 ]; then
+  echo "usage: $0 IN.ply OUT.png [ELEVATION AZIMUTH [ZOOM]]" >&2
+  exit 2
+fi
+in=$1
+out=$2
+elevation=${3:-70}
+azimuth=${4:-30}
+zoom=${5:-1.25}
+command -v gnuplot >/dev/null || { echo "$0: gnuplot is missing (apt-get install gnuplot-nox)" >&2; exit 1; }
+[ -r "$in" ] || { echo "$0: $in: cannot read the file" >&2; exit 2; }
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# One gnuplot data block per colour (gnuplot 5.4 ignores `fc rgb variable` on polygons, so each
+# colour is its own plot clause); a distance map's many colours are rounded to steps of 4 in
+# each channel, which no eye tells apart, to keep the clauses few.
+awk -v data="$work/faces.dat" -v plot="$work/plot.gp" -v out="$out.tmp" \
+    -v elevation="$elevation" -v azimuth="$azimuth" -v zoom="$zoom" '
+function quoted(text) { gsub(/\\/, "\\\\", text); gsub(/"/, "\\\"", text); return "\"" text "\"" }
+function hex(r, g, b) { return sprintf("#%02x%02x%02x", r, g, b) }
+BEGIN { state = "header"; subtitle = ""; groups = 0; stops = 0 }
+state == "header" {
+  if ($1 == "comment") {
+    line = $0; sub(/^comment /, "", line)
+    if (line ~ /^holdfast (result picture|distance map): /) { title = line; sub(/^holdfast [a-z ]*: /, "", title); next_is_subtitle = 1; next }
+    if (next_is_subtitle) { subtitle = line; next_is_subtitle = 0 }
+    if ($2 == "colour") names[hex($4, $5, $6)] = $3
+    if ($2 == "scale") { stop_value[stops] = $3; stop_colour[stops] = hex($4, $5, $6); unit = $7 " " $8; stops++ }
+  }
+  if ($1 == "element" && $2 == "vertex") vertices = $3
+  if ($1 == "element" && $2 == "face") faces = $3
+  if ($1 == "end_header") { state = "vertices"; v = 0 }
+  next
+}
+state == "vertices" {
+  x[v] = $1; y[v] = $2; z[v] = $3; v++
+  if (v == vertices) state = "faces"
+  next
+}
+state == "faces" && NF >= 7 {
+  r = $5; g = $6; b = $7
+  if (stops > 0) { r = int((r + 2) / 4) * 4; g = int((g + 2) / 4) * 4; b = int((b + 2) / 4) * 4 }
+  if (r > 255) r = 255; if (g > 255) g = 255; if (b > 255) b = 255
+  key = hex(r, g, b)
+  if (!(key in block)) { order[groups++] = key; block[key] = "" }
+  block[key] = block[key] sprintf("%s %s %s\n%s %s %s\n%s %s %s\n\n", x[$2], y[$2], z[$2], x[$3], y[$3], z[$3], x[$4], y[$4], z[$4])
+}
+END {
+  if (groups == 0) { print "render-ply: no coloured faces found (is this a holdfast PLY?)" > "/dev/stderr"; exit 2 }
+  for (i = 0; i < groups; i++) printf "%s\n", block[order[i]] > data
+  print "set terminal pngcairo size 600,600 noenhanced font \"DejaVu Sans,11\"" > plot
+  print "set output " quoted(out) > plot
+  print "set title " quoted(title "\n" subtitle) " font \",11\"" > plot
+  print "unset border; unset tics; unset xlabel; unset ylabel; unset zlabel" > plot
+  print "set view equal xyz" > plot
+  print "set view " elevation ", " azimuth ", " zoom > plot
+  print "set pm3d depthorder lighting primary 0.55 specular 0.15" > plot
+  print "set style fill solid 1.0 noborder" > plot
+  print "set key at screen 0.98, screen 0.14 right bottom samplen 1.5 spacing 1.2 box lc rgb \"#c0c0c0\"" > plot
+  if (stops > 0) {
+    # The colour bar reads the scale from the comments; a clause drawn from no data shows it.
+    palette = ""
+    for (i = 0; i < stops; i++) palette = palette (i ? ", " : "") stop_value[i] " \"" stop_colour[i] "\""
+    print "set palette defined (" palette ")" > plot
+    print "set cbrange [" stop_value[0] ":" stop_value[stops - 1] "]" > plot
+    print "set colorbox horizontal user origin screen 0.2, screen 0.06 size screen 0.6, screen 0.025" > plot
+    print "set cblabel " quoted("distance (" unit "): near dark, far light") > plot
+    print "set cbtics" > plot
+    print "unset key" > plot
+  }
+  command = "splot "
+  for (i = 0; i < groups; i++) {
+    label = (order[i] in names) ? names[order[i]] : ""
+    command = command (i ? ", " : "") quoted(data) " index " i " with polygons fc rgb \"" order[i] "\" " (label == "" ? "notitle" : "title " quoted(label))
+  }
+  if (stops > 0) command = command ", " quoted(data) " index 0 using 1:2:(NaN):(0) with points lc palette notitle"
+  print command > plot
+}' "$in"
+gnuplot "$work/plot.gp"
+mv "$out.tmp" "$out"
