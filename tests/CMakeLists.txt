@@ -28,9 +28,10 @@ add_executable(holdfast_tests
   test_registry.cpp
   test_lp_check.cpp
   test_pictures.cpp
+  test_report.cpp
   test_cli.cpp
 )
-target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast::check holdfast::report holdfast_app GTest::gtest_main
+target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast::check holdfast::harness holdfast::report holdfast_app GTest::gtest_main
                       OpenMeshCore holdfast_warnings)
 target_compile_definitions(holdfast_tests PRIVATE
   HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"

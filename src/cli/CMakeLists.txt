@@ -1,6 +1,6 @@
 # The command-line program. Its logic is a library so that tests can run commands in-process.
 add_library(holdfast_app STATIC app.cpp check_command.cpp commands.cpp help_format.cpp output.cpp picture_output.cpp
-            progress.cpp setting_flags.cpp sweep_command.cpp)
+            progress.cpp report_command.cpp setting_flags.cpp sweep_command.cpp)
 target_include_directories(holdfast_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(holdfast_app
   PUBLIC holdfast::core holdfast::solvers holdfast::check holdfast::harness holdfast::report

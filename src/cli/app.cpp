@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "help_format.h"
 #include "setting_flags.h"
+#include "report_command.h"
 #include "sweep_command.h"
 
 #include <holdfast/element_graph.h>
@@ -267,6 +268,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 
   HarnessCommands harness(app);  // sweep, sweep merge, recommend
 
+  ReportCommandOptions report;
+  auto* report_cmd = add_report_command(app, report);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -296,6 +300,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (search_cmd->parsed()) return search_command(search, out);
     if (check_cmd->parsed()) return check_command(check, out);
     if (harness.parsed()) return harness.run(std::vector<std::string>(argv, argv + argc), out, err);
+    if (report_cmd->parsed()) return report_command(report, std::vector<std::string>(argv, argv + argc), out, err);
     return solvers_command(solvers, out);
   } catch (const InputError& error) {
     err << "holdfast: " << error.what() << '\n';

@@ -1,6 +1,6 @@
-# holdfast::report: pictures of results and distance maps (and, later, the report generator).
-# Apart from the kernel: it reads models and results and never changes them.
-add_library(holdfast_report STATIC pictures.cpp)
+# holdfast::report: pictures of results and distance maps, and the report of a run log.
+# Apart from the kernel: it reads models, results and run logs and never changes them.
+add_library(holdfast_report STATIC pictures.cpp run_report.cpp)
 add_library(holdfast::report ALIAS holdfast_report)
 target_include_directories(holdfast_report PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
-target_link_libraries(holdfast_report PUBLIC holdfast::core PRIVATE fmt::fmt holdfast_warnings)
+target_link_libraries(holdfast_report PUBLIC holdfast::core holdfast::harness PRIVATE fmt::fmt holdfast_warnings)

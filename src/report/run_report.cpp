@@ -1,0 +1,1298 @@
+#include "report/run_report.h"
+
+#include <harness/csv.h>
+#include <holdfast/errors.h>
+
+#include <fmt/core.h>
+
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+namespace holdfast::report {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// --- Numbers ----------------------------------------------------------------------------------
+
+// CSV numbers: ten significant digits, the same text for the same input on every machine.
+std::string number(double value) {
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  return fmt::format("{:.10g}", value + 0.0);
+}
+std::string number(const std::optional<double>& value) { return value ? number(*value) : ""; }
+// What a person reads in the summary.
+std::string short_number(double value) {
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  return fmt::format("{:.4g}", value + 0.0);
+}
+std::string short_number(const std::optional<double>& value) { return value ? short_number(*value) : "—"; }
+std::string percent(double fraction) { return fmt::format("{:.3g} %", 100.0 * fraction + 0.0); }
+
+// Median of values where infinity means "never": empty when the middle is infinite.
+std::optional<double> median(std::vector<double> values) {
+  if (values.empty()) return std::nullopt;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  const double middle = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  if (std::isinf(middle)) return std::nullopt;
+  return middle;
+}
+
+// Quantile by linear interpolation between order statistics (R's type 7) of sorted values.
+double quantile(const std::vector<double>& sorted, double p) {
+  if (sorted.empty()) return 0.0;
+  const double position = p * static_cast<double>(sorted.size() - 1);
+  const std::size_t low = static_cast<std::size_t>(std::floor(position));
+  const std::size_t high = std::min(low + 1, sorted.size() - 1);
+  const double f = position - static_cast<double>(low);
+  return sorted[low] + f * (sorted[high] - sorted[low]);
+}
+
+std::string lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+// A file-name part: letters, digits and dots kept, anything else a dash.
+std::string slug(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '.';
+    if (keep) {
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    } else if (!out.empty() && out.back() != '-') {
+      out += '-';
+    }
+  }
+  while (!out.empty() && (out.back() == '-' || out.back() == '.')) out.pop_back();
+  return out.empty() ? "x" : out;
+}
+
+std::string basename_of(const std::string& path) { return fs::path(path).filename().string(); }
+
+// --- Grouping ---------------------------------------------------------------------------------
+
+SeriesKey series_of(const harness::RunRow& row) {
+  return {row.model, row.refine, row.candidates, row.cone_edges, row.cone_norm};
+}
+
+auto tie_of(const SeriesKey& k) { return std::tie(k.model, k.refine, k.candidates, k.cone_edges, k.cone_norm); }
+
+bool usable(const harness::RunRow& row) { return !row.failed() && row.status != "skipped"; }
+
+// Labels in the order the run log first names them.
+std::vector<std::string> label_order(const harness::RunLog& log) {
+  std::vector<std::string> order;
+  for (const auto& row : log.rows) {
+    if (std::find(order.begin(), order.end(), row.label) == order.end()) order.push_back(row.label);
+  }
+  return order;
+}
+
+std::size_t label_rank(const std::vector<std::string>& order, const std::string& label) {
+  return static_cast<std::size_t>(std::find(order.begin(), order.end(), label) - order.begin());
+}
+
+// --- Findings ---------------------------------------------------------------------------------
+
+// Q by series, then mu, then m.
+struct Lines {
+  std::map<std::string, std::map<double, std::map<int, double>>> q;  // series label -> mu -> m -> Q1
+  std::map<std::string, int> dimension;
+};
+
+Lines lines_of(const std::vector<CaseRow>& cases) {
+  Lines lines;
+  for (const auto& c : cases) {
+    lines.q[c.label][c.mu][c.points] = c.q1;
+    lines.dimension[c.label] = c.dimension;
+  }
+  return lines;
+}
+
+bool names(const std::string& series, const char* word) { return lower(series).find(word) != std::string::npos; }
+
+// Relative rise from a to b, of the larger end: (Q(b) - Q(a)) / Q(b); 0 when Q(b) is not positive.
+double relative_rise(double a, double b) { return b > 0 ? (b - a) / b : 0.0; }
+
+std::string where(const std::string& series, double mu) { return fmt::format("{}, mu = {}", series, short_number(mu)); }
+
+Finding monotone(const Lines& lines, bool along_m) {
+  Finding f;
+  f.id = along_m ? "grows-with-m" : "grows-with-mu";
+  f.claim = along_m ? "quality grows with the number of points m" : "quality grows with the friction mu";
+  f.criterion = fmt::format("for every model and {0}, the best Q1 of each case is at least that of the case with the "
+                            "next smaller {1}, to {2} relative",
+                            along_m ? "mu" : "m", along_m ? "m" : "mu", short_number(kDropTolerance));
+  f.threshold = kDropTolerance;
+  int steps = 0, drops = 0;
+  double worst = 0.0;
+  std::string worst_text;
+  auto step = [&](double from, double to, const std::string& text) {
+    ++steps;
+    if (from > 0 && to < from * (1 - kDropTolerance)) {
+      ++drops;
+      const double drop = (from - to) / from;
+      if (drop > worst) {
+        worst = drop;
+        worst_text = fmt::format("{}: Q1 {} -> {} ({} lower)", text, short_number(from), short_number(to), percent(drop));
+      }
+    }
+  };
+  for (const auto& [series, by_mu] : lines.q) {
+    if (along_m) {
+      for (const auto& [mu, by_m] : by_mu) {
+        for (auto it = by_m.begin(); std::next(it) != by_m.end() && it != by_m.end(); ++it) {
+          const auto next = std::next(it);
+          step(it->second, next->second, fmt::format("{}, m {} -> {}", where(series, mu), it->first, next->first));
+        }
+      }
+    } else {
+      std::map<int, std::map<double, double>> by_m;
+      for (const auto& [mu, line] : by_mu) {
+        for (const auto& [m, q] : line) by_m[m][mu] = q;
+      }
+      for (const auto& [m, line] : by_m) {
+        for (auto it = line.begin(); it != line.end() && std::next(it) != line.end(); ++it) {
+          const auto next = std::next(it);
+          step(it->second, next->second,
+               fmt::format("{}, m = {}, mu {} -> {}", series, m, short_number(it->first), short_number(next->first)));
+        }
+      }
+    }
+  }
+  if (steps == 0) {
+    f.detail = fmt::format("the run log has no model with two values of {}", along_m ? "m" : "mu");
+    return f;
+  }
+  f.measured = worst;
+  f.verdict = drops == 0 ? Verdict::holds : Verdict::does_not_hold;
+  f.detail = drops == 0 ? fmt::format("no drop in {} steps", steps)
+                        : fmt::format("{} of {} steps drop; the largest, {}", drops, steps, worst_text);
+  return f;
+}
+
+Finding little_gain_past(const Lines& lines, bool ellipse) {
+  const int past = ellipse ? 4 : 6;
+  Finding f;
+  f.id = ellipse ? "ellipse-little-gain-past-4" : "2d-little-gain-past-6";
+  f.claim = ellipse ? "the ellipse gains little past 4 points" : "the 2D objects gain little past 6 points";
+  f.criterion = fmt::format("for each {} and mu, (max Q1 over m > {} - Q1 at m = {}) / (that max) is at most {}",
+                            ellipse ? "ellipse" : "2D model other than an ellipse", past, past, percent(kLittleGain));
+  f.threshold = kLittleGain;
+  double worst = -kInfinity;
+  std::string worst_text;
+  int tested = 0;
+  for (const auto& [series, by_mu] : lines.q) {
+    if (lines.dimension.at(series) != 2 || names(series, "ellipse") != ellipse) continue;
+    for (const auto& [mu, by_m] : by_mu) {
+      const auto at = by_m.find(past);
+      if (at == by_m.end() || std::next(at) == by_m.end()) continue;
+      double best_after = -kInfinity;
+      int best_m = past;
+      for (auto it = std::next(at); it != by_m.end(); ++it) {
+        if (it->second > best_after) {
+          best_after = it->second;
+          best_m = it->first;
+        }
+      }
+      const double gain = relative_rise(at->second, best_after);
+      ++tested;
+      if (gain > worst) {
+        worst = gain;
+        worst_text = fmt::format("{}: Q1 {} at m = {}, {} at m = {}", where(series, mu), short_number(at->second), past,
+                                 short_number(best_after), best_m);
+      }
+    }
+  }
+  if (tested == 0) {
+    f.detail = fmt::format("the run log has no {} with m = {} and a larger m", ellipse ? "ellipse" : "2D model", past);
+    return f;
+  }
+  f.measured = worst;
+  f.verdict = worst <= kLittleGain ? Verdict::holds : Verdict::does_not_hold;
+  f.detail = fmt::format("largest gain {} over {} line{} ({})", percent(worst), tested, tested == 1 ? "" : "s", worst_text);
+  return f;
+}
+
+Finding tetrahedron_flat(const Lines& lines) {
+  Finding f;
+  f.id = "tetrahedron-flat-4-6-and-8-10";
+  f.claim = "the tetrahedron has flat steps between 4 and 6 and between 8 and 10 points";
+  f.criterion = fmt::format("for each tetrahedron and mu, (Q1(6) - Q1(4)) / Q1(6) and (Q1(10) - Q1(8)) / Q1(10) are at "
+                            "most {} (each where both m are in the log)",
+                            percent(kFlatStep));
+  f.threshold = kFlatStep;
+  double worst = -kInfinity;
+  std::string worst_text;
+  int tested = 0;
+  for (const auto& [series, by_mu] : lines.q) {
+    if (!names(series, "tetrahedron")) continue;
+    for (const auto& [mu, by_m] : by_mu) {
+      for (const auto& [a, b] : {std::pair{4, 6}, std::pair{8, 10}}) {
+        if (!by_m.count(a) || !by_m.count(b)) continue;
+        const double rise = relative_rise(by_m.at(a), by_m.at(b));
+        ++tested;
+        if (rise > worst) {
+          worst = rise;
+          worst_text = fmt::format("{}, m {} -> {}: Q1 {} -> {}", where(series, mu), a, b, short_number(by_m.at(a)),
+                                   short_number(by_m.at(b)));
+        }
+      }
+    }
+  }
+  if (tested == 0) {
+    f.detail = "the run log has no tetrahedron with m = 4 and 6, or 8 and 10";
+    return f;
+  }
+  f.measured = worst;
+  f.verdict = worst <= kFlatStep ? Verdict::holds : Verdict::does_not_hold;
+  f.detail = fmt::format("largest rise {} over {} step{} ({})", percent(worst), tested, tested == 1 ? "" : "s", worst_text);
+  return f;
+}
+
+Finding dodecahedron_rise(const Lines& lines) {
+  Finding f;
+  f.id = "dodecahedron-large-rise-5-7";
+  f.claim = "the dodecahedron rises sharply from 5 to 7 points";
+  f.criterion = fmt::format("for each dodecahedron and mu, (Q1(7) - Q1(5)) / Q1(7) is at least {}", percent(kLargeRise));
+  f.threshold = kLargeRise;
+  double smallest = kInfinity;
+  std::string smallest_text;
+  int tested = 0;
+  for (const auto& [series, by_mu] : lines.q) {
+    if (!names(series, "dodecahedron")) continue;
+    for (const auto& [mu, by_m] : by_mu) {
+      if (!by_m.count(5) || !by_m.count(7)) continue;
+      const double rise = relative_rise(by_m.at(5), by_m.at(7));
+      ++tested;
+      if (rise < smallest) {
+        smallest = rise;
+        smallest_text = fmt::format("{}: Q1 {} -> {}", where(series, mu), short_number(by_m.at(5)), short_number(by_m.at(7)));
+      }
+    }
+  }
+  if (tested == 0) {
+    f.detail = "the run log has no dodecahedron with m = 5 and 7";
+    return f;
+  }
+  f.measured = smallest;
+  f.verdict = smallest >= kLargeRise ? Verdict::holds : Verdict::does_not_hold;
+  f.detail = fmt::format("smallest rise {} over {} line{} ({})", percent(smallest), tested, tested == 1 ? "" : "s",
+                         smallest_text);
+  return f;
+}
+
+Finding pawn_step(const Lines& lines) {
+  Finding f;
+  f.id = "pawn-step-6-7-low-friction";
+  f.claim = "the pawn has a step between 6 and 7 points at low friction";
+  f.criterion = fmt::format("for each pawn, at the lowest mu of the log (of two or more), the rise Q1(7) - Q1(6) is at "
+                            "least {} times the mean rise of the other steps m -> m + 1 within 4 to 9",
+                            short_number(kStepFactor));
+  f.threshold = kStepFactor;
+  double smallest = kInfinity;
+  std::string smallest_text;
+  int tested = 0;
+  for (const auto& [series, by_mu] : lines.q) {
+    if (!names(series, "pawn") || by_mu.size() < 2) continue;
+    const auto& [mu, by_m] = *by_mu.begin();
+    if (!by_m.count(6) || !by_m.count(7)) continue;
+    double others = 0.0;
+    int count = 0;
+    for (int m = 4; m < 9; ++m) {
+      if (m == 6 || !by_m.count(m) || !by_m.count(m + 1)) continue;
+      others += by_m.at(m + 1) - by_m.at(m);
+      ++count;
+    }
+    if (count == 0) continue;
+    const double step = by_m.at(7) - by_m.at(6), mean = others / count;
+    const double ratio = mean > 0 ? step / mean : (step > 0 ? kInfinity : 0.0);
+    ++tested;
+    if (ratio < smallest) {
+      smallest = ratio;
+      smallest_text = fmt::format("{}: rise 6 -> 7 of {}, mean of {} other step{} {}", where(series, mu),
+                                  short_number(step), count, count == 1 ? "" : "s", short_number(mean));
+    }
+  }
+  if (tested == 0) {
+    f.detail = "the run log has no pawn with two values of mu, m = 6 and 7, and another step within 4 to 9";
+    return f;
+  }
+  f.measured = smallest;
+  f.verdict = smallest >= kStepFactor ? Verdict::holds : Verdict::does_not_hold;
+  f.detail = fmt::format("the step is {} times the other steps' mean ({})", short_number(smallest), smallest_text);
+  return f;
+}
+
+Finding pawn_linear(const Lines& lines) {
+  Finding f;
+  f.id = "pawn-linear-4-9-high-friction";
+  f.claim = "the pawn rises nearly linearly from 4 to 9 points at high friction";
+  f.criterion = fmt::format("for each pawn, at the highest mu of the log (of two or more), the least-squares line of Q1 "
+                            "against m over 4 to 9 (m = 4, m = 9 and at least 3 values) rises and has R^2 at least {}",
+                            short_number(kNearlyLinear));
+  f.threshold = kNearlyLinear;
+  double smallest = kInfinity;
+  std::string smallest_text;
+  int tested = 0;
+  for (const auto& [series, by_mu] : lines.q) {
+    if (!names(series, "pawn") || by_mu.size() < 2) continue;
+    const auto& [mu, by_m] = *by_mu.rbegin();
+    if (!by_m.count(4) || !by_m.count(9)) continue;
+    std::vector<double> x, y;
+    for (const auto& [m, q] : by_m) {
+      if (m >= 4 && m <= 9) {
+        x.push_back(m);
+        y.push_back(q);
+      }
+    }
+    if (x.size() < 3) continue;
+    const LineFit fit = fit_line(x, y);
+    const double score = fit.slope > 0 ? fit.r2 : 0.0;
+    ++tested;
+    if (score < smallest) {
+      smallest = score;
+      smallest_text = fmt::format("{}: slope {} per point, R^2 {}", where(series, mu), short_number(fit.slope),
+                                  short_number(fit.r2));
+    }
+  }
+  if (tested == 0) {
+    f.detail = "the run log has no pawn with two values of mu and m = 4 to 9";
+    return f;
+  }
+  f.measured = smallest;
+  f.verdict = smallest >= kNearlyLinear ? Verdict::holds : Verdict::does_not_hold;
+  f.detail = fmt::format("R^2 {} ({}; a line that does not rise counts as R^2 0)", short_number(smallest), smallest_text);
+  return f;
+}
+
+Finding linear_in_mu(const Lines& lines) {
+  Finding f;
+  f.id = "linear-in-mu";
+  f.claim = "quality grows nearly linearly with mu";
+  f.criterion = fmt::format("for every model and m with 3 or more values of mu, the least-squares line of Q1 against mu "
+                            "rises and has R^2 at least {}",
+                            short_number(kNearlyLinear));
+  f.threshold = kNearlyLinear;
+  double smallest = kInfinity;
+  std::string smallest_text;
+  int tested = 0, failing = 0;
+  for (const auto& [series, by_mu] : lines.q) {
+    std::map<int, std::pair<std::vector<double>, std::vector<double>>> by_m;
+    for (const auto& [mu, line] : by_mu) {
+      for (const auto& [m, q] : line) {
+        by_m[m].first.push_back(mu);
+        by_m[m].second.push_back(q);
+      }
+    }
+    for (const auto& [m, xy] : by_m) {
+      if (xy.first.size() < 3) continue;
+      const LineFit fit = fit_line(xy.first, xy.second);
+      const double score = fit.slope > 0 ? fit.r2 : 0.0;
+      ++tested;
+      failing += score < kNearlyLinear;
+      if (score < smallest) {
+        smallest = score;
+        smallest_text = fmt::format("{}, m = {}: slope {}, R^2 {}", series, m, short_number(fit.slope), short_number(fit.r2));
+      }
+    }
+  }
+  if (tested == 0) {
+    f.detail = "the run log has no model and m with three values of mu";
+    return f;
+  }
+  f.measured = smallest;
+  f.verdict = failing == 0 ? Verdict::holds : Verdict::does_not_hold;
+  f.detail = fmt::format("{} of {} lines fall short; the lowest R^2 {} ({})", failing, tested, short_number(smallest),
+                         smallest_text);
+  return f;
+}
+
+// --- Tables ---------------------------------------------------------------------------------
+
+std::vector<CaseRow> cases_of(const harness::RunLog& log, bool name_cone_edges) {
+  using Key = std::tuple<SeriesKey, int, double>;
+  std::map<Key, CaseRow> cases;
+  for (const auto& row : log.rows) {
+    if (!usable(row)) continue;
+    const Key key{series_of(row), row.points, row.mu};
+    auto [it, fresh] = cases.try_emplace(key);
+    CaseRow& c = it->second;
+    if (fresh) {
+      c.series = series_of(row);
+      c.label = series_label(c.series, row.dimension, name_cone_edges);
+      c.dimension = row.dimension;
+      c.element_count = row.element_count;
+      c.points = row.points;
+      c.mu = row.mu;
+      c.q1 = row.quality.q1;
+      c.best_label = row.label;
+      c.best_known_q1 = row.best_known_q1;
+      c.best_known_source = row.best_known_source;
+    } else if (row.quality.q1 > c.q1) {
+      c.q1 = row.quality.q1;
+      c.best_label = row.label;
+    }
+    ++c.runs;
+  }
+  std::vector<CaseRow> out;
+  for (auto& [key, c] : cases) out.push_back(std::move(c));
+  return out;
+}
+
+std::vector<LabelRow> labels_of(const harness::RunLog& log, bool name_cone_edges) {
+  const auto order = label_order(log);
+  using Key = std::tuple<SeriesKey, int, double, std::size_t>;
+  std::map<Key, std::vector<const harness::RunRow*>> groups;
+  for (const auto& row : log.rows) {
+    groups[{series_of(row), row.points, row.mu, label_rank(order, row.label)}].push_back(&row);
+  }
+  std::vector<LabelRow> out;
+  for (const auto& [key, rows] : groups) {
+    LabelRow r;
+    const auto& first = *rows.front();
+    r.series = series_of(first);
+    r.model_label = series_label(r.series, first.dimension, name_cone_edges);
+    r.dimension = first.dimension;
+    r.label = first.label;
+    r.solver = first.solver;
+    r.settings = harness::settings_text(first.settings);
+    r.points = first.points;
+    r.mu = first.mu;
+    std::vector<double> q1, evaluations, seconds, gaps;
+    for (const auto* row : rows) {
+      if (!usable(*row)) {
+        ++r.failed;
+        continue;
+      }
+      ++r.runs;
+      q1.push_back(row->quality.q1);
+      evaluations.push_back(static_cast<double>(row->evaluations));
+      seconds.push_back(row->seconds);
+      r.seconds_total += row->seconds;
+      if (row->gap) gaps.push_back(*row->gap);
+      if (row->best_known_q1) r.best_known_q1 = row->best_known_q1;
+    }
+    if (r.runs > 0) {
+      r.q1_best = *std::max_element(q1.begin(), q1.end());
+      r.q1_worst = *std::min_element(q1.begin(), q1.end());
+      r.q1_median = *median(q1);
+      r.evaluations_median = *median(evaluations);
+      r.seconds_median = *median(seconds);
+      r.gap_median = median(gaps);
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<Drop> drops_of(const std::vector<LabelRow>& labels) {
+  // A label's line: series label and solver label -> mu -> m -> best Q1.
+  std::map<std::pair<std::string, std::string>, std::map<double, std::map<int, double>>> lines;
+  std::vector<std::pair<std::string, std::string>> order;
+  for (const auto& r : labels) {
+    if (r.runs == 0) continue;
+    const auto key = std::pair{r.model_label, r.label};
+    if (!lines.count(key)) order.push_back(key);
+    lines[key][r.mu][r.points] = r.q1_best;
+  }
+  std::vector<Drop> drops;
+  auto check = [&](Drop d) {
+    if (d.q1_from > 0 && d.q1_to < d.q1_from * (1 - kDropTolerance)) drops.push_back(d);
+  };
+  for (const auto& key : order) {
+    const auto& by_mu = lines.at(key);
+    for (const auto& [mu, by_m] : by_mu) {
+      for (auto it = by_m.begin(); it != by_m.end() && std::next(it) != by_m.end(); ++it) {
+        check({key.first, key.second, "m", it->first, mu, static_cast<double>(std::next(it)->first), it->second,
+               std::next(it)->second});
+      }
+    }
+    std::map<int, std::map<double, double>> by_m;
+    for (const auto& [mu, line] : by_mu) {
+      for (const auto& [m, q] : line) by_m[m][mu] = q;
+    }
+    for (const auto& [m, line] : by_m) {
+      for (auto it = line.begin(); it != line.end() && std::next(it) != line.end(); ++it) {
+        check({key.first, key.second, "mu", m, it->first, std::next(it)->first, it->second, std::next(it)->second});
+      }
+    }
+  }
+  return drops;
+}
+
+std::vector<GapRow> gaps_of(const harness::RunLog& log) {
+  std::vector<GapRow> out;
+  for (const auto& label : label_order(log)) {
+    GapRow g;
+    g.label = label;
+    for (const auto& row : log.rows) {
+      if (row.label != label || !usable(row)) continue;
+      g.solver = row.solver;
+      if (row.gap) g.sorted.push_back(*row.gap);
+    }
+    std::sort(g.sorted.begin(), g.sorted.end());
+    g.runs = static_cast<int>(g.sorted.size());
+    if (g.runs > 0) {
+      g.min = g.sorted.front();
+      g.max = g.sorted.back();
+      g.q25 = quantile(g.sorted, 0.25);
+      g.median = quantile(g.sorted, 0.5);
+      g.q75 = quantile(g.sorted, 0.75);
+      double sum = 0;
+      for (double gap : g.sorted) {
+        sum += gap;
+        g.at_best += gap <= 1e-9;
+        g.within_1 += gap <= 0.01;
+        g.within_5 += gap <= 0.05;
+      }
+      g.mean = sum / g.runs;
+    }
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+// The trace of a run, ended by its last value at the run's end (so a line spans the whole run).
+std::vector<TracePoint> full_trace(const harness::RunLog& log, const harness::RunRow& row) {
+  std::vector<TracePoint> trace;
+  const auto it = log.traces.find(row.run_id);
+  if (it != log.traces.end()) trace = it->second;
+  if (!trace.empty()) {
+    TracePoint end = trace.back();
+    end.seconds = std::max(end.seconds, row.seconds);
+    end.evaluations = std::max(end.evaluations, row.evaluations);
+    trace.push_back(end);
+  }
+  return trace;
+}
+
+// The first point of a trace within `fraction` of `best`: its seconds and evaluations.
+std::optional<std::pair<double, double>> reached(const std::vector<TracePoint>& trace, double best, double fraction) {
+  for (const auto& p : trace) {
+    if (p.force_closure && p.value >= (1 - fraction) * best) return std::pair{p.seconds, static_cast<double>(p.evaluations)};
+  }
+  return std::nullopt;
+}
+
+bool traced(const harness::RunRow& row) { return usable(row) && row.measure == "q1"; }
+
+std::vector<TargetRow> targets_of(const harness::RunLog& log, bool name_cone_edges) {
+  const auto order = label_order(log);
+  using Key = std::tuple<SeriesKey, int, double, std::size_t>;
+  std::map<Key, std::vector<const harness::RunRow*>> groups;
+  for (const auto& row : log.rows) {
+    if (traced(row) && row.best_known_q1 && *row.best_known_q1 > 0) {
+      groups[{series_of(row), row.points, row.mu, label_rank(order, row.label)}].push_back(&row);
+    }
+  }
+  std::vector<TargetRow> out;
+  for (const auto& [key, rows] : groups) {
+    TargetRow t;
+    const auto& first = *rows.front();
+    t.model_label = series_label(series_of(first), first.dimension, name_cone_edges);
+    t.label = first.label;
+    t.points = first.points;
+    t.mu = first.mu;
+    t.best_known_q1 = *first.best_known_q1;
+    std::vector<double> s1, e1, s5, e5;
+    for (const auto* row : rows) {
+      ++t.runs;
+      const auto trace = full_trace(log, *row);
+      const auto one = reached(trace, t.best_known_q1, 0.01), five = reached(trace, t.best_known_q1, 0.05);
+      t.reached_1 += one.has_value();
+      t.reached_5 += five.has_value();
+      s1.push_back(one ? one->first : kInfinity);
+      e1.push_back(one ? one->second : kInfinity);
+      s5.push_back(five ? five->first : kInfinity);
+      e5.push_back(five ? five->second : kInfinity);
+    }
+    t.seconds_1 = median(s1);
+    t.evaluations_1 = median(e1);
+    t.seconds_5 = median(s5);
+    t.evaluations_5 = median(e5);
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+bool several_cone_edges(const harness::RunLog& log) {
+  std::set<int> values;
+  for (const auto& row : log.rows) {
+    if (row.dimension == 3) values.insert(row.cone_edges);
+  }
+  return values.size() > 1;
+}
+
+// --- Writing ----------------------------------------------------------------------------------
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::invalid_argument(fmt::format("{}: cannot write the file", path.string()));
+}
+
+std::string csv(const std::vector<std::string>& fields) { return harness::csv_line(fields); }
+
+std::string cases_csv(const std::vector<CaseRow>& cases) {
+  std::string text = csv({"model", "dimension", "element_count", "points", "mu", "runs", "q1", "best_label",
+                          "best_known_q1", "best_known_source"});
+  for (const auto& c : cases) {
+    text += csv({c.label, std::to_string(c.dimension), std::to_string(c.element_count), std::to_string(c.points),
+                 number(c.mu), std::to_string(c.runs), number(c.q1), c.best_label, number(c.best_known_q1),
+                 c.best_known_source});
+  }
+  return text;
+}
+
+std::string labels_csv(const std::vector<LabelRow>& labels) {
+  std::string text = csv({"model", "label", "solver", "points", "mu", "runs", "failed", "q1_best", "q1_median",
+                          "q1_worst", "evaluations_median", "seconds_median", "seconds_total", "best_known_q1",
+                          "gap_median", "settings"});
+  for (const auto& r : labels) {
+    const bool any = r.runs > 0;
+    text += csv({r.model_label, r.label, r.solver, std::to_string(r.points), number(r.mu), std::to_string(r.runs),
+                 std::to_string(r.failed), any ? number(r.q1_best) : "", any ? number(r.q1_median) : "",
+                 any ? number(r.q1_worst) : "", any ? number(r.evaluations_median) : "",
+                 any ? number(r.seconds_median) : "", number(r.seconds_total), number(r.best_known_q1),
+                 number(r.gap_median), r.settings});
+  }
+  return text;
+}
+
+std::string drops_csv(const std::vector<Drop>& drops) {
+  std::string text = csv({"model", "label", "along", "points", "mu", "to", "q1_from", "q1_to", "relative_drop"});
+  for (const auto& d : drops) {
+    text += csv({d.model_label, d.label, d.along, std::to_string(d.points), number(d.mu), number(d.to),
+                 number(d.q1_from), number(d.q1_to), number(d.relative_drop())});
+  }
+  return text;
+}
+
+std::string gaps_csv(const std::vector<GapRow>& gaps) {
+  std::string text = csv({"label", "solver", "runs", "min", "q25", "median", "q75", "max", "mean", "at_best",
+                          "within_1_percent", "within_5_percent"});
+  for (const auto& g : gaps) {
+    text += csv({g.label, g.solver, std::to_string(g.runs), number(g.min), number(g.q25), number(g.median),
+                 number(g.q75), number(g.max), number(g.mean), std::to_string(g.at_best), std::to_string(g.within_1),
+                 std::to_string(g.within_5)});
+  }
+  return text;
+}
+
+std::string targets_csv(const std::vector<TargetRow>& targets) {
+  std::string text = csv({"model", "label", "points", "mu", "runs", "best_known_q1", "reached_1_percent",
+                          "seconds_1_percent", "evaluations_1_percent", "reached_5_percent", "seconds_5_percent",
+                          "evaluations_5_percent"});
+  for (const auto& t : targets) {
+    text += csv({t.model_label, t.label, std::to_string(t.points), number(t.mu), std::to_string(t.runs),
+                 number(t.best_known_q1), std::to_string(t.reached_1), number(t.seconds_1), number(t.evaluations_1),
+                 std::to_string(t.reached_5), number(t.seconds_5), number(t.evaluations_5)});
+  }
+  return text;
+}
+
+std::string findings_csv(const std::vector<Finding>& findings) {
+  std::string text = csv({"id", "verdict", "measured", "threshold", "claim", "criterion", "detail"});
+  for (const auto& f : findings) {
+    text += csv({f.id, to_string(f.verdict), number(f.measured), number(f.threshold), f.claim, f.criterion, f.detail});
+  }
+  return text;
+}
+
+// --- Figures ----------------------------------------------------------------------------------
+
+// A gnuplot string in double quotes.
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c == '\n' ? std::string("\\n") : std::string(1, c);
+  }
+  return out + "\"";
+}
+
+// Colours of the lines, one per mu or per label (Okabe and Ito's colour-blind safe set).
+const std::vector<std::string> kLineColours{"#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00",
+                                            "#56b4e9", "#000000", "#f0e442"};
+std::string line_colour(std::size_t i) { return kLineColours[i % kLineColours.size()]; }
+
+// What every figure script begins with (the terminal is set by render.gp).
+std::string preamble(const std::string& title) {
+  return "reset\nset encoding utf8\nset title " + quoted(title) +
+         " noenhanced font \",12\"\nset grid lc rgb \"#d0d0d0\"\nset border lc rgb \"#404040\"\n"
+         "set key noenhanced box lc rgb \"#c0c0c0\" opaque\n";
+}
+
+struct Figure {
+  std::string name;     // file name without extension
+  std::string caption;  // for the summary
+  std::string data, script;
+};
+
+std::string settings_phrase(const LabelRow& r) {
+  return r.label + (r.label != r.solver ? " (" + r.solver + ")" : "") + (r.settings.empty() ? "" : ", " + r.settings);
+}
+// For a figure's title, which must fit its width: the label and the solver only.
+std::string solver_phrase(const LabelRow& r) {
+  return "solver " + r.label + (r.label != r.solver ? " (" + r.solver + ")" : "");
+}
+
+// Q1 against m, one line per mu; and the heat map over m and mu; for one series and label.
+void q1_figures(const std::vector<const LabelRow*>& rows, std::vector<Figure>& figures) {
+  const LabelRow& first = *rows.front();
+  std::map<double, std::map<int, double>> by_mu;
+  std::set<int> ms;
+  for (const auto* r : rows) {
+    if (r->runs == 0) continue;
+    by_mu[r->mu][r->points] = r->q1_best;
+    ms.insert(r->points);
+  }
+  if (by_mu.empty()) return;
+  const std::string base = slug(first.model_label) + "-" + slug(first.label);
+  const std::string seeds = fmt::format("best of {} run{} per point", first.runs + first.failed,
+                                        first.runs + first.failed == 1 ? "" : "s");
+
+  Figure lines{"q1-m-" + base, "", "", ""};
+  lines.caption = fmt::format("{}: Q1 against m, one line per mu ({})", first.model_label, first.label);
+  std::string plot;
+  std::size_t index = 0;
+  for (const auto& [mu, by_m] : by_mu) {
+    lines.data += fmt::format("# mu = {}\n# m q1\n", number(mu));
+    for (const auto& [m, q] : by_m) lines.data += fmt::format("{} {}\n", m, number(q));
+    lines.data += "\n\n";
+    plot += fmt::format("{}{} index {} using 1:2 with linespoints lw 2 pt 7 ps 0.9 lc rgb {} title {}",
+                        index ? ", \\\n     " : "plot ", quoted(lines.name + ".dat"), index, quoted(line_colour(index)),
+                        quoted("mu = " + short_number(mu)));
+    ++index;
+  }
+  lines.script = preamble(fmt::format("{}: Q1 against m\n{}; {}", first.model_label, solver_phrase(first), seeds));
+  lines.script += "set xlabel \"m, number of contact points\"\nset ylabel \"Q1 (dimensionless: torques scaled by "
+                  "lambda)\"\nset key left top title \"friction\"\nset xtics 1\nset offsets 0.3, 0.3, graph 0.05, "
+                  "graph 0.05\nset yrange [0:*]\n" +
+                  plot + "\n";
+  figures.push_back(std::move(lines));
+
+  if (by_mu.size() < 2 || ms.size() < 2) return;  // a map of one row or column says nothing more
+  Figure heat{"q1-map-" + base, "", "", ""};
+  heat.caption = fmt::format("{}: Q1 over m and mu ({})", first.model_label, first.label);
+  std::vector<int> m_values(ms.begin(), ms.end());
+  std::vector<double> mu_values;
+  for (const auto& [mu, by_m] : by_mu) mu_values.push_back(mu);
+  heat.data = "# m_index mu_index q1 label (m and mu are the tics of the axes)\n";
+  double largest = 0;
+  for (std::size_t i = 0; i < m_values.size(); ++i) {
+    for (std::size_t j = 0; j < mu_values.size(); ++j) {
+      const auto& line = by_mu.at(mu_values[j]);
+      const auto it = line.find(m_values[i]);
+      if (it != line.end()) largest = std::max(largest, it->second);
+      heat.data += it == line.end() ? fmt::format("{} {} NaN \"-\"\n", i, j)
+                                    : fmt::format("{} {} {} \"{}\"\n", i, j, number(it->second), short_number(it->second));
+    }
+    heat.data += "\n";
+  }
+  std::string xtics, ytics;
+  for (std::size_t i = 0; i < m_values.size(); ++i) xtics += fmt::format("{}\"{}\" {}", i ? ", " : "", m_values[i], i);
+  for (std::size_t j = 0; j < mu_values.size(); ++j) {
+    ytics += fmt::format("{}\"{}\" {}", j ? ", " : "", short_number(mu_values[j]), j);
+  }
+  heat.script = preamble(fmt::format("{}: Q1 over m and mu\n{}; {}", first.model_label, solver_phrase(first), seeds));
+  heat.script += fmt::format(
+      "set xlabel \"m, number of contact points\"\nset ylabel \"friction coefficient mu\"\nset cblabel \"Q1 "
+      "(dimensionless)\"\nset xtics ({})\nset ytics ({})\nset xrange [-0.5:{}]\nset yrange [-0.5:{}]\nset cbrange "
+      "[0:{}]\nset grid noxtics noytics\nunset key\nset tics out nomirror\nset palette defined (0 \"#440154\", 0.25 "
+      "\"#3b528b\", 0.5 \"#21918c\", 0.75 \"#5ec962\", 1 \"#fde725\")\nset style textbox opaque noborder\n"
+      "plot {} using 1:2:3 with image, '' using 1:2:4 with labels boxed font \",9\"\n",
+      xtics, ytics, m_values.size() - 0.5, mu_values.size() - 0.5, number(largest > 0 ? largest : 1.0),
+      quoted(heat.name + ".dat"));
+  figures.push_back(std::move(heat));
+}
+
+Figure gap_figure(const std::vector<GapRow>& gaps) {
+  Figure f{"gaps", "The gap to the best known Q1, per solver label: the fraction of runs within each gap", "", ""};
+  std::string plot;
+  double largest = 0;
+  std::size_t index = 0;
+  for (const auto& g : gaps) {
+    if (g.sorted.empty()) continue;
+    f.data += "# " + g.label + "\n# gap_percent fraction_of_runs_within\n";
+    f.data += fmt::format("0 {}\n", number(0.0));
+    for (std::size_t i = 0; i < g.sorted.size(); ++i) {
+      f.data += fmt::format("{} {}\n", number(100 * g.sorted[i]), number(static_cast<double>(i + 1) / g.sorted.size()));
+      largest = std::max(largest, 100 * g.sorted[i]);
+    }
+    f.data += "\n\n";
+    plot += fmt::format("{}{} index {} using 1:2 with steps lw 2 lc rgb {} title {}", index ? ", \\\n     " : "plot ",
+                        quoted("gaps.dat"), index, quoted(line_colour(index)),
+                        quoted(fmt::format("{} ({} runs)", g.label, g.runs)));
+    ++index;
+  }
+  if (index == 0) return {};
+  f.script = preamble("Gap to the best known Q1 of each case, per solver\n(gap = 1 - Q1 / best known; 0 = as good as "
+                      "the best run or the proved optimum)");
+  f.script += fmt::format("set xlabel \"gap to the best known Q1 (%)\"\nset ylabel \"fraction of runs with at most "
+                          "this gap\"\nset xrange [0:{}]\nset yrange [0:1.05]\nset key below\n",
+                          number(std::max(1.0, 1.05 * largest)));
+  f.script += plot + "\n";
+  return f;
+}
+
+// Best value so far against evaluations (x = 0) or seconds (x = 1), median and range over seeds,
+// as step-shaped lines: each change repeated at the old and the new value.
+std::string trace_block(const std::vector<std::vector<TracePoint>>& traces, bool by_seconds) {
+  std::set<double> grid;
+  auto x_of = [by_seconds](const TracePoint& p) { return by_seconds ? p.seconds : static_cast<double>(p.evaluations); };
+  for (const auto& trace : traces) {
+    for (const auto& p : trace) grid.insert(std::max(x_of(p), by_seconds ? 1e-7 : 1.0));
+  }
+  std::string block = fmt::format("# {} median min max seeds\n", by_seconds ? "seconds" : "evaluations");
+  std::string previous;
+  for (double x : grid) {
+    std::vector<double> values;
+    for (const auto& trace : traces) {
+      std::optional<double> value;
+      for (const auto& p : trace) {
+        if (std::max(x_of(p), by_seconds ? 1e-7 : 1.0) <= x) value = p.value;
+      }
+      if (value) values.push_back(*value);
+    }
+    if (values.empty()) continue;
+    std::sort(values.begin(), values.end());
+    const std::string now =
+        fmt::format("{} {} {} {}", number(*median(values)), number(values.front()), number(values.back()), values.size());
+    if (!previous.empty()) block += number(x) + " " + previous + "\n";
+    block += number(x) + " " + now + "\n";
+    previous = now;
+  }
+  return block + "\n\n";
+}
+
+// One figure per series and m: every label's best value so far as a percentage of the best known
+// Q1 of its case, against evaluations (left) and time (right); the median over the label's runs
+// (its seeds and every mu), shaded from the worst to the best run.
+void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector<Figure>& figures) {
+  const auto order = label_order(log);
+  using Case = std::tuple<SeriesKey, int>;
+  std::map<Case, std::map<std::size_t, std::vector<const harness::RunRow*>>> cases;
+  for (const auto& row : log.rows) {
+    if (traced(row) && row.best_known_q1 && *row.best_known_q1 > 0) {
+      cases[{series_of(row), row.points}][label_rank(order, row.label)].push_back(&row);
+    }
+  }
+  for (const auto& [key, by_label] : cases) {
+    const auto& first = *by_label.begin()->second.front();
+    const std::string model = series_label(series_of(first), first.dimension, name_cone_edges);
+    Figure f;
+    f.name = fmt::format("trace-{}-m{}", slug(model), first.points);
+    f.caption = fmt::format("{}, m = {}: best Q1 so far against evaluations and time", model, first.points);
+    std::vector<std::pair<std::string, int>> labels;  // label, runs
+    std::set<double> mus;
+    for (const auto& [rank, rows] : by_label) {
+      std::vector<std::vector<TracePoint>> traces;
+      for (const auto* row : rows) {
+        auto trace = full_trace(log, *row);
+        for (auto& p : trace) p.value = 100.0 * p.value / *row->best_known_q1;
+        if (!trace.empty()) traces.push_back(std::move(trace));
+        mus.insert(row->mu);
+      }
+      if (traces.empty()) continue;
+      f.data += "# " + rows.front()->label + ": percent of the best known Q1\n" + trace_block(traces, false) +
+                trace_block(traces, true);
+      labels.emplace_back(rows.front()->label, static_cast<int>(traces.size()));
+    }
+    if (labels.empty()) continue;
+    const std::string file = quoted(f.name + ".dat");
+    f.script = preamble("");
+    f.script += fmt::format(
+        "unset title\nset multiplot layout 1,2 title {} noenhanced font \",12\"\n"
+        "set ylabel \"best Q1 so far (% of the best known Q1 of the case)\"\nset yrange [0:105]\nset logscale x\n"
+        "set format x \"10^{{%L}}\"\nset style fill transparent solid 0.18 noborder\n",
+        quoted(fmt::format("{}, m = {}: best Q1 so far, median over {} (seeds x {} value{} of mu), shaded worst to best",
+                           model, first.points, labels.size() == 1 ? "its runs" : "each label's runs", mus.size(),
+                           mus.size() == 1 ? "" : "s")));
+    for (bool by_seconds : {false, true}) {
+      f.script += fmt::format("set xlabel {}\n", quoted(by_seconds ? "wall time since the solve began (s, log scale)"
+                                                                 : "quality evaluations (log scale)"));
+      f.script += by_seconds ? "unset key\n" : "set key right bottom\n";
+      std::string plot = "plot ";
+      for (std::size_t i = 0; i < labels.size(); ++i) {
+        const std::size_t index = 2 * i + (by_seconds ? 1 : 0);
+        plot += fmt::format("{}{} index {} using 1:3:4 with filledcurves lc rgb {} notitle, \\\n     {} index {} using "
+                            "1:2 with lines lw 2 lc rgb {} title {}",
+                            i ? ", \\\n     " : "", file, index, quoted(line_colour(i)), file, index,
+                            quoted(line_colour(i)),
+                            quoted(fmt::format("{} ({} run{})", labels[i].first, labels[i].second,
+                                               labels[i].second == 1 ? "" : "s")));
+      }
+      f.script += plot + "\n";
+    }
+    f.script += "unset multiplot\n";
+    figures.push_back(std::move(f));
+  }
+}
+
+std::vector<Figure> figures_of(const harness::RunLog& log, const Report& report, bool name_cone_edges) {
+  std::vector<Figure> figures;
+  std::map<std::pair<std::string, std::string>, std::vector<const LabelRow*>> groups;
+  std::vector<std::pair<std::string, std::string>> order;
+  for (const auto& r : report.labels) {
+    const auto key = std::pair{r.model_label, r.label};
+    if (!groups.count(key)) order.push_back(key);
+    groups[key].push_back(&r);
+  }
+  for (const auto& key : order) q1_figures(groups.at(key), figures);
+  Figure gaps = gap_figure(report.gaps);
+  if (!gaps.name.empty()) figures.push_back(std::move(gaps));
+  trace_figures(log, name_cone_edges, figures);
+  return figures;
+}
+
+// render.gp: every figure as SVG and PNG, from the figures folder: `cd figures && gnuplot render.gp`.
+std::string render_script(const std::vector<std::string>& names) {
+  std::string text =
+      "# Draws every figure of the report as SVG and PNG (gnuplot 5.4 with its cairo terminals):\n"
+      "#   cd figures && gnuplot render.gp\n";
+  for (const auto& name : names) {
+    const bool wide = name.rfind("trace-", 0) == 0;  // two panels side by side
+    const std::string size = wide ? "1080,460" : "720,480";
+    text += fmt::format(
+        "set terminal svg size {3} dynamic font \"DejaVu Sans,12\" background rgb \"white\"\n"
+        "set output {0}\nload {1}\nset output\n"
+        "set terminal pngcairo size {3} font \"DejaVu Sans,10\" background rgb \"white\"\n"
+        "set output {2}\nload {1}\nset output\n",
+        quoted(name + ".svg"), quoted(name + ".gp"), quoted(name + ".png"), size);
+  }
+  return text;
+}
+
+// Runs `program render.gp` in `dir`; its messages go to `log`. Returns the exit status.
+int run_gnuplot(const std::string& program, const fs::path& dir, const fs::path& log) {
+  const pid_t child = fork();
+  if (child < 0) throw std::runtime_error("cannot start gnuplot (fork failed)");
+  if (child == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      close(fd);
+    }
+    if (chdir(dir.c_str()) != 0) _exit(126);
+    execlp(program.c_str(), program.c_str(), "render.gp", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0) {
+    if (errno != EINTR) throw std::runtime_error("cannot wait for gnuplot");
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// --- The summary ------------------------------------------------------------------------------
+
+std::string md_cell(std::string text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+std::string summary_markdown(const harness::RunLog& log, const ReportOptions& options, const ReportOutcome& outcome,
+                             const std::vector<Figure>& figures) {
+  const Report& r = outcome.report;
+  const auto& e = log.experiment;
+  auto text_of = [&e](const char* key) {
+    return e.is_object() && e.contains(key) && e[key].is_string() ? e[key].get<std::string>() : std::string("?");
+  };
+  std::string md = "<!-- holdfast report: written by `holdfast report`; regenerate rather than edit -->\n";
+  md += fmt::format("# Report: {}\n\n", text_of("name"));
+  md += fmt::format("From the run log `{}` ({} rows; sweep of {} by holdfast {} at commit {}, {} build, on {}). "
+                    "Regenerate with\n\n```\n{}\n```\n\n",
+                    options.run_dir, log.rows.size(), text_of("date"), text_of("version"),
+                    text_of("git_commit").substr(0, 12), text_of("build_type"), text_of("cpu_model"),
+                    options.command_line.empty() ? "holdfast report " + options.run_dir + " -o " + options.output
+                                                 : options.command_line);
+  md += "The tables are CSV files beside this summary (columns in reports/README.md); the figures are drawn by gnuplot "
+        "from the data and scripts in `figures/` (`cd figures && gnuplot render.gp`).";
+  if (!outcome.rendered) md += " **The figures were not rendered here: " + outcome.not_rendered_reason + ".**";
+  md += "\n\n";
+
+  md += "## The paper's findings\n\nEach finding is tested on `cases.csv` (the best Q1 of any run of each model, m "
+        "and mu) with the criterion given; reports/README.md explains the thresholds.\n\n";
+  md += "| finding | verdict | measured | threshold | criterion and detail |\n|---|---|---|---|---|\n";
+  for (const auto& f : r.findings) {
+    md += fmt::format("| {} | **{}** | {} | {} | {}. {} |\n", md_cell(f.claim), to_string(f.verdict),
+                      short_number(f.measured), short_number(f.threshold), md_cell(f.criterion), md_cell(f.detail));
+  }
+
+  md += "\n## Q1 against m and mu\n\n";
+  std::string current;
+  for (const auto& row : r.labels) {
+    if (row.model_label + "/" + row.label != current) {
+      current = row.model_label + "/" + row.label;
+      md += fmt::format("\n### {} — {}\n\n", md_cell(row.model_label), md_cell(settings_phrase(row)));
+      const std::string base = slug(row.model_label) + "-" + slug(row.label);
+      for (const auto& f : figures) {
+        if (f.name == "q1-m-" + base || f.name == "q1-map-" + base) {
+          md += fmt::format("![{}](figures/{}.png) ([SVG](figures/{}.svg))\n\n", f.caption, f.name, f.name);
+        }
+      }
+      md += "| m | mu | runs | best Q1 | median Q1 | worst Q1 | best known | median gap | median evaluations | median "
+            "seconds |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    }
+    md += fmt::format("| {} | {} | {}{} | {} | {} | {} | {} | {} | {} | {} |\n", row.points, short_number(row.mu),
+                      row.runs, row.failed ? fmt::format(" ({} failed)", row.failed) : "", short_number(row.q1_best),
+                      short_number(row.q1_median), short_number(row.q1_worst), short_number(row.best_known_q1),
+                      row.gap_median ? percent(*row.gap_median) : "—", short_number(row.evaluations_median),
+                      short_number(row.seconds_median));
+  }
+
+  md += "\n## Monotonicity\n\nThe optimum can only grow with m and with mu; a heuristic's best Q1 (over its seeds) "
+        "need not. Every drop (`monotonicity.csv`):\n\n";
+  if (r.drops.empty()) {
+    md += "No drop: every label's best Q1 grows (or stays) as m or mu grows.\n";
+  } else {
+    md += "| model | label | along | at | from | to | Q1 from | Q1 to | drop |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& d : r.drops) {
+      const bool m = d.along == "m";
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(d.model_label), md_cell(d.label),
+                        d.along, m ? "mu = " + short_number(d.mu) : fmt::format("m = {}", d.points),
+                        m ? std::to_string(d.points) : short_number(d.mu), short_number(d.to), short_number(d.q1_from),
+                        short_number(d.q1_to), percent(d.relative_drop()));
+    }
+  }
+
+  md += "\n## Gap to the best known Q1, per solver\n\ngap = 1 - Q1 / best known Q1 of the case (an exhaustive optimum "
+        "where the sweep proved one, else the best of any run). `gaps.csv`:\n\n";
+  for (const auto& f : figures) {
+    if (f.name == "gaps") md += fmt::format("![{}](figures/gaps.png) ([SVG](figures/gaps.svg))\n\n", f.caption);
+  }
+  md += "| label | solver | runs | min | 25 % | median | 75 % | max | mean | at the best | within 1 % | within 5 % "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& g : r.gaps) {
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(g.label), g.solver,
+                      g.runs, percent(g.min), percent(g.q25), percent(g.median), percent(g.q75), percent(g.max),
+                      percent(g.mean), g.at_best, g.within_1, g.within_5);
+  }
+
+  md += "\n## Quality against time\n\nFrom `traces.jsonl`: each run's best value so far; the median over seeds, shaded "
+        "from the worst to the best seed. Time to come within 1 % and 5 % of the best known Q1 (median over seeds, a "
+        "seed that never did counting as infinitely slow: — when half or more never did). `time_to_target.csv`:\n\n";
+  md += "| model | m | mu | label | runs | within 1 %: runs | seconds | evaluations | within 5 %: runs | seconds | "
+        "evaluations |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& t : r.targets) {
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(t.model_label), t.points,
+                      short_number(t.mu), md_cell(t.label), t.runs, t.reached_1, short_number(t.seconds_1),
+                      short_number(t.evaluations_1), t.reached_5, short_number(t.seconds_5),
+                      short_number(t.evaluations_5));
+  }
+  md += "\n";
+  for (const auto& f : figures) {
+    if (f.name.rfind("trace-", 0) == 0) {
+      md += fmt::format("![{}](figures/{}.png) ([SVG](figures/{}.svg))\n", f.caption, f.name, f.name);
+    }
+  }
+  return md;
+}
+
+// The report goes to a temporary folder beside `output`, which then takes the place of `output`.
+// An existing `output` is replaced only when it is empty or an earlier report (its summary.md
+// begins with the report's marker): a mistyped -o never wipes a folder of other files.
+void refuse_foreign_output(const fs::path& output) {
+  std::error_code error;
+  if (!fs::exists(output, error)) return;
+  if (!fs::is_directory(output, error)) {
+    throw std::invalid_argument(fmt::format("-o {}: exists and is not a folder", output.string()));
+  }
+  if (fs::is_empty(output, error)) return;
+  const std::string summary = read_text(output / "summary.md");
+  if (summary.rfind("<!-- holdfast report", 0) != 0) {
+    throw std::invalid_argument(fmt::format(
+        "-o {}: the folder holds other files and no earlier report (summary.md); give a new or empty folder",
+        output.string()));
+  }
+}
+
+void put_in_place(const fs::path& staged, const fs::path& output) {
+  std::error_code error;
+  const fs::path old = output.string() + ".old-" + std::to_string(getpid());
+  const bool existed = fs::exists(output, error);
+  if (existed) {
+    fs::rename(output, old, error);
+    if (error) throw std::invalid_argument(fmt::format("-o {}: cannot replace the folder: {}", output.string(), error.message()));
+  }
+  fs::rename(staged, output, error);
+  if (error) {
+    if (existed) fs::rename(old, output, error);
+    throw std::invalid_argument(fmt::format("-o {}: cannot write the folder: {}", output.string(), error.message()));
+  }
+  if (existed) fs::remove_all(old, error);
+}
+
+}  // namespace
+
+bool SeriesKey::operator<(const SeriesKey& other) const { return tie_of(*this) < tie_of(other); }
+bool SeriesKey::operator==(const SeriesKey& other) const { return tie_of(*this) == tie_of(other); }
+
+std::string series_label(const SeriesKey& key, int dimension, bool name_cone_edges) {
+  std::string label = basename_of(key.model);
+  if (key.refine > 0) label += fmt::format(" refined {} time{}", key.refine, key.refine == 1 ? "" : "s");
+  if (!key.candidates.empty()) label += " candidates " + key.candidates;
+  if (dimension == 3 && name_cone_edges) label += fmt::format(", {} cone edges", key.cone_edges);
+  return label;
+}
+
+std::string to_string(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::holds: return "holds";
+    case Verdict::does_not_hold: return "does not hold";
+    case Verdict::not_tested: return "not tested";
+  }
+  return "?";
+}
+
+LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    mx += x[i] / n;
+    my += y[i] / n;
+  }
+  double sxx = 0, sxy = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxx += (x[i] - mx) * (x[i] - mx);
+    sxy += (x[i] - mx) * (y[i] - my);
+    syy += (y[i] - my) * (y[i] - my);
+  }
+  LineFit fit;
+  fit.slope = sxx > 0 ? sxy / sxx : 0.0;
+  fit.r2 = syy > 0 && sxx > 0 ? (sxy * sxy) / (sxx * syy) : 1.0;  // points on a level line lie on it exactly
+  return fit;
+}
+
+std::vector<Finding> assess_findings(const std::vector<CaseRow>& cases) {
+  const Lines lines = lines_of(cases);
+  return {monotone(lines, true),       monotone(lines, false),   little_gain_past(lines, false),
+          little_gain_past(lines, true), tetrahedron_flat(lines), dodecahedron_rise(lines),
+          pawn_step(lines),            pawn_linear(lines),       linear_in_mu(lines)};
+}
+
+Report analyse(const harness::RunLog& log) {
+  const bool cone_edges = several_cone_edges(log);
+  Report report;
+  report.cases = cases_of(log, cone_edges);
+  report.labels = labels_of(log, cone_edges);
+  report.drops = drops_of(report.labels);
+  report.gaps = gaps_of(log);
+  report.targets = targets_of(log, cone_edges);
+  report.findings = assess_findings(report.cases);
+  return report;
+}
+
+std::string find_program(const std::string& wanted) {
+  const std::string name = wanted.empty() ? "gnuplot" : wanted;
+  if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? name : "";
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    const fs::path candidate = fs::path(dir.empty() ? "." : dir) / name;
+    if (access(candidate.c_str(), X_OK) == 0) return candidate.string();
+  }
+  return "";
+}
+
+ReportOutcome write_report(const ReportOptions& options) {
+  const harness::RunLog log = harness::read_run_log(options.run_dir);
+  if (log.rows.empty()) throw InputError(options.run_dir, 0, "the run log has no runs (runs.jsonl is empty or missing)");
+  const fs::path output = fs::path(options.output).lexically_normal();
+  if (output.empty() || output.filename() == "." || output.filename() == "..") {
+    throw std::invalid_argument(fmt::format("-o {}: name a folder for the report", options.output));
+  }
+  std::error_code error;
+  if (fs::exists(output, error) && fs::equivalent(output, options.run_dir, error)) {
+    throw std::invalid_argument(fmt::format("-o {}: is the run log's own folder", options.output));
+  }
+  refuse_foreign_output(output);
+
+  ReportOutcome outcome;
+  outcome.report = analyse(log);
+  const auto figures = figures_of(log, outcome.report, several_cone_edges(log));
+
+  const fs::path staged = output.string() + ".tmp-" + std::to_string(getpid());
+  fs::remove_all(staged, error);
+  fs::create_directories(staged / "figures", error);
+  if (error) throw std::invalid_argument(fmt::format("-o {}: cannot create the folder: {}", options.output, error.message()));
+  try {
+    write_text(staged / "cases.csv", cases_csv(outcome.report.cases));
+    write_text(staged / "table.csv", labels_csv(outcome.report.labels));
+    write_text(staged / "monotonicity.csv", drops_csv(outcome.report.drops));
+    write_text(staged / "gaps.csv", gaps_csv(outcome.report.gaps));
+    write_text(staged / "time_to_target.csv", targets_csv(outcome.report.targets));
+    write_text(staged / "findings.csv", findings_csv(outcome.report.findings));
+    for (const auto& f : figures) {
+      if (!f.data.empty()) write_text(staged / "figures" / (f.name + ".dat"), f.data);
+      if (!f.script.empty()) {
+        write_text(staged / "figures" / (f.name + ".gp"), f.script);
+        outcome.figures.push_back(f.name);
+      }
+    }
+    write_text(staged / "figures" / "render.gp", render_script(outcome.figures));
+
+    const std::string gnuplot = options.figures ? find_program(options.gnuplot) : "";
+    if (!options.figures) {
+      outcome.not_rendered_reason = "--no-figures was given";
+    } else if (gnuplot.empty()) {
+      outcome.not_rendered_reason = fmt::format("{} was not found (apt-get install gnuplot-nox)",
+                                                options.gnuplot.empty() ? "gnuplot" : options.gnuplot);
+    } else {
+      const fs::path log_file = staged / "gnuplot.log";
+      const int status = run_gnuplot(gnuplot, staged / "figures", log_file);
+      const std::string messages = read_text(log_file);
+      fs::remove(log_file, error);
+      if (status != 0) {
+        const std::string first = messages.substr(0, messages.find_first_of('\n', messages.find_first_not_of("\n ")));
+        throw std::runtime_error(fmt::format("gnuplot failed (exit status {}) drawing the figures: {}", status, first));
+      }
+      for (const auto& name : outcome.figures) {
+        for (const char* ext : {".svg", ".png"}) {
+          if (fs::file_size(staged / "figures" / (name + ext), error) == 0 || error) {
+            throw std::runtime_error(fmt::format("gnuplot did not draw figures/{}{}", name, ext));
+          }
+        }
+      }
+      outcome.rendered = true;
+    }
+    write_text(staged / "summary.md", summary_markdown(log, options, outcome, figures));
+    put_in_place(staged, output);
+  } catch (...) {
+    fs::remove_all(staged, error);
+    throw;
+  }
+  return outcome;
+}
+
+}  // namespace holdfast::report

@@ -1,0 +1,175 @@
+// `holdfast report RUN_DIR -o OUT`: tables, figures and a Markdown summary from a run log of the
+// harness (holdfast sweep). Every number in the report is computed here from the run log; the
+// figures are drawn by gnuplot from data files written beside them (figures/*.dat, *.gp), so that
+// the pictures can be redrawn, restyled or checked without holdfast.
+//
+// The tables (CSV, one header line; reports/README.md documents each column):
+//   cases.csv          one row per case (model, m, mu): the best Q1 of any run of the case
+//   table.csv          one row per case and solver label: Q1 over the seeds, evaluations, seconds
+//   monotonicity.csv   every drop of a label's best Q1 as m or mu grows
+//   gaps.csv           per label: the distribution of the gap to the best known Q1
+//   time_to_target.csv per case and label: seconds and evaluations to come within 1 % and 5 %
+//   findings.csv       the paper's findings, each tested against cases.csv
+#pragma once
+
+#include <harness/run_log.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace holdfast::report {
+
+// --- The tables -------------------------------------------------------------------------------
+
+// The series a model gives: its file, refinement and candidates, and the contact settings that
+// are not m or mu (cone edges, normalisation). A figure or a finding is about one series.
+struct SeriesKey {
+  std::string model;
+  int refine = 0;
+  std::string candidates;
+  int cone_edges = 8;
+  std::string cone_norm;
+  bool operator<(const SeriesKey& other) const;
+  bool operator==(const SeriesKey& other) const;
+};
+
+// "pawn-1248.off", "lshape.xy refined 2 times", "... candidates 0-99:2", "..., 4 cone edges"
+// (the cone edges only for a 3D model whose log has several cone-edge values).
+std::string series_label(const SeriesKey& key, int dimension, bool name_cone_edges);
+
+// Q(model, m, mu): the largest Q1 of any finished run of the case, whatever the solver.
+struct CaseRow {
+  SeriesKey series;
+  std::string label;  // series_label
+  int dimension = 0;
+  int element_count = 0;
+  int points = 0;
+  double mu = 0.0;
+  int runs = 0;             // finished runs of the case (all labels, all seeds)
+  double q1 = 0.0;          // the best of them
+  std::string best_label;   // the label of the run that gave it (ties: the earliest run)
+  std::optional<double> best_known_q1;  // as the run log has it
+  std::string best_known_source;
+};
+
+// One case and one solver label, over its seeds.
+struct LabelRow {
+  SeriesKey series;
+  std::string model_label;
+  int dimension = 0;
+  std::string label, solver, settings;
+  int points = 0;
+  double mu = 0.0;
+  int runs = 0, failed = 0;
+  double q1_best = 0.0, q1_median = 0.0, q1_worst = 0.0;
+  double evaluations_median = 0.0, seconds_median = 0.0;
+  double seconds_total = 0.0;
+  std::optional<double> best_known_q1;
+  std::optional<double> gap_median;  // of the runs with a gap
+};
+
+// A drop of a label's best Q1 along m (mu fixed) or along mu (m fixed).
+struct Drop {
+  std::string model_label, label;
+  std::string along;  // "m" or "mu"
+  int points = 0;     // along mu: the fixed m; along m: the smaller m
+  double mu = 0.0;    // along m: the fixed mu; along mu: the smaller mu
+  double to = 0.0;    // the next m or mu
+  double q1_from = 0.0, q1_to = 0.0;
+  double relative_drop() const { return q1_from > 0 ? (q1_from - q1_to) / q1_from : 0.0; }
+};
+
+struct GapRow {
+  std::string label, solver;
+  int runs = 0;       // finished runs with a gap
+  double min = 0, q25 = 0, median = 0, q75 = 0, max = 0, mean = 0;
+  int at_best = 0;    // gap <= 1e-9
+  int within_1 = 0, within_5 = 0;
+  std::vector<double> sorted;  // every gap, ascending (for the figure)
+};
+
+// The time a label needs to come within 1 % and 5 % of a case's best known Q1.
+struct TargetRow {
+  std::string model_label, label;
+  int points = 0;
+  double mu = 0.0;
+  int runs = 0;
+  double best_known_q1 = 0.0;
+  int reached_1 = 0, reached_5 = 0;
+  // Medians over the seeds, a seed that never came within counting as infinitely slow: empty
+  // when half or more never did.
+  std::optional<double> seconds_1, evaluations_1, seconds_5, evaluations_5;
+};
+
+// --- The paper's findings ---------------------------------------------------------------------
+
+enum class Verdict { holds, does_not_hold, not_tested };
+std::string to_string(Verdict verdict);  // "holds", "does not hold", "not tested"
+
+struct Finding {
+  std::string id;         // "grows-with-m", ...
+  std::string claim;      // the paper's words
+  std::string criterion;  // the numeric test, in words
+  Verdict verdict = Verdict::not_tested;
+  std::optional<double> measured;  // the number the verdict rests on
+  double threshold = 0.0;
+  std::string detail;     // by how much, and where
+};
+
+// The criteria's thresholds (documented in reports/README.md; the tests recompute with them).
+inline constexpr double kDropTolerance = 1e-9;     // relative: a smaller fall is rounding
+inline constexpr double kLittleGain = 0.10;        // "little gain": at most 10 % of the larger Q1
+inline constexpr double kFlatStep = 0.05;          // "flat": a rise of at most 5 %
+inline constexpr double kLargeRise = 0.25;         // "large rise": at least 25 %
+inline constexpr double kStepFactor = 2.0;         // "a step": twice the mean of the other rises
+inline constexpr double kNearlyLinear = 0.95;      // "nearly linear": R^2 of a line at least 0.95
+
+// Every finding tested against the cases (any order).
+std::vector<Finding> assess_findings(const std::vector<CaseRow>& cases);
+
+// The coefficient of determination of the least-squares line through (x, y), and its slope.
+struct LineFit {
+  double slope = 0.0;
+  double r2 = 0.0;
+};
+LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
+
+// --- The whole report -------------------------------------------------------------------------
+
+struct Report {
+  std::vector<CaseRow> cases;
+  std::vector<LabelRow> labels;
+  std::vector<Drop> drops;
+  std::vector<GapRow> gaps;
+  std::vector<TargetRow> targets;
+  std::vector<Finding> findings;
+};
+
+Report analyse(const harness::RunLog& log);
+
+struct ReportOptions {
+  std::string run_dir;
+  std::string output;
+  bool figures = true;        // render them with gnuplot (data and scripts are written anyway)
+  std::string gnuplot;        // the program; empty = "gnuplot" on PATH
+  std::string command_line;   // how the report was made, for its summary
+};
+
+struct ReportOutcome {
+  Report report;
+  std::vector<std::string> figures;  // names without extension, under figures/
+  bool rendered = false;             // gnuplot drew them (SVG and PNG of each)
+  std::string not_rendered_reason;   // when not
+};
+
+// Reads the run log, writes the report into a temporary folder beside `output`, then puts it in
+// place of `output` (a folder; one already there is replaced whole). Throws InputError for a
+// run log that cannot be read, std::invalid_argument for an output that cannot be written,
+// std::runtime_error when gnuplot fails.
+ReportOutcome write_report(const ReportOptions& options);
+
+// The gnuplot on PATH (or `wanted` when it is a path), empty when there is none.
+std::string find_program(const std::string& wanted);
+
+}  // namespace holdfast::report

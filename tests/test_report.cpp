@@ -1,0 +1,428 @@
+// The report of a run log (src/report/run_report.h, holdfast report): the committed reports are
+// what the command writes from their committed run logs, table for table; each finding's verdict
+// is recomputed here from cases.csv with the documented criteria, written again independently;
+// every figure is a well-formed SVG and a PNG (skipped without gnuplot); bad input is refused
+// with one line and leaves no folder behind.
+#include "test_support.h"
+#include "test_xml.h"
+
+#include <harness/csv.h>
+#include <report/run_report.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+using namespace holdfast;
+using holdfast::test::contains;
+using holdfast::test::list_dir;
+using holdfast::test::read_text;
+using holdfast::test::run_cli;
+using holdfast::test::temp_dir;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string source(const std::string& path) { return test::dataset("../" + path); }
+
+const char* const kTables[] = {"cases.csv", "table.csv", "monotonicity.csv", "gaps.csv", "time_to_target.csv",
+                               "findings.csv"};
+
+// A CSV file as rows of named fields.
+std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
+  const auto records = harness::parse_csv(read_text(path), path);
+  std::vector<std::map<std::string, std::string>> rows;
+  for (std::size_t i = 1; i < records.size(); ++i) {
+    std::map<std::string, std::string> row;
+    for (std::size_t k = 0; k < records[0].fields.size() && k < records[i].fields.size(); ++k) {
+      row[records[0].fields[k]] = records[i].fields[k];
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// --- The criteria of reports/README.md, recomputed from cases.csv ----------------------------
+
+struct Recomputed {
+  std::string verdict = "not tested";
+  double measured = NAN;
+};
+
+using Line = std::map<int, double>;                        // m -> Q1
+using Lines = std::map<std::string, std::map<double, Line>>;  // model -> mu -> line
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+double rise(double a, double b) { return b > 0 ? (b - a) / b : 0.0; }
+
+// R^2 of the least-squares line, 0 when it does not rise (the criteria's convention).
+double rising_r2(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sx += x[i];
+    sy += y[i];
+  }
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxx += (x[i] - sx / n) * (x[i] - sx / n);
+    sxy += (x[i] - sx / n) * (y[i] - sy / n);
+    syy += (y[i] - sy / n) * (y[i] - sy / n);
+  }
+  if (!(sxy > 0)) return 0.0;
+  return sxy * sxy / (sxx * syy);
+}
+
+std::map<std::string, Recomputed> recompute(const std::vector<std::map<std::string, std::string>>& cases) {
+  Lines lines;
+  std::map<std::string, int> dimension;
+  for (const auto& c : cases) {
+    lines[c.at("model")][std::stod(c.at("mu"))][std::stoi(c.at("points"))] = std::stod(c.at("q1"));
+    dimension[c.at("model")] = std::stoi(c.at("dimension"));
+  }
+  std::map<std::string, Recomputed> out;
+  auto worst_of = [](Recomputed& r, double value, bool larger_is_worse) {
+    if (std::isnan(r.measured) || (larger_is_worse ? value > r.measured : value < r.measured)) r.measured = value;
+  };
+  // Monotonicity along m and along mu: the largest relative drop.
+  for (const bool along_m : {true, false}) {
+    Recomputed r;
+    int steps = 0, drops = 0;
+    double largest = 0;
+    for (const auto& [model, by_mu] : lines) {
+      std::map<double, std::map<double, double>> grid;  // fixed -> varying -> Q
+      for (const auto& [mu, line] : by_mu) {
+        for (const auto& [m, q] : line) along_m ? grid[mu][m] = q : grid[m][mu] = q;
+      }
+      for (const auto& [fixed, line] : grid) {
+        for (auto a = line.begin(), b = std::next(a); a != line.end() && b != line.end(); ++a, ++b) {
+          ++steps;
+          if (a->second > 0 && b->second < a->second * (1 - 1e-9)) {
+            ++drops;
+            largest = std::max(largest, (a->second - b->second) / a->second);
+          }
+        }
+      }
+    }
+    if (steps > 0) r = {drops == 0 ? "holds" : "does not hold", largest};
+    out[along_m ? "grows-with-m" : "grows-with-mu"] = r;
+  }
+  // Little gain past 6 (2D, not an ellipse) and past 4 (ellipse).
+  for (const bool ellipse : {false, true}) {
+    const int past = ellipse ? 4 : 6;
+    Recomputed r;
+    for (const auto& [model, by_mu] : lines) {
+      if (dimension[model] != 2 || (lower(model).find("ellipse") != std::string::npos) != ellipse) continue;
+      for (const auto& [mu, line] : by_mu) {
+        if (!line.count(past) || line.rbegin()->first <= past) continue;
+        double best = -INFINITY;
+        for (const auto& [m, q] : line) {
+          if (m > past) best = std::max(best, q);
+        }
+        worst_of(r, rise(line.at(past), best), true);
+      }
+    }
+    if (!std::isnan(r.measured)) r.verdict = r.measured <= 0.10 ? "holds" : "does not hold";
+    out[ellipse ? "ellipse-little-gain-past-4" : "2d-little-gain-past-6"] = r;
+  }
+  auto named = [](const std::string& model, const char* word) { return lower(model).find(word) != std::string::npos; };
+  {
+    Recomputed r;
+    for (const auto& [model, by_mu] : lines) {
+      if (!named(model, "tetrahedron")) continue;
+      for (const auto& [mu, line] : by_mu) {
+        if (line.count(4) && line.count(6)) worst_of(r, rise(line.at(4), line.at(6)), true);
+        if (line.count(8) && line.count(10)) worst_of(r, rise(line.at(8), line.at(10)), true);
+      }
+    }
+    if (!std::isnan(r.measured)) r.verdict = r.measured <= 0.05 ? "holds" : "does not hold";
+    out["tetrahedron-flat-4-6-and-8-10"] = r;
+  }
+  {
+    Recomputed r;
+    for (const auto& [model, by_mu] : lines) {
+      if (!named(model, "dodecahedron")) continue;
+      for (const auto& [mu, line] : by_mu) {
+        if (line.count(5) && line.count(7)) worst_of(r, rise(line.at(5), line.at(7)), false);
+      }
+    }
+    if (!std::isnan(r.measured)) r.verdict = r.measured >= 0.25 ? "holds" : "does not hold";
+    out["dodecahedron-large-rise-5-7"] = r;
+  }
+  {
+    Recomputed step, linear;
+    for (const auto& [model, by_mu] : lines) {
+      if (!named(model, "pawn") || by_mu.size() < 2) continue;
+      const Line& low = by_mu.begin()->second;
+      if (low.count(6) && low.count(7)) {
+        std::vector<double> others;
+        for (int m = 4; m < 9; ++m) {
+          if (m != 6 && low.count(m) && low.count(m + 1)) others.push_back(low.at(m + 1) - low.at(m));
+        }
+        if (!others.empty()) {
+          double mean = 0;
+          for (double o : others) mean += o / static_cast<double>(others.size());
+          const double s = low.at(7) - low.at(6);
+          worst_of(step, mean > 0 ? s / mean : (s > 0 ? INFINITY : 0.0), false);
+        }
+      }
+      const Line& high = by_mu.rbegin()->second;
+      std::vector<double> x, y;
+      for (const auto& [m, q] : high) {
+        if (m >= 4 && m <= 9) {
+          x.push_back(m);
+          y.push_back(q);
+        }
+      }
+      if (high.count(4) && high.count(9) && x.size() >= 3) worst_of(linear, rising_r2(x, y), false);
+    }
+    if (!std::isnan(step.measured)) step.verdict = step.measured >= 2 ? "holds" : "does not hold";
+    if (!std::isnan(linear.measured)) linear.verdict = linear.measured >= 0.95 ? "holds" : "does not hold";
+    out["pawn-step-6-7-low-friction"] = step;
+    out["pawn-linear-4-9-high-friction"] = linear;
+  }
+  {
+    Recomputed r;
+    for (const auto& [model, by_mu] : lines) {
+      std::map<int, std::pair<std::vector<double>, std::vector<double>>> by_m;
+      for (const auto& [mu, line] : by_mu) {
+        for (const auto& [m, q] : line) {
+          by_m[m].first.push_back(mu);
+          by_m[m].second.push_back(q);
+        }
+      }
+      for (const auto& [m, xy] : by_m) {
+        if (xy.first.size() >= 3) worst_of(r, rising_r2(xy.first, xy.second), false);
+      }
+    }
+    if (!std::isnan(r.measured)) r.verdict = r.measured >= 0.95 ? "holds" : "does not hold";
+    out["linear-in-mu"] = r;
+  }
+  return out;
+}
+
+void expect_findings_recomputed(const std::string& report_dir) {
+  const auto recomputed = recompute(read_csv(report_dir + "/cases.csv"));
+  const auto findings = read_csv(report_dir + "/findings.csv");
+  ASSERT_EQ(findings.size(), 9u);
+  for (const auto& f : findings) {
+    const std::string& id = f.at("id");
+    ASSERT_TRUE(recomputed.count(id)) << id;
+    const Recomputed& r = recomputed.at(id);
+    EXPECT_EQ(f.at("verdict"), r.verdict) << report_dir << ": " << id;
+    if (std::isnan(r.measured)) {
+      EXPECT_EQ(f.at("measured"), "") << id;
+    } else if (std::isinf(r.measured)) {
+      EXPECT_EQ(f.at("measured"), "inf") << id;
+    } else {
+      EXPECT_NEAR(std::stod(f.at("measured")), r.measured, 1e-8 * std::max(1.0, std::abs(r.measured))) << id;
+    }
+  }
+}
+
+bool is_png(const std::string& path, int* width, int* height) {
+  const std::string bytes = read_text(path);
+  if (bytes.size() < 24 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 || bytes.compare(12, 4, "IHDR") != 0) {
+    return false;
+  }
+  auto be32 = [&bytes](std::size_t at) {
+    return (static_cast<unsigned char>(bytes[at]) << 24) | (static_cast<unsigned char>(bytes[at + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[at + 2]) << 8) | static_cast<unsigned char>(bytes[at + 3]);
+  };
+  *width = be32(16);
+  *height = be32(20);
+  return bytes.compare(bytes.size() - 8, 4, "IEND") == 0;
+}
+
+report::CaseRow case_row(const std::string& model, int dimension, int m, double mu, double q1) {
+  report::CaseRow c;
+  c.label = model;
+  c.dimension = dimension;
+  c.points = m;
+  c.mu = mu;
+  c.q1 = q1;
+  return c;
+}
+
+const report::Finding& finding(const std::vector<report::Finding>& findings, const std::string& id) {
+  for (const auto& f : findings) {
+    if (f.id == id) return f;
+  }
+  throw std::runtime_error("no finding " + id);
+}
+
+}  // namespace
+
+// The committed reports are what `holdfast report` writes from the committed run logs.
+TEST(Report, CommittedReportsAreRegeneratedTableForTable) {
+  for (const auto& [log, committed] : {std::pair{"reports/examples/smoke", "reports/examples/smoke-report"},
+                                       std::pair{"reports/paper-run", "reports/paper"}}) {
+    if (!fs::exists(source(committed))) continue;
+    const std::string out = temp_dir() + "/report";
+    const auto run = run_cli({"report", source(log), "-o", out, "--no-figures"});
+    ASSERT_EQ(run.status, 0) << run.err;
+    for (const char* table : kTables) {
+      EXPECT_EQ(read_text(out + "/" + table), read_text(source(committed) + "/" + table))
+          << committed << "/" << table << " differs from what the report writes now; regenerate with holdfast report "
+          << log << " -o " << committed;
+    }
+    // The same figures, drawn from the same data.
+    for (const auto& name : list_dir(out + "/figures")) {
+      if (name.size() > 4 && (name.substr(name.size() - 4) == ".dat" || name.substr(name.size() - 3) == ".gp")) {
+        EXPECT_EQ(read_text(out + "/figures/" + name), read_text(source(committed) + "/figures/" + name)) << name;
+      }
+    }
+    EXPECT_TRUE(contains(read_text(out + "/summary.md"), "The figures were not rendered here: --no-figures"));
+  }
+}
+
+TEST(Report, EachVerdictFollowsFromTheTable) {
+  expect_findings_recomputed(source("reports/examples/smoke-report"));
+  if (fs::exists(source("reports/paper/cases.csv"))) expect_findings_recomputed(source("reports/paper"));
+}
+
+// The table the findings read is the best Q1 of each case over every run of the log.
+TEST(Report, CasesAreTheBestRunOfEachCase) {
+  const auto log = harness::read_run_log(source("reports/examples/smoke"));
+  const auto report = report::analyse(log);
+  std::map<std::tuple<std::string, int, double>, double> best;
+  for (const auto& row : log.rows) {
+    auto& b = best[{row.model, row.points, row.mu}];
+    b = std::max(b, row.quality.q1);
+  }
+  ASSERT_EQ(report.cases.size(), best.size());
+  for (const auto& c : report.cases) EXPECT_EQ(c.q1, (best[{c.series.model, c.points, c.mu}])) << c.label;
+  for (const auto& g : report.gaps) {
+    const auto runs = std::count_if(log.rows.begin(), log.rows.end(), [&](const auto& row) { return row.label == g.label; });
+    EXPECT_EQ(g.runs, runs) << g.label;  // every run of the smoke sweep has a positive best known Q1
+    EXPECT_LE(g.min, g.median);
+    EXPECT_LE(g.median, g.max);
+  }
+}
+
+TEST(Report, FindingsHoldAndFailByTheirThresholds) {
+  std::vector<report::CaseRow> cases;
+  // A pawn: a step 6 -> 7 at mu 0.1, a straight line at mu 0.5.
+  const std::map<int, double> low{{4, 0.10}, {5, 0.11}, {6, 0.12}, {7, 0.20}, {8, 0.21}, {9, 0.22}};
+  for (const auto& [m, q] : low) {
+    cases.push_back(case_row("pawn.off", 3, m, 0.1, q));
+    cases.push_back(case_row("pawn.off", 3, m, 0.5, 0.1 * m));
+  }
+  // A tetrahedron rising 10 % from 4 to 6.
+  cases.push_back(case_row("tetrahedron.off", 3, 4, 0.1, 0.9));
+  cases.push_back(case_row("tetrahedron.off", 3, 6, 0.1, 1.0));
+  // A square gaining 5 % past 6, then dropping.
+  cases.push_back(case_row("square.xy", 2, 6, 0.1, 0.95));
+  cases.push_back(case_row("square.xy", 2, 7, 0.1, 1.0));
+  cases.push_back(case_row("square.xy", 2, 8, 0.1, 0.9));
+  const auto findings = report::assess_findings(cases);
+
+  EXPECT_EQ(finding(findings, "pawn-step-6-7-low-friction").verdict, report::Verdict::holds);
+  EXPECT_NEAR(*finding(findings, "pawn-step-6-7-low-friction").measured, 0.08 / 0.01, 1e-9);
+  EXPECT_EQ(finding(findings, "pawn-linear-4-9-high-friction").verdict, report::Verdict::holds);
+  EXPECT_NEAR(*finding(findings, "pawn-linear-4-9-high-friction").measured, 1.0, 1e-12);
+  const auto& flat = finding(findings, "tetrahedron-flat-4-6-and-8-10");
+  EXPECT_EQ(flat.verdict, report::Verdict::does_not_hold);
+  EXPECT_NEAR(*flat.measured, 0.1, 1e-12);
+  EXPECT_TRUE(contains(flat.detail, "10 %")) << flat.detail;
+  EXPECT_EQ(finding(findings, "2d-little-gain-past-6").verdict, report::Verdict::holds);
+  EXPECT_NEAR(*finding(findings, "2d-little-gain-past-6").measured, 0.05, 1e-12);
+  const auto& grows = finding(findings, "grows-with-m");
+  EXPECT_EQ(grows.verdict, report::Verdict::does_not_hold);
+  EXPECT_NEAR(*grows.measured, 0.1, 1e-12);  // the square, 1.0 -> 0.9
+  EXPECT_TRUE(contains(grows.detail, "square.xy")) << grows.detail;
+  EXPECT_EQ(finding(findings, "dodecahedron-large-rise-5-7").verdict, report::Verdict::not_tested);
+  EXPECT_FALSE(finding(findings, "dodecahedron-large-rise-5-7").measured.has_value());
+  // Only the pawn has three values of mu... it has two: linearity in mu is untested.
+  EXPECT_EQ(finding(findings, "linear-in-mu").verdict, report::Verdict::not_tested);
+
+  // A pawn with a gentle 6 -> 7 and a bent high-friction line: both fail.
+  std::vector<report::CaseRow> gentle;
+  for (int m = 4; m <= 9; ++m) {
+    gentle.push_back(case_row("pawn-2.off", 3, m, 0.01, 0.01 * m));
+    gentle.push_back(case_row("pawn-2.off", 3, m, 0.25, m <= 6 ? 0.1 * m : 0.6));
+  }
+  const auto bent = report::assess_findings(gentle);
+  EXPECT_EQ(finding(bent, "pawn-step-6-7-low-friction").verdict, report::Verdict::does_not_hold);
+  EXPECT_NEAR(*finding(bent, "pawn-step-6-7-low-friction").measured, 1.0, 1e-9);
+  EXPECT_EQ(finding(bent, "pawn-linear-4-9-high-friction").verdict, report::Verdict::does_not_hold);
+  EXPECT_LT(*finding(bent, "pawn-linear-4-9-high-friction").measured, 0.95);
+}
+
+TEST(Report, EveryFigureIsAValidSvgAndPng) {
+  if (report::find_program("gnuplot").empty()) GTEST_SKIP() << "gnuplot is not installed";
+  const std::string out = temp_dir() + "/report";
+  const auto run = run_cli({"report", source("reports/examples/smoke"), "-o", out});
+  ASSERT_EQ(run.status, 0) << run.err;
+  int figures = 0;
+  const std::string summary = read_text(out + "/summary.md");
+  for (const auto& name : list_dir(out + "/figures")) {
+    if (name.size() < 4 || name.substr(name.size() - 3) != ".gp" || name == "render.gp") continue;
+    const std::string base = out + "/figures/" + name.substr(0, name.size() - 3);
+    ++figures;
+    const auto root = test::xml::parse_xml(read_text(base + ".svg"));
+    EXPECT_EQ(root.name, "svg") << base;
+    EXPECT_FALSE(test::xml::all_text(root).empty()) << base;  // titles, labels, the key
+    int width = 0, height = 0;
+    EXPECT_TRUE(is_png(base + ".png", &width, &height)) << base;
+    EXPECT_TRUE(width == 720 || width == 1080) << base << " " << width;
+    EXPECT_GE(height, 400) << base;
+    const std::string file = fs::path(base).filename().string();
+    EXPECT_TRUE(contains(summary, "figures/" + file + ".png")) << file << " is not shown in the summary";
+  }
+  EXPECT_EQ(figures, 25);  // 4 models x 3 labels x Q1 against m, 2 heat maps, the gaps, 6 model-and-m traces
+  const auto q1 = test::xml::parse_xml(read_text(out + "/figures/q1-m-lshape.xy-swap.svg"));
+  const std::string text = test::xml::all_text(q1);
+  EXPECT_TRUE(contains(text, "lshape.xy: Q1 against m")) << text;
+  EXPECT_TRUE(contains(text, "mu = 0.5")) << text;
+  EXPECT_TRUE(contains(text, "m, number of contact points")) << text;
+}
+
+TEST(Report, BadInputIsRefusedWithOneLine) {
+  const std::string dir = temp_dir();
+  fs::create_directory(dir + "/empty-log");
+  fs::create_directory(dir + "/other");
+  test::write_text(dir + "/other/notes.txt", "keep me");
+  const std::string smoke = source("reports/examples/smoke");
+  struct Case {
+    std::vector<std::string> args;
+    std::string part;
+  };
+  const std::vector<Case> cases{
+      {{"report", dir + "/no-such-log", "-o", dir + "/r1"}, "no-such-log"},
+      {{"report", dir + "/empty-log", "-o", dir + "/r2"}, "empty-log"},
+      {{"report", smoke, "-o", dir + "/other"}, "other"},
+      {{"report", smoke, "-o", dir + "/other/notes.txt"}, "not a folder"},
+      {{"report", smoke}, "--output"},
+  };
+  for (const auto& c : cases) {
+    const auto run = run_cli(c.args);
+    EXPECT_EQ(run.status, 2) << c.part << ": " << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    EXPECT_TRUE(contains(run.err, c.part)) << run.err;
+  }
+  EXPECT_EQ(read_text(dir + "/other/notes.txt"), "keep me");
+  EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"empty-log", "other"}));
+
+  // An earlier report is replaced whole; without gnuplot the data and scripts are still there.
+  const auto first = run_cli({"report", smoke, "-o", dir + "/r", "--gnuplot", dir + "/no-gnuplot"});
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_TRUE(contains(first.err, "figures not drawn")) << first.err;
+  EXPECT_TRUE(fs::exists(dir + "/r/figures/q1-m-square.xy-swap.gp"));
+  EXPECT_FALSE(fs::exists(dir + "/r/figures/q1-m-square.xy-swap.svg"));
+  test::write_text(dir + "/r/stale.txt", "from before");
+  ASSERT_EQ(run_cli({"report", smoke, "-o", dir + "/r", "--no-figures"}).status, 0);
+  EXPECT_FALSE(fs::exists(dir + "/r/stale.txt"));
+  EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"empty-log", "other", "r"}));
+}
