@@ -23,7 +23,7 @@ command -v gnuplot >/dev/null || { echo "$0: gnuplot is missing (apt-get install
 [ -r "$in" ] || { echo "$0: $in: cannot read the file" >&2; exit 2; }
 
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+trap 'rm -rf "$work" "$out.tmp"' EXIT
 
 # One gnuplot data block per colour (gnuplot 5.4 ignores `fc rgb variable` on polygons, so each
 # colour is its own plot clause); a distance map's many colours are rounded to steps of 4 in
@@ -62,9 +62,9 @@ state == "faces" && NF >= 7 {
 END {
   if (groups == 0) { print "render-ply: no coloured faces found (is this a holdfast PLY?)" > "/dev/stderr"; exit 2 }
   for (i = 0; i < groups; i++) printf "%s\n", block[order[i]] > data
-  print "set terminal pngcairo size 600,600 noenhanced font \"DejaVu Sans,11\"" > plot
+  print "set terminal pngcairo size 760,600 noenhanced font \"DejaVu Sans,11\"" > plot
   print "set output " quoted(out) > plot
-  print "set title " quoted(title "\n" subtitle) " font \",11\"" > plot
+  print "set title " quoted(title) " . \"\\n\" . " quoted(subtitle) " font \",11\"" > plot
   print "unset border; unset tics; unset xlabel; unset ylabel; unset zlabel" > plot
   print "set view equal xyz" > plot
   print "set view " elevation ", " azimuth ", " zoom > plot
@@ -77,7 +77,7 @@ END {
     for (i = 0; i < stops; i++) palette = palette (i ? ", " : "") stop_value[i] " \"" stop_colour[i] "\""
     print "set palette defined (" palette ")" > plot
     print "set cbrange [" stop_value[0] ":" stop_value[stops - 1] "]" > plot
-    print "set colorbox horizontal user origin screen 0.2, screen 0.06 size screen 0.6, screen 0.025" > plot
+    print "set colorbox horizontal user origin screen 0.2, screen 0.10 size screen 0.6, screen 0.025" > plot
     print "set cblabel " quoted("distance (" unit "): near dark, far light") > plot
     print "set cbtics" > plot
     print "unset key" > plot
@@ -85,8 +85,11 @@ END {
   command = "splot "
   for (i = 0; i < groups; i++) {
     label = (order[i] in names) ? names[order[i]] : ""
-    command = command (i ? ", " : "") quoted(data) " index " i " with polygons fc rgb \"" order[i] "\" " (label == "" ? "notitle" : "title " quoted(label))
+    command = command (i ? ", " : "") quoted(data) " index " i " with polygons fc rgb \"" order[i] "\" notitle"
+    # Polygons draw no sample in the key: a square point of the colour stands for them.
+    if (label != "") keys = keys ", " quoted(data) " index " i " every ::0::0 using 1:2:(NaN) with points pt 5 ps 2 lc rgb \"" order[i] "\" title " quoted(label)
   }
+  command = command keys
   if (stops > 0) command = command ", " quoted(data) " index 0 using 1:2:(NaN):(0) with points lc palette notitle"
   print command > plot
 }' "$in"

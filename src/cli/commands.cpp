@@ -393,13 +393,11 @@ nlohmann::json search_json(const SearchOptions& options, const Problem& problem,
 std::string search_picture_line(const Result& result, const Problem& problem) {
   std::string line = fmt::format("{} search, {} after {} evaluations", result.solver, to_string(result.status),
                                  result.evaluations);
-  if (result.visits > 0) {
-    line += fmt::format(", {} visits over {} start{}", result.visits, std::max<std::size_t>(1, result.runs.size()),
-                        result.runs.size() == 1 ? "" : "s");
-  }
+  // Short enough for the picture's width: the visit count is in the text and JSON output.
   if (!result.visited_elements.empty()) {
-    line += fmt::format(" ({} of {} candidates visited)", result.visited_elements.size(), problem.candidates().size());
+    line += fmt::format("; {} of {} candidates visited", result.visited_elements.size(), problem.candidates().size());
   }
+  if (result.runs.size() > 1) line += fmt::format(" ({} starts)", result.runs.size());
   return line;
 }
 
