@@ -516,3 +516,38 @@ TEST(PicturesCli, InfoDrawsADistanceMap) {
   EXPECT_TRUE(contains(flat.out, "distance map")) << flat.out;
   expect_svg_root(parse_xml(read_text(dir + "/map.svg")));
 }
+
+// search and evaluate take --distance-map too: from the search's start element by default (the
+// search's own neighbourhood and distance), from --from when given.
+TEST(PicturesCli, SearchAndEvaluateDrawADistanceMap) {
+  const std::string dir = temp_dir();
+  const auto run = run_cli({"search", dataset("pawn-312.off"), "--points", "6", "--starts", "closest", "--max-visited",
+                            "20", "--neighborhood", "standard", "--distance", "discrete", "--distance-map",
+                            dir + "/map.ply", "--json"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const int start = nlohmann::json::parse(run.out)["start_element"].get<int>();
+  const Model model = load_model(dataset("pawn-312.off"));
+  const Mesh mesh = read_coloured_ply(dir + "/map.ply");
+  std::vector<report::Rgb> colours;
+  for (int e = 0; e < model.element_count(); ++e) colours.push_back(face_colour(mesh, e));
+  EXPECT_EQ(colours[static_cast<std::size_t>(start)], report::kSourceColour);
+  expect_colours_follow(edge_neighbour_steps(model, start), colours, start);
+
+  ASSERT_EQ(run_cli({"evaluate", dataset("square.xy"), "--elements", "2,0,1", "--distance-map", dir + "/a.svg"}).status, 0);
+  const XmlElement first = parse_xml(read_text(dir + "/a.svg"));
+  EXPECT_EQ(parse_hex(find_id(first, "segment-2")->attributes.at("stroke")), report::kSourceColour);
+  ASSERT_EQ(run_cli({"evaluate", dataset("square.xy"), "--elements", "2,0,1", "--distance-map", dir + "/b.svg", "--from",
+                     "3"}).status, 0);
+  const XmlElement given = parse_xml(read_text(dir + "/b.svg"));
+  EXPECT_EQ(parse_hex(find_id(given, "segment-3")->attributes.at("stroke")), report::kSourceColour);
+
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"search", dataset("square.xy"), "--points", "3", "--distance-map", dir + "/x.ply"},
+           {"evaluate", dataset("square.xy"), "--elements", "0,1,2", "--distance-map", dir + "/x.svg", "--from", "9"},
+           {"evaluate", dataset("square.xy"), "--elements", "0,1,2", "--from", "1"}}) {
+    const auto bad = run_cli(args);
+    EXPECT_EQ(bad.status, 2) << bad.err;
+    EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  }
+  EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"a.svg", "b.svg", "map.ply"}));
+}

@@ -53,18 +53,6 @@ void add_contact_set_options(CLI::App& command, EvaluateOptions& options) {
       ->type_name("FILE");
 }
 
-// --svg for 2D models, --ply for 3D ones; the other is refused once the model is read.
-void add_picture_options(CLI::App& command, PictureOptions& pictures) {
-  command.add_option("--svg", pictures.svg,
-                     "2D models: draw the result to FILE (SVG): the contour, the candidates, the chosen contacts "
-                     "numbered, with their friction cones")
-      ->type_name("FILE");
-  command.add_option("--ply", pictures.ply,
-                     "3D models: write the mesh to FILE (PLY, for MeshLab or ParaView) with the chosen triangles, "
-                     "the visited ones and the rest in three colours, and an arrow along each contact's inward normal")
-      ->type_name("FILE");
-}
-
 void add_verify_flag(CLI::App& command, bool& verify) {
   command.add_flag("--verify", verify,
                    "also check the result's Q1 with the LP check of 'holdfast check' (exit 1 when they disagree)");
@@ -102,6 +90,28 @@ CLI::Option* add_optional(CLI::App& command, const std::string& flag, std::optio
                           const std::string& help) {
   return command.add_option_function<T>(flag, [&target](const T& value) { target = value; }, help);
 }
+
+// --svg for 2D models, --ply for 3D ones; the other is refused once the model is read.
+void add_picture_options(CLI::App& command, PictureOptions& pictures) {
+  command.add_option("--svg", pictures.svg,
+                     "2D models: draw the result to FILE (SVG): the contour, the candidates, the chosen contacts "
+                     "numbered, with their friction cones")
+      ->type_name("FILE");
+  command.add_option("--ply", pictures.ply,
+                     "3D models: write the mesh to FILE (PLY, for MeshLab or ParaView) with the chosen triangles, "
+                     "the visited ones and the rest in three colours, and an arrow along each contact's inward normal")
+      ->type_name("FILE");
+  auto* map = command.add_option(
+      "--distance-map", pictures.distance_map,
+      "colour every element by its distance from --from (as the sampling walk measures it, with the search's "
+      "--neighborhood and --distance): FILE is an SVG (2D model) or a PLY (3D model)")->type_name("FILE");
+  add_optional(command, "--from", pictures.from,
+               "the element --distance-map measures from (default: the search's start element; evaluate: the first "
+               "element of the set)")
+      ->type_name("ELEMENT")
+      ->needs(map);
+}
+
 
 // The ids of the solvers that honour `limit`, for its help.
 std::string honoured_by(Limit limit) {
@@ -196,6 +206,8 @@ void add_search_options(CLI::App& command, SearchOptions& search) {
   add_picture_options(command, search.pictures);
   command.get_option("--svg")->group("output");
   command.get_option("--ply")->group("output");
+  command.get_option("--distance-map")->group("output");
+  command.get_option("--from")->group("output");
 }
 
 }  // namespace

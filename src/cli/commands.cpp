@@ -346,6 +346,8 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
   evaluated.quality = quality;
   write_pictures(options.pictures, set.model,
                  result_picture(options.model, evaluated, set.settings.mu, {}, "evaluated as given"));
+  write_result_distance_map(options.pictures, options.model, set.model,
+                            set.contacts.empty() ? -1 : set.contacts.front().element, "extended", "euclidean");
   std::optional<check::CheckResult> verification;
   if (options.verify) verification = run_check(set.table->wrenches(), claim_of(quality, directions));
   const int status = verification && !verification->agrees ? 1 : 0;
@@ -509,6 +511,14 @@ int search_command(const SearchOptions& options, std::ostream& out) {
                                                  search_picture_line(result, problem) + (polished ? ", polished" : ""));
   picture.sampled = result.visited_elements;
   write_pictures(options.pictures, *model, picture);
+  auto setting = [&options](const char* name, const char* otherwise) {
+    const auto it = options.solver_settings.find(name);
+    return it != options.solver_settings.end() ? it->second : std::string(otherwise);
+  };
+  write_result_distance_map(options.pictures, options.model, *model,
+                            result.start_element >= 0 ? result.start_element
+                                                      : (result.elements.empty() ? -1 : result.elements.front()),
+                            setting("neighborhood", "extended"), setting("distance", "euclidean"));
   if (options.model.json) {
     nlohmann::json json = search_json(options, problem, *solver, result, termination);
     if (verification) json["verify"] = check_json(*verification);

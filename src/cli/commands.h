@@ -40,6 +40,8 @@ struct ContactOptions {
 struct PictureOptions {
   std::string svg;
   std::string ply;
+  std::string distance_map;  // a map of distances from `from` (.svg for 2D, .ply for 3D)
+  std::optional<int> from;   // default: the search's start element, or the set's first element
 };
 
 // info, and optionally a map of every element's distance from one (the paper's figure 5).

@@ -27,6 +27,33 @@ void refuse_wrong_dimension(const PictureOptions& pictures, const Model& model) 
     throw std::invalid_argument(
         fmt::format("--ply {}: PLY pictures are of 3D models, and {} is 2D (use --svg FILE)", pictures.ply, model.source()));
   }
+  if (!pictures.distance_map.empty()) {
+    const std::string wanted = model.dimension() == 2 ? "svg" : "ply";
+    if (file_extension(pictures.distance_map) != wanted) {
+      throw std::invalid_argument(fmt::format("--distance-map {}: the distance map of a {}D model is a .{} file",
+                                              pictures.distance_map, model.dimension(), wanted));
+    }
+    if (pictures.from && (*pictures.from < 0 || *pictures.from >= model.element_count())) {
+      throw std::invalid_argument(fmt::format("--from: element {} is out of range: the model has {} elements (ids 0 to {})",
+                                              *pictures.from, model.element_count(), model.element_count() - 1));
+    }
+  }
+}
+
+void write_result_distance_map(const PictureOptions& pictures, const ModelOptions& model_options, const Model& model,
+                               int default_from, const std::string& neighborhood, const std::string& distance) {
+  if (pictures.distance_map.empty()) return;
+  InfoOptions map;
+  map.model = model_options;
+  map.distance_map = pictures.distance_map;
+  map.from = pictures.from ? *pictures.from : default_from;
+  if (*map.from < 0) {
+    throw std::invalid_argument(
+        fmt::format("--distance-map {}: give --from ELEMENT (the set has no element to measure from)", map.distance_map));
+  }
+  map.neighborhood = neighborhood;
+  map.distance = distance;
+  write_distance_map(map, model);
 }
 
 void write_pictures(const PictureOptions& pictures, const Model& model, const report::ResultPicture& picture) {

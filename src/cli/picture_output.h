@@ -20,6 +20,12 @@ std::string model_label(const ModelOptions& options);
 // before any work, so that a refused picture costs nothing.
 void refuse_wrong_dimension(const PictureOptions& pictures, const Model& model);
 
+// search/evaluate --distance-map: the map from `pictures.from`, or from `default_from` when it is
+// not given (a search's start element, an evaluated set's first element; -1 when there is none,
+// which asks for --from). The search's neighbourhood and distance, as their names.
+void write_result_distance_map(const PictureOptions& pictures, const ModelOptions& model_options, const Model& model,
+                               int default_from, const std::string& neighborhood, const std::string& distance);
+
 // Writes the pictures asked for, each through a temporary file renamed at the end.
 void write_pictures(const PictureOptions& pictures, const Model& model, const report::ResultPicture& picture);
 
