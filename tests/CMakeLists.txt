@@ -30,16 +30,20 @@ add_executable(holdfast_tests
   test_pictures.cpp
   test_report.cpp
   test_cli.cpp
+  test_bad_input.cpp
+  test_harness.cpp
 )
 target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast::check holdfast::harness holdfast::report holdfast_app GTest::gtest_main
                       OpenMeshCore holdfast_warnings)
 target_compile_definitions(holdfast_tests PRIVATE
   HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"
   HOLDFAST_SHARED_MESHES_DIR="${HOLDFAST_SHARED_MESHES}"
+  HOLDFAST_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad-input"
   HOLDFAST_CLI="$<TARGET_FILE:holdfast>")
 add_dependencies(holdfast_tests holdfast)
 # The same false OpenMesh warning as in src/CMakeLists.txt (this file builds an OpenMesh mesh).
-set_source_files_properties(test_model_io.cpp test_pictures.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(test_model_io.cpp test_pictures.cpp PROPERTIES COMPILE_OPTIONS
+                            $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 gtest_discover_tests(holdfast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The committed reference objects are exactly what the generator writes.
@@ -49,8 +53,28 @@ add_test(NAME datasets.regenerate_identical
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/regenerate_datasets.cmake)
 
 # Another project finds the installed package and links holdfast::core.
+# It is built with this build's compiler and flags: a sanitizer build's library needs the
+# sanitizer's runtime at link time.
 add_test(NAME install.consumer_project
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DDATASETS=${PROJECT_SOURCE_DIR}/datasets
+                 -DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER} "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                 "-DCONSUMER_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install.consumer_project PROPERTIES TIMEOUT 600)
+# The bad-input cases are read when the tests are listed: editing them rebuilds and relists.
+set_source_files_properties(test_bad_input.cpp PROPERTIES OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad-input/cases.txt)
+
+# The regression table's fast rows, recomputed (reports/README.md: refreshing it on purpose).
+add_test(NAME regression.fast_subset
+         COMMAND holdfast sweep --check ${PROJECT_SOURCE_DIR}/reports/regression/reference.csv
+                 --root ${PROJECT_SOURCE_DIR} --check-max-seconds 0.5 --jobs 2 --quiet)
+set_tests_properties(regression.fast_subset PROPERTIES TIMEOUT 120)
+
+# A sweep in 3 shards as a real Slurm job array on a one-node cluster that the script starts and
+# stops (as root, with munge). Its own label; skipped (exit 77) where Slurm or munge is missing
+# or the cluster does not come up. `ctest -L slurm` runs it alone, `ctest -LE slurm` leaves it out.
+add_test(NAME harness.slurm_job_array
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/run_slurm_test.sh $<TARGET_FILE:holdfast>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm-work)
+set_tests_properties(harness.slurm_job_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)

@@ -19,10 +19,12 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include <signal.h>  // sigaction (POSIX)
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <ostream>
@@ -59,8 +61,8 @@ void check_ids(const std::vector<int>& ids, const Model& model, int refine, cons
   }
 }
 
-// "--candidates 1,2,3" or "--candidates FILE" (ids separated by commas, spaces or lines; '#'
-// comments), checked against the model.
+}  // namespace
+
 std::vector<int> read_candidates(const std::string& text, const Model& model, int refine) {
   const bool is_list =
       std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) || c == ',' || c == ' '; });
@@ -68,6 +70,8 @@ std::vector<int> read_candidates(const std::string& text, const Model& model, in
   if (is_list) {
     ids = parse_ids(text, "--candidates");
   } else {
+    std::error_code ignored;
+    if (std::filesystem::is_directory(text, ignored)) throw InputError(text, 0, "is a folder, not a candidates file");
     std::ifstream in(text);
     if (!in) throw InputError(text, 0, "cannot open the candidates file (--candidates takes ids like 1,2,3 or a file)");
     LineReader reader(in, text);
@@ -85,20 +89,48 @@ std::vector<int> read_candidates(const std::string& text, const Model& model, in
   return ids;
 }
 
-std::atomic<bool> interrupted{false};
-extern "C" void on_interrupt(int) { interrupted.store(true); }
+namespace {
 
-// Ctrl-C stops a search at the next check; the best set so far is still reported.
+// Set from the signal handler: lock-free atomics are the only state it may touch.
+std::atomic<bool> interrupted{false};
+std::atomic<int> interrupt_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+extern "C" void on_interrupt(int signal_number) {
+  interrupt_signal.store(signal_number);
+  interrupted.store(true);
+}
+
+// Ctrl-C (SIGINT) and SIGTERM stop a search at the next check; the best set so far is still
+// reported, and the exit status (128 + the signal: 130, 143) tells a script that the run was
+// cut short. The handler is one-shot: a second signal ends the program the usual way, should
+// the search not reach a check (a long model load, say).
 class InterruptGuard {
  public:
   InterruptGuard() {
     interrupted.store(false);
-    previous_ = std::signal(SIGINT, on_interrupt);
+    interrupt_signal.store(0);
+    struct sigaction action {};
+    action.sa_handler = on_interrupt;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &action, &previous_int_);
+    sigaction(SIGTERM, &action, &previous_term_);
   }
-  ~InterruptGuard() { std::signal(SIGINT, previous_); }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+  // 0 when no signal came, else the exit status that says which one did.
+  static int exit_status() {
+    const int signal_number = interrupt_signal.load();
+    return signal_number == 0 ? 0 : 128 + signal_number;
+  }
 
  private:
-  void (*previous_)(int);
+  struct sigaction previous_int_ {}, previous_term_ {};
 };
 
 std::string describe_model(const Model& model, int refine) {
@@ -219,16 +251,16 @@ ContactSettings ContactOptions::resolve(int dimension) const {
   return settings;
 }
 
-Model load_refined_model(const ModelOptions& options) {
+Model load_refined_model(const ModelOptions& options, const std::string& flag) {
   if (options.refine < 0 || options.refine > 12) {
-    throw std::invalid_argument("--refine must be from 0 to 12, got " + std::to_string(options.refine));
+    throw std::invalid_argument(flag + " must be from 0 to 12, got " + std::to_string(options.refine));
   }
   const Model model = load_model(options.path);
   // Refinement multiplies elements by 2 (2D) or 4 (3D) per level; refuse what cannot fit. A 3D
   // model with its wrench table takes about 600 bytes per triangle (3.1 million: 1.9 GB).
   const double factor = std::pow(model.dimension() == 2 ? 2.0 : 4.0, options.refine);
   if (model.element_count() * factor > 1e7) {
-    throw std::invalid_argument(fmt::format("{}: --refine {} would make {:.3g} elements (at most 1e7)", options.path,
+    throw std::invalid_argument(fmt::format("{}: {} {} would make {:.3g} elements (at most 1e7)", options.path, flag,
                                             options.refine, model.element_count() * factor));
   }
   return refine(model, options.refine);
@@ -266,7 +298,7 @@ int info_command(const InfoOptions& info, std::ostream& out) {
 }
 
 int refine_command(const RefineOptions& options, std::ostream& out) {
-  const Model model = load_refined_model({options.path, options.times, false});
+  const Model model = load_refined_model({options.path, options.times, false}, "--times");
   save_model(model, options.output);
   if (options.json) {
     out << nlohmann::json{{"model", options.path}, {"times", options.times}, {"output", options.output},
@@ -474,6 +506,8 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   const std::optional<PolishOptions> polish = polish_options(options, solver_settings);
   const auto solver = entry.make(solver_settings, run);
 
+  // From here on, so that a signal during the model's load stops the search before it begins.
+  InterruptGuard guard;
   auto model = std::make_shared<const Model>(load_refined_model(options.model));
   refuse_wrong_dimension(options.pictures, *model);
   const ContactSettings settings = options.contact.resolve(model->dimension());
@@ -490,18 +524,17 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   solver->set_progress([&](double, const std::string& line) { progress.update(line); });
   Result result;
   std::optional<Result> polished;
-  {
-    InterruptGuard guard;
-    result = solver->solve(problem, termination);
-    // The search's limits bound the search; the polishing has its own budget (and stops on Ctrl-C).
-    Termination polish_limits;
-    polish_limits.cancel = termination.cancel;
-    if (polish && !result.contacts.empty()) polished = polish_result(problem, result, *polish, polish_limits);
-  }
+  result = solver->solve(problem, termination);
+  // The search's limits bound the search; the polishing has its own budget (and stops on Ctrl-C).
+  Termination polish_limits;
+  polish_limits.cancel = termination.cancel;
+  if (polish && !result.contacts.empty()) polished = polish_result(problem, result, *polish, polish_limits);
   progress.finish();
+  // An interrupted run is reported as it stands, unchecked, with the status that says so.
+  const int interrupted_status = InterruptGuard::exit_status();
   std::optional<check::CheckResult> verification;
-  if (options.verify) verification = verify_result(problem, result);
-  const int status = verification && !verification->agrees ? 1 : 0;
+  if (options.verify && interrupted_status == 0) verification = verify_result(problem, result);
+  const int status = interrupted_status != 0 ? interrupted_status : verification && !verification->agrees ? 1 : 0;
 
   const std::vector<Contact>& final_contacts = polished ? polished->contacts : result.contacts;
   if (!options.contacts_out.empty()) write_contacts(options.contacts_out, final_contacts, model->dimension());

@@ -125,7 +125,11 @@ ContactSet read_contact_set(const EvaluateOptions& options);
 void print_contact_set(std::ostream& out, const ContactSet& set, const EvaluateOptions& options);
 nlohmann::json contact_set_json(const ContactSet& set, const EvaluateOptions& options);
 
-// The model at `options.path`, refined `options.refine` times.
-Model load_refined_model(const ModelOptions& options);
+// The model at `options.path`, refined `options.refine` times; messages name the level `flag`.
+Model load_refined_model(const ModelOptions& options, const std::string& flag = "--refine");
+
+// "--candidates 1,2,3" or "--candidates FILE" (ids separated by commas, spaces or lines; '#'
+// comments), checked against `model` (refined `refine` times, which messages mention).
+std::vector<int> read_candidates(const std::string& text, const Model& model, int refine);
 
 }  // namespace holdfast::cli
