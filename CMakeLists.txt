@@ -50,6 +50,7 @@ add_subdirectory(src)
 add_subdirectory(solvers)
 add_subdirectory(src/check)
 add_subdirectory(src/harness)
+add_subdirectory(src/report)
 add_subdirectory(src/cli)
 
 if(HOLDFAST_BUILD_DATASETS)

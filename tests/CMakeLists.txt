@@ -27,11 +27,13 @@ add_executable(holdfast_tests
   test_polish.cpp
   test_registry.cpp
   test_lp_check.cpp
+  test_pictures.cpp
+  test_report.cpp
   test_cli.cpp
   test_bad_input.cpp
   test_harness.cpp
 )
-target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast::check holdfast::harness holdfast_app GTest::gtest_main
+target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast::check holdfast::harness holdfast::report holdfast_app GTest::gtest_main
                       OpenMeshCore holdfast_warnings)
 target_compile_definitions(holdfast_tests PRIVATE
   HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"
@@ -40,7 +42,7 @@ target_compile_definitions(holdfast_tests PRIVATE
   HOLDFAST_CLI="$<TARGET_FILE:holdfast>")
 add_dependencies(holdfast_tests holdfast)
 # The same false OpenMesh warning as in src/CMakeLists.txt (this file builds an OpenMesh mesh).
-set_source_files_properties(test_model_io.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(test_model_io.cpp test_pictures.cpp PROPERTIES COMPILE_OPTIONS
                             $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 gtest_discover_tests(holdfast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

@@ -4,8 +4,10 @@
 #include "help_format.h"
 #include "parse_errors.h"
 #include "setting_flags.h"
+#include "report_command.h"
 #include "sweep_command.h"
 
+#include <holdfast/element_graph.h>
 #include <holdfast/errors.h>
 #include <holdfast/run_settings.h>
 #include <registry.h>
@@ -98,6 +100,28 @@ CLI::Option* add_optional(CLI::App& command, const std::string& flag, std::optio
   return command.add_option_function<T>(flag, [&target](const T& value) { target = value; }, help);
 }
 
+// --svg for 2D models, --ply for 3D ones; the other is refused once the model is read.
+void add_picture_options(CLI::App& command, PictureOptions& pictures) {
+  command.add_option("--svg", pictures.svg,
+                     "2D models: draw the result to FILE (SVG): the contour, the candidates, the chosen contacts "
+                     "numbered, with their friction cones")
+      ->type_name("FILE");
+  command.add_option("--ply", pictures.ply,
+                     "3D models: write the mesh to FILE (PLY, for MeshLab or ParaView) with the chosen triangles, "
+                     "the visited ones and the rest in three colours, and an arrow along each contact's inward normal")
+      ->type_name("FILE");
+  auto* map = command.add_option(
+      "--distance-map", pictures.distance_map,
+      "colour every element by its distance from --from (as the sampling walk measures it, with the search's "
+      "--neighborhood and --distance): FILE is an SVG (2D model) or a PLY (3D model)")->type_name("FILE");
+  add_optional(command, "--from", pictures.from,
+               "the element --distance-map measures from (default: the search's start element; evaluate: the first "
+               "element of the set)")
+      ->type_name("ELEMENT")
+      ->needs(map);
+}
+
+
 // The ids of the solvers that honour `limit`, for its help.
 std::string honoured_by(Limit limit) {
   std::vector<std::string> ids;
@@ -188,6 +212,11 @@ void add_search_options(CLI::App& command, SearchOptions& search) {
   command.get_option("--verify")->group("output");
   add_contacts_out_option(command, search.contacts_out);
   command.get_option("--contacts-out")->group("output");
+  add_picture_options(command, search.pictures);
+  command.get_option("--svg")->group("output");
+  command.get_option("--ply")->group("output");
+  command.get_option("--distance-map")->group("output");
+  command.get_option("--from")->group("output");
 }
 
 // Numbers on the command line are decimal. CLI11 reads integers with base prefixes (0x10 is 16,
@@ -233,9 +262,26 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("holdfast ") + HOLDFAST_VERSION);
 
-  ModelOptions info;
-  auto* info_cmd = app.add_subcommand("info", "describe a model: elements, centroid, rho, orientation");
-  add_model_options(*info_cmd, info);
+  InfoOptions info;
+  auto* info_cmd = app.add_subcommand("info", "describe a model: elements, centroid, rho, orientation; "
+                                              "optionally draw a map of distances from one element");
+  add_model_options(*info_cmd, info.model);
+  auto* distance_map = info_cmd->add_option(
+      "--distance-map", info.distance_map,
+      "colour every element by its distance from --from, as a sampling walk measures it: FILE is an SVG (2D model) "
+      "or a PLY (3D model)")->type_name("FILE");
+  auto* from = add_optional(*info_cmd, "--from", info.from, "the element the distance map measures from")
+                   ->type_name("ELEMENT");
+  distance_map->needs(from);
+  from->needs(distance_map);
+  info_cmd->add_option("--neighborhood", info.neighborhood,
+                       "for the distance map: 3D neighbours share an edge (standard) or a vertex (extended)")
+      ->type_name(neighborhood_names().choices())
+      ->capture_default_str();
+  info_cmd->add_option("--distance", info.distance,
+                       "for the distance map: each step costs the distance between centres (euclidean) or 1 (discrete)")
+      ->type_name(distance_kind_names().choices())
+      ->capture_default_str();
 
   RefineOptions refine;
   auto* refine_cmd = app.add_subcommand("refine", "write a refined copy of a model");
@@ -258,6 +304,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->type_name("FILE");
   add_contact_options(*evaluate_cmd, evaluate.contact);
   add_contacts_out_option(*evaluate_cmd, evaluate.contacts_out);
+  add_picture_options(*evaluate_cmd, evaluate.pictures);
   add_verify_flag(*evaluate_cmd, evaluate.verify);
 
   SearchOptions search;
@@ -278,17 +325,29 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   auto* solvers_cmd = app.add_subcommand("solvers", "list the solvers, their settings and the limits they honour");
   solvers_cmd->add_flag("--json", solvers.json, "print one JSON object on standard output");
   HarnessCommands harness(app);  // sweep, sweep merge, recommend
+  ReportCommandOptions report;
+  auto* report_cmd = add_report_command(app, report);
   check_numbers_are_decimal(app);
 
   // An unknown flag is named first, before CLI11 would complain of a missing required one.
   if (argc > 1) {
-    const CLI::App* command = nullptr;
-    for (const CLI::App* sub : app.get_subcommands({})) {
-      if (sub->get_name() == argv[1]) command = sub;
+    // The deepest command named (holdfast sweep merge ...): its flags are the ones that apply.
+    const CLI::App* command = &app;
+    int first = 1;
+    for (bool descended = true; descended && first < argc;) {
+      descended = false;
+      for (const CLI::App* sub : command->get_subcommands({})) {
+        if (sub->get_name() == argv[first]) {
+          command = sub;
+          ++first;
+          descended = true;
+          break;
+        }
+      }
     }
-    const auto unknown = command != nullptr ? unknown_flag(*command, argc, argv, 2) : std::nullopt;
+    const auto unknown = command != &app ? unknown_flag(*command, argc, argv, first) : std::nullopt;
     if (unknown) {
-      err << "holdfast: " << *unknown << " (see 'holdfast " << command->get_name() << " --help')\n";
+      err << "holdfast: " << *unknown << " (see '" << command_path(*command) << " --help')\n";
       return 2;
     }
   }
@@ -328,6 +387,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (search_cmd->parsed()) return search_command(search, out);
     if (check_cmd->parsed()) return check_command(check, out);
     if (harness.parsed()) return harness.run(std::vector<std::string>(argv, argv + argc), out, err);
+    if (report_cmd->parsed()) return report_command(report, std::vector<std::string>(argv, argv + argc), out, err);
     return solvers_command(solvers, out);
   } catch (const InputError& error) {
     err << "holdfast: " << error.what() << '\n';

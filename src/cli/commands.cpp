@@ -5,6 +5,7 @@
 #include "help_format.h"
 #include "interrupt.h"
 #include "output.h"
+#include "picture_output.h"
 #include "progress.h"
 
 #include <holdfast/errors.h>
@@ -236,9 +237,12 @@ Model load_refined_model(const ModelOptions& options, const std::string& flag) {
   return refine(model, options.refine);
 }
 
-int info_command(const ModelOptions& options, std::ostream& out) {
+int info_command(const InfoOptions& info, std::ostream& out) {
+  const ModelOptions& options = info.model;
+  check_distance_map_options(info, nullptr);
   const Model model = load_refined_model(options);
-  const nlohmann::json json = model_json(model, options.refine);
+  nlohmann::json json = model_json(model, options.refine);
+  if (!info.distance_map.empty()) json["distance_map"] = write_distance_map(info, model);
   if (options.json) {
     out << json.dump(2) << '\n';
     return 0;
@@ -255,6 +259,12 @@ int info_command(const ModelOptions& options, std::ostream& out) {
   const auto& sizes = json[two_d ? "segment_length" : "triangle_area"];
   out << fmt::format("{}  {} to {}\n", two_d ? "segment len" : "triangle ar", human(sizes["min"].get<double>()),
                      human(sizes["max"].get<double>()));
+  if (json.contains("distance_map")) {
+    const auto& map = json["distance_map"];
+    out << fmt::format("distance map {}: from element {}, {} distance, {} neighborhood, largest {}\n",
+                       info.distance_map, *info.from, info.distance, info.neighborhood,
+                       human(map["largest_distance"].get<double>()));
+  }
   return 0;
 }
 
@@ -282,7 +292,7 @@ std::vector<int> ContactSet::all() const {
 
 ContactSet read_contact_set(const EvaluateOptions& options) {
   if (options.elements.empty() == options.contacts.empty()) {
-    throw std::invalid_argument("give exactly one of --elements ID,ID,..., --contacts FILE.csv and (evaluate) --sets FILE");
+    throw std::invalid_argument("give exactly one of --elements ID,ID,... and --contacts FILE.csv");
   }
   ContactSet set{load_refined_model(options.model), {}, {}, {}, {}, nullptr};
   set.settings = options.contact.resolve(set.model.dimension());
@@ -329,11 +339,19 @@ nlohmann::json contact_set_json(const ContactSet& set, const EvaluateOptions& op
 int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
   if (!options.sets.empty()) return evaluate_sets_command(options, out);
   const ContactSet set = read_contact_set(options);
+  refuse_wrong_dimension(options.pictures, set.model);
   const Kernel kernel = kernel_from_string(options.contact.kernel);
   Directions directions;
   const Quality quality =
       Evaluator(set.table, kernel).evaluate(set.all(), QualityParts::all, options.verify ? &directions : nullptr);
   if (!options.contacts_out.empty()) write_contacts(options.contacts_out, set.contacts, set.model.dimension());
+  Result evaluated;
+  evaluated.contacts = set.contacts;
+  evaluated.quality = quality;
+  write_pictures(options.pictures, set.model,
+                 result_picture(options.model, evaluated, set.settings.mu, {}, "evaluated as given"));
+  write_result_distance_map(options.pictures, options.model, set.model,
+                            set.contacts.empty() ? -1 : set.contacts.front().element, "extended", "euclidean");
   std::optional<check::CheckResult> verification;
   if (options.verify) verification = run_check(set.table->wrenches(), claim_of(quality, directions));
   const int status = verification && !verification->agrees ? 1 : 0;
@@ -379,6 +397,18 @@ nlohmann::json search_json(const SearchOptions& options, const Problem& problem,
   if (!result.quality.force_closure && !hint.empty()) json["hint"] = hint;
   json["version"] = HOLDFAST_VERSION;
   return json;
+}
+
+// The picture's second line: how the set was found.
+std::string search_picture_line(const Result& result, const Problem& problem) {
+  std::string line = fmt::format("{} search, {} after {} evaluations", result.solver, to_string(result.status),
+                                 result.evaluations);
+  // Short enough for the picture's width: the visit count is in the text and JSON output.
+  if (!result.visited_elements.empty()) {
+    line += fmt::format("; {} of {} candidates visited", result.visited_elements.size(), problem.candidates().size());
+  }
+  if (result.runs.size() > 1) line += fmt::format(" ({} starts)", result.runs.size());
+  return line;
 }
 
 // --polish: the polish settings, taken out of the solver settings given (the rest are the solver's).
@@ -458,6 +488,7 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   // From here on, so that a signal during the model's load stops the search before it begins.
   InterruptGuard guard;
   auto model = std::make_shared<const Model>(load_refined_model(options.model));
+  refuse_wrong_dimension(options.pictures, *model);
   const ContactSettings settings = options.contact.resolve(model->dimension());
   if (model->dimension() == 2 && options.solver_settings.count("neighborhood") != 0) {
     throw std::invalid_argument("--neighborhood applies to 3D models only: a contour's segments meet only at their ends");
@@ -489,6 +520,20 @@ int search_command(const SearchOptions& options, std::ostream& out) {
 
   const std::vector<Contact>& final_contacts = polished ? polished->contacts : result.contacts;
   if (!options.contacts_out.empty()) write_contacts(options.contacts_out, final_contacts, model->dimension());
+  // With --polish the picture shows the polished contacts (on their host elements), beside the
+  // elements the search visited.
+  report::ResultPicture picture = result_picture(options.model, polished ? *polished : result, settings.mu, candidates,
+                                                 search_picture_line(result, problem) + (polished ? ", polished" : ""));
+  picture.sampled = result.visited_elements;
+  write_pictures(options.pictures, *model, picture);
+  auto setting = [&options](const char* name, const char* otherwise) {
+    const auto it = options.solver_settings.find(name);
+    return it != options.solver_settings.end() ? it->second : std::string(otherwise);
+  };
+  write_result_distance_map(options.pictures, options.model, *model,
+                            result.start_element >= 0 ? result.start_element
+                                                      : (result.elements.empty() ? -1 : result.elements.front()),
+                            setting("neighborhood", "extended"), setting("distance", "euclidean"));
   if (options.model.json) {
     nlohmann::json json = search_json(options, problem, *solver, result, termination);
     if (verification) json["verify"] = check_json(*verification);

@@ -57,6 +57,14 @@ std::string value_kind(const std::string& placeholder) {
 
 }  // namespace
 
+std::string command_path(const CLI::App& command) {
+  std::string path;
+  for (const CLI::App* app = &command; app != nullptr; app = app->get_parent()) {
+    path = app->get_parent() == nullptr ? "holdfast" + path : " " + app->get_name() + path;
+  }
+  return path;
+}
+
 std::optional<std::string> unknown_flag(const CLI::App& command, int argc, const char* const* argv, int first) {
   const std::vector<std::string> flags = known_flags(command);
   for (int i = first; i < argc; ++i) {
@@ -67,7 +75,7 @@ std::optional<std::string> unknown_flag(const CLI::App& command, int argc, const
     if (!long_flag && !short_flag) continue;
     const std::string name = word.substr(0, word.find('='));
     if (std::find(flags.begin(), flags.end(), name) != flags.end()) continue;
-    std::string message = "unknown option '" + name + "' for 'holdfast " + command.get_name() + "'";
+    std::string message = "unknown option '" + name + "' for '" + command_path(command) + "'";
     if (const auto near = long_flag ? closest(name, flags) : std::nullopt) message += " (did you mean '" + *near + "'?)";
     return message;
   }

@@ -15,6 +15,9 @@ namespace holdfast::cli {
 // and that `command` does not know, as a message with the closest known flag when one is near:
 // "unknown option '--point' (did you mean '--points'?)". Values of options are skipped only by
 // their form: a word starting with "--" is always taken for a flag.
+// "holdfast sweep merge": the words that name `command`.
+std::string command_path(const CLI::App& command);
+
 std::optional<std::string> unknown_flag(const CLI::App& command, int argc, const char* const* argv, int first);
 
 // The message of a CLI11 parse error, reworded where CLI11's own is parser talk ("Could not
