@@ -141,7 +141,7 @@ TEST(CliErrors, BadMeshFilesNameFileAndLine) {
   write_text(dir + "/bad.off", "OFF\n4 4 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 0 2 9\n3 1 3 2\n");
   expect_usage_error({"info", dir + "/bad.off"}, {dir + "/bad.off:9:", "vertex 9"});
   write_text(dir + "/open.off", "OFF\n4 3 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 0 2 3\n");
-  expect_usage_error({"info", dir + "/open.off"}, {dir + "/open.off"});
+  expect_usage_error({"evaluate", dir + "/open.off", "--elements", "0"}, {dir + "/open.off", "not closed"});
 }
 
 TEST(CliErrors, ElementIds) {
@@ -284,8 +284,12 @@ TEST(CliEvaluate, ExtremeButWorkableSizesGiveTheSquaresQuality) {
 TEST(CliErrors, OpenMeshIsRefused) {
   const std::string teapot = shared_mesh("teapot.obj");
   if (teapot.empty()) GTEST_SKIP() << "../shared/meshes is missing";
-  expect_usage_error({"info", teapot}, {teapot, "not closed", "1036"});
-  expect_usage_error({"evaluate", teapot, "--elements", "0,1,2"}, {teapot, "not closed"});
+  // info reports it (exit 0, closed false); the commands that need a closed model refuse it.
+  const json info = run_json({"info", teapot, "--json"});
+  EXPECT_EQ(info.at("closed"), false);
+  EXPECT_EQ(info.at("boundary_edges").get<long>() + info.at("nonmanifold_edges").get<long>(), 1036);
+  expect_usage_error({"evaluate", teapot, "--elements", "0,1,2"}, {teapot, "not closed", "1036"});
+  expect_usage_error({"search", teapot, "--points", "3"}, {teapot, "not closed"});
 }
 
 TEST(CliErrors, ContactsFileWithABadLine) {
@@ -1187,4 +1191,32 @@ TEST(CliUsability, BatchEvaluationMatchesOneByOne) {
   EXPECT_EQ(refused.status, 2);
   EXPECT_TRUE(refused.out.empty()) << refused.out;
   EXPECT_TRUE(contains(refused.err, dir + "/bad.txt:2: element 9 is out of range")) << refused.err;
+}
+
+// SPEC and issue 10.12: info on an open mesh says what is wrong and where (closed false, exit
+// 0); the commands that need a closed model refuse it. A cube without its top face (2 triangles
+// removed) has the 4 edges of the hole as boundary edges.
+TEST(CliUsability, InfoReportsAnOpenMesh) {
+  const std::string path = temp_dir() + "/open-box.off";
+  holdfast::test::write_text(path,
+                             "OFF\n8 10 0\n-1 -1 -1\n1 -1 -1\n1 1 -1\n-1 1 -1\n-1 -1 1\n1 -1 1\n1 1 1\n-1 1 1\n"
+                             "3 0 2 1\n3 0 3 2\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n"
+                             "3 3 4 7\n");
+  const CliRun text = run_cli({"info", path});
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_TRUE(contains(text.out, "closed          no: 4 boundary edges and 0 non-manifold edges")) << text.out;
+  const json info = run_json({"info", path, "--json"});
+  EXPECT_EQ(info.at("closed"), false);
+  EXPECT_EQ(info.at("boundary_edges"), 4);
+  EXPECT_EQ(info.at("elements"), 10);
+  EXPECT_EQ(info.at("vertices"), 8);
+  EXPECT_NEAR(info.at("surface_area").get<double>(), 20.0, 1e-12);
+  const CliRun refused = run_cli({"evaluate", path, "--elements", "0,1"});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_TRUE(contains(refused.err, "the mesh is not closed")) << refused.err;
+  // A closed model's text lists its perimeter or surface area and its bounding box, labels whole.
+  const CliRun closed = run_cli({"info", dataset("pawn-312.off")});
+  EXPECT_TRUE(contains(closed.out, "surface area    ")) << closed.out;
+  EXPECT_TRUE(contains(closed.out, "bounding box    (-1, -1, 0) to (1, 1, 2.18)")) << closed.out;
+  EXPECT_TRUE(contains(closed.out, "triangle area   ")) << closed.out;
 }

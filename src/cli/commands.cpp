@@ -9,6 +9,7 @@
 #include "progress.h"
 
 #include <holdfast/errors.h>
+#include <holdfast/mesh_io.h>
 #include <holdfast/model_io.h>
 #include <holdfast/problem.h>
 #include <holdfast/quality.h>
@@ -18,6 +19,7 @@
 #include <polish/polish.h>
 #include <registry.h>
 
+#include <Eigen/Geometry>
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
@@ -237,10 +239,92 @@ Model load_refined_model(const ModelOptions& options, const std::string& flag) {
   return refine(model, options.refine);
 }
 
+namespace {
+
+// info on a mesh that is not closed: what is wrong and where, with closed false (exit 0), as the
+// SPEC asks; every other command refuses such a mesh.
+std::optional<int> report_open_mesh(const InfoOptions& info, std::ostream& out) {
+  const std::string extension = file_extension(info.model.path);
+  if (extension == "xy" || extension == "csv") return std::nullopt;
+  std::error_code ignored;
+  if (std::filesystem::is_directory(info.model.path, ignored)) return std::nullopt;  // load_model says so
+  const RawMesh mesh = read_mesh_file(info.model.path);
+  // Only a mesh that fails for being open is reported; other faults keep the model's own error.
+  const int vertex_count = static_cast<int>(mesh.vertices.size());
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      if (t[k] < 0 || t[k] >= vertex_count || t[k] == t[(k + 1) % 3]) return std::nullopt;
+    }
+  }
+  const SurfaceDefects defects = surface_defects(mesh);
+  if (defects.closed() || mesh.triangles.empty()) return std::nullopt;
+  if (!info.distance_map.empty()) {
+    throw InputError(info.model.path, 0, "the mesh is not closed: no distance map (see 'holdfast info " +
+                                             info.model.path + "')");
+  }
+  Eigen::Vector3d lo = mesh.vertices.front(), hi = lo;
+  for (const auto& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  double area = 0.0;
+  for (const auto& t : mesh.triangles) {
+    area += 0.5 * (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm();
+  }
+  const auto [a, b] = defects.first_edge;
+  const double scale = (hi - lo).norm();
+  if (info.model.json) {
+    nlohmann::json json = {
+        {"model", info.model.path},
+        {"refine", info.model.refine},
+        {"dimension", 3},
+        {"elements", mesh.triangles.size()},
+        {"element_count", mesh.triangles.size()},
+        {"element_kind", "triangle"},
+        {"vertices", mesh.vertices.size()},
+        {"closed", false},
+        {"boundary_edges", defects.boundary_edges},
+        {"nonmanifold_edges", defects.nonmanifold_edges},
+        {"first_open_edge",
+         {{"vertices", {a, b}},
+          {"points", {point_json(mesh.vertices[a], 3), point_json(mesh.vertices[b], 3)}},
+          {"line", defects.first_edge_line == 0 ? nlohmann::json() : nlohmann::json(defects.first_edge_line)}}},
+        {"surface_area", area},
+        {"bounding_box", {{"min", point_json(lo, 3)}, {"max", point_json(hi, 3)}}},
+    };
+    out << json.dump(2) << '\n';
+    return 0;
+  }
+  const auto line = [&out](const std::string& label, const std::string& value) {
+    out << fmt::format("{:<16}{}\n", label, value);
+  };
+  line("model", fmt::format("{} (3D, {})", info.model.path, count_of(static_cast<long long>(mesh.triangles.size()), "triangle")));
+  line("vertices", std::to_string(mesh.vertices.size()));
+  line("closed", fmt::format("no: {} and {} (each edge of a closed mesh has exactly two triangles)",
+                             count_of(defects.boundary_edges, "boundary edge"),
+                             count_of(defects.nonmanifold_edges, "non-manifold edge")));
+  line("first open edge", fmt::format("vertices {} {}, {} to {}{}", a, b, human_point(mesh.vertices[a], 3, scale),
+                                      human_point(mesh.vertices[b], 3, scale),
+                                      defects.first_edge_line > 0 ? fmt::format(" (line {})", defects.first_edge_line) : ""));
+  line("surface area", human(area));
+  line("bounding box", human_point(lo, 3, scale) + " to " + human_point(hi, 3, scale));
+  line("note", "search, evaluate and check need a closed mesh");
+  return 0;
+}
+
+}  // namespace
+
 int info_command(const InfoOptions& info, std::ostream& out) {
   const ModelOptions& options = info.model;
   check_distance_map_options(info, nullptr);
-  const Model model = load_refined_model(options);
+  std::optional<Model> loaded;
+  try {
+    loaded.emplace(load_refined_model(options));
+  } catch (const InputError&) {
+    if (const auto status = report_open_mesh(info, out)) return *status;
+    throw;
+  }
+  const Model& model = *loaded;
   nlohmann::json json = model_json(model, options.refine);
   if (!info.distance_map.empty()) json["distance_map"] = write_distance_map(info, model);
   if (options.json) {
@@ -248,17 +332,28 @@ int info_command(const InfoOptions& info, std::ostream& out) {
     return 0;
   }
   const bool two_d = model.dimension() == 2;
-  out << fmt::format("model        {}\n", describe_model(model, options.refine));
-  out << fmt::format("vertices     {}\n", model.vertex_count());
-  out << fmt::format("closed       yes, {}\n", two_d ? (model.reversed() ? "clockwise" : "counter-clockwise")
-                                                     : (model.reversed() ? "facing inward" : "facing outward"));
-  out << fmt::format("{}         {}\n", two_d ? "area  " : "volume", human(model.content()));
-  out << fmt::format("centroid     {}\n", human_point(model.centroid(), model.dimension()));
-  out << fmt::format("rho          {}  (largest distance from the centroid to a vertex)\n",
-                     human(model.radius_about(model.centroid())));
+  const double rho = model.radius_about(model.centroid());
+  const auto line = [&out](const std::string& label, const std::string& value) {
+    out << fmt::format("{:<16}{}\n", label, value);
+  };
+  const auto& box = json["bounding_box"];
+  const auto corner = [&](const nlohmann::json& point) {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < point.size(); ++i) p[i] = point[i].get<double>();
+    return human_point(p, model.dimension(), rho);
+  };
+  line("model", describe_model(model, options.refine));
+  line("vertices", std::to_string(model.vertex_count()));
+  line("closed", std::string("yes, ") + (two_d ? (model.reversed() ? "clockwise" : "counter-clockwise")
+                                               : (model.reversed() ? "facing inward" : "facing outward")));
+  line(two_d ? "area" : "volume", human(model.content()));
+  line(two_d ? "perimeter" : "surface area", human(json[two_d ? "perimeter" : "surface_area"].get<double>()));
+  line("bounding box", corner(box["min"]) + " to " + corner(box["max"]));
+  line("centroid", human_point(model.centroid(), model.dimension(), rho));
+  line("rho", human(rho) + "  (largest distance from the centroid to a vertex)");
   const auto& sizes = json[two_d ? "segment_length" : "triangle_area"];
-  out << fmt::format("{}  {} to {}\n", two_d ? "segment len" : "triangle ar", human(sizes["min"].get<double>()),
-                     human(sizes["max"].get<double>()));
+  line(two_d ? "segment length" : "triangle area",
+       human(sizes["min"].get<double>()) + " to " + human(sizes["max"].get<double>()));
   if (json.contains("distance_map")) {
     const auto& map = json["distance_map"];
     out << fmt::format("distance map {}: from element {}, {} distance, {} neighborhood, largest {}\n",

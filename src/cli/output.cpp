@@ -76,10 +76,10 @@ std::string closure_hint(int contacts, int dimension, double mu) {
                      mu == 0.0 ? "frictionless" : "frictional", dimension, contacts);
 }
 
-std::string human_point(const Eigen::Vector3d& raw, int dimension) {
+std::string human_point(const Eigen::Vector3d& raw, int dimension, double scale) {
   // Rounding residue (a centroid at 1e-17 of a symmetric model) reads as 0; JSON keeps it.
   Eigen::Vector3d point = raw;
-  const double size = point.cwiseAbs().maxCoeff();
+  const double size = std::max(scale, point.cwiseAbs().maxCoeff());
   for (int i = 0; i < 3; ++i) {
     if (std::abs(point[i]) < 1e-12 * size) point[i] = 0.0;
   }

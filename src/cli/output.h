@@ -26,7 +26,8 @@ std::string human(double value);
 std::string count_of(long long count, const std::string& singular, const std::string& plural = "");
 // A hint when m contacts cannot be force closure in this dimension with this friction, else empty.
 std::string closure_hint(int contacts, int dimension, double mu);
-std::string human_point(const Eigen::Vector3d& point, int dimension);
+// Coordinates below 1e-12 of `scale` (or of the point's largest one) print as 0.
+std::string human_point(const Eigen::Vector3d& point, int dimension, double scale = 0.0);
 std::string join_ids(const std::vector<int>& ids);
 std::string contact_summary(const ContactSettings& settings, const TorqueFrame& frame, int dimension);
 

@@ -844,6 +844,42 @@ RawMesh read_mesh_with_openmesh(const std::string& path) {
   });
 }
 
+SurfaceDefects surface_defects(const RawMesh& mesh) {
+  struct Use {
+    std::int64_t key;
+    int triangle;
+    bool operator<(const Use& other) const { return key != other.key ? key < other.key : triangle < other.triangle; }
+  };
+  std::vector<Use> uses;
+  uses.reserve(3 * mesh.triangles.size());
+  const std::int64_t n = static_cast<std::int64_t>(mesh.vertices.size()) + 1;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
+      uses.push_back({std::min(a, b) * n + std::max(a, b), static_cast<int>(t)});
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  SurfaceDefects defects;
+  int first_triangle = -1;
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i + 1;
+    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    if (j - i != 2) {
+      (j - i == 1 ? defects.boundary_edges : defects.nonmanifold_edges) += 1;
+      if (first_triangle < 0 || uses[i].triangle < first_triangle) {
+        first_triangle = uses[i].triangle;
+        defects.first_edge = {static_cast<int>(uses[i].key / n), static_cast<int>(uses[i].key % n)};
+      }
+    }
+    i = j;
+  }
+  if (first_triangle >= 0 && static_cast<std::size_t>(first_triangle) < mesh.triangle_lines.size()) {
+    defects.first_edge_line = mesh.triangle_lines[first_triangle];
+  }
+  return defects;
+}
+
 RawMesh read_mesh_file(const std::string& path) {
   const std::string extension = file_extension(path);
   std::ifstream in(path, std::ios::binary);

@@ -27,6 +27,17 @@ struct RawMesh {
 
 RawMesh read_mesh_file(const std::string& path);
 
+// Where a mesh as read fails to be closed: edges used by one triangle (boundary) or by more than
+// two (non-manifold), and the first such edge in file order, for `info` to report.
+struct SurfaceDefects {
+  long boundary_edges = 0;
+  long nonmanifold_edges = 0;
+  std::array<int, 2> first_edge{-1, -1};  // its vertices
+  long first_edge_line = 0;               // the file line of a triangle using it (0: none known)
+  bool closed() const { return boundary_edges == 0 && nonmanifold_edges == 0; }
+};
+SurfaceDefects surface_defects(const RawMesh& mesh);
+
 // Reads through OpenMesh's IOManager, keeping faces in file order (no topology is built).
 // Coordinates come back rounded to float, as OpenMesh 9.0 reads them. Like every OpenMesh read,
 // it runs in a child process (fork) with a time and a memory limit, because OpenMesh's readers
