@@ -1,5 +1,6 @@
 #include "registry.h"
 
+#include "anneal/anneal.h"
 #include "exhaustive/exhaustive.h"
 #include "swap/swap.h"
 
@@ -12,6 +13,7 @@ const std::vector<SolverEntry>& solver_registry() {
   static const std::vector<SolverEntry> entries = {
       solver_entry<SwapSolver>(),
       solver_entry<ExhaustiveSolver>(),
+      solver_entry<AnnealSolver>(),
   };
   return entries;
 }

@@ -1,5 +1,7 @@
 #include "swap/swap.h"
 
+#include "swap/initial_set.h"
+
 #include <holdfast/random.h>
 #include <holdfast/support_bound.h>
 #include <holdfast/text_parsing.h>
@@ -31,6 +33,7 @@ using Sequence = std::function<int()>;
 struct Walk {
   std::string label;
   int start = -1;
+  std::vector<int> initial;  // empty: the first m elements of the sequence
   Sequence sequence;
 };
 
@@ -83,7 +86,7 @@ WalkOutcome walk(const Problem& problem, const Termination& termination, const W
     if (!shared.best || is_better(score, *shared.best)) shared.best = score;
   };
 
-  std::vector<int> set;
+  std::vector<int> set = plan.initial;
   while (static_cast<int>(set.size()) < problem.points()) set.push_back(plan.sequence());
   long long visits = problem.points();
   shared.visits += visits;
@@ -199,9 +202,20 @@ std::vector<TracePoint> lockstep_trace(const std::vector<WalkOutcome>& walks) {
   return trace;
 }
 
-// The start element and the sampling sequence of start `label`, the `index`-th of the solve.
+// The sequence without the members of `initial` (ascending), which the walk holds from its start.
+Sequence skipping(Sequence sequence, std::vector<int> initial) {
+  if (initial.empty()) return sequence;
+  return [sequence = std::move(sequence), initial = std::move(initial)] {
+    int next = sequence();
+    while (next >= 0 && std::binary_search(initial.begin(), initial.end(), next)) next = sequence();
+    return next;
+  };
+}
+
+// The start element and the sampling sequence of start `label`, the `index`-th of the solve, the
+// walk beginning with `initial` when it is not empty.
 Walk plan_walk(const SwapOptions& options_, std::uint64_t seed, const Problem& problem, const ElementGraph* graph,
-               const std::string& label, std::size_t index) {
+               const std::string& label, std::size_t index, const std::vector<int>& initial) {
   const auto& candidates = problem.candidates();
   const Model& model = problem.model();
   auto rng = std::make_shared<Rng>(derive_seed(seed, index));
@@ -236,6 +250,8 @@ Walk plan_walk(const SwapOptions& options_, std::uint64_t seed, const Problem& p
       break;
     }
   }
+  plan.initial = initial;
+  plan.sequence = skipping(std::move(plan.sequence), initial);
   return plan;
 }
 
@@ -261,8 +277,21 @@ const SettingsDeclaration<SwapOptions>& SwapOptions::declaration() {
           .only_with("sampling", {"deterministic", "random"}, "which visits the --candidates list in order")
           .flag("prune", &SwapOptions::prune,
                 "evaluate every trial set instead of ruling out, unevaluated, those whose support-value bound "
-                "shows they cannot beat the current set; the walk and its result are the same either way");
+                "shows they cannot beat the current set; the walk and its result are the same either way")
+          .text("init", &SwapOptions::init,
+                "the set each walk begins with: sequence (the first m elements of its sampling sequence) or m "
+                "element ids (3,17,42), which its sequence then skips");
   return declared;
+}
+
+void SwapOptions::validate() const {
+  declaration().validate(*this);
+  if (init == "sequence" || element_id_list(init)) return;
+  if (init == "swap") {
+    throw std::invalid_argument("--init swap is for --solver anneal only: swap's walks begin with the first m "
+                                "elements of their sequences (--init sequence) or with m element ids (--init 3,17,42)");
+  }
+  throw std::invalid_argument("--init: '" + init + "' is not valid (expected sequence or a comma list of element ids)");
 }
 
 std::vector<Limit> SwapSolver::honoured_limits() {
@@ -310,8 +339,12 @@ Result SwapSolver::search(const Problem& problem, const Termination& termination
 
   const std::vector<std::string> labels =
       options_.sampling == Sampling::manual ? std::vector<std::string>{"manual"} : options_.starts;
+  std::vector<int> initial;
+  if (const auto ids = element_id_list(options_.init)) initial = initial_set(problem, *ids);
   std::vector<Walk> plans;
-  for (std::size_t r = 0; r < labels.size(); ++r) plans.push_back(plan_walk(options_, run_settings().seed, problem, graph.get(), labels[r], r));
+  for (std::size_t r = 0; r < labels.size(); ++r) {
+    plans.push_back(plan_walk(options_, run_settings().seed, problem, graph.get(), labels[r], r, initial));
+  }
 
   // Each walk's share of the budgets: an equal part of the evaluations; of the time, what the
   // walks can each have when `threads` of them run at once.

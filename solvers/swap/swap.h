@@ -8,6 +8,9 @@
 // own share of the evaluation and time budgets, and the trace is merged as if the starts ran in
 // lockstep (see solve()).
 //
+// Warm start (init): every walk may begin from a given set instead, its sequence then skipping
+// the set's members; the walk is otherwise unchanged.
+//
 // Pruning: a trial set G - i + j is ruled out without an evaluation when its support-value bound
 // (support_bound.h) along the current set's critical directions shows it cannot beat G; the
 // chosen sets are exactly those of the plain search (prune = false).
@@ -33,11 +36,14 @@ struct SwapOptions {
   // sequence is the candidate list itself (ignored there when set in code).
   std::vector<std::string> starts = {"closest", "furthest", "random"};
   bool prune = true;  // rule trial sets out by bounds before evaluating them
+  // "sequence": each walk begins with the first m elements of its sampling sequence; or m element
+  // ids ("3,17,42"): every walk begins with that set, and its sequence skips those elements.
+  std::string init = "sequence";
 
-  // sampling, distance, neighborhood, starts, prune.
+  // sampling, distance, neighborhood, starts, prune, init.
   static const SettingsDeclaration<SwapOptions>& declaration();
   // Throws std::invalid_argument naming a bad value.
-  void validate() const { declaration().validate(*this); }
+  void validate() const;
 };
 
 class SwapSolver : public Solver {

@@ -1,0 +1,430 @@
+#include "anneal/anneal.h"
+
+#include "anneal/replacement_draw.h"
+#include "swap/initial_set.h"
+#include "swap/swap.h"
+
+#include <holdfast/random.h>
+#include <holdfast/sampling.h>
+#include <holdfast/support_bound.h>
+#include <holdfast/text_parsing.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <unordered_map>
+#include <utility>
+
+namespace holdfast {
+namespace {
+
+// The energy the Metropolis rule compares: the score's value. Force-closure sets have positive
+// values (Q1 or Q2) and the others values <= 0 (signed Q1, or 0 under the paper's ranking), so
+// that a larger energy is exactly a better score (is_better, up to its tie tolerance).
+double energy(const Score& score) { return score.value; }
+
+struct SetHash {
+  std::size_t operator()(const std::vector<int>& set) const {
+    std::uint64_t hash = set.size();
+    for (int e : set) hash = derive_seed(hash, static_cast<std::uint64_t>(e));
+    return static_cast<std::size_t>(hash);
+  }
+};
+
+// The scores of the sets evaluated so far: a chain comes back to the same sets often, and a set
+// met again costs no evaluation. Bounded, so that a long run on a large model stays small.
+class ScoreMemory {
+ public:
+  static constexpr std::size_t kCapacity = std::size_t{1} << 20;
+
+  const Score* find(const std::vector<int>& sorted) const {
+    const auto it = scores_.find(sorted);
+    return it == scores_.end() ? nullptr : &it->second;
+  }
+  void remember(const std::vector<int>& sorted, const Score& score) {
+    if (scores_.size() < kCapacity) scores_.emplace(sorted, score);
+  }
+
+ private:
+  std::unordered_map<std::vector<int>, Score, SetHash> scores_;
+};
+
+struct Evaluated {
+  std::vector<int> set;  // ascending
+  Score score;
+  Directions directions;
+};
+
+// Told now and then how far the run has gone (0 to 1) and where it is.
+using ProgressReport = std::function<void(double fraction, const std::string& line)>;
+
+// One annealing chain: the current set, the best set seen, the counts and the trace.
+class Annealer {
+ public:
+  Annealer(const Problem& problem, const AnnealOptions& options, const Termination& termination, long long budget,
+           std::uint64_t seed, const Stopwatch& clock, ProgressReport report)
+      : problem_(problem),
+        options_(options),
+        termination_(termination),
+        budget_(budget),
+        clock_(clock),
+        rng_(derive_seed(seed, 0)),
+        draw_(problem.model(), options.neighborhood, options.distance, problem.candidates()),
+        bounds_(problem.wrenches()),
+        bounding_(options.prune && problem.measure() == Measure::q1),
+        in_set_(problem.model().element_count(), 0),
+        report_(std::move(report)) {}
+
+  // What came before the chain (a swap run for --init swap): its evaluations and trace.
+  void carry(long long evaluations, const std::vector<TracePoint>& trace) {
+    evaluations_ = evaluations;
+    trace_ = trace;
+    if (!trace_.empty()) best_score_ = Score{trace_.back().force_closure, trace_.back().value};
+  }
+
+  // Evaluates `initial` and anneals from it until the schedule or a limit ends the run. Moves
+  // reach at most twice the eccentricity of `reach_from`, at least the graph's diameter.
+  Status run(const std::vector<int>& initial, int reach_from) {
+    reach_ = 2.0 * draw_.eccentricity(reach_from);
+    Evaluated first = evaluate(sorted(initial));
+    adopt(initial, first.score, &first.directions);
+    if (const auto stop = limit_met()) return *stop;
+    if (initial.size() == problem_.candidates().size()) return Status::exhausted;  // the only set
+    initial_temperature_ = options_.initial_temperature > 0.0 ? options_.initial_temperature : estimate_temperature();
+    if (const auto stop = limit_met()) return *stop;
+    return anneal();
+  }
+
+  Result result(const std::string& solver) const {
+    Result result;
+    result.solver = solver;
+    result.elements = best_.set;
+    result.quality = problem_.report(best_.set);
+    result.evaluations = evaluations_;
+    result.pruned = pruned_;
+    result.bound_evaluations = bounds_.bound_evaluations();
+    result.visits = moves_;
+    result.trace = trace_;
+    return result;
+  }
+
+ private:
+  static std::vector<int> sorted(std::vector<int> set) {
+    std::sort(set.begin(), set.end());
+    return set;
+  }
+
+  Evaluated evaluate(std::vector<int> set) {
+    Evaluated evaluated;
+    evaluated.score = problem_.score(problem_.evaluate(set, bounding_ ? &evaluated.directions : nullptr, &evaluations_));
+    evaluated.set = std::move(set);
+    memory_.remember(evaluated.set, evaluated.score);
+    if (!best_score_ || is_better(evaluated.score, *best_score_)) {
+      best_score_ = evaluated.score;
+      best_ = evaluated;
+      trace_.push_back({clock_.seconds(), evaluations_, evaluated.score.force_closure, evaluated.score.value});
+    } else if (best_.set.empty()) {
+      best_ = evaluated;  // a warm start's result, evaluated again: its score is already in the trace
+    }
+    return evaluated;
+  }
+
+  // Makes `members` the current set; new critical directions, when given, tighten the bounds.
+  void adopt(const std::vector<int>& members, const Score& score, const Directions* directions) {
+    for (int e : members_) in_set_[e] = 0;
+    members_ = members;
+    for (int e : members_) in_set_[e] = 1;
+    score_ = score;
+    if (!bounding_) return;
+    if (directions) bounds_.set_directions(*directions);
+    bounds_.contact_supports(members_, member_supports_);
+  }
+
+  std::optional<Status> limit_met() const {
+    SearchState state;
+    if (best_score_) {
+      state.best_force_closure = best_score_->force_closure;
+      state.best_measure = best_score_->value;
+    }
+    state.evaluations = evaluations_;
+    state.seconds = clock_.seconds();
+    return termination_.should_stop(state);
+  }
+
+  // A replacement for the member at `position`, reaching at most `tau` (0..1] of the way.
+  int draw_replacement(int position, double tau) {
+    const int m = static_cast<int>(members_.size());
+    if (rng_.uniform() < options_.global_moves) return draw_.anywhere(in_set_, m, rng_);
+    const double radius = reach_ * ingber_step(tau, rng_.uniform());
+    const int near = draw_.near(members_[position], radius, in_set_, rng_);
+    return near >= 0 ? near : draw_.anywhere(in_set_, m, rng_);  // no candidate reachable on the graph
+  }
+
+  // An upper bound on the energy of the current set with the member at `position` replaced by
+  // `incoming`; infinite when there are no bounds (measure Q2, --no-prune, a flat set).
+  double trial_bound(int position, int incoming) {
+    if (!bounding_ || bounds_.direction_count() == 0) return std::numeric_limits<double>::infinity();
+    bounds_.contact_supports(incoming, incoming_supports_);
+    // The kernel's value may exceed a bound from the same wrenches by rounding: widen it.
+    double bound = support_bound(member_supports_, position, &incoming_supports_) +
+                   kBoundMargin * problem_.wrenches().scale();
+    if (problem_.ranking() == NonClosureRanking::zero) bound = std::max(bound, 0.0);
+    return bound;
+  }
+
+  struct Proposal {
+    int position = 0, incoming = 0;
+    double bound = 0.0;
+  };
+
+  // The most promising of move-candidates drawn moves: the largest bound on its energy.
+  Proposal propose(double tau) {
+    Proposal chosen;
+    for (int k = 0; k < options_.move_candidates; ++k) {
+      Proposal drawn;
+      drawn.position = static_cast<int>(rng_.below(members_.size()));
+      drawn.incoming = draw_replacement(drawn.position, tau);
+      drawn.bound = trial_bound(drawn.position, drawn.incoming);
+      if (k == 0 || drawn.bound > chosen.bound) chosen = drawn;
+    }
+    return chosen;
+  }
+
+  // One Metropolis move at temperature `temperature` (tau of the initial one). The threshold is
+  // drawn first, so a trial whose bound lies below it need not be evaluated: it would be refused.
+  void move(double temperature, double tau) {
+    ++moves_;
+    const Proposal proposal = propose(tau);
+    const double threshold = energy(score_) + temperature * std::log(1.0 - rng_.uniform());
+    std::vector<int> trial = members_;
+    trial[proposal.position] = proposal.incoming;
+    const std::vector<int> key = sorted(trial);
+    if (const Score* known = memory_.find(key)) {
+      if (energy(*known) >= threshold) adopt(trial, *known, nullptr);
+      return;
+    }
+    if (proposal.bound < threshold) {
+      ++pruned_;
+      return;
+    }
+    const Evaluated evaluated = evaluate(key);
+    if (energy(evaluated.score) >= threshold) adopt(trial, evaluated.score, &evaluated.directions);
+  }
+
+  // The initial temperature: a worsening move of the average size among sampled moves from the
+  // current set is accepted with probability initial_acceptance.
+  double estimate_temperature() {
+    double worsening = 0.0, changed = 0.0;
+    int worse = 0, different = 0;
+    for (int s = 0; s < options_.temperature_samples && evaluations_ < budget_ && !limit_met(); ++s) {
+      ++moves_;
+      const int position = static_cast<int>(rng_.below(members_.size()));
+      std::vector<int> trial = members_;
+      trial[position] = draw_replacement(position, 1.0);
+      const std::vector<int> key = sorted(trial);
+      const Score* known = memory_.find(key);
+      const double delta = energy(known ? *known : evaluate(key).score) - energy(score_);
+      if (delta < 0.0) {
+        worsening -= delta;
+        ++worse;
+      }
+      if (delta != 0.0) {
+        changed += std::abs(delta);
+        ++different;
+      }
+    }
+    const double size = worse > 0 ? worsening / worse : different > 0 ? changed / different : 0.0;
+    // All sampled moves alike (a flat start under the paper's ranking): any small temperature.
+    if (size <= 0.0) return 1e-3 * problem_.wrenches().scale();
+    return size / -std::log(options_.initial_acceptance);
+  }
+
+  // How far the run has gone, 0 to 1: the largest of the shares spent of the evaluations, the
+  // moves and the time left when the annealing began.
+  double progress() const {
+    const double evaluations = static_cast<double>(std::max(1LL, budget_ - start_evaluations_));
+    double spent = std::max(static_cast<double>(evaluations_ - start_evaluations_) / evaluations,
+                            static_cast<double>(moves_ - start_moves_) / (AnnealSolver::kMovesPerEvaluation * evaluations));
+    if (termination_.time_limit) {
+      const double seconds = *termination_.time_limit - start_seconds_;
+      spent = std::max(spent, seconds > 0.0 ? (clock_.seconds() - start_seconds_) / seconds : 1.0);
+    }
+    return spent;
+  }
+
+  Status anneal() {
+    start_evaluations_ = evaluations_;
+    start_moves_ = moves_;
+    start_seconds_ = clock_.seconds();
+    const int cycles = options_.reheats + 1;
+    int cycle = 0;
+    for (;;) {
+      if (const auto stop = limit_met()) return *stop;
+      const double done = progress();
+      if (done >= 1.0) return Status::exhausted;
+      const int now = std::min(cycles - 1, static_cast<int>(done * cycles));
+      if (now != cycle) {  // reheat: back to the initial temperature, from the best set
+        cycle = now;
+        adopt(best_.set, best_.score, &best_.directions);
+      }
+      const double tau = temperature_fraction(options_.cooling, done * cycles - cycle, options_.final_ratio,
+                                              options_.ingber_dimensions);
+      move(initial_temperature_ * tau, tau);
+      if (moves_ % 32 == 0) report(done, cycle, initial_temperature_ * tau);
+    }
+  }
+
+  void report(double done, int cycle, double temperature) const {
+    if (!report_) return;
+    const std::string best = best_score_ ? (best_score_->force_closure ? "" : "not force closure, ") +
+                                               format_number(best_score_->value)
+                                         : "none";
+    char line[200];
+    std::snprintf(line, sizeof line, "anneal: %.0f%% of the budget, cycle %d, %lld evaluations, %lld moves, T %.3g, best %s",
+                  100.0 * done, cycle + 1, evaluations_, moves_, temperature, best.c_str());
+    report_(done, line);
+  }
+
+  const Problem& problem_;
+  const AnnealOptions& options_;
+  const Termination& termination_;
+  const long long budget_;
+  const Stopwatch& clock_;
+  Rng rng_;
+  ReplacementDraw draw_;
+  SupportBounds bounds_;
+  const bool bounding_;
+  ScoreMemory memory_;
+
+  std::vector<int> members_;  // the current set, in position order
+  std::vector<char> in_set_;  // by element id
+  Score score_;
+  Eigen::MatrixXd member_supports_;  // one column per member, along the bounds' directions
+  Eigen::VectorXd incoming_supports_;
+
+  Evaluated best_;
+  std::optional<Score> best_score_;  // also a warm start's, which best_ may not hold
+  std::vector<TracePoint> trace_;
+  double reach_ = 0.0;  // the radius of a move at full reach
+  double initial_temperature_ = 0.0;
+  long long evaluations_ = 0, pruned_ = 0, moves_ = 0;
+  long long start_evaluations_ = 0, start_moves_ = 0;
+  double start_seconds_ = 0.0;
+  ProgressReport report_;
+};
+
+bool is_named_init(const std::string& init) { return init == "paper" || init == "swap"; }
+
+}  // namespace
+
+const SettingsDeclaration<AnnealOptions>& AnnealOptions::declaration() {
+  constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+  static const auto declared =
+      SettingsDeclaration<AnnealOptions>()
+          .text("init", &AnnealOptions::init,
+                "the set the chain begins with: paper (the first m elements of the farthest-point sequence from "
+                "the element closest to the centroid), swap (the swap's result, which may spend up to half the "
+                "budget) or m element ids (3,17,42)")
+          .choice("cooling", &AnnealOptions::cooling, cooling_names(),
+                  "how the temperature falls over a cycle: geometric (the same factor every move) or ingber "
+                  "(T0 exp(-c k^(1/D)), very fast annealing as in GraspIt!)")
+          .integer("ingber-dimensions", &AnnealOptions::ingber_dimensions, 1, 64,
+                   "Ingber's D: the larger, the steeper the first fall and the longer the cold tail")
+          .only_with("cooling", {"ingber"})
+          .number("initial-temperature", &AnnealOptions::initial_temperature, 0.0, kUnbounded,
+                  "the temperature of the first move, in units of the score; 0 sets it from sampled moves")
+          .number("initial-acceptance", &AnnealOptions::initial_acceptance, 0.01, 0.99,
+                  "the probability of accepting, at the start, a worsening move of the average size among the "
+                  "sampled moves")
+          .only_with("initial-temperature", {"0"}, "which is given")
+          .integer("temperature-samples", &AnnealOptions::temperature_samples, 1, 100000,
+                   "moves from the initial set evaluated to set the initial temperature")
+          .only_with("initial-temperature", {"0"}, "which is given")
+          .number("final-ratio", &AnnealOptions::final_ratio, 1e-12, 1.0,
+                  "the temperature at the end of each cycle, over the initial temperature")
+          .integer("reheats", &AnnealOptions::reheats, 0, 1000,
+                   "times the temperature goes back up to the initial one, from the best set so far; the budget "
+                   "is split into reheats + 1 equal cycles")
+          .integer("move-candidates", &AnnealOptions::move_candidates, 1, 64,
+                   "moves drawn for each move made: the one whose support-value bound is largest is tried")
+          .number("global-moves", &AnnealOptions::global_moves, 0.0, 1.0,
+                  "the probability that a replacement comes from anywhere among the candidates rather than from "
+                  "near the member it replaces")
+          .integer("evaluations-per-candidate", &AnnealOptions::evaluations_per_candidate, 1LL, 1000000LL,
+                   "the evaluation budget when --max-evaluations is not given: this many per candidate")
+          .choice("distance", &AnnealOptions::distance, distance_kind_names(),
+                  "how far a move reaches, and the farthest-point sequence of --init paper: shortest paths over "
+                  "neighbours, each step the distance between centres (euclidean) or 1 (discrete)")
+          .choice("neighborhood", &AnnealOptions::neighborhood, neighborhood_names(),
+                  "3D neighbours for those paths: triangles sharing an edge (standard) or a vertex (extended)")
+          .flag("prune", &AnnealOptions::prune,
+                "evaluate every move instead of refusing, unevaluated, those whose support-value bound lies below "
+                "the acceptance threshold drawn for them");
+  return declared;
+}
+
+void AnnealOptions::validate() const {
+  declaration().validate(*this);
+  if (is_named_init(init) || element_id_list(init)) return;
+  throw std::invalid_argument("--init: '" + init + "' is not valid (expected paper, swap or a comma list of element ids)");
+}
+
+AnnealSolver::AnnealSolver(AnnealOptions options, RunSettings run) : Solver(run), options_(std::move(options)) {
+  options_.validate();
+}
+
+long long AnnealSolver::default_budget(const Problem& problem) const {
+  return options_.evaluations_per_candidate * static_cast<long long>(problem.candidates().size());
+}
+
+Result AnnealSolver::search(const Problem& problem, const Termination& termination) {
+  termination.validate();
+  require_honoured_limits(termination, kId, honoured_limits());
+  const Stopwatch clock;
+  const long long budget = termination.max_evaluations.value_or(default_budget(problem));
+  const auto& candidates = problem.candidates();
+  const int reach_from = closest_element(problem.model(), candidates, problem.model().centroid());
+
+  Annealer annealer(problem, options_, termination, budget, run_settings().seed, clock,
+                    [this](double fraction, const std::string& line) { report_progress(fraction, line); });
+  std::vector<int> initial;
+  std::string start = "paper";
+  int start_element = -1;
+  if (const auto ids = element_id_list(options_.init)) {
+    initial = initial_set(problem, *ids);
+    start = "init";
+  } else if (options_.init == "swap") {
+    // The swap first, on at most half of each budget; the annealing goes on from its result.
+    Termination half = termination;
+    half.max_evaluations = std::max(1LL, budget / 2);
+    if (termination.time_limit) half.time_limit = *termination.time_limit / 2;
+    SwapOptions swap;
+    swap.distance = options_.distance;
+    swap.neighborhood = options_.neighborhood;
+    swap.prune = options_.prune;
+    const Result warm = SwapSolver(swap, run_settings()).solve(problem, half);
+    if (warm.elements.empty()) throw std::logic_error("the swap of --init swap chose no set");
+    initial = warm.elements;
+    annealer.carry(warm.evaluations, warm.trace);
+    start = "swap";
+  } else {
+    start_element = reach_from;
+    const ElementGraph graph(problem.model(), options_.neighborhood, options_.distance);
+    initial = farthest_point_order(graph, candidates, start_element, problem.points());
+  }
+
+  const Status status = annealer.run(initial, reach_from);
+  Result result = annealer.result(name());
+  result.status = status;
+  result.seed = run_settings().seed;
+  result.start = start;
+  result.start_element = start_element;
+  result.seconds = clock.seconds();
+  return result;
+}
+
+}  // namespace holdfast

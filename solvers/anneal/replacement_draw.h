@@ -1,0 +1,44 @@
+// Where an annealing move may go: a replacement for one member of the current set, drawn from the
+// member's neighbourhood on the element graph (shortest paths over neighbouring elements, as the
+// swap's distances) or from anywhere among the candidates. Only candidates are ever drawn.
+#pragma once
+
+#include <holdfast/element_graph.h>
+#include <holdfast/model.h>
+#include <holdfast/random.h>
+
+#include <vector>
+
+namespace holdfast {
+
+class ReplacementDraw {
+ public:
+  ReplacementDraw(const Model& model, Neighborhood neighborhood, DistanceKind distance,
+                  const std::vector<int>& candidates);
+
+  // The largest shortest-path distance from `element` to an element it reaches.
+  double eccentricity(int element);
+
+  // A candidate outside the set (`in_set` by element id) within graph distance `radius` of
+  // `member`, uniformly among those; when none is that close, the nearest one (ties to the lowest
+  // id); -1 when no candidate outside the set is reachable from `member`.
+  int near(int member, double radius, const std::vector<char>& in_set, Rng& rng);
+
+  // A candidate outside the set of `set_size` candidates, uniformly; -1 when every candidate is in it.
+  int anywhere(const std::vector<char>& in_set, int set_size, Rng& rng) const;
+
+ private:
+  bool eligible(int element, const std::vector<char>& in_set) const { return is_candidate_[element] && !in_set[element]; }
+  void forget_distances();
+
+  Adjacency adjacency_;
+  std::vector<double> step_costs_;  // parallel to adjacency_.neighbors
+  std::vector<int> candidates_;
+  std::vector<char> is_candidate_;  // by element id
+  // Dijkstra scratch, kept between draws: infinite except at the elements in `touched_`.
+  std::vector<double> distance_;
+  std::vector<int> touched_;
+  std::vector<int> found_;
+};
+
+}  // namespace holdfast
