@@ -2,6 +2,7 @@
 
 #include "anneal/anneal.h"
 #include "exhaustive/exhaustive.h"
+#include "polish/polish.h"
 #include "swap/swap.h"
 
 #include <stdexcept>
@@ -13,6 +14,7 @@ const std::vector<SolverEntry>& solver_registry() {
   static const std::vector<SolverEntry> entries = {
       solver_entry<SwapSolver>(),
       solver_entry<ExhaustiveSolver>(),
+      solver_entry<PolishSolver>(),
       solver_entry<AnnealSolver>(),
   };
   return entries;

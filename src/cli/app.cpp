@@ -30,7 +30,6 @@ void add_model_options(CLI::App& command, ModelOptions& options) {
   command.add_flag("--json", options.json, "print one JSON object on standard output");
 }
 
-// The defaults shown are the values `options` starts with (those of ContactSettings).
 void add_contacts_out_option(CLI::App& command, std::string& path) {
   command.add_option("--contacts-out", path,
                      "write the contacts' poses to FILE as CSV in the --contacts format (point, inward normal; "
@@ -38,6 +37,23 @@ void add_contacts_out_option(CLI::App& command, std::string& path) {
       ->type_name("FILE");
 }
 
+// --elements or --contacts: the set that evaluate and check take.
+void add_contact_set_options(CLI::App& command, EvaluateOptions& options) {
+  command.add_option("--elements", options.elements,
+                     "element ids, e.g. 3,17,42 (contact at each centre); this or --contacts is required")
+      ->type_name("IDS");
+  command.add_option("--contacts", options.contacts,
+                     "CSV file of contacts: x,y,nx,ny (2D) or x,y,z,nx,ny,nz (3D), inward normals; "
+                     "a first line naming these columns is skipped; this or --elements is required")
+      ->type_name("FILE");
+}
+
+void add_verify_flag(CLI::App& command, bool& verify) {
+  command.add_flag("--verify", verify,
+                   "also check the result's Q1 with the LP check of 'holdfast check' (exit 1 when they disagree)");
+}
+
+// The defaults shown are the values `options` starts with (those of ContactSettings).
 void add_contact_options(CLI::App& command, ContactOptions& options) {
   command.add_option("--mu", options.mu, "Coulomb friction coefficient at every contact (0 = frictionless)")
       ->type_name("X")
@@ -142,6 +158,10 @@ void add_search_options(CLI::App& command, SearchOptions& search) {
       ->type_name("IDS|FILE")
       ->default_str("all")
       ->group(group);
+  command.add_flag("--polish", search.polish,
+                   "then polish the result: each contact moves over the surface to raise the quality (NLopt), "
+                   "with the --polish-* settings; both results are printed")
+      ->group(group);
   add_setting_flags(command, RunSettings::declaration().settings(), group, search.run_settings);
 
   add_limit_options(command, search);
@@ -152,6 +172,8 @@ void add_search_options(CLI::App& command, SearchOptions& search) {
   command.remove_option(command.get_option("--json"));
   command.add_flag("--json", search.model.json, json_help)->group("output");
   command.add_flag("--quiet", search.quiet, "no progress line on standard error")->group("output");
+  add_verify_flag(command, search.verify);
+  command.get_option("--verify")->group("output");
   add_contacts_out_option(command, search.contacts_out);
   command.get_option("--contacts-out")->group("output");
 }
@@ -183,19 +205,24 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   EvaluateOptions evaluate;
   auto* evaluate_cmd = app.add_subcommand("evaluate", "quality (Q1, Q2, Q3, signed Q1) of a given set of contacts");
   add_model_options(*evaluate_cmd, evaluate.model);
-  evaluate_cmd->add_option("--elements", evaluate.elements,
-                           "element ids, e.g. 3,17,42 (contact at each centre); this or --contacts is required")
-      ->type_name("IDS");
-  evaluate_cmd->add_option("--contacts", evaluate.contacts,
-                           "CSV file of contacts: x,y,nx,ny (2D) or x,y,z,nx,ny,nz (3D), inward normals; "
-                           "a first line naming these columns is skipped; this or --elements is required")
-      ->type_name("FILE");
+  add_contact_set_options(*evaluate_cmd, evaluate);
   add_contact_options(*evaluate_cmd, evaluate.contact);
   add_contacts_out_option(*evaluate_cmd, evaluate.contacts_out);
+  add_verify_flag(*evaluate_cmd, evaluate.verify);
 
   SearchOptions search;
   auto* search_cmd = app.add_subcommand("search", "choose the best set of contact points");
   add_search_options(*search_cmd, search);
+
+  CheckCommandOptions check;
+  auto* check_cmd = app.add_subcommand(
+      "check", "check Q1 of a set of contacts with linear programs solved by Ipopt, independently of the kernel "
+               "(exit 1 when they disagree)");
+  add_model_options(*check_cmd, check.set.model);
+  add_contact_set_options(*check_cmd, check.set);
+  add_contact_options(*check_cmd, check.set.contact);
+  add_optional(*check_cmd, "--q1", check.q1, "check this Q1, computed elsewhere, instead of the kernel's")
+      ->type_name("X");
 
   SolversOptions solvers;
   auto* solvers_cmd = app.add_subcommand("solvers", "list the solvers, their settings and the limits they honour");
@@ -228,6 +255,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (refine_cmd->parsed()) return refine_command(refine, out);
     if (evaluate_cmd->parsed()) return evaluate_command(evaluate, out);
     if (search_cmd->parsed()) return search_command(search, out);
+    if (check_cmd->parsed()) return check_command(check, out);
     return solvers_command(solvers, out);
   } catch (const InputError& error) {
     err << "holdfast: " << error.what() << '\n';
