@@ -18,7 +18,9 @@
 #include <cctype>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 using holdfast::RunSettings;
@@ -223,7 +225,7 @@ TEST(CliErrors, SolverFlagsForAnotherSolverAreRefused) {
   const CliRun subsets = run_cli({"search", square, "--points", "2", "--max-subsets", "10"});
   expect_usage_error(subsets, {}, "--max-subsets for swap");
   EXPECT_EQ(subsets.err, "holdfast: --max-subsets does not apply to --solver swap (its settings: --sampling, "
-                         "--distance, --neighborhood, --starts, --prune)\n");
+                         "--distance, --neighborhood, --starts, --prune, --init)\n");
 }
 
 TEST(CliErrors, SettingsThatDoNotApplyToTheSampling) {
@@ -359,12 +361,24 @@ TEST(CliHelp, SearchHelpIsDerivedFromTheDeclarations) {
                             "output:"}) {
     EXPECT_TRUE(contains(help, group)) << group;
   }
-  std::vector<Setting> declared = RunSettings::declaration().settings();
-  for (const auto& entry : solver_registry()) declared.insert(declared.end(), entry.settings.begin(), entry.settings.end());
-  for (const auto& setting : declared) {
+  std::vector<std::pair<std::string, Setting>> declared;  // (solver, setting); run settings under ""
+  for (const auto& setting : RunSettings::declaration().settings()) declared.emplace_back("", setting);
+  std::map<std::string, std::set<std::string>> defaults;  // by name, over the solvers declaring it
+  for (const auto& entry : solver_registry()) {
+    for (const auto& setting : entry.settings) {
+      declared.emplace_back(entry.id, setting);
+      defaults[setting.name].insert(setting.default_setting().text());
+    }
+  }
+  for (const auto& [solver, setting] : declared) {
     EXPECT_TRUE(contains(help, setting.usage() + " ")) << setting.name << "\n" << help;
-    if (setting.kind != holdfast::SettingKind::flag) {
-      EXPECT_TRUE(contains(help, "[default: " + setting.default_setting().text() + "]")) << setting.name;
+    if (setting.kind == holdfast::SettingKind::flag) continue;
+    const std::string text = setting.default_setting().text();
+    // A flag shared by solvers with different defaults names each solver's.
+    if (!solver.empty() && defaults[setting.name].size() > 1) {
+      EXPECT_TRUE(contains(help, text + " for " + solver)) << setting.name << " " << solver;
+    } else {
+      EXPECT_TRUE(contains(help, "[default: " + text + "]")) << setting.name;
     }
   }
   EXPECT_TRUE(contains(help, "--max-subsets N"));
@@ -679,13 +693,13 @@ TEST(CliSearch, SolverSettingsAreTypedAndRunSettingsPrinted) {
 
   const json swap = run_json({"search", dataset("square.xy"), "--points", "3", "--sampling", "random", "--json"});
   EXPECT_EQ(swap.at("solver_settings"),
-            (json{{"sampling", "random"}, {"starts", "closest,furthest,random"}, {"prune", true}}));
+            (json{{"sampling", "random"}, {"starts", "closest,furthest,random"}, {"prune", true}, {"init", "sequence"}}));
   EXPECT_FALSE(swap.contains("distance"));  // random sampling measures no distances
   EXPECT_GE(swap.at("threads").get<int>(), 1);
 
   const CliRun text = run_cli({"search", dataset("square.xy"), "--points", "3", "--threads", "1", "--quiet"});
   EXPECT_TRUE(contains(text.out, "settings       sampling deterministic, distance euclidean, neighborhood extended, "
-                                 "starts closest,furthest,random, prune true; seed 1, threads 1\n"))
+                                 "starts closest,furthest,random, prune true, init sequence; seed 1, threads 1\n"))
       << text.out;
 }
 

@@ -200,8 +200,9 @@ TEST(Registry, DefaultsAreThoseOfTheDefaultConstructedOptions) {
   EXPECT_EQ(exhaustive[0].default_value, SettingData(ExhaustiveOptions{}.max_subsets));
   EXPECT_EQ(exhaustive[1].default_value, SettingData(ExhaustiveOptions{}.prune));
   const auto& swap = find_solver("swap").settings;
-  ASSERT_EQ(swap.size(), 5u);
+  ASSERT_EQ(swap.size(), 6u);
   EXPECT_EQ(swap[4].default_value, SettingData(SwapOptions{}.prune));
+  EXPECT_EQ(swap[5].default_value, SettingData(SwapOptions{}.init));
   EXPECT_EQ(swap[0].default_value, SettingData(to_string(SwapOptions{}.sampling)));
   EXPECT_EQ(swap[1].default_value, SettingData(to_string(SwapOptions{}.distance)));
   EXPECT_EQ(swap[2].default_value, SettingData(to_string(SwapOptions{}.neighborhood)));

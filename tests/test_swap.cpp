@@ -302,10 +302,10 @@ TEST(Swap, SettingsThatDoNotApplyToTheSamplingAreRefused) {
   // And the settings in effect leave them out.
   std::vector<std::string> names;
   for (const auto& value : declared.values(options_with(Sampling::manual, {}))) names.push_back(value.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"sampling", "prune"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"sampling", "prune", "init"}));
   names.clear();
   for (const auto& value : declared.values(options_with(Sampling::random, {"random"}))) names.push_back(value.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"sampling", "starts", "prune"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"sampling", "starts", "prune", "init"}));
 }
 
 namespace {

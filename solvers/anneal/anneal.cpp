@@ -333,8 +333,8 @@ const SettingsDeclaration<AnnealOptions>& AnnealOptions::declaration() {
                   "how the temperature falls over a cycle: geometric (the same factor every move) or ingber "
                   "(T0 exp(-c k^(1/D)), very fast annealing as in GraspIt!)")
           .integer("ingber-dimensions", &AnnealOptions::ingber_dimensions, 1, 64,
-                   "Ingber's D: the larger, the steeper the first fall and the longer the cold tail")
-          .only_with("cooling", {"ingber"})
+                   "Ingber's D, for --cooling ingber: the larger, the steeper the first fall and the longer the "
+                   "cold tail")
           .number("initial-temperature", &AnnealOptions::initial_temperature, 0.0, kUnbounded,
                   "the temperature of the first move, in units of the score; 0 sets it from sampled moves")
           .number("initial-acceptance", &AnnealOptions::initial_acceptance, 0.01, 0.99,

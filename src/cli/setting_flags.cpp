@@ -2,6 +2,7 @@
 
 #include <registry.h>
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
@@ -61,14 +62,16 @@ void add_solver_flags(CLI::App& command, ParamMap& given) {
     }
   }
   for (const auto& flag : flags) {
-    // A shared flag says what it means, and its default, to each solver.
+    // A shared flag says what it means to each solver, and its default to each when they differ.
     std::string help = flag.helps.front(), defaults = flag.defaults.front();
+    const bool one_default = std::all_of(flag.defaults.begin(), flag.defaults.end(),
+                                         [&](const std::string& d) { return d == flag.defaults.front(); });
     if (flag.solvers.size() > 1) {
       help.clear();
-      defaults.clear();
+      if (!one_default) defaults.clear();
       for (std::size_t i = 0; i < flag.solvers.size(); ++i) {
         help += (i ? "; " : "") + flag.solvers[i] + ": " + flag.helps[i];
-        defaults += (i ? ", " : "") + flag.defaults[i] + " for " + flag.solvers[i];
+        if (!one_default) defaults += (i ? ", " : "") + flag.defaults[i] + " for " + flag.solvers[i];
       }
     }
     CLI::Option* option = add_setting_flag(command, flag.setting, help, given)->group(flag.solvers.front() + " settings");
