@@ -7,9 +7,11 @@
 //              evaluations the swap used: the mean of anneal's Q1 / swap's Q1.
 //
 //   build/bench/holdfast_anneal_goals small|reference [--seeds N] [--jobs N] [--set NAME=VALUE]...
-//                                      [--optima FILE] [--only TEXT] [--rows]
+//                                      [--optima FILE] [--only TEXT] [--rows] [--solver ID]
 //
-// --set passes an anneal setting (to compare variants); --optima keeps the exhaustive optima in
+// Every run is on one thread, seeded 1 to N (printed in the summary); results do not depend on
+// --jobs. --set passes an anneal setting (to compare variants); --solver scores another solver
+// against the optimum in `small` (its settings through --set); --optima keeps the exhaustive optima in
 // a file, so that a second run does not compute them again; --only keeps the cases whose label
 // contains TEXT; --rows prints every case.
 #include <exhaustive/exhaustive.h>
@@ -65,7 +67,7 @@ struct Arguments {
 Arguments parse(int argc, char** argv) {
   Arguments arguments;
   if (argc < 2) throw std::invalid_argument("usage: holdfast_anneal_goals small|reference [--seeds N] [--jobs N] "
-                                            "[--set NAME=VALUE]... [--optima FILE] [--only TEXT] [--rows]");
+                                            "[--set NAME=VALUE]... [--optima FILE] [--only TEXT] [--rows] [--solver ID]");
   arguments.goal = argv[1];
   if (arguments.goal != "small" && arguments.goal != "reference") {
     throw std::invalid_argument("the goal must be small or reference, not '" + arguments.goal + "'");
@@ -259,7 +261,7 @@ int run_small(const Arguments& arguments) {
                   case_worst, evaluations[i] / static_cast<long long>(ratios[i].size()));
     }
   }
-  std::printf("small models: %d cases with a force-closure optimum (of %zu), %d seeds: mean Q1/optimum %.4f, worst "
+  std::printf("small models: %d cases with a force-closure optimum (of %zu), seeds 1 to %d: mean Q1/optimum %.4f, worst "
               "%.4f, optimum reached in %d of %d runs\n",
               closure_cases, cases.size(), arguments.seeds, sum / runs, worst, optimal_runs, runs);
   return 0;
@@ -302,7 +304,7 @@ int run_reference(const Arguments& arguments) {
                   swap_evaluations[i], case_sum / ratios[i].size());
     }
   }
-  std::printf("reference objects: %zu cases, %d seeds, anneal at the swap's evaluations: mean anneal/swap Q1 %.4f "
+  std::printf("reference objects: %zu cases, seeds 1 to %d, anneal at the swap's evaluations: mean anneal/swap Q1 %.4f "
               "(worst %.4f, best %.4f), better in %d runs, worse in %d of %d\n",
               cases.size(), arguments.seeds, sum / runs, worst, best, wins, losses, runs);
   return 0;

@@ -25,6 +25,7 @@ add_executable(holdfast_tests
   test_problem.cpp
   test_surface_walk.cpp
   test_polish.cpp
+  test_anneal.cpp
   test_registry.cpp
   test_lp_check.cpp
   test_cli.cpp

@@ -160,7 +160,7 @@ class Annealer {
     const int m = static_cast<int>(members_.size());
     if (rng_.uniform() < options_.global_moves) return draw_.anywhere(in_set_, m, rng_);
     const double radius = reach_ * ingber_step(tau, rng_.uniform());
-    const int near = draw_.near(members_[position], radius, in_set_, rng_);
+    const int near = draw_.near(members_[position], radius, options_.near_choices, in_set_, rng_);
     return near >= 0 ? near : draw_.anywhere(in_set_, m, rng_);  // no candidate reachable on the graph
   }
 
@@ -203,6 +203,7 @@ class Annealer {
     std::vector<int> trial = members_;
     trial[proposal.position] = proposal.incoming;
     const std::vector<int> key = sorted(trial);
+    ++idle_;
     if (const Score* known = memory_.find(key)) {
       if (energy(*known) >= threshold) adopt(trial, *known, nullptr);
       return;
@@ -211,6 +212,7 @@ class Annealer {
       ++pruned_;
       return;
     }
+    idle_ = 0;
     const Evaluated evaluated = evaluate(key);
     if (energy(evaluated.score) >= threshold) adopt(trial, evaluated.score, &evaluated.directions);
   }
@@ -256,22 +258,29 @@ class Annealer {
     return spent;
   }
 
+  // Cycles of cooling from the initial temperature to final-ratio times it: reheats + 1 equal
+  // parts of the budget, and a part cut short, from the best set, whenever the chain is frozen
+  // (frozen-moves moves in a row that evaluated nothing: every set it reaches is known or refused).
   Status anneal() {
     start_evaluations_ = evaluations_;
     start_moves_ = moves_;
     start_seconds_ = clock_.seconds();
-    const int cycles = options_.reheats + 1;
+    const double part = 1.0 / (options_.reheats + 1);
+    double from = 0.0, to = part;  // the cycle, in shares of the budget
     int cycle = 0;
     for (;;) {
       if (const auto stop = limit_met()) return *stop;
       const double done = progress();
       if (done >= 1.0) return Status::exhausted;
-      const int now = std::min(cycles - 1, static_cast<int>(done * cycles));
-      if (now != cycle) {  // reheat: back to the initial temperature, from the best set
-        cycle = now;
+      const bool frozen = options_.frozen_moves > 0 && idle_ >= options_.frozen_moves;
+      if (done >= to || frozen) {  // reheat: back to the initial temperature, from the best set
+        while (done >= to) to = std::min(1.0, to + part);
+        from = done;
+        ++cycle;
+        idle_ = 0;
         adopt(best_.set, best_.score, &best_.directions);
       }
-      const double tau = temperature_fraction(options_.cooling, done * cycles - cycle, options_.final_ratio,
+      const double tau = temperature_fraction(options_.cooling, (done - from) / (to - from), options_.final_ratio,
                                               options_.ingber_dimensions);
       move(initial_temperature_ * tau, tau);
       if (moves_ % 32 == 0) report(done, cycle, initial_temperature_ * tau);
@@ -313,6 +322,7 @@ class Annealer {
   double initial_temperature_ = 0.0;
   long long evaluations_ = 0, pruned_ = 0, moves_ = 0;
   long long start_evaluations_ = 0, start_moves_ = 0;
+  int idle_ = 0;  // moves in a row that evaluated nothing
   double start_seconds_ = 0.0;
   ProgressReport report_;
 };
@@ -349,8 +359,15 @@ const SettingsDeclaration<AnnealOptions>& AnnealOptions::declaration() {
           .integer("reheats", &AnnealOptions::reheats, 0, 1000,
                    "times the temperature goes back up to the initial one, from the best set so far; the budget "
                    "is split into reheats + 1 equal cycles")
+          .integer("frozen-moves", &AnnealOptions::frozen_moves, 0, 1000000000,
+                   "moves in a row that evaluate nothing (every set reached is known or refused) after which the "
+                   "chain is frozen and reheats from the best set, cooling again over what is left of its cycle; 0 "
+                   "never")
           .integer("move-candidates", &AnnealOptions::move_candidates, 1, 64,
                    "moves drawn for each move made: the one whose support-value bound is largest is tried")
+          .integer("near-choices", &AnnealOptions::near_choices, 1, 1000000,
+                   "the fewest candidates a near move chooses among: when the radius holds fewer, the nearest "
+                   "ones beyond it")
           .number("global-moves", &AnnealOptions::global_moves, 0.0, 1.0,
                   "the probability that a replacement comes from anywhere among the candidates rather than from "
                   "near the member it replaces")

@@ -3,7 +3,10 @@
 // A move replaces one member, chosen uniformly, by a candidate outside the set: with probability
 // global-moves from anywhere among the candidates, otherwise from the member's neighbourhood on
 // the element graph within a radius drawn from Ingber's generating distribution at the current
-// temperature (schedule.h), so that the reach of the moves shrinks as the temperature falls.
+// temperature (schedule.h), so that the reach of the moves shrinks as the temperature falls
+// (near-choices candidates at least). Of move-candidates moves drawn so, the one whose
+// support-value bound (support_bound.h, free of evaluations) is largest is tried: with the few
+// evaluations a search affords, the draws are aimed where the bounds leave room.
 // A move is accepted by the Metropolis rule on the energy E = the score's value: Q1 (or Q2) for
 // force-closure sets, which are positive, and for the others their signed Q1, minus their
 // distance to force closure, or 0 under --rank-nonclosure zero. So E orders sets as is_better
@@ -14,7 +17,10 @@
 // from the initial set accepted with probability initial-acceptance, unless it is given. The
 // temperature falls to final-ratio times the initial one over a cycle, geometrically or by
 // Ingber's schedule; with reheats, the run is split into that many more cycles, each reheated to
-// the initial temperature from the best set so far. The schedule follows the budget: the
+// the initial temperature from the best set so far. A chain that is frozen (frozen-moves moves
+// in a row evaluated nothing: every set it reaches is known or refused) reheats from the best
+// set too, cooling again over what is left of its cycle, so that the budget is spent on new
+// sets rather than on a local optimum whose neighbours are all known. The schedule follows the budget: the
 // evaluations (--max-evaluations, or evaluations-per-candidate times the candidates), the time
 // (--time-limit), or the moves (kMovesPerEvaluation per evaluation, for moves that cost none),
 // whichever is furthest spent.
@@ -50,9 +56,11 @@ struct AnnealOptions {
   int temperature_samples = 20;      // moves sampled from the initial set for it
   double final_ratio = 1e-3;         // the temperature at the end of a cycle, over the initial one
   int reheats = 0;
-  int move_candidates = 1;    // drawn per move, the most promising by its bound tried
+  int frozen_moves = 50;      // idle moves after which a frozen chain reheats; 0 = never
+  int move_candidates = 16;   // drawn per move, the most promising by its bound tried
+  int near_choices = 1;       // a near move chooses among at least this many candidates
   double global_moves = 0.1;  // probability that a replacement comes from anywhere
-  long long evaluations_per_candidate = 20;  // the default budget, without --max-evaluations
+  long long evaluations_per_candidate = 50;  // the default budget, without --max-evaluations
   DistanceKind distance = DistanceKind::euclidean;
   Neighborhood neighborhood = Neighborhood::extended;
   bool prune = true;  // rule moves out by support-value bounds before evaluating them
@@ -72,7 +80,7 @@ class AnnealSolver : public Solver {
 
   // A cycle also ends after this many moves per evaluation of its budget, so that a run whose
   // moves all come free (from memory or ruled out) still ends.
-  static constexpr double kMovesPerEvaluation = 50.0;
+  static constexpr double kMovesPerEvaluation = 10.0;
 
   explicit AnnealSolver(AnnealOptions options = {}, RunSettings run = {});
 

@@ -60,9 +60,10 @@ double ReplacementDraw::eccentricity(int element) {
   return farthest;
 }
 
-int ReplacementDraw::near(int member, double radius, const std::vector<char>& in_set, Rng& rng) {
-  // Dijkstra from the member, only as far as the radius (or the first eligible candidate beyond it).
-  // Elements pop in order of (distance, id): the nearest candidate is the same on every platform.
+int ReplacementDraw::near(int member, double radius, int fewest, const std::vector<char>& in_set, Rng& rng) {
+  // Dijkstra from the member, only as far as the radius (or the nearest `fewest` eligible
+  // candidates, when the radius holds fewer). Elements pop in order of (distance, id): the
+  // candidates found are the same on every platform.
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
   found_.clear();
@@ -73,11 +74,8 @@ int ReplacementDraw::near(int member, double radius, const std::vector<char>& in
     const auto [d, e] = queue.top();
     queue.pop();
     if (d > distance_[e]) continue;
-    if (d > radius && !found_.empty()) break;
-    if (eligible(e, in_set)) {
-      found_.push_back(e);
-      if (d > radius) break;  // none within the radius: the nearest one
-    }
+    if (d > radius && static_cast<int>(found_.size()) >= fewest) break;
+    if (eligible(e, in_set)) found_.push_back(e);
     for (int k = adjacency_.offsets[e]; k < adjacency_.offsets[e + 1]; ++k) {
       const int next = adjacency_.neighbors[k];
       if (d + step_costs_[k] < distance_[next]) {

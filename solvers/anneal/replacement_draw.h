@@ -20,9 +20,10 @@ class ReplacementDraw {
   double eccentricity(int element);
 
   // A candidate outside the set (`in_set` by element id) within graph distance `radius` of
-  // `member`, uniformly among those; when none is that close, the nearest one (ties to the lowest
-  // id); -1 when no candidate outside the set is reachable from `member`.
-  int near(int member, double radius, const std::vector<char>& in_set, Rng& rng);
+  // `member`, uniformly among those; when fewer than `fewest` are that close, uniformly among the
+  // `fewest` nearest (ties to the lower ids), so that a cold chain still has a choice; -1 when no
+  // candidate outside the set is reachable from `member`.
+  int near(int member, double radius, int fewest, const std::vector<char>& in_set, Rng& rng);
 
   // A candidate outside the set of `set_size` candidates, uniformly; -1 when every candidate is in it.
   int anywhere(const std::vector<char>& in_set, int set_size, Rng& rng) const;
