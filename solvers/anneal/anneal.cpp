@@ -22,6 +22,9 @@
 namespace holdfast {
 namespace {
 
+// The initial temperature's sampled moves take at most this fraction (its inverse) of the budget.
+constexpr long long kSampleShare = 10;
+
 // The energy the Metropolis rule compares: the score's value. Force-closure sets have positive
 // values (Q1 or Q2) and the others values <= 0 (signed Q1, or 0 under the paper's ranking), so
 // that a larger energy is exactly a better score (is_better, up to its tie tolerance).
@@ -222,7 +225,10 @@ class Annealer {
   double estimate_temperature() {
     double worsening = 0.0, changed = 0.0;
     int worse = 0, different = 0;
-    for (int s = 0; s < options_.temperature_samples && evaluations_ < budget_ && !limit_met(); ++s) {
+    // At most a tenth of what is left of the budget: a small budget is for the chain, not the samples.
+    const long long samples = std::min<long long>(options_.temperature_samples,
+                                                  std::max(1LL, (budget_ - evaluations_) / kSampleShare));
+    for (long long s = 0; s < samples && evaluations_ < budget_ && !limit_met(); ++s) {
       ++moves_;
       const int position = static_cast<int>(rng_.below(members_.size()));
       std::vector<int> trial = members_;
@@ -352,7 +358,8 @@ const SettingsDeclaration<AnnealOptions>& AnnealOptions::declaration() {
                   "sampled moves")
           .only_with("initial-temperature", {"0"}, "which is given")
           .integer("temperature-samples", &AnnealOptions::temperature_samples, 1, 100000,
-                   "moves from the initial set evaluated to set the initial temperature")
+                   "moves from the initial set evaluated to set the initial temperature (at most a tenth of the "
+                   "budget)")
           .only_with("initial-temperature", {"0"}, "which is given")
           .number("final-ratio", &AnnealOptions::final_ratio, 1e-12, 1.0,
                   "the temperature at the end of each cycle, over the initial temperature")

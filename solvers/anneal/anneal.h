@@ -53,7 +53,7 @@ struct AnnealOptions {
   int ingber_dimensions = 4;         // Ingber's D
   double initial_temperature = 0.0;  // 0: from sampled moves
   double initial_acceptance = 0.5;   // of a worsening move of average size, at the start
-  int temperature_samples = 20;      // moves sampled from the initial set for it
+  int temperature_samples = 20;      // moves sampled from the initial set for it (a tenth of the budget at most)
   double final_ratio = 1e-3;         // the temperature at the end of a cycle, over the initial one
   int reheats = 0;
   int frozen_moves = 50;      // idle moves after which a frozen chain reheats; 0 = never

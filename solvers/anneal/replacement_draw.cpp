@@ -60,13 +60,15 @@ double ReplacementDraw::eccentricity(int element) {
   return farthest;
 }
 
-int ReplacementDraw::near(int member, double radius, int fewest, const std::vector<char>& in_set, Rng& rng) {
-  // Dijkstra from the member, only as far as the radius (or the nearest `fewest` eligible
-  // candidates, when the radius holds fewer). Elements pop in order of (distance, id): the
-  // candidates found are the same on every platform.
+const std::vector<std::pair<double, int>>& ReplacementDraw::order_from(int member) {
+  const auto known = orders_.find(member);
+  if (known != orders_.end()) return known->second;
+  if (orders_.size() >= kOrdersKept) orders_.clear();  // the rows are a cache: any row can be rebuilt
+  // Dijkstra from the member over the whole graph; elements pop in order of (distance, id), the
+  // order a search stopped at any radius pops them in, so the row serves every radius.
+  std::vector<std::pair<double, int>>& order = orders_[member];
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  found_.clear();
   distance_[member] = 0.0;
   touched_.push_back(member);
   queue.emplace(0.0, member);
@@ -74,8 +76,7 @@ int ReplacementDraw::near(int member, double radius, int fewest, const std::vect
     const auto [d, e] = queue.top();
     queue.pop();
     if (d > distance_[e]) continue;
-    if (d > radius && static_cast<int>(found_.size()) >= fewest) break;
-    if (eligible(e, in_set)) found_.push_back(e);
+    if (is_candidate_[e]) order.emplace_back(d, e);
     for (int k = adjacency_.offsets[e]; k < adjacency_.offsets[e + 1]; ++k) {
       const int next = adjacency_.neighbors[k];
       if (d + step_costs_[k] < distance_[next]) {
@@ -86,6 +87,17 @@ int ReplacementDraw::near(int member, double radius, int fewest, const std::vect
     }
   }
   forget_distances();
+  return order;
+}
+
+int ReplacementDraw::near(int member, double radius, int fewest, const std::vector<char>& in_set, Rng& rng) {
+  // The candidates by (distance, id) from the member, as far as the radius, or the nearest
+  // `fewest` eligible ones when the radius holds fewer: the same on every platform.
+  found_.clear();
+  for (const auto& [d, e] : order_from(member)) {
+    if (d > radius && static_cast<int>(found_.size()) >= fewest) break;
+    if (!in_set[e]) found_.push_back(e);
+  }
   if (found_.empty()) return -1;
   return found_[rng.below(found_.size())];
 }

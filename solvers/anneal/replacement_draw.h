@@ -7,6 +7,8 @@
 #include <holdfast/model.h>
 #include <holdfast/random.h>
 
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace holdfast {
@@ -29,7 +31,12 @@ class ReplacementDraw {
   int anywhere(const std::vector<char>& in_set, int set_size, Rng& rng) const;
 
  private:
-  bool eligible(int element, const std::vector<char>& in_set) const { return is_candidate_[element] && !in_set[element]; }
+  // Rows of candidates by distance kept at most (each one per candidate): enough for the members
+  // of a set and those that left it lately, bounded for large models.
+  static constexpr std::size_t kOrdersKept = 64;
+
+  // The candidates reachable from `member`, by (distance, id), with their distances.
+  const std::vector<std::pair<double, int>>& order_from(int member);
   void forget_distances();
 
   Adjacency adjacency_;
@@ -40,6 +47,7 @@ class ReplacementDraw {
   std::vector<double> distance_;
   std::vector<int> touched_;
   std::vector<int> found_;
+  std::unordered_map<int, std::vector<std::pair<double, int>>> orders_;  // by member
 };
 
 }  // namespace holdfast
