@@ -2,7 +2,9 @@
 
 #include "commands.h"
 #include "help_format.h"
+#include "parse_errors.h"
 #include "setting_flags.h"
+#include "sweep_command.h"
 
 #include <holdfast/errors.h>
 #include <holdfast/run_settings.h>
@@ -11,10 +13,13 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <memory>
 #include <new>
 #include <ostream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace holdfast::cli {
 namespace {
@@ -58,9 +63,16 @@ void add_contact_options(CLI::App& command, ContactOptions& options) {
   command.add_option("--mu", options.mu, "Coulomb friction coefficient at every contact (0 = frictionless)")
       ->type_name("X")
       ->capture_default_str();
-  command.add_option("--cone-edges", options.cone_edges, "edges of the polyhedral friction cone (3D; at least 3)")
+  command
+      .add_option_function<int>(
+          "--cone-edges",
+          [&options](const int& edges) {
+            options.cone_edges = edges;
+            options.cone_edges_given = true;  // refused on a 2D model, whose cone has 2 edges
+          },
+          "edges of the polyhedral friction cone (3D models only; at least 3)")
       ->type_name("N")
-      ->capture_default_str();
+      ->default_str(std::to_string(options.cone_edges));
   command.add_option("--cone-norm", options.cone_norm,
                      "unit-normal: normal component 1 (GraspIt!, Dex-Net); unit-edge: unit edges (OpenRAVE, Simox)")
       ->type_name(cone_norm_names().choices())
@@ -178,6 +190,39 @@ void add_search_options(CLI::App& command, SearchOptions& search) {
   command.get_option("--contacts-out")->group("output");
 }
 
+// Numbers on the command line are decimal. CLI11 reads integers with base prefixes (0x10 is 16,
+// 010 is 8, 0b11 is 3) and floating-point numbers with strtold (0x10 is 16): prefixes are
+// refused, and leading zeros read as the decimal number they look like.
+CLI::Validator decimal_number() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        const std::size_t digits = !value.empty() && (value[0] == '+' || value[0] == '-') ? 1 : 0;
+        if (value.size() > digits + 1 && value[digits] == '0' && std::string("xXbBoO").find(value[digits + 1]) !=
+                                                                       std::string::npos) {
+          return "'" + value + "' is not a decimal number";
+        }
+        while (value.size() > digits + 1 && value[digits] == '0' && std::isdigit(static_cast<unsigned char>(value[digits + 1]))) {
+          value.erase(digits, 1);
+        }
+        return {};
+      },
+      "", "decimal number");
+}
+
+// Applies decimal_number() to every option that CLI11 converts to a number itself: those shown
+// with a number's placeholder (the solver settings are strings, parsed by their declarations).
+void check_numbers_are_decimal(CLI::App& app) {
+  static const std::vector<std::string> number_placeholders{"INT", "UINT", "FLOAT", "K", "M", "N", "Q", "S", "X"};
+  for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+    for (CLI::Option* option : command->get_options()) {
+      const std::string type = option->get_type_name();
+      if (std::find(number_placeholders.begin(), number_placeholders.end(), type) != number_placeholders.end()) {
+        option->check(decimal_number());
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -227,6 +272,21 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   SolversOptions solvers;
   auto* solvers_cmd = app.add_subcommand("solvers", "list the solvers, their settings and the limits they honour");
   solvers_cmd->add_flag("--json", solvers.json, "print one JSON object on standard output");
+  HarnessCommands harness(app);  // sweep, sweep merge, recommend
+  check_numbers_are_decimal(app);
+
+  // An unknown flag is named first, before CLI11 would complain of a missing required one.
+  if (argc > 1) {
+    const CLI::App* command = nullptr;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      if (sub->get_name() == argv[1]) command = sub;
+    }
+    const auto unknown = command != nullptr ? unknown_flag(*command, argc, argv, 2) : std::nullopt;
+    if (unknown) {
+      err << "holdfast: " << *unknown << " (see 'holdfast " << command->get_name() << " --help')\n";
+      return 2;
+    }
+  }
 
   try {
     app.parse(argc, argv);
@@ -239,14 +299,20 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   } catch (const CLI::ParseError& error) {
     // CLI11 reports a mistyped command as a missing one; name the word the user typed instead.
     const auto subs = app.get_subcommands();
-    if (subs.empty() && argc > 1 && argv[1][0] != '-') {
+    if (subs.empty() && argc > 1) {
       std::string names;
       for (const CLI::App* command : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + command->get_name();
-      err << "holdfast: unknown command '" << argv[1] << "' (expected one of " << names << "; see 'holdfast --help')\n";
+      if (argv[1][0] == '-') {
+        err << "holdfast: unknown option '" << argv[1] << "' (a command comes first: one of " << names
+            << "; see 'holdfast --help')\n";
+      } else {
+        err << "holdfast: unknown command '" << argv[1] << "' (expected one of " << names << "; see 'holdfast --help')\n";
+      }
       return 2;
     }
     const std::string where = subs.empty() ? "holdfast" : "holdfast " + subs.front()->get_name();
-    err << "holdfast: " << error.what() << " (see '" << where << " --help')\n";
+    err << "holdfast: " << reworded(error, subs.empty() ? nullptr : subs.front()) << " (see '" << where
+        << " --help')\n";
     return 2;
   }
 
@@ -256,6 +322,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (evaluate_cmd->parsed()) return evaluate_command(evaluate, out);
     if (search_cmd->parsed()) return search_command(search, out);
     if (check_cmd->parsed()) return check_command(check, out);
+    if (harness.parsed()) return harness.run(std::vector<std::string>(argv, argv + argc), out, err);
     return solvers_command(solvers, out);
   } catch (const InputError& error) {
     err << "holdfast: " << error.what() << '\n';

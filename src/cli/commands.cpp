@@ -2,6 +2,7 @@
 
 #include "check_command.h"
 #include "help_format.h"
+#include "interrupt.h"
 #include "output.h"
 #include "progress.h"
 
@@ -21,7 +22,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <ostream>
@@ -32,6 +33,15 @@ namespace {
 
 // Element ids typed as "3,17,42" (commas or spaces), each checked to be a whole number.
 std::vector<int> parse_ids(const std::string& text, const std::string& flag) {
+  // "0,,1" or "0,1,": a missing id is a typo, not a separator to skip.
+  std::string squeezed;
+  for (char c : text) {
+    if (c != ' ') squeezed += c;
+  }
+  if (!squeezed.empty() &&
+      (squeezed.front() == ',' || squeezed.back() == ',' || squeezed.find(",,") != std::string::npos)) {
+    throw std::invalid_argument(flag + ": an element id is missing in '" + text + "'");
+  }
   std::vector<int> ids;
   for (const auto& field : split_fields(text, /*commas_separate=*/true)) {
     const bool digits = std::all_of(field.begin(), field.end(), [](unsigned char c) { return std::isdigit(c); });
@@ -49,7 +59,7 @@ void check_ids(const std::vector<int>& ids, const Model& model, int refine, cons
   for (int id : ids) {
     if (id >= model.element_count()) {
       throw std::invalid_argument(flag + ": element " + std::to_string(id) + " is out of range: the model" +
-                                  (refine > 0 ? " refined " + std::to_string(refine) + " times" : "") + " has " +
+                                  (refine > 0 ? " refined " + count_of(refine, "time") : "") + " has " +
                                   std::to_string(model.element_count()) + " elements (ids 0 to " +
                                   std::to_string(model.element_count() - 1) + ")");
     }
@@ -58,8 +68,8 @@ void check_ids(const std::vector<int>& ids, const Model& model, int refine, cons
   }
 }
 
-// "--candidates 1,2,3" or "--candidates FILE" (ids separated by commas, spaces or lines; '#'
-// comments), checked against the model.
+}  // namespace
+
 std::vector<int> read_candidates(const std::string& text, const Model& model, int refine) {
   const bool is_list =
       std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) || c == ',' || c == ' '; });
@@ -67,6 +77,8 @@ std::vector<int> read_candidates(const std::string& text, const Model& model, in
   if (is_list) {
     ids = parse_ids(text, "--candidates");
   } else {
+    std::error_code ignored;
+    if (std::filesystem::is_directory(text, ignored)) throw InputError(text, 0, "is a folder, not a candidates file");
     std::ifstream in(text);
     if (!in) throw InputError(text, 0, "cannot open the candidates file (--candidates takes ids like 1,2,3 or a file)");
     LineReader reader(in, text);
@@ -84,26 +96,12 @@ std::vector<int> read_candidates(const std::string& text, const Model& model, in
   return ids;
 }
 
-std::atomic<bool> interrupted{false};
-extern "C" void on_interrupt(int) { interrupted.store(true); }
-
-// Ctrl-C stops a search at the next check; the best set so far is still reported.
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    interrupted.store(false);
-    previous_ = std::signal(SIGINT, on_interrupt);
-  }
-  ~InterruptGuard() { std::signal(SIGINT, previous_); }
-
- private:
-  void (*previous_)(int);
-};
+namespace {
 
 std::string describe_model(const Model& model, int refine) {
   return fmt::format("{} ({}D, {} {}{})", model.source(), model.dimension(), model.element_count(),
                      model.dimension() == 2 ? "segments" : "triangles",
-                     refine > 0 ? fmt::format(", refined {} times", refine) : "");
+                     refine > 0 ? ", refined " + count_of(refine, "time") : "");
 }
 
 Termination search_limits(const SearchOptions& options) {
@@ -113,7 +111,7 @@ Termination search_limits(const SearchOptions& options) {
   termination.max_evaluations = options.max_evaluations;
   termination.target_quality = options.target;
   termination.time_limit = options.time_limit;
-  termination.cancel = &interrupted;
+  termination.cancel = InterruptGuard::flag();
   termination.validate();
   return termination;
 }
@@ -185,8 +183,9 @@ void print_contacts(std::ostream& out, const std::vector<Contact>& contacts, int
   }
 }
 
-void print_quality(std::ostream& out, const Quality& quality) {
+void print_quality(std::ostream& out, const Quality& quality, const std::string& hint = "") {
   out << fmt::format("force closure  {}\n", quality.force_closure ? "yes" : "no");
+  if (!quality.force_closure && !hint.empty()) out << fmt::format("hint           {}\n", hint);
   out << fmt::format("Q1             {}\n", human(quality.q1));
   out << fmt::format("Q2             {}\n", human(quality.q2));
   out << fmt::format("Q3             {}\n", human(quality.q3));
@@ -196,6 +195,9 @@ void print_quality(std::ostream& out, const Quality& quality) {
 }  // namespace
 
 ContactSettings ContactOptions::resolve(int dimension) const {
+  if (dimension == 2 && cone_edges_given) {
+    throw std::invalid_argument("--cone-edges applies to 3D models only: a 2D contact's friction cone has its 2 edges");
+  }
   ContactSettings settings;
   settings.mu = mu;
   settings.cone_edges = cone_edges;
@@ -218,16 +220,16 @@ ContactSettings ContactOptions::resolve(int dimension) const {
   return settings;
 }
 
-Model load_refined_model(const ModelOptions& options) {
+Model load_refined_model(const ModelOptions& options, const std::string& flag) {
   if (options.refine < 0 || options.refine > 12) {
-    throw std::invalid_argument("--refine must be from 0 to 12, got " + std::to_string(options.refine));
+    throw std::invalid_argument(flag + " must be from 0 to 12, got " + std::to_string(options.refine));
   }
   const Model model = load_model(options.path);
   // Refinement multiplies elements by 2 (2D) or 4 (3D) per level; refuse what cannot fit. A 3D
   // model with its wrench table takes about 600 bytes per triangle (3.1 million: 1.9 GB).
   const double factor = std::pow(model.dimension() == 2 ? 2.0 : 4.0, options.refine);
   if (model.element_count() * factor > 1e7) {
-    throw std::invalid_argument(fmt::format("{}: --refine {} would make {:.3g} elements (at most 1e7)", options.path,
+    throw std::invalid_argument(fmt::format("{}: {} {} would make {:.3g} elements (at most 1e7)", options.path, flag,
                                             options.refine, model.element_count() * factor));
   }
   return refine(model, options.refine);
@@ -256,7 +258,7 @@ int info_command(const ModelOptions& options, std::ostream& out) {
 }
 
 int refine_command(const RefineOptions& options, std::ostream& out) {
-  const Model model = load_refined_model({options.path, options.times, false});
+  const Model model = load_refined_model({options.path, options.times, false}, "--times");
   save_model(model, options.output);
   if (options.json) {
     out << nlohmann::json{{"model", options.path}, {"times", options.times}, {"output", options.output},
@@ -264,9 +266,9 @@ int refine_command(const RefineOptions& options, std::ostream& out) {
                .dump(2)
         << '\n';
   } else {
-    out << fmt::format("wrote {}: {} {}, {} vertices ({} refined {} times)\n", options.output, model.element_count(),
-                       model.dimension() == 2 ? "segments" : "triangles", model.vertex_count(), options.path,
-                       options.times);
+    out << fmt::format("wrote {}: {}, {} ({} refined {})\n", options.output,
+                       count_of(model.element_count(), model.dimension() == 2 ? "segment" : "triangle"),
+                       count_of(model.vertex_count(), "vertex", "vertices"), options.path, count_of(options.times, "time"));
   }
   return 0;
 }
@@ -338,13 +340,15 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
     nlohmann::json json = quality_json(quality);
     json["command"] = "evaluate";
     json.update(contact_set_json(set, options));
+    const std::string hint = closure_hint(static_cast<int>(set.contacts.size()), set.model.dimension(), set.settings.mu);
+    if (!quality.force_closure && !hint.empty()) json["hint"] = hint;
     if (verification) json["verify"] = check_json(*verification);
     json["version"] = HOLDFAST_VERSION;
     out << json.dump(2) << '\n';
     return status;
   }
   print_contact_set(out, set, options);
-  print_quality(out, quality);
+  print_quality(out, quality, closure_hint(static_cast<int>(set.contacts.size()), set.model.dimension(), set.settings.mu));
   if (verification) print_check(out, *verification);
   return status;
 }
@@ -369,6 +373,8 @@ nlohmann::json search_json(const SearchOptions& options, const Problem& problem,
       problem.all_elements_are_candidates() ? nlohmann::json("all") : nlohmann::json(problem.candidates());
   json["candidate_count"] = problem.candidates().size();
   json.update(contact_json(problem.contact_settings(), problem.frame(), model.dimension()));
+  const std::string hint = closure_hint(problem.points(), model.dimension(), problem.contact_settings().mu);
+  if (!result.quality.force_closure && !hint.empty()) json["hint"] = hint;
   json["version"] = HOLDFAST_VERSION;
   return json;
 }
@@ -404,22 +410,25 @@ void print_search(std::ostream& out, const SearchOptions& options, const Problem
                   const Result& result) {
   const Model& model = problem.model();
   out << fmt::format("model          {}\n", describe_model(model, options.model.refine));
-  out << fmt::format("search         {} for {} points, measure {}, {} candidates\n", result.solver, problem.points(),
-                     to_string(problem.measure()), problem.candidates().size());
+  out << fmt::format("search         {} for {}, measure {}, {}\n", result.solver, count_of(problem.points(), "point"),
+                     to_string(problem.measure()), count_of(static_cast<long long>(problem.candidates().size()), "candidate"));
   out << fmt::format("contacts are   {}\n", contact_summary(problem.contact_settings(), problem.frame(), model.dimension()));
   out << fmt::format("kernel         {}\n", to_string(problem.kernel()));
   out << fmt::format("settings       {}\n", settings_line(solver.settings(), solver.run_settings()));
   out << fmt::format("elements       {}\n", result.elements.empty() ? "(none)" : join_ids(result.elements));
   print_contacts(out, result.contacts, model.dimension());
-  print_quality(out, result.quality);
+  print_quality(out, result.quality, closure_hint(problem.points(), model.dimension(), problem.contact_settings().mu));
   out << fmt::format("status         {} after {} visits, {} evaluations, {:.3f} s\n", to_string(result.status),
                      result.visits, result.evaluations, result.seconds);
   if (!result.start.empty()) {
     out << fmt::format("best start     {} (element {})\n", result.start, result.start_element);
   }
+  // Each start with the measure the search ranked it by, so the best start is visibly the best.
+  const bool by_volume = problem.measure() == Measure::q2;
   for (const auto& run : result.runs) {
-    out << fmt::format("  start {:<9} element {:<6} Q1 {:<16} {} after {} visits\n", run.start, run.start_element,
-                       human(run.quality.q1), to_string(run.status), run.visits);
+    out << fmt::format("  start {:<9} element {:<6} {} {:<16} {} after {}\n", run.start, run.start_element,
+                       by_volume ? "Q2" : "Q1", human(by_volume ? run.quality.q2 : run.quality.q1), to_string(run.status),
+                       count_of(run.visits, "visit"));
   }
 }
 
@@ -444,8 +453,13 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   const std::optional<PolishOptions> polish = polish_options(options, solver_settings);
   const auto solver = entry.make(solver_settings, run);
 
+  // From here on, so that a signal during the model's load stops the search before it begins.
+  InterruptGuard guard;
   auto model = std::make_shared<const Model>(load_refined_model(options.model));
   const ContactSettings settings = options.contact.resolve(model->dimension());
+  if (model->dimension() == 2 && options.solver_settings.count("neighborhood") != 0) {
+    throw std::invalid_argument("--neighborhood applies to 3D models only: a contour's segments meet only at their ends");
+  }
   std::vector<int> candidates;
   if (!options.candidates.empty()) {
     candidates = read_candidates(options.candidates, *model, options.model.refine);
@@ -459,18 +473,17 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   solver->set_progress([&](double, const std::string& line) { progress.update(line); });
   Result result;
   std::optional<Result> polished;
-  {
-    InterruptGuard guard;
-    result = solver->solve(problem, termination);
-    // The search's limits bound the search; the polishing has its own budget (and stops on Ctrl-C).
-    Termination polish_limits;
-    polish_limits.cancel = termination.cancel;
-    if (polish && !result.contacts.empty()) polished = polish_result(problem, result, *polish, polish_limits);
-  }
+  result = solver->solve(problem, termination);
+  // The search's limits bound the search; the polishing has its own budget (and stops on Ctrl-C).
+  Termination polish_limits;
+  polish_limits.cancel = termination.cancel;
+  if (polish && !result.contacts.empty()) polished = polish_result(problem, result, *polish, polish_limits);
   progress.finish();
+  // An interrupted run is reported as it stands, unchecked, with the status that says so.
+  const int interrupted_status = InterruptGuard::exit_status();
   std::optional<check::CheckResult> verification;
-  if (options.verify) verification = verify_result(problem, result);
-  const int status = verification && !verification->agrees ? 1 : 0;
+  if (options.verify && interrupted_status == 0) verification = verify_result(problem, result);
+  const int status = interrupted_status != 0 ? interrupted_status : verification && !verification->agrees ? 1 : 0;
 
   const std::vector<Contact>& final_contacts = polished ? polished->contacts : result.contacts;
   if (!options.contacts_out.empty()) write_contacts(options.contacts_out, final_contacts, model->dimension());
