@@ -13,3 +13,9 @@ endforeach()
 add_executable(holdfast_check_accuracy check_accuracy.cpp)
 target_link_libraries(holdfast_check_accuracy PRIVATE holdfast::check holdfast::core fmt::fmt holdfast_warnings)
 target_compile_definitions(holdfast_check_accuracy PRIVATE HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets")
+
+# The goals of the annealing solver (README, "Anneal"):
+#   build/bench/holdfast_anneal_goals small|reference [--seeds N] [--jobs N]
+add_executable(holdfast_anneal_goals anneal_goals.cpp)
+target_link_libraries(holdfast_anneal_goals PRIVATE holdfast::core holdfast::solvers holdfast_warnings)
+target_compile_definitions(holdfast_anneal_goals PRIVATE HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets")

@@ -1,5 +1,6 @@
 #include "registry.h"
 
+#include "anneal/anneal.h"
 #include "exhaustive/exhaustive.h"
 #include "polish/polish.h"
 #include "swap/swap.h"
@@ -14,6 +15,7 @@ const std::vector<SolverEntry>& solver_registry() {
       solver_entry<SwapSolver>(),
       solver_entry<ExhaustiveSolver>(),
       solver_entry<PolishSolver>(),
+      solver_entry<AnnealSolver>(),
   };
   return entries;
 }

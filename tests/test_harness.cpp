@@ -549,11 +549,16 @@ SolverList with_warm_swap() {
   init.help = "the initial set, element ids";
   init.kind = holdfast::SettingKind::text;
   init.default_value = std::string();
-  entry.settings.push_back(init);
-  entry.make = [](const holdfast::ParamMap& params, const holdfast::RunSettings& run) -> std::unique_ptr<holdfast::Solver> {
+  // Once swap declares `init` itself (its default "sequence" names no elements), it is swap's.
+  const bool swap_declares_init = std::any_of(entry.settings.begin(), entry.settings.end(),
+                                              [](const holdfast::Setting& setting) { return setting.name == "init"; });
+  if (!swap_declares_init) entry.settings.push_back(init);
+  entry.make = [swap_declares_init](const holdfast::ParamMap& params,
+                                    const holdfast::RunSettings& run) -> std::unique_ptr<holdfast::Solver> {
     holdfast::ParamMap rest = params;
-    const std::string ids = rest.count("init") ? rest.at("init") : "";
-    rest.erase("init");
+    std::string ids = rest.count("init") ? rest.at("init") : "";
+    if (!swap_declares_init) rest.erase("init");  // else swap begins its walks with the set too
+    if (ids == "sequence") ids.clear();
     return std::make_unique<KeepsItsStart>(ids_from_text(ids), holdfast::make_solver("swap", rest, run), run);
   };
   solvers.push_back(entry);
