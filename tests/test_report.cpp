@@ -267,7 +267,10 @@ const report::Finding& finding(const std::vector<report::Finding>& findings, con
 // The committed reports are what `holdfast report` writes from the committed run logs.
 TEST(Report, CommittedReportsAreRegeneratedTableForTable) {
   for (const auto& [log, committed] : {std::pair{"reports/examples/smoke", "reports/examples/smoke-report"},
-                                       std::pair{"reports/paper-run", "reports/paper"}}) {
+                                       std::pair{"reports/paper-run", "reports/paper"},
+                                       std::pair{"reports/paper-all-elements-run", "reports/paper-all-elements"},
+                                       std::pair{"reports/paper-warm-run", "reports/paper-warm"},
+                                       std::pair{"reports/optimum-run", "reports/optimum"}}) {
     if (!fs::exists(source(committed))) continue;
     const std::string out = temp_dir() + "/report";
     const auto run = run_cli({"report", source(log), "-o", out, "--no-figures"});

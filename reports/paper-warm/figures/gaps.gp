@@ -1,0 +1,12 @@
+reset
+set encoding utf8
+set title "Gap to the best known Q1 of each case, per solver\n(gap = 1 - Q1 / best known; 0 = as good as the best run or the proved optimum)" noenhanced font ",12"
+set grid lc rgb "#d0d0d0"
+set border lc rgb "#404040"
+set key noenhanced box lc rgb "#c0c0c0" opaque
+set xlabel "gap to the best known Q1 (%)"
+set ylabel "fraction of runs with at most this gap"
+set xrange [0:1]
+set yrange [0:1.05]
+set key below
+plot "gaps.dat" index 0 using 1:2 with steps lw 2 lc rgb "#0072b2" title "swap (252 runs)"
