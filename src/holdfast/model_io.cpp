@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -68,7 +70,19 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, 0, "cannot create the output file");
+    if (!out) {
+      // Say why: the folder missing, not a folder, not writable, or the path itself a folder.
+      std::error_code ignored;
+      const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+      if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder; name the output file");
+      if (!folder.empty() && !std::filesystem::exists(folder, ignored)) {
+        throw InputError(path, 0, "cannot create the output file: the folder " + folder.string() + " does not exist");
+      }
+      if (!folder.empty() && !std::filesystem::is_directory(folder, ignored)) {
+        throw InputError(path, 0, "cannot create the output file: " + folder.string() + " is not a folder");
+      }
+      throw InputError(path, 0, std::string("cannot create the output file: ") + std::strerror(errno));
+    }
     try {
       write(out);
       out.flush();
