@@ -31,6 +31,7 @@ add_executable(holdfast_tests
   test_pictures.cpp
   test_report.cpp
   test_cli.cpp
+  test_json_schema.cpp
   test_bad_input.cpp
   test_harness.cpp
 )

@@ -29,7 +29,8 @@ nlohmann::json model_json(const Model& model, int refine) {
       {"model", model.source()},
       {"refine", refine},
       {"dimension", model.dimension()},
-      {"elements", model.element_count()},
+      {"elements", model.element_count()},  // the SPEC's name for info; element_count as everywhere else
+      {"element_count", model.element_count()},
       {"element_kind", two_d ? "segment" : "triangle"},
       {"vertices", model.vertex_count()},
       {"closed", true},

@@ -50,7 +50,8 @@ nlohmann::json result_json(const Result& result) {
   json["bound_evaluations"] = result.bound_evaluations;
   json["visited"] = result.visits;
   json["seconds"] = result.seconds;
-  json["start"] = result.start;
+  // A solver without starts (exhaustive) gives null, not an empty name.
+  json["start"] = result.start.empty() ? nlohmann::json() : nlohmann::json(result.start);
   json["start_element"] = result.start_element >= 0 ? nlohmann::json(result.start_element) : nlohmann::json();
   json["seed"] = result.seed;
   json["trace"] = trace_json(result.trace);
