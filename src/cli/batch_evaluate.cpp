@@ -74,7 +74,9 @@ std::vector<SetLine> read_sets(const std::string& path, const Model& model) {
       if (!std::filesystem::exists(file, ignored)) {
         throw where("'" + line + "' is neither element ids nor an existing contacts file");
       }
-      set.contacts = read_contacts(file.string(), model.dimension());
+      std::vector<long> lines;
+      set.contacts = read_contacts(file.string(), model.dimension(), &lines);
+      check_contacts_on_surface(model, set.contacts, file.string(), lines);
     }
     sets.push_back(std::move(set));
   }

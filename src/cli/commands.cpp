@@ -8,6 +8,7 @@
 #include "picture_output.h"
 #include "progress.h"
 
+#include <holdfast/contact.h>
 #include <holdfast/errors.h>
 #include <holdfast/mesh_io.h>
 #include <holdfast/model_io.h>
@@ -397,7 +398,9 @@ ContactSet read_contact_set(const EvaluateOptions& options) {
     check_ids(set.ids, set.model, options.model.refine, "--elements");
     for (int id : set.ids) set.contacts.push_back({set.model.centre(id), set.model.inward_normal(id), id});
   } else {
-    set.contacts = read_contacts(options.contacts, set.model.dimension());
+    std::vector<long> lines;
+    set.contacts = read_contacts(options.contacts, set.model.dimension(), &lines);
+    check_contacts_on_surface(set.model, set.contacts, options.contacts, lines);
   }
   set.table = std::make_shared<const WrenchTable>(set.contacts, set.model.dimension(), set.settings, set.frame);
   return set;

@@ -4,9 +4,12 @@
 #include "holdfast/model_io.h"
 #include "holdfast/text_parsing.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -47,7 +50,7 @@ std::vector<Contact> element_contacts(const Model& model) {
   return contacts;
 }
 
-std::vector<Contact> read_contacts(const std::string& path, int dimension) {
+std::vector<Contact> read_contacts(const std::string& path, int dimension, std::vector<long>* lines) {
   std::error_code ignored;
   if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder, not a contacts file");
   std::ifstream in(path);
@@ -80,6 +83,7 @@ std::vector<Contact> read_contacts(const std::string& path, int dimension) {
     if (!(length > 1e-300)) throw InputError(path, at, "the contact normal is zero");
     contact.normal /= length;
     contacts.push_back(contact);
+    if (lines != nullptr) lines->push_back(at);
   }
   if (contacts.empty()) throw InputError(path, 0, std::string("no contacts found (expected lines ") + layout + ")");
   return contacts;
@@ -119,6 +123,78 @@ TorqueFrame torque_frame(const Model& model, const ContactSettings& settings) {
   frame.lambda_auto = !settings.lambda.has_value();
   frame.lambda = settings.lambda.value_or(1.0 / frame.rho);
   return frame;
+}
+
+}  // namespace holdfast
+
+namespace holdfast {
+namespace {
+
+Eigen::Vector3d closest_on_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+  return a + t * ab;
+}
+
+// Ericson, Real-Time Collision Detection, 5.1.5: the point of triangle abc nearest p.
+Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                    const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double denominator = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denominator) + ac * (vc * denominator);
+}
+
+}  // namespace
+
+void check_contacts_on_surface(const Model& model, const std::vector<Contact>& contacts, const std::string& path,
+                               const std::vector<long>& lines) {
+  const double rho = model.radius_about(model.centroid());
+  const double tolerance = 1e-3 * rho;
+  const auto& vertices = model.vertices();
+  std::vector<double> distance(model.element_count());
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const Contact& contact = contacts[i];
+    const long line = i < lines.size() ? lines[i] : 0;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int e = 0; e < model.element_count(); ++e) {
+      const auto ids = model.element_vertices(e);
+      const Eigen::Vector3d q = model.dimension() == 2
+                                    ? closest_on_segment(contact.point, vertices[ids[0]], vertices[ids[1]])
+                                    : closest_on_triangle(contact.point, vertices[ids[0]], vertices[ids[1]],
+                                                          vertices[ids[2]]);
+      distance[e] = (contact.point - q).norm();
+      nearest = std::min(nearest, distance[e]);
+    }
+    if (nearest > tolerance) {
+      char message[160];
+      std::snprintf(message, sizeof message, "the contact is %.6g from the model's surface (at most 1e-3 rho = %.6g)",
+                    nearest, tolerance);
+      throw InputError(path, line, message);
+    }
+    double best_alignment = -2.0;
+    for (int e = 0; e < model.element_count(); ++e) {
+      if (distance[e] <= nearest + 1e-9 * rho) {
+        best_alignment = std::max(best_alignment, contact.normal.dot(model.inward_normal(e)));
+      }
+    }
+    if (best_alignment < 0.0) {
+      throw InputError(path, line, "the contact normal points out of the model (normals must point inward)");
+    }
+  }
 }
 
 }  // namespace holdfast

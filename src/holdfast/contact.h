@@ -43,8 +43,16 @@ struct Contact {
 // The candidate contact of every element: its centre and inward normal, in element order.
 std::vector<Contact> element_contacts(const Model& model);
 
-// Reads "x,y,nx,ny" (2D) or "x,y,z,nx,ny,nz" (3D) per line; normals are normalised.
-std::vector<Contact> read_contacts(const std::string& path, int dimension);
+// Reads "x,y,nx,ny" (2D) or "x,y,z,nx,ny,nz" (3D) per line; normals are normalised. `lines`, if
+// given, receives each contact's file line.
+std::vector<Contact> read_contacts(const std::string& path, int dimension, std::vector<long>* lines = nullptr);
+
+// Given contacts must lie on the model: a contact farther from the surface than 1e-3 rho (rho the
+// largest distance from the centroid to a vertex), or whose normal points out of the model (its
+// dot product with the inward normal of every nearest element is negative), is refused, naming
+// the file and line. Contacts exactly at an edge or a vertex take the best of the elements there.
+void check_contacts_on_surface(const Model& model, const std::vector<Contact>& contacts, const std::string& path,
+                               const std::vector<long>& lines);
 // Writes contacts in the format read_contacts reads (a header line naming the columns, every
 // digit, the host element as a comment), through a temporary file renamed at the end.
 void write_contacts(const std::string& path, const std::vector<Contact>& contacts, int dimension);
