@@ -27,6 +27,8 @@ target_compile_definitions(fuzz_stl_binary PRIVATE HOLDFAST_FUZZ_STL_COUNT_FROM_
 holdfast_fuzz_target(contacts fuzz_contacts.cpp)
 holdfast_fuzz_target(candidates fuzz_candidates.cpp)
 target_link_libraries(fuzz_candidates PRIVATE holdfast_app)
+holdfast_fuzz_target(sweep_config fuzz_sweep_config.cpp)
+target_link_libraries(fuzz_sweep_config PRIVATE holdfast::harness holdfast::solvers)
 holdfast_fuzz_target(cli fuzz_cli.cpp)
 target_link_libraries(fuzz_cli PRIVATE holdfast_app nlohmann_json::nlohmann_json)
 target_compile_definitions(fuzz_cli PRIVATE HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"

@@ -25,13 +25,13 @@ seconds=$1
 shift
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${HOLDFAST_FUZZ_BUILD:-$root/build-fuzz}
-all_targets=(polygon off obj ply_text ply_binary stl_text stl_binary om contacts candidates cli)
+all_targets=(polygon off obj ply_text ply_binary stl_text stl_binary om contacts candidates sweep_config cli)
 targets=("$@")
 [[ ${#targets[@]} -eq 0 ]] && targets=("${all_targets[@]}")
 
 # The file extensions whose datasets and bad-input files seed each target.
 declare -A extensions=([polygon]="xy csv" [off]="off" [obj]="obj" [ply_text]="ply" [ply_binary]="ply"
-                       [stl_text]="stl" [stl_binary]="stl" [om]="om" [contacts]="csv" [candidates]="txt" [cli]="")
+                       [stl_text]="stl" [stl_binary]="stl" [om]="om" [contacts]="csv" [candidates]="txt" [sweep_config]="toml" [cli]="")
 declare -A dictionaries=([off]=off.dict [obj]=obj.dict [ply_text]=ply.dict [ply_binary]=ply.dict
                          [stl_text]=stl.dict [stl_binary]=stl.dict [cli]=cli.dict)
 # A reader takes milliseconds: 10 s on one input is a hang. A command line runs a search of up to
