@@ -1234,3 +1234,19 @@ TEST(CliUsability, InfoReportsAnOpenMesh) {
   EXPECT_TRUE(contains(closed.out, "bounding box    (-1, -1, 0) to (1, 1, 2.18)")) << closed.out;
   EXPECT_TRUE(contains(closed.out, "triangle area   ")) << closed.out;
 }
+
+// Issue 10.15: the text output stays within 80 columns where it wraps (the contacts line).
+TEST(CliUsability, ContactsLineWrapsAt80Columns) {
+  const CliRun run = run_cli({"evaluate", dataset("pawn-312.off"), "--elements", "1,2,3", "--torque-origin",
+                              "0.125,0.25,0.375", "--lambda", "0.75"});
+  std::istringstream lines(run.out);
+  std::string line;
+  bool wrapped = false;
+  while (std::getline(lines, line)) {
+    if (line.rfind("contacts are", 0) == 0 || line.rfind("               ", 0) == 0) {
+      EXPECT_LE(line.size(), 80u) << line;
+      wrapped = wrapped || line.rfind("               ", 0) == 0;
+    }
+  }
+  EXPECT_TRUE(wrapped) << run.out;
+}

@@ -413,7 +413,7 @@ void print_contact_set(std::ostream& out, const ContactSet& set, const EvaluateO
   } else {
     out << fmt::format("contacts       {} from {}\n", set.contacts.size(), options.contacts);
   }
-  out << fmt::format("contacts are   {}\n", contact_summary(set.settings, set.frame, set.model.dimension()));
+  out << labelled_line("contacts are", contact_summary(set.settings, set.frame, set.model.dimension()));
   out << fmt::format("kernel         {}\n", options.contact.kernel);
   print_contacts(out, set.contacts, set.model.dimension());
 }
@@ -542,7 +542,7 @@ void print_search(std::ostream& out, const SearchOptions& options, const Problem
   out << fmt::format("model          {}\n", describe_model(model, options.model.refine));
   out << fmt::format("search         {} for {}, measure {}, {}\n", result.solver, count_of(problem.points(), "point"),
                      to_string(problem.measure()), count_of(static_cast<long long>(problem.candidates().size()), "candidate"));
-  out << fmt::format("contacts are   {}\n", contact_summary(problem.contact_settings(), problem.frame(), model.dimension()));
+  out << labelled_line("contacts are", contact_summary(problem.contact_settings(), problem.frame(), model.dimension()));
   out << fmt::format("kernel         {}\n", to_string(problem.kernel()));
   out << fmt::format("settings       {}\n", settings_line(solver.settings(), solver.run_settings()));
   out << fmt::format("elements       {}\n", result.elements.empty() ? "(none)" : join_ids(result.elements));

@@ -62,6 +62,30 @@ nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& 
 
 std::string human(double value) { return fmt::format("{:.10g}", value); }
 
+std::string labelled_line(const std::string& label, const std::string& text, std::size_t indent) {
+  std::string out = label + std::string(indent > label.size() ? indent - label.size() : 1, ' ');
+  std::size_t column = out.size();
+  std::size_t start = 0;
+  bool first_word = true;
+  while (start < text.size()) {
+    std::size_t end = text.find(' ', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(start, end - start);
+    if (!first_word && column + 1 + word.size() > 80) {
+      out += "\n" + std::string(indent, ' ');
+      column = indent;
+    } else if (!first_word) {
+      out += ' ';
+      ++column;
+    }
+    out += word;
+    column += word.size();
+    first_word = false;
+    start = end + 1;
+  }
+  return out + "\n";
+}
+
 std::string count_of(long long count, const std::string& singular, const std::string& plural) {
   return fmt::format("{} {}", count, count == 1 ? singular : plural.empty() ? singular + "s" : plural);
 }

@@ -22,6 +22,9 @@ nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& 
 
 // Ten significant digits: what a person reads; --json carries every digit.
 std::string human(double value);
+// "label   text" with the text wrapped at word boundaries to 80 columns, continuation lines
+// indented under it; ends with a newline.
+std::string labelled_line(const std::string& label, const std::string& text, std::size_t indent = 15);
 // "1 point", "2 points": a count with its noun in the right number.
 std::string count_of(long long count, const std::string& singular, const std::string& plural = "");
 // A hint when m contacts cannot be force closure in this dimension with this friction, else empty.
