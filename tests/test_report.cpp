@@ -33,7 +33,7 @@ namespace {
 
 std::string source(const std::string& path) { return test::dataset("../" + path); }
 
-const char* const kTables[] = {"cases.csv", "table.csv", "monotonicity.csv", "gaps.csv", "time_to_target.csv",
+const char* const kTables[] = {"cases.csv", "table.csv", "monotonicity.csv", "gaps.csv", "starts.csv", "time_to_target.csv",
                                "findings.csv"};
 
 // A CSV file as rows of named fields.

@@ -698,6 +698,30 @@ std::string gaps_csv(const std::vector<GapRow>& gaps) {
   return text;
 }
 
+std::vector<StartWins> starts_of(const harness::RunLog& log) {
+  std::map<std::pair<std::string, std::string>, std::map<std::string, int>> wins;  // (label, solver) -> start -> wins
+  for (const auto& row : log.rows) {
+    if (row.status == "error" || row.start.empty()) continue;
+    ++wins[{row.label, row.solver}][row.start];
+  }
+  std::vector<StartWins> table;
+  for (const auto& [key, by_start] : wins) {
+    int runs = 0;
+    for (const auto& [start, count] : by_start) runs += count;
+    for (const auto& [start, count] : by_start) table.push_back({key.first, key.second, start, count, runs});
+  }
+  return table;
+}
+
+std::string starts_csv(const std::vector<StartWins>& starts) {
+  std::string text = csv({"label", "solver", "start", "wins", "runs", "share"});
+  for (const auto& s : starts) {
+    text += csv({s.label, s.solver, s.start, std::to_string(s.wins), std::to_string(s.runs),
+                 number(static_cast<double>(s.wins) / s.runs)});
+  }
+  return text;
+}
+
 std::string targets_csv(const std::vector<TargetRow>& targets) {
   std::string text = csv({"model", "label", "points", "mu", "runs", "best_known_q1", "reached_1_percent",
                           "seconds_1_percent", "evaluations_1_percent", "reached_5_percent", "seconds_5_percent",
@@ -1098,6 +1122,16 @@ std::string summary_markdown(const harness::RunLog& log, const ReportOptions& op
                       percent(g.mean), g.at_best, g.within_1, g.within_5);
   }
 
+  if (!r.starts.empty()) {
+    md += "\n## Which start wins\n\nFor each multi-start solver, how often the kept result came from each start "
+          "(ties go to the earlier start, as the solver keeps them). `starts.csv`:\n\n| label | solver | start | wins "
+          "| of runs | share |\n|---|---|---|---|---|---|\n";
+    for (const auto& s : r.starts) {
+      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", md_cell(s.label), s.solver, s.start, s.wins, s.runs,
+                        percent(static_cast<double>(s.wins) / s.runs));
+    }
+  }
+
   md += "\n## Quality against time\n\nFrom `traces.jsonl`: each run's best value so far; the median over seeds, shaded "
         "from the worst to the best seed. Time to come within 1 % and 5 % of the best known Q1 (median over seeds, a "
         "seed that never did counting as infinitely slow: — when half or more never did). `time_to_target.csv`:\n\n";
@@ -1207,6 +1241,7 @@ Report analyse(const harness::RunLog& log) {
   report.labels = labels_of(log, cone_edges);
   report.drops = drops_of(report.labels);
   report.gaps = gaps_of(log);
+  report.starts = starts_of(log);
   report.targets = targets_of(log, cone_edges);
   report.findings = assess_findings(report.cases);
   return report;
@@ -1251,6 +1286,7 @@ ReportOutcome write_report(const ReportOptions& options) {
     write_text(staged / "table.csv", labels_csv(outcome.report.labels));
     write_text(staged / "monotonicity.csv", drops_csv(outcome.report.drops));
     write_text(staged / "gaps.csv", gaps_csv(outcome.report.gaps));
+    write_text(staged / "starts.csv", starts_csv(outcome.report.starts));
     write_text(staged / "time_to_target.csv", targets_csv(outcome.report.targets));
     write_text(staged / "findings.csv", findings_csv(outcome.report.findings));
     for (const auto& f : figures) {

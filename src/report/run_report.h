@@ -137,7 +137,16 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
 
 // --- The whole report -------------------------------------------------------------------------
 
+// Which start of a multi-start solver (the paper's protocol) gave the kept result, per label:
+// ties between starts go to the earlier one, as the solver keeps them.
+struct StartWins {
+  std::string label, solver, start;
+  int wins = 0;   // runs whose kept result came from this start
+  int runs = 0;   // finished runs of the label that name a start
+};
+
 struct Report {
+  std::vector<StartWins> starts;
   std::vector<CaseRow> cases;
   std::vector<LabelRow> labels;
   std::vector<Drop> drops;
