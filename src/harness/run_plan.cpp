@@ -54,7 +54,10 @@ ParamMap canonical_settings(const SolverEntry& entry, const ParamMap& given) {
 std::string readable_path(const std::string& path) {
   std::error_code error;
   const fs::path relative = fs::proximate(path, error);
-  return error || relative.empty() ? path : relative.string();
+  const std::string text = relative.string();
+  // Never a path that climbs out of the current folder: it reads worse than the one given.
+  if (error || text.empty() || text.rfind("..", 0) == 0 || text.size() >= path.size()) return path;
+  return text;
 }
 
 std::shared_ptr<const Model> load(const ModelSpec& spec) {
