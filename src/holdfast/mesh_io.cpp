@@ -704,7 +704,10 @@ RawMesh read_in_child_process(const std::string& path, const std::function<RawMe
   std::error_code ignored;
   const std::uintmax_t size = std::filesystem::file_size(path, ignored);
   const std::uintmax_t file_bytes = size == static_cast<std::uintmax_t>(-1) ? 0 : size;
+  // Processor time, not wall time: a reader running away burns it, while a loaded machine (or a
+  // sanitizer build) only slows a good read down.
   const double seconds = 0.5 + static_cast<double>(file_bytes) / 20e6;
+  const double wall_seconds = 20 * seconds;
   const std::uint64_t memory = mapped_bytes() + (4ull << 30);
   // A mesh as sent back takes 24 bytes per vertex and 12 per triangle: no format stores one in
   // fewer than a few bytes, so anything beyond this is a reader running away.
@@ -728,15 +731,19 @@ RawMesh read_in_child_process(const std::string& path, const std::function<RawMe
     // The parent's handlers (a fuzzer's, a sanitizer's, holdfast's own) are not the child's: a
     // failure in OpenMesh must end the child, nothing else. Sanitizer runtimes intercept
     // signal() and sigaction() and keep their own handlers, so the system call is made directly.
-    for (int signal_number : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGALRM, SIGINT, SIGTERM, SIGPIPE}) {
+    for (int signal_number : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGPROF, SIGALRM, SIGINT, SIGTERM, SIGPIPE}) {
       reset_signal_to_default(signal_number);
     }
     const rlimit address_space{memory, memory};
     ::setrlimit(RLIMIT_AS, &address_space);
-    itimerval timer{};
-    timer.it_value.tv_sec = static_cast<time_t>(seconds);
-    timer.it_value.tv_usec = static_cast<suseconds_t>((seconds - static_cast<double>(timer.it_value.tv_sec)) * 1e6);
-    ::setitimer(ITIMER_REAL, &timer, nullptr);
+    const auto start_timer = [](int which, double limit) {
+      itimerval timer{};
+      timer.it_value.tv_sec = static_cast<time_t>(limit);
+      timer.it_value.tv_usec = static_cast<suseconds_t>((limit - static_cast<double>(timer.it_value.tv_sec)) * 1e6);
+      ::setitimer(which, &timer, nullptr);
+    };
+    start_timer(ITIMER_PROF, seconds);
+    start_timer(ITIMER_REAL, wall_seconds);  // a reader that waits rather than computes
     int code = 4;
     std::string payload;
     try {
@@ -774,8 +781,11 @@ RawMesh read_in_child_process(const std::string& path, const std::function<RawMe
   if (WIFSIGNALED(status)) {
     const int signal_number = WTERMSIG(status);
     throw InputError(path, 0,
-                     signal_number == SIGALRM
+                     signal_number == SIGPROF
                          ? "OpenMesh's reader did not finish in " + format_number(std::round(seconds * 10) / 10) +
+                               " s of processor time on this file"
+                     : signal_number == SIGALRM
+                         ? "OpenMesh's reader did not finish in " + format_number(std::round(wall_seconds)) +
                                " s on this file"
                          : "OpenMesh's reader failed on this file (signal " + std::to_string(signal_number) + ")");
   }
