@@ -142,8 +142,8 @@ void validate_solver_settings(const SweepSpec& spec, const SolverVariant& varian
   for (const auto& [name, given] : spec.common_settings) {
     if (declares(entry, name) && !all.count(name)) all[name] = given;
   }
-  for (const auto& [name, given] : all) {
-    parsed_at(given.origin, [&] { return entry.make({{name, given.text}}, RunSettings{}); });
+  for (const auto& setting : all) {  // not a structured binding: clang 14 cannot capture one
+    parsed_at(setting.second.origin, [&] { return entry.make({{setting.first, setting.second.text}}, RunSettings{}); });
   }
   parsed_at(variant.origin, [&] { return entry.make(params_of(all), RunSettings{}); });
 }
@@ -194,8 +194,9 @@ void validate_solvers(const SweepSpec& spec, const SolverList& solvers) {
     }
   }
   for (const auto& [name, given] : spec.common_settings) {
+    const std::string& setting = name;  // clang 14 (the fuzz build) cannot capture a structured binding
     const bool used = std::any_of(spec.solvers.begin(), spec.solvers.end(), [&](const SolverVariant& variant) {
-      return declares(find_entry(solvers, variant.id), name);
+      return declares(find_entry(solvers, variant.id), setting);
     });
     if (used) continue;
     std::string known;
