@@ -109,11 +109,55 @@ std::size_t label_rank(const std::vector<std::string>& order, const std::string&
   return static_cast<std::size_t>(std::find(order.begin(), order.end(), label) - order.begin());
 }
 
+// The rows `keep` accepts, grouped by case and label: (series, m, mu, the label's rank in the log).
+using CaseAndLabel = std::tuple<SeriesKey, int, double, std::size_t>;
+template <class Keep>
+std::map<CaseAndLabel, std::vector<const harness::RunRow*>> by_case_and_label(const harness::RunLog& log, Keep&& keep) {
+  const auto order = label_order(log);
+  std::map<CaseAndLabel, std::vector<const harness::RunRow*>> groups;
+  for (const auto& row : log.rows) {
+    if (keep(row)) groups[{series_of(row), row.points, row.mu, label_rank(order, row.label)}].push_back(&row);
+  }
+  return groups;
+}
+
 // --- Findings ---------------------------------------------------------------------------------
+
+// Q1 against m for each mu (a series' lines), and the same transposed: against mu for each m.
+using ByMu = std::map<double, std::map<int, double>>;
+using ByM = std::map<int, std::map<double, double>>;
+
+ByM by_m_of(const ByMu& by_mu) {
+  ByM by_m;
+  for (const auto& [mu, line] : by_mu) {
+    for (const auto& [m, q] : line) by_m[m][mu] = q;
+  }
+  return by_m;
+}
+
+// Every step along m (mu fixed) or along mu (m fixed) of a series' lines, in order, as
+// step(m, mu, to, q_from, q_to): along m, from m to the next m `to` at mu; along mu, from mu to
+// the next mu `to` at m.
+template <class Step>
+void for_each_step_along(const ByMu& by_mu, bool along_m, Step&& step) {
+  if (along_m) {
+    for (const auto& [mu, line] : by_mu) {
+      for (auto it = line.begin(); it != line.end() && std::next(it) != line.end(); ++it) {
+        step(it->first, mu, static_cast<double>(std::next(it)->first), it->second, std::next(it)->second);
+      }
+    }
+  } else {
+    for (const auto& [m, line] : by_m_of(by_mu)) {
+      for (auto it = line.begin(); it != line.end() && std::next(it) != line.end(); ++it) {
+        step(m, it->first, std::next(it)->first, it->second, std::next(it)->second);
+      }
+    }
+  }
+}
 
 // Q by series, then mu, then m.
 struct Lines {
-  std::map<std::string, std::map<double, std::map<int, double>>> q;  // series label -> mu -> m -> Q1
+  std::map<std::string, ByMu> q;  // series label -> mu -> m -> Q1
   std::map<std::string, int> dimension;
 };
 
@@ -132,50 +176,79 @@ bool names(const std::string& series, const char* word) { return lower(series).f
 double relative_rise(double a, double b) { return b > 0 ? (b - a) / b : 0.0; }
 
 std::string where(const std::string& series, double mu) { return fmt::format("{}, mu = {}", series, short_number(mu)); }
+std::string plural(int count, const char* noun) { return fmt::format("{} {}{}", count, noun, count == 1 ? "" : "s"); }
+
+// The worst value a finding's criterion meets over the lines it tests (the largest, or the
+// smallest where the threshold is a minimum), with the text that says where.
+class Worst {
+ public:
+  explicit Worst(bool largest) : largest_(largest), value_(largest ? -kInfinity : kInfinity) {}
+  // A strictly worse value replaces the worst so far: ties keep the first.
+  void offer(double value, std::string where) {
+    ++tested_;
+    if (largest_ ? value > value_ : value < value_) {
+      value_ = value;
+      where_ = std::move(where);
+    }
+  }
+  int tested() const { return tested_; }
+  double value() const { return value_; }
+  const std::string& where() const { return where_; }
+
+ private:
+  bool largest_;
+  double value_;
+  std::string where_;
+  int tested_ = 0;
+};
+
+// A finding not yet tested: what it claims and how it is tested.
+Finding make_finding(std::string id, std::string claim, std::string criterion, double threshold) {
+  Finding f;
+  f.id = std::move(id);
+  f.claim = std::move(claim);
+  f.criterion = std::move(criterion);
+  f.threshold = threshold;
+  return f;
+}
+
+// The finding's verdict from its worst value: `untested` is the detail when no line qualified.
+Finding conclude(Finding f, const Worst& worst, bool holds, const std::string& detail, const std::string& untested) {
+  if (worst.tested() == 0) {
+    f.detail = untested;
+    return f;
+  }
+  f.measured = worst.value();
+  f.verdict = holds ? Verdict::holds : Verdict::does_not_hold;
+  f.detail = detail;
+  return f;
+}
 
 Finding monotone(const Lines& lines, bool along_m) {
-  Finding f;
-  f.id = along_m ? "grows-with-m" : "grows-with-mu";
-  f.claim = along_m ? "quality grows with the number of points m" : "quality grows with the friction mu";
-  f.criterion = fmt::format("for every model and {0}, the best Q1 of each case is at least that of the case with the "
-                            "next smaller {1}, to {2} relative",
-                            along_m ? "mu" : "m", along_m ? "m" : "mu", short_number(kDropTolerance));
-  f.threshold = kDropTolerance;
+  Finding f = make_finding(
+      along_m ? "grows-with-m" : "grows-with-mu",
+      along_m ? "quality grows with the number of points m" : "quality grows with the friction mu",
+      fmt::format("for every model and {0}, the best Q1 of each case is at least that of the case with the next "
+                  "smaller {1}, to {2} relative",
+                  along_m ? "mu" : "m", along_m ? "m" : "mu", short_number(kDropTolerance)),
+      kDropTolerance);
   int steps = 0, drops = 0;
   double worst = 0.0;
   std::string worst_text;
-  auto step = [&](double from, double to, const std::string& text) {
-    ++steps;
-    if (from > 0 && to < from * (1 - kDropTolerance)) {
+  for (const auto& series_lines : lines.q) {
+    const std::string& series = series_lines.first;
+    for_each_step_along(series_lines.second, along_m, [&](int m, double mu, double next, double from, double to) {
+      ++steps;
+      if (!(from > 0 && to < from * (1 - kDropTolerance))) return;
       ++drops;
       const double drop = (from - to) / from;
-      if (drop > worst) {
-        worst = drop;
-        worst_text = fmt::format("{}: Q1 {} -> {} ({} lower)", text, short_number(from), short_number(to), percent(drop));
-      }
-    }
-  };
-  for (const auto& [series, by_mu] : lines.q) {
-    if (along_m) {
-      for (const auto& [mu, by_m] : by_mu) {
-        for (auto it = by_m.begin(); std::next(it) != by_m.end() && it != by_m.end(); ++it) {
-          const auto next = std::next(it);
-          step(it->second, next->second, fmt::format("{}, m {} -> {}", where(series, mu), it->first, next->first));
-        }
-      }
-    } else {
-      std::map<int, std::map<double, double>> by_m;
-      for (const auto& [mu, line] : by_mu) {
-        for (const auto& [m, q] : line) by_m[m][mu] = q;
-      }
-      for (const auto& [m, line] : by_m) {
-        for (auto it = line.begin(); it != line.end() && std::next(it) != line.end(); ++it) {
-          const auto next = std::next(it);
-          step(it->second, next->second,
-               fmt::format("{}, m = {}, mu {} -> {}", series, m, short_number(it->first), short_number(next->first)));
-        }
-      }
-    }
+      if (drop <= worst) return;
+      worst = drop;
+      const std::string text =
+          along_m ? fmt::format("{}, m {} -> {}", where(series, mu), m, static_cast<int>(next))
+                  : fmt::format("{}, m = {}, mu {} -> {}", series, m, short_number(mu), short_number(next));
+      worst_text = fmt::format("{}: Q1 {} -> {} ({} lower)", text, short_number(from), short_number(to), percent(drop));
+    });
   }
   if (steps == 0) {
     f.detail = fmt::format("the run log has no model with two values of {}", along_m ? "m" : "mu");
@@ -190,15 +263,13 @@ Finding monotone(const Lines& lines, bool along_m) {
 
 Finding little_gain_past(const Lines& lines, bool ellipse) {
   const int past = ellipse ? 4 : 6;
-  Finding f;
-  f.id = ellipse ? "ellipse-little-gain-past-4" : "2d-little-gain-past-6";
-  f.claim = ellipse ? "the ellipse gains little past 4 points" : "the 2D objects gain little past 6 points";
-  f.criterion = fmt::format("for each {} and mu, (max Q1 over m > {} - Q1 at m = {}) / (that max) is at most {}",
-                            ellipse ? "ellipse" : "2D model other than an ellipse", past, past, percent(kLittleGain));
-  f.threshold = kLittleGain;
-  double worst = -kInfinity;
-  std::string worst_text;
-  int tested = 0;
+  Finding f = make_finding(
+      ellipse ? "ellipse-little-gain-past-4" : "2d-little-gain-past-6",
+      ellipse ? "the ellipse gains little past 4 points" : "the 2D objects gain little past 6 points",
+      fmt::format("for each {} and mu, (max Q1 over m > {} - Q1 at m = {}) / (that max) is at most {}",
+                  ellipse ? "ellipse" : "2D model other than an ellipse", past, past, percent(kLittleGain)),
+      kLittleGain);
+  Worst worst(true);
   for (const auto& [series, by_mu] : lines.q) {
     if (lines.dimension.at(series) != 2 || names(series, "ellipse") != ellipse) continue;
     for (const auto& [mu, by_m] : by_mu) {
@@ -212,108 +283,83 @@ Finding little_gain_past(const Lines& lines, bool ellipse) {
           best_m = it->first;
         }
       }
-      const double gain = relative_rise(at->second, best_after);
-      ++tested;
-      if (gain > worst) {
-        worst = gain;
-        worst_text = fmt::format("{}: Q1 {} at m = {}, {} at m = {}", where(series, mu), short_number(at->second), past,
-                                 short_number(best_after), best_m);
-      }
+      worst.offer(relative_rise(at->second, best_after),
+                  fmt::format("{}: Q1 {} at m = {}, {} at m = {}", where(series, mu), short_number(at->second), past,
+                              short_number(best_after), best_m));
     }
   }
-  if (tested == 0) {
-    f.detail = fmt::format("the run log has no {} with m = {} and a larger m", ellipse ? "ellipse" : "2D model", past);
-    return f;
-  }
-  f.measured = worst;
-  f.verdict = worst <= kLittleGain ? Verdict::holds : Verdict::does_not_hold;
-  f.detail = fmt::format("largest gain {} over {} line{} ({})", percent(worst), tested, tested == 1 ? "" : "s", worst_text);
-  return f;
+  return conclude(std::move(f), worst, worst.value() <= kLittleGain,
+                  fmt::format("largest gain {} over {} ({})", percent(worst.value()), plural(worst.tested(), "line"),
+                              worst.where()),
+                  fmt::format("the run log has no {} with m = {} and a larger m", ellipse ? "ellipse" : "2D model",
+                              past));
 }
 
 Finding tetrahedron_flat(const Lines& lines) {
-  Finding f;
-  f.id = "tetrahedron-flat-4-6-and-8-10";
-  f.claim = "the tetrahedron has flat steps between 4 and 6 and between 8 and 10 points";
-  f.criterion = fmt::format("for each tetrahedron and mu, (Q1(6) - Q1(4)) / Q1(6) and (Q1(10) - Q1(8)) / Q1(10) are at "
-                            "most {} (each where both m are in the log)",
-                            percent(kFlatStep));
-  f.threshold = kFlatStep;
-  double worst = -kInfinity;
-  std::string worst_text;
-  int tested = 0;
+  Finding f = make_finding(
+      "tetrahedron-flat-4-6-and-8-10", "the tetrahedron has flat steps between 4 and 6 and between 8 and 10 points",
+      fmt::format("for each tetrahedron and mu, (Q1(6) - Q1(4)) / Q1(6) and (Q1(10) - Q1(8)) / Q1(10) are at most {} "
+                  "(each where both m are in the log)",
+                  percent(kFlatStep)),
+      kFlatStep);
+  Worst worst(true);
   for (const auto& [series, by_mu] : lines.q) {
     if (!names(series, "tetrahedron")) continue;
     for (const auto& [mu, by_m] : by_mu) {
       for (const auto& [a, b] : {std::pair{4, 6}, std::pair{8, 10}}) {
         if (!by_m.count(a) || !by_m.count(b)) continue;
-        const double rise = relative_rise(by_m.at(a), by_m.at(b));
-        ++tested;
-        if (rise > worst) {
-          worst = rise;
-          worst_text = fmt::format("{}, m {} -> {}: Q1 {} -> {}", where(series, mu), a, b, short_number(by_m.at(a)),
-                                   short_number(by_m.at(b)));
-        }
+        worst.offer(relative_rise(by_m.at(a), by_m.at(b)),
+                    fmt::format("{}, m {} -> {}: Q1 {} -> {}", where(series, mu), a, b, short_number(by_m.at(a)),
+                                short_number(by_m.at(b))));
       }
     }
   }
-  if (tested == 0) {
-    f.detail = "the run log has no tetrahedron with m = 4 and 6, or 8 and 10";
-    return f;
-  }
-  f.measured = worst;
-  f.verdict = worst <= kFlatStep ? Verdict::holds : Verdict::does_not_hold;
-  f.detail = fmt::format("largest rise {} over {} step{} ({})", percent(worst), tested, tested == 1 ? "" : "s", worst_text);
-  return f;
+  return conclude(std::move(f), worst, worst.value() <= kFlatStep,
+                  fmt::format("largest rise {} over {} ({})", percent(worst.value()), plural(worst.tested(), "step"),
+                              worst.where()),
+                  "the run log has no tetrahedron with m = 4 and 6, or 8 and 10");
 }
 
 Finding dodecahedron_rise(const Lines& lines) {
-  Finding f;
-  f.id = "dodecahedron-large-rise-5-7";
-  f.claim = "the dodecahedron rises sharply from 5 to 7 points";
-  f.criterion = fmt::format("for each dodecahedron and mu, (Q1(7) - Q1(5)) / Q1(7) is at least {}", percent(kLargeRise));
-  f.threshold = kLargeRise;
-  double smallest = kInfinity;
-  std::string smallest_text;
-  int tested = 0;
+  Finding f = make_finding(
+      "dodecahedron-large-rise-5-7", "the dodecahedron rises sharply from 5 to 7 points",
+      fmt::format("for each dodecahedron and mu, (Q1(7) - Q1(5)) / Q1(7) is at least {}", percent(kLargeRise)),
+      kLargeRise);
+  Worst smallest(false);
   for (const auto& [series, by_mu] : lines.q) {
     if (!names(series, "dodecahedron")) continue;
     for (const auto& [mu, by_m] : by_mu) {
       if (!by_m.count(5) || !by_m.count(7)) continue;
-      const double rise = relative_rise(by_m.at(5), by_m.at(7));
-      ++tested;
-      if (rise < smallest) {
-        smallest = rise;
-        smallest_text = fmt::format("{}: Q1 {} -> {}", where(series, mu), short_number(by_m.at(5)), short_number(by_m.at(7)));
-      }
+      smallest.offer(relative_rise(by_m.at(5), by_m.at(7)), fmt::format("{}: Q1 {} -> {}", where(series, mu),
+                                                                        short_number(by_m.at(5)), short_number(by_m.at(7))));
     }
   }
-  if (tested == 0) {
-    f.detail = "the run log has no dodecahedron with m = 5 and 7";
-    return f;
+  return conclude(std::move(f), smallest, smallest.value() >= kLargeRise,
+                  fmt::format("smallest rise {} over {} ({})", percent(smallest.value()),
+                              plural(smallest.tested(), "line"), smallest.where()),
+                  "the run log has no dodecahedron with m = 5 and 7");
+}
+
+// The pawn's line at its lowest (or highest) mu, for each pawn whose log has two or more mu.
+template <class Visit>
+void for_each_pawn_line(const Lines& lines, bool highest_mu, Visit&& visit) {
+  for (const auto& [series, by_mu] : lines.q) {
+    if (!names(series, "pawn") || by_mu.size() < 2) continue;
+    const auto& [mu, by_m] = highest_mu ? *by_mu.rbegin() : *by_mu.begin();
+    visit(series, mu, by_m);
   }
-  f.measured = smallest;
-  f.verdict = smallest >= kLargeRise ? Verdict::holds : Verdict::does_not_hold;
-  f.detail = fmt::format("smallest rise {} over {} line{} ({})", percent(smallest), tested, tested == 1 ? "" : "s",
-                         smallest_text);
-  return f;
 }
 
 Finding pawn_step(const Lines& lines) {
-  Finding f;
-  f.id = "pawn-step-6-7-low-friction";
-  f.claim = "the pawn has a step between 6 and 7 points at low friction";
-  f.criterion = fmt::format("for each pawn, at the lowest mu of the log (of two or more), the rise Q1(7) - Q1(6) is at "
-                            "least {} times the mean rise of the other steps m -> m + 1 within 4 to 9",
-                            short_number(kStepFactor));
-  f.threshold = kStepFactor;
-  double smallest = kInfinity;
-  std::string smallest_text;
-  int tested = 0;
-  for (const auto& [series, by_mu] : lines.q) {
-    if (!names(series, "pawn") || by_mu.size() < 2) continue;
-    const auto& [mu, by_m] = *by_mu.begin();
-    if (!by_m.count(6) || !by_m.count(7)) continue;
+  Finding f = make_finding(
+      "pawn-step-6-7-low-friction", "the pawn has a step between 6 and 7 points at low friction",
+      fmt::format("for each pawn, at the lowest mu of the log (of two or more), the rise Q1(7) - Q1(6) is at least {} "
+                  "times the mean rise of the other steps m -> m + 1 within 4 to 9",
+                  short_number(kStepFactor)),
+      kStepFactor);
+  Worst smallest(false);
+  for_each_pawn_line(lines, false, [&](const std::string& series, double mu, const std::map<int, double>& by_m) {
+    if (!by_m.count(6) || !by_m.count(7)) return;
     double others = 0.0;
     int count = 0;
     for (int m = 4; m < 9; ++m) {
@@ -321,41 +367,31 @@ Finding pawn_step(const Lines& lines) {
       others += by_m.at(m + 1) - by_m.at(m);
       ++count;
     }
-    if (count == 0) continue;
+    if (count == 0) return;
     const double step = by_m.at(7) - by_m.at(6), mean = others / count;
-    const double ratio = mean > 0 ? step / mean : (step > 0 ? kInfinity : 0.0);
-    ++tested;
-    if (ratio < smallest) {
-      smallest = ratio;
-      smallest_text = fmt::format("{}: rise 6 -> 7 of {}, mean of {} other step{} {}", where(series, mu),
-                                  short_number(step), count, count == 1 ? "" : "s", short_number(mean));
-    }
-  }
-  if (tested == 0) {
-    f.detail = "the run log has no pawn with two values of mu, m = 6 and 7, and another step within 4 to 9";
-    return f;
-  }
-  f.measured = smallest;
-  f.verdict = smallest >= kStepFactor ? Verdict::holds : Verdict::does_not_hold;
-  f.detail = fmt::format("the step is {} times the other steps' mean ({})", short_number(smallest), smallest_text);
-  return f;
+    smallest.offer(mean > 0 ? step / mean : (step > 0 ? kInfinity : 0.0),
+                   fmt::format("{}: rise 6 -> 7 of {}, mean of {} {}", where(series, mu), short_number(step),
+                               plural(count, "other step"), short_number(mean)));
+  });
+  return conclude(std::move(f), smallest, smallest.value() >= kStepFactor,
+                  fmt::format("the step is {} times the other steps' mean ({})", short_number(smallest.value()),
+                              smallest.where()),
+                  "the run log has no pawn with two values of mu, m = 6 and 7, and another step within 4 to 9");
 }
 
+// The criteria's score of a least-squares line: its R^2, 0 for a line that does not rise.
+double rising_r2(const LineFit& fit) { return fit.slope > 0 ? fit.r2 : 0.0; }
+
 Finding pawn_linear(const Lines& lines) {
-  Finding f;
-  f.id = "pawn-linear-4-9-high-friction";
-  f.claim = "the pawn rises nearly linearly from 4 to 9 points at high friction";
-  f.criterion = fmt::format("for each pawn, at the highest mu of the log (of two or more), the least-squares line of Q1 "
-                            "against m over 4 to 9 (m = 4, m = 9 and at least 3 values) rises and has R^2 at least {}",
-                            short_number(kNearlyLinear));
-  f.threshold = kNearlyLinear;
-  double smallest = kInfinity;
-  std::string smallest_text;
-  int tested = 0;
-  for (const auto& [series, by_mu] : lines.q) {
-    if (!names(series, "pawn") || by_mu.size() < 2) continue;
-    const auto& [mu, by_m] = *by_mu.rbegin();
-    if (!by_m.count(4) || !by_m.count(9)) continue;
+  Finding f = make_finding(
+      "pawn-linear-4-9-high-friction", "the pawn rises nearly linearly from 4 to 9 points at high friction",
+      fmt::format("for each pawn, at the highest mu of the log (of two or more), the least-squares line of Q1 against "
+                  "m over 4 to 9 (m = 4, m = 9 and at least 3 values) rises and has R^2 at least {}",
+                  short_number(kNearlyLinear)),
+      kNearlyLinear);
+  Worst smallest(false);
+  for_each_pawn_line(lines, true, [&](const std::string& series, double mu, const std::map<int, double>& by_m) {
+    if (!by_m.count(4) || !by_m.count(9)) return;
     std::vector<double> x, y;
     for (const auto& [m, q] : by_m) {
       if (m >= 4 && m <= 9) {
@@ -363,66 +399,45 @@ Finding pawn_linear(const Lines& lines) {
         y.push_back(q);
       }
     }
-    if (x.size() < 3) continue;
+    if (x.size() < 3) return;
     const LineFit fit = fit_line(x, y);
-    const double score = fit.slope > 0 ? fit.r2 : 0.0;
-    ++tested;
-    if (score < smallest) {
-      smallest = score;
-      smallest_text = fmt::format("{}: slope {} per point, R^2 {}", where(series, mu), short_number(fit.slope),
-                                  short_number(fit.r2));
-    }
-  }
-  if (tested == 0) {
-    f.detail = "the run log has no pawn with two values of mu and m = 4 to 9";
-    return f;
-  }
-  f.measured = smallest;
-  f.verdict = smallest >= kNearlyLinear ? Verdict::holds : Verdict::does_not_hold;
-  f.detail = fmt::format("R^2 {} ({}; a line that does not rise counts as R^2 0)", short_number(smallest), smallest_text);
-  return f;
+    smallest.offer(rising_r2(fit), fmt::format("{}: slope {} per point, R^2 {}", where(series, mu),
+                                               short_number(fit.slope), short_number(fit.r2)));
+  });
+  return conclude(std::move(f), smallest, smallest.value() >= kNearlyLinear,
+                  fmt::format("R^2 {} ({}; a line that does not rise counts as R^2 0)", short_number(smallest.value()),
+                              smallest.where()),
+                  "the run log has no pawn with two values of mu and m = 4 to 9");
 }
 
 Finding linear_in_mu(const Lines& lines) {
-  Finding f;
-  f.id = "linear-in-mu";
-  f.claim = "quality grows nearly linearly with mu";
-  f.criterion = fmt::format("for every model and m with 3 or more values of mu, the least-squares line of Q1 against mu "
-                            "rises and has R^2 at least {}",
-                            short_number(kNearlyLinear));
-  f.threshold = kNearlyLinear;
-  double smallest = kInfinity;
-  std::string smallest_text;
-  int tested = 0, failing = 0;
+  Finding f = make_finding(
+      "linear-in-mu", "quality grows nearly linearly with mu",
+      fmt::format("for every model and m with 3 or more values of mu, the least-squares line of Q1 against mu rises "
+                  "and has R^2 at least {}",
+                  short_number(kNearlyLinear)),
+      kNearlyLinear);
+  Worst smallest(false);
+  int failing = 0;
   for (const auto& [series, by_mu] : lines.q) {
-    std::map<int, std::pair<std::vector<double>, std::vector<double>>> by_m;
-    for (const auto& [mu, line] : by_mu) {
-      for (const auto& [m, q] : line) {
-        by_m[m].first.push_back(mu);
-        by_m[m].second.push_back(q);
+    for (const auto& [m, line] : by_m_of(by_mu)) {
+      if (line.size() < 3) continue;
+      std::vector<double> x, y;
+      for (const auto& [mu, q] : line) {
+        x.push_back(mu);
+        y.push_back(q);
       }
-    }
-    for (const auto& [m, xy] : by_m) {
-      if (xy.first.size() < 3) continue;
-      const LineFit fit = fit_line(xy.first, xy.second);
-      const double score = fit.slope > 0 ? fit.r2 : 0.0;
-      ++tested;
+      const LineFit fit = fit_line(x, y);
+      const double score = rising_r2(fit);
       failing += score < kNearlyLinear;
-      if (score < smallest) {
-        smallest = score;
-        smallest_text = fmt::format("{}, m = {}: slope {}, R^2 {}", series, m, short_number(fit.slope), short_number(fit.r2));
-      }
+      smallest.offer(score, fmt::format("{}, m = {}: slope {}, R^2 {}", series, m, short_number(fit.slope),
+                                        short_number(fit.r2)));
     }
   }
-  if (tested == 0) {
-    f.detail = "the run log has no model and m with three values of mu";
-    return f;
-  }
-  f.measured = smallest;
-  f.verdict = failing == 0 ? Verdict::holds : Verdict::does_not_hold;
-  f.detail = fmt::format("{} of {} lines fall short; the lowest R^2 {} ({})", failing, tested, short_number(smallest),
-                         smallest_text);
-  return f;
+  return conclude(std::move(f), smallest, failing == 0,
+                  fmt::format("{} of {} lines fall short; the lowest R^2 {} ({})", failing, smallest.tested(),
+                              short_number(smallest.value()), smallest.where()),
+                  "the run log has no model and m with three values of mu");
 }
 
 // --- Tables ---------------------------------------------------------------------------------
@@ -458,14 +473,8 @@ std::vector<CaseRow> cases_of(const harness::RunLog& log, bool name_cone_edges) 
 }
 
 std::vector<LabelRow> labels_of(const harness::RunLog& log, bool name_cone_edges) {
-  const auto order = label_order(log);
-  using Key = std::tuple<SeriesKey, int, double, std::size_t>;
-  std::map<Key, std::vector<const harness::RunRow*>> groups;
-  for (const auto& row : log.rows) {
-    groups[{series_of(row), row.points, row.mu, label_rank(order, row.label)}].push_back(&row);
-  }
   std::vector<LabelRow> out;
-  for (const auto& [key, rows] : groups) {
+  for (const auto& [key, rows] : by_case_and_label(log, [](const harness::RunRow&) { return true; })) {
     LabelRow r;
     const auto& first = *rows.front();
     r.series = series_of(first);
@@ -505,7 +514,7 @@ std::vector<LabelRow> labels_of(const harness::RunLog& log, bool name_cone_edges
 
 std::vector<Drop> drops_of(const std::vector<LabelRow>& labels) {
   // A label's line: series label and solver label -> mu -> m -> best Q1.
-  std::map<std::pair<std::string, std::string>, std::map<double, std::map<int, double>>> lines;
+  std::map<std::pair<std::string, std::string>, ByMu> lines;
   std::vector<std::pair<std::string, std::string>> order;
   for (const auto& r : labels) {
     if (r.runs == 0) continue;
@@ -514,25 +523,13 @@ std::vector<Drop> drops_of(const std::vector<LabelRow>& labels) {
     lines[key][r.mu][r.points] = r.q1_best;
   }
   std::vector<Drop> drops;
-  auto check = [&](Drop d) {
-    if (d.q1_from > 0 && d.q1_to < d.q1_from * (1 - kDropTolerance)) drops.push_back(d);
-  };
   for (const auto& key : order) {
-    const auto& by_mu = lines.at(key);
-    for (const auto& [mu, by_m] : by_mu) {
-      for (auto it = by_m.begin(); it != by_m.end() && std::next(it) != by_m.end(); ++it) {
-        check({key.first, key.second, "m", it->first, mu, static_cast<double>(std::next(it)->first), it->second,
-               std::next(it)->second});
-      }
-    }
-    std::map<int, std::map<double, double>> by_m;
-    for (const auto& [mu, line] : by_mu) {
-      for (const auto& [m, q] : line) by_m[m][mu] = q;
-    }
-    for (const auto& [m, line] : by_m) {
-      for (auto it = line.begin(); it != line.end() && std::next(it) != line.end(); ++it) {
-        check({key.first, key.second, "mu", m, it->first, std::next(it)->first, it->second, std::next(it)->second});
-      }
+    for (const bool along_m : {true, false}) {
+      for_each_step_along(lines.at(key), along_m, [&](int m, double mu, double to, double q_from, double q_to) {
+        if (q_from > 0 && q_to < q_from * (1 - kDropTolerance)) {
+          drops.push_back({key.first, key.second, along_m ? "m" : "mu", m, mu, to, q_from, q_to});
+        }
+      });
     }
   }
   return drops;
@@ -592,19 +589,15 @@ std::optional<std::pair<double, double>> reached(const std::vector<TracePoint>& 
   return std::nullopt;
 }
 
-bool traced(const harness::RunRow& row) { return usable(row) && row.measure == "q1"; }
+// A run whose trace is measured against its case's best known Q1 (time to target, the traces'
+// figures): a finished run of measure q1 whose case has a positive best known Q1.
+bool has_target(const harness::RunRow& row) {
+  return usable(row) && row.measure == "q1" && row.best_known_q1 && *row.best_known_q1 > 0;
+}
 
 std::vector<TargetRow> targets_of(const harness::RunLog& log, bool name_cone_edges) {
-  const auto order = label_order(log);
-  using Key = std::tuple<SeriesKey, int, double, std::size_t>;
-  std::map<Key, std::vector<const harness::RunRow*>> groups;
-  for (const auto& row : log.rows) {
-    if (traced(row) && row.best_known_q1 && *row.best_known_q1 > 0) {
-      groups[{series_of(row), row.points, row.mu, label_rank(order, row.label)}].push_back(&row);
-    }
-  }
   std::vector<TargetRow> out;
-  for (const auto& [key, rows] : groups) {
+  for (const auto& [key, rows] : by_case_and_label(log, has_target)) {
     TargetRow t;
     const auto& first = *rows.front();
     t.model_label = series_label(series_of(first), first.dimension, name_cone_edges);
@@ -917,7 +910,7 @@ void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector
   using Case = std::tuple<SeriesKey, int>;
   std::map<Case, std::map<std::size_t, std::vector<const harness::RunRow*>>> cases;
   for (const auto& row : log.rows) {
-    if (traced(row) && row.best_known_q1 && *row.best_known_q1 > 0) {
+    if (has_target(row)) {
       cases[{series_of(row), row.points}][label_rank(order, row.label)].push_back(&row);
     }
   }
@@ -1044,6 +1037,11 @@ std::string md_cell(std::string text) {
   return out;
 }
 
+// A figure in the summary: its PNG, and a link to its SVG.
+std::string figure_markdown(const Figure& f) {
+  return fmt::format("![{}](figures/{}.png) ([SVG](figures/{}.svg))", f.caption, f.name, f.name);
+}
+
 std::string summary_markdown(const harness::RunLog& log, const ReportOptions& options, const ReportOutcome& outcome,
                              const std::vector<Figure>& figures) {
   const Report& r = outcome.report;
@@ -1081,7 +1079,7 @@ std::string summary_markdown(const harness::RunLog& log, const ReportOptions& op
       const std::string base = slug(row.model_label) + "-" + slug(row.label);
       for (const auto& f : figures) {
         if (f.name == "q1-m-" + base || f.name == "q1-map-" + base) {
-          md += fmt::format("![{}](figures/{}.png) ([SVG](figures/{}.svg))\n\n", f.caption, f.name, f.name);
+          md += figure_markdown(f) + "\n\n";
         }
       }
       md += "| m | mu | runs | best Q1 | median Q1 | worst Q1 | best known | median gap | median evaluations | median "
@@ -1112,7 +1110,7 @@ std::string summary_markdown(const harness::RunLog& log, const ReportOptions& op
   md += "\n## Gap to the best known Q1, per solver\n\ngap = 1 - Q1 / best known Q1 of the case (an exhaustive optimum "
         "where the sweep proved one, else the best of any run). `gaps.csv`:\n\n";
   for (const auto& f : figures) {
-    if (f.name == "gaps") md += fmt::format("![{}](figures/gaps.png) ([SVG](figures/gaps.svg))\n\n", f.caption);
+    if (f.name == "gaps") md += figure_markdown(f) + "\n\n";
   }
   md += "| label | solver | runs | min | 25 % | median | 75 % | max | mean | at the best | within 1 % | within 5 % "
         "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -1146,7 +1144,7 @@ std::string summary_markdown(const harness::RunLog& log, const ReportOptions& op
   md += "\n";
   for (const auto& f : figures) {
     if (f.name.rfind("trace-", 0) == 0) {
-      md += fmt::format("![{}](figures/{}.png) ([SVG](figures/{}.svg))\n", f.caption, f.name, f.name);
+      md += figure_markdown(f) + "\n";
     }
   }
   return md;
