@@ -16,7 +16,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -390,6 +392,99 @@ TEST(Report, EveryFigureIsAValidSvgAndPng) {
   EXPECT_TRUE(contains(text, "lshape.xy: Q1 against m")) << text;
   EXPECT_TRUE(contains(text, "mu = 0.5")) << text;
   EXPECT_TRUE(contains(text, "m, number of contact points")) << text;
+}
+
+// A trace figure's data: per mu and label, the median, minimum and maximum over the seeds only
+// (not over other values of mu), recomputed here from the run log's traces as reports/README.md
+// describes them.
+TEST(Report, TraceFiguresSpreadOverSeedsOnly) {
+  const std::string log_dir = source("reports/optimum-run");
+  if (!fs::exists(log_dir)) GTEST_SKIP() << "no optimum run log";
+  const auto log = harness::read_run_log(log_dir);
+  const std::string out = temp_dir() + "/report";
+  ASSERT_EQ(run_cli({"report", log_dir, "-o", out, "--no-figures"}).status, 0);
+  const std::string model = "datasets/pawn-312.off";
+  const int m = 5;
+  const std::string dat = read_text(out + "/figures/trace-pawn-312.off-candidates-0-311-12-m5.dat");
+  ASSERT_FALSE(dat.empty());
+
+  // The blocks: "# LABEL, mu = MU: ...", "# evaluations|seconds median min max seeds", rows.
+  struct Block {
+    std::string label, axis;
+    double mu = 0;
+    std::map<double, std::vector<double>> last_row_at;  // x -> median min max seeds (the last row at x)
+  };
+  std::vector<Block> blocks;
+  std::istringstream lines(dat);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.rfind("# ", 0) == 0 && line.find(", mu = ") != std::string::npos) {
+      Block b;
+      b.label = line.substr(2, line.find(", mu = ") - 2);
+      b.mu = std::stod(line.substr(line.find(", mu = ") + 7));
+      blocks.push_back(b);
+    } else if (line.rfind("# ", 0) == 0) {
+      ASSERT_FALSE(blocks.empty()) << line;
+      blocks.back().axis = line.substr(2, line.find(' ', 2) - 2);
+    } else if (!line.empty()) {
+      std::istringstream fields(line);
+      double x = 0;
+      std::vector<double> values(4);
+      fields >> x >> values[0] >> values[1] >> values[2] >> values[3];
+      blocks.back().last_row_at[x] = values;
+    }
+  }
+  ASSERT_EQ(blocks.size(), 2u * 3 * 3);  // (evaluations, seconds) x 3 labels x mu 0.05, 0.1, 0.2
+
+  for (const auto& b : blocks) {
+    SCOPED_TRACE(b.label + " mu " + std::to_string(b.mu) + " " + b.axis);
+    const bool by_seconds = b.axis == "seconds";
+    ASSERT_TRUE(by_seconds || b.axis == "evaluations");
+    // Each seed's best value so far, in percent of the case's best known Q1, to the run's end.
+    std::vector<std::vector<std::pair<double, double>>> seeds;
+    for (const auto& row : log.rows) {
+      if (row.model != model || row.points != m || row.label != b.label || std::abs(row.mu - b.mu) > 1e-12) continue;
+      std::vector<std::pair<double, double>> trace;
+      const auto traced = log.traces.find(row.run_id);
+      if (traced == log.traces.end() || traced->second.empty()) continue;  // drawn from traces only
+      for (const auto& p : traced->second) {
+        const double x = by_seconds ? p.seconds : static_cast<double>(p.evaluations);
+        trace.emplace_back(x, 100 * p.value / *row.best_known_q1);
+      }
+      const double end = by_seconds ? row.seconds : static_cast<double>(row.evaluations);
+      trace.emplace_back(std::max(trace.back().first, end), trace.back().second);
+      for (auto& point : trace) point.first = std::max(point.first, by_seconds ? 1e-7 : 1.0);
+      seeds.push_back(trace);
+    }
+    ASSERT_EQ(seeds.size(), b.label == "exhaustive" ? 1u : 3u);  // the seeds of this mu alone
+    std::set<double> xs;
+    for (const auto& trace : seeds) {
+      for (const auto& point : trace) xs.insert(point.first);
+    }
+    ASSERT_EQ(b.last_row_at.size(), xs.size());
+    for (double x : xs) {
+      std::vector<double> values;
+      for (const auto& trace : seeds) {
+        std::optional<double> value;
+        for (const auto& point : trace) {
+          if (point.first <= x) value = point.second;
+        }
+        if (value) values.push_back(*value);
+      }
+      std::sort(values.begin(), values.end());
+      const std::size_t n = values.size();
+      const double median = n % 2 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
+      const auto it = std::find_if(b.last_row_at.begin(), b.last_row_at.end(),
+                                   [x](const auto& entry) { return std::abs(entry.first - x) <= 1e-9 * x; });
+      ASSERT_NE(it, b.last_row_at.end()) << x;
+      const auto& row = it->second;
+      auto near = [](double value) { return 1e-9 * std::max(1.0, std::abs(value)); };  // 10 digits written
+      EXPECT_NEAR(row[0], median, near(median)) << x;
+      EXPECT_NEAR(row[1], values.front(), near(values.front())) << x;
+      EXPECT_NEAR(row[2], values.back(), near(values.back())) << x;
+      EXPECT_EQ(row[3], static_cast<double>(n)) << x;
+    }
+  }
 }
 
 TEST(Report, BadInputIsRefusedWithOneLine) {

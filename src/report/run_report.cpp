@@ -763,7 +763,18 @@ struct Figure {
   std::string name;     // file name without extension
   std::string caption;  // for the summary
   std::string data, script;
+  int width = 720, height = 480;  // pixels of the PNG (and of the SVG)
 };
+
+// Figures of two columns of panels, each placed by its margins (so that a key can have a strip of
+// its own across the figure): the columns in fractions of the width, the first from kPanelLeft to
+// kLeftColumnEnd, the second from kRightColumn to kPanelRight.
+constexpr double kPanelLeft = 0.07, kLeftColumnEnd = 0.4925, kRightColumn = 0.5625, kPanelRight = 0.985;
+// The traces' figures: pixels of their title and key, of each row of panels, of the gap between
+// rows (each row's titles), and of the x axes' label under the last row.
+constexpr int kTraceTitleHeight = 110, kTracePanelHeight = 190, kTracePanelGap = 60, kTraceAxisHeight = 55;
+constexpr int kTraceKeyTop = 46, kTraceKeyHeight = 30;  // the key's strip, under the title
+constexpr double kLeastSeconds = 1e-7;  // the traces' time axis begins here (a logarithmic axis has no 0)
 
 std::string settings_phrase(const LabelRow& r) {
   return r.label + (r.label != r.solver ? " (" + r.solver + ")" : "") + (r.settings.empty() ? "" : ", " + r.settings);
@@ -872,22 +883,50 @@ Figure gap_figure(const std::vector<GapRow>& gaps) {
   return f;
 }
 
-// Best value so far against evaluations (x = 0) or seconds (x = 1), median and range over seeds,
-// as step-shaped lines: each change repeated at the old and the new value.
-std::string trace_block(const std::vector<std::vector<TracePoint>>& traces, bool by_seconds) {
+// Places the next plot of a multiplot at fixed pixels of a figure `height` pixels high: from
+// `left` to `right` (fractions of the width), `top` to `bottom` pixels from the top.
+std::string place_panel(double left, double right, int top, int bottom, int height) {
+  auto from_top = [height](int pixels) { return number(1.0 - static_cast<double>(pixels) / height); };
+  return fmt::format(
+      "set lmargin at screen {}\nset rmargin at screen {}\nset tmargin at screen {}\nset bmargin at "
+      "screen {}\n",
+      number(left), number(right), from_top(top), from_top(bottom));
+}
+
+// A key of its own across the figure, from `top` to `bottom` pixels from the top, of `entries`
+// (what follows gnuplot's `keyentry`: "with lines ... title ..."). It unsets the axes: the last
+// plot of a multiplot.
+std::string key_strip(const std::vector<std::string>& entries, int top, int bottom, int height) {
+  std::string text = place_panel(kPanelLeft, kPanelRight, top, bottom, height);
+  text +=
+      "unset title\nunset xlabel\nunset ylabel\nunset border\nunset tics\nunset logscale x\nset xrange [0:1]\n"
+      "set yrange [0:1]\nset key center center horizontal samplen 3 width 2\n"
+      "plot NaN notitle";  // (a plot of key entries alone trips an assertion of gnuplot 5.4)
+  for (const auto& entry : entries) text += ", \\\n     keyentry " + entry;
+  return text + "\n";
+}
+
+// Best value so far against evaluations or seconds, median and range over seeds, as step-shaped
+// lines: each change repeated at the old and the new value. x is at least 1 evaluation or 1e-7 s
+// (the axes are logarithmic).
+double trace_x(const TracePoint& p, bool by_seconds) {
+  return by_seconds ? std::max(p.seconds, kLeastSeconds) : std::max(static_cast<double>(p.evaluations), 1.0);
+}
+
+std::string trace_block(const std::string& heading, const std::vector<std::vector<TracePoint>>& traces,
+                        bool by_seconds) {
   std::set<double> grid;
-  auto x_of = [by_seconds](const TracePoint& p) { return by_seconds ? p.seconds : static_cast<double>(p.evaluations); };
   for (const auto& trace : traces) {
-    for (const auto& p : trace) grid.insert(std::max(x_of(p), by_seconds ? 1e-7 : 1.0));
+    for (const auto& p : trace) grid.insert(trace_x(p, by_seconds));
   }
-  std::string block = fmt::format("# {} median min max seeds\n", by_seconds ? "seconds" : "evaluations");
+  std::string block = fmt::format("# {}\n# {} median min max seeds\n", heading, by_seconds ? "seconds" : "evaluations");
   std::string previous;
   for (double x : grid) {
     std::vector<double> values;
     for (const auto& trace : traces) {
       std::optional<double> value;
       for (const auto& p : trace) {
-        if (std::max(x_of(p), by_seconds ? 1e-7 : 1.0) <= x) value = p.value;
+        if (trace_x(p, by_seconds) <= x) value = p.value;
       }
       if (value) values.push_back(*value);
     }
@@ -902,66 +941,145 @@ std::string trace_block(const std::vector<std::vector<TracePoint>>& traces, bool
   return block + "\n\n";
 }
 
-// One figure per series and m: every label's best value so far as a percentage of the best known
-// Q1 of its case, against evaluations (left) and time (right); the median over the label's runs
-// (its seeds and every mu), shaded from the worst to the best run.
-void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector<Figure>& figures) {
-  const auto order = label_order(log);
-  using Case = std::tuple<SeriesKey, int>;
-  std::map<Case, std::map<std::size_t, std::vector<const harness::RunRow*>>> cases;
-  for (const auto& row : log.rows) {
-    if (has_target(row)) {
-      cases[{series_of(row), row.points}][label_rank(order, row.label)].push_back(&row);
+// The decades that hold every x of the traces, for an axis shared by a column of panels.
+std::pair<double, double> decades(const std::vector<std::vector<TracePoint>>& traces, bool by_seconds) {
+  double low = kInfinity, high = 0;
+  for (const auto& trace : traces) {
+    for (const auto& p : trace) {
+      low = std::min(low, trace_x(p, by_seconds));
+      high = std::max(high, trace_x(p, by_seconds));
     }
   }
-  for (const auto& [key, by_label] : cases) {
-    const auto& first = *by_label.begin()->second.front();
+  if (high <= 0) return {1, 10};
+  const double from = std::floor(std::log10(low) + 1e-9), to = std::ceil(std::log10(high) - 1e-9);
+  return {std::pow(10.0, from), std::pow(10.0, std::max(to, from + 1))};
+}
+
+// One figure per series and m, one row of panels per mu: each label's best value so far as a
+// percentage of the best known Q1 of the case (model, m, mu), against evaluations (left) and
+// time (right); the median over the label's seeds, shaded from the worst to the best seed.
+void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector<Figure>& figures) {
+  std::map<std::tuple<SeriesKey, int>, std::map<double, std::map<std::size_t, std::vector<const harness::RunRow*>>>>
+      cases;
+  for (const auto& [key, rows] : by_case_and_label(log, has_target)) {
+    const auto& [series, m, mu, rank] = key;
+    cases[{series, m}][mu][rank] = rows;
+  }
+  for (const auto& [key, by_mu] : cases) {
+    const auto& first = *by_mu.begin()->second.begin()->second.front();
     const std::string model = series_label(series_of(first), first.dimension, name_cone_edges);
     Figure f;
     f.name = fmt::format("trace-{}-m{}", slug(model), first.points);
-    f.caption = fmt::format("{}, m = {}: best Q1 so far against evaluations and time", model, first.points);
-    std::vector<std::pair<std::string, int>> labels;  // label, runs
-    std::set<double> mus;
-    for (const auto& [rank, rows] : by_label) {
-      std::vector<std::vector<TracePoint>> traces;
-      for (const auto* row : rows) {
-        auto trace = full_trace(log, *row);
-        for (auto& p : trace) p.value = 100.0 * p.value / *row->best_known_q1;
-        if (!trace.empty()) traces.push_back(std::move(trace));
-        mus.insert(row->mu);
+    f.caption =
+        fmt::format("{}, m = {}: best Q1 so far against evaluations and time, one row per mu", model, first.points);
+    // Per mu: its best known Q1, and each label's data blocks (evaluations, then seconds) and seeds.
+    struct Curve {
+      std::string label;
+      int seeds = 0;
+      std::size_t block = 0;  // the evaluations block; the seconds block follows it
+    };
+    struct Row {
+      double mu = 0, best_known = 0;
+      std::string source;
+      std::vector<Curve> curves;
+    };
+    std::vector<Row> panel_rows;
+    std::vector<std::vector<TracePoint>> every_trace;
+    std::size_t blocks = 0;
+    std::vector<std::string> labels;             // in the log's order: the key's, and the colours'
+    std::map<std::string, std::size_t> colour;   // by label
+    std::map<std::string, std::set<int>> seeds;  // by label: its seeds per mu
+    bool several_seeds = false;
+    for (const auto& [mu, by_label] : by_mu) {
+      Row row;
+      row.mu = mu;
+      for (const auto& [rank, rows] : by_label) {
+        std::vector<std::vector<TracePoint>> traces;
+        for (const auto* run : rows) {
+          auto trace = full_trace(log, *run);
+          for (auto& p : trace) p.value = 100.0 * p.value / *run->best_known_q1;
+          if (!trace.empty()) traces.push_back(std::move(trace));
+          row.best_known = *run->best_known_q1;
+          row.source = run->best_known_source;
+        }
+        if (traces.empty()) continue;
+        const std::string& label = rows.front()->label;
+        const std::string heading = fmt::format("{}, mu = {}: best Q1 so far, percent of the best known Q1 {}", label,
+                                                number(mu), number(row.best_known));
+        f.data += trace_block(heading, traces, false) + trace_block(heading, traces, true);
+        row.curves.push_back({label, static_cast<int>(traces.size()), blocks});
+        if (colour.try_emplace(label, colour.size()).second) labels.push_back(label);
+        seeds[label].insert(static_cast<int>(traces.size()));
+        several_seeds = several_seeds || traces.size() > 1;
+        blocks += 2;
+        for (auto& trace : traces) every_trace.push_back(std::move(trace));
       }
-      if (traces.empty()) continue;
-      f.data += "# " + rows.front()->label + ": percent of the best known Q1\n" + trace_block(traces, false) +
-                trace_block(traces, true);
-      labels.emplace_back(rows.front()->label, static_cast<int>(traces.size()));
+      if (!row.curves.empty()) panel_rows.push_back(std::move(row));
     }
-    if (labels.empty()) continue;
+    if (panel_rows.empty()) continue;
+
+    // Pixels from the top: the title (two lines) and the key, then the rows of panels, each with
+    // its titles above it, then the x axes' label under the last. Every panel is placed by its
+    // margins, so that the key can have a strip of its own across the figure.
+    const int rows = static_cast<int>(panel_rows.size());
+    f.width = 1080;
+    f.height = kTraceTitleHeight + rows * kTracePanelHeight + (rows - 1) * kTracePanelGap + kTraceAxisHeight;
+    auto place = [&f](double left, double right, int top, int bottom) {
+      return place_panel(left, right, top, bottom, f.height);
+    };
     const std::string file = quoted(f.name + ".dat");
     f.script = preamble("");
     f.script += fmt::format(
-        "unset title\nset multiplot layout 1,2 title {} noenhanced font \",12\"\n"
-        "set ylabel \"best Q1 so far (% of the best known Q1 of the case)\"\nset yrange [0:105]\nset logscale x\n"
-        "set format x \"10^{{%L}}\"\nset style fill transparent solid 0.18 noborder\n",
-        quoted(fmt::format("{}, m = {}: best Q1 so far, median over {} (seeds x {} value{} of mu), shaded worst to best",
-                           model, first.points, labels.size() == 1 ? "its runs" : "each label's runs", mus.size(),
-                           mus.size() == 1 ? "" : "s")));
-    for (bool by_seconds : {false, true}) {
-      f.script += fmt::format("set xlabel {}\n", quoted(by_seconds ? "wall time since the solve began (s, log scale)"
-                                                                 : "quality evaluations (log scale)"));
-      f.script += by_seconds ? "unset key\n" : "set key right bottom\n";
-      std::string plot = "plot ";
-      for (std::size_t i = 0; i < labels.size(); ++i) {
-        const std::size_t index = 2 * i + (by_seconds ? 1 : 0);
-        plot += fmt::format("{}{} index {} using 1:3:4 with filledcurves lc rgb {} notitle, \\\n     {} index {} using "
-                            "1:2 with lines lw 2 lc rgb {} title {}",
-                            i ? ", \\\n     " : "", file, index, quoted(line_colour(i)), file, index,
-                            quoted(line_colour(i)),
-                            quoted(fmt::format("{} ({} run{})", labels[i].first, labels[i].second,
-                                               labels[i].second == 1 ? "" : "s")));
+        "unset title\nset multiplot title {} noenhanced font \",12\"\nset ylabel \"best Q1 so far (% of best known)\"\n"
+        "set yrange [0:105]\nset ytics 20\nset logscale x\nset format x \"10^{{%L}}\"\n"
+        "set style fill transparent solid 0.18 noborder\nunset key\n",
+        quoted(fmt::format("{}, m = {}: best Q1 so far, as a percentage of the best known Q1 of the case\n{}", model,
+                           first.points,
+                           several_seeds ? "each solver's median over its seeds (in the key), shaded from the worst "
+                                           "seed to the best"
+                                         : "one run per solver and mu (a single seed: no spread)")));
+    const auto evaluations = decades(every_trace, false), seconds = decades(every_trace, true);
+    for (int r = 0; r < rows; ++r) {
+      const Row& row = panel_rows[r];
+      const int top = kTraceTitleHeight + r * (kTracePanelHeight + kTracePanelGap);
+      for (bool by_seconds : {false, true}) {
+        const auto& range = by_seconds ? seconds : evaluations;
+        f.script += by_seconds ? place(kRightColumn, kPanelRight, top, top + kTracePanelHeight)
+                               : place(kPanelLeft, kLeftColumnEnd, top, top + kTracePanelHeight);
+        f.script += fmt::format("set xrange [{}:{}]\n", number(range.first), number(range.second));
+        f.script +=
+            fmt::format("set title {} noenhanced font \",11\"\n",
+                        quoted(by_seconds ? fmt::format("mu = {}", short_number(row.mu))
+                                          : fmt::format("mu = {}: best known Q1 {} ({})", short_number(row.mu),
+                                                        short_number(row.best_known),
+                                                        row.source == "optimum" ? "the optimum" : "the best run")));
+        f.script += r + 1 == rows
+                        ? fmt::format("set xlabel {}\n", quoted(by_seconds ? "wall time since the solve began (s)"
+                                                                           : "quality evaluations"))
+                        : "unset xlabel\n";
+        std::string plot = "plot ";
+        for (std::size_t i = 0; i < row.curves.size(); ++i) {
+          const Curve& c = row.curves[i];
+          const std::size_t index = c.block + (by_seconds ? 1 : 0);
+          const std::string rgb = quoted(line_colour(colour.at(c.label)));
+          plot += fmt::format(
+              "{}{} index {} using 1:3:4 with filledcurves lc rgb {} notitle, \\\n     {} index {} "
+              "using 1:2 with lines lw 2 lc rgb {} notitle",
+              i ? ", \\\n     " : "", file, index, rgb, file, index, rgb);
+        }
+        f.script += plot + "\n";
       }
-      f.script += plot + "\n";
     }
-    f.script += "unset multiplot\n";
+    // The key: every label, in a strip of its own under the title.
+    std::vector<std::string> entries;
+    for (const auto& label : labels) {
+      const auto& counts = seeds.at(label);
+      const std::string count = counts.size() == 1 ? plural(*counts.begin(), "seed")
+                                                   : fmt::format("{} to {} seeds", *counts.begin(), *counts.rbegin());
+      entries.push_back(fmt::format("with lines lw 2 lc rgb {} title {}", quoted(line_colour(colour.at(label))),
+                                    quoted(fmt::format("{} ({})", label, count))));
+    }
+    f.script += key_strip(entries, kTraceKeyTop, kTraceKeyTop + kTraceKeyHeight, f.height) + "unset multiplot\n";
     figures.push_back(std::move(f));
   }
 }
@@ -983,19 +1101,19 @@ std::vector<Figure> figures_of(const harness::RunLog& log, const Report& report,
 }
 
 // render.gp: every figure as SVG and PNG, from the figures folder: `cd figures && gnuplot render.gp`.
-std::string render_script(const std::vector<std::string>& names) {
+std::string render_script(const std::vector<Figure>& figures) {
   std::string text =
       "# Draws every figure of the report as SVG and PNG (gnuplot 5.4 with its cairo terminals):\n"
       "#   cd figures && gnuplot render.gp\n";
-  for (const auto& name : names) {
-    const bool wide = name.rfind("trace-", 0) == 0;  // two panels side by side
-    const std::string size = wide ? "1080,460" : "720,480";
+  for (const auto& f : figures) {
+    if (f.script.empty()) continue;
+    const std::string size = fmt::format("{},{}", f.width, f.height);
     text += fmt::format(
         "set terminal svg size {3} dynamic font \"DejaVu Sans,12\" background rgb \"white\"\n"
         "set output {0}\nload {1}\nset output\n"
         "set terminal pngcairo size {3} font \"DejaVu Sans,10\" background rgb \"white\"\n"
         "set output {2}\nload {1}\nset output\n",
-        quoted(name + ".svg"), quoted(name + ".gp"), quoted(name + ".png"), size);
+        quoted(f.name + ".svg"), quoted(f.name + ".gp"), quoted(f.name + ".png"), size);
   }
   return text;
 }
@@ -1130,9 +1248,13 @@ std::string summary_markdown(const harness::RunLog& log, const ReportOptions& op
     }
   }
 
-  md += "\n## Quality against time\n\nFrom `traces.jsonl`: each run's best value so far; the median over seeds, shaded "
-        "from the worst to the best seed. Time to come within 1 % and 5 % of the best known Q1 (median over seeds, a "
-        "seed that never did counting as infinitely slow: — when half or more never did). `time_to_target.csv`:\n\n";
+  md +=
+      "\n## Quality against time\n\nFrom `traces.jsonl`: each run's best Q1 so far, as a percentage of the best "
+      "known Q1 of its case. One figure per model and m, one row of panels per mu, against quality evaluations "
+      "(left) and wall time (right), every solver label in each panel: the median over the label's seeds, shaded "
+      "from the worst to the best seed. Time to come within 1 % and 5 % of the best known Q1 (median over seeds, "
+      "a seed that never did counting as infinitely slow: — when half or more never did). "
+      "`time_to_target.csv`:\n\n";
   md += "| model | m | mu | label | runs | within 1 %: runs | seconds | evaluations | within 5 %: runs | seconds | "
         "evaluations |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& t : r.targets) {
@@ -1294,7 +1416,7 @@ ReportOutcome write_report(const ReportOptions& options) {
         outcome.figures.push_back(f.name);
       }
     }
-    write_text(staged / "figures" / "render.gp", render_script(outcome.figures));
+    write_text(staged / "figures" / "render.gp", render_script(figures));
 
     const std::string gnuplot = options.figures ? find_program(options.gnuplot) : "";
     if (!options.figures) {
