@@ -3,16 +3,13 @@
 // is recomputed here from cases.csv with the documented criteria, written again independently;
 // every figure is a well-formed SVG and a PNG (skipped without gnuplot); bad input is refused
 // with one line and leaves no folder behind.
-#include "test_support.h"
-#include "test_xml.h"
-
+#include <gtest/gtest.h>
 #include <harness/csv.h>
 #include <report/run_report.h>
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -21,6 +18,9 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "test_support.h"
+#include "test_xml.h"
 
 using namespace holdfast;
 using holdfast::test::contains;
@@ -266,27 +266,45 @@ const report::Finding& finding(const std::vector<report::Finding>& findings, con
 
 }  // namespace
 
-// The committed reports are what `holdfast report` writes from the committed run logs.
+// The committed reports are what `holdfast report` writes from the committed run logs, with the
+// command reports/README.md gives for each (reports/paper with the all-elements sweep as its
+// baseline).
 TEST(Report, CommittedReportsAreRegeneratedTableForTable) {
-  for (const auto& [log, committed] : {std::pair{"reports/examples/smoke", "reports/examples/smoke-report"},
-                                       std::pair{"reports/paper-run", "reports/paper"},
-                                       std::pair{"reports/paper-all-elements-run", "reports/paper-all-elements"},
-                                       std::pair{"reports/paper-warm-run", "reports/paper-warm"},
-                                       std::pair{"reports/optimum-run", "reports/optimum"}}) {
+  struct Committed {
+    std::string log, report, baseline;
+  };
+  for (const auto& [log, committed, baseline] :
+       {Committed{"reports/examples/smoke", "reports/examples/smoke-report", ""},
+        Committed{"reports/paper-run", "reports/paper", "reports/paper-all-elements-run"},
+        Committed{"reports/paper-all-elements-run", "reports/paper-all-elements", ""},
+        Committed{"reports/paper-warm-run", "reports/paper-warm", ""},
+        Committed{"reports/optimum-run", "reports/optimum", ""}}) {
     if (!fs::exists(source(committed))) continue;
     const std::string out = temp_dir() + "/report";
-    const auto run = run_cli({"report", source(log), "-o", out, "--no-figures"});
+    std::vector<std::string> args{"report", source(log), "-o", out, "--no-figures"};
+    if (!baseline.empty()) args.insert(args.end(), {"--baseline", source(baseline)});
+    const auto run = run_cli(args);
     ASSERT_EQ(run.status, 0) << run.err;
-    for (const char* table : kTables) {
+    std::vector<std::string> tables(std::begin(kTables), std::end(kTables));
+    if (!baseline.empty()) tables.push_back("baseline.csv");
+    for (const auto& table : tables) {
       EXPECT_EQ(read_text(out + "/" + table), read_text(source(committed) + "/" + table))
           << committed << "/" << table << " differs from what the report writes now; regenerate with holdfast report "
-          << log << " -o " << committed;
+          << log << (baseline.empty() ? "" : " --baseline " + baseline) << " -o " << committed;
     }
+    EXPECT_EQ(fs::exists(source(committed) + "/baseline.csv"), !baseline.empty()) << committed;
     // The same figures, drawn from the same data.
-    for (const auto& name : list_dir(out + "/figures")) {
+    const auto names = list_dir(out + "/figures");
+    for (const auto& name : names) {
       if (name.size() > 4 && (name.substr(name.size() - 4) == ".dat" || name.substr(name.size() - 3) == ".gp")) {
         EXPECT_EQ(read_text(out + "/figures/" + name), read_text(source(committed) + "/figures/" + name)) << name;
       }
+    }
+    // And no figure left over from an earlier version of the report.
+    for (const auto& name : list_dir(source(committed) + "/figures")) {
+      const std::string stem = name.substr(0, name.rfind('.'));
+      EXPECT_TRUE(std::find(names.begin(), names.end(), stem + ".gp") != names.end() || name == "render.gp")
+          << committed << "/figures/" << name << " is not a figure of the report";
     }
     EXPECT_TRUE(contains(read_text(out + "/summary.md"), "The figures were not rendered here: --no-figures"));
   }
@@ -487,9 +505,137 @@ TEST(Report, TraceFiguresSpreadOverSeedsOnly) {
   }
 }
 
+// --baseline: baseline.csv sets each case's best Q1 beside the baseline's, recomputed here from
+// the runs.csv of both run logs; the summary's per-model line follows from it.
+TEST(Report, BaselineTableIsRecomputedFromBothRunLogs) {
+  const std::string run_dir = source("reports/paper-run"), baseline_dir = source("reports/paper-all-elements-run");
+  if (!fs::exists(run_dir) || !fs::exists(baseline_dir)) GTEST_SKIP() << "no paper run logs";
+  const std::string out = temp_dir() + "/report";
+  const auto run = run_cli({"report", run_dir, "--baseline", baseline_dir, "-o", out, "--no-figures"});
+  ASSERT_EQ(run.status, 0) << run.err;
+
+  struct Case {
+    double q1 = -INFINITY;
+    int runs = 0;
+    long long evaluations = 0;
+    double seconds = 0;
+  };
+  using Key = std::tuple<std::string, int, double>;  // model file, m, mu
+  auto cases_of = [](const std::string& dir) {
+    std::map<Key, Case> cases;
+    for (const auto& row : read_csv(dir + "/runs.csv")) {
+      EXPECT_TRUE(row.at("refine") == "0" && row.at("candidates").empty());  // the model's name is its file's
+      if (row.at("status") == "error" || row.at("status") == "skipped") continue;
+      const Key key{fs::path(row.at("model")).filename().string(), std::stoi(row.at("points")),
+                    std::stod(row.at("mu"))};
+      Case& c = cases[key];
+      c.q1 = std::max(c.q1, std::stod(row.at("q1")));
+      ++c.runs;
+      c.evaluations += std::stoll(row.at("evaluations"));
+      c.seconds += std::stod(row.at("seconds"));
+    }
+    return cases;
+  };
+  const auto here = cases_of(run_dir), there = cases_of(baseline_dir);
+  const auto table = read_csv(out + "/baseline.csv");
+  std::set<Key> keys;
+  for (const auto& [key, c] : here) keys.insert(key);
+  for (const auto& [key, c] : there) keys.insert(key);
+  ASSERT_EQ(table.size(), keys.size());
+  auto near = [](double value) { return 1e-9 * std::max(1e-12, std::abs(value)); };  // 10 digits written
+  std::map<std::string, std::vector<double>> by_model;                               // relative differences
+  for (const auto& row : table) {
+    const Key key{row.at("model"), std::stoi(row.at("points")), std::stod(row.at("mu"))};
+    SCOPED_TRACE(row.at("model") + " m " + row.at("points") + " mu " + row.at("mu"));
+    ASSERT_TRUE(here.count(key) && there.count(key));  // the two sweeps have the same cases
+    const Case& a = here.at(key);
+    const Case& b = there.at(key);
+    EXPECT_NEAR(std::stod(row.at("q1")), a.q1, near(a.q1));
+    EXPECT_NEAR(std::stod(row.at("baseline_q1")), b.q1, near(b.q1));
+    EXPECT_NEAR(std::stod(row.at("difference")), a.q1 - b.q1, 1e-9 * std::max(a.q1, b.q1));
+    const double relative = (a.q1 - b.q1) / b.q1;
+    EXPECT_NEAR(std::stod(row.at("relative_difference")), relative, 1e-9 * std::max(1.0, std::abs(relative)));
+    EXPECT_EQ(std::stoi(row.at("runs")), a.runs);
+    EXPECT_EQ(std::stoi(row.at("baseline_runs")), b.runs);
+    EXPECT_EQ(std::stoll(row.at("evaluations")), a.evaluations);
+    EXPECT_EQ(std::stoll(row.at("baseline_evaluations")), b.evaluations);
+    EXPECT_NEAR(std::stod(row.at("seconds")), a.seconds, near(a.seconds));
+    EXPECT_NEAR(std::stod(row.at("baseline_seconds")), b.seconds, near(b.seconds));
+    by_model[row.at("model")].push_back(relative);
+  }
+  // The summary: per model, the cases in both, lower, equal, higher and the mean difference.
+  const std::string summary = read_text(out + "/summary.md");
+  EXPECT_TRUE(contains(summary, "## Against the baseline")) << summary;
+  for (const auto& [model, differences] : by_model) {
+    int lower = 0, equal = 0, higher = 0;
+    double sum = 0;
+    for (double d : differences) {
+      lower += d < -1e-9;
+      higher += d > 1e-9;
+      equal += std::abs(d) <= 1e-9;
+      sum += d;
+    }
+    char mean[32];
+    std::snprintf(mean, sizeof mean, "%.3g %%", 100 * sum / differences.size() + 0.0);
+    const std::string line = "| " + model + " | " + std::to_string(differences.size()) + " | " + std::to_string(lower) +
+                             " | " + std::to_string(equal) + " | " + std::to_string(higher) + " | " + mean + " |";
+    EXPECT_TRUE(contains(summary, line)) << line;
+  }
+  // The visit caps cost quality on the dodecahedron and the pawn only, and never gain.
+  for (const auto& [model, differences] : by_model) {
+    const bool capped = contains(model, "dodecahedron") || contains(model, "pawn");
+    EXPECT_EQ(*std::min_element(differences.begin(), differences.end()) < -1e-9, capped) << model;
+    EXPECT_LE(*std::max_element(differences.begin(), differences.end()), 1e-9) << model;
+  }
+}
+
+// The baseline's figures, one per model: committed for reports/paper, and drawn now for a log
+// against itself.
+TEST(Report, BaselineFiguresAreValidSvgAndPng) {
+  const std::string committed = source("reports/paper");
+  if (fs::exists(committed + "/baseline.csv")) {
+    std::set<std::string> models;
+    for (const auto& row : read_csv(committed + "/baseline.csv")) models.insert(row.at("model"));
+    const std::string summary = read_text(committed + "/summary.md");
+    for (const auto& model : models) {
+      const std::string base = committed + "/figures/baseline-" + model;  // the slug of these names
+      const auto root = test::xml::parse_xml(read_text(base + ".svg"));
+      EXPECT_EQ(root.name, "svg") << base;
+      const std::string text = test::xml::all_text(root);
+      EXPECT_TRUE(contains(text, model + ": the best Q1 of each case")) << text;
+      EXPECT_TRUE(contains(text, "m, number of contact points")) << text;
+      EXPECT_TRUE(contains(text, "relative difference (%)")) << text;
+      EXPECT_TRUE(contains(text, "paper-all-elements-run")) << text;
+      int width = 0, height = 0;
+      EXPECT_TRUE(is_png(base + ".png", &width, &height)) << base;
+      EXPECT_EQ(width, 1080) << base;
+      EXPECT_TRUE(contains(summary, "figures/baseline-" + model + ".png")) << model;
+    }
+  }
+  if (report::find_program("gnuplot").empty()) GTEST_SKIP() << "gnuplot is not installed";
+  const std::string smoke = source("reports/examples/smoke");
+  const std::string out = temp_dir() + "/report";
+  const auto run = run_cli({"report", smoke, "--baseline", smoke, "-o", out});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(contains(run.out, "baseline     ")) << run.out;
+  int figures = 0;
+  for (const auto& name : list_dir(out + "/figures")) {
+    if (name.rfind("baseline-", 0) != 0 || name.substr(name.size() - 3) != ".gp") continue;
+    ++figures;
+    const std::string base = out + "/figures/" + name.substr(0, name.size() - 3);
+    EXPECT_EQ(test::xml::parse_xml(read_text(base + ".svg")).name, "svg") << base;
+    int width = 0, height = 0;
+    EXPECT_TRUE(is_png(base + ".png", &width, &height)) << base;
+  }
+  EXPECT_EQ(figures, 4);  // the smoke sweep's four models
+  for (const auto& row : read_csv(out + "/baseline.csv"))
+    EXPECT_EQ(row.at("relative_difference"), "0") << row.at("model");
+}
+
 TEST(Report, BadInputIsRefusedWithOneLine) {
   const std::string dir = temp_dir();
   fs::create_directory(dir + "/empty-log");
+  test::write_text(dir + "/empty-log/runs.jsonl", "");
   fs::create_directory(dir + "/other");
   test::write_text(dir + "/other/notes.txt", "keep me");
   const std::string smoke = source("reports/examples/smoke");
@@ -503,6 +649,15 @@ TEST(Report, BadInputIsRefusedWithOneLine) {
       {{"report", smoke, "-o", dir + "/other"}, "other"},
       {{"report", smoke, "-o", dir + "/other/notes.txt"}, "not a folder"},
       {{"report", smoke}, "--output"},
+      // A baseline that is not a run log: missing, a file, a folder of other files, no runs.
+      {{"report", smoke, "--baseline", dir + "/no-such-log", "-o", dir + "/r3"},
+       "--baseline " + dir + "/no-such-log: no such folder"},
+      {{"report", smoke, "--baseline", dir + "/other/notes.txt", "-o", dir + "/r4"},
+       "--baseline " + dir + "/other/notes.txt: is a file"},
+      {{"report", smoke, "--baseline", dir + "/other", "-o", dir + "/r5"},
+       "--baseline " + dir + "/other: not a run log"},
+      {{"report", smoke, "--baseline", dir + "/empty-log", "-o", dir + "/r6"},
+       "--baseline " + dir + "/empty-log: the run log has no runs"},
   };
   for (const auto& c : cases) {
     const auto run = run_cli(c.args);

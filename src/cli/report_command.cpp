@@ -10,8 +10,10 @@ namespace holdfast::cli {
 
 CLI::App* add_report_command(CLI::App& app, ReportCommandOptions& options) {
   auto* command = app.add_subcommand(
-      "report", "tables, figures and a Markdown summary of a run log of 'holdfast sweep': Q1 against m and mu, "
-                "monotonicity, gaps to the best known Q1, quality against time, the paper's findings tested");
+      "report",
+      "tables, figures and a Markdown summary of a run log of 'holdfast sweep': Q1 against m and mu, "
+      "monotonicity, gaps to the best known Q1, quality against time, the paper's findings tested, and "
+      "optionally the run log against a baseline run log");
   command->add_option("RUN_DIR", options.run_dir, "the run log's folder (experiment.json, runs.jsonl, traces.jsonl)")
       ->required();
   command->add_option("-o,--output", options.output,
@@ -20,6 +22,14 @@ CLI::App* add_report_command(CLI::App& app, ReportCommandOptions& options) {
                       "folder of other files is refused)")
       ->type_name("DIR")
       ->required();
+  command
+      ->add_option("--baseline", options.baseline,
+                   "a second run log to set beside this one, case by case (model, m, mu): baseline.csv (the best Q1 "
+                   "of each case in both, their relative difference (Q1 - baseline Q1) / baseline Q1, evaluations and "
+                   "seconds), a figure per model (Q1 against m, this run solid, the baseline dashed) and a section of "
+                   "the summary; e.g. the paper's sweep with its visit caps against the same sweep with every element "
+                   "visited")
+      ->type_name("RUN_DIR");
   command->add_flag("--no-figures", options.no_figures,
                     "write the figures' data and gnuplot scripts but do not run gnuplot (without gnuplot on PATH "
                     "that is what happens anyway, with a note)");
@@ -32,6 +42,7 @@ int report_command(const ReportCommandOptions& options, const std::vector<std::s
                    std::ostream& err) {
   report::ReportOptions settings;
   settings.run_dir = options.run_dir;
+  settings.baseline = options.baseline;
   settings.output = options.output;
   settings.figures = !options.no_figures;
   settings.gnuplot = options.gnuplot;
@@ -48,6 +59,17 @@ int report_command(const ReportCommandOptions& options, const std::vector<std::s
     out << fmt::format("finding      {:<32} {}\n", f.id, report::to_string(f.verdict));
   }
   out << fmt::format("drops        {} (monotonicity.csv)\n", r.drops.size());
+  if (!options.baseline.empty()) {
+    int both = 0, lower = 0;
+    for (const auto& row : r.baseline) {
+      if (const auto d = row.relative_difference()) {
+        ++both;
+        lower += *d < -report::kDropTolerance;
+      }
+    }
+    out << fmt::format("baseline     {} ({} cases in both, {} lower here; baseline.csv)\n", options.baseline, both,
+                       lower);
+  }
   if (!outcome.rendered && !options.no_figures) {
     err << "holdfast report: figures not drawn: " << outcome.not_rendered_reason << '\n';
   }

@@ -1,4 +1,4 @@
-// `holdfast report RUN_DIR -o OUT`: the report of a run log (src/report/run_report.h).
+// `holdfast report RUN_DIR [--baseline OTHER_RUN_DIR] -o OUT`: the report of a run log (src/report/run_report.h).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -11,6 +11,7 @@ namespace holdfast::cli {
 
 struct ReportCommandOptions {
   std::string run_dir;
+  std::string baseline;
   std::string output;
   bool no_figures = false;
   std::string gnuplot;

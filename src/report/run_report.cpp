@@ -466,6 +466,8 @@ std::vector<CaseRow> cases_of(const harness::RunLog& log, bool name_cone_edges) 
       c.best_label = row.label;
     }
     ++c.runs;
+    c.evaluations += row.evaluations;
+    c.seconds += row.seconds;
   }
   std::vector<CaseRow> out;
   for (auto& [key, c] : cases) out.push_back(std::move(c));
@@ -723,6 +725,21 @@ std::string targets_csv(const std::vector<TargetRow>& targets) {
     text += csv({t.model_label, t.label, std::to_string(t.points), number(t.mu), std::to_string(t.runs),
                  number(t.best_known_q1), std::to_string(t.reached_1), number(t.seconds_1), number(t.evaluations_1),
                  std::to_string(t.reached_5), number(t.seconds_5), number(t.evaluations_5)});
+  }
+  return text;
+}
+
+std::string baseline_csv(const std::vector<BaselineRow>& rows) {
+  std::string text =
+      csv({"model", "dimension", "points", "mu", "q1", "baseline_q1", "difference", "relative_difference", "runs",
+           "baseline_runs", "evaluations", "baseline_evaluations", "seconds", "baseline_seconds"});
+  for (const auto& r : rows) {
+    const bool both = r.q1 && r.baseline_q1;
+    text += csv({r.model_label, std::to_string(r.dimension), std::to_string(r.points), number(r.mu), number(r.q1),
+                 number(r.baseline_q1), both ? number(*r.q1 - *r.baseline_q1) : "", number(r.relative_difference()),
+                 std::to_string(r.runs), std::to_string(r.baseline_runs), r.runs ? std::to_string(r.evaluations) : "",
+                 r.baseline_runs ? std::to_string(r.baseline_evaluations) : "", r.runs ? number(r.seconds) : "",
+                 r.baseline_runs ? number(r.baseline_seconds) : ""});
   }
   return text;
 }
@@ -1084,7 +1101,95 @@ void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector
   }
 }
 
-std::vector<Figure> figures_of(const harness::RunLog& log, const Report& report, bool name_cone_edges) {
+// A run log's name in figures and the summary: its folder's name (two sweeps of one config
+// share the config's name).
+std::string log_name(const std::string& dir) {
+  const fs::path path = fs::path(dir).lexically_normal();
+  const std::string name = (path.has_filename() ? path : path.parent_path()).filename().string();
+  return name.empty() ? dir : name;
+}
+
+// Per model in both logs: Q1 against m, one colour per mu, this run solid and the baseline dashed
+// (left); Q1 relative to the baseline, in percent (right).
+void baseline_figures(const std::vector<BaselineRow>& rows, const std::string& run, const std::string& baseline,
+                      std::vector<Figure>& figures) {
+  std::map<SeriesKey, std::map<double, std::vector<const BaselineRow*>>> by_series;
+  for (const auto& r : rows) by_series[r.series][r.mu].push_back(&r);
+  for (const auto& [series, by_mu] : by_series) {
+    bool here = false, there = false;
+    double low = 0, high = 0;
+    for (const auto& [mu, line] : by_mu) {
+      for (const auto* r : line) {
+        here = here || r->q1.has_value();
+        there = there || r->baseline_q1.has_value();
+        if (const auto d = r->relative_difference()) {
+          low = std::min(low, 100 * *d);
+          high = std::max(high, 100 * *d);
+        }
+      }
+    }
+    if (!here || !there) continue;  // a model of one log only: nothing to set side by side
+    const std::string& model = by_mu.begin()->second.front()->model_label;
+    Figure f;
+    f.name = "baseline-" + slug(model);
+    f.caption = fmt::format("{}: Q1 against m, {} (solid) and the baseline {} (dashed)", model, run, baseline);
+    f.width = 1080;
+    f.height = 540;
+    // Pixels from the top: the title, the key's strip (two lines at most), the panels' titles,
+    // the panels, the x axes' label.
+    const int key_top = 36, key_bottom = 84, top = 118, bottom = f.height - 58;
+    std::string left = "plot ", right = "plot 0 with lines lc rgb \"#808080\" notitle";
+    std::vector<std::string> key;
+    std::size_t index = 0;
+    int m_low = std::numeric_limits<int>::max(), m_high = 0;
+    for (const auto& [mu, line] : by_mu) {
+      f.data += fmt::format("# mu = {}\n# m q1 baseline_q1 relative_difference_percent\n", number(mu));
+      for (const auto* r : line) {
+        const auto d = r->relative_difference();
+        f.data += fmt::format("{} {} {} {}\n", r->points, r->q1 ? number(*r->q1) : "NaN",
+                              r->baseline_q1 ? number(*r->baseline_q1) : "NaN", d ? number(100 * *d) : "NaN");
+        m_low = std::min(m_low, r->points);
+        m_high = std::max(m_high, r->points);
+      }
+      f.data += "\n\n";
+      const std::string file = quoted(f.name + ".dat"), rgb = quoted(line_colour(index));
+      left += fmt::format(
+          "{}{} index {} using 1:2 with linespoints lw 2 pt 7 ps 0.8 lc rgb {} notitle, \\\n     {} "
+          "index {} using 1:3 with linespoints lw 2 dt 2 pt 6 ps 0.8 lc rgb {} notitle",
+          index ? ", \\\n     " : "", file, index, rgb, file, index, rgb);
+      right += fmt::format(", \\\n     {} index {} using 1:4 with linespoints lw 2 pt 7 ps 0.8 lc rgb {} notitle", file,
+                           index, rgb);
+      key.push_back(
+          fmt::format("with linespoints lw 2 pt 7 ps 0.8 lc rgb {} title {}", rgb, quoted("mu = " + short_number(mu))));
+      ++index;
+    }
+    key.push_back(fmt::format("with lines lw 2 lc rgb \"#404040\" title {}", quoted(run)));
+    key.push_back(fmt::format("with lines lw 2 dt 2 lc rgb \"#404040\" title {}", quoted(baseline)));
+    const double margin = std::max(1.0, 0.08 * (high - low));
+    f.script = preamble("");
+    f.script += fmt::format(
+        "unset title\nset multiplot title {} noenhanced font \",12\"\nunset key\n"
+        "set xlabel \"m, number of contact points\"\nset xtics 1\nset xrange [{}:{}]\n",
+        quoted(fmt::format("{}: the best Q1 of each case, {} (solid) against the baseline {} (dashed)", model, run,
+                           baseline)),
+        m_low - 0.5, m_high + 0.5);
+    f.script += place_panel(kPanelLeft, kLeftColumnEnd, top, bottom, f.height);
+    f.script +=
+        "set title \"Q1 against m\" font \",11\"\nset ylabel \"Q1 (dimensionless: torques scaled by lambda)\"\n"
+        "set yrange [0:*]\n" +
+        left + "\n";
+    f.script += place_panel(kRightColumn, kPanelRight, top, bottom, f.height);
+    f.script += fmt::format(
+        "set title \"Q1 relative to the baseline: (Q1 - baseline Q1) / baseline Q1\" font \",11\"\n"
+        "set ylabel \"relative difference (%)\"\nset yrange [{}:{}]\n{}\n",
+        number(low - margin), number(high + margin), right);
+    f.script += key_strip(key, key_top, key_bottom, f.height) + "unset multiplot\n";
+    figures.push_back(std::move(f));
+  }
+}
+
+std::vector<Figure> figures_of(const harness::RunLog& log, const Report& report, const ReportOptions& options,
+                               bool name_cone_edges) {
   std::vector<Figure> figures;
   std::map<std::pair<std::string, std::string>, std::vector<const LabelRow*>> groups;
   std::vector<std::pair<std::string, std::string>> order;
@@ -1097,6 +1202,7 @@ std::vector<Figure> figures_of(const harness::RunLog& log, const Report& report,
   Figure gaps = gap_figure(report.gaps);
   if (!gaps.name.empty()) figures.push_back(std::move(gaps));
   trace_figures(log, name_cone_edges, figures);
+  baseline_figures(report.baseline, log_name(options.run_dir), log_name(options.baseline), figures);
   return figures;
 }
 
@@ -1160,7 +1266,93 @@ std::string figure_markdown(const Figure& f) {
   return fmt::format("![{}](figures/{}.png) ([SVG](figures/{}.svg))", f.caption, f.name, f.name);
 }
 
-std::string summary_markdown(const harness::RunLog& log, const ReportOptions& options, const ReportOutcome& outcome,
+// The section of the summary that sets this run log beside the baseline's, per model.
+std::string baseline_markdown(const Report& r, const ReportOptions& options, const harness::RunLog& baseline_log,
+                              const std::vector<Figure>& figures) {
+  const auto& e = baseline_log.experiment;
+  auto text_of = [&e](const char* key) {
+    return e.is_object() && e.contains(key) && e[key].is_string() ? e[key].get<std::string>() : std::string("?");
+  };
+  std::string md = fmt::format(
+      "\n## Against the baseline\n\nThe best Q1 of each case (model, m, mu) in this run log against the same case in "
+      "the baseline run log `{}` ({} rows; sweep `{}` of {} at commit {}): relative difference = (Q1 - baseline Q1) / "
+      "baseline Q1, negative where this run found less, equal within {} relative. Evaluations and seconds are the "
+      "totals over each case's runs (seconds are wall time, which the machine's load moves; evaluations do not "
+      "move). Every case is in `baseline.csv`.\n\n",
+      options.baseline, baseline_log.rows.size(), text_of("name"), text_of("date"), text_of("git_commit").substr(0, 12),
+      short_number(kDropTolerance));
+  struct Side {
+    int both = 0, lower = 0, equal = 0, higher = 0, only_here = 0, only_baseline = 0;
+    double sum = 0, seconds = 0, baseline_seconds = 0;
+    long long evaluations = 0, baseline_evaluations = 0;
+    const BaselineRow* drop = nullptr;  // the largest drop, and the largest rise, if any
+    const BaselineRow* rise = nullptr;
+    void add(const BaselineRow& row) {
+      if (!row.q1 || !row.baseline_q1) {
+        only_here += row.q1.has_value();
+        only_baseline += row.baseline_q1.has_value();
+        return;
+      }
+      ++both;
+      seconds += row.seconds;
+      baseline_seconds += row.baseline_seconds;
+      evaluations += row.evaluations;
+      baseline_evaluations += row.baseline_evaluations;
+      const double d = row.relative_difference().value_or(0.0);
+      sum += d;
+      lower += d < -kDropTolerance;
+      higher += d > kDropTolerance;
+      equal += std::abs(d) <= kDropTolerance;
+      if (d < -kDropTolerance && (!drop || d < drop->relative_difference().value_or(0.0))) drop = &row;
+      if (d > kDropTolerance && (!rise || d > rise->relative_difference().value_or(0.0))) rise = &row;
+    }
+  };
+  auto at = [](const BaselineRow* row, bool model) {
+    if (!row) return std::string("—");
+    return fmt::format("{} ({}m = {}, mu = {})", percent(row->relative_difference().value_or(0.0)),
+                       model ? row->model_label + ", " : "", row->points, short_number(row->mu));
+  };
+  std::vector<std::string> order;
+  std::map<std::string, Side> models;
+  Side all;
+  for (const auto& row : r.baseline) {
+    if (!models.count(row.model_label)) order.push_back(row.model_label);
+    models[row.model_label].add(row);
+    all.add(row);
+  }
+  md +=
+      "| model | cases in both | lower | equal | higher | mean relative difference | largest drop | largest rise | "
+      "evaluations | baseline evaluations | seconds | baseline seconds "
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& model : order) {
+    const Side& s = models.at(model);
+    if (s.both == 0) continue;
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(model), s.both,
+                      s.lower, s.equal, s.higher, percent(s.sum / s.both), at(s.drop, false), at(s.rise, false),
+                      s.evaluations, s.baseline_evaluations, short_number(s.seconds), short_number(s.baseline_seconds));
+  }
+  if (all.both > 0) {
+    md += fmt::format(
+        "\nOver the {} cases in both: {} lower, {} equal, {} higher; mean relative difference {}; the largest "
+        "drop {}, the largest rise {}; {} evaluations and {} s here against {} and {} s in the baseline.\n",
+        all.both, all.lower, all.equal, all.higher, percent(all.sum / all.both), at(all.drop, true), at(all.rise, true),
+        all.evaluations, short_number(all.seconds), all.baseline_evaluations, short_number(all.baseline_seconds));
+  } else {
+    md += "\nThe two run logs have no case in common.\n";
+  }
+  if (all.only_here > 0 || all.only_baseline > 0) {
+    md += fmt::format("\n{} only in this run log, {} only in the baseline (left out of the numbers above).\n",
+                      plural(all.only_here, "case"), plural(all.only_baseline, "case"));
+  }
+  md += "\n";
+  for (const auto& f : figures) {
+    if (f.name.rfind("baseline-", 0) == 0) md += figure_markdown(f) + "\n";
+  }
+  return md;
+}
+
+std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* baseline_log,
+                             const ReportOptions& options, const ReportOutcome& outcome,
                              const std::vector<Figure>& figures) {
   const Report& r = outcome.report;
   const auto& e = log.experiment;
@@ -1187,6 +1379,8 @@ std::string summary_markdown(const harness::RunLog& log, const ReportOptions& op
     md += fmt::format("| {} | **{}** | {} | {} | {}. {} |\n", md_cell(f.claim), to_string(f.verdict),
                       short_number(f.measured), short_number(f.threshold), md_cell(f.criterion), md_cell(f.detail));
   }
+
+  if (baseline_log) md += baseline_markdown(r, options, *baseline_log, figures);
 
   md += "\n## Q1 against m and mu\n\n";
   std::string current;
@@ -1272,6 +1466,24 @@ std::string summary_markdown(const harness::RunLog& log, const ReportOptions& op
   return md;
 }
 
+// A run log's folder, read. `flag` comes before the folder in messages ("--baseline ").
+harness::RunLog read_log_folder(const std::string& dir, const std::string& flag) {
+  std::error_code error;
+  if (!fs::exists(dir, error)) throw std::invalid_argument(fmt::format("{}{}: no such folder", flag, dir));
+  if (!fs::is_directory(dir, error)) {
+    throw std::invalid_argument(fmt::format("{}{}: is a file, not the folder of a run log", flag, dir));
+  }
+  if (!fs::exists(fs::path(dir) / "runs.jsonl", error)) {
+    throw std::invalid_argument(fmt::format(
+        "{}{}: not a run log (no runs.jsonl; give a folder written by holdfast sweep --output)", flag, dir));
+  }
+  harness::RunLog log = harness::read_run_log(dir);
+  if (log.rows.empty()) {
+    throw std::invalid_argument(fmt::format("{}{}: the run log has no runs (runs.jsonl is empty)", flag, dir));
+  }
+  return log;
+}
+
 // The report goes to a temporary folder beside `output`, which then takes the place of `output`.
 // An existing `output` is replaced only when it is empty or an earlier report (its summary.md
 // begins with the report's marker): a mistyped -o never wipes a folder of other files.
@@ -1354,6 +1566,43 @@ std::vector<Finding> assess_findings(const std::vector<CaseRow>& cases) {
           pawn_step(lines),            pawn_linear(lines),       linear_in_mu(lines)};
 }
 
+std::optional<double> BaselineRow::relative_difference() const {
+  if (!q1 || !baseline_q1 || *baseline_q1 == 0) return std::nullopt;
+  return (*q1 - *baseline_q1) / *baseline_q1;
+}
+
+std::vector<BaselineRow> compare_cases(const std::vector<CaseRow>& cases, const std::vector<CaseRow>& baseline) {
+  std::map<std::tuple<SeriesKey, int, double>, BaselineRow> rows;
+  auto row_of = [&rows](const CaseRow& c) -> BaselineRow& {
+    auto [it, fresh] = rows.try_emplace({c.series, c.points, c.mu});
+    if (fresh) {
+      it->second.series = c.series;
+      it->second.model_label = c.label;
+      it->second.dimension = c.dimension;
+      it->second.points = c.points;
+      it->second.mu = c.mu;
+    }
+    return it->second;
+  };
+  for (const auto& c : cases) {
+    BaselineRow& r = row_of(c);
+    r.q1 = c.q1;
+    r.runs = c.runs;
+    r.evaluations = c.evaluations;
+    r.seconds = c.seconds;
+  }
+  for (const auto& c : baseline) {
+    BaselineRow& r = row_of(c);
+    r.baseline_q1 = c.q1;
+    r.baseline_runs = c.runs;
+    r.baseline_evaluations = c.evaluations;
+    r.baseline_seconds = c.seconds;
+  }
+  std::vector<BaselineRow> out;
+  for (auto& [key, row] : rows) out.push_back(std::move(row));
+  return out;
+}
+
 Report analyse(const harness::RunLog& log) {
   const bool cone_edges = several_cone_edges(log);
   Report report;
@@ -1381,8 +1630,9 @@ std::string find_program(const std::string& wanted) {
 }
 
 ReportOutcome write_report(const ReportOptions& options) {
-  const harness::RunLog log = harness::read_run_log(options.run_dir);
-  if (log.rows.empty()) throw InputError(options.run_dir, 0, "the run log has no runs (runs.jsonl is empty or missing)");
+  const harness::RunLog log = read_log_folder(options.run_dir, "");
+  std::optional<harness::RunLog> baseline_log;
+  if (!options.baseline.empty()) baseline_log = read_log_folder(options.baseline, "--baseline ");
   const fs::path output = fs::path(options.output).lexically_normal();
   if (output.empty() || output.filename() == "." || output.filename() == "..") {
     throw std::invalid_argument(fmt::format("-o {}: name a folder for the report", options.output));
@@ -1395,7 +1645,8 @@ ReportOutcome write_report(const ReportOptions& options) {
 
   ReportOutcome outcome;
   outcome.report = analyse(log);
-  const auto figures = figures_of(log, outcome.report, several_cone_edges(log));
+  if (baseline_log) outcome.report.baseline = compare_cases(outcome.report.cases, analyse(*baseline_log).cases);
+  const auto figures = figures_of(log, outcome.report, options, several_cone_edges(log));
 
   const fs::path staged = output.string() + ".tmp-" + std::to_string(getpid());
   fs::remove_all(staged, error);
@@ -1409,6 +1660,7 @@ ReportOutcome write_report(const ReportOptions& options) {
     write_text(staged / "starts.csv", starts_csv(outcome.report.starts));
     write_text(staged / "time_to_target.csv", targets_csv(outcome.report.targets));
     write_text(staged / "findings.csv", findings_csv(outcome.report.findings));
+    if (baseline_log) write_text(staged / "baseline.csv", baseline_csv(outcome.report.baseline));
     for (const auto& f : figures) {
       if (!f.data.empty()) write_text(staged / "figures" / (f.name + ".dat"), f.data);
       if (!f.script.empty()) {
@@ -1442,7 +1694,8 @@ ReportOutcome write_report(const ReportOptions& options) {
       }
       outcome.rendered = true;
     }
-    write_text(staged / "summary.md", summary_markdown(log, options, outcome, figures));
+    write_text(staged / "summary.md",
+               summary_markdown(log, baseline_log ? &*baseline_log : nullptr, options, outcome, figures));
     put_in_place(staged, output);
   } catch (...) {
     fs::remove_all(staged, error);

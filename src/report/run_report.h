@@ -10,6 +10,7 @@
 //   gaps.csv           per label: the distribution of the gap to the best known Q1
 //   time_to_target.csv per case and label: seconds and evaluations to come within 1 % and 5 %
 //   findings.csv       the paper's findings, each tested against cases.csv
+//   baseline.csv       with a baseline run log: each case's best Q1 in both logs, side by side
 #pragma once
 
 #include <harness/run_log.h>
@@ -51,6 +52,8 @@ struct CaseRow {
   std::string best_label;   // the label of the run that gave it (ties: the earliest run)
   std::optional<double> best_known_q1;  // as the run log has it
   std::string best_known_source;
+  long long evaluations = 0;  // what the case cost: totals over its finished runs
+  double seconds = 0.0;
 };
 
 // One case and one solver label, over its seeds.
@@ -135,6 +138,29 @@ struct LineFit {
 };
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
 
+// --- Against a baseline run log --------------------------------------------------------------
+
+// One case (model, m, mu) of this run log or of the baseline's (a second run log, such as the
+// same sweep with other limits): the best Q1 of the case in each, and what the case cost in
+// each (totals over its finished runs). A side is empty (0 runs) when its log lacks the case.
+struct BaselineRow {
+  SeriesKey series;
+  std::string model_label;  // as this run log names the series (the baseline's, for its own cases)
+  int dimension = 0;
+  int points = 0;
+  double mu = 0.0;
+  std::optional<double> q1, baseline_q1;
+  int runs = 0, baseline_runs = 0;
+  long long evaluations = 0, baseline_evaluations = 0;
+  double seconds = 0.0, baseline_seconds = 0.0;
+  // (q1 - baseline_q1) / baseline_q1: negative where this run found less; empty when a side
+  // lacks the case or the baseline's Q1 is 0.
+  std::optional<double> relative_difference() const;
+};
+
+// Every case of either table, in the order of cases.csv (series, m, mu).
+std::vector<BaselineRow> compare_cases(const std::vector<CaseRow>& cases, const std::vector<CaseRow>& baseline);
+
 // --- The whole report -------------------------------------------------------------------------
 
 // Which start of a multi-start solver (the paper's protocol) gave the kept result, per label:
@@ -153,12 +179,14 @@ struct Report {
   std::vector<GapRow> gaps;
   std::vector<TargetRow> targets;
   std::vector<Finding> findings;
+  std::vector<BaselineRow> baseline;  // empty without a baseline run log
 };
 
 Report analyse(const harness::RunLog& log);
 
 struct ReportOptions {
   std::string run_dir;
+  std::string baseline;  // a second run log to compare with, case by case; empty = none
   std::string output;
   bool figures = true;        // render them with gnuplot (data and scripts are written anyway)
   std::string gnuplot;        // the program; empty = "gnuplot" on PATH
@@ -172,10 +200,10 @@ struct ReportOutcome {
   std::string not_rendered_reason;   // when not
 };
 
-// Reads the run log, writes the report into a temporary folder beside `output`, then puts it in
-// place of `output` (a folder; one already there is replaced whole). Throws InputError for a
-// run log that cannot be read, std::invalid_argument for an output that cannot be written,
-// std::runtime_error when gnuplot fails.
+// Reads the run log (and the baseline's), writes the report into a temporary folder beside
+// `output`, then puts it in place of `output` (a folder; one already there is replaced whole).
+// Throws InputError or std::invalid_argument for a run log that is missing or cannot be read and
+// for an output that cannot be written, std::runtime_error when gnuplot fails.
 ReportOutcome write_report(const ReportOptions& options);
 
 // The gnuplot on PATH (or `wanted` when it is a path), empty when there is none.
