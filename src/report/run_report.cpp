@@ -791,6 +791,7 @@ constexpr double kPanelLeft = 0.07, kLeftColumnEnd = 0.4925, kRightColumn = 0.56
 // rows (each row's titles), and of the x axes' label under the last row.
 constexpr int kTraceTitleHeight = 110, kTracePanelHeight = 190, kTracePanelGap = 60, kTraceAxisHeight = 55;
 constexpr int kTraceKeyTop = 46, kTraceKeyHeight = 30;  // the key's strip, under the title
+constexpr int kTraceLonePanelHeight = 300;  // the panels' height when they are the only row
 constexpr double kLeastSeconds = 1e-7;  // the traces' time axis begins here (a logarithmic axis has no 0)
 
 std::string settings_phrase(const LabelRow& r) {
@@ -972,9 +973,10 @@ std::pair<double, double> decades(const std::vector<std::vector<TracePoint>>& tr
   return {std::pow(10.0, from), std::pow(10.0, std::max(to, from + 1))};
 }
 
-// One figure per series and m, one row of panels per mu: each label's best value so far as a
-// percentage of the best known Q1 of the case (model, m, mu), against evaluations (left) and
-// time (right); the median over the label's seeds, shaded from the worst to the best seed.
+// One figure per series and m, one row of panels per mu (a single row, one line per mu, when the
+// log has one label for it): each label's best value so far as a percentage of the best known
+// Q1 of the case (model, m, mu), against evaluations (left) and time (right); the median over
+// the label's seeds, shaded from the worst to the best seed.
 void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector<Figure>& figures) {
   std::map<std::tuple<SeriesKey, int>, std::map<double, std::map<std::size_t, std::vector<const harness::RunRow*>>>>
       cases;
@@ -1035,16 +1037,23 @@ void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector
     }
     if (panel_rows.empty()) continue;
 
+    // Several labels: a row of panels per mu, one line per label (its colour). One label: a
+    // single row of panels, one line per mu (its colour).
     // Pixels from the top: the title (two lines) and the key, then the rows of panels, each with
     // its titles above it, then the x axes' label under the last. Every panel is placed by its
     // margins, so that the key can have a strip of its own across the figure.
-    const int rows = static_cast<int>(panel_rows.size());
+    const bool row_per_mu = labels.size() > 1;
+    const int rows = row_per_mu ? static_cast<int>(panel_rows.size()) : 1;
+    const int panel_height = row_per_mu ? kTracePanelHeight : kTraceLonePanelHeight;
     f.width = 1080;
-    f.height = kTraceTitleHeight + rows * kTracePanelHeight + (rows - 1) * kTracePanelGap + kTraceAxisHeight;
+    f.height = kTraceTitleHeight + rows * panel_height + (rows - 1) * kTracePanelGap + kTraceAxisHeight;
     auto place = [&f](double left, double right, int top, int bottom) {
       return place_panel(left, right, top, bottom, f.height);
     };
     const std::string file = quoted(f.name + ".dat");
+    const std::string spread = several_seeds ? "the median over its seeds (in the key), shaded from the worst seed to "
+                                               "the best"
+                                             : "a single seed: no spread";
     f.script = preamble("");
     f.script += fmt::format(
         "unset title\nset multiplot title {} noenhanced font \",12\"\nset ylabel \"best Q1 so far (% of best known)\"\n"
@@ -1052,49 +1061,69 @@ void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector
         "set style fill transparent solid 0.18 noborder\nunset key\n",
         quoted(fmt::format("{}, m = {}: best Q1 so far, as a percentage of the best known Q1 of the case\n{}", model,
                            first.points,
-                           several_seeds ? "each solver's median over its seeds (in the key), shaded from the worst "
-                                           "seed to the best"
-                                         : "one run per solver and mu (a single seed: no spread)")));
+                           row_per_mu ? "each solver: " + spread
+                                      : fmt::format("{}, one line per mu: {}", labels.front(), spread))));
+    // A curve: the band from the worst seed to the best (none for a single seed: it would be the
+    // line), and the median.
+    auto curve = [&file](const Curve& c, bool by_seconds, const std::string& rgb, bool first_of_plot) {
+      const std::size_t index = c.block + (by_seconds ? 1 : 0);
+      std::string text = first_of_plot ? "plot " : ", \\\n     ";
+      if (c.seeds > 1) {
+        text += fmt::format("{} index {} using 1:3:4 with filledcurves lc rgb {} notitle, \\\n     ", file, index, rgb);
+      }
+      return text + fmt::format("{} index {} using 1:2 with lines lw 2 lc rgb {} notitle", file, index, rgb);
+    };
     const auto evaluations = decades(every_trace, false), seconds = decades(every_trace, true);
     for (int r = 0; r < rows; ++r) {
-      const Row& row = panel_rows[r];
-      const int top = kTraceTitleHeight + r * (kTracePanelHeight + kTracePanelGap);
+      const int top = kTraceTitleHeight + r * (panel_height + kTracePanelGap);
       for (bool by_seconds : {false, true}) {
         const auto& range = by_seconds ? seconds : evaluations;
-        f.script += by_seconds ? place(kRightColumn, kPanelRight, top, top + kTracePanelHeight)
-                               : place(kPanelLeft, kLeftColumnEnd, top, top + kTracePanelHeight);
+        f.script += by_seconds ? place(kRightColumn, kPanelRight, top, top + panel_height)
+                               : place(kPanelLeft, kLeftColumnEnd, top, top + panel_height);
         f.script += fmt::format("set xrange [{}:{}]\n", number(range.first), number(range.second));
-        f.script +=
-            fmt::format("set title {} noenhanced font \",11\"\n",
-                        quoted(by_seconds ? fmt::format("mu = {}", short_number(row.mu))
-                                          : fmt::format("mu = {}: best known Q1 {} ({})", short_number(row.mu),
-                                                        short_number(row.best_known),
-                                                        row.source == "optimum" ? "the optimum" : "the best run")));
+        const Row& row = panel_rows[r];
+        const std::string title = !row_per_mu ? (by_seconds ? "against wall time" : "against quality evaluations")
+                                  : by_seconds ? fmt::format("mu = {}", short_number(row.mu))
+                                               : fmt::format("mu = {}: best known Q1 {} ({})", short_number(row.mu),
+                                                             short_number(row.best_known),
+                                                             row.source == "optimum" ? "the optimum" : "the best run");
+        f.script += fmt::format("set title {} noenhanced font \",11\"\n", quoted(title));
         f.script += r + 1 == rows
                         ? fmt::format("set xlabel {}\n", quoted(by_seconds ? "wall time since the solve began (s)"
                                                                            : "quality evaluations"))
                         : "unset xlabel\n";
-        std::string plot = "plot ";
-        for (std::size_t i = 0; i < row.curves.size(); ++i) {
-          const Curve& c = row.curves[i];
-          const std::size_t index = c.block + (by_seconds ? 1 : 0);
-          const std::string rgb = quoted(line_colour(colour.at(c.label)));
-          plot += fmt::format(
-              "{}{} index {} using 1:3:4 with filledcurves lc rgb {} notitle, \\\n     {} index {} "
-              "using 1:2 with lines lw 2 lc rgb {} notitle",
-              i ? ", \\\n     " : "", file, index, rgb, file, index, rgb);
+        std::string plot;
+        if (row_per_mu) {
+          for (const Curve& c : panel_rows[r].curves) {
+            plot += curve(c, by_seconds, quoted(line_colour(colour.at(c.label))), plot.empty());
+          }
+        } else {
+          for (std::size_t j = 0; j < panel_rows.size(); ++j) {
+            plot += curve(panel_rows[j].curves.front(), by_seconds, quoted(line_colour(j)), plot.empty());
+          }
         }
         f.script += plot + "\n";
       }
     }
-    // The key: every label, in a strip of its own under the title.
+    // The key, in a strip of its own under the title: every label, or every mu of the one label.
     std::vector<std::string> entries;
-    for (const auto& label : labels) {
-      const auto& counts = seeds.at(label);
-      const std::string count = counts.size() == 1 ? plural(*counts.begin(), "seed")
-                                                   : fmt::format("{} to {} seeds", *counts.begin(), *counts.rbegin());
-      entries.push_back(fmt::format("with lines lw 2 lc rgb {} title {}", quoted(line_colour(colour.at(label))),
-                                    quoted(fmt::format("{} ({})", label, count))));
+    if (row_per_mu) {
+      for (const auto& label : labels) {
+        const auto& counts = seeds.at(label);
+        const std::string count = counts.size() == 1 ? plural(*counts.begin(), "seed")
+                                                     : fmt::format("{} to {} seeds", *counts.begin(), *counts.rbegin());
+        entries.push_back(fmt::format("with lines lw 2 lc rgb {} title {}", quoted(line_colour(colour.at(label))),
+                                      quoted(fmt::format("{} ({})", label, count))));
+      }
+    } else {
+      for (std::size_t j = 0; j < panel_rows.size(); ++j) {
+        const Row& row = panel_rows[j];
+        entries.push_back(fmt::format(
+            "with lines lw 2 lc rgb {} title {}", quoted(line_colour(j)),
+            quoted(several_seeds  // else the title says: a single seed
+                       ? fmt::format("mu = {} ({})", short_number(row.mu), plural(row.curves.front().seeds, "seed"))
+                       : "mu = " + short_number(row.mu))));
+      }
     }
     f.script += key_strip(entries, kTraceKeyTop, kTraceKeyTop + kTraceKeyHeight, f.height) + "unset multiplot\n";
     figures.push_back(std::move(f));
