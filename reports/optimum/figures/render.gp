@@ -248,131 +248,131 @@ set terminal pngcairo size 720,480 font "DejaVu Sans,10" background rgb "white"
 set output "gaps.png"
 load "gaps.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-dodecahedron-60.off-candidates-0-59-2-m4.svg"
 load "trace-dodecahedron-60.off-candidates-0-59-2-m4.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-dodecahedron-60.off-candidates-0-59-2-m4.png"
 load "trace-dodecahedron-60.off-candidates-0-59-2-m4.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-dodecahedron-60.off-candidates-0-59-2-m5.svg"
 load "trace-dodecahedron-60.off-candidates-0-59-2-m5.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-dodecahedron-60.off-candidates-0-59-2-m5.png"
 load "trace-dodecahedron-60.off-candidates-0-59-2-m5.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.svg"
 load "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.png"
 load "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-ellipse-2x1-400.xy-candidates-0-399-25-m4.svg"
 load "trace-ellipse-2x1-400.xy-candidates-0-399-25-m4.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-ellipse-2x1-400.xy-candidates-0-399-25-m4.png"
 load "trace-ellipse-2x1-400.xy-candidates-0-399-25-m4.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-ellipse-2x1-400.xy-candidates-0-399-25-m5.svg"
 load "trace-ellipse-2x1-400.xy-candidates-0-399-25-m5.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-ellipse-2x1-400.xy-candidates-0-399-25-m5.png"
 load "trace-ellipse-2x1-400.xy-candidates-0-399-25-m5.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-ellipse-2x1-400.xy-candidates-0-399-25-m6.svg"
 load "trace-ellipse-2x1-400.xy-candidates-0-399-25-m6.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-ellipse-2x1-400.xy-candidates-0-399-25-m6.png"
 load "trace-ellipse-2x1-400.xy-candidates-0-399-25-m6.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-pawn-312.off-candidates-0-311-12-m4.svg"
 load "trace-pawn-312.off-candidates-0-311-12-m4.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-pawn-312.off-candidates-0-311-12-m4.png"
 load "trace-pawn-312.off-candidates-0-311-12-m4.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-pawn-312.off-candidates-0-311-12-m5.svg"
 load "trace-pawn-312.off-candidates-0-311-12-m5.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-pawn-312.off-candidates-0-311-12-m5.png"
 load "trace-pawn-312.off-candidates-0-311-12-m5.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-pawn-312.off-candidates-0-311-12-m6.svg"
 load "trace-pawn-312.off-candidates-0-311-12-m6.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-pawn-312.off-candidates-0-311-12-m6.png"
 load "trace-pawn-312.off-candidates-0-311-12-m6.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-rectangle-3x1.xy-m3.svg"
 load "trace-rectangle-3x1.xy-m3.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-rectangle-3x1.xy-m3.png"
 load "trace-rectangle-3x1.xy-m3.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-rectangle-3x1.xy-m4.svg"
 load "trace-rectangle-3x1.xy-m4.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-rectangle-3x1.xy-m4.png"
 load "trace-rectangle-3x1.xy-m4.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-rectangle-3x1.xy-m5.svg"
 load "trace-rectangle-3x1.xy-m5.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-rectangle-3x1.xy-m5.png"
 load "trace-rectangle-3x1.xy-m5.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-rectangle-3x1.xy-m6.svg"
 load "trace-rectangle-3x1.xy-m6.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-rectangle-3x1.xy-m6.png"
 load "trace-rectangle-3x1.xy-m6.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-tetrahedron-256.off-candidates-0-255-8-m4.svg"
 load "trace-tetrahedron-256.off-candidates-0-255-8-m4.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-tetrahedron-256.off-candidates-0-255-8-m4.png"
 load "trace-tetrahedron-256.off-candidates-0-255-8-m4.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-tetrahedron-256.off-candidates-0-255-8-m5.svg"
 load "trace-tetrahedron-256.off-candidates-0-255-8-m5.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-tetrahedron-256.off-candidates-0-255-8-m5.png"
 load "trace-tetrahedron-256.off-candidates-0-255-8-m5.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-tetrahedron-256.off-candidates-0-255-8-m6.svg"
 load "trace-tetrahedron-256.off-candidates-0-255-8-m6.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,855 font "DejaVu Sans,10" background rgb "white"
 set output "trace-tetrahedron-256.off-candidates-0-255-8-m6.png"
 load "trace-tetrahedron-256.off-candidates-0-255-8-m6.gp"
 set output

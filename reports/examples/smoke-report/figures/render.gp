@@ -152,51 +152,51 @@ set terminal pngcairo size 720,480 font "DejaVu Sans,10" background rgb "white"
 set output "gaps.png"
 load "gaps.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,605 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-cube.off-m4.svg"
 load "trace-cube.off-m4.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,605 font "DejaVu Sans,10" background rgb "white"
 set output "trace-cube.off-m4.png"
 load "trace-cube.off-m4.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,605 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-lshape.xy-m3.svg"
 load "trace-lshape.xy-m3.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,605 font "DejaVu Sans,10" background rgb "white"
 set output "trace-lshape.xy-m3.png"
 load "trace-lshape.xy-m3.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,605 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-lshape.xy-m4.svg"
 load "trace-lshape.xy-m4.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,605 font "DejaVu Sans,10" background rgb "white"
 set output "trace-lshape.xy-m4.png"
 load "trace-lshape.xy-m4.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,605 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-octahedron.off-m4.svg"
 load "trace-octahedron.off-m4.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,605 font "DejaVu Sans,10" background rgb "white"
 set output "trace-octahedron.off-m4.png"
 load "trace-octahedron.off-m4.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,605 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-square.xy-m3.svg"
 load "trace-square.xy-m3.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,605 font "DejaVu Sans,10" background rgb "white"
 set output "trace-square.xy-m3.png"
 load "trace-square.xy-m3.gp"
 set output
-set terminal svg size 1080,460 dynamic font "DejaVu Sans,12" background rgb "white"
+set terminal svg size 1080,605 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-square.xy-m4.svg"
 load "trace-square.xy-m4.gp"
 set output
-set terminal pngcairo size 1080,460 font "DejaVu Sans,10" background rgb "white"
+set terminal pngcairo size 1080,605 font "DejaVu Sans,10" background rgb "white"
 set output "trace-square.xy-m4.png"
 load "trace-square.xy-m4.gp"
 set output
