@@ -109,11 +109,55 @@ std::size_t label_rank(const std::vector<std::string>& order, const std::string&
   return static_cast<std::size_t>(std::find(order.begin(), order.end(), label) - order.begin());
 }
 
+// The rows `keep` accepts, grouped by case and label: (series, m, mu, the label's rank in the log).
+using CaseAndLabel = std::tuple<SeriesKey, int, double, std::size_t>;
+template <class Keep>
+std::map<CaseAndLabel, std::vector<const harness::RunRow*>> by_case_and_label(const harness::RunLog& log, Keep&& keep) {
+  const auto order = label_order(log);
+  std::map<CaseAndLabel, std::vector<const harness::RunRow*>> groups;
+  for (const auto& row : log.rows) {
+    if (keep(row)) groups[{series_of(row), row.points, row.mu, label_rank(order, row.label)}].push_back(&row);
+  }
+  return groups;
+}
+
 // --- Findings ---------------------------------------------------------------------------------
+
+// Q1 against m for each mu (a series' lines), and the same transposed: against mu for each m.
+using ByMu = std::map<double, std::map<int, double>>;
+using ByM = std::map<int, std::map<double, double>>;
+
+ByM by_m_of(const ByMu& by_mu) {
+  ByM by_m;
+  for (const auto& [mu, line] : by_mu) {
+    for (const auto& [m, q] : line) by_m[m][mu] = q;
+  }
+  return by_m;
+}
+
+// Every step along m (mu fixed) or along mu (m fixed) of a series' lines, in order, as
+// step(m, mu, to, q_from, q_to): along m, from m to the next m `to` at mu; along mu, from mu to
+// the next mu `to` at m.
+template <class Step>
+void for_each_step_along(const ByMu& by_mu, bool along_m, Step&& step) {
+  if (along_m) {
+    for (const auto& [mu, line] : by_mu) {
+      for (auto it = line.begin(); it != line.end() && std::next(it) != line.end(); ++it) {
+        step(it->first, mu, static_cast<double>(std::next(it)->first), it->second, std::next(it)->second);
+      }
+    }
+  } else {
+    for (const auto& [m, line] : by_m_of(by_mu)) {
+      for (auto it = line.begin(); it != line.end() && std::next(it) != line.end(); ++it) {
+        step(m, it->first, std::next(it)->first, it->second, std::next(it)->second);
+      }
+    }
+  }
+}
 
 // Q by series, then mu, then m.
 struct Lines {
-  std::map<std::string, std::map<double, std::map<int, double>>> q;  // series label -> mu -> m -> Q1
+  std::map<std::string, ByMu> q;  // series label -> mu -> m -> Q1
   std::map<std::string, int> dimension;
 };
 
@@ -132,50 +176,79 @@ bool names(const std::string& series, const char* word) { return lower(series).f
 double relative_rise(double a, double b) { return b > 0 ? (b - a) / b : 0.0; }
 
 std::string where(const std::string& series, double mu) { return fmt::format("{}, mu = {}", series, short_number(mu)); }
+std::string plural(int count, const char* noun) { return fmt::format("{} {}{}", count, noun, count == 1 ? "" : "s"); }
+
+// The worst value a finding's criterion meets over the lines it tests (the largest, or the
+// smallest where the threshold is a minimum), with the text that says where.
+class Worst {
+ public:
+  explicit Worst(bool largest) : largest_(largest), value_(largest ? -kInfinity : kInfinity) {}
+  // A strictly worse value replaces the worst so far: ties keep the first.
+  void offer(double value, std::string where) {
+    ++tested_;
+    if (largest_ ? value > value_ : value < value_) {
+      value_ = value;
+      where_ = std::move(where);
+    }
+  }
+  int tested() const { return tested_; }
+  double value() const { return value_; }
+  const std::string& where() const { return where_; }
+
+ private:
+  bool largest_;
+  double value_;
+  std::string where_;
+  int tested_ = 0;
+};
+
+// A finding not yet tested: what it claims and how it is tested.
+Finding make_finding(std::string id, std::string claim, std::string criterion, double threshold) {
+  Finding f;
+  f.id = std::move(id);
+  f.claim = std::move(claim);
+  f.criterion = std::move(criterion);
+  f.threshold = threshold;
+  return f;
+}
+
+// The finding's verdict from its worst value: `untested` is the detail when no line qualified.
+Finding conclude(Finding f, const Worst& worst, bool holds, const std::string& detail, const std::string& untested) {
+  if (worst.tested() == 0) {
+    f.detail = untested;
+    return f;
+  }
+  f.measured = worst.value();
+  f.verdict = holds ? Verdict::holds : Verdict::does_not_hold;
+  f.detail = detail;
+  return f;
+}
 
 Finding monotone(const Lines& lines, bool along_m) {
-  Finding f;
-  f.id = along_m ? "grows-with-m" : "grows-with-mu";
-  f.claim = along_m ? "quality grows with the number of points m" : "quality grows with the friction mu";
-  f.criterion = fmt::format("for every model and {0}, the best Q1 of each case is at least that of the case with the "
-                            "next smaller {1}, to {2} relative",
-                            along_m ? "mu" : "m", along_m ? "m" : "mu", short_number(kDropTolerance));
-  f.threshold = kDropTolerance;
+  Finding f = make_finding(
+      along_m ? "grows-with-m" : "grows-with-mu",
+      along_m ? "quality grows with the number of points m" : "quality grows with the friction mu",
+      fmt::format("for every model and {0}, the best Q1 of each case is at least that of the case with the next "
+                  "smaller {1}, to {2} relative",
+                  along_m ? "mu" : "m", along_m ? "m" : "mu", short_number(kDropTolerance)),
+      kDropTolerance);
   int steps = 0, drops = 0;
   double worst = 0.0;
   std::string worst_text;
-  auto step = [&](double from, double to, const std::string& text) {
-    ++steps;
-    if (from > 0 && to < from * (1 - kDropTolerance)) {
+  for (const auto& series_lines : lines.q) {
+    const std::string& series = series_lines.first;
+    for_each_step_along(series_lines.second, along_m, [&](int m, double mu, double next, double from, double to) {
+      ++steps;
+      if (!(from > 0 && to < from * (1 - kDropTolerance))) return;
       ++drops;
       const double drop = (from - to) / from;
-      if (drop > worst) {
-        worst = drop;
-        worst_text = fmt::format("{}: Q1 {} -> {} ({} lower)", text, short_number(from), short_number(to), percent(drop));
-      }
-    }
-  };
-  for (const auto& [series, by_mu] : lines.q) {
-    if (along_m) {
-      for (const auto& [mu, by_m] : by_mu) {
-        for (auto it = by_m.begin(); std::next(it) != by_m.end() && it != by_m.end(); ++it) {
-          const auto next = std::next(it);
-          step(it->second, next->second, fmt::format("{}, m {} -> {}", where(series, mu), it->first, next->first));
-        }
-      }
-    } else {
-      std::map<int, std::map<double, double>> by_m;
-      for (const auto& [mu, line] : by_mu) {
-        for (const auto& [m, q] : line) by_m[m][mu] = q;
-      }
-      for (const auto& [m, line] : by_m) {
-        for (auto it = line.begin(); it != line.end() && std::next(it) != line.end(); ++it) {
-          const auto next = std::next(it);
-          step(it->second, next->second,
-               fmt::format("{}, m = {}, mu {} -> {}", series, m, short_number(it->first), short_number(next->first)));
-        }
-      }
-    }
+      if (drop <= worst) return;
+      worst = drop;
+      const std::string text =
+          along_m ? fmt::format("{}, m {} -> {}", where(series, mu), m, static_cast<int>(next))
+                  : fmt::format("{}, m = {}, mu {} -> {}", series, m, short_number(mu), short_number(next));
+      worst_text = fmt::format("{}: Q1 {} -> {} ({} lower)", text, short_number(from), short_number(to), percent(drop));
+    });
   }
   if (steps == 0) {
     f.detail = fmt::format("the run log has no model with two values of {}", along_m ? "m" : "mu");
@@ -190,15 +263,13 @@ Finding monotone(const Lines& lines, bool along_m) {
 
 Finding little_gain_past(const Lines& lines, bool ellipse) {
   const int past = ellipse ? 4 : 6;
-  Finding f;
-  f.id = ellipse ? "ellipse-little-gain-past-4" : "2d-little-gain-past-6";
-  f.claim = ellipse ? "the ellipse gains little past 4 points" : "the 2D objects gain little past 6 points";
-  f.criterion = fmt::format("for each {} and mu, (max Q1 over m > {} - Q1 at m = {}) / (that max) is at most {}",
-                            ellipse ? "ellipse" : "2D model other than an ellipse", past, past, percent(kLittleGain));
-  f.threshold = kLittleGain;
-  double worst = -kInfinity;
-  std::string worst_text;
-  int tested = 0;
+  Finding f = make_finding(
+      ellipse ? "ellipse-little-gain-past-4" : "2d-little-gain-past-6",
+      ellipse ? "the ellipse gains little past 4 points" : "the 2D objects gain little past 6 points",
+      fmt::format("for each {} and mu, (max Q1 over m > {} - Q1 at m = {}) / (that max) is at most {}",
+                  ellipse ? "ellipse" : "2D model other than an ellipse", past, past, percent(kLittleGain)),
+      kLittleGain);
+  Worst worst(true);
   for (const auto& [series, by_mu] : lines.q) {
     if (lines.dimension.at(series) != 2 || names(series, "ellipse") != ellipse) continue;
     for (const auto& [mu, by_m] : by_mu) {
@@ -212,108 +283,83 @@ Finding little_gain_past(const Lines& lines, bool ellipse) {
           best_m = it->first;
         }
       }
-      const double gain = relative_rise(at->second, best_after);
-      ++tested;
-      if (gain > worst) {
-        worst = gain;
-        worst_text = fmt::format("{}: Q1 {} at m = {}, {} at m = {}", where(series, mu), short_number(at->second), past,
-                                 short_number(best_after), best_m);
-      }
+      worst.offer(relative_rise(at->second, best_after),
+                  fmt::format("{}: Q1 {} at m = {}, {} at m = {}", where(series, mu), short_number(at->second), past,
+                              short_number(best_after), best_m));
     }
   }
-  if (tested == 0) {
-    f.detail = fmt::format("the run log has no {} with m = {} and a larger m", ellipse ? "ellipse" : "2D model", past);
-    return f;
-  }
-  f.measured = worst;
-  f.verdict = worst <= kLittleGain ? Verdict::holds : Verdict::does_not_hold;
-  f.detail = fmt::format("largest gain {} over {} line{} ({})", percent(worst), tested, tested == 1 ? "" : "s", worst_text);
-  return f;
+  return conclude(std::move(f), worst, worst.value() <= kLittleGain,
+                  fmt::format("largest gain {} over {} ({})", percent(worst.value()), plural(worst.tested(), "line"),
+                              worst.where()),
+                  fmt::format("the run log has no {} with m = {} and a larger m", ellipse ? "ellipse" : "2D model",
+                              past));
 }
 
 Finding tetrahedron_flat(const Lines& lines) {
-  Finding f;
-  f.id = "tetrahedron-flat-4-6-and-8-10";
-  f.claim = "the tetrahedron has flat steps between 4 and 6 and between 8 and 10 points";
-  f.criterion = fmt::format("for each tetrahedron and mu, (Q1(6) - Q1(4)) / Q1(6) and (Q1(10) - Q1(8)) / Q1(10) are at "
-                            "most {} (each where both m are in the log)",
-                            percent(kFlatStep));
-  f.threshold = kFlatStep;
-  double worst = -kInfinity;
-  std::string worst_text;
-  int tested = 0;
+  Finding f = make_finding(
+      "tetrahedron-flat-4-6-and-8-10", "the tetrahedron has flat steps between 4 and 6 and between 8 and 10 points",
+      fmt::format("for each tetrahedron and mu, (Q1(6) - Q1(4)) / Q1(6) and (Q1(10) - Q1(8)) / Q1(10) are at most {} "
+                  "(each where both m are in the log)",
+                  percent(kFlatStep)),
+      kFlatStep);
+  Worst worst(true);
   for (const auto& [series, by_mu] : lines.q) {
     if (!names(series, "tetrahedron")) continue;
     for (const auto& [mu, by_m] : by_mu) {
       for (const auto& [a, b] : {std::pair{4, 6}, std::pair{8, 10}}) {
         if (!by_m.count(a) || !by_m.count(b)) continue;
-        const double rise = relative_rise(by_m.at(a), by_m.at(b));
-        ++tested;
-        if (rise > worst) {
-          worst = rise;
-          worst_text = fmt::format("{}, m {} -> {}: Q1 {} -> {}", where(series, mu), a, b, short_number(by_m.at(a)),
-                                   short_number(by_m.at(b)));
-        }
+        worst.offer(relative_rise(by_m.at(a), by_m.at(b)),
+                    fmt::format("{}, m {} -> {}: Q1 {} -> {}", where(series, mu), a, b, short_number(by_m.at(a)),
+                                short_number(by_m.at(b))));
       }
     }
   }
-  if (tested == 0) {
-    f.detail = "the run log has no tetrahedron with m = 4 and 6, or 8 and 10";
-    return f;
-  }
-  f.measured = worst;
-  f.verdict = worst <= kFlatStep ? Verdict::holds : Verdict::does_not_hold;
-  f.detail = fmt::format("largest rise {} over {} step{} ({})", percent(worst), tested, tested == 1 ? "" : "s", worst_text);
-  return f;
+  return conclude(std::move(f), worst, worst.value() <= kFlatStep,
+                  fmt::format("largest rise {} over {} ({})", percent(worst.value()), plural(worst.tested(), "step"),
+                              worst.where()),
+                  "the run log has no tetrahedron with m = 4 and 6, or 8 and 10");
 }
 
 Finding dodecahedron_rise(const Lines& lines) {
-  Finding f;
-  f.id = "dodecahedron-large-rise-5-7";
-  f.claim = "the dodecahedron rises sharply from 5 to 7 points";
-  f.criterion = fmt::format("for each dodecahedron and mu, (Q1(7) - Q1(5)) / Q1(7) is at least {}", percent(kLargeRise));
-  f.threshold = kLargeRise;
-  double smallest = kInfinity;
-  std::string smallest_text;
-  int tested = 0;
+  Finding f = make_finding(
+      "dodecahedron-large-rise-5-7", "the dodecahedron rises sharply from 5 to 7 points",
+      fmt::format("for each dodecahedron and mu, (Q1(7) - Q1(5)) / Q1(7) is at least {}", percent(kLargeRise)),
+      kLargeRise);
+  Worst smallest(false);
   for (const auto& [series, by_mu] : lines.q) {
     if (!names(series, "dodecahedron")) continue;
     for (const auto& [mu, by_m] : by_mu) {
       if (!by_m.count(5) || !by_m.count(7)) continue;
-      const double rise = relative_rise(by_m.at(5), by_m.at(7));
-      ++tested;
-      if (rise < smallest) {
-        smallest = rise;
-        smallest_text = fmt::format("{}: Q1 {} -> {}", where(series, mu), short_number(by_m.at(5)), short_number(by_m.at(7)));
-      }
+      smallest.offer(relative_rise(by_m.at(5), by_m.at(7)), fmt::format("{}: Q1 {} -> {}", where(series, mu),
+                                                                        short_number(by_m.at(5)), short_number(by_m.at(7))));
     }
   }
-  if (tested == 0) {
-    f.detail = "the run log has no dodecahedron with m = 5 and 7";
-    return f;
+  return conclude(std::move(f), smallest, smallest.value() >= kLargeRise,
+                  fmt::format("smallest rise {} over {} ({})", percent(smallest.value()),
+                              plural(smallest.tested(), "line"), smallest.where()),
+                  "the run log has no dodecahedron with m = 5 and 7");
+}
+
+// The pawn's line at its lowest (or highest) mu, for each pawn whose log has two or more mu.
+template <class Visit>
+void for_each_pawn_line(const Lines& lines, bool highest_mu, Visit&& visit) {
+  for (const auto& [series, by_mu] : lines.q) {
+    if (!names(series, "pawn") || by_mu.size() < 2) continue;
+    const auto& [mu, by_m] = highest_mu ? *by_mu.rbegin() : *by_mu.begin();
+    visit(series, mu, by_m);
   }
-  f.measured = smallest;
-  f.verdict = smallest >= kLargeRise ? Verdict::holds : Verdict::does_not_hold;
-  f.detail = fmt::format("smallest rise {} over {} line{} ({})", percent(smallest), tested, tested == 1 ? "" : "s",
-                         smallest_text);
-  return f;
 }
 
 Finding pawn_step(const Lines& lines) {
-  Finding f;
-  f.id = "pawn-step-6-7-low-friction";
-  f.claim = "the pawn has a step between 6 and 7 points at low friction";
-  f.criterion = fmt::format("for each pawn, at the lowest mu of the log (of two or more), the rise Q1(7) - Q1(6) is at "
-                            "least {} times the mean rise of the other steps m -> m + 1 within 4 to 9",
-                            short_number(kStepFactor));
-  f.threshold = kStepFactor;
-  double smallest = kInfinity;
-  std::string smallest_text;
-  int tested = 0;
-  for (const auto& [series, by_mu] : lines.q) {
-    if (!names(series, "pawn") || by_mu.size() < 2) continue;
-    const auto& [mu, by_m] = *by_mu.begin();
-    if (!by_m.count(6) || !by_m.count(7)) continue;
+  Finding f = make_finding(
+      "pawn-step-6-7-low-friction", "the pawn has a step between 6 and 7 points at low friction",
+      fmt::format("for each pawn, at the lowest mu of the log (of two or more), the rise Q1(7) - Q1(6) is at least {} "
+                  "times the mean rise of the other steps m -> m + 1 within 4 to 9",
+                  short_number(kStepFactor)),
+      kStepFactor);
+  Worst smallest(false);
+  for_each_pawn_line(lines, false, [&](const std::string& series, double mu, const std::map<int, double>& by_m) {
+    if (!by_m.count(6) || !by_m.count(7)) return;
     double others = 0.0;
     int count = 0;
     for (int m = 4; m < 9; ++m) {
@@ -321,41 +367,31 @@ Finding pawn_step(const Lines& lines) {
       others += by_m.at(m + 1) - by_m.at(m);
       ++count;
     }
-    if (count == 0) continue;
+    if (count == 0) return;
     const double step = by_m.at(7) - by_m.at(6), mean = others / count;
-    const double ratio = mean > 0 ? step / mean : (step > 0 ? kInfinity : 0.0);
-    ++tested;
-    if (ratio < smallest) {
-      smallest = ratio;
-      smallest_text = fmt::format("{}: rise 6 -> 7 of {}, mean of {} other step{} {}", where(series, mu),
-                                  short_number(step), count, count == 1 ? "" : "s", short_number(mean));
-    }
-  }
-  if (tested == 0) {
-    f.detail = "the run log has no pawn with two values of mu, m = 6 and 7, and another step within 4 to 9";
-    return f;
-  }
-  f.measured = smallest;
-  f.verdict = smallest >= kStepFactor ? Verdict::holds : Verdict::does_not_hold;
-  f.detail = fmt::format("the step is {} times the other steps' mean ({})", short_number(smallest), smallest_text);
-  return f;
+    smallest.offer(mean > 0 ? step / mean : (step > 0 ? kInfinity : 0.0),
+                   fmt::format("{}: rise 6 -> 7 of {}, mean of {} {}", where(series, mu), short_number(step),
+                               plural(count, "other step"), short_number(mean)));
+  });
+  return conclude(std::move(f), smallest, smallest.value() >= kStepFactor,
+                  fmt::format("the step is {} times the other steps' mean ({})", short_number(smallest.value()),
+                              smallest.where()),
+                  "the run log has no pawn with two values of mu, m = 6 and 7, and another step within 4 to 9");
 }
 
+// The criteria's score of a least-squares line: its R^2, 0 for a line that does not rise.
+double rising_r2(const LineFit& fit) { return fit.slope > 0 ? fit.r2 : 0.0; }
+
 Finding pawn_linear(const Lines& lines) {
-  Finding f;
-  f.id = "pawn-linear-4-9-high-friction";
-  f.claim = "the pawn rises nearly linearly from 4 to 9 points at high friction";
-  f.criterion = fmt::format("for each pawn, at the highest mu of the log (of two or more), the least-squares line of Q1 "
-                            "against m over 4 to 9 (m = 4, m = 9 and at least 3 values) rises and has R^2 at least {}",
-                            short_number(kNearlyLinear));
-  f.threshold = kNearlyLinear;
-  double smallest = kInfinity;
-  std::string smallest_text;
-  int tested = 0;
-  for (const auto& [series, by_mu] : lines.q) {
-    if (!names(series, "pawn") || by_mu.size() < 2) continue;
-    const auto& [mu, by_m] = *by_mu.rbegin();
-    if (!by_m.count(4) || !by_m.count(9)) continue;
+  Finding f = make_finding(
+      "pawn-linear-4-9-high-friction", "the pawn rises nearly linearly from 4 to 9 points at high friction",
+      fmt::format("for each pawn, at the highest mu of the log (of two or more), the least-squares line of Q1 against "
+                  "m over 4 to 9 (m = 4, m = 9 and at least 3 values) rises and has R^2 at least {}",
+                  short_number(kNearlyLinear)),
+      kNearlyLinear);
+  Worst smallest(false);
+  for_each_pawn_line(lines, true, [&](const std::string& series, double mu, const std::map<int, double>& by_m) {
+    if (!by_m.count(4) || !by_m.count(9)) return;
     std::vector<double> x, y;
     for (const auto& [m, q] : by_m) {
       if (m >= 4 && m <= 9) {
@@ -363,66 +399,45 @@ Finding pawn_linear(const Lines& lines) {
         y.push_back(q);
       }
     }
-    if (x.size() < 3) continue;
+    if (x.size() < 3) return;
     const LineFit fit = fit_line(x, y);
-    const double score = fit.slope > 0 ? fit.r2 : 0.0;
-    ++tested;
-    if (score < smallest) {
-      smallest = score;
-      smallest_text = fmt::format("{}: slope {} per point, R^2 {}", where(series, mu), short_number(fit.slope),
-                                  short_number(fit.r2));
-    }
-  }
-  if (tested == 0) {
-    f.detail = "the run log has no pawn with two values of mu and m = 4 to 9";
-    return f;
-  }
-  f.measured = smallest;
-  f.verdict = smallest >= kNearlyLinear ? Verdict::holds : Verdict::does_not_hold;
-  f.detail = fmt::format("R^2 {} ({}; a line that does not rise counts as R^2 0)", short_number(smallest), smallest_text);
-  return f;
+    smallest.offer(rising_r2(fit), fmt::format("{}: slope {} per point, R^2 {}", where(series, mu),
+                                               short_number(fit.slope), short_number(fit.r2)));
+  });
+  return conclude(std::move(f), smallest, smallest.value() >= kNearlyLinear,
+                  fmt::format("R^2 {} ({}; a line that does not rise counts as R^2 0)", short_number(smallest.value()),
+                              smallest.where()),
+                  "the run log has no pawn with two values of mu and m = 4 to 9");
 }
 
 Finding linear_in_mu(const Lines& lines) {
-  Finding f;
-  f.id = "linear-in-mu";
-  f.claim = "quality grows nearly linearly with mu";
-  f.criterion = fmt::format("for every model and m with 3 or more values of mu, the least-squares line of Q1 against mu "
-                            "rises and has R^2 at least {}",
-                            short_number(kNearlyLinear));
-  f.threshold = kNearlyLinear;
-  double smallest = kInfinity;
-  std::string smallest_text;
-  int tested = 0, failing = 0;
+  Finding f = make_finding(
+      "linear-in-mu", "quality grows nearly linearly with mu",
+      fmt::format("for every model and m with 3 or more values of mu, the least-squares line of Q1 against mu rises "
+                  "and has R^2 at least {}",
+                  short_number(kNearlyLinear)),
+      kNearlyLinear);
+  Worst smallest(false);
+  int failing = 0;
   for (const auto& [series, by_mu] : lines.q) {
-    std::map<int, std::pair<std::vector<double>, std::vector<double>>> by_m;
-    for (const auto& [mu, line] : by_mu) {
-      for (const auto& [m, q] : line) {
-        by_m[m].first.push_back(mu);
-        by_m[m].second.push_back(q);
+    for (const auto& [m, line] : by_m_of(by_mu)) {
+      if (line.size() < 3) continue;
+      std::vector<double> x, y;
+      for (const auto& [mu, q] : line) {
+        x.push_back(mu);
+        y.push_back(q);
       }
-    }
-    for (const auto& [m, xy] : by_m) {
-      if (xy.first.size() < 3) continue;
-      const LineFit fit = fit_line(xy.first, xy.second);
-      const double score = fit.slope > 0 ? fit.r2 : 0.0;
-      ++tested;
+      const LineFit fit = fit_line(x, y);
+      const double score = rising_r2(fit);
       failing += score < kNearlyLinear;
-      if (score < smallest) {
-        smallest = score;
-        smallest_text = fmt::format("{}, m = {}: slope {}, R^2 {}", series, m, short_number(fit.slope), short_number(fit.r2));
-      }
+      smallest.offer(score, fmt::format("{}, m = {}: slope {}, R^2 {}", series, m, short_number(fit.slope),
+                                        short_number(fit.r2)));
     }
   }
-  if (tested == 0) {
-    f.detail = "the run log has no model and m with three values of mu";
-    return f;
-  }
-  f.measured = smallest;
-  f.verdict = failing == 0 ? Verdict::holds : Verdict::does_not_hold;
-  f.detail = fmt::format("{} of {} lines fall short; the lowest R^2 {} ({})", failing, tested, short_number(smallest),
-                         smallest_text);
-  return f;
+  return conclude(std::move(f), smallest, failing == 0,
+                  fmt::format("{} of {} lines fall short; the lowest R^2 {} ({})", failing, smallest.tested(),
+                              short_number(smallest.value()), smallest.where()),
+                  "the run log has no model and m with three values of mu");
 }
 
 // --- Tables ---------------------------------------------------------------------------------
@@ -451,6 +466,8 @@ std::vector<CaseRow> cases_of(const harness::RunLog& log, bool name_cone_edges) 
       c.best_label = row.label;
     }
     ++c.runs;
+    c.evaluations += row.evaluations;
+    c.seconds += row.seconds;
   }
   std::vector<CaseRow> out;
   for (auto& [key, c] : cases) out.push_back(std::move(c));
@@ -458,14 +475,8 @@ std::vector<CaseRow> cases_of(const harness::RunLog& log, bool name_cone_edges) 
 }
 
 std::vector<LabelRow> labels_of(const harness::RunLog& log, bool name_cone_edges) {
-  const auto order = label_order(log);
-  using Key = std::tuple<SeriesKey, int, double, std::size_t>;
-  std::map<Key, std::vector<const harness::RunRow*>> groups;
-  for (const auto& row : log.rows) {
-    groups[{series_of(row), row.points, row.mu, label_rank(order, row.label)}].push_back(&row);
-  }
   std::vector<LabelRow> out;
-  for (const auto& [key, rows] : groups) {
+  for (const auto& [key, rows] : by_case_and_label(log, [](const harness::RunRow&) { return true; })) {
     LabelRow r;
     const auto& first = *rows.front();
     r.series = series_of(first);
@@ -505,7 +516,7 @@ std::vector<LabelRow> labels_of(const harness::RunLog& log, bool name_cone_edges
 
 std::vector<Drop> drops_of(const std::vector<LabelRow>& labels) {
   // A label's line: series label and solver label -> mu -> m -> best Q1.
-  std::map<std::pair<std::string, std::string>, std::map<double, std::map<int, double>>> lines;
+  std::map<std::pair<std::string, std::string>, ByMu> lines;
   std::vector<std::pair<std::string, std::string>> order;
   for (const auto& r : labels) {
     if (r.runs == 0) continue;
@@ -514,25 +525,13 @@ std::vector<Drop> drops_of(const std::vector<LabelRow>& labels) {
     lines[key][r.mu][r.points] = r.q1_best;
   }
   std::vector<Drop> drops;
-  auto check = [&](Drop d) {
-    if (d.q1_from > 0 && d.q1_to < d.q1_from * (1 - kDropTolerance)) drops.push_back(d);
-  };
   for (const auto& key : order) {
-    const auto& by_mu = lines.at(key);
-    for (const auto& [mu, by_m] : by_mu) {
-      for (auto it = by_m.begin(); it != by_m.end() && std::next(it) != by_m.end(); ++it) {
-        check({key.first, key.second, "m", it->first, mu, static_cast<double>(std::next(it)->first), it->second,
-               std::next(it)->second});
-      }
-    }
-    std::map<int, std::map<double, double>> by_m;
-    for (const auto& [mu, line] : by_mu) {
-      for (const auto& [m, q] : line) by_m[m][mu] = q;
-    }
-    for (const auto& [m, line] : by_m) {
-      for (auto it = line.begin(); it != line.end() && std::next(it) != line.end(); ++it) {
-        check({key.first, key.second, "mu", m, it->first, std::next(it)->first, it->second, std::next(it)->second});
-      }
+    for (const bool along_m : {true, false}) {
+      for_each_step_along(lines.at(key), along_m, [&](int m, double mu, double to, double q_from, double q_to) {
+        if (q_from > 0 && q_to < q_from * (1 - kDropTolerance)) {
+          drops.push_back({key.first, key.second, along_m ? "m" : "mu", m, mu, to, q_from, q_to});
+        }
+      });
     }
   }
   return drops;
@@ -592,19 +591,15 @@ std::optional<std::pair<double, double>> reached(const std::vector<TracePoint>& 
   return std::nullopt;
 }
 
-bool traced(const harness::RunRow& row) { return usable(row) && row.measure == "q1"; }
+// A run whose trace is measured against its case's best known Q1 (time to target, the traces'
+// figures): a finished run of measure q1 whose case has a positive best known Q1.
+bool has_target(const harness::RunRow& row) {
+  return usable(row) && row.measure == "q1" && row.best_known_q1 && *row.best_known_q1 > 0;
+}
 
 std::vector<TargetRow> targets_of(const harness::RunLog& log, bool name_cone_edges) {
-  const auto order = label_order(log);
-  using Key = std::tuple<SeriesKey, int, double, std::size_t>;
-  std::map<Key, std::vector<const harness::RunRow*>> groups;
-  for (const auto& row : log.rows) {
-    if (traced(row) && row.best_known_q1 && *row.best_known_q1 > 0) {
-      groups[{series_of(row), row.points, row.mu, label_rank(order, row.label)}].push_back(&row);
-    }
-  }
   std::vector<TargetRow> out;
-  for (const auto& [key, rows] : groups) {
+  for (const auto& [key, rows] : by_case_and_label(log, has_target)) {
     TargetRow t;
     const auto& first = *rows.front();
     t.model_label = series_label(series_of(first), first.dimension, name_cone_edges);
@@ -734,6 +729,21 @@ std::string targets_csv(const std::vector<TargetRow>& targets) {
   return text;
 }
 
+std::string baseline_csv(const std::vector<BaselineRow>& rows) {
+  std::string text =
+      csv({"model", "dimension", "points", "mu", "q1", "baseline_q1", "difference", "relative_difference", "runs",
+           "baseline_runs", "evaluations", "baseline_evaluations", "seconds", "baseline_seconds"});
+  for (const auto& r : rows) {
+    const bool both = r.q1 && r.baseline_q1;
+    text += csv({r.model_label, std::to_string(r.dimension), std::to_string(r.points), number(r.mu), number(r.q1),
+                 number(r.baseline_q1), both ? number(*r.q1 - *r.baseline_q1) : "", number(r.relative_difference()),
+                 std::to_string(r.runs), std::to_string(r.baseline_runs), r.runs ? std::to_string(r.evaluations) : "",
+                 r.baseline_runs ? std::to_string(r.baseline_evaluations) : "", r.runs ? number(r.seconds) : "",
+                 r.baseline_runs ? number(r.baseline_seconds) : ""});
+  }
+  return text;
+}
+
 std::string findings_csv(const std::vector<Finding>& findings) {
   std::string text = csv({"id", "verdict", "measured", "threshold", "claim", "criterion", "detail"});
   for (const auto& f : findings) {
@@ -770,7 +780,19 @@ struct Figure {
   std::string name;     // file name without extension
   std::string caption;  // for the summary
   std::string data, script;
+  int width = 720, height = 480;  // pixels of the PNG (and of the SVG)
 };
+
+// Figures of two columns of panels, each placed by its margins (so that a key can have a strip of
+// its own across the figure): the columns in fractions of the width, the first from kPanelLeft to
+// kLeftColumnEnd, the second from kRightColumn to kPanelRight.
+constexpr double kPanelLeft = 0.07, kLeftColumnEnd = 0.4925, kRightColumn = 0.5625, kPanelRight = 0.985;
+// The traces' figures: pixels of their title and key, of each row of panels, of the gap between
+// rows (each row's titles), and of the x axes' label under the last row.
+constexpr int kTraceTitleHeight = 110, kTracePanelHeight = 190, kTracePanelGap = 60, kTraceAxisHeight = 55;
+constexpr int kTraceKeyTop = 46, kTraceKeyHeight = 30;  // the key's strip, under the title
+constexpr int kTraceLonePanelHeight = 300;  // the panels' height when they are the only row
+constexpr double kLeastSeconds = 1e-7;  // the traces' time axis begins here (a logarithmic axis has no 0)
 
 std::string settings_phrase(const LabelRow& r) {
   return r.label + (r.label != r.solver ? " (" + r.solver + ")" : "") + (r.settings.empty() ? "" : ", " + r.settings);
@@ -879,22 +901,50 @@ Figure gap_figure(const std::vector<GapRow>& gaps) {
   return f;
 }
 
-// Best value so far against evaluations (x = 0) or seconds (x = 1), median and range over seeds,
-// as step-shaped lines: each change repeated at the old and the new value.
-std::string trace_block(const std::vector<std::vector<TracePoint>>& traces, bool by_seconds) {
+// Places the next plot of a multiplot at fixed pixels of a figure `height` pixels high: from
+// `left` to `right` (fractions of the width), `top` to `bottom` pixels from the top.
+std::string place_panel(double left, double right, int top, int bottom, int height) {
+  auto from_top = [height](int pixels) { return number(1.0 - static_cast<double>(pixels) / height); };
+  return fmt::format(
+      "set lmargin at screen {}\nset rmargin at screen {}\nset tmargin at screen {}\nset bmargin at "
+      "screen {}\n",
+      number(left), number(right), from_top(top), from_top(bottom));
+}
+
+// A key of its own across the figure, from `top` to `bottom` pixels from the top, of `entries`
+// (what follows gnuplot's `keyentry`: "with lines ... title ..."). It unsets the axes: the last
+// plot of a multiplot.
+std::string key_strip(const std::vector<std::string>& entries, int top, int bottom, int height) {
+  std::string text = place_panel(kPanelLeft, kPanelRight, top, bottom, height);
+  text +=
+      "unset title\nunset xlabel\nunset ylabel\nunset border\nunset tics\nunset logscale x\nset xrange [0:1]\n"
+      "set yrange [0:1]\nset key center center horizontal samplen 3 width 2\n"
+      "plot NaN notitle";  // (a plot of key entries alone trips an assertion of gnuplot 5.4)
+  for (const auto& entry : entries) text += ", \\\n     keyentry " + entry;
+  return text + "\n";
+}
+
+// Best value so far against evaluations or seconds, median and range over seeds, as step-shaped
+// lines: each change repeated at the old and the new value. x is at least 1 evaluation or 1e-7 s
+// (the axes are logarithmic).
+double trace_x(const TracePoint& p, bool by_seconds) {
+  return by_seconds ? std::max(p.seconds, kLeastSeconds) : std::max(static_cast<double>(p.evaluations), 1.0);
+}
+
+std::string trace_block(const std::string& heading, const std::vector<std::vector<TracePoint>>& traces,
+                        bool by_seconds) {
   std::set<double> grid;
-  auto x_of = [by_seconds](const TracePoint& p) { return by_seconds ? p.seconds : static_cast<double>(p.evaluations); };
   for (const auto& trace : traces) {
-    for (const auto& p : trace) grid.insert(std::max(x_of(p), by_seconds ? 1e-7 : 1.0));
+    for (const auto& p : trace) grid.insert(trace_x(p, by_seconds));
   }
-  std::string block = fmt::format("# {} median min max seeds\n", by_seconds ? "seconds" : "evaluations");
+  std::string block = fmt::format("# {}\n# {} median min max seeds\n", heading, by_seconds ? "seconds" : "evaluations");
   std::string previous;
   for (double x : grid) {
     std::vector<double> values;
     for (const auto& trace : traces) {
       std::optional<double> value;
       for (const auto& p : trace) {
-        if (std::max(x_of(p), by_seconds ? 1e-7 : 1.0) <= x) value = p.value;
+        if (trace_x(p, by_seconds) <= x) value = p.value;
       }
       if (value) values.push_back(*value);
     }
@@ -909,71 +959,266 @@ std::string trace_block(const std::vector<std::vector<TracePoint>>& traces, bool
   return block + "\n\n";
 }
 
-// One figure per series and m: every label's best value so far as a percentage of the best known
-// Q1 of its case, against evaluations (left) and time (right); the median over the label's runs
-// (its seeds and every mu), shaded from the worst to the best run.
-void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector<Figure>& figures) {
-  const auto order = label_order(log);
-  using Case = std::tuple<SeriesKey, int>;
-  std::map<Case, std::map<std::size_t, std::vector<const harness::RunRow*>>> cases;
-  for (const auto& row : log.rows) {
-    if (traced(row) && row.best_known_q1 && *row.best_known_q1 > 0) {
-      cases[{series_of(row), row.points}][label_rank(order, row.label)].push_back(&row);
+// The decades that hold every x of the traces, for an axis shared by a column of panels.
+std::pair<double, double> decades(const std::vector<std::vector<TracePoint>>& traces, bool by_seconds) {
+  double low = kInfinity, high = 0;
+  for (const auto& trace : traces) {
+    for (const auto& p : trace) {
+      low = std::min(low, trace_x(p, by_seconds));
+      high = std::max(high, trace_x(p, by_seconds));
     }
   }
-  for (const auto& [key, by_label] : cases) {
-    const auto& first = *by_label.begin()->second.front();
+  if (high <= 0) return {1, 10};
+  const double from = std::floor(std::log10(low) + 1e-9), to = std::ceil(std::log10(high) - 1e-9);
+  return {std::pow(10.0, from), std::pow(10.0, std::max(to, from + 1))};
+}
+
+// One figure per series and m, one row of panels per mu (a single row, one line per mu, when the
+// log has one label for it): each label's best value so far as a percentage of the best known
+// Q1 of the case (model, m, mu), against evaluations (left) and time (right); the median over
+// the label's seeds, shaded from the worst to the best seed.
+void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector<Figure>& figures) {
+  std::map<std::tuple<SeriesKey, int>, std::map<double, std::map<std::size_t, std::vector<const harness::RunRow*>>>>
+      cases;
+  for (const auto& [key, rows] : by_case_and_label(log, has_target)) {
+    const auto& [series, m, mu, rank] = key;
+    cases[{series, m}][mu][rank] = rows;
+  }
+  for (const auto& [key, by_mu] : cases) {
+    const auto& first = *by_mu.begin()->second.begin()->second.front();
     const std::string model = series_label(series_of(first), first.dimension, name_cone_edges);
     Figure f;
     f.name = fmt::format("trace-{}-m{}", slug(model), first.points);
-    f.caption = fmt::format("{}, m = {}: best Q1 so far against evaluations and time", model, first.points);
-    std::vector<std::pair<std::string, int>> labels;  // label, runs
-    std::set<double> mus;
-    for (const auto& [rank, rows] : by_label) {
-      std::vector<std::vector<TracePoint>> traces;
-      for (const auto* row : rows) {
-        auto trace = full_trace(log, *row);
-        for (auto& p : trace) p.value = 100.0 * p.value / *row->best_known_q1;
-        if (!trace.empty()) traces.push_back(std::move(trace));
-        mus.insert(row->mu);
+    f.caption =
+        fmt::format("{}, m = {}: best Q1 so far against evaluations and time, one row per mu", model, first.points);
+    // Per mu: its best known Q1, and each label's data blocks (evaluations, then seconds) and seeds.
+    struct Curve {
+      std::string label;
+      int seeds = 0;
+      std::size_t block = 0;  // the evaluations block; the seconds block follows it
+    };
+    struct Row {
+      double mu = 0, best_known = 0;
+      std::string source;
+      std::vector<Curve> curves;
+    };
+    std::vector<Row> panel_rows;
+    std::vector<std::vector<TracePoint>> every_trace;
+    std::size_t blocks = 0;
+    std::vector<std::string> labels;             // in the log's order: the key's, and the colours'
+    std::map<std::string, std::size_t> colour;   // by label
+    std::map<std::string, std::set<int>> seeds;  // by label: its seeds per mu
+    bool several_seeds = false;
+    for (const auto& [mu, by_label] : by_mu) {
+      Row row;
+      row.mu = mu;
+      for (const auto& [rank, rows] : by_label) {
+        std::vector<std::vector<TracePoint>> traces;
+        for (const auto* run : rows) {
+          auto trace = full_trace(log, *run);
+          for (auto& p : trace) p.value = 100.0 * p.value / *run->best_known_q1;
+          if (!trace.empty()) traces.push_back(std::move(trace));
+          row.best_known = *run->best_known_q1;
+          row.source = run->best_known_source;
+        }
+        if (traces.empty()) continue;
+        const std::string& label = rows.front()->label;
+        const std::string heading = fmt::format("{}, mu = {}: best Q1 so far, percent of the best known Q1 {}", label,
+                                                number(mu), number(row.best_known));
+        f.data += trace_block(heading, traces, false) + trace_block(heading, traces, true);
+        row.curves.push_back({label, static_cast<int>(traces.size()), blocks});
+        if (colour.try_emplace(label, colour.size()).second) labels.push_back(label);
+        seeds[label].insert(static_cast<int>(traces.size()));
+        several_seeds = several_seeds || traces.size() > 1;
+        blocks += 2;
+        for (auto& trace : traces) every_trace.push_back(std::move(trace));
       }
-      if (traces.empty()) continue;
-      f.data += "# " + rows.front()->label + ": percent of the best known Q1\n" + trace_block(traces, false) +
-                trace_block(traces, true);
-      labels.emplace_back(rows.front()->label, static_cast<int>(traces.size()));
+      if (!row.curves.empty()) panel_rows.push_back(std::move(row));
     }
-    if (labels.empty()) continue;
+    if (panel_rows.empty()) continue;
+
+    // Several labels: a row of panels per mu, one line per label (its colour). One label: a
+    // single row of panels, one line per mu (its colour).
+    // Pixels from the top: the title (two lines) and the key, then the rows of panels, each with
+    // its titles above it, then the x axes' label under the last. Every panel is placed by its
+    // margins, so that the key can have a strip of its own across the figure.
+    const bool row_per_mu = labels.size() > 1;
+    const int rows = row_per_mu ? static_cast<int>(panel_rows.size()) : 1;
+    const int panel_height = row_per_mu ? kTracePanelHeight : kTraceLonePanelHeight;
+    f.width = 1080;
+    f.height = kTraceTitleHeight + rows * panel_height + (rows - 1) * kTracePanelGap + kTraceAxisHeight;
+    auto place = [&f](double left, double right, int top, int bottom) {
+      return place_panel(left, right, top, bottom, f.height);
+    };
     const std::string file = quoted(f.name + ".dat");
+    const std::string spread = several_seeds ? "the median over its seeds (in the key), shaded from the worst seed to "
+                                               "the best"
+                                             : "a single seed: no spread";
     f.script = preamble("");
     f.script += fmt::format(
-        "unset title\nset multiplot layout 1,2 title {} noenhanced font \",12\"\n"
-        "set ylabel \"best Q1 so far (% of the best known Q1 of the case)\"\nset yrange [0:105]\nset logscale x\n"
-        "set format x \"10^{{%L}}\"\nset style fill transparent solid 0.18 noborder\n",
-        quoted(fmt::format("{}, m = {}: best Q1 so far, median over {} (seeds x {} value{} of mu), shaded worst to best",
-                           model, first.points, labels.size() == 1 ? "its runs" : "each label's runs", mus.size(),
-                           mus.size() == 1 ? "" : "s")));
-    for (bool by_seconds : {false, true}) {
-      f.script += fmt::format("set xlabel {}\n", quoted(by_seconds ? "wall time since the solve began (s, log scale)"
-                                                                 : "quality evaluations (log scale)"));
-      f.script += by_seconds ? "unset key\n" : "set key right bottom\n";
-      std::string plot = "plot ";
-      for (std::size_t i = 0; i < labels.size(); ++i) {
-        const std::size_t index = 2 * i + (by_seconds ? 1 : 0);
-        plot += fmt::format("{}{} index {} using 1:3:4 with filledcurves lc rgb {} notitle, \\\n     {} index {} using "
-                            "1:2 with lines lw 2 lc rgb {} title {}",
-                            i ? ", \\\n     " : "", file, index, quoted(line_colour(i)), file, index,
-                            quoted(line_colour(i)),
-                            quoted(fmt::format("{} ({} run{})", labels[i].first, labels[i].second,
-                                               labels[i].second == 1 ? "" : "s")));
+        "unset title\nset multiplot title {} noenhanced font \",12\"\nset ylabel \"best Q1 so far (% of best known)\"\n"
+        "set yrange [0:105]\nset ytics 20\nset logscale x\nset format x \"10^{{%L}}\"\n"
+        "set style fill transparent solid 0.18 noborder\nunset key\n",
+        quoted(fmt::format("{}, m = {}: best Q1 so far, as a percentage of the best known Q1 of the case\n{}", model,
+                           first.points,
+                           row_per_mu ? "each solver: " + spread
+                                      : fmt::format("{}, one line per mu: {}", labels.front(), spread))));
+    // A curve: the band from the worst seed to the best (none for a single seed: it would be the
+    // line), and the median.
+    auto curve = [&file](const Curve& c, bool by_seconds, const std::string& rgb, bool first_of_plot) {
+      const std::size_t index = c.block + (by_seconds ? 1 : 0);
+      std::string text = first_of_plot ? "plot " : ", \\\n     ";
+      if (c.seeds > 1) {
+        text += fmt::format("{} index {} using 1:3:4 with filledcurves lc rgb {} notitle, \\\n     ", file, index, rgb);
       }
-      f.script += plot + "\n";
+      return text + fmt::format("{} index {} using 1:2 with lines lw 2 lc rgb {} notitle", file, index, rgb);
+    };
+    const auto evaluations = decades(every_trace, false), seconds = decades(every_trace, true);
+    for (int r = 0; r < rows; ++r) {
+      const int top = kTraceTitleHeight + r * (panel_height + kTracePanelGap);
+      for (bool by_seconds : {false, true}) {
+        const auto& range = by_seconds ? seconds : evaluations;
+        f.script += by_seconds ? place(kRightColumn, kPanelRight, top, top + panel_height)
+                               : place(kPanelLeft, kLeftColumnEnd, top, top + panel_height);
+        f.script += fmt::format("set xrange [{}:{}]\n", number(range.first), number(range.second));
+        const Row& row = panel_rows[r];
+        const std::string title = !row_per_mu ? (by_seconds ? "against wall time" : "against quality evaluations")
+                                  : by_seconds ? fmt::format("mu = {}", short_number(row.mu))
+                                               : fmt::format("mu = {}: best known Q1 {} ({})", short_number(row.mu),
+                                                             short_number(row.best_known),
+                                                             row.source == "optimum" ? "the optimum" : "the best run");
+        f.script += fmt::format("set title {} noenhanced font \",11\"\n", quoted(title));
+        f.script += r + 1 == rows
+                        ? fmt::format("set xlabel {}\n", quoted(by_seconds ? "wall time since the solve began (s)"
+                                                                           : "quality evaluations"))
+                        : "unset xlabel\n";
+        std::string plot;
+        if (row_per_mu) {
+          for (const Curve& c : panel_rows[r].curves) {
+            plot += curve(c, by_seconds, quoted(line_colour(colour.at(c.label))), plot.empty());
+          }
+        } else {
+          for (std::size_t j = 0; j < panel_rows.size(); ++j) {
+            plot += curve(panel_rows[j].curves.front(), by_seconds, quoted(line_colour(j)), plot.empty());
+          }
+        }
+        f.script += plot + "\n";
+      }
     }
-    f.script += "unset multiplot\n";
+    // The key, in a strip of its own under the title: every label, or every mu of the one label.
+    std::vector<std::string> entries;
+    if (row_per_mu) {
+      for (const auto& label : labels) {
+        const auto& counts = seeds.at(label);
+        const std::string count = counts.size() == 1 ? plural(*counts.begin(), "seed")
+                                                     : fmt::format("{} to {} seeds", *counts.begin(), *counts.rbegin());
+        entries.push_back(fmt::format("with lines lw 2 lc rgb {} title {}", quoted(line_colour(colour.at(label))),
+                                      quoted(fmt::format("{} ({})", label, count))));
+      }
+    } else {
+      for (std::size_t j = 0; j < panel_rows.size(); ++j) {
+        const Row& row = panel_rows[j];
+        entries.push_back(fmt::format(
+            "with lines lw 2 lc rgb {} title {}", quoted(line_colour(j)),
+            quoted(several_seeds  // else the title says: a single seed
+                       ? fmt::format("mu = {} ({})", short_number(row.mu), plural(row.curves.front().seeds, "seed"))
+                       : "mu = " + short_number(row.mu))));
+      }
+    }
+    f.script += key_strip(entries, kTraceKeyTop, kTraceKeyTop + kTraceKeyHeight, f.height) + "unset multiplot\n";
     figures.push_back(std::move(f));
   }
 }
 
-std::vector<Figure> figures_of(const harness::RunLog& log, const Report& report, bool name_cone_edges) {
+// A run log's name in figures and the summary: its folder's name (two sweeps of one config
+// share the config's name).
+std::string log_name(const std::string& dir) {
+  const fs::path path = fs::path(dir).lexically_normal();
+  const std::string name = (path.has_filename() ? path : path.parent_path()).filename().string();
+  return name.empty() ? dir : name;
+}
+
+// Per model in both logs: Q1 against m, one colour per mu, this run solid and the baseline dashed
+// (left); Q1 relative to the baseline, in percent (right).
+void baseline_figures(const std::vector<BaselineRow>& rows, const std::string& run, const std::string& baseline,
+                      std::vector<Figure>& figures) {
+  std::map<SeriesKey, std::map<double, std::vector<const BaselineRow*>>> by_series;
+  for (const auto& r : rows) by_series[r.series][r.mu].push_back(&r);
+  for (const auto& [series, by_mu] : by_series) {
+    bool here = false, there = false;
+    double low = 0, high = 0;
+    for (const auto& [mu, line] : by_mu) {
+      for (const auto* r : line) {
+        here = here || r->q1.has_value();
+        there = there || r->baseline_q1.has_value();
+        if (const auto d = r->relative_difference()) {
+          low = std::min(low, 100 * *d);
+          high = std::max(high, 100 * *d);
+        }
+      }
+    }
+    if (!here || !there) continue;  // a model of one log only: nothing to set side by side
+    const std::string& model = by_mu.begin()->second.front()->model_label;
+    Figure f;
+    f.name = "baseline-" + slug(model);
+    f.caption = fmt::format("{}: Q1 against m, {} (solid) and the baseline {} (dashed)", model, run, baseline);
+    f.width = 1080;
+    f.height = 540;
+    // Pixels from the top: the title, the key's strip (two lines at most), the panels' titles,
+    // the panels, the x axes' label.
+    const int key_top = 36, key_bottom = 84, top = 118, bottom = f.height - 58;
+    std::string left = "plot ", right = "plot 0 with lines lc rgb \"#808080\" notitle";
+    std::vector<std::string> key;
+    std::size_t index = 0;
+    int m_low = std::numeric_limits<int>::max(), m_high = 0;
+    for (const auto& [mu, line] : by_mu) {
+      f.data += fmt::format("# mu = {}\n# m q1 baseline_q1 relative_difference_percent\n", number(mu));
+      for (const auto* r : line) {
+        const auto d = r->relative_difference();
+        f.data += fmt::format("{} {} {} {}\n", r->points, r->q1 ? number(*r->q1) : "NaN",
+                              r->baseline_q1 ? number(*r->baseline_q1) : "NaN", d ? number(100 * *d) : "NaN");
+        m_low = std::min(m_low, r->points);
+        m_high = std::max(m_high, r->points);
+      }
+      f.data += "\n\n";
+      const std::string file = quoted(f.name + ".dat"), rgb = quoted(line_colour(index));
+      left += fmt::format(
+          "{}{} index {} using 1:2 with linespoints lw 2 pt 7 ps 0.8 lc rgb {} notitle, \\\n     {} "
+          "index {} using 1:3 with linespoints lw 2 dt 2 pt 6 ps 0.8 lc rgb {} notitle",
+          index ? ", \\\n     " : "", file, index, rgb, file, index, rgb);
+      right += fmt::format(", \\\n     {} index {} using 1:4 with linespoints lw 2 pt 7 ps 0.8 lc rgb {} notitle", file,
+                           index, rgb);
+      key.push_back(
+          fmt::format("with linespoints lw 2 pt 7 ps 0.8 lc rgb {} title {}", rgb, quoted("mu = " + short_number(mu))));
+      ++index;
+    }
+    key.push_back(fmt::format("with lines lw 2 lc rgb \"#404040\" title {}", quoted(run)));
+    key.push_back(fmt::format("with lines lw 2 dt 2 lc rgb \"#404040\" title {}", quoted(baseline)));
+    const double margin = std::max(1.0, 0.08 * (high - low));
+    f.script = preamble("");
+    f.script += fmt::format(
+        "unset title\nset multiplot title {} noenhanced font \",12\"\nunset key\n"
+        "set xlabel \"m, number of contact points\"\nset xtics 1\nset xrange [{}:{}]\n",
+        quoted(fmt::format("{}: the best Q1 of each case, {} (solid) against the baseline {} (dashed)", model, run,
+                           baseline)),
+        m_low - 0.5, m_high + 0.5);
+    f.script += place_panel(kPanelLeft, kLeftColumnEnd, top, bottom, f.height);
+    f.script +=
+        "set title \"Q1 against m\" font \",11\"\nset ylabel \"Q1 (dimensionless: torques scaled by lambda)\"\n"
+        "set yrange [0:*]\n" +
+        left + "\n";
+    f.script += place_panel(kRightColumn, kPanelRight, top, bottom, f.height);
+    f.script += fmt::format(
+        "set title \"Q1 relative to the baseline: (Q1 - baseline Q1) / baseline Q1\" font \",11\"\n"
+        "set ylabel \"relative difference (%)\"\nset yrange [{}:{}]\n{}\n",
+        number(low - margin), number(high + margin), right);
+    f.script += key_strip(key, key_top, key_bottom, f.height) + "unset multiplot\n";
+    figures.push_back(std::move(f));
+  }
+}
+
+std::vector<Figure> figures_of(const harness::RunLog& log, const Report& report, const ReportOptions& options,
+                               bool name_cone_edges) {
   std::vector<Figure> figures;
   std::map<std::pair<std::string, std::string>, std::vector<const LabelRow*>> groups;
   std::vector<std::pair<std::string, std::string>> order;
@@ -986,23 +1231,24 @@ std::vector<Figure> figures_of(const harness::RunLog& log, const Report& report,
   Figure gaps = gap_figure(report.gaps);
   if (!gaps.name.empty()) figures.push_back(std::move(gaps));
   trace_figures(log, name_cone_edges, figures);
+  baseline_figures(report.baseline, log_name(options.run_dir), log_name(options.baseline), figures);
   return figures;
 }
 
 // render.gp: every figure as SVG and PNG, from the figures folder: `cd figures && gnuplot render.gp`.
-std::string render_script(const std::vector<std::string>& names) {
+std::string render_script(const std::vector<Figure>& figures) {
   std::string text =
       "# Draws every figure of the report as SVG and PNG (gnuplot 5.4 with its cairo terminals):\n"
       "#   cd figures && gnuplot render.gp\n";
-  for (const auto& name : names) {
-    const bool wide = name.rfind("trace-", 0) == 0;  // two panels side by side
-    const std::string size = wide ? "1080,460" : "720,480";
+  for (const auto& f : figures) {
+    if (f.script.empty()) continue;
+    const std::string size = fmt::format("{},{}", f.width, f.height);
     text += fmt::format(
         "set terminal svg size {3} dynamic font \"DejaVu Sans,12\" background rgb \"white\"\n"
         "set output {0}\nload {1}\nset output\n"
         "set terminal pngcairo size {3} font \"DejaVu Sans,10\" background rgb \"white\"\n"
         "set output {2}\nload {1}\nset output\n",
-        quoted(name + ".svg"), quoted(name + ".gp"), quoted(name + ".png"), size);
+        quoted(f.name + ".svg"), quoted(f.name + ".gp"), quoted(f.name + ".png"), size);
   }
   return text;
 }
@@ -1044,7 +1290,98 @@ std::string md_cell(std::string text) {
   return out;
 }
 
-std::string summary_markdown(const harness::RunLog& log, const ReportOptions& options, const ReportOutcome& outcome,
+// A figure in the summary: its PNG, and a link to its SVG.
+std::string figure_markdown(const Figure& f) {
+  return fmt::format("![{}](figures/{}.png) ([SVG](figures/{}.svg))", f.caption, f.name, f.name);
+}
+
+// The section of the summary that sets this run log beside the baseline's, per model.
+std::string baseline_markdown(const Report& r, const ReportOptions& options, const harness::RunLog& baseline_log,
+                              const std::vector<Figure>& figures) {
+  const auto& e = baseline_log.experiment;
+  auto text_of = [&e](const char* key) {
+    return e.is_object() && e.contains(key) && e[key].is_string() ? e[key].get<std::string>() : std::string("?");
+  };
+  std::string md = fmt::format(
+      "\n## Against the baseline\n\nThe best Q1 of each case (model, m, mu) in this run log against the same case in "
+      "the baseline run log `{}` ({} rows; sweep `{}` of {} at commit {}): relative difference = (Q1 - baseline Q1) / "
+      "baseline Q1, negative where this run found less, equal within {} relative. Evaluations and seconds are the "
+      "totals over each case's runs (seconds are wall time, which the machine's load moves; evaluations do not "
+      "move). Every case is in `baseline.csv`.\n\n",
+      options.baseline, baseline_log.rows.size(), text_of("name"), text_of("date"), text_of("git_commit").substr(0, 12),
+      short_number(kDropTolerance));
+  struct Side {
+    int both = 0, lower = 0, equal = 0, higher = 0, only_here = 0, only_baseline = 0;
+    double sum = 0, seconds = 0, baseline_seconds = 0;
+    long long evaluations = 0, baseline_evaluations = 0;
+    const BaselineRow* drop = nullptr;  // the largest drop, and the largest rise, if any
+    const BaselineRow* rise = nullptr;
+    void add(const BaselineRow& row) {
+      if (!row.q1 || !row.baseline_q1) {
+        only_here += row.q1.has_value();
+        only_baseline += row.baseline_q1.has_value();
+        return;
+      }
+      ++both;
+      seconds += row.seconds;
+      baseline_seconds += row.baseline_seconds;
+      evaluations += row.evaluations;
+      baseline_evaluations += row.baseline_evaluations;
+      const double d = row.relative_difference().value_or(0.0);
+      sum += d;
+      lower += d < -kDropTolerance;
+      higher += d > kDropTolerance;
+      equal += std::abs(d) <= kDropTolerance;
+      if (d < -kDropTolerance && (!drop || d < drop->relative_difference().value_or(0.0))) drop = &row;
+      if (d > kDropTolerance && (!rise || d > rise->relative_difference().value_or(0.0))) rise = &row;
+    }
+  };
+  auto at = [](const BaselineRow* row, bool model) {
+    if (!row) return std::string("—");
+    return fmt::format("{} ({}m = {}, mu = {})", percent(row->relative_difference().value_or(0.0)),
+                       model ? row->model_label + ", " : "", row->points, short_number(row->mu));
+  };
+  std::vector<std::string> order;
+  std::map<std::string, Side> models;
+  Side all;
+  for (const auto& row : r.baseline) {
+    if (!models.count(row.model_label)) order.push_back(row.model_label);
+    models[row.model_label].add(row);
+    all.add(row);
+  }
+  md +=
+      "| model | cases in both | lower | equal | higher | mean relative difference | largest drop | largest rise | "
+      "evaluations | baseline evaluations | seconds | baseline seconds "
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& model : order) {
+    const Side& s = models.at(model);
+    if (s.both == 0) continue;
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(model), s.both,
+                      s.lower, s.equal, s.higher, percent(s.sum / s.both), at(s.drop, false), at(s.rise, false),
+                      s.evaluations, s.baseline_evaluations, short_number(s.seconds), short_number(s.baseline_seconds));
+  }
+  if (all.both > 0) {
+    md += fmt::format(
+        "\nOver the {} cases in both: {} lower, {} equal, {} higher; mean relative difference {}; the largest "
+        "drop {}, the largest rise {}; {} evaluations and {} s here against {} and {} s in the baseline.\n",
+        all.both, all.lower, all.equal, all.higher, percent(all.sum / all.both), at(all.drop, true), at(all.rise, true),
+        all.evaluations, short_number(all.seconds), all.baseline_evaluations, short_number(all.baseline_seconds));
+  } else {
+    md += "\nThe two run logs have no case in common.\n";
+  }
+  if (all.only_here > 0 || all.only_baseline > 0) {
+    md += fmt::format("\n{} only in this run log, {} only in the baseline (left out of the numbers above).\n",
+                      plural(all.only_here, "case"), plural(all.only_baseline, "case"));
+  }
+  md += "\n";
+  for (const auto& f : figures) {
+    if (f.name.rfind("baseline-", 0) == 0) md += figure_markdown(f) + "\n";
+  }
+  return md;
+}
+
+std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* baseline_log,
+                             const ReportOptions& options, const ReportOutcome& outcome,
                              const std::vector<Figure>& figures) {
   const Report& r = outcome.report;
   const auto& e = log.experiment;
@@ -1072,6 +1409,8 @@ std::string summary_markdown(const harness::RunLog& log, const ReportOptions& op
                       short_number(f.measured), short_number(f.threshold), md_cell(f.criterion), md_cell(f.detail));
   }
 
+  if (baseline_log) md += baseline_markdown(r, options, *baseline_log, figures);
+
   md += "\n## Q1 against m and mu\n\n";
   std::string current;
   for (const auto& row : r.labels) {
@@ -1081,7 +1420,7 @@ std::string summary_markdown(const harness::RunLog& log, const ReportOptions& op
       const std::string base = slug(row.model_label) + "-" + slug(row.label);
       for (const auto& f : figures) {
         if (f.name == "q1-m-" + base || f.name == "q1-map-" + base) {
-          md += fmt::format("![{}](figures/{}.png) ([SVG](figures/{}.svg))\n\n", f.caption, f.name, f.name);
+          md += figure_markdown(f) + "\n\n";
         }
       }
       md += "| m | mu | runs | best Q1 | median Q1 | worst Q1 | best known | median gap | median evaluations | median "
@@ -1112,7 +1451,7 @@ std::string summary_markdown(const harness::RunLog& log, const ReportOptions& op
   md += "\n## Gap to the best known Q1, per solver\n\ngap = 1 - Q1 / best known Q1 of the case (an exhaustive optimum "
         "where the sweep proved one, else the best of any run). `gaps.csv`:\n\n";
   for (const auto& f : figures) {
-    if (f.name == "gaps") md += fmt::format("![{}](figures/gaps.png) ([SVG](figures/gaps.svg))\n\n", f.caption);
+    if (f.name == "gaps") md += figure_markdown(f) + "\n\n";
   }
   md += "| label | solver | runs | min | 25 % | median | 75 % | max | mean | at the best | within 1 % | within 5 % "
         "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -1132,9 +1471,13 @@ std::string summary_markdown(const harness::RunLog& log, const ReportOptions& op
     }
   }
 
-  md += "\n## Quality against time\n\nFrom `traces.jsonl`: each run's best value so far; the median over seeds, shaded "
-        "from the worst to the best seed. Time to come within 1 % and 5 % of the best known Q1 (median over seeds, a "
-        "seed that never did counting as infinitely slow: — when half or more never did). `time_to_target.csv`:\n\n";
+  md +=
+      "\n## Quality against time\n\nFrom `traces.jsonl`: each run's best Q1 so far, as a percentage of the best "
+      "known Q1 of its case. One figure per model and m, one row of panels per mu, against quality evaluations "
+      "(left) and wall time (right), every solver label in each panel: the median over the label's seeds, shaded "
+      "from the worst to the best seed. Time to come within 1 % and 5 % of the best known Q1 (median over seeds, "
+      "a seed that never did counting as infinitely slow: — when half or more never did). "
+      "`time_to_target.csv`:\n\n";
   md += "| model | m | mu | label | runs | within 1 %: runs | seconds | evaluations | within 5 %: runs | seconds | "
         "evaluations |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& t : r.targets) {
@@ -1146,10 +1489,28 @@ std::string summary_markdown(const harness::RunLog& log, const ReportOptions& op
   md += "\n";
   for (const auto& f : figures) {
     if (f.name.rfind("trace-", 0) == 0) {
-      md += fmt::format("![{}](figures/{}.png) ([SVG](figures/{}.svg))\n", f.caption, f.name, f.name);
+      md += figure_markdown(f) + "\n";
     }
   }
   return md;
+}
+
+// A run log's folder, read. `flag` comes before the folder in messages ("--baseline ").
+harness::RunLog read_log_folder(const std::string& dir, const std::string& flag) {
+  std::error_code error;
+  if (!fs::exists(dir, error)) throw std::invalid_argument(fmt::format("{}{}: no such folder", flag, dir));
+  if (!fs::is_directory(dir, error)) {
+    throw std::invalid_argument(fmt::format("{}{}: is a file, not the folder of a run log", flag, dir));
+  }
+  if (!fs::exists(fs::path(dir) / "runs.jsonl", error)) {
+    throw std::invalid_argument(fmt::format(
+        "{}{}: not a run log (no runs.jsonl; give a folder written by holdfast sweep --output)", flag, dir));
+  }
+  harness::RunLog log = harness::read_run_log(dir);
+  if (log.rows.empty()) {
+    throw std::invalid_argument(fmt::format("{}{}: the run log has no runs (runs.jsonl is empty)", flag, dir));
+  }
+  return log;
 }
 
 // The report goes to a temporary folder beside `output`, which then takes the place of `output`.
@@ -1234,6 +1595,43 @@ std::vector<Finding> assess_findings(const std::vector<CaseRow>& cases) {
           pawn_step(lines),            pawn_linear(lines),       linear_in_mu(lines)};
 }
 
+std::optional<double> BaselineRow::relative_difference() const {
+  if (!q1 || !baseline_q1 || *baseline_q1 == 0) return std::nullopt;
+  return (*q1 - *baseline_q1) / *baseline_q1;
+}
+
+std::vector<BaselineRow> compare_cases(const std::vector<CaseRow>& cases, const std::vector<CaseRow>& baseline) {
+  std::map<std::tuple<SeriesKey, int, double>, BaselineRow> rows;
+  auto row_of = [&rows](const CaseRow& c) -> BaselineRow& {
+    auto [it, fresh] = rows.try_emplace({c.series, c.points, c.mu});
+    if (fresh) {
+      it->second.series = c.series;
+      it->second.model_label = c.label;
+      it->second.dimension = c.dimension;
+      it->second.points = c.points;
+      it->second.mu = c.mu;
+    }
+    return it->second;
+  };
+  for (const auto& c : cases) {
+    BaselineRow& r = row_of(c);
+    r.q1 = c.q1;
+    r.runs = c.runs;
+    r.evaluations = c.evaluations;
+    r.seconds = c.seconds;
+  }
+  for (const auto& c : baseline) {
+    BaselineRow& r = row_of(c);
+    r.baseline_q1 = c.q1;
+    r.baseline_runs = c.runs;
+    r.baseline_evaluations = c.evaluations;
+    r.baseline_seconds = c.seconds;
+  }
+  std::vector<BaselineRow> out;
+  for (auto& [key, row] : rows) out.push_back(std::move(row));
+  return out;
+}
+
 Report analyse(const harness::RunLog& log) {
   const bool cone_edges = several_cone_edges(log);
   Report report;
@@ -1261,8 +1659,9 @@ std::string find_program(const std::string& wanted) {
 }
 
 ReportOutcome write_report(const ReportOptions& options) {
-  const harness::RunLog log = harness::read_run_log(options.run_dir);
-  if (log.rows.empty()) throw InputError(options.run_dir, 0, "the run log has no runs (runs.jsonl is empty or missing)");
+  const harness::RunLog log = read_log_folder(options.run_dir, "");
+  std::optional<harness::RunLog> baseline_log;
+  if (!options.baseline.empty()) baseline_log = read_log_folder(options.baseline, "--baseline ");
   const fs::path output = fs::path(options.output).lexically_normal();
   if (output.empty() || output.filename() == "." || output.filename() == "..") {
     throw std::invalid_argument(fmt::format("-o {}: name a folder for the report", options.output));
@@ -1275,7 +1674,8 @@ ReportOutcome write_report(const ReportOptions& options) {
 
   ReportOutcome outcome;
   outcome.report = analyse(log);
-  const auto figures = figures_of(log, outcome.report, several_cone_edges(log));
+  if (baseline_log) outcome.report.baseline = compare_cases(outcome.report.cases, analyse(*baseline_log).cases);
+  const auto figures = figures_of(log, outcome.report, options, several_cone_edges(log));
 
   const fs::path staged = output.string() + ".tmp-" + std::to_string(getpid());
   fs::remove_all(staged, error);
@@ -1289,6 +1689,7 @@ ReportOutcome write_report(const ReportOptions& options) {
     write_text(staged / "starts.csv", starts_csv(outcome.report.starts));
     write_text(staged / "time_to_target.csv", targets_csv(outcome.report.targets));
     write_text(staged / "findings.csv", findings_csv(outcome.report.findings));
+    if (baseline_log) write_text(staged / "baseline.csv", baseline_csv(outcome.report.baseline));
     for (const auto& f : figures) {
       if (!f.data.empty()) write_text(staged / "figures" / (f.name + ".dat"), f.data);
       if (!f.script.empty()) {
@@ -1296,7 +1697,7 @@ ReportOutcome write_report(const ReportOptions& options) {
         outcome.figures.push_back(f.name);
       }
     }
-    write_text(staged / "figures" / "render.gp", render_script(outcome.figures));
+    write_text(staged / "figures" / "render.gp", render_script(figures));
 
     const std::string gnuplot = options.figures ? find_program(options.gnuplot) : "";
     if (!options.figures) {
@@ -1322,7 +1723,8 @@ ReportOutcome write_report(const ReportOptions& options) {
       }
       outcome.rendered = true;
     }
-    write_text(staged / "summary.md", summary_markdown(log, options, outcome, figures));
+    write_text(staged / "summary.md",
+               summary_markdown(log, baseline_log ? &*baseline_log : nullptr, options, outcome, figures));
     put_in_place(staged, output);
   } catch (...) {
     fs::remove_all(staged, error);
