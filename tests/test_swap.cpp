@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <memory>
 
 using namespace holdfast;
@@ -456,8 +457,15 @@ TEST(Swap, TimeLimitIsSharedByTheStarts) {
   // The hull kernel keeps every walk far from done within its share.
   const Problem problem(test::shared_dataset("pawn-1248.off"), test::contact_settings(0.1), 8, Measure::q1, {},
                         NonClosureRanking::signed_q1, Kernel::hull);
+  // Each start's share is sized from the time of one evaluation, so that it has time for a few
+  // visits on a busy machine and on a sanitizer build (ten times slower) alike.
+  std::vector<int> some(problem.points());
+  for (int i = 0; i < problem.points(); ++i) some[i] = 150 * i;
+  const auto began = std::chrono::steady_clock::now();
+  problem.evaluate(some);
+  const double one_evaluation = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   Termination limits;
-  limits.time_limit = 1.5;  // half a second for each start, plenty for a few visits on a busy machine
+  limits.time_limit = 3 * std::max(0.5, 2.0 * (problem.points() + 1) * one_evaluation);
   RunSettings one;
   one.threads = 1;
   const Result r = SwapSolver({}, one).solve(problem, limits);
