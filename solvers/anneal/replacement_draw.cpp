@@ -1,62 +1,20 @@
 #include "anneal/replacement_draw.h"
 
-#include <functional>
-#include <limits>
-#include <queue>
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace holdfast {
-namespace {
-
-constexpr double kUnreached = std::numeric_limits<double>::infinity();
-
-}  // namespace
 
 ReplacementDraw::ReplacementDraw(const Model& model, Neighborhood neighborhood, DistanceKind distance,
                                  const std::vector<int>& candidates)
-    : adjacency_(model.adjacency(neighborhood)),
-      step_costs_(adjacency_.neighbors.size(), 1.0),
-      candidates_(candidates),
-      is_candidate_(model.element_count(), 0),
-      distance_(model.element_count(), kUnreached) {
-  // The same step costs as the swap's distances (ElementGraph): 1, or the distance between centres.
-  if (distance == DistanceKind::euclidean) {
-    for (int e = 0; e < model.element_count(); ++e) {
-      for (int k = adjacency_.offsets[e]; k < adjacency_.offsets[e + 1]; ++k) {
-        step_costs_[k] = (model.centre(e) - model.centre(adjacency_.neighbors[k])).norm();
-      }
-    }
-  }
-  for (int id : candidates_) is_candidate_[id] = 1;
-}
+    : graph_(model, neighborhood, distance), candidates_(candidates) {}
 
-void ReplacementDraw::forget_distances() {
-  for (int e : touched_) distance_[e] = kUnreached;
-  touched_.clear();
-}
-
-double ReplacementDraw::eccentricity(int element) {
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  distance_[element] = 0.0;
-  touched_.push_back(element);
-  queue.emplace(0.0, element);
+double ReplacementDraw::eccentricity(int element) const {
   double farthest = 0.0;
-  while (!queue.empty()) {
-    const auto [d, e] = queue.top();
-    queue.pop();
-    if (d > distance_[e]) continue;
-    farthest = d;
-    for (int k = adjacency_.offsets[e]; k < adjacency_.offsets[e + 1]; ++k) {
-      const int next = adjacency_.neighbors[k];
-      if (d + step_costs_[k] < distance_[next]) {
-        if (distance_[next] == kUnreached) touched_.push_back(next);
-        distance_[next] = d + step_costs_[k];
-        queue.emplace(distance_[next], next);
-      }
-    }
+  for (double d : graph_.distances_from(element)) {
+    if (std::isfinite(d)) farthest = std::max(farthest, d);
   }
-  forget_distances();
   return farthest;
 }
 
@@ -64,29 +22,14 @@ const std::vector<std::pair<double, int>>& ReplacementDraw::order_from(int membe
   const auto known = orders_.find(member);
   if (known != orders_.end()) return known->second;
   if (orders_.size() >= kOrdersKept) orders_.clear();  // the rows are a cache: any row can be rebuilt
-  // Dijkstra from the member over the whole graph; elements pop in order of (distance, id), the
-  // order a search stopped at any radius pops them in, so the row serves every radius.
+  // Sorted by (distance, id), the row serves every radius: a search stopped at any radius finds
+  // the prefix of it.
+  const std::vector<double> distances = graph_.distances_from(member);
   std::vector<std::pair<double, int>>& order = orders_[member];
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  distance_[member] = 0.0;
-  touched_.push_back(member);
-  queue.emplace(0.0, member);
-  while (!queue.empty()) {
-    const auto [d, e] = queue.top();
-    queue.pop();
-    if (d > distance_[e]) continue;
-    if (is_candidate_[e]) order.emplace_back(d, e);
-    for (int k = adjacency_.offsets[e]; k < adjacency_.offsets[e + 1]; ++k) {
-      const int next = adjacency_.neighbors[k];
-      if (d + step_costs_[k] < distance_[next]) {
-        if (distance_[next] == kUnreached) touched_.push_back(next);
-        distance_[next] = d + step_costs_[k];
-        queue.emplace(distance_[next], next);
-      }
-    }
+  for (int id : candidates_) {
+    if (std::isfinite(distances[id])) order.emplace_back(distances[id], id);
   }
-  forget_distances();
+  std::sort(order.begin(), order.end());
   return order;
 }
 

@@ -19,7 +19,7 @@ class ReplacementDraw {
                   const std::vector<int>& candidates);
 
   // The largest shortest-path distance from `element` to an element it reaches.
-  double eccentricity(int element);
+  double eccentricity(int element) const;
 
   // A candidate outside the set (`in_set` by element id) within graph distance `radius` of
   // `member`, uniformly among those; when fewer than `fewest` are that close, uniformly among the
@@ -37,16 +37,10 @@ class ReplacementDraw {
 
   // The candidates reachable from `member`, by (distance, id), with their distances.
   const std::vector<std::pair<double, int>>& order_from(int member);
-  void forget_distances();
 
-  Adjacency adjacency_;
-  std::vector<double> step_costs_;  // parallel to adjacency_.neighbors
+  ElementGraph graph_;  // the swap's distances: each step 1, or the distance between centres
   std::vector<int> candidates_;
-  std::vector<char> is_candidate_;  // by element id
-  // Dijkstra scratch, kept between draws: infinite except at the elements in `touched_`.
-  std::vector<double> distance_;
-  std::vector<int> touched_;
-  std::vector<int> found_;
+  std::vector<int> found_;  // scratch of near(), kept between draws
   std::unordered_map<int, std::vector<std::pair<double, int>>> orders_;  // by member
 };
 
