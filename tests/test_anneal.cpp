@@ -147,16 +147,9 @@ TEST(Anneal, TheSameSeedGivesTheIdenticalResult) {
   };
   for (const std::string cooling : {"geometric", "ingber"}) {
     const Result a = solve(11, cooling), b = solve(11, cooling);
-    EXPECT_EQ(a.elements, b.elements);
-    EXPECT_EQ(a.quality.q1, b.quality.q1);
-    EXPECT_EQ(a.evaluations, b.evaluations);
+    test::expect_same_result(a, b, cooling);
     EXPECT_EQ(a.pruned, b.pruned);
     EXPECT_EQ(a.visits, b.visits);
-    ASSERT_EQ(a.trace.size(), b.trace.size());
-    for (std::size_t i = 0; i < a.trace.size(); ++i) {
-      EXPECT_EQ(a.trace[i].evaluations, b.trace[i].evaluations);
-      EXPECT_EQ(a.trace[i].value, b.trace[i].value);
-    }
     EXPECT_EQ(a.seed, 11u);
     EXPECT_LE(a.evaluations, 300);
     // The moves are drawn from the seed: other seeds walk other chains.
@@ -293,29 +286,23 @@ TEST(SwapInit, EveryWalkBeginsWithTheGivenSet) {
 
 TEST(AnnealCli, BadValuesAreOneLineAndExitTwo) {
   const std::string model = test::dataset("square.xy");
-  const auto expect_refused = [](const std::vector<std::string>& args, const std::string& part) {
-    const test::CliRun run = test::run_cli(args);
-    EXPECT_EQ(run.status, 2) << run.err;
-    EXPECT_TRUE(run.out.empty());
-    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-    EXPECT_TRUE(test::contains(run.err, part)) << run.err;
-  };
   const std::vector<std::string> anneal = {"search", model, "--points", "3", "--solver", "anneal"};
   const auto with = [&](std::vector<std::string> args, const std::vector<std::string>& more) {
     args.insert(args.end(), more.begin(), more.end());
     return args;
   };
-  expect_refused(with(anneal, {"--cooling", "linear"}), "--cooling");
-  expect_refused(with(anneal, {"--final-ratio", "0"}), "--final-ratio");
-  expect_refused(with(anneal, {"--global-moves", "2"}), "--global-moves");
-  expect_refused(with(anneal, {"--init", "0,1"}), "--init lists 2 elements, but --points is 3");
-  expect_refused(with(anneal, {"--init", "0,1,9"}), "--init: element 9 is out of range");
-  expect_refused(with(anneal, {"--init", "zero"}), "--init: 'zero' is not valid");
-  expect_refused(with(anneal, {"--max-visited", "5"}), "--max-visited does not apply to --solver anneal");
-  expect_refused(with(anneal, {"--sampling", "random"}), "--sampling does not apply to --solver anneal");
-  expect_refused({"search", model, "--points", "3", "--init", "swap"}, "--init swap is for --solver anneal only");
-  expect_refused({"search", model, "--points", "3", "--init", "0,0,1"}, "--init: element 0 is listed twice");
-  expect_refused({"search", model, "--points", "3", "--cooling", "ingber"}, "--cooling does not apply to --solver swap");
+  test::expect_usage_error(with(anneal, {"--cooling", "linear"}), {"--cooling"});
+  test::expect_usage_error(with(anneal, {"--final-ratio", "0"}), {"--final-ratio"});
+  test::expect_usage_error(with(anneal, {"--global-moves", "2"}), {"--global-moves"});
+  test::expect_usage_error(with(anneal, {"--init", "0,1"}), {"--init lists 2 elements, but --points is 3"});
+  test::expect_usage_error(with(anneal, {"--init", "0,1,9"}), {"--init: element 9 is out of range"});
+  test::expect_usage_error(with(anneal, {"--init", "zero"}), {"--init: 'zero' is not valid"});
+  test::expect_usage_error(with(anneal, {"--max-visited", "5"}), {"--max-visited does not apply to --solver anneal"});
+  test::expect_usage_error(with(anneal, {"--sampling", "random"}), {"--sampling does not apply to --solver anneal"});
+  const std::vector<std::string> swap = {"search", model, "--points", "3"};
+  test::expect_usage_error(with(swap, {"--init", "swap"}), {"--init swap is for --solver anneal only"});
+  test::expect_usage_error(with(swap, {"--init", "0,0,1"}), {"--init: element 0 is listed twice"});
+  test::expect_usage_error(with(swap, {"--cooling", "ingber"}), {"--cooling does not apply to --solver swap"});
 }
 
 TEST(AnnealCli, PrintsItsSettingsSeedAndStart) {

@@ -40,6 +40,7 @@ using holdfast::solver_registry;
 using holdfast::test::CliRun;
 using holdfast::test::contains;
 using holdfast::test::dataset;
+using holdfast::test::expect_usage_error;
 using holdfast::test::list_dir;
 using holdfast::test::run_cli;
 using holdfast::test::run_cli_process;
@@ -54,21 +55,6 @@ std::string joined(const std::vector<std::string>& args) {
   std::string text = "holdfast";
   for (const auto& arg : args) text += " " + arg;
   return text;
-}
-
-// Exit status 2, nothing on standard output, exactly one line on standard error containing
-// every one of `parts`.
-void expect_usage_error(const CliRun& run, const std::vector<std::string>& parts, const std::string& what) {
-  EXPECT_EQ(run.status, 2) << what << "\nerr: " << run.err;
-  EXPECT_TRUE(run.out.empty()) << what << "\nout: " << run.out;
-  ASSERT_FALSE(run.err.empty()) << what;
-  EXPECT_EQ(run.err.back(), '\n') << what << "\nerr: " << run.err;
-  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << what << "\nerr: " << run.err;
-  for (const auto& part : parts) EXPECT_TRUE(contains(run.err, part)) << what << ": '" << part << "' not in: " << run.err;
-}
-
-void expect_usage_error(const std::vector<std::string>& args, const std::vector<std::string>& parts) {
-  expect_usage_error(run_cli(args), parts, joined(args));
 }
 
 json run_json(const std::vector<std::string>& args) {

@@ -60,14 +60,6 @@ Model cube_with_sliver(double at) {
   return Model::mesh(vertices, refined, "cube with a sliver");
 }
 
-std::vector<int> random_set(Rng& rng, int n, int m) {
-  std::vector<int> all(n);
-  for (int i = 0; i < n; ++i) all[i] = i;
-  rng.shuffle(all);
-  all.resize(m);
-  return all;
-}
-
 }  // namespace
 
 // Scale changes nothing with lambda auto: the same optimum on a cube of size 1e-6 and 1e6, and
@@ -113,7 +105,8 @@ TEST(DegenerateGeometry, SliverTrianglesAndNearDuplicateVertices) {
     Rng rng(17);
     for (int trial = 0; trial < 200; ++trial) {
       const int m = 2 + static_cast<int>(rng.below(6));
-      expect_kernels_agree(fast, hull, random_set(rng, model->element_count(), m), "sliver at " + std::to_string(at));
+      expect_kernels_agree(fast, hull, test::random_subset(rng, model->element_count(), m),
+                           "sliver at " + std::to_string(at));
     }
     // The slivers themselves in a set, with their big neighbours.
     expect_kernels_agree(fast, hull, {0, 1, 12, 13}, "the sliver triangles");

@@ -178,17 +178,12 @@ TEST(Exhaustive, ThreadCountDoesNotChangeTheResult) {
   const Result one = ExhaustiveSolver({}, threads(1)).solve(problem, Termination{});
   const Result two = ExhaustiveSolver({}, threads(2)).solve(problem, Termination{});
   const Result three = ExhaustiveSolver({}, threads(3)).solve(problem, Termination{});
-  EXPECT_EQ(one.elements, two.elements);
-  EXPECT_EQ(one.elements, three.elements);
-  EXPECT_EQ(one.quality.q1, two.quality.q1);
-  EXPECT_EQ(one.evaluations, two.evaluations);
+  test::expect_same_result(one, two, "1 against 2 threads");
+  test::expect_same_result(one, three, "1 against 3 threads");
+  EXPECT_EQ(one.pruned, two.pruned);
   EXPECT_EQ(one.pruned, three.pruned);
   EXPECT_EQ(one.bound_evaluations, two.bound_evaluations);
-  ASSERT_EQ(one.trace.size(), three.trace.size());
-  for (std::size_t i = 0; i < one.trace.size(); ++i) {
-    EXPECT_EQ(one.trace[i].evaluations, three.trace[i].evaluations);
-    EXPECT_EQ(one.trace[i].value, three.trace[i].value);
-  }
+  EXPECT_EQ(one.bound_evaluations, three.bound_evaluations);
 }
 
 // Branch and bound returns the plain enumeration's optimum, ties included, on the reference

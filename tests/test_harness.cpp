@@ -48,6 +48,7 @@ namespace {
 namespace fs = std::filesystem;
 using holdfast::test::contains;
 using holdfast::test::dataset;
+using holdfast::test::expect_same_trace;
 using holdfast::test::read_text;
 using holdfast::test::run_cli;
 using holdfast::test::run_cli_process;
@@ -92,12 +93,7 @@ void expect_same_rows(const std::string& a, const std::string& b) {
   const RunLog log_a = read_run_log(a), log_b = read_run_log(b);
   ASSERT_EQ(log_a.traces.size(), log_b.traces.size());
   for (const auto& [id, trace] : log_a.traces) {
-    const auto& other = log_b.traces.at(id);
-    ASSERT_EQ(trace.size(), other.size()) << "trace of " << id;
-    for (std::size_t i = 0; i < trace.size(); ++i) {
-      EXPECT_EQ(trace[i].evaluations, other[i].evaluations);
-      EXPECT_EQ(trace[i].value, other[i].value);
-    }
+    expect_same_trace(trace, log_b.traces.at(id), "trace of " + id);
   }
 }
 

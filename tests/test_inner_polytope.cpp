@@ -17,15 +17,12 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <numeric>
 #include <string>
 #include <vector>
 
 using namespace holdfast;
 
 namespace {
-
-double wrench_scale(const Eigen::MatrixXd& w) { return std::sqrt(w.colwise().squaredNorm().maxCoeff()); }
 
 // Counts the sets compared and checks one: signed Q1 and force closure agree, and with the
 // volume asked for, Q2 is the hull's (the fast kernel takes it from a hull).
@@ -38,7 +35,7 @@ struct Comparison {
     const Quality hull = compute_quality(w, parts, Kernel::hull);
     const Quality fast = compute_quality(w, parts, Kernel::fast);
     closure += hull.force_closure;
-    const double scale = wrench_scale(w);
+    const double scale = test::largest_norm(w);
     const double tolerance = 1e-9 * std::max(std::abs(hull.signed_q1), std::abs(fast.signed_q1)) + 1e-12 * scale;
     EXPECT_NEAR(fast.signed_q1, hull.signed_q1, tolerance) << what;
     EXPECT_NEAR(fast.q1, hull.q1, tolerance) << what;
@@ -79,14 +76,6 @@ ContactSettings random_settings(Rng& rng, bool three_d) {
   return settings;
 }
 
-std::vector<int> random_subset(Rng& rng, int n, int m) {
-  std::vector<int> all(n);
-  std::iota(all.begin(), all.end(), 0);
-  rng.shuffle(all);
-  all.resize(m);
-  return all;
-}
-
 // Contact sets of the datasets, m from 1 to `max_points`, random friction and cones.
 void compare_contact_sets(bool three_d, int count, int max_points, std::uint64_t seed, Comparison& comparison) {
   Rng rng(seed);
@@ -100,7 +89,7 @@ void compare_contact_sets(bool three_d, int count, int max_points, std::uint64_t
     for (int i = 0; i < per_table && done < count; ++i, ++done) {
       const int m = 1 + static_cast<int>(rng.below(std::min(max_points, n)));
       Eigen::MatrixXd w;
-      problem.wrenches().gather(random_subset(rng, n, m), w);
+      problem.wrenches().gather(test::random_subset(rng, n, m), w);
       comparison.compare(w, source.name + " mu " + std::to_string(settings.mu) + " m " + std::to_string(m), i % 25 == 0);
     }
   }
@@ -146,7 +135,7 @@ Eigen::MatrixXd degenerate(const Eigen::MatrixXd& w, int kind, Rng& rng, int edg
       what = "near-duplicate wrenches";
       out.resize(d, 2 * w.cols());
       Eigen::MatrixXd jitter = Eigen::MatrixXd::NullaryExpr(d, w.cols(), [&] { return rng.uniform() - 0.5; });
-      out << w, w + 1e-13 * wrench_scale(w) * jitter;
+      out << w, w + 1e-13 * test::largest_norm(w) * jitter;
       break;
     }
     case 6: {  // tiny and huge: scale must not matter
@@ -178,7 +167,7 @@ void compare_degenerate_sets(bool three_d, int count, std::uint64_t seed, Compar
     for (int i = 0; i < 20 && done < count; ++i, ++done) {
       const int m = 2 + static_cast<int>(rng.below(std::min(three_d ? 5 : 7, n - 1)));
       Eigen::MatrixXd w;
-      problem.wrenches().gather(random_subset(rng, n, m), w);
+      problem.wrenches().gather(test::random_subset(rng, n, m), w);
       std::string what;
       const Eigen::MatrixXd bad = degenerate(w, static_cast<int>(rng.below(8)), rng, problem.wrenches().edges_per_contact(), what);
       comparison.compare(bad, source.name + ": " + what + ", m " + std::to_string(m) + " mu " + std::to_string(settings.mu));
@@ -243,12 +232,12 @@ TEST(InnerPolytope, StopsOnASupportingFacetUsingPartOfTheWrenches) {
   int checked = 0;
   while (checked < 20) {
     Eigen::MatrixXd w;
-    problem.wrenches().gather(random_subset(rng, problem.model().element_count(), 8), w);
+    problem.wrenches().gather(test::random_subset(rng, problem.model().element_count(), 8), w);
     const Quality hull = compute_quality(w, QualityParts::ball_only, Kernel::hull);
     if (!hull.force_closure) continue;
     ++checked;
     Directions directions;
-    const InnerBall ball = inner_ball(w, {}, wrench_scale(w), &directions);
+    const InnerBall ball = inner_ball(w, {}, test::largest_norm(w), &directions);
     ASSERT_EQ(ball.outcome, InnerBall::Outcome::supported);
     EXPECT_NEAR(ball.distance, hull.q1, 1e-12);
     EXPECT_LT(ball.vertices, w.cols());

@@ -15,7 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <numeric>
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -28,23 +28,6 @@ using check::LpStatus;
 
 namespace {
 
-Eigen::MatrixXd cube_vertices(int d) {
-  Eigen::MatrixXd points(d, 1 << d);
-  for (int v = 0; v < (1 << d); ++v) {
-    for (int r = 0; r < d; ++r) points(r, v) = (v >> r) & 1 ? 1.0 : -1.0;
-  }
-  return points;
-}
-
-Eigen::MatrixXd cross_polytope(int d) {
-  Eigen::MatrixXd points = Eigen::MatrixXd::Zero(d, 2 * d);
-  for (int r = 0; r < d; ++r) {
-    points(r, 2 * r) = 1.0;
-    points(r, 2 * r + 1) = -1.0;
-  }
-  return points;
-}
-
 Eigen::VectorXd random_unit(Rng& rng, int d) {
   Eigen::VectorXd u(d);
   for (int i = 0; i < d; ++i) u[i] = 2 * rng.uniform() - 1;
@@ -56,15 +39,6 @@ CheckOptions quick_options() {
   CheckOptions options;
   options.random_directions = 16;
   return options;
-}
-
-std::vector<int> random_set(Rng& rng, int n, int m) {
-  std::vector<int> all(n);
-  std::iota(all.begin(), all.end(), 0);
-  rng.shuffle(all);
-  all.resize(m);
-  std::sort(all.begin(), all.end());
-  return all;
 }
 
 std::string describe(const CheckResult& result) {
@@ -82,7 +56,7 @@ std::string describe(const CheckResult& result) {
 TEST(LpCheckClosedForm, HypercubeRaysAndClosure) {
   Rng rng(3);
   for (int d : {3, 6}) {
-    const Eigen::MatrixXd cube = cube_vertices(d);
+    const Eigen::MatrixXd cube = test::hypercube_vertices(d);
     const check::ClosureLp closure = check::solve_closure_lp(cube);
     EXPECT_EQ(closure.status, LpStatus::optimal);
     EXPECT_NEAR(closure.s, 1.0 / (1 << d), 1e-13 * (1 << d));  // Ipopt's s errs by ~5e-14 n
@@ -118,7 +92,7 @@ TEST(LpCheckClosedForm, HypercubeRaysAndClosure) {
 TEST(LpCheckClosedForm, CrossPolytope) {
   Rng rng(5);
   for (int d : {3, 6}) {
-    const Eigen::MatrixXd octahedron = cross_polytope(d);
+    const Eigen::MatrixXd octahedron = test::cross_polytope_vertices(d);
     EXPECT_NEAR(check::solve_closure_lp(octahedron).s, 1.0 / (2 * d), 1e-12);
     std::vector<Eigen::VectorXd> directions;
     for (int i = 0; i < 20; ++i) directions.push_back(random_unit(rng, d));
@@ -190,7 +164,7 @@ TEST(LpCheckClosedForm, SimplexMatchesLinearAlgebra) {
 // ------------------------------------------------------------- degenerate and outside sets
 
 TEST(LpCheck, OriginOutsideTheHull) {
-  Eigen::MatrixXd shifted = cube_vertices(3);
+  Eigen::MatrixXd shifted = test::hypercube_vertices(3);
   shifted.array() += 3.0;  // [2, 4]^3
   const check::ClosureLp closure = check::solve_closure_lp(shifted);
   EXPECT_NE(closure.status, LpStatus::failed);
@@ -302,7 +276,8 @@ void expect_agreement_on(const std::vector<std::string>& names, double mu, int p
     const Problem problem(model, test::contact_settings(mu, 6), points);
     int closures = 0, others = 0;
     for (int trial = 0; trial < 400 && (closures < wanted || others < wanted); ++trial) {
-      const auto set = random_set(rng, model->element_count(), points);
+      std::vector<int> set = test::random_subset(rng, model->element_count(), points);
+      std::sort(set.begin(), set.end());
       Eigen::MatrixXd wrenches;
       problem.wrenches().gather(set, wrenches);
       const check::Claim claim = check::kernel_claim(wrenches);
@@ -388,7 +363,7 @@ TEST(LpCheck, CatchesAQ1OnePercentOffEitherWay) {
 // when the random starts and their descent reach the nearest facet; a claim too large is caught
 // as soon as any ray leaves H before it.
 TEST(LpCheck, TooLargeIsCaughtWithoutTheKernelsDirections) {
-  const Eigen::MatrixXd cube = cube_vertices(6);
+  const Eigen::MatrixXd cube = test::hypercube_vertices(6);
   check::Claim claim;
   claim.q1 = 1.01;
   claim.force_closure = true;
@@ -399,7 +374,7 @@ TEST(LpCheck, TooLargeIsCaughtWithoutTheKernelsDirections) {
 }
 
 TEST(LpCheck, NegativeOrNonFiniteGivenQ1IsRefused) {
-  const Eigen::MatrixXd cube = cube_vertices(3);
+  const Eigen::MatrixXd cube = test::hypercube_vertices(3);
   EXPECT_THROW(check::given_claim(cube, -0.1), std::invalid_argument);
   EXPECT_THROW(check::given_claim(cube, std::nan("")), std::invalid_argument);
   EXPECT_THROW(check::given_claim(cube, std::numeric_limits<double>::infinity()), std::invalid_argument);
@@ -408,7 +383,7 @@ TEST(LpCheck, NegativeOrNonFiniteGivenQ1IsRefused) {
 // ------------------------------------------------------------------ options and behaviour
 
 TEST(LpCheck, BadOptionsNameTheValue) {
-  const Eigen::MatrixXd cube = cube_vertices(3);
+  const Eigen::MatrixXd cube = test::hypercube_vertices(3);
   const check::Claim claim = check::kernel_claim(cube);
   const auto message = [&](const CheckOptions& options) {
     try {
@@ -485,7 +460,7 @@ TEST(LpCheck, ConcurrentChecksGiveTheSerialResults) {
 // Ipopt prints nothing, and an ipopt.opt in the working folder (which Ipopt reads by default)
 // changes nothing.
 TEST(LpCheck, SilentAndDeafToIpoptOptionsFiles) {
-  const Eigen::MatrixXd cube = cube_vertices(3);
+  const Eigen::MatrixXd cube = test::hypercube_vertices(3);
   const auto before = std::filesystem::current_path();
   const std::string dir = test::temp_dir();
   test::write_text(dir + "/ipopt.opt", "print_level 12\nmax_iter 1\ntol 0.5\n");

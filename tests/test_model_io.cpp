@@ -182,6 +182,15 @@ bool has_temporary(const std::string& dir) {
   return false;
 }
 
+// `mesh` written by OpenMesh itself, binary, in the format of the path's ending; false on failure.
+bool write_binary_with_openmesh(const Model& mesh, const std::string& path) {
+  OpenMesh::TriMesh_ArrayKernelT<> written;
+  std::vector<OpenMesh::VertexHandle> handles;
+  for (const auto& v : mesh.vertices()) handles.push_back(written.add_vertex({v.x(), v.y(), v.z()}));
+  for (const auto& t : mesh.triangles()) written.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);
+  return OpenMesh::IO::write_mesh(written, path, OpenMesh::IO::Options::Binary);
+}
+
 }  // namespace
 
 // ------------------------------------------------------------------------------ the .xy reader
@@ -585,12 +594,8 @@ TEST(MeshIo, UnknownExtensionDirectoryAndUnreadablePaths) {
 // octahedron gives the same vertices (float-rounded) and triangles.
 TEST(MeshIo, OpenMeshBinaryOffIsRead) {
   const Model reference = load_model(dataset("octahedron.off"));
-  OpenMesh::TriMesh_ArrayKernelT<> written;
-  std::vector<OpenMesh::VertexHandle> handles;
-  for (const auto& v : reference.vertices()) handles.push_back(written.add_vertex({v.x(), v.y(), v.z()}));
-  for (const auto& t : reference.triangles()) written.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);
   const std::string path = temp_dir() + "/octahedron.off";
-  ASSERT_TRUE(OpenMesh::IO::write_mesh(written, path, OpenMesh::IO::Options::Binary));
+  ASSERT_TRUE(write_binary_with_openmesh(reference, path));
   ASSERT_EQ(read_text(path).rfind("OFF BINARY\n", 0), 0u);
   const Model model = load_model(path);
   EXPECT_EQ(model.triangles(), reference.triangles());
@@ -606,12 +611,8 @@ TEST(MeshIo, OpenMeshBinaryOffIsRead) {
 TEST(MeshIo, OpenMeshNativeOmFileIsRead) {
   // SPEC 1 and model_io.h promise that .om is read: OpenMesh itself writes the octahedron.
   const Model reference = load_model(dataset("octahedron.off"));
-  OpenMesh::TriMesh_ArrayKernelT<> written;
-  std::vector<OpenMesh::VertexHandle> handles;
-  for (const auto& v : reference.vertices()) handles.push_back(written.add_vertex({v.x(), v.y(), v.z()}));
-  for (const auto& t : reference.triangles()) written.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);
   const std::string path = temp_dir() + "/octahedron.om";
-  ASSERT_TRUE(OpenMesh::IO::write_mesh(written, path, OpenMesh::IO::Options::Binary));
+  ASSERT_TRUE(write_binary_with_openmesh(reference, path));
   Model model = load_model(dataset("octahedron.off"));  // replaced below when .om is read
   try {
     model = load_model(path);

@@ -296,14 +296,7 @@ TEST(PolishSolver, TheSameSeedGivesTheIdenticalResult) {
     EXPECT_EQ(first.contacts[i].point, second.contacts[i].point);
     EXPECT_EQ(first.contacts[i].element, second.contacts[i].element);
   }
-  EXPECT_EQ(first.elements, second.elements);
-  EXPECT_EQ(first.quality.q1, second.quality.q1);
-  EXPECT_EQ(first.evaluations, second.evaluations);
-  ASSERT_EQ(first.trace.size(), second.trace.size());
-  for (std::size_t i = 0; i < first.trace.size(); ++i) {
-    EXPECT_EQ(first.trace[i].evaluations, second.trace[i].evaluations);
-    EXPECT_EQ(first.trace[i].value, second.trace[i].value);
-  }
+  test::expect_same_result(first, second);
   EXPECT_EQ(first.seed, 7u);
   EXPECT_EQ(first.start, "swap");
   ASSERT_EQ(first.runs.size(), 1u);
@@ -394,19 +387,14 @@ TEST(PolishCli, SearchPolishIn3DWritesThePolishedContacts) {
 
 TEST(PolishCli, BadPolishUsageIsOneLineAndExitTwo) {
   const std::string model = test::dataset("square.xy");
-  const auto expect_refused = [](const std::vector<std::string>& args, const std::string& part) {
-    const test::CliRun run = test::run_cli(args);
-    EXPECT_EQ(run.status, 2) << run.err;
-    EXPECT_TRUE(run.out.empty());
-    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-    EXPECT_TRUE(test::contains(run.err, part)) << run.err;
+  const auto refused = [&](const std::vector<std::string>& more, const std::string& part) {
+    std::vector<std::string> args = {"search", model, "--points", "3"};
+    args.insert(args.end(), more.begin(), more.end());
+    test::expect_usage_error(args, {part});
   };
-  expect_refused({"search", model, "--points", "3", "--polish", "--polish-step", "0"}, "--polish-step: '0'");
-  expect_refused({"search", model, "--points", "3", "--polish", "--solver", "polish"}, "--polish: --solver polish");
-  expect_refused({"search", model, "--points", "3", "--polish-step", "0.5"},
-                 "--polish-step does not apply to --solver swap");
-  expect_refused({"search", model, "--points", "3", "--solver", "polish", "--max-visited", "5"},
-                 "--max-visited does not apply to --solver polish");
-  expect_refused({"search", model, "--points", "3", "--solver", "polish", "--init", "0,1"},
-                 "--init: 2 element ids given for 3 points");
+  refused({"--polish", "--polish-step", "0"}, "--polish-step: '0'");
+  refused({"--polish", "--solver", "polish"}, "--polish: --solver polish");
+  refused({"--polish-step", "0.5"}, "--polish-step does not apply to --solver swap");
+  refused({"--solver", "polish", "--max-visited", "5"}, "--max-visited does not apply to --solver polish");
+  refused({"--solver", "polish", "--init", "0,1"}, "--init: 2 element ids given for 3 points");
 }

@@ -20,44 +20,17 @@ namespace {
 
 double factorial(int n) { return n <= 1 ? 1.0 : n * factorial(n - 1); }
 
-// Every vertex (+-1, ..., +-1) of the cube [-1, 1]^d, as columns.
-Eigen::MatrixXd cube_vertices(int d) {
-  Eigen::MatrixXd points(d, 1 << d);
-  for (int v = 0; v < (1 << d); ++v) {
-    for (int r = 0; r < d; ++r) points(r, v) = (v >> r) & 1 ? 1.0 : -1.0;
-  }
-  return points;
-}
-
-Eigen::MatrixXd cross_polytope(int d) {
-  Eigen::MatrixXd points = Eigen::MatrixXd::Zero(d, 2 * d);
-  for (int r = 0; r < d; ++r) {
-    points(r, 2 * r) = 1.0;
-    points(r, 2 * r + 1) = -1.0;
-  }
-  return points;
-}
-
-
 Eigen::MatrixXd set_wrenches(const Problem& problem, const std::vector<int>& set) {
   Eigen::MatrixXd w;
   problem.wrenches().gather(set, w);
   return w;
 }
 
-std::vector<int> random_set(Rng& rng, int n, int m) {
-  std::vector<int> all(n);
-  for (int i = 0; i < n; ++i) all[i] = i;
-  rng.shuffle(all);
-  all.resize(m);
-  return all;
-}
-
 }  // namespace
 
 TEST(Quality, HypercubeHasUnitBallAndVolumeTwoToTheD) {
   for (int d : {3, 6}) {
-    const Quality q = compute_quality(cube_vertices(d));
+    const Quality q = compute_quality(test::hypercube_vertices(d));
     EXPECT_TRUE(q.force_closure);
     EXPECT_NEAR(q.q1, 1.0, 1e-12);
     EXPECT_NEAR(q.q2, std::pow(2.0, d), 1e-9);
@@ -68,7 +41,7 @@ TEST(Quality, HypercubeHasUnitBallAndVolumeTwoToTheD) {
 
 TEST(Quality, CrossPolytopeClosedForm) {
   for (int d : {3, 6}) {
-    const Quality q = compute_quality(cross_polytope(d));
+    const Quality q = compute_quality(test::cross_polytope_vertices(d));
     EXPECT_NEAR(q.q1, 1.0 / std::sqrt(d), 1e-12);
     EXPECT_NEAR(q.q2, std::pow(2.0, d) / factorial(d), 1e-12);
   }
@@ -104,7 +77,7 @@ TEST(Quality, SimplexAroundTheOriginMatchesLinearAlgebra) {
 }
 
 TEST(Quality, OriginOutsideGivesMinusTheDistance) {
-  Eigen::MatrixXd cube = cube_vertices(3);
+  Eigen::MatrixXd cube = test::hypercube_vertices(3);
   cube.array() += 2.0;  // [1, 3]^3: nearest point (1, 1, 1)
   const Quality q = compute_quality(cube);
   EXPECT_FALSE(q.force_closure);
@@ -215,7 +188,7 @@ TEST(Quality, AgreesWithBruteForceOnPlanarModels) {
       const int m = std::min(4, model->element_count());
       const Problem problem(model, test::contact_settings(mu), m);
       for (int trial = 0; trial < 12; ++trial) {
-        const auto set = random_set(rng, model->element_count(), 2 + static_cast<int>(rng.below(m - 1)));
+        const auto set = test::random_subset(rng, model->element_count(), 2 + static_cast<int>(rng.below(m - 1)));
         const Quality q = problem.report(set);
         const Eigen::MatrixXd w = set_wrenches(problem, set);
         const double expected = test::brute_force_q1(w);
@@ -244,7 +217,7 @@ TEST(Quality, AgreesWithBruteForceOnMeshes) {
     const auto model = test::shared_dataset(c.name);
     const Problem problem(model, test::contact_settings(c.mu, c.edges), c.points);
     for (int trial = 0; trial < 6; ++trial) {
-      const auto set = random_set(rng, model->element_count(), c.points);
+      const auto set = test::random_subset(rng, model->element_count(), c.points);
       const Quality q = problem.report(set);
       const double expected = test::brute_force_q1(set_wrenches(problem, set));
       EXPECT_NEAR(q.q1, expected, 1e-9 * expected + 1e-12) << c.name;

@@ -132,6 +132,68 @@ CliRun run_cli_process(const std::vector<std::string>& args) {
   return run;
 }
 
+void expect_usage_error(const CliRun& run, const std::vector<std::string>& parts, const std::string& what) {
+  EXPECT_EQ(run.status, 2) << what << "\nerr: " << run.err;
+  EXPECT_TRUE(run.out.empty()) << what << "\nout: " << run.out;
+  ASSERT_FALSE(run.err.empty()) << what;
+  EXPECT_EQ(run.err.back(), '\n') << what << "\nerr: " << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << what << "\nerr: " << run.err;
+  for (const auto& part : parts) {
+    EXPECT_TRUE(contains(run.err, part)) << what << ": '" << part << "' not in: " << run.err;
+  }
+}
+
+void expect_usage_error(const std::vector<std::string>& args, const std::vector<std::string>& parts) {
+  std::string command = "holdfast";
+  for (const auto& arg : args) command += " " + arg;
+  expect_usage_error(run_cli(args), parts, command);
+}
+
+void expect_same_trace(const std::vector<TracePoint>& a, const std::vector<TracePoint>& b, const std::string& what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].evaluations, b[i].evaluations) << what << ", trace point " << i;
+    EXPECT_EQ(a[i].force_closure, b[i].force_closure) << what << ", trace point " << i;
+    EXPECT_EQ(a[i].value, b[i].value) << what << ", trace point " << i;
+  }
+}
+
+void expect_same_result(const Result& a, const Result& b, const std::string& what) {
+  EXPECT_EQ(a.elements, b.elements) << what;
+  EXPECT_EQ(a.quality.q1, b.quality.q1) << what;
+  EXPECT_EQ(a.evaluations, b.evaluations) << what;
+  expect_same_trace(a.trace, b.trace, what);
+}
+
+std::vector<int> random_subset(Rng& rng, int n, int m) {
+  std::vector<int> all(n);
+  for (int i = 0; i < n; ++i) all[i] = i;
+  rng.shuffle(all);
+  all.resize(m);
+  return all;
+}
+
+Eigen::MatrixXd hypercube_vertices(int d) {
+  Eigen::MatrixXd points(d, 1 << d);
+  for (int v = 0; v < (1 << d); ++v) {
+    for (int r = 0; r < d; ++r) points(r, v) = (v >> r) & 1 ? 1.0 : -1.0;
+  }
+  return points;
+}
+
+Eigen::MatrixXd cross_polytope_vertices(int d) {
+  Eigen::MatrixXd points = Eigen::MatrixXd::Zero(d, 2 * d);
+  for (int r = 0; r < d; ++r) {
+    points(r, 2 * r) = 1.0;
+    points(r, 2 * r + 1) = -1.0;
+  }
+  return points;
+}
+
+double largest_norm(const Eigen::MatrixXd& wrenches) {
+  return wrenches.cols() == 0 ? 0.0 : std::sqrt(wrenches.colwise().squaredNorm().maxCoeff());
+}
+
 namespace {
 
 // Calls visit(indices) for every k-subset of {0..n-1}.
@@ -171,7 +233,7 @@ bool plane_through(const Eigen::MatrixXd& points, Plane& plane) {
 // Supporting planes of conv(W) with outward normals, deduplicated; none when W is flat.
 std::vector<Plane> supporting_planes(const Eigen::MatrixXd& w) {
   const int d = static_cast<int>(w.rows()), n = static_cast<int>(w.cols());
-  const double scale = std::sqrt(w.colwise().squaredNorm().maxCoeff());
+  const double scale = largest_norm(w);
   const double tolerance = 1e-9 * scale;
   std::vector<Plane> planes;
   if (n < d) return planes;
@@ -205,7 +267,7 @@ double brute_force_q1(const Eigen::MatrixXd& wrenches) {
   if (planes.empty()) return 0.0;
   double q1 = std::numeric_limits<double>::infinity();
   for (const auto& plane : planes) q1 = std::min(q1, plane.offset);  // distance of the origin inside
-  const double scale = std::sqrt(wrenches.colwise().squaredNorm().maxCoeff());
+  const double scale = largest_norm(wrenches);
   return q1 > 1e-12 * scale ? q1 : 0.0;
 }
 
@@ -247,7 +309,7 @@ double brute_force_volume_3d(const Eigen::MatrixXd& w) {
   const auto planes = supporting_planes(w);
   if (planes.empty()) return 0.0;
   const Eigen::Vector3d inside = w.rowwise().mean();
-  const double scale = std::sqrt(w.colwise().squaredNorm().maxCoeff());
+  const double scale = largest_norm(w);
   double volume = 0.0;
   for (const auto& plane : planes) {
     // The facet polygon: points on the plane, ordered by angle about their mean.

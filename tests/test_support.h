@@ -4,6 +4,8 @@
 
 #include <holdfast/contact.h>
 #include <holdfast/model.h>
+#include <holdfast/random.h>
+#include <holdfast/result.h>
 
 #include <Eigen/Core>
 
@@ -49,6 +51,29 @@ struct CliRun {
 // Runs `holdfast ARGS...` in-process (fast); `run_cli_process` spawns the built program.
 CliRun run_cli(const std::vector<std::string>& args);
 CliRun run_cli_process(const std::vector<std::string>& args);
+// A refusal as the SPEC asks of every command: exit status 2, nothing on standard output, exactly
+// one line on standard error, containing every one of `parts`; `what` names the case on failure.
+void expect_usage_error(const CliRun& run, const std::vector<std::string>& parts, const std::string& what);
+// The same for `holdfast ARGS...` run in-process, named by its command line.
+void expect_usage_error(const std::vector<std::string>& args, const std::vector<std::string>& parts);
+
+// --- Determinism ------------------------------------------------------------------------------
+
+// Two traces point for point, apart from the seconds: evaluations, force closure and value.
+void expect_same_trace(const std::vector<TracePoint>& a, const std::vector<TracePoint>& b, const std::string& what = "");
+// Two results of the same solve: chosen elements, Q1, evaluations and the trace, apart from timings.
+void expect_same_result(const Result& a, const Result& b, const std::string& what = "");
+
+// --- Sets and point sets for the kernel tests -----------------------------------------------
+
+// m distinct ids of 0..n-1, the first m of a seeded shuffle (in drawn order, not sorted).
+std::vector<int> random_subset(Rng& rng, int n, int m);
+// The 2^d vertices (+-1, ..., +-1) of the cube [-1, 1]^d, as columns: Q1 = 1, Q2 = 2^d.
+Eigen::MatrixXd hypercube_vertices(int d);
+// The 2d vertices +-e_i of the cross-polytope, as columns: Q1 = 1/sqrt(d).
+Eigen::MatrixXd cross_polytope_vertices(int d);
+// The largest column norm of W (the wrench scale tolerances are taken against).
+double largest_norm(const Eigen::MatrixXd& wrenches);
 
 // --- Independent computations, deliberately naive -------------------------------------------
 

@@ -249,14 +249,7 @@ TEST(Swap, SameSeedSameResult) {
   for (Sampling sampling : {Sampling::deterministic, Sampling::random}) {
     const Result a = SwapSolver(options_with(sampling, {"random", "closest"}), seeded(42)).solve(problem, limits);
     const Result b = SwapSolver(options_with(sampling, {"random", "closest"}), seeded(42)).solve(problem, limits);
-    EXPECT_EQ(a.elements, b.elements);
-    EXPECT_EQ(a.quality.q1, b.quality.q1);
-    EXPECT_EQ(a.evaluations, b.evaluations);
-    ASSERT_EQ(a.trace.size(), b.trace.size());
-    for (std::size_t i = 0; i < a.trace.size(); ++i) {
-      EXPECT_EQ(a.trace[i].evaluations, b.trace[i].evaluations);
-      EXPECT_EQ(a.trace[i].value, b.trace[i].value);
-    }
+    test::expect_same_result(a, b, to_string(sampling));
     EXPECT_EQ(a.runs[0].start_element, b.runs[0].start_element);
     EXPECT_EQ(a.seed, 42u);
   }
@@ -385,11 +378,7 @@ void expect_same_search(const Result& a, const Result& b, const std::string& wha
     EXPECT_EQ(a.evaluations, b.evaluations) << what;
     EXPECT_EQ(a.pruned, b.pruned) << what;
     EXPECT_EQ(a.bound_evaluations, b.bound_evaluations) << what;
-    ASSERT_EQ(a.trace.size(), b.trace.size()) << what;
-    for (std::size_t i = 0; i < a.trace.size(); ++i) {
-      EXPECT_EQ(a.trace[i].evaluations, b.trace[i].evaluations) << what;
-      EXPECT_EQ(a.trace[i].value, b.trace[i].value) << what;
-    }
+    test::expect_same_trace(a.trace, b.trace, what);
   }
 }
 
