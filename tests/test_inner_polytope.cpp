@@ -1,8 +1,11 @@
 // The fast kernel (inner polytope, inner_polytope.h) against the full-hull reference, on random
 // and degenerate wrench sets: together at least 100,000 sets, each compared to 1e-9 relative
-// (1e-12 of the wrench scale near zero), as SPEC section 3 asks of every implementation.
+// (1e-12 of the wrench scale near zero), as SPEC section 3 asks of every implementation. A
+// fixed sample of them (every k-th set of each kind) goes through the LP check too (src/check,
+// Ipopt), which shares nothing with either kernel but the wrenches.
 #include "test_support.h"
 
+#include <check/lp_check.h>
 #include <holdfast/inner_polytope.h>
 #include <holdfast/min_norm_point.h>
 #include <holdfast/model_io.h>
@@ -15,7 +18,10 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,10 +32,24 @@ namespace {
 
 // Counts the sets compared and checks one: signed Q1 and force closure agree, and with the
 // volume asked for, Q2 is the hull's (the fast kernel takes it from a hull).
+//
+// Every `lp_every`-th set of each kind (in the order compared) is also checked by linear
+// programming, so that rare kinds are checked in proportion: the LP estimate of Q1 must lie
+// within the check's own tolerance, max(1e-7 Q1, 1e-10 scale) (CheckOptions), of both kernels'
+// Q1, the check must agree with the hull's claim, and its force-closure verdict must be the
+// hull's except for a force-closure set whose Q1 is within that tolerance of 0.
 struct Comparison {
-  long long sets = 0, closure = 0;
+  explicit Comparison(long long lp_every) : lp_every(lp_every) { lp_options.random_directions = 16; }
 
-  void compare(const Eigen::MatrixXd& w, const std::string& what, bool with_volume = false) {
+  long long lp_every;
+  check::CheckOptions lp_options;  // fewer random rays than the command line's 64; the descent still runs
+  long long sets = 0, closure = 0;
+  long long lp_sets = 0, lp_closure = 0, lp_closure_lp_failed = 0, lp_q1_comparisons = 0, lp_verdicts = 0;
+  double lp_seconds = 0.0;
+  std::map<std::string, long long> sets_by_kind, lp_sets_by_kind;
+
+  // Returns the hull's quality, for checks of the caller's own.
+  Quality compare(const Eigen::MatrixXd& w, const std::string& what, bool with_volume, const std::string& kind) {
     ++sets;
     const QualityParts parts = with_volume ? QualityParts::all : QualityParts::ball_only;
     const Quality hull = compute_quality(w, parts, Kernel::hull);
@@ -46,6 +66,42 @@ struct Comparison {
     if (with_volume) {
       EXPECT_EQ(fast.q2, hull.q2) << what;
       EXPECT_NEAR(fast.q3, hull.q3, 1e-9 * std::max(hull.q3, 1e-300)) << what;
+    }
+    const long long of_its_kind = ++sets_by_kind[kind];
+    if (lp_every > 0 && of_its_kind % lp_every == 0) check_by_lp(w, hull, fast, what, kind);
+    return hull;
+  }
+
+  void check_by_lp(const Eigen::MatrixXd& w, const Quality& hull, const Quality& fast, const std::string& what,
+                   const std::string& kind) {
+    ++lp_sets;
+    ++lp_sets_by_kind[kind];
+    const check::CheckResult lp = check::check_q1(w, check::kernel_claim(w, Kernel::hull), lp_options);
+    lp_closure += lp.lp_force_closure;
+    lp_seconds += lp.seconds;
+    lp_closure_lp_failed += lp.closure_status == check::LpStatus::failed;
+    const std::string said = what + ": " + lp.verdict;
+    EXPECT_TRUE(lp.agrees) << said;
+    EXPECT_NEAR(lp.lp_q1, hull.q1, lp.tolerance) << said;
+    EXPECT_NEAR(lp.lp_q1, fast.q1, lp.tolerance) << said;
+    lp_q1_comparisons += 2;
+    if (!(hull.force_closure && hull.q1 <= lp.tolerance)) {
+      EXPECT_EQ(lp.lp_force_closure, hull.force_closure) << said;
+      ++lp_verdicts;
+    }
+  }
+
+  // The counts, for the test log.
+  void print(const std::string& part) const {
+    std::printf("%s: %lld sets through hull and fast, compared (%lld force closure)\n", part.c_str(), sets, closure);
+    std::printf("  %lld of them through the LP check too (every %lld-th of each kind, %lld force closure by it), "
+                "%.1f s: %lld LP Q1 compared with the kernels', %lld verdicts compared; the force-closure LP "
+                "failed on %lld, where the rays alone measured H\n",
+                lp_sets, lp_every, lp_closure, lp_seconds, lp_q1_comparisons, lp_verdicts, lp_closure_lp_failed);
+    for (const auto& [kind, count] : sets_by_kind) {
+      const auto checked = lp_sets_by_kind.find(kind);
+      std::printf("  %s: %lld, %lld through the LP check\n", kind.c_str(), count,
+                  checked == lp_sets_by_kind.end() ? 0LL : checked->second);
     }
   }
 };
@@ -90,7 +146,10 @@ void compare_contact_sets(bool three_d, int count, int max_points, std::uint64_t
       const int m = 1 + static_cast<int>(rng.below(std::min(max_points, n)));
       Eigen::MatrixXd w;
       problem.wrenches().gather(test::random_subset(rng, n, m), w);
-      comparison.compare(w, source.name + " mu " + std::to_string(settings.mu) + " m " + std::to_string(m), i % 25 == 0);
+      const std::string kind =
+          std::string(three_d ? "solid" : "planar") + (settings.mu == 0.0 ? ", frictionless" : ", with friction");
+      comparison.compare(w, source.name + " mu " + std::to_string(settings.mu) + " m " + std::to_string(m), i % 25 == 0,
+                         kind);
     }
   }
 }
@@ -127,7 +186,10 @@ Eigen::MatrixXd degenerate(const Eigen::MatrixXd& w, int kind, Rng& rng, int edg
       what = "origin on a facet";
       Directions normals;
       const Quality q = compute_quality(w, QualityParts::ball_only, Kernel::hull, &normals);
-      if (!q.force_closure) return out;
+      if (!q.force_closure) {
+        what = "not force closure, left as it is";
+        return out;
+      }
       out = w.colwise() - q.q1 * normals.front();
       break;
     }
@@ -170,7 +232,72 @@ void compare_degenerate_sets(bool three_d, int count, std::uint64_t seed, Compar
       problem.wrenches().gather(test::random_subset(rng, n, m), w);
       std::string what;
       const Eigen::MatrixXd bad = degenerate(w, static_cast<int>(rng.below(8)), rng, problem.wrenches().edges_per_contact(), what);
-      comparison.compare(bad, source.name + ": " + what + ", m " + std::to_string(m) + " mu " + std::to_string(settings.mu));
+      const std::string label =
+          source.name + ": " + what + ", m " + std::to_string(m) + " mu " + std::to_string(settings.mu);
+      comparison.compare(bad, label, false, what);
+    }
+  }
+}
+
+// The elements of a model by the line or plane they lie in (inward normal and offset): the sides
+// of a polygon, the faces of a polyhedron; groups of one element left out.
+std::vector<std::vector<int>> coplanar_groups(const Model& model) {
+  const auto key = [](double x) { return std::llround(x * 1e9); };
+  std::map<std::array<long long, 4>, std::vector<int>> by_plane;
+  for (int e = 0; e < model.element_count(); ++e) {
+    const Eigen::Vector3d n = model.inward_normal(e);
+    by_plane[{key(n.x()), key(n.y()), key(n.z()), key(n.dot(model.centre(e)))}].push_back(e);
+  }
+  std::vector<std::vector<int>> groups;
+  for (auto& [plane, members] : by_plane) {
+    if (members.size() >= 2) groups.push_back(std::move(members));
+  }
+  return groups;
+}
+
+// Contact sets on one side of a polygon (collinear contacts) or one face of a polyhedron
+// (coplanar ones), alone or with one contact elsewhere: never force closure alone, and often
+// not with one more.
+void compare_coplanar_contact_sets(bool three_d, int count, std::uint64_t seed, Comparison& comparison) {
+  Rng rng(seed);
+  std::vector<Source> models;
+  std::vector<std::vector<std::vector<int>>> groups;
+  for (const Source& source : sources(three_d)) {
+    auto found = coplanar_groups(*source.model);
+    if (found.empty()) continue;  // the ellipse, say: no two segments on one line
+    models.push_back(source);
+    groups.push_back(std::move(found));
+  }
+  const std::string alone = three_d ? "coplanar contacts" : "collinear contacts";
+  for (int done = 0; done < count;) {
+    const std::size_t which = rng.below(models.size());
+    const Source& source = models[which];
+    const ContactSettings settings = random_settings(rng, three_d);
+    const Problem problem(source.model, settings, 1);
+    for (int i = 0; i < 20 && done < count; ++i, ++done) {
+      const std::vector<int>& group = groups[which][rng.below(groups[which].size())];
+      const int on_it = 2 + static_cast<int>(rng.below(std::min<std::size_t>(group.size(), 6) - 1));
+      std::vector<int> set = group;
+      rng.shuffle(set);
+      set.resize(on_it);
+      const bool one_elsewhere = rng.below(2) == 1;
+      if (one_elsewhere) {
+        int other = 0;
+        do {
+          other = static_cast<int>(rng.below(source.model->element_count()));
+        } while (std::find(group.begin(), group.end(), other) != group.end());
+        set.push_back(other);
+      }
+      Eigen::MatrixXd w;
+      problem.wrenches().gather(set, w);
+      const std::string kind = one_elsewhere ? alone + " and one elsewhere" : alone;
+      const std::string label =
+          source.name + ": " + kind + ", m " + std::to_string(set.size()) + " mu " + std::to_string(settings.mu);
+      const Quality hull = comparison.compare(w, label, false, kind);
+      // Every contact pushes into the same half-space: a pull out of it is resisted by none.
+      if (!one_elsewhere) {
+        EXPECT_FALSE(hull.force_closure) << label;
+      }
     }
   }
 }
@@ -184,44 +311,68 @@ void compare_point_clouds(int count, std::uint64_t seed, Comparison& comparison)
     Eigen::MatrixXd w = Eigen::MatrixXd::NullaryExpr(d, n, [&] { return rng.uniform() + rng.uniform() - 1.0; });
     const Eigen::VectorXd centre = Eigen::VectorXd::NullaryExpr(d, [&] { return 0.6 * (rng.uniform() - 0.5); });
     w.colwise() += centre;
-    comparison.compare(w, "cloud of " + std::to_string(n) + " points in " + std::to_string(d) + "D");
+    comparison.compare(w, "cloud of " + std::to_string(n) + " points in " + std::to_string(d) + "D", false,
+                       "point cloud in " + std::to_string(d) + "D");
   }
 }
 
 }  // namespace
 
-// The four parts below add up to 105,000 sets; each reports its count so that the total can be
-// read in the test log.
+// The five parts below add up to 108,000 sets; each prints its counts, those of the LP check
+// among them, so that the totals can be read in the test log.
 TEST(InnerPolytope, AgreesWithTheHullOnPlanarContactSets) {
-  Comparison comparison;
+  Comparison comparison(500);
   compare_contact_sets(false, 60000, 11, 1, comparison);
   EXPECT_EQ(comparison.sets, 60000);
   EXPECT_GT(comparison.closure, 5000);
-  std::printf("planar contact sets: %lld compared, %lld force closure\n", comparison.sets, comparison.closure);
+  EXPECT_GE(comparison.lp_sets_by_kind["planar, frictionless"], 15);
+  EXPECT_GE(comparison.lp_sets_by_kind["planar, with friction"], 100);
+  comparison.print("planar contact sets");
 }
 
 TEST(InnerPolytope, AgreesWithTheHullOnSolidContactSets) {
-  Comparison comparison;
+  Comparison comparison(100);
   compare_contact_sets(true, 10000, 6, 2, comparison);
   EXPECT_EQ(comparison.sets, 10000);
   EXPECT_GT(comparison.closure, 1000);
-  std::printf("solid contact sets: %lld compared, %lld force closure\n", comparison.sets, comparison.closure);
+  EXPECT_GE(comparison.lp_sets_by_kind["solid, frictionless"], 10);
+  EXPECT_GE(comparison.lp_sets_by_kind["solid, with friction"], 80);
+  comparison.print("solid contact sets");
 }
 
 TEST(InnerPolytope, AgreesWithTheHullOnDegenerateSets) {
-  Comparison comparison;
+  Comparison comparison(160);
   compare_degenerate_sets(false, 15000, 3, comparison);
   compare_degenerate_sets(true, 5000, 4, comparison);
   EXPECT_EQ(comparison.sets, 20000);
-  std::printf("degenerate sets: %lld compared, %lld force closure\n", comparison.sets, comparison.closure);
+  // Every kind of degeneracy reaches the LP check.
+  for (const std::string kind : {"one contact repeated", "a contact doubled", "flat through the origin",
+                                 "flat off the origin", "origin on a facet", "near-duplicate wrenches",
+                                 "scaled by 0.000001", "scaled by 1000000.000000", "in a subspace of codimension 2"}) {
+    EXPECT_GE(comparison.lp_sets_by_kind[kind], 5) << kind;
+  }
+  comparison.print("degenerate sets");
+}
+
+TEST(InnerPolytope, AgreesWithTheHullOnCollinearAndCoplanarContacts) {
+  Comparison comparison(25);
+  compare_coplanar_contact_sets(false, 2000, 5, comparison);
+  compare_coplanar_contact_sets(true, 1000, 6, comparison);
+  EXPECT_EQ(comparison.sets, 3000);
+  for (const std::string kind : {"collinear contacts", "collinear contacts and one elsewhere", "coplanar contacts",
+                                 "coplanar contacts and one elsewhere"}) {
+    EXPECT_GE(comparison.lp_sets_by_kind[kind], 15) << kind;
+  }
+  comparison.print("collinear and coplanar contact sets");
 }
 
 TEST(InnerPolytope, AgreesWithTheHullOnPointClouds) {
-  Comparison comparison;
+  Comparison comparison(150);
   compare_point_clouds(15000, 5, comparison);
   EXPECT_EQ(comparison.sets, 15000);
   EXPECT_GT(comparison.closure, 1000);
-  std::printf("point clouds: %lld compared, %lld force closure\n", comparison.sets, comparison.closure);
+  EXPECT_EQ(comparison.lp_sets, 100);
+  comparison.print("point clouds");
 }
 
 // The iteration itself: it settles on a supporting facet, uses only part of W, and its first
