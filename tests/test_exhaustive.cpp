@@ -151,7 +151,7 @@ TEST(Exhaustive, FindsTheBruteForceOptimum) {
 // mu = 0.1: every cone edge has a negative torque (first quarter: r x n = -3/8, r x t = -1/2,
 // so lambda (-3/8 -+ 0.05); second quarter lambda (-1/8 -+ 0.05)), so no set is force closure.
 // The best set is the one nearest to closure (signed Q1), or the lexicographically first (the
-// paper's ranking).
+// paper's ranking); both by the plain enumeration and by branch and bound.
 TEST(Exhaustive, NoSubsetIsForceClosure) {
   const std::vector<int> first_halves = {0, 1, 4, 5, 8, 9, 12, 13};
   for (const auto ranking : {NonClosureRanking::signed_q1, NonClosureRanking::zero}) {
@@ -159,16 +159,27 @@ TEST(Exhaustive, NoSubsetIsForceClosure) {
                           first_halves, ranking);
     const auto [expected_set, expected] = brute_force_best(problem);
     ASSERT_FALSE(expected.force_closure);
-    const Result result = ExhaustiveSolver({}, threads(2)).solve(problem, Termination{});
-    EXPECT_EQ(result.status, Status::proved_optimal);
-    EXPECT_FALSE(result.quality.force_closure);
-    EXPECT_EQ(result.quality.q1, 0.0);
-    EXPECT_EQ(result.elements, expected_set) << to_string(ranking);
     if (ranking == NonClosureRanking::zero) {
-      EXPECT_EQ(result.elements, (std::vector<int>{0, 1, 4}));
+      EXPECT_EQ(expected_set, (std::vector<int>{0, 1, 4}));
     } else {
       EXPECT_LT(expected.value, -1e-3);
-      EXPECT_NEAR(result.quality.signed_q1, expected.value, 1e-9 * std::abs(expected.value));
+      EXPECT_NE(expected_set, (std::vector<int>{0, 1, 4}));  // the ranking decides, not the order
+    }
+    for (bool prune : {false, true}) {
+      const std::string what = to_string(ranking) + (prune ? ", pruned" : ", plain");
+      ExhaustiveOptions options;
+      options.prune = prune;
+      const Result result = ExhaustiveSolver(options, threads(2)).solve(problem, Termination{});
+      EXPECT_EQ(result.status, Status::proved_optimal) << what;
+      EXPECT_FALSE(result.quality.force_closure) << what;
+      EXPECT_EQ(result.quality.q1, 0.0) << what;
+      EXPECT_EQ(result.elements, expected_set) << what;
+      if (!prune) {
+        EXPECT_EQ(result.evaluations, 56) << what;  // C(8, 3)
+      }
+      if (ranking == NonClosureRanking::signed_q1) {
+        EXPECT_NEAR(result.quality.signed_q1, expected.value, 1e-9 * std::abs(expected.value)) << what;
+      }
     }
   }
 }

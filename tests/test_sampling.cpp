@@ -178,6 +178,8 @@ TEST(Sampling, RngIsPlatformIndependent) {
   std::mt19937_64 reference(123);
   for (std::uint64_t value : raw) ASSERT_EQ(reference(), value);
 
+  // Computed once by hand from std::mt19937_64(123)'s first outputs (a 5-line program printing
+  // them): for so small an n none is rejected, so below(n) is the output modulo n.
   Rng small(123);
   std::vector<std::uint64_t> sevens;
   for (int i = 0; i < 10; ++i) sevens.push_back(small.below(7));
@@ -204,7 +206,8 @@ TEST(Sampling, RngIsPlatformIndependent) {
   EXPECT_EQ(unit.uniform(), 0x1.e066e7dbe509ap-1);
   EXPECT_EQ(0x1.40b78c3219ff6p-2, static_cast<double>(raw[0] >> 11) * 0x1.0p-53);
 
-  // Fisher-Yates from the back with below(i).
+  // Fisher-Yates from the back with below(i): for i = 10 down to 2, swap values[i - 1] with
+  // values[output % i], the outputs as above (computed once by hand the same way).
   Rng shuffler(123);
   std::vector<int> values = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
   shuffler.shuffle(values);

@@ -206,25 +206,43 @@ TEST(Swap, NeverBeatsTheExhaustiveOptimum) {
   }
 }
 
-// The README's main job: holdfast search datasets/pawn-1248.off --points 7 --mu 0.1
-// --max-visited 300 (the three starts, 300 visits each).
-TEST(Swap, ReadmeMainJobOnThePawn) {
-  const Problem problem(test::shared_dataset("pawn-1248.off"), test::contact_settings(0.1), 7);
-  Termination limits;
-  limits.max_visits = 300;
-  const Result r = SwapSolver().solve(problem, limits);
-  EXPECT_EQ(r.elements, (std::vector<int>{18, 78, 89, 141, 504, 670, 1030}));
-  EXPECT_NEAR(r.quality.q1, 0.09096008232462442, 1e-9 * 0.09096008232462442);
-  EXPECT_TRUE(r.quality.force_closure);
-  EXPECT_EQ(r.status, Status::visit_limit);
-  EXPECT_EQ(r.start, "random");
-  EXPECT_EQ(r.visits, 900);
-  ASSERT_EQ(r.runs.size(), 3u);
-  const std::vector<int> starts = {341, 1202, 367};  // closest, furthest, random (seed 1)
-  const std::vector<double> q1s = {0.07326241659270025, 0.07187791211937962, 0.09096008232462442};
-  for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_EQ(r.runs[i].start_element, starts[i]) << r.runs[i].start;
-    EXPECT_NEAR(r.runs[i].quality.q1, q1s[i], 1e-9 * q1s[i]) << r.runs[i].start;
+// The README's main job, holdfast search MODEL --points 7 --mu 0.1 --max-visited 300 (the three
+// starts, 300 visits each), on the three solid reference objects whose results it quotes (0.121,
+// 0.133, 0.091): the elements, each start and Q1 to the 10 digits printed. Computed once with the
+// command itself (--json); README's "Measured" quotes the pawn's in full.
+TEST(Swap, ReadmeMainJobOnTheReferenceObjects) {
+  struct Case {
+    std::string name;
+    std::vector<int> elements;
+    double q1;
+    std::string start;
+    Status status;
+    long long visits;         // 300 per walk, or every element of the 256 for each walk
+    std::vector<int> starts;  // closest, furthest, random (seed 1)
+    std::vector<double> q1s;  // of each start's walk
+  };
+  for (const Case& c :
+       {Case{"pawn-1248.off", {18, 78, 89, 141, 504, 670, 1030}, 0.09096008232462442, "random", Status::visit_limit,
+             900, {341, 1202, 367}, {0.07326241659270025, 0.07187791211937962, 0.09096008232462442}},
+        Case{"tetrahedron-256.off", {48, 64, 85, 106, 129, 169, 210}, 0.12073493251172604, "closest", Status::exhausted,
+             768, {63, 0, 239}, {0.12073493251172604, 0.04295664029960759, 0.05098123495764951}},
+        Case{"dodecahedron-960.off", {155, 318, 466, 508, 574, 654, 773}, 0.1327044820075844, "random",
+             Status::visit_limit, 900, {0, 5, 175}, {0.13056218295177677, 0.1166715432528607, 0.1327044820075844}}}) {
+    const Problem problem(test::shared_dataset(c.name), test::contact_settings(0.1), 7);
+    Termination limits;
+    limits.max_visits = 300;
+    const Result r = SwapSolver().solve(problem, limits);
+    EXPECT_EQ(r.elements, c.elements) << c.name;
+    EXPECT_NEAR(r.quality.q1, c.q1, 5e-11) << c.name;
+    EXPECT_TRUE(r.quality.force_closure) << c.name;
+    EXPECT_EQ(r.status, c.status) << c.name;
+    EXPECT_EQ(r.visits, c.visits) << c.name;
+    EXPECT_EQ(r.start, c.start) << c.name;
+    ASSERT_EQ(r.runs.size(), 3u) << c.name;
+    for (std::size_t i = 0; i < 3; ++i) {
+      EXPECT_EQ(r.runs[i].start_element, c.starts[i]) << c.name << " " << r.runs[i].start;
+      EXPECT_NEAR(r.runs[i].quality.q1, c.q1s[i], 5e-11) << c.name << " " << r.runs[i].start;
+    }
   }
 }
 
