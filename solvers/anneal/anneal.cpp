@@ -172,11 +172,7 @@ class Annealer {
   double trial_bound(int position, int incoming) {
     if (!bounding_ || bounds_.direction_count() == 0) return std::numeric_limits<double>::infinity();
     bounds_.contact_supports(incoming, incoming_supports_);
-    // The kernel's value may exceed a bound from the same wrenches by rounding: widen it.
-    double bound = support_bound(member_supports_, position, &incoming_supports_) +
-                   kBoundMargin * problem_.wrenches().scale();
-    if (problem_.ranking() == NonClosureRanking::zero) bound = std::max(bound, 0.0);
-    return bound;
+    return problem_.value_bound(support_bound(member_supports_, position, &incoming_supports_));
   }
 
   struct Proposal {

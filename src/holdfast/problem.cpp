@@ -142,6 +142,11 @@ bool Problem::may_reach(double signed_q1_bound, const Score& best) const {
   return best.value - bound <= 2.0 * kQualityTolerance * std::abs(best.value);
 }
 
+double Problem::value_bound(double signed_q1_bound) const {
+  const double bound = signed_q1_bound + kBoundMargin * wrenches_->scale();
+  return ranking_ == NonClosureRanking::zero ? std::max(bound, 0.0) : bound;
+}
+
 Score Problem::score(const Quality& quality) const {
   if (quality.force_closure) return {true, measure_ == Measure::q1 ? quality.q1 : quality.q2};
   return {false, ranking_ == NonClosureRanking::signed_q1 ? quality.signed_q1 : 0.0};

@@ -85,6 +85,11 @@ class Problem {
   // Whether such a set could rank at least level with `best` (not strictly below it, within
   // kQualityTolerance): what an exhaustive search that breaks ties by rank must keep looking at.
   bool may_reach(double signed_q1_bound, const Score& best) const;
+  // The largest score value (measure Q1) of a set whose signed Q1 is at most `signed_q1_bound`:
+  // the bound widened by kBoundMargin for rounding, and at least 0 under the paper's ranking,
+  // where every set that is not force closure scores 0. For searches that compare a bound with
+  // a threshold of their own rather than with a score.
+  double value_bound(double signed_q1_bound) const;
   // Every counted evaluation so far, of element sets and of contacts.
   long long evaluations() const {
     return evaluator_.evaluations() + contact_evaluations_.load(std::memory_order_relaxed);
