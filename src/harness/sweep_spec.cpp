@@ -508,11 +508,6 @@ Termination overlay(const Termination& base, const Termination& over) {
   return limits;
 }
 
-bool same_limits(const Termination& a, const Termination& b) {
-  return a.target_quality == b.target_quality && a.max_visits == b.max_visits && a.max_stall == b.max_stall &&
-         a.max_evaluations == b.max_evaluations && a.time_limit == b.time_limit;
-}
-
 void validate_limits(const Termination& limits, const Origin& origin) {
   try {
     limits.validate();

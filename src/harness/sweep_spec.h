@@ -133,7 +133,6 @@ std::string limits_text(const Termination& limits);
 Termination limits_from_text(const std::string& text, const Origin& origin);
 // `over`'s limits where set, else `base`'s.
 Termination overlay(const Termination& base, const Termination& over);
-bool same_limits(const Termination& a, const Termination& b);
 // Throws through `origin` when a limit is out of range.
 void validate_limits(const Termination& limits, const Origin& origin);
 

@@ -10,14 +10,6 @@ void SupportBounds::set_directions(const Directions& directions) {
   for (std::size_t k = 0; k < directions.size(); ++k) directions_.col(static_cast<Eigen::Index>(k)) = directions[k];
 }
 
-void SupportBounds::add_direction(const Eigen::VectorXd& direction, int limit) {
-  const Eigen::Index kept = std::min<Eigen::Index>(directions_.cols(), limit - 1);
-  Eigen::MatrixXd grown(table_.wrench_dimension(), kept + 1);
-  grown.leftCols(kept) = directions_.rightCols(kept);
-  grown.col(kept) = direction;
-  directions_ = std::move(grown);
-}
-
 void SupportBounds::contact_supports(int contact, Eigen::VectorXd& out) const {
   ++bound_evaluations_;
   const int edges = table_.edges_per_contact();

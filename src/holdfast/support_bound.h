@@ -23,8 +23,6 @@ class SupportBounds {
 
   // Replaces the stored directions (unit vectors of the wrench space).
   void set_directions(const Directions& directions);
-  // Adds one direction, keeping at most `limit` (the oldest go first).
-  void add_direction(const Eigen::VectorXd& direction, int limit);
   int direction_count() const { return static_cast<int>(directions_.cols()); }
   const Eigen::MatrixXd& directions() const { return directions_; }
 
