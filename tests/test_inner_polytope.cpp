@@ -91,6 +91,14 @@ struct Comparison {
     }
   }
 
+  // Every one of `kinds` reached the LP check at least `at_least` times.
+  void expect_lp_checked(const std::vector<std::string>& kinds, long long at_least) const {
+    for (const auto& kind : kinds) {
+      const auto found = lp_sets_by_kind.find(kind);
+      EXPECT_GE(found == lp_sets_by_kind.end() ? 0 : found->second, at_least) << kind;
+    }
+  }
+
   // The counts, for the test log.
   void print(const std::string& part) const {
     std::printf("%s: %lld sets through hull and fast, compared (%lld force closure)\n", part.c_str(), sets, closure);
@@ -325,8 +333,8 @@ TEST(InnerPolytope, AgreesWithTheHullOnPlanarContactSets) {
   compare_contact_sets(false, 60000, 11, 1, comparison);
   EXPECT_EQ(comparison.sets, 60000);
   EXPECT_GT(comparison.closure, 5000);
-  EXPECT_GE(comparison.lp_sets_by_kind["planar, frictionless"], 15);
-  EXPECT_GE(comparison.lp_sets_by_kind["planar, with friction"], 100);
+  comparison.expect_lp_checked({"planar, frictionless"}, 15);
+  comparison.expect_lp_checked({"planar, with friction"}, 100);
   comparison.print("planar contact sets");
 }
 
@@ -335,8 +343,8 @@ TEST(InnerPolytope, AgreesWithTheHullOnSolidContactSets) {
   compare_contact_sets(true, 10000, 6, 2, comparison);
   EXPECT_EQ(comparison.sets, 10000);
   EXPECT_GT(comparison.closure, 1000);
-  EXPECT_GE(comparison.lp_sets_by_kind["solid, frictionless"], 10);
-  EXPECT_GE(comparison.lp_sets_by_kind["solid, with friction"], 80);
+  comparison.expect_lp_checked({"solid, frictionless"}, 10);
+  comparison.expect_lp_checked({"solid, with friction"}, 80);
   comparison.print("solid contact sets");
 }
 
@@ -346,11 +354,10 @@ TEST(InnerPolytope, AgreesWithTheHullOnDegenerateSets) {
   compare_degenerate_sets(true, 5000, 4, comparison);
   EXPECT_EQ(comparison.sets, 20000);
   // Every kind of degeneracy reaches the LP check.
-  for (const std::string kind : {"one contact repeated", "a contact doubled", "flat through the origin",
+  comparison.expect_lp_checked({"one contact repeated", "a contact doubled", "flat through the origin",
                                  "flat off the origin", "origin on a facet", "near-duplicate wrenches",
-                                 "scaled by 0.000001", "scaled by 1000000.000000", "in a subspace of codimension 2"}) {
-    EXPECT_GE(comparison.lp_sets_by_kind[kind], 5) << kind;
-  }
+                                 "scaled by 0.000001", "scaled by 1000000.000000", "in a subspace of codimension 2"},
+                                5);
   comparison.print("degenerate sets");
 }
 
@@ -359,10 +366,9 @@ TEST(InnerPolytope, AgreesWithTheHullOnCollinearAndCoplanarContacts) {
   compare_coplanar_contact_sets(false, 2000, 5, comparison);
   compare_coplanar_contact_sets(true, 1000, 6, comparison);
   EXPECT_EQ(comparison.sets, 3000);
-  for (const std::string kind : {"collinear contacts", "collinear contacts and one elsewhere", "coplanar contacts",
-                                 "coplanar contacts and one elsewhere"}) {
-    EXPECT_GE(comparison.lp_sets_by_kind[kind], 15) << kind;
-  }
+  comparison.expect_lp_checked({"collinear contacts", "collinear contacts and one elsewhere", "coplanar contacts",
+                                 "coplanar contacts and one elsewhere"},
+                                15);
   comparison.print("collinear and coplanar contact sets");
 }
 
@@ -372,6 +378,7 @@ TEST(InnerPolytope, AgreesWithTheHullOnPointClouds) {
   EXPECT_EQ(comparison.sets, 15000);
   EXPECT_GT(comparison.closure, 1000);
   EXPECT_EQ(comparison.lp_sets, 100);
+  comparison.expect_lp_checked({"point cloud in 3D", "point cloud in 6D"}, 50);
   comparison.print("point clouds");
 }
 
