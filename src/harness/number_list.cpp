@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <stdexcept>
+#include <vector>
 
 namespace holdfast::harness {
 namespace {
@@ -87,14 +89,20 @@ void split_range(const std::string& item, std::string& from, std::string& to, st
   }
 }
 
+// The values in order of appearance, each once; the set keeps a range of 100000 values from
+// costing 10^10 comparisons.
 template <typename T>
-void append_unique(std::vector<T>& values, T value) {
-  if (std::find(values.begin(), values.end(), value) != values.end()) {
-    throw std::invalid_argument(format_number(static_cast<double>(value)) + " is listed twice");
+struct UniqueValues {
+  std::vector<T> values;
+  std::set<T> seen;
+  void add(T value) {
+    if (!seen.insert(value).second) {
+      throw std::invalid_argument(format_number(static_cast<double>(value)) + " is listed twice");
+    }
+    if (values.size() >= kMaxValues) throw std::invalid_argument("more than 100000 values");
+    values.push_back(value);
   }
-  if (values.size() >= kMaxValues) throw std::invalid_argument("more than 100000 values");
-  values.push_back(value);
-}
+};
 
 void require_items(const std::string& text) {
   if (trimmed(text).empty()) throw std::invalid_argument("no values given");
@@ -104,14 +112,14 @@ void require_items(const std::string& text) {
 
 std::vector<long long> parse_integer_list(const std::string& text) {
   require_items(text);
-  std::vector<long long> values;
+  UniqueValues<long long> list;
   for (const auto& item : comma_items(text)) {
     if (item.empty()) throw std::invalid_argument("an empty item in '" + text + "'");
     std::string from, to, step;
     split_range(item, from, to, step);
     const long long first = whole(from, item);
     if (to.empty()) {
-      append_unique(values, first);
+      list.add(first);
       continue;
     }
     const long long last = whole(to, item);
@@ -121,21 +129,21 @@ std::vector<long long> parse_integer_list(const std::string& text) {
     if ((last - first) / stride >= static_cast<long long>(kMaxValues)) {
       throw std::invalid_argument("'" + item + "' makes more than 100000 values");
     }
-    for (long long value = first; value <= last; value += stride) append_unique(values, value);
+    for (long long value = first; value <= last; value += stride) list.add(value);
   }
-  return values;
+  return list.values;
 }
 
 std::vector<double> parse_number_list(const std::string& text) {
   require_items(text);
-  std::vector<double> values;
+  UniqueValues<double> list;
   for (const auto& item : comma_items(text)) {
     if (item.empty()) throw std::invalid_argument("an empty item in '" + text + "'");
     std::string from, to, step;
     split_range(item, from, to, step);
     const double first = real(from, item);
     if (to.empty()) {
-      append_unique(values, first);
+      list.add(first);
       continue;
     }
     if (step.empty()) throw std::invalid_argument("'" + item + "': a range of real numbers needs a step, as in 0.05-0.25:0.05");
@@ -145,9 +153,9 @@ std::vector<double> parse_number_list(const std::string& text) {
     if (!(stride > 0)) throw std::invalid_argument("'" + item + "': the step must be > 0");
     const double count = std::floor((last - first) / stride + 1e-9);
     if (count >= static_cast<double>(kMaxValues)) throw std::invalid_argument("'" + item + "' makes more than 100000 values");
-    for (long long k = 0; k <= static_cast<long long>(count); ++k) append_unique(values, rounded(first + k * stride));
+    for (long long k = 0; k <= static_cast<long long>(count); ++k) list.add(rounded(first + k * stride));
   }
-  return values;
+  return list.values;
 }
 
 }  // namespace holdfast::harness

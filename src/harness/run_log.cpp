@@ -147,9 +147,9 @@ void write_run_log(const std::string& dir, const std::vector<RunRow>& rows,
                    const std::map<std::string, std::vector<TracePoint>>& traces) {
   std::string jsonl, trace_lines;
   for (const auto& row : rows) {
-    jsonl += row_json(row).dump() + '\n';
+    jsonl += row_json(row).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
     const auto trace = traces.find(row.run_id);
-    if (trace != traces.end()) trace_lines += trace_line_json(row.run_id, trace->second).dump() + '\n';
+    if (trace != traces.end()) trace_lines += trace_line_json(row.run_id, trace->second).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
   }
   write_file_atomically(path_in(dir, kTraces), [&](std::ostream& out) { out << trace_lines; });
   write_file_atomically(path_in(dir, kRunsJsonl), [&](std::ostream& out) { out << jsonl; });
@@ -157,7 +157,7 @@ void write_run_log(const std::string& dir, const std::vector<RunRow>& rows,
 }
 
 void write_experiment(const std::string& dir, const nlohmann::json& experiment) {
-  const std::string text = experiment.dump(2) + '\n';
+  const std::string text = experiment.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
   write_file_atomically(path_in(dir, kExperiment), [&](std::ostream& out) { out << text; });
 }
 
@@ -179,8 +179,8 @@ void RunLogAppender::append(const RunRow& row, const std::vector<TracePoint>& tr
   // Each line is built first and written with one call: a whole line or, at worst after a
   // crash, a torn last line that reading drops. runs.jsonl is the record: a run is done once
   // its line is there.
-  const std::string trace_line = trace_line_json(row.run_id, trace).dump() + '\n';
-  const std::string json_line = row_json(row).dump() + '\n';
+  const std::string trace_line = trace_line_json(row.run_id, trace).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
+  const std::string json_line = row_json(row).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
   const std::string csv_row = csv_line(csv_fields(row));
   std::lock_guard<std::mutex> lock(mutex_);
   write_all(traces_, trace_line, kTraces);

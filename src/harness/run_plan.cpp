@@ -200,7 +200,7 @@ std::string run_key(const RunSpec& run, const SolverEntry& entry) {
   return nlohmann::json::array({run.model, run.refine, run.candidates, run.points, run.mu, run.cone_edges, run.cone_norm,
                                 run.measure, run.rank_nonclosure, run.kernel, run.label, run.solver, settings,
                                 limits_text(run.limits), run.seed, run.warm_start})
-      .dump();
+      .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::vector<std::size_t> shard_runs(const Plan& plan, int shard, int shards) {

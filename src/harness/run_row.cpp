@@ -454,7 +454,7 @@ std::vector<TracePoint> trace_from_json(const nlohmann::json& json) {
 
 std::string case_key(const RunRow& row) {
   return nlohmann::json::array({row.model, row.refine, row.candidates, row.points, row.mu, row.cone_edges, row.cone_norm})
-      .dump();
+      .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 void recompute_derived(std::vector<RunRow>& rows) {

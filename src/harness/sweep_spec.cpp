@@ -603,7 +603,7 @@ std::string fingerprint(const SweepSpec& spec) {
   nlohmann::json json = sweep_json(spec);
   json.erase("config_file");
   for (auto& model : json["models"]) model.erase("path");
-  return hash_text(json.dump());
+  return hash_text(json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 std::string hash_text(const std::string& text) {
