@@ -21,9 +21,6 @@
 namespace holdfast {
 namespace {
 
-constexpr std::uint64_t kChunk = 512;  // subsets a thread takes at a time
-constexpr int kMaxThreads = 1024;
-
 // Exact order of scores (force closure first, then value): survival under the tie margin is
 // monotone in it, which is what the staircase below relies on.
 bool exactly_greater(const Score& a, const Score& b) {
