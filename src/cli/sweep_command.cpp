@@ -106,7 +106,7 @@ bool any_content_flag(const SweepFlags& flags) {
 SweepSpec sweep_to_run(const SweepCommandOptions& options, std::string& config_text) {
   if (options.config.empty() && options.resume && !any_content_flag(options.flags)) {
     const std::string header = (fs::path(options.output) / "experiment.json").string();
-    if (!fs::exists(header)) throw InputError(header, 0, "missing: give the config (and flags) of the sweep to resume");
+    if (std::error_code ignored; !fs::exists(header, ignored)) throw InputError(header, 0, "missing: give the config (and flags) of the sweep to resume");
     try {
       const nlohmann::json experiment = nlohmann::json::parse(read_file_text(header));
       config_text = experiment.value("config_text", "");

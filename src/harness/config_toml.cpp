@@ -298,7 +298,7 @@ SweepSpec read_table(const toml::table& table, const std::string& path, const So
   if (const auto* value = field("root")) {
     const std::string given = string_of(*value, at("root"));
     root = fs::path(given).is_absolute() ? given : (fs::path(root) / given).lexically_normal().string();
-    if (!fs::is_directory(root.empty() ? "." : root)) at("root").refuse("'" + given + "' is not a folder (relative to the config's)");
+    if (std::error_code ignored; !fs::is_directory(root.empty() ? "." : root, ignored)) at("root").refuse("'" + given + "' is not a folder (relative to the config's)");
   }
   if (root.empty()) root = ".";
   if (const auto* value = field("name")) spec.name = string_of(*value, at("name"));
@@ -324,7 +324,7 @@ SweepSpec read_table(const toml::table& table, const std::string& path, const So
 }  // namespace
 
 SweepSpec read_sweep_config(const std::string& path, const SolverList& solvers) {
-  if (fs::is_directory(path)) throw InputError(path, 0, "is a folder, not a sweep config");
+  if (std::error_code ignored; fs::is_directory(path, ignored)) throw InputError(path, 0, "is a folder, not a sweep config");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open the sweep config");
   std::ostringstream text;

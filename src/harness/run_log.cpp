@@ -86,7 +86,7 @@ std::string csv_text(const std::vector<RunRow>& rows) {
 
 bool holds_run_log(const std::string& dir) {
   for (const char* name : {kExperiment, kRunsCsv, kRunsJsonl, kTraces}) {
-    if (fs::exists(path_in(dir, name))) return true;
+    if (std::error_code ignored; fs::exists(path_in(dir, name), ignored)) return true;
   }
   return false;
 }
@@ -94,7 +94,7 @@ bool holds_run_log(const std::string& dir) {
 RunLog read_run_log(const std::string& dir) {
   RunLog log;
   const std::string experiment = path_in(dir, kExperiment);
-  if (fs::exists(experiment)) {
+  if (std::error_code ignored; fs::exists(experiment, ignored)) {
     try {
       log.experiment = nlohmann::json::parse(read_whole(experiment));
     } catch (const std::exception& error) {
@@ -111,7 +111,7 @@ RunLog read_run_log(const std::string& dir) {
 }
 
 std::vector<RunRow> read_runs_csv(const std::string& path, std::vector<long>* lines) {
-  if (fs::is_directory(path)) throw InputError(path, 0, "is a folder, not a CSV table of runs");
+  if (std::error_code ignored; fs::is_directory(path, ignored)) throw InputError(path, 0, "is a folder, not a CSV table of runs");
   std::ifstream probe(path);
   if (!probe) throw InputError(path, 0, "cannot open the table of runs");
   bool torn = false;

@@ -105,7 +105,7 @@ std::size_t count_failed(const std::vector<RunRow>& rows) {
 void make_folder(const std::string& dir) {
   std::error_code error;
   fs::create_directories(dir, error);
-  if (error || !fs::is_directory(dir)) throw InputError(dir, 0, "cannot create the output folder: " + error.message());
+  if (error || !fs::is_directory(dir, error)) throw InputError(dir, 0, "cannot create the output folder: " + error.message());
 }
 
 }  // namespace
@@ -299,7 +299,7 @@ MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
   nlohmann::json merged, parts = nlohmann::json::array();
   for (const auto& dir : dirs) {
     const std::string header = (fs::path(dir) / "experiment.json").string();
-    if (!fs::exists(header)) throw InputError(header, 0, "missing: " + dir + " is not the run log of a sweep");
+    if (std::error_code ignored; !fs::exists(header, ignored)) throw InputError(header, 0, "missing: " + dir + " is not the run log of a sweep");
     RunLog log = read_run_log(dir);
     if (!log.experiment.contains("fingerprint")) throw InputError(header, 0, "not a sweep's header (no fingerprint)");
     if (merged.is_null()) {

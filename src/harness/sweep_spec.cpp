@@ -340,7 +340,7 @@ std::vector<ModelSpec> expand_models(const std::string& pattern, const std::stri
   const std::string prefix = absolute || root.empty() ? std::string() : root + "/";
   std::vector<std::string> names;
   if (!has_glob_characters(pattern)) {
-    if (!fs::is_regular_file(prefix + pattern)) {
+    if (std::error_code ignored; !fs::is_regular_file(prefix + pattern, ignored)) {
       origin.refuse("'" + pattern + "': no such file" + (absolute ? "" : " (relative to " + (root.empty() ? "." : root) + ")"));
     }
     names.push_back(pattern);
@@ -349,7 +349,7 @@ std::vector<ModelSpec> expand_models(const std::string& pattern, const std::stri
     const int status = ::glob((prefix + pattern).c_str(), GLOB_NOSORT, nullptr, &found);
     for (std::size_t i = 0; status == 0 && i < found.gl_pathc; ++i) {
       const std::string match = found.gl_pathv[i];
-      if (fs::is_regular_file(match)) names.push_back(match.substr(prefix.size()));
+      if (std::error_code ignored; fs::is_regular_file(match, ignored)) names.push_back(match.substr(prefix.size()));
     }
     ::globfree(&found);
     if (names.empty()) origin.refuse("'" + pattern + "' matches no file" + (absolute ? "" : " (relative to " + (root.empty() ? "." : root) + ")"));
