@@ -131,7 +131,7 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out) {
       row["elements"] = set.contacts_file.empty() ? nlohmann::json(set.ids) : nlohmann::json();
       row["contacts_file"] = set.contacts_file.empty() ? nlohmann::json() : nlohmann::json(set.contacts_file);
       row["contact_count"] = count;
-      out << row.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+      out << json_text(row) << '\n';
     } else {
       std::string ids;
       for (int id : set.ids) ids += (ids.empty() ? "" : " ") + std::to_string(id);

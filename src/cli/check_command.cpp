@@ -4,6 +4,7 @@
 #include "output.h"
 
 #include <holdfast/quality.h>
+#include <holdfast/result_json.h>
 
 #include <fmt/core.h>
 
@@ -188,7 +189,7 @@ int check_command(const CheckCommandOptions& options, std::ostream& out) {
     json["kernel_force_closure"] = kernel.force_closure;
     json.update(contact_set_json(set, options.set));
     json["version"] = HOLDFAST_VERSION;
-    out << json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+    out << json_text(json, 2) << '\n';
     return status;
   }
   print_contact_set(out, set, options.set);

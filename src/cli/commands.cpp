@@ -293,7 +293,7 @@ std::optional<int> report_open_mesh(const InfoOptions& info, std::ostream& out) 
         {"surface_area", area},
         {"bounding_box", {{"min", point_json(lo, 3)}, {"max", point_json(hi, 3)}}},
     };
-    out << json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+    out << json_text(json, 2) << '\n';
     return 0;
   }
   const auto line = [&out](const std::string& label, const std::string& value) {
@@ -329,7 +329,7 @@ int info_command(const InfoOptions& info, std::ostream& out) {
   nlohmann::json json = model_json(model, options.refine);
   if (!info.distance_map.empty()) json["distance_map"] = write_distance_map(info, model);
   if (options.json) {
-    out << json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+    out << json_text(json, 2) << '\n';
     return 0;
   }
   const bool two_d = model.dimension() == 2;
@@ -368,10 +368,9 @@ int refine_command(const RefineOptions& options, std::ostream& out) {
   const Model model = load_refined_model({options.path, options.times, false}, "--times");
   save_model(model, options.output);
   if (options.json) {
-    out << nlohmann::json{{"model", options.path}, {"times", options.times}, {"output", options.output},
-                          {"elements", model.element_count()}, {"vertices", model.vertex_count()}}
-               .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
-        << '\n';
+    const nlohmann::json json{{"model", options.path}, {"times", options.times}, {"output", options.output},
+                              {"elements", model.element_count()}, {"vertices", model.vertex_count()}};
+    out << json_text(json, 2) << '\n';
   } else {
     out << fmt::format("wrote {}: {}, {} ({} refined {})\n", options.output,
                        count_of(model.element_count(), model.dimension() == 2 ? "segment" : "triangle"),
@@ -462,7 +461,7 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
     if (!quality.force_closure && !hint.empty()) json["hint"] = hint;
     if (verification) json["verify"] = check_json(*verification);
     json["version"] = HOLDFAST_VERSION;
-    out << json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+    out << json_text(json, 2) << '\n';
     return status;
   }
   print_contact_set(out, set, options);
@@ -566,7 +565,7 @@ void print_search(std::ostream& out, const SearchOptions& options, const Problem
 
 int solvers_command(const SolversOptions& options, std::ostream& out) {
   if (options.json) {
-    out << solvers_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+    out << json_text(solvers_json(), 2) << '\n';
   } else {
     print_solvers(out);
   }
@@ -636,7 +635,7 @@ int search_command(const SearchOptions& options, std::ostream& out) {
     nlohmann::json json = search_json(options, problem, *solver, result, termination);
     if (verification) json["verify"] = check_json(*verification);
     if (polish) json["polished"] = polished ? polish_json(problem, result, *polished, *polish) : nlohmann::json();
-    out << json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+    out << json_text(json, 2) << '\n';
   } else {
     print_search(out, options, problem, *solver, result);
     if (polished) print_polished(out, problem, result, *polished, *polish);

@@ -12,6 +12,7 @@
 #include <harness/sweep.h>
 #include <holdfast/errors.h>
 #include <holdfast/model_io.h>
+#include <holdfast/result_json.h>
 #include <holdfast/text_parsing.h>
 #include <registry.h>
 
@@ -299,7 +300,7 @@ nlohmann::json recommendation_json(const RecommendOutcome& outcome, const SweepS
                      {"reached", row.quality.force_closure && row.quality.q1 >= target}});
   }
   nlohmann::json runs = nlohmann::json::array();
-  for (const auto& row : outcome.rows) runs.push_back(nlohmann::json::parse(row_json(row).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
+  for (const auto& row : outcome.rows) runs.push_back(nlohmann::json::parse(json_text(row_json(row))));
   return {{"command", "recommend"},
           {"model", spec.models.front().name},
           {"refine", spec.models.front().refine},
@@ -331,7 +332,7 @@ int recommend_command(const RecommendOptions& options, std::ostream& out, std::o
                                              [&](const SweepProgress& state) { progress.update("recommend: " + progress_text(state)); });
   progress.finish();
   if (options.json) {
-    out << recommendation_json(outcome, spec, options.target).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+    out << json_text(recommendation_json(outcome, spec, options.target), 2) << '\n';
   } else {
     print_recommendation(out, outcome, spec, options.target);
   }

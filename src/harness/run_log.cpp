@@ -4,6 +4,7 @@
 
 #include <holdfast/errors.h>
 #include <holdfast/model_io.h>
+#include <holdfast/result_json.h>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -147,9 +148,9 @@ void write_run_log(const std::string& dir, const std::vector<RunRow>& rows,
                    const std::map<std::string, std::vector<TracePoint>>& traces) {
   std::string jsonl, trace_lines;
   for (const auto& row : rows) {
-    jsonl += row_json(row).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
+    jsonl += json_text(row_json(row)) + '\n';
     const auto trace = traces.find(row.run_id);
-    if (trace != traces.end()) trace_lines += trace_line_json(row.run_id, trace->second).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
+    if (trace != traces.end()) trace_lines += json_text(trace_line_json(row.run_id, trace->second)) + '\n';
   }
   write_file_atomically(path_in(dir, kTraces), [&](std::ostream& out) { out << trace_lines; });
   write_file_atomically(path_in(dir, kRunsJsonl), [&](std::ostream& out) { out << jsonl; });
@@ -157,7 +158,7 @@ void write_run_log(const std::string& dir, const std::vector<RunRow>& rows,
 }
 
 void write_experiment(const std::string& dir, const nlohmann::json& experiment) {
-  const std::string text = experiment.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
+  const std::string text = json_text(experiment, 2) + '\n';
   write_file_atomically(path_in(dir, kExperiment), [&](std::ostream& out) { out << text; });
 }
 
@@ -179,8 +180,8 @@ void RunLogAppender::append(const RunRow& row, const std::vector<TracePoint>& tr
   // Each line is built first and written with one call: a whole line or, at worst after a
   // crash, a torn last line that reading drops. runs.jsonl is the record: a run is done once
   // its line is there.
-  const std::string trace_line = trace_line_json(row.run_id, trace).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
-  const std::string json_line = row_json(row).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
+  const std::string trace_line = json_text(trace_line_json(row.run_id, trace)) + '\n';
+  const std::string json_line = json_text(row_json(row)) + '\n';
   const std::string csv_row = csv_line(csv_fields(row));
   std::lock_guard<std::mutex> lock(mutex_);
   write_all(traces_, trace_line, kTraces);

@@ -5,6 +5,7 @@
 
 #include <holdfast/errors.h>
 #include <holdfast/model_io.h>
+#include <holdfast/result_json.h>
 #include <holdfast/run_settings.h>
 #include <holdfast/text_parsing.h>
 
@@ -197,10 +198,9 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
 std::string run_key(const RunSpec& run, const SolverEntry& entry) {
   nlohmann::json settings = nlohmann::json::object();
   for (const auto& [name, value] : canonical_settings(entry, run.settings)) settings[name] = value;
-  return nlohmann::json::array({run.model, run.refine, run.candidates, run.points, run.mu, run.cone_edges, run.cone_norm,
+  return json_text(nlohmann::json::array({run.model, run.refine, run.candidates, run.points, run.mu, run.cone_edges, run.cone_norm,
                                 run.measure, run.rank_nonclosure, run.kernel, run.label, run.solver, settings,
-                                limits_text(run.limits), run.seed, run.warm_start})
-      .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+                                limits_text(run.limits), run.seed, run.warm_start}));
 }
 
 std::vector<std::size_t> shard_runs(const Plan& plan, int shard, int shards) {

@@ -453,8 +453,8 @@ std::vector<TracePoint> trace_from_json(const nlohmann::json& json) {
 }
 
 std::string case_key(const RunRow& row) {
-  return nlohmann::json::array({row.model, row.refine, row.candidates, row.points, row.mu, row.cone_edges, row.cone_norm})
-      .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return json_text(
+      nlohmann::json::array({row.model, row.refine, row.candidates, row.points, row.mu, row.cone_edges, row.cone_norm}));
 }
 
 void recompute_derived(std::vector<RunRow>& rows) {

@@ -86,7 +86,7 @@ void check_same_sweep(const nlohmann::json& experiment, const std::string& dir, 
   }
   const auto& shard = experiment["shard"];
   if (shard["index"] != options.shard || shard["count"] != options.shards) {
-    throw InputError(file, 0, "holds shard " + shard["index"].dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "/" + shard["count"].dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + ", not " +
+    throw InputError(file, 0, "holds shard " + shard["index"].dump() + "/" + shard["count"].dump() + ", not " +
                                   std::to_string(options.shard) + "/" + std::to_string(options.shards));
   }
 }

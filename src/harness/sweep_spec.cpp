@@ -6,6 +6,7 @@
 #include <holdfast/errors.h>
 #include <holdfast/problem.h>
 #include <holdfast/quality.h>
+#include <holdfast/result_json.h>
 #include <holdfast/text_parsing.h>
 
 #include <glob.h>
@@ -603,7 +604,7 @@ std::string fingerprint(const SweepSpec& spec) {
   nlohmann::json json = sweep_json(spec);
   json.erase("config_file");
   for (auto& model : json["models"]) model.erase("path");
-  return hash_text(json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  return hash_text(json_text(json));
 }
 
 std::string hash_text(const std::string& text) {

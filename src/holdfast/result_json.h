@@ -15,6 +15,13 @@
 
 namespace holdfast {
 
+// The text of a JSON value (indent -1: one line). Bytes that are not UTF-8, as in a file's name,
+// are replaced rather than thrown on: every JSON holdfast writes goes through here.
+template <class Json>
+std::string json_text(const Json& json, int indent = -1) {
+  return json.dump(indent, ' ', false, Json::error_handler_t::replace);
+}
+
 // q1, q2, q3, signed_q1, force_closure.
 nlohmann::json quality_json(const Quality& quality);
 // [{seconds, evaluations, force_closure, value}, ...]: the quality-versus-time curve.
