@@ -60,15 +60,10 @@ int report_command(const ReportCommandOptions& options, const std::vector<std::s
   }
   out << fmt::format("drops        {} (monotonicity.csv)\n", r.drops.size());
   if (!options.baseline.empty()) {
-    int both = 0, lower = 0;
-    for (const auto& row : r.baseline) {
-      if (const auto d = row.relative_difference()) {
-        ++both;
-        lower += *d < -report::kDropTolerance;
-      }
-    }
-    out << fmt::format("baseline     {} ({} cases in both, {} lower here; baseline.csv)\n", options.baseline, both,
-                       lower);
+    report::BaselineTally tally;
+    for (const auto& row : r.baseline) tally.add(row);
+    out << fmt::format("baseline     {} ({} cases in both, {} lower here; baseline.csv)\n", options.baseline,
+                       tally.both, tally.lower);
   }
   if (!outcome.rendered && !options.no_figures) {
     err << "holdfast report: figures not drawn: " << outcome.not_rendered_reason << '\n';

@@ -1310,40 +1310,14 @@ std::string baseline_markdown(const Report& r, const ReportOptions& options, con
       "move). Every case is in `baseline.csv`.\n\n",
       options.baseline, baseline_log.rows.size(), text_of("name"), text_of("date"), text_of("git_commit").substr(0, 12),
       short_number(kDropTolerance));
-  struct Side {
-    int both = 0, lower = 0, equal = 0, higher = 0, only_here = 0, only_baseline = 0;
-    double sum = 0, seconds = 0, baseline_seconds = 0;
-    long long evaluations = 0, baseline_evaluations = 0;
-    const BaselineRow* drop = nullptr;  // the largest drop, and the largest rise, if any
-    const BaselineRow* rise = nullptr;
-    void add(const BaselineRow& row) {
-      if (!row.q1 || !row.baseline_q1) {
-        only_here += row.q1.has_value();
-        only_baseline += row.baseline_q1.has_value();
-        return;
-      }
-      ++both;
-      seconds += row.seconds;
-      baseline_seconds += row.baseline_seconds;
-      evaluations += row.evaluations;
-      baseline_evaluations += row.baseline_evaluations;
-      const double d = row.relative_difference().value_or(0.0);
-      sum += d;
-      lower += d < -kDropTolerance;
-      higher += d > kDropTolerance;
-      equal += std::abs(d) <= kDropTolerance;
-      if (d < -kDropTolerance && (!drop || d < drop->relative_difference().value_or(0.0))) drop = &row;
-      if (d > kDropTolerance && (!rise || d > rise->relative_difference().value_or(0.0))) rise = &row;
-    }
-  };
   auto at = [](const BaselineRow* row, bool model) {
     if (!row) return std::string("—");
     return fmt::format("{} ({}m = {}, mu = {})", percent(row->relative_difference().value_or(0.0)),
                        model ? row->model_label + ", " : "", row->points, short_number(row->mu));
   };
   std::vector<std::string> order;
-  std::map<std::string, Side> models;
-  Side all;
+  std::map<std::string, BaselineTally> models;
+  BaselineTally all;
   for (const auto& row : r.baseline) {
     if (!models.count(row.model_label)) order.push_back(row.model_label);
     models[row.model_label].add(row);
@@ -1354,7 +1328,7 @@ std::string baseline_markdown(const Report& r, const ReportOptions& options, con
       "evaluations | baseline evaluations | seconds | baseline seconds "
       "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& model : order) {
-    const Side& s = models.at(model);
+    const BaselineTally& s = models.at(model);
     if (s.both == 0) continue;
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(model), s.both,
                       s.lower, s.equal, s.higher, percent(s.sum / s.both), at(s.drop, false), at(s.rise, false),
@@ -1593,6 +1567,26 @@ std::vector<Finding> assess_findings(const std::vector<CaseRow>& cases) {
   return {monotone(lines, true),       monotone(lines, false),   little_gain_past(lines, false),
           little_gain_past(lines, true), tetrahedron_flat(lines), dodecahedron_rise(lines),
           pawn_step(lines),            pawn_linear(lines),       linear_in_mu(lines)};
+}
+
+void BaselineTally::add(const BaselineRow& row) {
+  if (!row.q1 || !row.baseline_q1) {
+    only_here += row.q1.has_value();
+    only_baseline += row.baseline_q1.has_value();
+    return;
+  }
+  ++both;
+  seconds += row.seconds;
+  baseline_seconds += row.baseline_seconds;
+  evaluations += row.evaluations;
+  baseline_evaluations += row.baseline_evaluations;
+  const double d = row.relative_difference().value_or(0.0);
+  sum += d;
+  lower += d < -kDropTolerance;
+  higher += d > kDropTolerance;
+  equal += std::abs(d) <= kDropTolerance;
+  if (d < -kDropTolerance && (!drop || d < drop->relative_difference().value_or(0.0))) drop = &row;
+  if (d > kDropTolerance && (!rise || d > rise->relative_difference().value_or(0.0))) rise = &row;
 }
 
 std::optional<double> BaselineRow::relative_difference() const {

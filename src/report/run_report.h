@@ -158,6 +158,18 @@ struct BaselineRow {
   std::optional<double> relative_difference() const;
 };
 
+// The counts and totals of baseline rows (a model's, or all of them): cases in both logs, lower,
+// equal and higher within kDropTolerance, the sum of relative differences (for the mean), the
+// evaluations and seconds of each side, and the largest drop and rise.
+struct BaselineTally {
+  int both = 0, lower = 0, equal = 0, higher = 0, only_here = 0, only_baseline = 0;
+  double sum = 0, seconds = 0, baseline_seconds = 0;
+  long long evaluations = 0, baseline_evaluations = 0;
+  const BaselineRow* drop = nullptr;  // the largest drop, and the largest rise, if any
+  const BaselineRow* rise = nullptr;
+  void add(const BaselineRow& row);
+};
+
 // Every case of either table, in the order of cases.csv (series, m, mu).
 std::vector<BaselineRow> compare_cases(const std::vector<CaseRow>& cases, const std::vector<CaseRow>& baseline);
 
