@@ -125,9 +125,6 @@ TorqueFrame torque_frame(const Model& model, const ContactSettings& settings) {
   return frame;
 }
 
-}  // namespace holdfast
-
-namespace holdfast {
 namespace {
 
 Eigen::Vector3d closest_on_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
