@@ -45,6 +45,7 @@ struct Comparison {
   check::CheckOptions lp_options;  // fewer random rays than the command line's 64; the descent still runs
   long long sets = 0, closure = 0;
   long long lp_sets = 0, lp_closure = 0, lp_closure_lp_failed = 0, lp_q1_comparisons = 0, lp_verdicts = 0;
+  long long lp_flat = 0, lp_iterations = 0;
   double lp_seconds = 0.0;
   std::map<std::string, long long> sets_by_kind, lp_sets_by_kind;
 
@@ -80,6 +81,8 @@ struct Comparison {
     lp_closure += lp.lp_force_closure;
     lp_seconds += lp.seconds;
     lp_closure_lp_failed += lp.closure_status == check::LpStatus::failed;
+    lp_flat += lp.span_dimension < lp.wrench_dimension;
+    lp_iterations += lp.ipopt_iterations;
     const std::string said = what + ": " + lp.verdict;
     EXPECT_TRUE(lp.agrees) << said;
     EXPECT_NEAR(lp.lp_q1, hull.q1, lp.tolerance) << said;
@@ -103,9 +106,11 @@ struct Comparison {
   void print(const std::string& part) const {
     std::printf("%s: %lld sets through hull and fast, compared (%lld force closure)\n", part.c_str(), sets, closure);
     std::printf("  %lld of them through the LP check too (every %lld-th of each kind, %lld force closure by it), "
-                "%.1f s: %lld LP Q1 compared with the kernels', %lld verdicts compared; the force-closure LP "
-                "failed on %lld, where the rays alone measured H\n",
-                lp_sets, lp_every, lp_closure, lp_seconds, lp_q1_comparisons, lp_verdicts, lp_closure_lp_failed);
+                "%.1f s, %lld Ipopt iterations: %lld LP Q1 compared with the kernels', %lld verdicts compared; %lld "
+                "found flat by their rank (no ray shot); the force-closure LP failed on %lld, where the rays alone "
+                "measured H\n",
+                lp_sets, lp_every, lp_closure, lp_seconds, lp_iterations, lp_q1_comparisons, lp_verdicts, lp_flat,
+                lp_closure_lp_failed);
     for (const auto& [kind, count] : sets_by_kind) {
       const auto checked = lp_sets_by_kind.find(kind);
       std::printf("  %s: %lld, %lld through the LP check\n", kind.c_str(), count,

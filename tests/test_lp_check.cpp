@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 #include <cmath>
 #include <cstdio>
@@ -214,8 +215,8 @@ TEST(LpCheck, RankDeficientForceClosureLp) {
 
 // Degenerate force-closure LPs on which Ipopt fails at some tolerance: frictionless sets on the
 // refined octahedron (dependent rows) and cube (the origin on H's boundary, one weight forced to
-// 0). The check tries again with the other algorithm, then at 1000 x the tolerance, and the rays
-// alone decide when every try fails.
+// 0). The LP is tried again with the other algorithm, then at 1000 x the tolerance. Both sets are
+// flat, so the check itself solves the LP on W in a basis of its span, where it may not fail at all.
 TEST(LpCheck, FailedSolvesAreTriedAgain) {
   struct Case {
     std::string model;
@@ -229,22 +230,27 @@ TEST(LpCheck, FailedSolvesAreTriedAgain) {
     problem.wrenches().gather(c.set, wrenches);
     CheckOptions options = quick_options();
     options.ipopt.tolerance = c.tolerance;
+    const check::ClosureLp closure =
+        check::solve_closure_lp(wrenches / wrenches.colwise().norm().maxCoeff(), options.ipopt);
+    EXPECT_TRUE(closure.retried) << c.model;
+    EXPECT_NE(closure.status, LpStatus::failed) << c.model;
     const CheckResult result = check::check_q1(wrenches, check::kernel_claim(wrenches), options);
-    EXPECT_GE(result.retries, 1) << c.model;
     EXPECT_NE(result.closure_status, LpStatus::failed) << c.model;
     EXPECT_TRUE(result.agrees) << c.model << ": " << describe(result);
     EXPECT_FALSE(result.lp_force_closure) << c.model;
   }
 }
 
-// A flat H around the origin: s > 0 (the origin is in its relative interior), but every ray
-// leaves at once, so the LP estimate is 0 and agrees with "not force closure".
+// A flat H around the origin: s > 0 (the origin is in its relative interior), but W spans only 2
+// of the 3 dimensions, so the LP estimate is 0 with no ray and agrees with "not force closure".
 TEST(LpCheck, FlatHullAroundTheOriginIsNotForceClosure) {
   const Problem problem(test::shared_dataset("square.xy"), test::contact_settings(0.0), 4);
   Eigen::MatrixXd wrenches;
   problem.wrenches().gather({0, 1, 2, 3}, wrenches);
   const CheckResult result = check::check_q1(wrenches, check::kernel_claim(wrenches), quick_options());
   EXPECT_FALSE(result.claim.force_closure);
+  EXPECT_EQ(result.span_dimension, 2);
+  EXPECT_TRUE(result.rays.empty());
   EXPECT_GT(result.closure_s, 0.1);
   EXPECT_LT(result.lp_q1, 1e-12);
   EXPECT_FALSE(result.lp_force_closure);
@@ -252,6 +258,46 @@ TEST(LpCheck, FlatHullAroundTheOriginIsNotForceClosure) {
   // ... and a claim of a positive Q1 for it is caught.
   const CheckResult wrong = check::check_q1(wrenches, check::given_claim(wrenches, 0.01), quick_options());
   EXPECT_FALSE(wrong.agrees) << describe(wrong);
+}
+
+// The vertices of [-1, 1]^6 turned by a random rotation, then squashed along one of the turned
+// axes by `thickness`: for thickness 0, W spans 5 dimensions (every point twice) and the uniform
+// weights 1/64 balance, so s = 1/64 (no s can exceed 1/n); for thickness 1e-8, W spans all 6 and
+// Q1 = 1e-8 (the box's half-width), found by the rays.
+namespace {
+Eigen::MatrixXd squashed_hypercube(double thickness, std::uint64_t seed) {
+  Rng rng(seed);
+  Eigen::MatrixXd random(6, 6);
+  for (Eigen::Index i = 0; i < random.size(); ++i) random(i) = 2 * rng.uniform() - 1;
+  const Eigen::MatrixXd rotation = Eigen::HouseholderQR<Eigen::MatrixXd>(random).householderQ();
+  Eigen::MatrixXd cube = test::hypercube_vertices(6);
+  cube.row(5) *= thickness;
+  return rotation * cube;
+}
+}  // namespace
+
+TEST(LpCheck, FlatHullIsFoundByItsRankAndNeedsNoRay) {
+  const Eigen::MatrixXd flat = squashed_hypercube(0.0, 11);
+  const CheckResult result = check::check_q1(flat, check::kernel_claim(flat), quick_options());
+  EXPECT_EQ(result.span_dimension, 5);
+  EXPECT_TRUE(result.rays.empty());
+  EXPECT_EQ(result.closure_status, LpStatus::optimal);
+  EXPECT_NEAR(result.closure_s, 1.0 / 64, 1e-12);
+  EXPECT_EQ(result.lp_q1, 0.0);
+  EXPECT_FALSE(result.lp_force_closure);
+  EXPECT_TRUE(result.agrees) << describe(result);
+  const CheckResult wrong = check::check_q1(flat, check::given_claim(flat, 0.01), quick_options());
+  EXPECT_FALSE(wrong.agrees);
+  EXPECT_NE(wrong.verdict.find("span only 5 of 6 dimensions"), std::string::npos) << wrong.verdict;
+
+  // Thin but not flat: all six dimensions, and the rays measure the width.
+  const Eigen::MatrixXd thin = squashed_hypercube(1e-8, 11);
+  const CheckResult measured = check::check_q1(thin, check::kernel_claim(thin), quick_options());
+  EXPECT_EQ(measured.span_dimension, 6);
+  EXPECT_FALSE(measured.rays.empty());
+  EXPECT_NEAR(measured.lp_q1, 1e-8, measured.tolerance);
+  EXPECT_TRUE(measured.lp_force_closure);
+  EXPECT_TRUE(measured.agrees) << describe(measured);
 }
 
 TEST(LpCheck, FewerWrenchesThanTheDimensionPlusOneNeedNoLp) {

@@ -3,6 +3,7 @@
 #include <holdfast/random.h>
 
 #include <Eigen/QR>
+#include <Eigen/SVD>
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -61,6 +62,23 @@ bool origin_in_affine_hull(const Eigen::MatrixXd& wrenches) {
   target[d] = 1.0;
   const Eigen::VectorXd weights = system.completeOrthogonalDecomposition().solve(target);
   return (system * weights - target).norm() <= kAffineResidual * (1.0 + weights.norm());
+}
+
+// The part of the absolute tolerance below which a singular value of W / scale counts as zero.
+// For the unit left singular vector v of the smallest one, sigma, every |v.w_i| <= sigma, so no
+// ball wider than sigma fits in H: calling such a W flat (Q1 = 0) errs by at most a tenth of the
+// tolerance the verdict allows.
+constexpr double kFlatShare = 0.1;
+
+// An orthonormal basis of the linear span of W (unit size), singular values at most
+// `zero` counted out: the identity's columns when W spans its whole space.
+Eigen::MatrixXd linear_span(const Eigen::MatrixXd& scaled, double zero) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinU);
+  const Eigen::VectorXd& singular = svd.singularValues();
+  Eigen::Index rank = 0;
+  while (rank < singular.size() && singular[rank] > zero) ++rank;
+  if (rank == scaled.rows()) return Eigen::MatrixXd::Identity(scaled.rows(), scaled.rows());
+  return svd.matrixU().leftCols(rank);
 }
 
 // Appends W (d x n) with its top-left corner at (row, column).
@@ -321,14 +339,16 @@ std::string number(double value) { return fmt::format("{:.10g}", value); }
 void judge(CheckResult& result, const CheckOptions& options) {
   const Claim& claim = result.claim;
   const double floor = options.absolute_tolerance * result.scale;
-  result.lp_force_closure =
-      (result.closure_status == LpStatus::failed || result.closure_s > result.closure_threshold) && result.lp_q1 > floor;
+  const bool flat = result.span_dimension < result.wrench_dimension;
+  result.lp_force_closure = !flat &&
+                            (result.closure_status == LpStatus::failed || result.closure_s > result.closure_threshold) &&
+                            result.lp_q1 > floor;
   result.disagreement = result.lp_q1 - claim.q1;
   const bool closure_failed = result.closure_status == LpStatus::failed;
   const bool clearly_outside = !closure_failed && result.closure_s < -result.closure_threshold;
   const std::string claimed = claim.source == "kernel" ? "the kernel's Q1" : "the given Q1";
 
-  if (result.best_ray < 0 && (closure_failed || !result.rays.empty())) {
+  if (!flat && result.best_ray < 0 && (closure_failed || !result.rays.empty())) {
     result.agrees = false;
     result.verdict = closure_failed ? "inconclusive: Ipopt failed on the force-closure LP and on every ray"
                                     : "inconclusive: Ipopt failed on every ray";
@@ -339,6 +359,10 @@ void judge(CheckResult& result, const CheckOptions& options) {
     if (result.closure_status == LpStatus::skipped) {
       result.verdict = fmt::format("{} {} is too large: {} wrenches in {} dimensions span a flat H, so Q1 = 0",
                                    claimed, number(claim.q1), result.wrench_count, result.wrench_dimension);
+    } else if (flat) {
+      result.verdict = fmt::format("{} {} is too large: the wrenches span only {} of {} dimensions, so H is flat "
+                                   "and Q1 = 0",
+                                   claimed, number(claim.q1), result.span_dimension, result.wrench_dimension);
     } else if (clearly_outside || result.best_ray < 0) {
       result.verdict = fmt::format("{} {} is too large: the force-closure LP finds s = {:.3g}, so the origin is "
                                    "outside H (not force closure)",
@@ -510,6 +534,15 @@ CheckResult check_q1(const Eigen::MatrixXd& wrenches, const Claim& claim, const 
     judge(result, options);
     return result;
   }
+  // The LPs see W scaled to unit size, so that Ipopt's absolute tolerances are relative ones.
+  const Eigen::MatrixXd scaled = wrenches / result.scale;
+  // W in fewer than d dimensions: H is flat (Q1 = 0, see kFlatShare) and no ray is needed. The
+  // force-closure LP still tells whether the origin is in H's relative interior, on W expressed in
+  // a basis of its span: on W itself its rows depend on each other, and there Ipopt often fails
+  // after hundreds of iterations.
+  const Eigen::MatrixXd span = linear_span(scaled, kFlatShare * options.absolute_tolerance);
+  result.span_dimension = static_cast<int>(span.cols());
+  const bool flat = span.cols() < wrenches.rows();
   if (wrenches.cols() <= wrenches.rows()) {
     // At most d points span at most d - 1 dimensions: H is flat, Q1 = 0 with no LP (and Ipopt
     // would refuse the force-closure LP: no more variables than equality rows).
@@ -519,9 +552,7 @@ CheckResult check_q1(const Eigen::MatrixXd& wrenches, const Claim& claim, const 
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return result;
   }
-  // The LPs see W scaled to unit size, so that Ipopt's absolute tolerances are relative ones.
-  const Eigen::MatrixXd scaled = wrenches / result.scale;
-  const ClosureLp closure = solve_closure_lp(scaled, options.ipopt);
+  const ClosureLp closure = solve_closure_lp(flat ? Eigen::MatrixXd(span.transpose() * scaled) : scaled, options.ipopt);
   result.closure_status = closure.status;
   result.closure_s = closure.status == LpStatus::failed ? std::numeric_limits<double>::quiet_NaN() : closure.s;
   result.lp_count = 1;
@@ -533,8 +564,8 @@ CheckResult check_q1(const Eigen::MatrixXd& wrenches, const Claim& claim, const 
   // most). Rays run when the claim says force closure, when s says the origin may be inside, and
   // when the force-closure LP failed: then they alone measure H.
   const bool closure_failed = closure.status == LpStatus::failed;
-  const bool rays_needed =
-      closure_failed || (closure.s >= -result.closure_threshold && (claim.force_closure || closure.s > 0.0));
+  const bool rays_needed = !flat && (closure_failed || (closure.s >= -result.closure_threshold &&
+                                                         (claim.force_closure || closure.s > 0.0)));
   if (rays_needed) {
     shoot_all(scaled, result.scale, start_directions(claim, wrenches.rows(), options.seed, options.random_directions),
               options, result);

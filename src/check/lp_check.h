@@ -17,9 +17,10 @@
 // the ray along that normal n = y/|y| has r(n) <= max_i n.w_i <= r(u), so repeating the shot
 // along the new normal reaches a facet whose foot point lies in it, without the kernel's help.
 //
-// A W that does not span R^d (a flat H) is not force closure even when s > 0: the check needs no
-// rank test for it, since a random ray then leaves H at once (r(u) = 0 unless u lies in the
-// flat's subspace, which has probability 0), so the LP estimate of Q1 is 0.
+// A W that does not span R^d (a flat H) is not force closure even when s > 0. Its singular
+// values tell (no ball wider than the smallest fits in H): the check then shoots no ray, its LP
+// estimate of Q1 is 0, and s is found on W in a basis of its span, where the LP's rows are
+// independent (on W itself Ipopt often fails on them, after hundreds of iterations).
 #pragma once
 
 #include "check/linear_program.h"
@@ -95,8 +96,11 @@ struct CheckResult {
   Claim claim;
   int wrench_dimension = 0, wrench_count = 0;  // W is wrench_dimension x wrench_count
   double scale = 0.0;              // largest wrench norm (the LPs run on W / scale)
+  int span_dimension = 0;          // dimension of W's linear span; below wrench_dimension, H is flat
+                                   // (Q1 = 0) and no ray is shot
   double tolerance = 0.0;          // the allowed |disagreement|
-  // The force-closure LP: skipped when W has at most d columns (H is then flat: Q1 = 0).
+  // The force-closure LP: skipped when W has at most d columns (H is then flat: Q1 = 0); on W
+  // expressed in a basis of its span when that is smaller than the space.
   LpStatus closure_status = LpStatus::failed;
   double closure_s = 0.0;          // -infinity when infeasible, NaN when skipped or failed
   double closure_threshold = 0.0;  // closure_tolerance * n: |s| below it is "on the boundary"

@@ -42,12 +42,20 @@ std::string closure_summary(const check::CheckResult& result) {
     return fmt::format("s = {} ({}): the origin is on H's boundary (|s| <= {})", short_number(result.closure_s), status,
                        short_number(result.closure_threshold));
   }
-  return fmt::format("s = {} ({}): the origin is in H{}", short_number(result.closure_s), status,
-                     result.lp_force_closure ? ", strictly inside" : ", which is flat (no ray gets away from it)");
+  std::string where = ", strictly inside";
+  if (result.span_dimension < result.wrench_dimension) {
+    where = fmt::format(", which is flat (the wrenches span {} of {} dimensions)", result.span_dimension,
+                        result.wrench_dimension);
+  } else if (!result.lp_force_closure) {
+    where = ", which is flat (no ray gets away from it)";
+  }
+  return fmt::format("s = {} ({}): the origin is in H{}", short_number(result.closure_s), status, where);
 }
 
 std::string rays_summary(const check::CheckResult& result) {
-  if (result.rays.empty()) return "no rays needed";
+  if (result.rays.empty()) {
+    return result.span_dimension < result.wrench_dimension ? "no rays needed: H is flat, so Q1 = 0" : "no rays needed";
+  }
   std::string text = fmt::format("{} rays ({} critical, {} axis, {} random, {} descent", result.rays.size(),
                                  result.critical_rays, result.axis_rays, result.random_rays, result.descent_rays);
   if (result.failed_rays > 0) text += fmt::format(", {} failed", result.failed_rays);
@@ -115,6 +123,7 @@ nlohmann::json check_json(const check::CheckResult& result) {
       {"absolute_tolerance", options.absolute_tolerance},
       {"closure_tolerance", options.closure_tolerance},
       {"wrench_scale", result.scale},
+      {"span_dimension", result.span_dimension},
       {"closure",
        {{"status", check::to_string(result.closure_status)},
         {"s", finite_or_null(result.closure_s)},
