@@ -190,6 +190,9 @@ class ChunkSearch {
   // position) are bounded along the last kLearned such directions too.
   static constexpr int kLearned = 16;
 
+  // SupportBounds::contact_supports computes the same heights contact by contact for its stored
+  // directions; here one new direction meets every candidate at once, in one product with the
+  // gathered candidate wrenches, at every leaf found wanting.
   void learn(const Eigen::VectorXd& direction) {
     if (learned_.cols() == 0) learned_.resize(kLearned, n_);
     const int edges = problem_.wrenches().edges_per_contact();
