@@ -205,6 +205,69 @@ std::vector<TracePoint> lockstep_trace(const std::vector<WalkOutcome>& walks) {
   return trace;
 }
 
+// Each walk's share of the budgets: an equal part of the evaluations (the remainder to the first
+// walks, at least one each); of the time, what the walks can each have when `threads` of them
+// run at once.
+std::vector<WalkLimits> share_budgets(const Termination& termination, std::size_t walks, std::size_t threads) {
+  std::vector<WalkLimits> limits(walks);
+  const auto count = static_cast<long long>(walks);
+  for (std::size_t r = 0; r < walks; ++r) {
+    if (termination.max_evaluations) {
+      const long long extra = static_cast<long long>(r) < *termination.max_evaluations % count ? 1 : 0;
+      limits[r].evaluations = std::max(1LL, *termination.max_evaluations / count + extra);
+    }
+    if (termination.time_limit) {
+      limits[r].seconds = *termination.time_limit * static_cast<double>(threads) / static_cast<double>(walks);
+    }
+  }
+  return limits;
+}
+
+// The solve's result from its walks: the best walk's set, every walk's counts and run, and the
+// status. `never_started[r]` says why walk r did not run, if it did not.
+Result combine_walks(const Problem& problem, const std::vector<WalkOutcome>& outcomes,
+                     const std::vector<std::optional<Status>>& never_started) {
+  Result result;
+  std::optional<std::size_t> best;
+  for (std::size_t r = 0; r < outcomes.size(); ++r) {
+    const Result& run = outcomes[r].run;
+    if (run.elements.empty()) continue;  // skipped
+    if (!best || is_better(problem.score(run.quality), problem.score(outcomes[*best].run.quality))) best = r;
+  }
+  for (const auto& outcome : outcomes) {
+    result.visits += outcome.run.visits;
+    result.evaluations += outcome.run.evaluations;
+    result.pruned += outcome.run.pruned;
+    result.bound_evaluations += outcome.run.bound_evaluations;
+    result.visited_elements.insert(result.visited_elements.end(), outcome.run.visited_elements.begin(),
+                                   outcome.run.visited_elements.end());
+    result.runs.push_back(outcome.run);
+  }
+  std::sort(result.visited_elements.begin(), result.visited_elements.end());
+  result.visited_elements.erase(std::unique(result.visited_elements.begin(), result.visited_elements.end()),
+                                result.visited_elements.end());
+  if (!best) {  // the budget was gone before the first start
+    result.status = never_started.front().value_or(Status::skipped);
+    return result;
+  }
+  const Result& chosen = outcomes[*best].run;
+  result.elements = chosen.elements;
+  result.quality = chosen.quality;
+  result.start = chosen.start;
+  result.start_element = chosen.start_element;
+  // A limit of the whole solve that cut any walk short says why the search stopped.
+  result.status = chosen.status;
+  for (std::size_t r = 0; r < outcomes.size(); ++r) {
+    const Status status = never_started[r].value_or(outcomes[r].run.status);
+    if (status == Status::cancelled || status == Status::time_limit || status == Status::evaluation_limit) {
+      result.status = status;
+      break;
+    }
+  }
+  result.trace = lockstep_trace(outcomes);
+  return result;
+}
+
 // The sequence without the members of `initial` (ascending), which the walk holds from its start.
 Sequence skipping(Sequence sequence, std::vector<int> initial) {
   if (initial.empty()) return sequence;
@@ -349,19 +412,10 @@ Result SwapSolver::search(const Problem& problem, const Termination& termination
     plans.push_back(plan_walk(options_, run_settings().seed, problem, graph.get(), labels[r], r, initial));
   }
 
-  // Each walk's share of the budgets: an equal part of the evaluations; of the time, what the
-  // walks can each have when `threads` of them run at once.
   const std::size_t walks = plans.size();
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t threads = std::min<std::size_t>(run_settings().threads > 0 ? run_settings().threads : hardware, walks);
-  std::vector<WalkLimits> limits(walks);
-  for (std::size_t r = 0; r < walks; ++r) {
-    if (termination.max_evaluations) {
-      const long long share = *termination.max_evaluations / static_cast<long long>(walks);
-      limits[r].evaluations = std::max(1LL, share + (static_cast<long long>(r) < *termination.max_evaluations % static_cast<long long>(walks) ? 1 : 0));
-    }
-    if (termination.time_limit) limits[r].seconds = *termination.time_limit * static_cast<double>(threads) / static_cast<double>(walks);
-  }
+  const std::vector<WalkLimits> limits = share_budgets(termination, walks, threads);
 
   const Stopwatch clock;
   SharedProgress shared;
@@ -411,47 +465,10 @@ Result SwapSolver::search(const Problem& problem, const Termination& termination
   work();
   for (auto& thread : pool) thread.join();
 
-  Result result;
+  Result result = combine_walks(problem, outcomes, never_started);
   result.solver = name();
   result.seed = run_settings().seed;
-  std::optional<std::size_t> best;
-  for (std::size_t r = 0; r < walks; ++r) {
-    const Result& run = outcomes[r].run;
-    if (run.elements.empty()) continue;  // skipped
-    if (!best || is_better(problem.score(run.quality), problem.score(outcomes[*best].run.quality))) best = r;
-  }
-  for (const auto& outcome : outcomes) {
-    result.visits += outcome.run.visits;
-    result.evaluations += outcome.run.evaluations;
-    result.pruned += outcome.run.pruned;
-    result.bound_evaluations += outcome.run.bound_evaluations;
-    result.visited_elements.insert(result.visited_elements.end(), outcome.run.visited_elements.begin(),
-                                   outcome.run.visited_elements.end());
-    result.runs.push_back(outcome.run);
-  }
-  std::sort(result.visited_elements.begin(), result.visited_elements.end());
-  result.visited_elements.erase(std::unique(result.visited_elements.begin(), result.visited_elements.end()),
-                                result.visited_elements.end());
   result.seconds = clock.seconds();
-  if (!best) {  // the budget was gone before the first start
-    result.status = never_started.front().value_or(Status::skipped);
-    return result;
-  }
-  const Result& chosen = outcomes[*best].run;
-  result.elements = chosen.elements;
-  result.quality = chosen.quality;
-  result.start = chosen.start;
-  result.start_element = chosen.start_element;
-  // A limit of the whole solve that cut any walk short says why the search stopped.
-  result.status = chosen.status;
-  for (std::size_t r = 0; r < walks; ++r) {
-    const Status status = never_started[r].value_or(outcomes[r].run.status);
-    if (status == Status::cancelled || status == Status::time_limit || status == Status::evaluation_limit) {
-      result.status = status;
-      break;
-    }
-  }
-  result.trace = lockstep_trace(outcomes);
   return result;
 }
 
