@@ -252,17 +252,7 @@ void check_numbers_are_decimal(CLI::App& app) {
   }
 }
 
-}  // namespace
-
-int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-  CLI::App app{"holdfast: finds and evaluates fixturing (grasping) points on 2D and 3D objects.\n"
-               "Run 'holdfast COMMAND --help' for a command's options.",
-               "holdfast"};
-  app.formatter(std::make_shared<HelpFormatter>());  // before the subcommands, which inherit it
-  app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("holdfast ") + HOLDFAST_VERSION);
-
-  InfoOptions info;
+CLI::App* add_info_command(CLI::App& app, InfoOptions& info) {
   auto* info_cmd = app.add_subcommand("info", "describe a model: elements, centroid, rho, orientation; "
                                               "optionally draw a map of distances from one element");
   add_model_options(*info_cmd, info.model);
@@ -282,8 +272,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                        "for the distance map: each step costs the distance between centres (euclidean) or 1 (discrete)")
       ->type_name(distance_kind_names().choices())
       ->capture_default_str();
+  return info_cmd;
+}
 
-  RefineOptions refine;
+CLI::App* add_refine_command(CLI::App& app, RefineOptions& refine) {
   auto* refine_cmd = app.add_subcommand("refine", "write a refined copy of a model");
   refine_cmd->add_option("MODEL", refine.path, "model file")->required();
   refine_cmd->add_option("--times", refine.times, "levels of refinement")->type_name("K")->required();
@@ -292,8 +284,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->type_name("OUT")
       ->required();
   refine_cmd->add_flag("--json", refine.json, "print one JSON object on standard output");
+  return refine_cmd;
+}
 
-  EvaluateOptions evaluate;
+CLI::App* add_evaluate_command(CLI::App& app, EvaluateOptions& evaluate) {
   auto* evaluate_cmd = app.add_subcommand("evaluate", "quality (Q1, Q2, Q3, signed Q1) of a given set of contacts");
   add_model_options(*evaluate_cmd, evaluate.model);
   add_contact_set_options(*evaluate_cmd, evaluate);
@@ -306,12 +300,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_contacts_out_option(*evaluate_cmd, evaluate.contacts_out);
   add_picture_options(*evaluate_cmd, evaluate.pictures);
   add_verify_flag(*evaluate_cmd, evaluate.verify);
+  return evaluate_cmd;
+}
 
-  SearchOptions search;
-  auto* search_cmd = app.add_subcommand("search", "choose the best set of contact points");
-  add_search_options(*search_cmd, search);
-
-  CheckCommandOptions check;
+CLI::App* add_check_command(CLI::App& app, CheckCommandOptions& check) {
   auto* check_cmd = app.add_subcommand(
       "check", "check Q1 of a set of contacts with linear programs solved by Ipopt, independently of the kernel "
                "(exit 1 when they disagree)");
@@ -320,7 +312,75 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_contact_options(*check_cmd, check.set.contact);
   add_optional(*check_cmd, "--q1", check.q1, "check this Q1, computed elsewhere, instead of the kernel's")
       ->type_name("X");
+  return check_cmd;
+}
 
+// An unknown flag of the deepest command named (holdfast sweep merge ...: its flags are the ones
+// that apply), as the message to print; named before CLI11 would complain of a missing required
+// option.
+std::optional<std::string> unknown_flag_message(const CLI::App& app, int argc, const char* const* argv) {
+  if (argc <= 1) return std::nullopt;
+  const CLI::App* command = &app;
+  int first = 1;
+  for (bool descended = true; descended && first < argc;) {
+    descended = false;
+    for (const CLI::App* sub : command->get_subcommands({})) {
+      if (sub->get_name() == argv[first]) {
+        command = sub;
+        ++first;
+        descended = true;
+        break;
+      }
+    }
+  }
+  if (command == &app) return std::nullopt;
+  const auto unknown = unknown_flag(*command, argc, argv, first);
+  if (!unknown) return std::nullopt;
+  return *unknown + " (see '" + command_path(*command) + " --help')";
+}
+
+// The one line for a command line CLI11 refused.
+void report_parse_error(const CLI::App& app, const CLI::ParseError& error, int argc, const char* const* argv,
+                        std::ostream& err) {
+  // CLI11 reports a mistyped command as a missing one; name the word the user typed instead.
+  const auto subs = app.get_subcommands();
+  if (subs.empty() && argc > 1) {
+    std::string names;
+    for (const CLI::App* command : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + command->get_name();
+    if (argv[1][0] == '-') {
+      err << "holdfast: unknown option '" << argv[1] << "' (a command comes first: one of " << names
+          << "; see 'holdfast --help')\n";
+    } else {
+      err << "holdfast: unknown command '" << argv[1] << "' (expected one of " << names << "; see 'holdfast --help')\n";
+    }
+    return;
+  }
+  const std::string where = subs.empty() ? "holdfast" : "holdfast " + subs.front()->get_name();
+  err << "holdfast: " << reworded(error, subs.empty() ? nullptr : subs.front()) << " (see '" << where
+      << " --help')\n";
+}
+
+}  // namespace
+
+int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{"holdfast: finds and evaluates fixturing (grasping) points on 2D and 3D objects.\n"
+               "Run 'holdfast COMMAND --help' for a command's options.",
+               "holdfast"};
+  app.formatter(std::make_shared<HelpFormatter>());  // before the subcommands, which inherit it
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("holdfast ") + HOLDFAST_VERSION);
+
+  InfoOptions info;
+  auto* info_cmd = add_info_command(app, info);
+  RefineOptions refine;
+  auto* refine_cmd = add_refine_command(app, refine);
+  EvaluateOptions evaluate;
+  auto* evaluate_cmd = add_evaluate_command(app, evaluate);
+  SearchOptions search;
+  auto* search_cmd = app.add_subcommand("search", "choose the best set of contact points");
+  add_search_options(*search_cmd, search);
+  CheckCommandOptions check;
+  auto* check_cmd = add_check_command(app, check);
   SolversOptions solvers;
   auto* solvers_cmd = app.add_subcommand("solvers", "list the solvers, their settings and the limits they honour");
   solvers_cmd->add_flag("--json", solvers.json, "print one JSON object on standard output");
@@ -329,27 +389,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   auto* report_cmd = add_report_command(app, report);
   check_numbers_are_decimal(app);
 
-  // An unknown flag is named first, before CLI11 would complain of a missing required one.
-  if (argc > 1) {
-    // The deepest command named (holdfast sweep merge ...): its flags are the ones that apply.
-    const CLI::App* command = &app;
-    int first = 1;
-    for (bool descended = true; descended && first < argc;) {
-      descended = false;
-      for (const CLI::App* sub : command->get_subcommands({})) {
-        if (sub->get_name() == argv[first]) {
-          command = sub;
-          ++first;
-          descended = true;
-          break;
-        }
-      }
-    }
-    const auto unknown = command != &app ? unknown_flag(*command, argc, argv, first) : std::nullopt;
-    if (unknown) {
-      err << "holdfast: " << *unknown << " (see '" << command_path(*command) << " --help')\n";
-      return 2;
-    }
+  if (const auto unknown = unknown_flag_message(app, argc, argv)) {
+    err << "holdfast: " << *unknown << '\n';
+    return 2;
   }
 
   try {
@@ -361,22 +403,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     out << std::string("holdfast ") + HOLDFAST_VERSION << '\n';
     return 0;
   } catch (const CLI::ParseError& error) {
-    // CLI11 reports a mistyped command as a missing one; name the word the user typed instead.
-    const auto subs = app.get_subcommands();
-    if (subs.empty() && argc > 1) {
-      std::string names;
-      for (const CLI::App* command : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + command->get_name();
-      if (argv[1][0] == '-') {
-        err << "holdfast: unknown option '" << argv[1] << "' (a command comes first: one of " << names
-            << "; see 'holdfast --help')\n";
-      } else {
-        err << "holdfast: unknown command '" << argv[1] << "' (expected one of " << names << "; see 'holdfast --help')\n";
-      }
-      return 2;
-    }
-    const std::string where = subs.empty() ? "holdfast" : "holdfast " + subs.front()->get_name();
-    err << "holdfast: " << reworded(error, subs.empty() ? nullptr : subs.front()) << " (see '" << where
-        << " --help')\n";
+    report_parse_error(app, error, argc, argv, err);
     return 2;
   }
 
