@@ -315,6 +315,102 @@ std::uint64_t edge_key(int from, int to) {
          static_cast<std::uint32_t>(to);
 }
 
+// Every triangle names three distinct vertices of the `vertex_count`.
+void check_vertex_indices(const std::vector<std::array<int, 3>>& triangles, int vertex_count,
+                          const std::string& source, const std::vector<long>& triangle_lines) {
+  const int nt = static_cast<int>(triangles.size()), nv = vertex_count;
+  for (int t = 0; t < nt; ++t) {
+    const auto& tri = triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      if (tri[k] < 0 || tri[k] >= nv) {
+        throw InputError(source, line_of(triangle_lines, t),
+                         "triangle " + std::to_string(t) + " refers to vertex " + std::to_string(tri[k]) +
+                             ", but there are " + std::to_string(nv) + " vertices");
+      }
+    }
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
+      throw InputError(source, line_of(triangle_lines, t),
+                       "triangle " + std::to_string(t) + " repeats a vertex");
+    }
+  }
+}
+
+// Closed and consistently oriented: every undirected edge used by exactly two triangles, once in
+// each direction. Returns the pairs of triangles that share an edge (the standard adjacency).
+// Sorting the edge uses (rather than hashing them) keeps this fast on meshes of millions of
+// triangles.
+std::vector<std::array<int, 2>> shared_edges(const std::vector<std::array<int, 3>>& triangles,
+                                             const std::string& source) {
+  const int nt = static_cast<int>(triangles.size());
+  struct EdgeUse {
+    std::uint64_t key;  // the undirected edge (lower vertex id first)
+    int triangle;
+    bool forward;  // traversed from the lower vertex id to the higher
+    bool operator<(const EdgeUse& other) const {
+      return key != other.key ? key < other.key : triangle < other.triangle;
+    }
+  };
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * static_cast<std::size_t>(nt));
+  for (int t = 0; t < nt; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+      uses.push_back({edge_key(std::min(a, b), std::max(a, b)), t, a < b});
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  long open_edges = 0, misoriented_edges = 0;
+  std::vector<std::array<int, 2>> edge_pairs;
+  edge_pairs.reserve(uses.size() / 2);
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i + 1;
+    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    if (j - i != 2) {
+      ++open_edges;
+    } else if (uses[i].forward == uses[i + 1].forward) {
+      ++misoriented_edges;
+    } else {
+      edge_pairs.push_back({uses[i].triangle, uses[i + 1].triangle});
+    }
+    i = j;
+  }
+  if (open_edges > 0) {
+    throw InputError(source, 0,
+                     "the mesh is not closed: " + std::to_string(open_edges) +
+                         " boundary or non-manifold edges (every edge must be shared by exactly two triangles)");
+  }
+  if (misoriented_edges > 0) {
+    throw InputError(source, 0,
+                     "the mesh is not consistently oriented: " + std::to_string(misoriented_edges) +
+                         " edges are traversed in the same direction by both of their triangles");
+  }
+  return edge_pairs;
+}
+
+// One object: every triangle reachable from every other across shared edges. Two solids in one
+// file (or a solid with a separate inner shell) would be held as one rigid body by the search.
+void check_one_part(int nt, const std::vector<std::array<int, 2>>& edge_pairs, const std::string& source) {
+  std::vector<int> parent(nt);
+  for (int t = 0; t < nt; ++t) parent[t] = t;
+  auto root = [&parent](int t) {
+    while (parent[t] != t) t = parent[t] = parent[parent[t]];
+    return t;
+  };
+  int parts = nt;
+  for (const auto& [a, b] : edge_pairs) {
+    const int ra = root(a), rb = root(b);
+    if (ra != rb) {
+      parent[std::max(ra, rb)] = std::min(ra, rb);
+      --parts;
+    }
+  }
+  if (parts > 1) {
+    throw InputError(source, 0,
+                     "the mesh has " + std::to_string(parts) +
+                         " connected parts (closed surfaces that share no edge); holdfast takes one object per file");
+  }
+}
+
 }  // namespace
 
 const NameTable<Neighborhood>& neighborhood_names() {
@@ -447,88 +543,9 @@ void Model::build_mesh(const std::vector<long>& triangle_lines) {
   for (const auto& v : vertices_) {
     if (!v.allFinite()) throw InputError(source_, 0, "vertex coordinates must be finite numbers");
   }
-  for (int t = 0; t < nt; ++t) {
-    const auto& tri = triangles_[t];
-    for (int k = 0; k < 3; ++k) {
-      if (tri[k] < 0 || tri[k] >= nv) {
-        throw InputError(source_, line_of(triangle_lines, t),
-                         "triangle " + std::to_string(t) + " refers to vertex " + std::to_string(tri[k]) +
-                             ", but there are " + std::to_string(nv) + " vertices");
-      }
-    }
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
-      throw InputError(source_, line_of(triangle_lines, t),
-                       "triangle " + std::to_string(t) + " repeats a vertex");
-    }
-  }
-
-  // Closed and consistently oriented: every undirected edge used by exactly two triangles, once
-  // in each direction. Sorting the edge uses (rather than hashing them) keeps this fast on
-  // meshes of millions of triangles, and the pairs found give the standard adjacency.
-  struct EdgeUse {
-    std::uint64_t key;  // the undirected edge (lower vertex id first)
-    int triangle;
-    bool forward;  // traversed from the lower vertex id to the higher
-    bool operator<(const EdgeUse& other) const {
-      return key != other.key ? key < other.key : triangle < other.triangle;
-    }
-  };
-  std::vector<EdgeUse> uses;
-  uses.reserve(3 * static_cast<std::size_t>(nt));
-  for (int t = 0; t < nt; ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = triangles_[t][k], b = triangles_[t][(k + 1) % 3];
-      uses.push_back({edge_key(std::min(a, b), std::max(a, b)), t, a < b});
-    }
-  }
-  std::sort(uses.begin(), uses.end());
-  long open_edges = 0, misoriented_edges = 0;
-  std::vector<std::array<int, 2>> edge_pairs;
-  edge_pairs.reserve(uses.size() / 2);
-  for (std::size_t i = 0; i < uses.size();) {
-    std::size_t j = i + 1;
-    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
-    if (j - i != 2) {
-      ++open_edges;
-    } else if (uses[i].forward == uses[i + 1].forward) {
-      ++misoriented_edges;
-    } else {
-      edge_pairs.push_back({uses[i].triangle, uses[i + 1].triangle});
-    }
-    i = j;
-  }
-  if (open_edges > 0) {
-    throw InputError(source_, 0,
-                     "the mesh is not closed: " + std::to_string(open_edges) +
-                         " boundary or non-manifold edges (every edge must be shared by exactly two triangles)");
-  }
-  if (misoriented_edges > 0) {
-    throw InputError(source_, 0,
-                     "the mesh is not consistently oriented: " + std::to_string(misoriented_edges) +
-                         " edges are traversed in the same direction by both of their triangles");
-  }
-
-  // One object: every triangle reachable from every other across shared edges. Two solids in one
-  // file (or a solid with a separate inner shell) would be held as one rigid body by the search.
-  std::vector<int> parent(nt);
-  for (int t = 0; t < nt; ++t) parent[t] = t;
-  auto root = [&parent](int t) {
-    while (parent[t] != t) t = parent[t] = parent[parent[t]];
-    return t;
-  };
-  int parts = nt;
-  for (const auto& [a, b] : edge_pairs) {
-    const int ra = root(a), rb = root(b);
-    if (ra != rb) {
-      parent[std::max(ra, rb)] = std::min(ra, rb);
-      --parts;
-    }
-  }
-  if (parts > 1) {
-    throw InputError(source_, 0,
-                     "the mesh has " + std::to_string(parts) +
-                         " connected parts (closed surfaces that share no edge); holdfast takes one object per file");
-  }
+  check_vertex_indices(triangles_, nv, source_, triangle_lines);
+  const std::vector<std::array<int, 2>> edge_pairs = shared_edges(triangles_, source_);
+  check_one_part(nt, edge_pairs, source_);
 
   const double scale = workable_size(vertices_, source_);
   centres_.resize(nt);
