@@ -342,14 +342,17 @@ void check_binary_ply_size(std::istream& in, const std::vector<PlyElement>& elem
   }
 }
 
-RawMesh read_ply(std::istream& in, const std::string& file) {
-  LineReader reader(in, file, /*strip_comments=*/false);
-  std::string line;
-  if (!reader.next(line) || split_fields(line) != std::vector<std::string>{"ply"}) {
-    throw InputError(file, reader.line_number(), "expected the PLY magic line 'ply'");
-  }
-  std::string format;
+struct PlyHeader {
+  std::string format;  // ascii, binary_little_endian or binary_big_endian
   std::vector<PlyElement> elements;
+};
+
+// The header after the magic line, up to and including 'end_header'.
+PlyHeader read_ply_header(LineReader& reader, const std::string& file) {
+  PlyHeader header;
+  std::string& format = header.format;
+  std::vector<PlyElement>& elements = header.elements;
+  std::string line;
   for (;;) {
     if (!reader.next(line)) throw InputError(file, reader.line_number(), "the PLY header has no 'end_header'");
     const auto tokens = split_fields(line);
@@ -387,6 +390,18 @@ RawMesh read_ply(std::istream& in, const std::string& file) {
     }
   }
   if (format.empty()) throw InputError(file, 0, "the PLY header has no 'format' line");
+  return header;
+}
+
+RawMesh read_ply(std::istream& in, const std::string& file) {
+  LineReader reader(in, file, /*strip_comments=*/false);
+  std::string line;
+  if (!reader.next(line) || split_fields(line) != std::vector<std::string>{"ply"}) {
+    throw InputError(file, reader.line_number(), "expected the PLY magic line 'ply'");
+  }
+  const PlyHeader header = read_ply_header(reader, file);
+  const std::string& format = header.format;
+  const std::vector<PlyElement>& elements = header.elements;
 
   const bool ascii = format == "ascii";
   if (!ascii) check_binary_ply_size(in, elements, file);
