@@ -3,8 +3,11 @@
 // name: a few datasets (square.xy, cube.off, ...), every file of tests/bad-input/files and
 // contacts-2d.csv, contacts-3d.csv, candidates.txt, open-tetrahedron.off.
 //
-// Checked: the exit status is 0 or 2 (bad usage or input); with 2, nothing on standard output
-// and exactly one line on standard error; with 0 and --json, standard output is one JSON value.
+// Checked: the exit status is 0 or 2 (bad usage or input), or 1 where the README documents it as
+// an answer (the LP check disagrees: check, --verify; rows moved: sweep --check; no m reaches the
+// target: recommend) and nothing says "internal error" or "out of memory"; with 2, nothing on
+// standard output and exactly one line on standard error; with 0 and --json, standard output is
+// one JSON value.
 //
 // Kept out, so that a slow but legitimate run is not taken for a hang: arguments naming files
 // outside the scratch folder (a '/' anywhere: the fuzzer must not read or write elsewhere),
@@ -99,6 +102,12 @@ bool has(const std::vector<std::string>& args, const std::string& word) {
   return std::find(args.begin(), args.end(), word) != args.end();
 }
 
+// Whether exit status 1 can be this command line's answer rather than a failure.
+bool may_answer_one(const std::vector<std::string>& args) {
+  const bool sweep_check = has(args, "sweep") && (has(args, "--check") || !values_of(args, "--check").empty());
+  return has(args, "check") || has(args, "--verify") || has(args, "recommend") || sweep_check;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -159,6 +168,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::fprintf(stderr, "--json printed something that is not JSON:\n%s", out_text.c_str());
       std::abort();
     }
+  } else if (status == 1 && may_answer_one(args) && err_text.find("internal error") == std::string::npos &&
+             err_text.find("out of memory") == std::string::npos) {
+    // A documented answer (the target not reached, a disagreement, rows that moved).
   } else {
     std::fprintf(stderr, "exit status %d (expected 0 or 2):\n%s", status, err_text.c_str());
     std::abort();
