@@ -759,6 +759,7 @@ TEST(CliCheck, AgreesWithTheKernelOnTheSquare) {
   EXPECT_EQ(result["closure"].at("status"), "optimal");
   EXPECT_GT(result["closure"].at("s").get<double>(), 0.0);
   EXPECT_EQ(result["ipopt"].at("tol"), 1e-13);
+  EXPECT_EQ(result.at("span_dimension"), 3);
 
   const CliRun text = run_cli(with({"check", dataset("square.xy")}, kSquareSet));
   EXPECT_EQ(text.status, 0) << text.err;
@@ -812,6 +813,14 @@ TEST(CliCheck, NotForceClosureSets) {
     EXPECT_EQ(wrong_status, 1) << joined(set);
     EXPECT_EQ(wrong.at("agrees"), false);
   }
+  // The frictionless midpoints' wrenches span 2 of the 3 dimensions: no ray is needed.
+  const auto [flat_status, flat] = run_check_json(sets.front());
+  EXPECT_EQ(flat_status, 0);
+  EXPECT_EQ(flat.at("span_dimension"), 2);
+  EXPECT_EQ(flat["rays"].at("count"), 0);
+  const CliRun text = run_cli(sets.front());
+  EXPECT_TRUE(contains(text.out, "the wrenches span 2 of 3 dimensions")) << text.out;
+  EXPECT_TRUE(contains(text.out, "no rays needed: H is flat")) << text.out;
 }
 
 TEST(CliCheck, ContactsFileIsCheckedLikeElements) {
