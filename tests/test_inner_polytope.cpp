@@ -81,7 +81,7 @@ struct Comparison {
     lp_closure += lp.lp_force_closure;
     lp_seconds += lp.seconds;
     lp_closure_lp_failed += lp.closure_status == check::LpStatus::failed;
-    lp_flat += lp.span_dimension < lp.wrench_dimension;
+    lp_flat += lp.flat();
     lp_iterations += lp.ipopt_iterations;
     const std::string said = what + ": " + lp.verdict;
     EXPECT_TRUE(lp.agrees) << said;

@@ -70,14 +70,13 @@ bool origin_in_affine_hull(const Eigen::MatrixXd& wrenches) {
 // tolerance the verdict allows.
 constexpr double kFlatShare = 0.1;
 
-// An orthonormal basis of the linear span of W (unit size), singular values at most
-// `zero` counted out: the identity's columns when W spans its whole space.
+// An orthonormal basis of the linear span of W (unit size), singular values at most `zero`
+// counted out.
 Eigen::MatrixXd linear_span(const Eigen::MatrixXd& scaled, double zero) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinU);
   const Eigen::VectorXd& singular = svd.singularValues();
   Eigen::Index rank = 0;
   while (rank < singular.size() && singular[rank] > zero) ++rank;
-  if (rank == scaled.rows()) return Eigen::MatrixXd::Identity(scaled.rows(), scaled.rows());
   return svd.matrixU().leftCols(rank);
 }
 
@@ -339,7 +338,7 @@ std::string number(double value) { return fmt::format("{:.10g}", value); }
 void judge(CheckResult& result, const CheckOptions& options) {
   const Claim& claim = result.claim;
   const double floor = options.absolute_tolerance * result.scale;
-  const bool flat = result.span_dimension < result.wrench_dimension;
+  const bool flat = result.flat();
   result.lp_force_closure = !flat &&
                             (result.closure_status == LpStatus::failed || result.closure_s > result.closure_threshold) &&
                             result.lp_q1 > floor;
@@ -542,7 +541,7 @@ CheckResult check_q1(const Eigen::MatrixXd& wrenches, const Claim& claim, const 
   // after hundreds of iterations.
   const Eigen::MatrixXd span = linear_span(scaled, kFlatShare * options.absolute_tolerance);
   result.span_dimension = static_cast<int>(span.cols());
-  const bool flat = span.cols() < wrenches.rows();
+  const bool flat = result.flat();
   if (wrenches.cols() <= wrenches.rows()) {
     // At most d points span at most d - 1 dimensions: H is flat, Q1 = 0 with no LP (and Ipopt
     // would refuse the force-closure LP: no more variables than equality rows).

@@ -96,8 +96,7 @@ struct CheckResult {
   Claim claim;
   int wrench_dimension = 0, wrench_count = 0;  // W is wrench_dimension x wrench_count
   double scale = 0.0;              // largest wrench norm (the LPs run on W / scale)
-  int span_dimension = 0;          // dimension of W's linear span; below wrench_dimension, H is flat
-                                   // (Q1 = 0) and no ray is shot
+  int span_dimension = 0;          // dimension of W's linear span (see flat())
   double tolerance = 0.0;          // the allowed |disagreement|
   // The force-closure LP: skipped when W has at most d columns (H is then flat: Q1 = 0); on W
   // expressed in a basis of its span when that is smaller than the space.
@@ -120,6 +119,9 @@ struct CheckResult {
   double seconds = 0.0;
   bool agrees = false;
   std::string verdict;             // one sentence: why it agrees or not
+
+  // W spans fewer dimensions than its space: H is flat (Q1 = 0) and no ray is shot.
+  bool flat() const { return span_dimension < wrench_dimension; }
 };
 
 // Checks `claim` against the LPs on `wrenches` (d x n columns).

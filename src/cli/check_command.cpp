@@ -43,7 +43,7 @@ std::string closure_summary(const check::CheckResult& result) {
                        short_number(result.closure_threshold));
   }
   std::string where = ", strictly inside";
-  if (result.span_dimension < result.wrench_dimension) {
+  if (result.flat()) {
     where = fmt::format(", which is flat (the wrenches span {} of {} dimensions)", result.span_dimension,
                         result.wrench_dimension);
   } else if (!result.lp_force_closure) {
@@ -54,7 +54,7 @@ std::string closure_summary(const check::CheckResult& result) {
 
 std::string rays_summary(const check::CheckResult& result) {
   if (result.rays.empty()) {
-    return result.span_dimension < result.wrench_dimension ? "no rays needed: H is flat, so Q1 = 0" : "no rays needed";
+    return result.flat() ? "no rays needed: H is flat, so Q1 = 0" : "no rays needed";
   }
   std::string text = fmt::format("{} rays ({} critical, {} axis, {} random, {} descent", result.rays.size(),
                                  result.critical_rays, result.axis_rays, result.random_rays, result.descent_rays);
