@@ -1,0 +1,50 @@
+// A case: how contacts behave and what a search looks for, as one typed value declared once
+// (SettingsDeclaration): the command line's flags, the sweep config's keys, the Python module's
+// keywords and the server's JSON keys all come from this declaration, with its defaults, help
+// and checks.
+#pragma once
+
+#include "holdfast/contact.h"
+#include "holdfast/model.h"
+#include "holdfast/problem.h"
+#include "holdfast/quality.h"
+#include "holdfast/settings.h"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <vector>
+
+namespace holdfast {
+
+struct CaseSettings {
+  double mu = 0.1;
+  int cone_edges = 8;                            // 3D only; refused as given for a 2D model
+  ConeNorm cone_norm = ConeNorm::unit_normal;
+  std::optional<double> lambda;                  // empty: auto = 1 / rho
+  std::optional<std::vector<double>> torque_origin;  // empty: the centroid; else 2 or 3 coordinates
+  Kernel kernel = Kernel::fast;
+  int points = 0;                                // searches only; 0 = not given
+  Measure measure = Measure::q1;
+  NonClosureRanking rank_nonclosure = NonClosureRanking::signed_q1;
+  std::vector<int> candidates;                   // empty: every element
+  bool cone_edges_given = false;                 // set by parse(): --cone-edges typed
+
+  // mu, cone-edges, cone-norm, lambda, torque-origin, kernel: what evaluating a set needs.
+  static const SettingsDeclaration<CaseSettings>& contact_declaration();
+  // points, measure, rank-nonclosure, candidates: what a search adds.
+  static const SettingsDeclaration<CaseSettings>& search_declaration();
+  // Both, in that order.
+  static std::vector<Setting> settings();
+
+  // The settings of `given` that belong to the case, parsed and checked; the others are left in
+  // `given` for the solver, run and limit declarations.
+  static CaseSettings take(ParamMap& given, bool search);
+
+  // The contact settings against `model` (dimension checks with the command line's messages).
+  ContactSettings contact(const Model& model) const;
+  // The search's problem (points and candidates checked against the model).
+  Problem problem(std::shared_ptr<const Model> model, int refine = 0) const;
+};
+
+}  // namespace holdfast
