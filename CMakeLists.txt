@@ -18,6 +18,14 @@ option(HOLDFAST_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang 
 
 include(GNUInstallDirs)
 
+# Position-independent code everywhere: the Python module is a shared object that links the
+# static libraries. -fno-semantic-interposition keeps calls within a library inlinable, as
+# they are without -fPIC.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 # Every dependency is a Debian package found by CMake; nothing is downloaded.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Qhull CONFIG REQUIRED)
