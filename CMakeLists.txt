@@ -57,6 +57,7 @@ target_compile_options(holdfast_warnings INTERFACE -Wall -Wextra -Wpedantic
 add_subdirectory(src)
 add_subdirectory(solvers)
 add_subdirectory(src/check)
+add_subdirectory(src/api)
 add_subdirectory(src/harness)
 add_subdirectory(src/report)
 add_subdirectory(src/cli)

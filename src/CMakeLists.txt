@@ -23,6 +23,11 @@ add_library(holdfast_core
   holdfast/settings.cpp
   holdfast/run_settings.cpp
   holdfast/result_json.cpp
+  holdfast/element_ids.cpp
+  holdfast/progress.cpp
+  holdfast/case_settings.cpp
+  holdfast/parallel.cpp
+  holdfast/result.cpp
 )
 add_library(holdfast::core ALIAS holdfast_core)
 set_target_properties(holdfast_core PROPERTIES OUTPUT_NAME holdfast EXPORT_NAME core

@@ -5,7 +5,7 @@
 #include <exhaustive/exhaustive.h>
 #include <holdfast/problem.h>
 #include <registry.h>
-#include <swap/initial_set.h>
+#include <holdfast/element_ids.h>
 #include <swap/swap.h>
 
 #include <gtest/gtest.h>

@@ -1,8 +1,9 @@
 #include "anneal/anneal.h"
 
 #include "anneal/replacement_draw.h"
-#include "swap/initial_set.h"
-#include "swap/swap.h"
+#include "registry.h"
+
+#include <holdfast/element_ids.h>
 
 #include <holdfast/random.h>
 #include <holdfast/sampling.h>
@@ -63,7 +64,7 @@ struct Evaluated {
 };
 
 // Told now and then how far the run has gone (0 to 1) and where it is.
-using ProgressReport = std::function<void(double fraction, const std::string& line)>;
+using ProgressReport = std::function<void(const Progress&)>;
 
 // One annealing chain: the current set, the best set seen, the counts and the trace.
 class Annealer {
@@ -291,13 +292,21 @@ class Annealer {
 
   void report(double done, int cycle, double temperature) const {
     if (!report_) return;
-    const std::string best = best_score_ ? (best_score_->force_closure ? "" : "not force closure, ") +
-                                               format_number(best_score_->value)
-                                         : "none";
-    char line[200];
-    std::snprintf(line, sizeof line, "anneal: %.0f%% of the budget, cycle %d, %lld evaluations, %lld moves, T %.3g, best %s",
-                  100.0 * done, cycle + 1, evaluations_, moves_, temperature, best.c_str());
-    report_(done, line);
+    Progress progress;
+    // The share of whichever budget binds first (evaluations, moves or time), in percent.
+    progress.done = 100.0 * std::min(1.0, done);
+    progress.total = 100.0;
+    progress.unit = "percent of the budget";
+    progress.evaluations = evaluations_;
+    progress.seconds = clock_.seconds();
+    if (best_score_) {
+      progress.best = best_score_->value;
+      progress.best_force_closure = best_score_->force_closure;
+    }
+    char detail[100];
+    std::snprintf(detail, sizeof detail, "cycle %d, %lld moves, T %.3g", cycle + 1, moves_, temperature);
+    progress.detail = detail;
+    report_(progress);
   }
 
   const Problem& problem_;
@@ -402,15 +411,13 @@ long long AnnealSolver::default_budget(const Problem& problem) const {
 }
 
 Result AnnealSolver::search(const Problem& problem, const Termination& termination) {
-  termination.validate();
-  require_honoured_limits(termination, kId, honoured_limits());
   const Stopwatch clock;
   const long long budget = termination.max_evaluations.value_or(default_budget(problem));
   const auto& candidates = problem.candidates();
   const int reach_from = closest_element(problem.model(), candidates, problem.model().centroid());
 
   Annealer annealer(problem, options_, termination, budget, run_settings().seed, clock,
-                    [this](double fraction, const std::string& line) { report_progress(fraction, line); });
+                    [this](const Progress& progress) { report_progress(progress); });
   std::vector<int> initial;
   std::string start = "paper";
   int start_element = -1;
@@ -422,11 +429,11 @@ Result AnnealSolver::search(const Problem& problem, const Termination& terminati
     Termination half = termination;
     half.max_evaluations = std::max(1LL, budget / 2);
     if (termination.time_limit) half.time_limit = *termination.time_limit / 2;
-    SwapOptions swap;
-    swap.distance = options_.distance;
-    swap.neighborhood = options_.neighborhood;
-    swap.prune = options_.prune;
-    const Result warm = SwapSolver(swap, run_settings()).solve(problem, half);
+    // Through the registry, as any front end names a solver: no solver includes another's header.
+    const ParamMap swap = {{"distance", to_string(options_.distance)},
+                           {"neighborhood", to_string(options_.neighborhood)},
+                           {"prune", options_.prune ? "true" : "false"}};
+    const Result warm = make_solver("swap", swap, run_settings())->solve(problem, half);
     if (warm.elements.empty()) throw std::logic_error("the swap of --init swap chose no set");
     initial = warm.elements;
     annealer.carry(warm.evaluations, warm.trace);

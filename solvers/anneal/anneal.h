@@ -77,6 +77,7 @@ class AnnealSolver : public Solver {
   static constexpr const char* kSummary = "simulated annealing over m-subsets of the candidates";
   static constexpr bool kDeterministic = false;  // every move is drawn from the seed
   static std::vector<Limit> honoured_limits() { return {Limit::target, Limit::max_evaluations, Limit::time_limit}; }
+  std::vector<Limit> limits() const override { return honoured_limits(); }
 
   // A cycle also ends after this many moves per evaluation of its budget, so that a run whose
   // moves all come free (from memory or ruled out) still ends.

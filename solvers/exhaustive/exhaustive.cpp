@@ -1,6 +1,6 @@
 #include "exhaustive/exhaustive.h"
 
-#include "swap/swap.h"
+#include "registry.h"
 
 #include <holdfast/random.h>
 #include <holdfast/support_bound.h>
@@ -329,7 +329,7 @@ std::optional<Incumbent> find_incumbent(const Problem& problem, const std::vecto
                                         const Termination& termination, RunSettings run, const Stopwatch& clock,
                                         long long evaluations_at_start, long long& bound_evaluations) {
   run.threads = 1;
-  const Result start = SwapSolver(SwapOptions{}, run).solve(problem, termination);
+  const Result start = make_solver("swap", {}, run)->solve(problem, termination);
   bound_evaluations += start.bound_evaluations;
   if (start.elements.empty()) return std::nullopt;
   Directions directions;
@@ -409,8 +409,6 @@ void merge_chunks(std::vector<ChunkOutcome>& outcomes, const std::optional<Incum
 }  // namespace
 
 Result ExhaustiveSolver::search(const Problem& problem, const Termination& termination) {
-  termination.validate();
-  require_honoured_limits(termination, kId, honoured_limits());
   std::vector<int> candidates = problem.candidates();
   std::sort(candidates.begin(), candidates.end());
   const int n = static_cast<int>(candidates.size());
@@ -448,12 +446,13 @@ Result ExhaustiveSolver::search(const Problem& problem, const Termination& termi
     const double now = clock.seconds();
     if (now - last_progress < 0.2) return;
     last_progress = now;
-    const double fraction = static_cast<double>(done) / static_cast<double>(total);
-    char line[200];
-    std::snprintf(line, sizeof line, "exhaustive: %llu of %llu subsets (%.0f%%), %lld evaluated, about %.0f s left",
-                  static_cast<unsigned long long>(done), static_cast<unsigned long long>(total), 100.0 * fraction,
-                  solve_evaluations(), fraction > 0 ? now * (1.0 - fraction) / fraction : 0.0);
-    report_progress(fraction, line);
+    Progress progress;
+    progress.done = static_cast<double>(done);
+    progress.total = static_cast<double>(total);
+    progress.unit = "subsets";
+    progress.evaluations = solve_evaluations();
+    progress.seconds = now;
+    report_progress(progress);
   };
   auto work = [&] {
     for (;;) {

@@ -40,6 +40,7 @@ class ExhaustiveSolver : public Solver {
   static constexpr bool kDeterministic = true;
   // A walk's limits (target, visits, stall) mean nothing to an enumeration.
   static std::vector<Limit> honoured_limits() { return {Limit::time_limit, Limit::max_evaluations}; }
+  std::vector<Limit> limits() const override { return honoured_limits(); }
 
   // Runs on `run.thread_count()` threads; the result does not depend on them.
   explicit ExhaustiveSolver(ExhaustiveOptions options = {}, RunSettings run = {});

@@ -1,7 +1,8 @@
 #include "polish/polish.h"
 
 #include "polish/surface_walk.h"
-#include "swap/swap.h"
+#include "registry.h"
+
 
 #include <holdfast/result_json.h>
 
@@ -393,10 +394,9 @@ Result start_from_elements(const Problem& problem, std::vector<int> ids, std::ui
 }  // namespace
 
 Result PolishSolver::search(const Problem& problem, const Termination& termination) {
-  termination.validate();
   const Stopwatch clock;
   const std::vector<int> init = options_.init_elements();
-  Result start = init.empty() ? SwapSolver(SwapOptions{}, run_settings()).solve(problem, termination)
+  Result start = init.empty() ? make_solver("swap", {}, run_settings())->solve(problem, termination)
                               : start_from_elements(problem, init, run_settings().seed);
 
   // What the start left of the solve's budgets.

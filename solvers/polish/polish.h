@@ -97,6 +97,7 @@ class PolishSolver : public Solver {
       "continuous refinement with NLopt: each contact of a discrete result moves over the surface";
   static constexpr bool kDeterministic = false;  // its default start, swap, has a seeded random start
   static std::vector<Limit> honoured_limits() { return {Limit::target, Limit::max_evaluations, Limit::time_limit}; }
+  std::vector<Limit> limits() const override { return honoured_limits(); }
 
   explicit PolishSolver(PolishOptions options = {}, RunSettings run = {});
 

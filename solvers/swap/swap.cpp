@@ -1,6 +1,6 @@
 #include "swap/swap.h"
 
-#include "swap/initial_set.h"
+#include <holdfast/element_ids.h>
 
 #include <holdfast/random.h>
 #include <holdfast/support_bound.h>
@@ -385,7 +385,6 @@ int SwapSolver::member_to_replace(const Problem& problem, const std::vector<int>
 }
 
 Result SwapSolver::search(const Problem& problem, const Termination& termination) {
-  termination.validate();
   if (options_.sampling == Sampling::manual && problem.all_elements_are_candidates()) {
     throw std::invalid_argument("--sampling manual visits the --candidates list in its order: give --candidates");
   }
@@ -424,18 +423,21 @@ Result SwapSolver::search(const Problem& problem, const Termination& termination
                              : static_cast<long long>(candidates.size()));
   auto report = [&] {
     const long long visits = shared.visits.load();
-    const double fraction = std::min(1.0, static_cast<double>(visits) / static_cast<double>(std::max(1LL, total_visits)));
-    const double seconds = clock.seconds();
-    std::string best = "none yet";
+    Progress progress;
+    progress.done = static_cast<double>(visits);
+    progress.total = static_cast<double>(total_visits);
+    progress.unit = "visits";
+    progress.evaluations = problem.evaluations();
+    progress.seconds = clock.seconds();
+    progress.detail = std::to_string(shared.walks_done.load()) + " of " + std::to_string(walks) + " starts done";
     {
       std::lock_guard<std::mutex> lock(shared.mutex);
-      if (shared.best) best = (shared.best->force_closure ? "Q1 " : "signed Q1 ") + format_number(shared.best->value);
+      if (shared.best) {
+        progress.best = shared.best->value;
+        progress.best_force_closure = shared.best->force_closure;
+      }
     }
-    char line[200];
-    std::snprintf(line, sizeof line, "swap: %d of %zu starts done, %lld of %lld visits, %lld evaluations, best %s, %.0f s, about %.0f s left",
-                  shared.walks_done.load(), walks, visits, total_visits, problem.evaluations(), best.c_str(), seconds,
-                  fraction > 0 ? seconds * (1.0 - fraction) / fraction : 0.0);
-    report_progress(fraction, line);
+    report_progress(progress);
   };
 
   std::vector<WalkOutcome> outcomes(walks);

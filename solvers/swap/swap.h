@@ -53,6 +53,7 @@ class SwapSolver : public Solver {
   static constexpr const char* kSummary = "the paper's one-point swap heuristic (reference solver)";
   static constexpr bool kDeterministic = false;  // random starts and random sampling draw from the seed
   static std::vector<Limit> honoured_limits();
+  std::vector<Limit> limits() const override { return honoured_limits(); }
 
   // The starts run in parallel on `run.threads` threads (0 = every core).
   explicit SwapSolver(SwapOptions options = {}, RunSettings run = {});

@@ -7,7 +7,9 @@
 #include "report_command.h"
 #include "sweep_command.h"
 
+#include <holdfast/case_settings.h>
 #include <holdfast/element_graph.h>
+#include <holdfast/termination.h>
 #include <holdfast/errors.h>
 #include <holdfast/run_settings.h>
 #include <registry.h>
@@ -60,38 +62,9 @@ void add_verify_flag(CLI::App& command, bool& verify) {
                    "also check the result's Q1 with the LP check of 'holdfast check' (exit 1 when they disagree)");
 }
 
-// The defaults shown are the values `options` starts with (those of ContactSettings).
-void add_contact_options(CLI::App& command, ContactOptions& options) {
-  command.add_option("--mu", options.mu, "Coulomb friction coefficient at every contact (0 = frictionless)")
-      ->type_name("X")
-      ->capture_default_str();
-  command
-      .add_option_function<int>(
-          "--cone-edges",
-          [&options](const int& edges) {
-            options.cone_edges = edges;
-            options.cone_edges_given = true;  // refused on a 2D model, whose cone has 2 edges
-          },
-          "edges of the polyhedral friction cone (3D models only; at least 3)")
-      ->type_name("N")
-      ->default_str(std::to_string(options.cone_edges));
-  command.add_option("--cone-norm", options.cone_norm,
-                     "unit-normal: normal component 1 (GraspIt!, Dex-Net); unit-edge: unit edges (OpenRAVE, Simox)")
-      ->type_name(cone_norm_names().choices())
-      ->capture_default_str();
-  command.add_option("--lambda", options.lambda,
-                     "torque scale: auto = 1/rho (rho = largest distance from the torque origin to a vertex), "
-                     "or a number > 0")
-      ->type_name("auto|X")
-      ->capture_default_str();
-  command.add_option("--torque-origin", options.torque_origin, "where torques are taken: centroid, or x,y[,z]")
-      ->type_name("centroid|x,y[,z]")
-      ->capture_default_str();
-  command.add_option("--kernel", options.kernel,
-                     "how Q1 is computed: fast (an inner polytope grown toward the nearest facet) or hull (the "
-                     "full qhull hull, the reference); both agree to 1e-9")
-      ->type_name(kernel_names().choices())
-      ->capture_default_str();
+// The case's contact settings, as CaseSettings declares them (flag, placeholder, help, default).
+void add_contact_options(CLI::App& command, ParamMap& given) {
+  add_setting_flags(command, CaseSettings::contact_declaration().settings(), "Options", given);
 }
 
 template <typename T>
@@ -138,61 +111,27 @@ std::string solver_ids() {
   return ids;
 }
 
-// Each limit's flag is the name Termination gives it; its help says which solvers honour it.
-void add_limit_options(CLI::App& command, SearchOptions& search) {
-  const std::string limits = "limits";
-  const auto flag = [](Limit limit) { return "--" + limit_names().to_string(limit); };
-  add_optional(command, flag(Limit::max_visits), search.max_visited,
-               "stop each walk after N visited elements, the m initial ones included" + honoured_by(Limit::max_visits))
-      ->type_name("N")
-      ->default_str("all")
-      ->group(limits);
-  add_optional(command, flag(Limit::max_stall), search.max_stall,
-               "stop each walk after N visits without improvement" + honoured_by(Limit::max_stall))
-      ->type_name("N")
-      ->group(limits);
-  add_optional(command, flag(Limit::target), search.target,
-               "stop once a force-closure set reaches quality Q" + honoured_by(Limit::target))
-      ->type_name("Q")
-      ->group(limits);
-  add_optional(command, flag(Limit::time_limit), search.time_limit,
-               "stop the whole search after S seconds" + honoured_by(Limit::time_limit))
-      ->type_name("S")
-      ->group(limits);
-  add_optional(command, flag(Limit::max_evaluations), search.max_evaluations,
-               "stop the whole search after N evaluations" + honoured_by(Limit::max_evaluations))
-      ->type_name("N")
-      ->group(limits);
+// Each limit as Termination declares it; its help also says which solvers honour it.
+void add_limit_options(CLI::App& command, ParamMap& given) {
+  std::vector<Setting> limits = Termination::declaration().settings();
+  for (auto& setting : limits) setting.help += honoured_by(*limit_names().find(setting.name));
+  add_setting_flags(command, limits, "limits", given);
 }
 
 // search --help in groups: model and contacts, search, limits, one per solver, output.
 void add_search_options(CLI::App& command, SearchOptions& search) {
   add_model_options(command, search.model);
-  add_contact_options(command, search.contact);
+  add_contact_options(command, search.case_settings);
   for (CLI::Option* option : command.get_options()) {
     if (option != command.get_help_ptr()) option->group("model and contacts");
   }
 
   const std::string group = "search";
-  command.add_option("--points", search.points, "number of fixturing points m")->type_name("M")->required()->group(group);
+  add_setting_flags(command, CaseSettings::search_declaration().settings(), group, search.case_settings);
+  command.get_option("--points")->type_name("M")->required();
   command.add_option("--solver", search.solver, "the search method; 'holdfast solvers' describes each")
       ->type_name(solver_ids())
       ->capture_default_str()
-      ->group(group);
-  command.add_option("--measure", search.measure, "what the search maximises: q1 (largest ball) or q2 (hull volume)")
-      ->type_name(measure_names().choices())
-      ->capture_default_str()
-      ->group(group);
-  command.add_option("--rank-nonclosure", search.rank_nonclosure,
-                     "how sets that are not force closure rank: signed-q1 (by distance to force closure, so "
-                     "the search can climb) or zero (all equal, as in the paper)")
-      ->type_name(nonclosure_ranking_names().choices())
-      ->capture_default_str()
-      ->group(group);
-  command.add_option("--candidates", search.candidates,
-                     "elements that may be chosen: ids like 1,2,3 or a file of ids")
-      ->type_name("IDS|FILE")
-      ->default_str("all")
       ->group(group);
   command.add_flag("--polish", search.polish,
                    "then polish the result: each contact moves over the surface to raise the quality (NLopt), "
@@ -200,7 +139,7 @@ void add_search_options(CLI::App& command, SearchOptions& search) {
       ->group(group);
   add_setting_flags(command, RunSettings::declaration().settings(), group, search.run_settings);
 
-  add_limit_options(command, search);
+  add_limit_options(command, search.limit_settings);
   add_solver_flags(command, search.solver_settings);
 
   // CLI11 lists groups in the order of their first option: add_model_options' --json moves last.
@@ -296,7 +235,7 @@ CLI::App* add_evaluate_command(CLI::App& app, EvaluateOptions& evaluate) {
                    "evaluate many sets: one per line, element ids (3,17,42) or a contacts file (relative to FILE's "
                    "folder); one CSV row per set, or JSON Lines with --json; instead of --elements and --contacts")
       ->type_name("FILE");
-  add_contact_options(*evaluate_cmd, evaluate.contact);
+  add_contact_options(*evaluate_cmd, evaluate.case_settings);
   add_contacts_out_option(*evaluate_cmd, evaluate.contacts_out);
   add_picture_options(*evaluate_cmd, evaluate.pictures);
   add_verify_flag(*evaluate_cmd, evaluate.verify);
@@ -309,7 +248,7 @@ CLI::App* add_check_command(CLI::App& app, CheckCommandOptions& check) {
                "(exit 1 when they disagree)");
   add_model_options(*check_cmd, check.set.model);
   add_contact_set_options(*check_cmd, check.set);
-  add_contact_options(*check_cmd, check.set.contact);
+  add_contact_options(*check_cmd, check.set.case_settings);
   add_optional(*check_cmd, "--q1", check.q1, "check this Q1, computed elsewhere, instead of the kernel's")
       ->type_name("X");
   return check_cmd;

@@ -100,16 +100,14 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out) {
   if (!options.contacts_out.empty() || options.verify) {
     throw std::invalid_argument("--sets writes one row per set: --contacts-out and --verify take a single set");
   }
-  const Model model = load_refined_model(options.model);
-  const ContactSettings settings = options.contact.resolve(model.dimension());
-  const TorqueFrame frame = torque_frame(model, settings);
-  const Kernel kernel = kernel_from_string(options.contact.kernel);
-  const std::vector<SetLine> sets = read_sets(options.sets, model);
-
   // One table of every element's centre contact serves all id sets.
-  std::vector<Contact> centres;
-  for (int e = 0; e < model.element_count(); ++e) centres.push_back({model.centre(e), model.inward_normal(e), e});
-  const Evaluator elements(std::make_shared<const WrenchTable>(centres, model.dimension(), settings, frame), kernel);
+  const api::EvaluationCase evaluation = api::evaluation_case(load_refined_model(options.model), options.case_settings);
+  const Model& model = *evaluation.source.model;
+  const ContactSettings& settings = evaluation.contact;
+  const TorqueFrame& frame = evaluation.frame;
+  const Kernel kernel = evaluation.settings.kernel;
+  const std::vector<SetLine> sets = read_sets(options.sets, model);
+  const Evaluator elements(evaluation.elements, kernel);
 
   if (!options.model.json) out << "set,line,elements,contacts_file,contact_count,q1,q2,q3,signed_q1,force_closure\n";
   for (std::size_t i = 0; i < sets.size(); ++i) {

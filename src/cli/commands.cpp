@@ -9,6 +9,7 @@
 #include "progress.h"
 
 #include <holdfast/contact.h>
+#include <holdfast/element_ids.h>
 #include <holdfast/errors.h>
 #include <holdfast/mesh_io.h>
 #include <holdfast/model_io.h>
@@ -17,6 +18,7 @@
 #include <holdfast/result_json.h>
 #include <holdfast/text_parsing.h>
 #include <holdfast/wrench.h>
+#include <api/search.h>
 #include <polish/polish.h>
 #include <registry.h>
 
@@ -34,72 +36,6 @@
 #include <stdexcept>
 
 namespace holdfast::cli {
-namespace {
-
-// Element ids typed as "3,17,42" (commas or spaces), each checked to be a whole number.
-std::vector<int> parse_ids(const std::string& text, const std::string& flag) {
-  // "0,,1" or "0,1,": a missing id is a typo, not a separator to skip.
-  std::string squeezed;
-  for (char c : text) {
-    if (c != ' ') squeezed += c;
-  }
-  if (!squeezed.empty() &&
-      (squeezed.front() == ',' || squeezed.back() == ',' || squeezed.find(",,") != std::string::npos)) {
-    throw std::invalid_argument(flag + ": an element id is missing in '" + text + "'");
-  }
-  std::vector<int> ids;
-  for (const auto& field : split_fields(text, /*commas_separate=*/true)) {
-    const bool digits = std::all_of(field.begin(), field.end(), [](unsigned char c) { return std::isdigit(c); });
-    if (!digits || field.size() > 9) {
-      throw std::invalid_argument(flag + ": '" + field + "' is not an element id (a whole number >= 0)");
-    }
-    ids.push_back(std::stoi(field));
-  }
-  if (ids.empty()) throw std::invalid_argument(flag + ": no element ids given");
-  return ids;
-}
-
-void check_ids(const std::vector<int>& ids, const Model& model, int refine, const std::string& flag) {
-  std::vector<bool> seen(model.element_count(), false);
-  for (int id : ids) {
-    if (id >= model.element_count()) {
-      throw std::invalid_argument(flag + ": element " + std::to_string(id) + " is out of range: the model" +
-                                  (refine > 0 ? " refined " + count_of(refine, "time") : "") + " has " +
-                                  std::to_string(model.element_count()) + " elements (ids 0 to " +
-                                  std::to_string(model.element_count() - 1) + ")");
-    }
-    if (seen[id]) throw std::invalid_argument(flag + ": element " + std::to_string(id) + " is repeated");
-    seen[id] = true;
-  }
-}
-
-}  // namespace
-
-std::vector<int> read_candidates(const std::string& text, const Model& model, int refine) {
-  const bool is_list =
-      std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) || c == ',' || c == ' '; });
-  std::vector<int> ids;
-  if (is_list) {
-    ids = parse_ids(text, "--candidates");
-  } else {
-    std::error_code ignored;
-    if (std::filesystem::is_directory(text, ignored)) throw InputError(text, 0, "is a folder, not a candidates file");
-    std::ifstream in(text);
-    if (!in) throw InputError(text, 0, "cannot open the candidates file (--candidates takes ids like 1,2,3 or a file)");
-    LineReader reader(in, text);
-    std::string line;
-    while (reader.next(line)) {
-      for (const auto& field : split_fields(line, /*commas_separate=*/true)) {
-        const long long id = parse_integer(field, text, reader.line_number(), "an element id");
-        if (id < 0 || id > 1'000'000'000) throw InputError(text, reader.line_number(), "'" + field + "' is not an element id");
-        ids.push_back(static_cast<int>(id));
-      }
-    }
-    if (ids.empty()) throw InputError(text, 0, "no element ids found");
-  }
-  check_ids(ids, model, refine, is_list ? std::string("--candidates") : "--candidates file " + text);
-  return ids;
-}
 
 namespace {
 
@@ -107,18 +43,6 @@ std::string describe_model(const Model& model, int refine) {
   return fmt::format("{} ({}D, {} {}{})", model.source(), model.dimension(), model.element_count(),
                      model.dimension() == 2 ? "segments" : "triangles",
                      refine > 0 ? ", refined " + count_of(refine, "time") : "");
-}
-
-Termination search_limits(const SearchOptions& options) {
-  Termination termination;
-  termination.max_visits = options.max_visited;
-  termination.max_stall = options.max_stall;
-  termination.max_evaluations = options.max_evaluations;
-  termination.target_quality = options.target;
-  termination.time_limit = options.time_limit;
-  termination.cancel = InterruptGuard::flag();
-  termination.validate();
-  return termination;
 }
 
 // "sampling deterministic, ..., starts closest,furthest,random; seed 1, threads 2"
@@ -153,24 +77,6 @@ void print_solvers(std::ostream& out) {
   for (const auto& setting : RunSettings::declaration().settings()) print_setting(out, setting);
 }
 
-nlohmann::json solvers_json() {
-  nlohmann::json solvers = nlohmann::json::array();
-  for (const auto& entry : solver_registry()) {
-    nlohmann::json settings = nlohmann::json::array();
-    for (const auto& setting : entry.settings) settings.push_back(setting_json(setting));
-    std::vector<std::string> limits;
-    for (const Limit limit : entry.honoured_limits) limits.push_back(limit_names().to_string(limit));
-    solvers.push_back({{"id", entry.id},
-                       {"summary", entry.summary},
-                       {"deterministic", entry.deterministic},
-                       {"limits", limits},
-                       {"settings", settings}});
-  }
-  nlohmann::json run = nlohmann::json::array();
-  for (const auto& setting : RunSettings::declaration().settings()) run.push_back(setting_json(setting));
-  return {{"solvers", solvers}, {"run_settings", run}, {"version", HOLDFAST_VERSION}};
-}
-
 // The contacts' poses, in six significant digits (what a person reads; JSON and --contacts-out
 // carry every digit).
 void print_contacts(std::ostream& out, const std::vector<Contact>& contacts, int dimension) {
@@ -199,45 +105,8 @@ void print_quality(std::ostream& out, const Quality& quality, const std::string&
 
 }  // namespace
 
-ContactSettings ContactOptions::resolve(int dimension) const {
-  if (dimension == 2 && cone_edges_given) {
-    throw std::invalid_argument("--cone-edges applies to 3D models only: a 2D contact's friction cone has its 2 edges");
-  }
-  ContactSettings settings;
-  settings.mu = mu;
-  settings.cone_edges = cone_edges;
-  settings.cone_norm = cone_norm_from_string(cone_norm);
-  if (lambda != "auto") {
-    const auto value = parse_number(lambda, "", 0, "--lambda (auto or a number > 0)");
-    settings.lambda = value;
-  }
-  if (torque_origin != "centroid") {
-    const auto fields = split_fields(torque_origin, /*commas_separate=*/true);
-    if (static_cast<int>(fields.size()) != dimension) {
-      throw std::invalid_argument("--torque-origin: a " + std::to_string(dimension) + "D model takes " +
-                                  (dimension == 2 ? "x,y" : "x,y,z") + " or centroid, got '" + torque_origin + "'");
-    }
-    Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-    for (int i = 0; i < dimension; ++i) origin[i] = parse_number(fields[i], "", 0, "--torque-origin coordinate");
-    settings.torque_origin = origin;
-  }
-  settings.validate();
-  return settings;
-}
-
-Model load_refined_model(const ModelOptions& options, const std::string& flag) {
-  if (options.refine < 0 || options.refine > 12) {
-    throw std::invalid_argument(flag + " must be from 0 to 12, got " + std::to_string(options.refine));
-  }
-  const Model model = load_model(options.path);
-  // Refinement multiplies elements by 2 (2D) or 4 (3D) per level; refuse what cannot fit. A 3D
-  // model with its wrench table takes about 600 bytes per triangle (3.1 million: 1.9 GB).
-  const double factor = std::pow(model.dimension() == 2 ? 2.0 : 4.0, options.refine);
-  if (model.element_count() * factor > 1e7) {
-    throw std::invalid_argument(fmt::format("{}: {} {} would make {:.3g} elements (at most 1e7)", options.path, flag,
-                                            options.refine, model.element_count() * factor));
-  }
-  return refine(model, options.refine);
+api::ModelSource load_refined_model(const ModelOptions& options, const std::string& flag) {
+  return api::load_model_source(options.path, options.refine, flag);
 }
 
 namespace {
@@ -318,14 +187,14 @@ std::optional<int> report_open_mesh(const InfoOptions& info, std::ostream& out) 
 int info_command(const InfoOptions& info, std::ostream& out) {
   const ModelOptions& options = info.model;
   check_distance_map_options(info, nullptr);
-  std::optional<Model> loaded;
+  api::ModelSource loaded;
   try {
-    loaded.emplace(load_refined_model(options));
+    loaded = load_refined_model(options);
   } catch (const InputError&) {
     if (const auto status = report_open_mesh(info, out)) return *status;
     throw;
   }
-  const Model& model = *loaded;
+  const Model& model = *loaded.model;
   nlohmann::json json = model_json(model, options.refine);
   if (!info.distance_map.empty()) json["distance_map"] = write_distance_map(info, model);
   if (options.json) {
@@ -365,7 +234,7 @@ int info_command(const InfoOptions& info, std::ostream& out) {
 }
 
 int refine_command(const RefineOptions& options, std::ostream& out) {
-  const Model model = load_refined_model({options.path, options.times, false}, "--times");
+  const Model& model = *load_refined_model({options.path, options.times, false}, "--times").model;
   save_model(model, options.output);
   if (options.json) {
     const nlohmann::json json{{"model", options.path}, {"times", options.times}, {"output", options.output},
@@ -379,122 +248,64 @@ int refine_command(const RefineOptions& options, std::ostream& out) {
   return 0;
 }
 
-std::vector<int> ContactSet::all() const {
-  std::vector<int> indices(contacts.size());
-  for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<int>(i);
-  return indices;
-}
-
 ContactSet read_contact_set(const EvaluateOptions& options) {
   if (options.elements.empty() == options.contacts.empty()) {
     throw std::invalid_argument("give exactly one of --elements ID,ID,... and --contacts FILE.csv");
   }
-  ContactSet set{load_refined_model(options.model), {}, {}, {}, {}, nullptr};
-  set.settings = options.contact.resolve(set.model.dimension());
-  set.frame = torque_frame(set.model, set.settings);
-  if (!options.elements.empty()) {
-    set.ids = parse_ids(options.elements, "--elements");
-    check_ids(set.ids, set.model, options.model.refine, "--elements");
-    for (int id : set.ids) set.contacts.push_back({set.model.centre(id), set.model.inward_normal(id), id});
-  } else {
-    std::vector<long> lines;
-    set.contacts = read_contacts(options.contacts, set.model.dimension(), &lines);
-    check_contacts_on_surface(set.model, set.contacts, options.contacts, lines);
-  }
-  set.table = std::make_shared<const WrenchTable>(set.contacts, set.model.dimension(), set.settings, set.frame);
-  return set;
+  ParamMap given = options.case_settings;
+  const CaseSettings settings = CaseSettings::take(given, /*search=*/false);
+  const api::ModelSource source = load_refined_model(options.model);
+  if (!options.elements.empty()) return api::element_set(source, settings, parse_element_ids(options.elements, "--elements"));
+  std::vector<long> lines;
+  std::vector<Contact> contacts = read_contacts(options.contacts, source.model->dimension(), &lines);
+  return api::pose_set(source, settings, std::move(contacts), options.contacts, std::move(lines));
 }
 
-void print_contact_set(std::ostream& out, const ContactSet& set, const EvaluateOptions& options) {
-  out << fmt::format("model          {}\n", describe_model(set.model, options.model.refine));
-  if (!set.ids.empty()) {
+void print_contact_set(std::ostream& out, const ContactSet& set) {
+  out << fmt::format("model          {}\n", describe_model(set.model(), set.source.refine));
+  if (set.by_elements) {
     out << fmt::format("elements       {}\n", join_ids(set.ids));
   } else {
-    out << fmt::format("contacts       {} from {}\n", set.contacts.size(), options.contacts);
+    out << fmt::format("contacts       {} from {}\n", set.contacts.size(), set.contacts_file);
   }
-  out << labelled_line("contacts are", contact_summary(set.settings, set.frame, set.model.dimension()));
-  out << fmt::format("kernel         {}\n", options.contact.kernel);
-  print_contacts(out, set.contacts, set.model.dimension());
-}
-
-nlohmann::json contact_set_json(const ContactSet& set, const EvaluateOptions& options) {
-  nlohmann::json json;
-  json["model"] = options.model.path;
-  json["refine"] = options.model.refine;
-  json["dimension"] = set.model.dimension();
-  json["element_count"] = set.model.element_count();
-  json["elements"] = options.elements.empty() ? nlohmann::json() : nlohmann::json(set.ids);
-  json["contacts"] = contacts_json(set.contacts, set.model.dimension());
-  json["contacts_file"] = options.contacts.empty() ? nlohmann::json() : nlohmann::json(options.contacts);
-  json["contact_count"] = set.contacts.size();
-  json["wrenches"] = set.table->wrenches().cols();
-  json["kernel"] = options.contact.kernel;
-  json.update(contact_json(set.settings, set.frame, set.model.dimension()));
-  return json;
+  out << labelled_line("contacts are", contact_summary(set.contact, set.frame, set.model().dimension()));
+  out << fmt::format("kernel         {}\n", to_string(set.settings.kernel));
+  print_contacts(out, set.contacts, set.model().dimension());
 }
 
 int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
   if (!options.sets.empty()) return evaluate_sets_command(options, out);
   const ContactSet set = read_contact_set(options);
-  refuse_wrong_dimension(options.pictures, set.model);
-  const Kernel kernel = kernel_from_string(options.contact.kernel);
+  refuse_wrong_dimension(options.pictures, set.model());
   Directions directions;
-  const Quality quality =
-      Evaluator(set.table, kernel).evaluate(set.all(), QualityParts::all, options.verify ? &directions : nullptr);
-  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, set.contacts, set.model.dimension());
+  const Quality quality = Evaluator(set.table, set.settings.kernel)
+                              .evaluate(set.all(), QualityParts::all, options.verify ? &directions : nullptr);
+  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, set.contacts, set.model().dimension());
   Result evaluated;
   evaluated.contacts = set.contacts;
   evaluated.quality = quality;
-  write_pictures(options.pictures, set.model,
-                 result_picture(options.model, evaluated, set.settings.mu, {}, "evaluated as given"));
-  write_result_distance_map(options.pictures, options.model, set.model,
-                            set.contacts.empty() ? -1 : set.contacts.front().element, "extended", "euclidean");
+  write_pictures(options.pictures, set.model(),
+                 result_picture(options.model, evaluated, set.contact.mu, {}, "evaluated as given"));
+  write_result_distance_map(options.pictures, options.model, set.model(),
+                            set.contacts.empty() ? -1 : set.contacts.front().element,
+                            to_string(Neighborhood::extended), to_string(DistanceKind::euclidean));
   std::optional<check::CheckResult> verification;
   if (options.verify) verification = run_check(set.table->wrenches(), claim_of(quality, directions));
   const int status = verification && !verification->agrees ? 1 : 0;
 
   if (options.model.json) {
-    nlohmann::json json = quality_json(quality);
-    json["command"] = "evaluate";
-    json.update(contact_set_json(set, options));
-    const std::string hint = closure_hint(static_cast<int>(set.contacts.size()), set.model.dimension(), set.settings.mu);
-    if (!quality.force_closure && !hint.empty()) json["hint"] = hint;
+    nlohmann::json json = api::evaluation_json(set, quality);
     if (verification) json["verify"] = check_json(*verification);
-    json["version"] = HOLDFAST_VERSION;
     out << json_text(json, 2) << '\n';
     return status;
   }
-  print_contact_set(out, set, options);
-  print_quality(out, quality, closure_hint(static_cast<int>(set.contacts.size()), set.model.dimension(), set.settings.mu));
+  print_contact_set(out, set);
+  print_quality(out, quality, closure_hint(static_cast<int>(set.contacts.size()), set.model().dimension(), set.contact.mu));
   if (verification) print_check(out, *verification);
   return status;
 }
 
 namespace {
-
-// The result of a search with everything it used: solver, settings, limits, model, contacts.
-nlohmann::json search_json(const SearchOptions& options, const Problem& problem, const Solver& solver,
-                           const Result& result, const Termination& termination) {
-  const Model& model = problem.model();
-  nlohmann::json json = solve_json(result, solver.settings(), termination, solver.run_settings());
-  json["command"] = "search";
-  json["model"] = options.model.path;
-  json["refine"] = options.model.refine;
-  json["dimension"] = model.dimension();
-  json["element_count"] = model.element_count();
-  json["points"] = problem.points();
-  json["measure"] = to_string(problem.measure());
-  json["rank_nonclosure"] = to_string(problem.ranking());
-  json["kernel"] = to_string(problem.kernel());
-  json["candidates"] =
-      problem.all_elements_are_candidates() ? nlohmann::json("all") : nlohmann::json(problem.candidates());
-  json["candidate_count"] = problem.candidates().size();
-  json.update(contact_json(problem.contact_settings(), problem.frame(), model.dimension()));
-  const std::string hint = closure_hint(problem.points(), model.dimension(), problem.contact_settings().mu);
-  if (!result.quality.force_closure && !hint.empty()) json["hint"] = hint;
-  json["version"] = HOLDFAST_VERSION;
-  return json;
-}
 
 // The picture's second line: how the set was found.
 std::string search_picture_line(const Result& result, const Problem& problem) {
@@ -506,15 +317,6 @@ std::string search_picture_line(const Result& result, const Problem& problem) {
   }
   if (result.runs.size() > 1) line += fmt::format(" ({} starts)", result.runs.size());
   return line;
-}
-
-// --polish: the polish settings, taken out of the solver settings given (the rest are the solver's).
-std::optional<PolishOptions> polish_options(const SearchOptions& options, ParamMap& solver_settings) {
-  if (!options.polish) return std::nullopt;
-  if (options.solver == PolishSolver::kId) {
-    throw std::invalid_argument("--polish: --solver polish polishes its result already");
-  }
-  return take_polish_settings(solver_settings);
 }
 
 void print_polished(std::ostream& out, const Problem& problem, const Result& start, const Result& polished,
@@ -565,80 +367,77 @@ void print_search(std::ostream& out, const SearchOptions& options, const Problem
 
 int solvers_command(const SolversOptions& options, std::ostream& out) {
   if (options.json) {
-    out << json_text(solvers_json(), 2) << '\n';
+    out << json_text(api::solvers(), 2) << '\n';
   } else {
     print_solvers(out);
   }
   return 0;
 }
 
+namespace {
+
+// The request a search's flags make: the settings of every declaration, as typed.
+api::Request search_request(const SearchOptions& options) {
+  api::Request request = options.case_settings;
+  for (const ParamMap* part : {&options.solver_settings, &options.run_settings, &options.limit_settings}) {
+    request.insert(part->begin(), part->end());
+  }
+  request["solver"] = options.solver;
+  if (options.polish) request["polish"] = "true";
+  if (options.verify) request["verify"] = "true";
+  return request;
+}
+
+}  // namespace
+
 int search_command(const SearchOptions& options, std::ostream& out) {
   // Settings first: a wrong flag is refused before a large model is read.
-  const SolverEntry& entry = find_solver(options.solver);
-  const RunSettings run = RunSettings::declaration().parse(options.run_settings, "a run");
-  const Termination termination = search_limits(options);
-  entry.require_honoured(termination);
-  ParamMap solver_settings = options.solver_settings;
-  const std::optional<PolishOptions> polish = polish_options(options, solver_settings);
-  const auto solver = entry.make(solver_settings, run);
+  const api::SearchRequest request = api::parse_search_request(search_request(options));
 
   // From here on, so that a signal during the model's load stops the search before it begins.
   InterruptGuard guard;
-  auto model = std::make_shared<const Model>(load_refined_model(options.model));
-  refuse_wrong_dimension(options.pictures, *model);
-  const ContactSettings settings = options.contact.resolve(model->dimension());
-  if (model->dimension() == 2 && options.solver_settings.count("neighborhood") != 0) {
-    throw std::invalid_argument("--neighborhood applies to 3D models only: a contour's segments meet only at their ends");
-  }
-  std::vector<int> candidates;
-  if (!options.candidates.empty()) {
-    candidates = read_candidates(options.candidates, *model, options.model.refine);
-  }
-  if (options.points < 1) throw std::invalid_argument("--points must be >= 1, got " + std::to_string(options.points));
-  const Problem problem(model, settings, options.points, measure_from_string(options.measure), candidates,
-                        nonclosure_ranking_from_string(options.rank_nonclosure),
-                        kernel_from_string(options.contact.kernel));
+  const api::ModelSource source = load_refined_model(options.model);
+  const Model& model = *source.model;
+  refuse_wrong_dimension(options.pictures, model);
 
   ProgressLine progress(!options.quiet && ProgressLine::stderr_is_terminal());
-  solver->set_progress([&](double, const std::string& line) { progress.update(line); });
-  Result result;
-  std::optional<Result> polished;
-  result = solver->solve(problem, termination);
-  // The search's limits bound the search; the polishing has its own budget (and stops on Ctrl-C).
-  Termination polish_limits;
-  polish_limits.cancel = termination.cancel;
-  if (polish && !result.contacts.empty()) polished = polish_result(problem, result, *polish, polish_limits);
+  api::RunCallbacks callbacks;
+  callbacks.progress = [&progress](const Progress& event) { progress.update(progress_line(event)); };
+  callbacks.cancel = InterruptGuard::flag();
+  const api::SearchRun run = api::run_search(source, request, callbacks);
   progress.finish();
+  const Problem& problem = *run.problem;
+  const Result& result = run.result;
+  const std::optional<Result>& polished = run.polished;
   // An interrupted run is reported as it stands, unchecked, with the status that says so.
   const int interrupted_status = InterruptGuard::exit_status();
-  std::optional<check::CheckResult> verification;
-  if (options.verify && interrupted_status == 0) verification = verify_result(problem, result);
+  const auto& verification = run.verification;
   const int status = interrupted_status != 0 ? interrupted_status : verification && !verification->agrees ? 1 : 0;
 
   const std::vector<Contact>& final_contacts = polished ? polished->contacts : result.contacts;
-  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, final_contacts, model->dimension());
+  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, final_contacts, model.dimension());
   // With --polish the picture shows the polished contacts (on their host elements), beside the
   // elements the search visited.
-  report::ResultPicture picture = result_picture(options.model, polished ? *polished : result, settings.mu, candidates,
-                                                 search_picture_line(result, problem) + (polished ? ", polished" : ""));
+  report::ResultPicture picture =
+      result_picture(options.model, polished ? *polished : result, problem.contact_settings().mu,
+                     request.case_settings.candidates.value_or(std::vector<int>{}),
+                     search_picture_line(result, problem) + (polished ? ", polished" : ""));
   picture.sampled = result.visited_elements;
-  write_pictures(options.pictures, *model, picture);
-  auto setting = [&options](const char* name, const char* otherwise) {
+  write_pictures(options.pictures, model, picture);
+  auto setting = [&options](const char* name, const std::string& otherwise) {
     const auto it = options.solver_settings.find(name);
-    return it != options.solver_settings.end() ? it->second : std::string(otherwise);
+    return it != options.solver_settings.end() ? it->second : otherwise;
   };
-  write_result_distance_map(options.pictures, options.model, *model,
+  write_result_distance_map(options.pictures, options.model, model,
                             result.start_element >= 0 ? result.start_element
                                                       : (result.elements.empty() ? -1 : result.elements.front()),
-                            setting("neighborhood", "extended"), setting("distance", "euclidean"));
+                            setting("neighborhood", to_string(Neighborhood::extended)),
+                            setting("distance", to_string(DistanceKind::euclidean)));
   if (options.model.json) {
-    nlohmann::json json = search_json(options, problem, *solver, result, termination);
-    if (verification) json["verify"] = check_json(*verification);
-    if (polish) json["polished"] = polished ? polish_json(problem, result, *polished, *polish) : nlohmann::json();
-    out << json_text(json, 2) << '\n';
+    out << json_text(run.json(), 2) << '\n';
   } else {
-    print_search(out, options, problem, *solver, result);
-    if (polished) print_polished(out, problem, result, *polished, *polish);
+    print_search(out, options, problem, *run.solver, result);
+    if (polished) print_polished(out, problem, result, *polished, *request.polish);
     if (verification) print_check(out, *verification);
   }
   return status;

@@ -2,7 +2,9 @@
 // throws InputError / std::invalid_argument for bad input, which run() turns into exit status 2.
 #pragma once
 
+#include <api/contact_set.h>
 #include <holdfast/contact.h>
+#include <holdfast/element_graph.h>
 #include <holdfast/model.h>
 #include <holdfast/settings.h>
 #include <holdfast/wrench.h>
@@ -23,20 +25,6 @@ struct ModelOptions {
   bool json = false;
 };
 
-// Contact settings as typed on the command line, before they are checked; the defaults are
-// ContactSettings'.
-struct ContactOptions {
-  double mu = ContactSettings{}.mu;
-  int cone_edges = ContactSettings{}.cone_edges;
-  bool cone_edges_given = false;  // --cone-edges typed (it means nothing in 2D)
-  std::string cone_norm = to_string(ContactSettings{}.cone_norm);
-  std::string lambda = "auto";
-  std::string torque_origin = "centroid";
-  std::string kernel = "fast";  // how Q1 is computed: fast or hull
-
-  ContactSettings resolve(int dimension) const;
-};
-
 // Pictures of the result (picture_output.cpp): an SVG for a 2D model, a PLY for a 3D one.
 struct PictureOptions {
   std::string svg;
@@ -50,8 +38,8 @@ struct InfoOptions {
   ModelOptions model;
   std::string distance_map;  // the map's file: .svg for a 2D model, .ply for a 3D one
   std::optional<int> from;   // the element distances are measured from
-  std::string neighborhood = "extended";  // as swap's settings
-  std::string distance = "euclidean";
+  std::string neighborhood = to_string(Neighborhood::extended);  // as swap's settings
+  std::string distance = to_string(DistanceKind::euclidean);
 };
 
 struct RefineOptions {
@@ -63,7 +51,8 @@ struct RefineOptions {
 
 struct EvaluateOptions {
   ModelOptions model;
-  ContactOptions contact;
+  // The case's contact settings as typed (--mu 0.5: "mu" -> "0.5"), parsed by CaseSettings.
+  ParamMap case_settings;
   std::string elements;  // "3,17,42"
   std::string contacts;  // a CSV file of contacts
   std::string sets;      // a file of many sets, one per line (batch evaluation)
@@ -80,20 +69,16 @@ struct CheckCommandOptions {
 
 struct SearchOptions {
   ModelOptions model;
-  ContactOptions contact;
-  int points = 0;
+  // The case as typed (contacts, points, measure, ...), parsed by CaseSettings.
+  ParamMap case_settings;
   std::string solver = "swap";
-  std::string measure = "q1";
-  std::string rank_nonclosure = "signed-q1";
-  std::string candidates;  // "1,2,3" or a file of ids
   std::string contacts_out;  // where to write the chosen contacts' poses (CSV), if anywhere
   PictureOptions pictures;
   // Settings given on the command line, by name, as typed: those of the solvers (checked against
   // the chosen one) and those of the run (seed, threads). Flags left out keep the defaults.
   ParamMap solver_settings;
   ParamMap run_settings;
-  std::optional<long long> max_visited, max_stall, max_evaluations;
-  std::optional<double> target, time_limit;
+  ParamMap limit_settings;  // parsed by Termination::declaration()
   bool quiet = false;
   bool verify = false;  // also run the LP check on the result's set
   bool polish = false;  // polish the solver's result (solvers/polish), with the polish-* settings
@@ -112,23 +97,13 @@ int check_command(const CheckCommandOptions& options, std::ostream& out);  // ch
 
 // The contact set of --elements or --contacts (exactly one), with its model, settings and
 // wrenches (one contact per table entry, in the order given).
-struct ContactSet {
-  Model model;
-  ContactSettings settings;
-  TorqueFrame frame;
-  std::vector<Contact> contacts;
-  std::vector<int> ids;  // the --elements ids; empty for --contacts
-  std::shared_ptr<const WrenchTable> table;
-
-  std::vector<int> all() const;  // 0 .. contacts.size() - 1, the whole set in the table
-};
+using api::ContactSet;
 ContactSet read_contact_set(const EvaluateOptions& options);
 // What evaluate and check print about the set before their results.
-void print_contact_set(std::ostream& out, const ContactSet& set, const EvaluateOptions& options);
-nlohmann::json contact_set_json(const ContactSet& set, const EvaluateOptions& options);
+void print_contact_set(std::ostream& out, const ContactSet& set);
 
 // The model at `options.path`, refined `options.refine` times; messages name the level `flag`.
-Model load_refined_model(const ModelOptions& options, const std::string& flag = "--refine");
+api::ModelSource load_refined_model(const ModelOptions& options, const std::string& flag = "--refine");
 
 // "--candidates 1,2,3" or "--candidates FILE" (ids separated by commas, spaces or lines; '#'
 // comments), checked against `model` (refined `refine` times, which messages mention).

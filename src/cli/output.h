@@ -1,37 +1,19 @@
-// JSON and human-readable renderings of models, contact settings, qualities and results (the
-// JSON of qualities and results is the library's: holdfast/result_json.h).
+// The renderings the command line shares with the other front ends (api/output.h).
 #pragma once
 
-#include <holdfast/contact.h>
-#include <holdfast/model.h>
-#include <holdfast/quality.h>
-#include <holdfast/result.h>
-#include <holdfast/result_json.h>
-
-#include <nlohmann/json.hpp>
-
-#include <string>
-#include <vector>
+#include <api/output.h>
 
 namespace holdfast::cli {
 
-nlohmann::json point_json(const Eigen::Vector3d& point, int dimension);
-nlohmann::json model_json(const Model& model, int refine);
-// mu, cone_edges, cone_norm, lambda (the value used), lambda_setting, rho, torque_origin, ...
-nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& frame, int dimension);
-
-// Ten significant digits: what a person reads; --json carries every digit.
-std::string human(double value);
-// "label   text" with the text wrapped at word boundaries to 80 columns, continuation lines
-// indented under it; ends with a newline.
-std::string labelled_line(const std::string& label, const std::string& text, std::size_t indent = 15);
-// "1 point", "2 points": a count with its noun in the right number.
-std::string count_of(long long count, const std::string& singular, const std::string& plural = "");
-// A hint when m contacts cannot be force closure in this dimension with this friction, else empty.
-std::string closure_hint(int contacts, int dimension, double mu);
-// Coordinates below 1e-12 of `scale` (or of the point's largest one) print as 0.
-std::string human_point(const Eigen::Vector3d& point, int dimension, double scale = 0.0);
-std::string join_ids(const std::vector<int>& ids);
-std::string contact_summary(const ContactSettings& settings, const TorqueFrame& frame, int dimension);
+using api::closure_hint;
+using api::contact_json;
+using api::contact_summary;
+using api::count_of;
+using api::human;
+using api::human_point;
+using api::join_ids;
+using api::labelled_line;
+using api::model_json;
+using api::point_json;
 
 }  // namespace holdfast::cli

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -24,11 +25,11 @@ struct CaseSettings {
   std::optional<double> lambda;                  // empty: auto = 1 / rho
   std::optional<std::vector<double>> torque_origin;  // empty: the centroid; else 2 or 3 coordinates
   Kernel kernel = Kernel::fast;
-  int points = 0;                                // searches only; 0 = not given
+  int points = 0;                                // searches only: the number of contacts m; 0 = not given
   Measure measure = Measure::q1;
   NonClosureRanking rank_nonclosure = NonClosureRanking::signed_q1;
-  std::vector<int> candidates;                   // empty: every element
-  bool cone_edges_given = false;                 // set by parse(): --cone-edges typed
+  std::optional<std::vector<int>> candidates;    // empty: every element; ids in the order given
+  bool cone_edges_given = false;                 // set by take(): --cone-edges typed
 
   // mu, cone-edges, cone-norm, lambda, torque-origin, kernel: what evaluating a set needs.
   static const SettingsDeclaration<CaseSettings>& contact_declaration();
@@ -43,8 +44,11 @@ struct CaseSettings {
 
   // The contact settings against `model` (dimension checks with the command line's messages).
   ContactSettings contact(const Model& model) const;
-  // The search's problem (points and candidates checked against the model).
-  Problem problem(std::shared_ptr<const Model> model, int refine = 0) const;
+  // The search's problem (points and candidates checked against the model, refined `refine`
+  // times, which messages mention).
+  std::unique_ptr<Problem> problem(std::shared_ptr<const Model> model, int refine = 0) const;
+  // The settings in effect, in declaration order (the search's only when `search`).
+  SettingValues values(bool search) const;
 };
 
 }  // namespace holdfast

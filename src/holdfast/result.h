@@ -28,7 +28,9 @@ struct Result {
   std::vector<Contact> contacts;
   int dimension = 3;           // of the model: contacts print 2 or 3 coordinates
   Quality quality;             // every measure of `elements`
-  Status status = Status::exhausted;
+  // Why the search stopped; not-run until a solver says, as Ceres's Summary starts as a failure.
+  Status status = Status::not_run;
+  std::string message;         // the same in words, with the limit that stopped it ("--max-visited 300 reached")
   long long evaluations = 0;        // exact evaluations (counted by Problem::evaluate)
   long long pruned = 0;             // sets ruled out by a bound, never evaluated
   long long bound_evaluations = 0;  // support-value bounds computed (support_bound.h)
@@ -43,6 +45,13 @@ struct Result {
   int start_element = -1;      // the element it began from (-1 when there is none)
   std::vector<TracePoint> trace;
   std::vector<Result> runs;    // one per start, for multi-start solvers
+
+  // One line for every front end: "swap: Q1 0.09096008232, force closure, elements 18 78 89 141
+  // 504 670 1030; exhausted after 900 visits, 322 evaluations, 0.39 s".
+  std::string brief_report() const;
 };
+
+// Why a solve with `termination` stopped with `status`, in words.
+std::string status_message(Status status, const Termination& termination);
 
 }  // namespace holdfast

@@ -45,6 +45,7 @@ nlohmann::json result_json(const Result& result) {
   json["elements"] = result.elements;
   json["contacts"] = contacts_json(result.contacts, result.dimension);
   json["status"] = to_string(result.status);
+  if (!result.message.empty()) json["message"] = result.message;
   json["evaluations"] = result.evaluations;
   json["pruned"] = result.pruned;
   json["bound_evaluations"] = result.bound_evaluations;
@@ -115,6 +116,7 @@ nlohmann::json setting_json(const Setting& setting) {
     json["items"] = setting.choices;
     if (!setting.other_items.empty()) json["other_items"] = setting.other_items;
   }
+  if (!setting.absent.empty()) json["absent"] = setting.absent;  // the word for "not set", also the default
   if (setting.minimum) json["minimum"] = setting_data_json(*setting.minimum);
   if (setting.maximum) json["maximum"] = setting_data_json(*setting.maximum);
   if (setting.condition) {

@@ -56,6 +56,17 @@ std::string to_text(const SettingData& data) {
   return std::visit(Visitor{}, data);
 }
 
+ParamMap take_settings(ParamMap& given, const std::vector<Setting>& declared) {
+  ParamMap taken;
+  for (const auto& setting : declared) {
+    const auto it = given.find(setting.name);
+    if (it == given.end()) continue;
+    taken.insert(*it);
+    given.erase(it);
+  }
+  return taken;
+}
+
 bool ListItems::accepts(const std::string& item) const {
   for (const auto& name : names) {
     if (name == item) return true;
@@ -64,6 +75,11 @@ bool ListItems::accepts(const std::string& item) const {
 }
 
 std::string Setting::placeholder() const {
+  if (!shape_placeholder.empty()) return absent.empty() ? shape_placeholder : absent + "|" + shape_placeholder;
+  if (!absent.empty()) {
+    if (kind == SettingKind::integer) return absent + "|N";
+    if (kind == SettingKind::number) return absent + "|X";
+  }
   switch (kind) {
     case SettingKind::integer: return "N";
     case SettingKind::number: return "X";
@@ -95,6 +111,7 @@ std::string Setting::default_text() const {
 }
 
 std::string Setting::allowed() const {
+  if (!shape_allowed.empty()) return absent.empty() ? shape_allowed : absent + " or " + shape_allowed;
   const auto range = [this](const std::string& what) {
     if (minimum && maximum) return what + " from " + to_text(*minimum) + " to " + to_text(*maximum);
     if (minimum) return what + " >= " + to_text(*minimum);
@@ -102,8 +119,8 @@ std::string Setting::allowed() const {
     return what;
   };
   switch (kind) {
-    case SettingKind::integer: return range("a whole number");
-    case SettingKind::number: return range("a finite number");
+    case SettingKind::integer: return (absent.empty() ? "" : absent + " or ") + range("a whole number");
+    case SettingKind::number: return (absent.empty() ? "" : absent + " or ") + range("a finite number");
     case SettingKind::choice: return join_alternatives(choices);
     case SettingKind::flag: return "true or false";
     case SettingKind::list: {
@@ -155,7 +172,10 @@ double parse_real(const Setting& setting, const std::string& text) {
   const char* begin = text.c_str();
   char* end = nullptr;
   const double value = std::strtod(begin, &end);
-  const bool whole_text = end != begin && *end == '\0' && !std::isspace(static_cast<unsigned char>(text[0]));
+  // strtod reads hexadecimal ("0x10" as 16): numbers here are decimal, as everywhere in holdfast.
+  const bool hexadecimal = text.find_first_of("xX") != std::string::npos;
+  const bool whole_text = end != begin && *end == '\0' && !std::isspace(static_cast<unsigned char>(text[0])) &&
+                          !hexadecimal;
   const bool in_range = (!setting.minimum || value >= std::get<double>(*setting.minimum)) &&
                         (!setting.maximum || value <= std::get<double>(*setting.maximum));
   if (!whole_text || !std::isfinite(value) || !in_range) refuse(setting, text);

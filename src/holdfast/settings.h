@@ -41,6 +41,11 @@ enum class SettingKind {
 };
 const NameTable<SettingKind>& setting_kind_names();  // integer, number, choice, list, text, flag
 
+// The entries of `given` named by one of `declared`, moved out of `given`: a request holds the
+// settings of several declarations (the case, the run, the limits, a solver), each parsed by its own.
+struct Setting;
+ParamMap take_settings(ParamMap& given, const std::vector<Setting>& declared);
+
 // A typed value, so that JSON prints numbers as numbers; whole numbers keep their signedness.
 using SettingData = std::variant<std::int64_t, std::uint64_t, double, std::string, bool>;
 // As typed on the command line: parsing the text gives the same value back.
@@ -89,6 +94,11 @@ struct Setting {
   std::vector<std::string> choices;              // choice: every name; list: the named items
   std::string other_items;                       // list: what else an item may be
   std::optional<SettingCondition> condition;
+  // An optional setting: the word typed for "not set" ("auto", "centroid", "all"), which is
+  // also its default; empty for a setting that always has a value.
+  std::string absent;
+  // What a setting of its own shape takes, for help and messages ("x,y[,z]", "element ids").
+  std::string shape_placeholder, shape_allowed;
 
   std::string placeholder() const;     // N, X, a|b|c, LIST, TEXT, or empty for a flag
   // On the command line: "--name", or for a flag on by default "--no-name".
@@ -194,6 +204,84 @@ class SettingsDeclaration {
       }
     };
     auto read = [member](const Options& options) { return SettingData(settings_detail::join_list(options.*member)); };
+    return add(std::move(setting), assign, check, read);
+  }
+
+  // An optional number: unset unless given; `absent` is the word that means unset ("auto").
+  SettingsDeclaration& optional_number(std::string name, std::optional<double> Options::*member, double minimum,
+                                       double maximum, std::string absent, std::string help) {
+    Setting setting = described(std::move(name), std::move(help), SettingKind::number);
+    if (minimum > -std::numeric_limits<double>::infinity()) setting.minimum = SettingData(minimum);
+    if (maximum < std::numeric_limits<double>::infinity()) setting.maximum = SettingData(maximum);
+    setting.absent = absent;
+    auto assign = [member, absent](Options& options, const Setting& declared, const std::string& text) {
+      if (text == absent) {
+        options.*member = std::nullopt;
+      } else {
+        options.*member = settings_detail::parse_real(declared, text);
+      }
+    };
+    auto check = [member](const Options& options, const Setting& declared) {
+      if (options.*member) settings_detail::parse_real(declared, to_text(SettingData(*(options.*member))));
+    };
+    auto read = [member, absent](const Options& options) {
+      return options.*member ? SettingData(*(options.*member)) : SettingData(absent);
+    };
+    return add(std::move(setting), assign, check, read);
+  }
+
+  // An optional whole number (a limit): unset unless given; `absent` means unset.
+  template <typename Int>
+  SettingsDeclaration& optional_integer(std::string name, std::optional<Int> Options::*member, Int minimum,
+                                        Int maximum, std::string absent, std::string help) {
+    static_assert(std::is_integral_v<Int> && std::is_signed_v<Int>, "optional integers are signed");
+    Setting setting = described(std::move(name), std::move(help), SettingKind::integer);
+    setting.minimum = SettingData(static_cast<std::int64_t>(minimum));
+    if (maximum != std::numeric_limits<Int>::max()) setting.maximum = SettingData(static_cast<std::int64_t>(maximum));
+    setting.absent = absent;
+    auto assign = [member, minimum, maximum, absent](Options& options, const Setting& declared, const std::string& text) {
+      if (text == absent) {
+        options.*member = std::nullopt;
+      } else {
+        options.*member = static_cast<Int>(settings_detail::parse_signed(declared, text, minimum, maximum));
+      }
+    };
+    auto check = [member, minimum, maximum](const Options& options, const Setting& declared) {
+      if (options.*member && (*(options.*member) < minimum || *(options.*member) > maximum)) {
+        settings_detail::refuse(declared, std::to_string(*(options.*member)));
+      }
+    };
+    auto read = [member, absent](const Options& options) {
+      return options.*member ? SettingData(static_cast<std::int64_t>(*(options.*member))) : SettingData(absent);
+    };
+    return add(std::move(setting), assign, check, read);
+  }
+
+  // A value of a shape of its own (a point, a list of ids), unset (`absent`) by default:
+  // `parse` reads the text (throwing std::invalid_argument naming the setting), `print` writes
+  // it back as typed.
+  template <typename T>
+  SettingsDeclaration& shaped(std::string name, std::optional<T> Options::*member, std::string placeholder,
+                              std::string allowed, std::string absent,
+                              std::function<T(const Setting&, const std::string&)> parse,
+                              std::function<std::string(const T&)> print, std::string help) {
+    Setting setting = described(std::move(name), std::move(help), SettingKind::list);
+    setting.absent = absent;
+    setting.shape_placeholder = std::move(placeholder);
+    setting.shape_allowed = std::move(allowed);
+    auto assign = [member, absent, parse](Options& options, const Setting& declared, const std::string& text) {
+      if (text == absent) {
+        options.*member = std::nullopt;
+      } else {
+        options.*member = parse(declared, text);
+      }
+    };
+    auto check = [member, parse, print](const Options& options, const Setting& declared) {
+      if (options.*member) parse(declared, print(*(options.*member)));
+    };
+    auto read = [member, absent, print](const Options& options) {
+      return SettingData(options.*member ? print(*(options.*member)) : absent);
+    };
     return add(std::move(setting), assign, check, read);
   }
 

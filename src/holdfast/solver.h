@@ -2,6 +2,7 @@
 #pragma once
 
 #include "holdfast/problem.h"
+#include "holdfast/progress.h"
 #include "holdfast/result.h"
 #include "holdfast/run_settings.h"
 #include "holdfast/settings.h"
@@ -15,10 +16,6 @@
 
 namespace holdfast {
 
-// Called now and then by long solves: the fraction done (0..1, or < 0 when unknown) and a short
-// line saying where the solve is.
-using ProgressCallback = std::function<void(double fraction, const std::string& line)>;
-
 // Every solver derives from Solver and, for the registry (solvers/registry.cpp), declares:
 //   using Options = ...;                       // with static declaration() (see settings.h)
 //   static constexpr const char* kId = "...";  // the stable id of --solver, CSV rows, reports
@@ -31,8 +28,12 @@ class Solver {
   explicit Solver(RunSettings run = {}) : run_(run) { run_.validate(); }
   virtual ~Solver() = default;
   virtual std::string name() const = 0;  // the registry id
-  // The search, then what every result carries whichever solver made it: the chosen contacts'
-  // poses (the element centres, unless the solver moved them).
+  // The Termination limits it obeys (its type's honoured_limits()): solve() refuses the others.
+  virtual std::vector<Limit> limits() const = 0;
+  // The frame every solver shares, around its search: the limits validated and checked against
+  // those it honours (std::invalid_argument naming the first it does not), the clock, and what
+  // every result carries whichever solver made it: the solver's id, the seed, the seconds and
+  // the chosen contacts' poses (the element centres, unless the solver moved them).
   Result solve(const Problem& problem, const Termination& termination);
   // The options in effect, in declaration order, typed (see SettingsDeclaration::values).
   virtual SettingValues settings() const = 0;
@@ -44,8 +45,11 @@ class Solver {
   // What each solver implements. Sets `elements` (ascending) and, if its contacts are not the
   // elements' centres, `contacts`.
   virtual Result search(const Problem& problem, const Termination& termination) = 0;
-  void report_progress(double fraction, const std::string& line) const {
-    if (progress_) progress_(fraction, line);
+  // Stamped with the solver's id before it reaches the callback.
+  void report_progress(Progress progress) const {
+    if (!progress_) return;
+    progress.solver = name();
+    progress_(progress);
   }
 
  private:

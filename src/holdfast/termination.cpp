@@ -1,7 +1,9 @@
 #include "holdfast/termination.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace holdfast {
@@ -15,7 +17,8 @@ const NameTable<Status>& status_names() {
                                                   {Status::evaluation_limit, "evaluation-limit"},
                                                   {Status::proved_optimal, "proved-optimal"},
                                                   {Status::cancelled, "cancelled"},
-                                                  {Status::skipped, "skipped"}});
+                                                  {Status::skipped, "skipped"},
+                                                  {Status::not_run, "not-run"}});
   return names;
 }
 
@@ -28,6 +31,24 @@ const NameTable<Limit>& limit_names() {
                                                 {Limit::max_evaluations, "max-evaluations"},
                                                 {Limit::time_limit, "time-limit"}});
   return names;
+}
+
+const SettingsDeclaration<Termination>& Termination::declaration() {
+  const auto name = [](Limit limit) { return limit_names().to_string(limit); };
+  constexpr double unbounded = std::numeric_limits<double>::infinity();
+  static const auto declared =
+      SettingsDeclaration<Termination>()
+          .optional_integer(name(Limit::max_visits), &Termination::max_visits, 1LL, LLONG_MAX, "all",
+                            "stop each walk after N visited elements, the m initial ones included")
+          .optional_integer(name(Limit::max_stall), &Termination::max_stall, 1LL, LLONG_MAX, "none",
+                            "stop each walk after N visits without improvement")
+          .optional_number(name(Limit::target), &Termination::target_quality, -unbounded, unbounded, "none",
+                           "stop once a force-closure set reaches quality Q")
+          .optional_number(name(Limit::time_limit), &Termination::time_limit, 1e-9, unbounded, "none",
+                           "stop the whole search after S seconds")
+          .optional_integer(name(Limit::max_evaluations), &Termination::max_evaluations, 1LL, LLONG_MAX, "none",
+                            "stop the whole search after N evaluations");
+  return declared;
 }
 
 std::vector<Limit> Termination::given_limits() const {

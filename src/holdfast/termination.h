@@ -3,6 +3,7 @@
 #pragma once
 
 #include "holdfast/name_table.h"
+#include "holdfast/settings.h"
 
 #include <atomic>
 #include <optional>
@@ -21,6 +22,7 @@ enum class Status {
   proved_optimal,    // exhaustive search: no better set exists
   cancelled,
   skipped,           // one start of a multi-start search that never ran: the budget was spent
+  not_run,           // no search made this result (a Result before a solve, a given start)
 };
 
 const NameTable<Status>& status_names();
@@ -48,6 +50,10 @@ struct Termination {
   std::optional<long long> max_evaluations;  // for the whole solve
   std::optional<double> time_limit;        // seconds, for the whole solve
   const std::atomic<bool>* cancel = nullptr;  // set to true from elsewhere to stop
+
+  // The limits as settings, one per Limit, named by its flag: what every front end parses
+  // (the command line's flags, the Python module's keywords, the server's keys) and lists.
+  static const SettingsDeclaration<Termination>& declaration();
 
   // Throws std::invalid_argument naming a bad limit.
   void validate() const;

@@ -5,6 +5,7 @@
 
 #include "commands.h"
 
+#include <holdfast/element_ids.h>
 #include <holdfast/model.h>
 
 #include <algorithm>
@@ -29,12 +30,12 @@ void check(const std::vector<int>& ids) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = holdfast::fuzz::write_input(data, size, "txt");
-  holdfast::fuzz::expect_only_input_errors([&] { check(holdfast::cli::read_candidates(path, model(), 8)); });
+  holdfast::fuzz::expect_only_input_errors([&] { check(holdfast::read_element_ids(path, model(), 8, "--candidates")); });
   // Only text of digits, commas and spaces is taken as a list; anything else would be opened as
   // a path, and the fuzzer must not open arbitrary files.
   const std::string text(reinterpret_cast<const char*>(data), size);
   if (std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) || c == ',' || c == ' '; })) {
-    holdfast::fuzz::expect_only_input_errors([&] { check(holdfast::cli::read_candidates(text, model(), 8)); });
+    holdfast::fuzz::expect_only_input_errors([&] { check(holdfast::read_element_ids(text, model(), 8, "--candidates")); });
   }
   return 0;
 }

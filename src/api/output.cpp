@@ -1,10 +1,10 @@
-#include "output.h"
+#include "api/output.h"
 
 #include <fmt/core.h>
 
 #include <cmath>
 
-namespace holdfast::cli {
+namespace holdfast::api {
 
 nlohmann::json point_json(const Eigen::Vector3d& point, int dimension) {
   nlohmann::json json = nlohmann::json::array({point.x(), point.y()});
@@ -129,4 +129,4 @@ std::string contact_summary(const ContactSettings& settings, const TorqueFrame& 
   return fmt::format("{} ({}), {}, {}", cone, to_string(settings.cone_norm), lambda, origin);
 }
 
-}  // namespace holdfast::cli
+}  // namespace holdfast::api

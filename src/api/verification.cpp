@@ -1,0 +1,126 @@
+#include "api/verification.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace holdfast::api {
+namespace {
+
+// JSON has no infinity or NaN: such values are written as null.
+nlohmann::json finite_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+
+}  // namespace
+
+check::Claim claim_of(const Quality& quality, const Directions& directions) {
+  check::Claim claim;
+  claim.q1 = quality.q1;
+  claim.force_closure = quality.force_closure;
+  claim.critical_directions = directions;
+  claim.source = "kernel";
+  return claim;
+}
+
+check::CheckResult run_check(const Eigen::MatrixXd& wrenches, const check::Claim& claim) {
+  return check::check_q1(wrenches, claim, check::CheckOptions{});
+}
+
+check::CheckResult verify_result(const Problem& problem, const Result& result) {
+  Directions directions;
+  problem.evaluate(result.elements, &directions);
+  std::vector<int> sorted = result.elements;
+  std::sort(sorted.begin(), sorted.end());
+  Eigen::MatrixXd wrenches;
+  problem.wrenches().gather(sorted, wrenches);
+  return run_check(wrenches, claim_of(result.quality, directions));
+}
+
+nlohmann::json check_json(const check::CheckResult& result) {
+  const check::CheckOptions options;
+  nlohmann::json best;
+  if (result.best_ray >= 0) {
+    const check::Ray& ray = result.rays[static_cast<std::size_t>(result.best_ray)];
+    best = {{"index", result.best_ray},
+            {"source", check::to_string(ray.source)},
+            {"start", ray.start},
+            {"distance", finite_or_null(ray.distance)},
+            {"primal_distance", finite_or_null(ray.primal_distance)},
+            {"dual_distance", finite_or_null(ray.dual_distance)},
+            {"status", check::to_string(ray.status)},
+            {"direction", std::vector<double>(ray.direction.data(), ray.direction.data() + ray.direction.size())}};
+  }
+  const double claimed = result.claim.q1;
+  return {
+      {"agrees", result.agrees},
+      {"verdict", result.verdict},
+      {"claim_source", result.claim.source},
+      {"claimed_q1", claimed},
+      {"claimed_force_closure", result.claim.force_closure},
+      {"lp_q1", result.lp_q1},
+      {"lp_force_closure", result.lp_force_closure},
+      {"critical_distance", finite_or_null(result.critical_distance)},
+      {"disagreement", result.disagreement},
+      {"relative_disagreement", claimed > 0.0 ? nlohmann::json(result.disagreement / claimed) : nlohmann::json()},
+      {"tolerance", result.tolerance},
+      {"relative_tolerance", options.relative_tolerance},
+      {"absolute_tolerance", options.absolute_tolerance},
+      {"closure_tolerance", options.closure_tolerance},
+      {"wrench_scale", result.scale},
+      {"span_dimension", result.span_dimension},
+      {"closure",
+       {{"status", check::to_string(result.closure_status)},
+        {"s", finite_or_null(result.closure_s)},
+        {"threshold", result.closure_threshold}}},
+      {"rays",
+       {{"count", result.rays.size()},
+        {"critical", result.critical_rays},
+        {"axis", result.axis_rays},
+        {"random", result.random_rays},
+        {"descent", result.descent_rays},
+        {"failed", result.failed_rays},
+        {"best", best}}},
+      {"ipopt",
+       {{"solves", result.lp_count},
+        {"retries", result.retries},
+        {"iterations", result.ipopt_iterations},
+        {"largest_gap", result.largest_gap},
+        {"tol", options.ipopt.tolerance},
+        {"acceptable_tol", options.ipopt.acceptable_tolerance},
+        {"max_iter", options.ipopt.max_iterations},
+        {"mehrotra_algorithm", options.ipopt.mehrotra}}},
+      {"seconds", result.seconds},
+  };
+}
+
+SetCheck check_set(const ContactSet& set, std::optional<double> given_q1) {
+  if (given_q1 && !(*given_q1 >= 0.0 && std::isfinite(*given_q1))) {
+    throw std::invalid_argument(fmt::format("--q1 must be a number >= 0, got {}", *given_q1));
+  }
+  SetCheck checked;
+  Directions directions;
+  checked.kernel = Evaluator(set.table, set.settings.kernel).evaluate(set.all(), QualityParts::ball_only, &directions);
+  check::Claim claim = claim_of(checked.kernel, directions);
+  if (given_q1) {
+    // A value from elsewhere; the kernel's critical directions still aim the first rays.
+    claim.q1 = *given_q1;
+    claim.force_closure = *given_q1 > 0.0;
+    claim.source = "given";
+    checked.given = true;
+  }
+  checked.result = run_check(set.table->wrenches(), claim);
+  return checked;
+}
+
+nlohmann::json set_check_json(const ContactSet& set, const SetCheck& checked) {
+  nlohmann::json json = check_json(checked.result);
+  json["command"] = "check";
+  json["kernel_q1"] = checked.kernel.q1;
+  json["kernel_force_closure"] = checked.kernel.force_closure;
+  json.update(contact_set_json(set));
+  json["version"] = HOLDFAST_VERSION;
+  return json;
+}
+
+}  // namespace holdfast::api

@@ -1,0 +1,39 @@
+// The LP check of Q1 (check/lp_check.h) as every front end runs and reports it: the `check`
+// command, and `verify` on evaluate and search.
+#pragma once
+
+#include "api/contact_set.h"
+
+#include <check/lp_check.h>
+#include <holdfast/problem.h>
+#include <holdfast/quality.h>
+#include <holdfast/result.h>
+
+#include <nlohmann/json.hpp>
+
+namespace holdfast::api {
+
+// The kernel's claim for a set it has just evaluated, with the critical directions it returned.
+check::Claim claim_of(const Quality& quality, const Directions& directions);
+
+// The check with the default options (the tolerances the README states).
+check::CheckResult run_check(const Eigen::MatrixXd& wrenches, const check::Claim& claim);
+
+// search --verify: the reported Q1 of `result`'s set, checked; the critical directions come from
+// one more evaluation of the set through `problem` (after the search, so its counts are kept).
+check::CheckResult verify_result(const Problem& problem, const Result& result);
+
+nlohmann::json check_json(const check::CheckResult& result);
+
+// `check`: the kernel's Q1 of the set (ball only), then the LP check of it, or of `given_q1`, a
+// value computed elsewhere (throws std::invalid_argument unless it is a number >= 0).
+struct SetCheck {
+  Quality kernel;
+  check::CheckResult result;
+  bool given = false;  // the value checked came from elsewhere
+};
+SetCheck check_set(const ContactSet& set, std::optional<double> given_q1 = std::nullopt);
+// What `check --json` prints.
+nlohmann::json set_check_json(const ContactSet& set, const SetCheck& checked);
+
+}  // namespace holdfast::api

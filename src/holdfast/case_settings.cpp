@@ -1,0 +1,161 @@
+#include "holdfast/case_settings.h"
+
+#include "holdfast/element_ids.h"
+#include "holdfast/text_parsing.h"
+
+#include <climits>
+#include <limits>
+#include <stdexcept>
+
+namespace holdfast {
+namespace {
+
+std::string join_numbers(const std::vector<double>& values) {
+  std::string text;
+  for (double value : values) text += (text.empty() ? "" : ",") + format_number(value);
+  return text;
+}
+
+std::string join_element_ids(const std::vector<int>& ids) {
+  std::string text;
+  for (int id : ids) text += (text.empty() ? "" : ",") + std::to_string(id);
+  return text;
+}
+
+// "x,y" or "x,y,z": the number of coordinates is checked against the model (contact()).
+std::vector<double> parse_point(const Setting& setting, const std::string& text) {
+  std::vector<double> point;
+  const std::string what = "--" + setting.name + " coordinate";
+  for (const auto& field : split_fields(text, /*commas_separate=*/true)) {
+    point.push_back(parse_number(field, "", 0, what.c_str()));
+  }
+  if (point.size() != 2 && point.size() != 3) {
+    throw std::invalid_argument("--" + setting.name + ": expected " + setting.allowed() + ", got '" + text + "'");
+  }
+  return point;
+}
+
+double parse_scale(const Setting& setting, const std::string& text) {
+  const std::string what = "--" + setting.name + " (" + setting.allowed() + ")";
+  return parse_number(text, "", 0, what.c_str());  // > 0 is ContactSettings::validate's to say
+}
+
+std::vector<int> parse_candidates(const Setting& setting, const std::string& text) {
+  return read_element_id_text(text, "--" + setting.name);
+}
+
+bool in(const SettingsDeclaration<CaseSettings>& declaration, const std::string& name) {
+  for (const auto& setting : declaration.settings()) {
+    if (setting.name == name) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+const SettingsDeclaration<CaseSettings>& CaseSettings::contact_declaration() {
+  static const auto declared =
+      SettingsDeclaration<CaseSettings>()
+          .number("mu", &CaseSettings::mu, 0.0, 1e6, "Coulomb friction coefficient at every contact (0 = frictionless)")
+          .integer("cone-edges", &CaseSettings::cone_edges, 3, 1024,
+                   "edges of the polyhedral friction cone (3D models only; at least 3)")
+          .choice("cone-norm", &CaseSettings::cone_norm, cone_norm_names(),
+                  "unit-normal: normal component 1 (GraspIt!, Dex-Net); unit-edge: unit edges (OpenRAVE, Simox)")
+          .shaped<double>("lambda", &CaseSettings::lambda, "X", "a number > 0", "auto", parse_scale,
+                          [](const double& value) { return format_number(value); },
+                          "torque scale: auto = 1/rho (rho = largest distance from the torque origin to a vertex), "
+                          "or a number > 0")
+          .shaped<std::vector<double>>("torque-origin", &CaseSettings::torque_origin, "x,y[,z]", "x,y or x,y,z",
+                                       "centroid", parse_point, join_numbers,
+                                       "where torques are taken: centroid, or x,y[,z]")
+          .choice("kernel", &CaseSettings::kernel, kernel_names(),
+                  "how Q1 is computed: fast (an inner polytope grown toward the nearest facet) or hull (the full "
+                  "qhull hull, the reference); both agree to 1e-9");
+  return declared;
+}
+
+const SettingsDeclaration<CaseSettings>& CaseSettings::search_declaration() {
+  static const auto declared =
+      SettingsDeclaration<CaseSettings>()
+          .integer("points", &CaseSettings::points, 1, INT_MAX, "number of fixturing points m")
+          .choice("measure", &CaseSettings::measure, measure_names(),
+                  "what the search maximises: q1 (largest ball) or q2 (hull volume)")
+          .choice("rank-nonclosure", &CaseSettings::rank_nonclosure, nonclosure_ranking_names(),
+                  "how sets that are not force closure rank: signed-q1 (by distance to force closure, so the "
+                  "search can climb) or zero (all equal, as in the paper)")
+          .shaped<std::vector<int>>("candidates", &CaseSettings::candidates, "IDS|FILE", "element ids like 1,2,3 or a file of ids",
+                                    "all", parse_candidates, join_element_ids,
+                                    "elements that may be chosen: ids like 1,2,3 or a file of ids");
+  return declared;
+}
+
+std::vector<Setting> CaseSettings::settings() {
+  std::vector<Setting> all = contact_declaration().settings();
+  for (auto& setting : search_declaration().settings()) all.push_back(setting);
+  return all;
+}
+
+CaseSettings CaseSettings::take(ParamMap& given, bool search) {
+  ParamMap contact, searched;
+  for (auto it = given.begin(); it != given.end();) {
+    if (in(contact_declaration(), it->first)) {
+      contact.insert(*it);
+    } else if (search && in(search_declaration(), it->first)) {
+      searched.insert(*it);
+    } else {
+      ++it;
+      continue;
+    }
+    it = given.erase(it);
+  }
+  CaseSettings settings = contact_declaration().parse(contact, "the contacts");
+  const CaseSettings search_part = search_declaration().parse(searched, "a search");
+  settings.points = search_part.points;
+  settings.measure = search_part.measure;
+  settings.rank_nonclosure = search_part.rank_nonclosure;
+  settings.candidates = search_part.candidates;
+  settings.cone_edges_given = contact.count("cone-edges") != 0;
+  return settings;
+}
+
+ContactSettings CaseSettings::contact(const Model& model) const {
+  const int dimension = model.dimension();
+  if (dimension == 2 && cone_edges_given) {
+    throw std::invalid_argument("--cone-edges applies to 3D models only: a 2D contact's friction cone has its 2 edges");
+  }
+  ContactSettings settings;
+  settings.mu = mu;
+  settings.cone_edges = cone_edges;
+  settings.cone_norm = cone_norm;
+  settings.lambda = lambda;
+  if (torque_origin) {
+    if (static_cast<int>(torque_origin->size()) != dimension) {
+      throw std::invalid_argument("--torque-origin: a " + std::to_string(dimension) + "D model takes " +
+                                  (dimension == 2 ? "x,y" : "x,y,z") + " or centroid, got '" +
+                                  join_numbers(*torque_origin) + "'");
+    }
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    for (int i = 0; i < dimension; ++i) origin[i] = (*torque_origin)[i];
+    settings.torque_origin = origin;
+  }
+  settings.validate();
+  return settings;
+}
+
+std::unique_ptr<Problem> CaseSettings::problem(std::shared_ptr<const Model> model, int refine) const {
+  const ContactSettings settings = contact(*model);
+  if (candidates) check_element_ids(*candidates, *model, refine, "--candidates");
+  if (points < 1) throw std::invalid_argument("--points is required: the number of fixturing points m");
+  return std::make_unique<Problem>(std::move(model), settings, points, measure,
+                                   candidates.value_or(std::vector<int>{}), rank_nonclosure, kernel);
+}
+
+SettingValues CaseSettings::values(bool search) const {
+  SettingValues all = contact_declaration().values(*this);
+  if (search) {
+    for (auto& value : search_declaration().values(*this)) all.push_back(value);
+  }
+  return all;
+}
+
+}  // namespace holdfast
