@@ -57,6 +57,7 @@ void drop_timings(nlohmann::json& json) {
 
 std::vector<int> spread_elements(const Model& model, int count) {
   std::vector<int> ids;
+  count = std::min(count, model.element_count());
   for (int i = 0; i < count; ++i) ids.push_back(i * model.element_count() / count);
   return ids;
 }

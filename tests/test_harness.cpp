@@ -509,6 +509,7 @@ class KeepsItsStart : public holdfast::Solver {
   KeepsItsStart(std::vector<int> init, std::unique_ptr<holdfast::Solver> swap, const holdfast::RunSettings& run)
       : Solver(run), init_(std::move(init)), swap_(std::move(swap)) {}
   std::string name() const override { return "warm-swap"; }
+  std::vector<holdfast::Limit> limits() const override { return swap_->limits(); }
   holdfast::SettingValues settings() const override {
     holdfast::SettingValues values = swap_->settings();
     values.push_back({"init", holdfast::SettingKind::text, ids_text(init_)});

@@ -264,3 +264,52 @@ TEST(Registry, RunSettingsReachEverySolver) {
   bad.threads = -4;
   EXPECT_THROW(make_solver("swap", {}, bad), std::invalid_argument);
 }
+
+// Every registered solver, stochastic or not, gives the identical result and trace for the same
+// seed, from a new solver object and from the same object solving again: a solver added later
+// is checked without its author writing the test (pagmo2's reproducibility tests).
+TEST(Registry, EverySolverRepeatsItselfForTheSameSeed) {
+  std::vector<int> candidates;
+  for (int e = 0; e < 312; e += 24) candidates.push_back(e);  // 13: exhaustive enumerates them all
+  const Problem problem(test::shared_dataset("pawn-312.off"), test::contact_settings(0.2), 5, Measure::q1, candidates);
+  Termination limits;
+  limits.max_evaluations = 400;
+  for (const auto& entry : solver_registry()) {
+    Termination honoured;
+    for (const Limit limit : entry.honoured_limits) {
+      if (limit == Limit::max_evaluations) honoured.max_evaluations = limits.max_evaluations;
+    }
+    RunSettings run;
+    run.seed = 99;
+    run.threads = 1;  // a budget cut across threads may stop at another set: the seed is what is tested
+    const auto solver = make_solver(entry.id, {}, run);
+    const Result first = solver->solve(problem, honoured);
+    const Result reused = solver->solve(problem, honoured);
+    const Result fresh = make_solver(entry.id, {}, run)->solve(problem, honoured);
+    test::expect_same_result(first, reused, entry.id + " reused");
+    test::expect_same_result(first, fresh, entry.id + " new object");
+    EXPECT_EQ(first.status, fresh.status) << entry.id;
+    EXPECT_EQ(first.solver, entry.id);
+    EXPECT_EQ(first.seed, 99u);
+    EXPECT_NE(first.status, Status::not_run) << entry.id;
+    EXPECT_FALSE(first.message.empty()) << entry.id;
+    EXPECT_NE(first.brief_report().find(entry.id + ": Q1 "), std::string::npos) << first.brief_report();
+  }
+}
+
+// The frame of Solver::solve refuses a limit the solver does not honour, for every solver.
+TEST(Registry, TheFrameRefusesLimitsASolverDoesNotHonour) {
+  const Problem problem(test::shared_dataset("square.xy"), test::contact_settings(0.5), 4);
+  for (const auto& entry : solver_registry()) {
+    for (const Limit limit : {Limit::target, Limit::max_visits, Limit::max_stall, Limit::max_evaluations, Limit::time_limit}) {
+      const bool honoured =
+          std::find(entry.honoured_limits.begin(), entry.honoured_limits.end(), limit) != entry.honoured_limits.end();
+      if (honoured) continue;
+      const Termination termination = Termination::declaration().parse({{limit_names().to_string(limit), "5"}}, "the limits");
+      EXPECT_THROW(make_solver(entry.id, {})->solve(problem, termination), std::invalid_argument)
+          << entry.id << " " << limit_names().to_string(limit);
+    }
+  }
+  Result never;
+  EXPECT_EQ(never.status, Status::not_run);
+}

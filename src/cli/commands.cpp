@@ -234,7 +234,8 @@ int info_command(const InfoOptions& info, std::ostream& out) {
 }
 
 int refine_command(const RefineOptions& options, std::ostream& out) {
-  const Model& model = *load_refined_model({options.path, options.times, false}, "--times").model;
+  const api::ModelSource source = load_refined_model({options.path, options.times, false}, "--times");
+  const Model& model = *source.model;
   save_model(model, options.output);
   if (options.json) {
     const nlohmann::json json{{"model", options.path}, {"times", options.times}, {"output", options.output},

@@ -56,7 +56,8 @@ bool in(const SettingsDeclaration<CaseSettings>& declaration, const std::string&
 const SettingsDeclaration<CaseSettings>& CaseSettings::contact_declaration() {
   static const auto declared =
       SettingsDeclaration<CaseSettings>()
-          .number("mu", &CaseSettings::mu, 0.0, 1e6, "Coulomb friction coefficient at every contact (0 = frictionless)")
+          // At most 1e6 too, which ContactSettings::validate says in its own words.
+          .number("mu", &CaseSettings::mu, 0.0, std::numeric_limits<double>::infinity(), "Coulomb friction coefficient at every contact (0 = frictionless)")
           .integer("cone-edges", &CaseSettings::cone_edges, 3, 1024,
                    "edges of the polyhedral friction cone (3D models only; at least 3)")
           .choice("cone-norm", &CaseSettings::cone_norm, cone_norm_names(),
@@ -115,6 +116,7 @@ CaseSettings CaseSettings::take(ParamMap& given, bool search) {
   settings.rank_nonclosure = search_part.rank_nonclosure;
   settings.candidates = search_part.candidates;
   settings.cone_edges_given = contact.count("cone-edges") != 0;
+  if (settings.candidates && !element_id_list(searched.at("candidates"))) settings.candidates_file = searched.at("candidates");
   return settings;
 }
 
@@ -144,7 +146,10 @@ ContactSettings CaseSettings::contact(const Model& model) const {
 
 std::unique_ptr<Problem> CaseSettings::problem(std::shared_ptr<const Model> model, int refine) const {
   const ContactSettings settings = contact(*model);
-  if (candidates) check_element_ids(*candidates, *model, refine, "--candidates");
+  if (candidates) {
+    check_element_ids(*candidates, *model, refine,
+                      candidates_file.empty() ? "--candidates" : "--candidates file " + candidates_file);
+  }
   if (points < 1) throw std::invalid_argument("--points is required: the number of fixturing points m");
   return std::make_unique<Problem>(std::move(model), settings, points, measure,
                                    candidates.value_or(std::vector<int>{}), rank_nonclosure, kernel);

@@ -30,6 +30,7 @@ struct CaseSettings {
   NonClosureRanking rank_nonclosure = NonClosureRanking::signed_q1;
   std::optional<std::vector<int>> candidates;    // empty: every element; ids in the order given
   bool cone_edges_given = false;                 // set by take(): --cone-edges typed
+  std::string candidates_file;                   // set by take(): the file the candidates came from, for messages
 
   // mu, cone-edges, cone-norm, lambda, torque-origin, kernel: what evaluating a set needs.
   static const SettingsDeclaration<CaseSettings>& contact_declaration();
