@@ -15,6 +15,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -1025,11 +1026,20 @@ struct Interrupted {
   bool exited = false;  // false: killed by a signal, or still running after 60 s
   int status = -1;
   std::string out, err;
+  double seconds_after_last_signal = 0.0;  // until the program ended
 };
 
-// Runs the program, sends `signal_number` `delay` seconds after its handler is installed, and
-// waits for it to end.
-Interrupted interrupt_run(const std::vector<std::string>& args, int signal_number, double delay) {
+// A signal to send, `after` seconds after the previous one (the first: after the handler is
+// installed), to the program or, with `group`, to its whole process group (as GNU timeout does).
+struct SignalAt {
+  int number;
+  double after;
+  bool group = false;
+};
+
+// Runs the program in a process group of its own, sends `signals` (stopping early should it end
+// first), and waits for it to end.
+Interrupted signal_run(const std::vector<std::string>& args, const std::vector<SignalAt>& signals) {
   const std::string dir = temp_dir();
   const std::string out_path = dir + "/out", err_path = dir + "/err";
   posix_spawn_file_actions_t files;
@@ -1037,7 +1047,8 @@ Interrupted interrupt_run(const std::vector<std::string>& args, int signal_numbe
   posix_spawn_file_actions_addopen(&files, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&files, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&files, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  // The child starts with the signals unblocked and at their defaults, whatever the runner set.
+  // The child starts with the signals unblocked and at their defaults, whatever the runner set,
+  // and leads a process group of its own, so that a signal to the group reaches it alone.
   posix_spawnattr_t attributes;
   posix_spawnattr_init(&attributes);
   sigset_t none, defaults;
@@ -1047,7 +1058,8 @@ Interrupted interrupt_run(const std::vector<std::string>& args, int signal_numbe
   sigaddset(&defaults, SIGTERM);
   posix_spawnattr_setsigmask(&attributes, &none);
   posix_spawnattr_setsigdefault(&attributes, &defaults);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  posix_spawnattr_setpgroup(&attributes, 0);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
   std::vector<std::string> words = {HOLDFAST_CLI};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -1066,31 +1078,41 @@ Interrupted interrupt_run(const std::vector<std::string>& args, int signal_numbe
   const auto deadline = clock::now() + std::chrono::seconds(60);
   int raw = 0;
   bool ended = false;
-  while (!catches(pid, signal_number) && clock::now() < deadline) {
-    if (waitpid(pid, &raw, WNOHANG) == pid) {
-      ended = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  if (!ended) {
-    std::this_thread::sleep_for(std::chrono::duration<double>(delay));
-    kill(pid, signal_number);
-    while (clock::now() < deadline && !ended) {
+  auto wait_for = [&](clock::time_point until) {
+    while (!ended && clock::now() < until) {
       ended = waitpid(pid, &raw, WNOHANG) == pid;
-      if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
-    if (!ended) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &raw, 0);
-      ADD_FAILURE() << "the program did not stop within 60 s of the signal";
-    }
+  };
+  while (!ended && !catches(pid, signals.empty() ? SIGTERM : signals.front().number) && clock::now() < deadline) {
+    ended = waitpid(pid, &raw, WNOHANG) == pid;
+    if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+  auto last = clock::now();
+  for (const SignalAt& signal : signals) {
+    wait_for(clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(signal.after)));
+    if (ended) break;
+    kill(signal.group ? -pid : pid, signal.number);
+    last = clock::now();
+  }
+  wait_for(deadline);
+  if (!ended) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &raw, 0);
+    ADD_FAILURE() << "the program did not stop within 60 s of the signal";
+  }
+  result.seconds_after_last_signal = std::chrono::duration<double>(clock::now() - last).count();
   result.exited = ended && WIFEXITED(raw);
   result.status = result.exited ? WEXITSTATUS(raw) : -1;
   result.out = holdfast::test::read_text(out_path);
   result.err = holdfast::test::read_text(err_path);
   return result;
+}
+
+// Runs the program, sends `signal_number` `delay` seconds after its handler is installed, and
+// waits for it to end.
+Interrupted interrupt_run(const std::vector<std::string>& args, int signal_number, double delay) {
+  return signal_run(args, {{signal_number, delay}});
 }
 
 }  // namespace
@@ -1121,11 +1143,96 @@ TEST(CliProcess, InterruptedSearchPrintsTheBestSoFarAndSaysSo) {
     EXPECT_EQ(result.at("status"), "cancelled") << what;
     EXPECT_EQ(result.at("elements").size(), 7u) << what;
     EXPECT_GE(result.at("evaluations").get<long long>(), 1) << what;
+    const std::string name = c.signal_number == SIGINT ? "SIGINT" : "SIGTERM";
+    EXPECT_EQ(run.err, "holdfast: search interrupted by " + name +
+                           ": the best set so far is printed, with status cancelled\n")
+        << what;
   }
   // A search that is not interrupted still exits 0 (the handler leaves no trace).
   const CliRun finished = run_cli_process({"search", dataset("square.xy"), "--points", "3", "--json"});
   EXPECT_EQ(finished.status, 0) << finished.err;
   EXPECT_NE(json::parse(finished.out).at("status"), "cancelled");
+}
+
+// Issue 22.1: GNU timeout sends its signal to the program and then to the program's process
+// group, so a second one arrives at once; a double Ctrl-C does the same. The second signal must not
+// kill the program before it writes the best result so far. Searches, sweeps and recommend each
+// run for minutes uninterrupted (the hull kernel, unpruned).
+TEST(CliProcess, ASecondSignalAtOnceStillWritesTheResult) {
+  const std::vector<std::string> anneal = {"search", dataset("pawn-1248.off"), "--points", "7", "--mu", "0.5",
+                                           "--solver", "anneal", "--kernel", "hull", "--max-evaluations",
+                                           "100000000", "--json"};
+  const std::vector<std::string> swap = {"search", dataset("pawn-1248.off"), "--points", "7", "--kernel", "hull",
+                                         "--no-prune", "--json"};
+  struct Case {
+    std::vector<std::string> args;
+    int signal_number;
+  };
+  for (const Case& c : {Case{anneal, SIGTERM}, Case{swap, SIGTERM}, Case{anneal, SIGINT}, Case{anneal, SIGTERM}}) {
+    const std::string name = c.signal_number == SIGINT ? "SIGINT" : "SIGTERM";
+    const std::string what = joined(c.args) + ", " + name + " to the program then to its group";
+    const Interrupted run = signal_run(c.args, {{c.signal_number, 0.5}, {c.signal_number, 0.0, true}});
+    ASSERT_TRUE(run.exited) << what << ": killed by the second signal\n" << run.err;
+    EXPECT_EQ(run.status, 128 + c.signal_number) << what << "\n" << run.err;
+    json result;
+    ASSERT_NO_THROW(result = json::parse(run.out)) << what << ": not one whole JSON object\n" << run.out;
+    EXPECT_TRUE(result.at("q1").is_number()) << what;
+    EXPECT_EQ(result.at("elements").size(), 7u) << what;
+    EXPECT_EQ(result.at("status"), "cancelled") << what;
+    EXPECT_EQ(run.err, "holdfast: search interrupted by " + name +
+                           ": the best set so far is printed, with status cancelled\n")
+        << what;
+  }
+
+  // Recommend and sweep use the same guard: their results too survive the second signal.
+  const std::string dir = temp_dir();
+  const Interrupted recommend = signal_run(
+      {"recommend", dataset("pawn-1248.off"), "--target", "10", "--points", "7-9", "--solver", "swap:prune=false",
+       "--kernel", "hull", "--json"},
+      {{SIGTERM, 0.5}, {SIGTERM, 0.0, true}});
+  ASSERT_TRUE(recommend.exited) << "recommend killed by the second signal\n" << recommend.err;
+  EXPECT_EQ(recommend.status, 143) << recommend.err;
+  EXPECT_NO_THROW(EXPECT_EQ(json::parse(recommend.out).at("command"), "recommend")) << recommend.out;
+  EXPECT_EQ(recommend.err, "holdfast: recommend interrupted by SIGTERM\n");
+  const Interrupted sweep = signal_run({"sweep", "--model", dataset("pawn-1248.off"), "--solver", "swap:prune=false",
+                                        "--kernel", "hull", "--points", "7", "--output", dir + "/sweep", "--quiet"},
+                                       {{SIGINT, 0.5}, {SIGINT, 0.0, true}});
+  ASSERT_TRUE(sweep.exited) << "sweep killed by the second signal\n" << sweep.err;
+  EXPECT_EQ(sweep.status, 130) << sweep.err;
+  EXPECT_TRUE(contains(sweep.err, "holdfast: sweep interrupted by SIGINT: 0 of 1 runs recorded")) << sweep.err;
+  EXPECT_TRUE(contains(sweep.out, "wrote " + dir + "/sweep/runs.csv")) << sweep.out;
+  EXPECT_EQ(json::parse(holdfast::test::read_text(dir + "/sweep/experiment.json")).at("status"), "interrupted");
+}
+
+// Issue 22.1: work that never reaches a check (here the model's read, from a pipe that never
+// delivers) still ends: 5 s after the second signal, or at once on a third, with one line and exit
+// status 3, nothing on standard output.
+TEST(CliProcess, AForcedEndSaysSoAndExits3) {
+  const std::string dir = temp_dir();
+  const std::string pipe = dir + "/never.xy";
+  ASSERT_EQ(mkfifo(pipe.c_str(), 0600), 0);
+  // Held open for writing, so that the program's open succeeds and its read waits.
+  const int writer = open(pipe.c_str(), O_RDWR);
+  ASSERT_GE(writer, 0);
+  const std::vector<std::string> args = {"search", pipe, "--points", "3", "--json"};
+
+  const Interrupted grace = signal_run(args, {{SIGTERM, 0.2}, {SIGTERM, 0.2, true}});
+  ASSERT_TRUE(grace.exited) << "killed instead of a forced end\n" << grace.err;
+  EXPECT_EQ(grace.status, 3) << grace.err;
+  EXPECT_EQ(grace.err, "holdfast: forced end: the interrupted command did not stop within 5 s of the second signal; "
+                       "nothing more is written\n");
+  EXPECT_TRUE(grace.out.empty()) << grace.out;
+  EXPECT_GE(grace.seconds_after_last_signal, 4.9);
+  EXPECT_LT(grace.seconds_after_last_signal, 15.0);
+
+  const Interrupted third = signal_run(args, {{SIGINT, 0.2}, {SIGINT, 0.2}, {SIGINT, 0.2, true}});
+  ASSERT_TRUE(third.exited) << "killed instead of a forced end\n" << third.err;
+  EXPECT_EQ(third.status, 3) << third.err;
+  EXPECT_EQ(third.err, "holdfast: forced end: a third signal came before the interrupted command could stop; nothing "
+                       "more is written\n");
+  EXPECT_TRUE(third.out.empty()) << third.out;
+  EXPECT_LT(third.seconds_after_last_signal, 4.0);
+  close(writer);
 }
 
 // Issue 10.9: a set too small for force closure says why, in the text and the JSON.

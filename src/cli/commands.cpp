@@ -572,7 +572,7 @@ int solvers_command(const SolversOptions& options, std::ostream& out) {
   return 0;
 }
 
-int search_command(const SearchOptions& options, std::ostream& out) {
+int search_command(const SearchOptions& options, std::ostream& out, std::ostream& err) {
   // Settings first: a wrong flag is refused before a large model is read.
   const SolverEntry& entry = find_solver(options.solver);
   const RunSettings run = RunSettings::declaration().parse(options.run_settings, "a run");
@@ -640,6 +640,13 @@ int search_command(const SearchOptions& options, std::ostream& out) {
     print_search(out, options, problem, *solver, result);
     if (polished) print_polished(out, problem, result, *polished, *polish);
     if (verification) print_check(out, *verification);
+  }
+  // Said on standard error too: a script that reads only the JSON has the status and the exit
+  // status, a person at a terminal this line.
+  if (interrupted_status != 0) {
+    out.flush();
+    err << "holdfast: search interrupted by " << InterruptGuard::signal_name()
+        << ": the best set so far is printed, with status " << to_string(result.status) << '\n';
   }
   return status;
 }

@@ -47,7 +47,8 @@ class HarnessCommands {
   bool parsed() const;
   // Exit status: 0 done; 1 a regression check found moved rows, or no m reached the target;
   // 2 bad usage or input (thrown as InputError / std::invalid_argument); 130 or 143 when
-  // SIGINT or SIGTERM interrupted the runs (every finished run is kept).
+  // SIGINT or SIGTERM interrupted the runs (every finished run is kept); 3 a forced end
+  // (interrupt.h).
   int run(const std::vector<std::string>& command_line, std::ostream& out, std::ostream& err);
 
  private:
