@@ -965,8 +965,12 @@ TEST(Cli, KernelChoiceGivesTheSameQualityAndIsPrinted) {
 TEST(CliResults, ContactPosesInEveryResultAndAsCsv) {
   const std::string dir = temp_dir();
   const std::string csv = dir + "/chosen.csv";
-  const json search = run_json({"search", dataset("pawn-312.off"), "--points", "5", "--mu", "0.2", "--max-visited",
-                                "40", "--contacts-out", csv, "--json"});
+  const CliRun written = run_cli({"search", dataset("pawn-312.off"), "--points", "5", "--mu", "0.2", "--max-visited",
+                                  "40", "--contacts-out", csv, "--json"});
+  ASSERT_EQ(written.status, 0) << written.err;
+  // The file is named on standard error (issue 22.3), the JSON alone on standard output.
+  EXPECT_EQ(written.err, "wrote " + csv + ": 5 contacts as x,y,z,nx,ny,nz\n");
+  const json search = json::parse(written.out);
   ASSERT_EQ(search.at("contacts").size(), 5u);
   for (std::size_t i = 0; i < 5; ++i) {
     const json& contact = search["contacts"][i];

@@ -28,6 +28,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace holdfast;
@@ -454,6 +455,50 @@ TEST(PicturesCli, EvaluateDrawsTheGivenSet) {
   const Mesh mesh = read_coloured_ply(dir + "/cube.ply");
   EXPECT_EQ(face_colour(mesh, 3), report::kChosenColour);
   EXPECT_EQ(face_colour(mesh, 4), report::kOtherColour);
+}
+
+// Issue 22.3: every file search and evaluate write is named on standard error, as refine and
+// sweep name theirs, and standard output keeps the JSON alone.
+TEST(PicturesCli, EveryWrittenFileIsNamedOnStandardError) {
+  const std::string dir = temp_dir();
+  const auto run = run_cli({"search", dataset("pawn-312.off"), "--points", "6", "--starts", "closest", "--max-visited",
+                            "20", "--ply", dir + "/pawn.ply", "--distance-map", dir + "/map.ply", "--contacts-out",
+                            dir + "/chosen.csv", "--json"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const int start = nlohmann::json::parse(run.out)["start_element"].get<int>();
+  EXPECT_EQ(run.err, "wrote " + dir + "/chosen.csv: 6 contacts as x,y,z,nx,ny,nz\n"
+                     "wrote " + dir + "/pawn.ply: a PLY picture of the result (6 contacts on 312 triangles)\n"
+                     "wrote " + dir + "/map.ply: the distance map from element " + std::to_string(start) +
+                     " (euclidean distance, extended neighborhood)\n");
+  EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"chosen.csv", "map.ply", "pawn.ply"}));
+
+  const auto flat = run_cli({"evaluate", dataset("square.xy"), "--elements", "0,1,2,3", "--mu", "0.5", "--svg",
+                             dir + "/square.svg", "--contacts-out", dir + "/square.csv"});
+  ASSERT_EQ(flat.status, 0) << flat.err;
+  EXPECT_EQ(flat.err, "wrote " + dir + "/square.csv: 4 contacts as x,y,nx,ny\n"
+                      "wrote " + dir + "/square.svg: an SVG picture of the result (4 contacts on 4 segments)\n");
+  EXPECT_FALSE(contains(flat.out, "wrote")) << flat.out;
+}
+
+// Issue 22.3: a picture's file is named for its format; --ply x.png is refused naming the flag,
+// before anything is written (uppercase extensions are the same format).
+TEST(PicturesCli, APictureNamedForAnotherFormatIsRefused) {
+  const std::string dir = temp_dir();
+  for (const auto& [args, line] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"search", dataset("pawn-312.off"), "--points", "7", "--max-visited", "20", "--ply", dir + "/x.png"},
+            "holdfast: --ply " + dir + "/x.png: the picture is a PLY file: name it .ply\n"},
+           {{"evaluate", dataset("square.xy"), "--elements", "0,1,2", "--svg", dir + "/x.ply", "--contacts-out",
+             dir + "/x.csv"},
+            "holdfast: --svg " + dir + "/x.ply: the picture is an SVG file: name it .svg\n"}}) {
+    const auto run = run_cli(args);
+    EXPECT_EQ(run.status, 2) << run.err;
+    EXPECT_EQ(run.err, line);
+    EXPECT_TRUE(run.out.empty()) << run.out;
+  }
+  EXPECT_TRUE(list_dir(dir).empty());
+  const auto upper = run_cli({"evaluate", dataset("cube.off"), "--elements", "0,3,5", "--ply", dir + "/CUBE.PLY"});
+  EXPECT_EQ(upper.status, 0) << upper.err;
+  EXPECT_EQ(list_dir(dir), std::vector<std::string>{"CUBE.PLY"});
 }
 
 TEST(PicturesCli, WrongDimensionIsRefusedAndLeavesNoFile) {

@@ -410,7 +410,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   try {
     if (info_cmd->parsed()) return info_command(info, out);
     if (refine_cmd->parsed()) return refine_command(refine, out);
-    if (evaluate_cmd->parsed()) return evaluate_command(evaluate, out);
+    if (evaluate_cmd->parsed()) return evaluate_command(evaluate, out, err);
     if (search_cmd->parsed()) return search_command(search, out, err);
     if (check_cmd->parsed()) return check_command(check, out);
     if (harness.parsed()) return harness.run(std::vector<std::string>(argv, argv + argc), out, err);

@@ -433,7 +433,7 @@ nlohmann::json contact_set_json(const ContactSet& set, const EvaluateOptions& op
   return json;
 }
 
-int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
+int evaluate_command(const EvaluateOptions& options, std::ostream& out, std::ostream& err) {
   if (!options.sets.empty()) return evaluate_sets_command(options, out);
   const ContactSet set = read_contact_set(options);
   refuse_wrong_dimension(options.pictures, set.model);
@@ -441,14 +441,14 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
   Directions directions;
   const Quality quality =
       Evaluator(set.table, kernel).evaluate(set.all(), QualityParts::all, options.verify ? &directions : nullptr);
-  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, set.contacts, set.model.dimension());
+  if (!options.contacts_out.empty()) write_contacts_file(options.contacts_out, set.contacts, set.model.dimension(), err);
   Result evaluated;
   evaluated.contacts = set.contacts;
   evaluated.quality = quality;
   write_pictures(options.pictures, set.model,
-                 result_picture(options.model, evaluated, set.settings.mu, {}, "evaluated as given"));
+                 result_picture(options.model, evaluated, set.settings.mu, {}, "evaluated as given"), err);
   write_result_distance_map(options.pictures, options.model, set.model,
-                            set.contacts.empty() ? -1 : set.contacts.front().element, "extended", "euclidean");
+                            set.contacts.empty() ? -1 : set.contacts.front().element, "extended", "euclidean", err);
   std::optional<check::CheckResult> verification;
   if (options.verify) verification = run_check(set.table->wrenches(), claim_of(quality, directions));
   const int status = verification && !verification->agrees ? 1 : 0;
@@ -616,13 +616,13 @@ int search_command(const SearchOptions& options, std::ostream& out, std::ostream
   const int status = interrupted_status != 0 ? interrupted_status : verification && !verification->agrees ? 1 : 0;
 
   const std::vector<Contact>& final_contacts = polished ? polished->contacts : result.contacts;
-  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, final_contacts, model->dimension());
+  if (!options.contacts_out.empty()) write_contacts_file(options.contacts_out, final_contacts, model->dimension(), err);
   // With --polish the picture shows the polished contacts (on their host elements), beside the
   // elements the search visited.
   report::ResultPicture picture = result_picture(options.model, polished ? *polished : result, settings.mu, candidates,
                                                  search_picture_line(result, problem) + (polished ? ", polished" : ""));
   picture.sampled = result.visited_elements;
-  write_pictures(options.pictures, *model, picture);
+  write_pictures(options.pictures, *model, picture, err);
   auto setting = [&options](const char* name, const char* otherwise) {
     const auto it = options.solver_settings.find(name);
     return it != options.solver_settings.end() ? it->second : std::string(otherwise);
@@ -630,7 +630,7 @@ int search_command(const SearchOptions& options, std::ostream& out, std::ostream
   write_result_distance_map(options.pictures, options.model, *model,
                             result.start_element >= 0 ? result.start_element
                                                       : (result.elements.empty() ? -1 : result.elements.front()),
-                            setting("neighborhood", "extended"), setting("distance", "euclidean"));
+                            setting("neighborhood", "extended"), setting("distance", "euclidean"), err);
   if (options.model.json) {
     nlohmann::json json = search_json(options, problem, *solver, result, termination);
     if (verification) json["verify"] = check_json(*verification);

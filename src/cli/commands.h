@@ -105,8 +105,8 @@ struct SolversOptions {
 
 int info_command(const InfoOptions& options, std::ostream& out);
 int refine_command(const RefineOptions& options, std::ostream& out);
-int evaluate_command(const EvaluateOptions& options, std::ostream& out);
-// `err` receives the notices: that the search was interrupted.
+// `err` receives the notices: a "wrote FILE" line for each file written, an interruption.
+int evaluate_command(const EvaluateOptions& options, std::ostream& out, std::ostream& err);
 int search_command(const SearchOptions& options, std::ostream& out, std::ostream& err);
 int solvers_command(const SolversOptions& options, std::ostream& out);
 int check_command(const CheckCommandOptions& options, std::ostream& out);  // check_command.cpp

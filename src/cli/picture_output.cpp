@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <ostream>
 #include <filesystem>
 #include <stdexcept>
 
@@ -27,6 +28,14 @@ void refuse_wrong_dimension(const PictureOptions& pictures, const Model& model) 
     throw std::invalid_argument(
         fmt::format("--ply {}: PLY pictures are of 3D models, and {} is 2D (use --svg FILE)", pictures.ply, model.source()));
   }
+  // The file's name says its format to every program that opens it: a PLY written to x.png is
+  // refused rather than left for an image viewer to choke on.
+  if (!pictures.svg.empty() && file_extension(pictures.svg) != "svg") {
+    throw std::invalid_argument(fmt::format("--svg {}: the picture is an SVG file: name it .svg", pictures.svg));
+  }
+  if (!pictures.ply.empty() && file_extension(pictures.ply) != "ply") {
+    throw std::invalid_argument(fmt::format("--ply {}: the picture is a PLY file: name it .ply", pictures.ply));
+  }
   if (!pictures.distance_map.empty()) {
     const std::string wanted = model.dimension() == 2 ? "svg" : "ply";
     if (file_extension(pictures.distance_map) != wanted) {
@@ -41,7 +50,8 @@ void refuse_wrong_dimension(const PictureOptions& pictures, const Model& model) 
 }
 
 void write_result_distance_map(const PictureOptions& pictures, const ModelOptions& model_options, const Model& model,
-                               int default_from, const std::string& neighborhood, const std::string& distance) {
+                               int default_from, const std::string& neighborhood, const std::string& distance,
+                               std::ostream& notes) {
   if (pictures.distance_map.empty()) return;
   InfoOptions map;
   map.model = model_options;
@@ -54,16 +64,39 @@ void write_result_distance_map(const PictureOptions& pictures, const ModelOption
   map.neighborhood = neighborhood;
   map.distance = distance;
   write_distance_map(map, model);
+  notes << fmt::format("wrote {}: the distance map from element {} ({} distance, {} neighborhood)\n", map.distance_map,
+                       *map.from, distance, neighborhood);
 }
 
-void write_pictures(const PictureOptions& pictures, const Model& model, const report::ResultPicture& picture) {
+namespace {
+
+// "4 contacts on 400 segments": what a picture of a result shows.
+std::string picture_contents(const Model& model, const report::ResultPicture& picture) {
+  const std::size_t contacts = picture.contacts.size();
+  return fmt::format("{} contact{} on {} {}", contacts, contacts == 1 ? "" : "s", model.element_count(),
+                     model.dimension() == 2 ? "segments" : "triangles");
+}
+
+}  // namespace
+
+void write_pictures(const PictureOptions& pictures, const Model& model, const report::ResultPicture& picture,
+                    std::ostream& notes) {
   refuse_wrong_dimension(pictures, model);
   if (!pictures.svg.empty()) {
     write_file_atomically(pictures.svg, [&](std::ostream& out) { report::write_result_svg(model, picture, out); });
+    notes << fmt::format("wrote {}: an SVG picture of the result ({})\n", pictures.svg, picture_contents(model, picture));
   }
   if (!pictures.ply.empty()) {
     write_file_atomically(pictures.ply, [&](std::ostream& out) { report::write_result_ply(model, picture, out); });
+    notes << fmt::format("wrote {}: a PLY picture of the result ({})\n", pictures.ply, picture_contents(model, picture));
   }
+}
+
+void write_contacts_file(const std::string& path, const std::vector<Contact>& contacts, int dimension,
+                         std::ostream& notes) {
+  write_contacts(path, contacts, dimension);
+  notes << fmt::format("wrote {}: {} contact{} as {}\n", path, contacts.size(), contacts.size() == 1 ? "" : "s",
+                       dimension == 2 ? "x,y,nx,ny" : "x,y,z,nx,ny,nz");
 }
 
 report::ResultPicture result_picture(const ModelOptions& model, const Result& result, double mu,
