@@ -395,10 +395,47 @@ TEST(HarnessShards, ThreeShardsMergedAreExactlyTheUnshardedRows) {
   ASSERT_EQ(merged.status, 0) << merged.err;
   EXPECT_TRUE(contains(merged.out, "0 runs missing")) << merged.out;
   expect_same_rows(dir + "/all", dir + "/merged");
-  // Merging two shards only says what is missing; merging another sweep's part is refused.
-  const auto partial = run_cli({"sweep", "merge", dir + "/part1", dir + "/part2", "--output", dir + "/partial"});
-  ASSERT_EQ(partial.status, 0);
-  EXPECT_FALSE(contains(partial.out, " 0 runs missing")) << partial.out;
+  // Merging two shards of three is a failure that writes nothing (issue 22.2: it passed for the
+  // whole sweep), unless --partial asks for it; merging another sweep's part is refused.
+  const std::size_t third = read_run_log(dir + "/part3").rows.size();
+  ASSERT_GT(third, 0u);
+  const auto lacking = run_cli({"sweep", "merge", dir + "/part1", dir + "/part2", "--output", dir + "/lacking"});
+  EXPECT_EQ(lacking.status, 1) << lacking.err;
+  EXPECT_EQ(lacking.err, "holdfast: sweep merge: " + std::to_string(third) + " of the sweep's " + std::to_string(total) +
+                             " runs are in none of the 2 folders (a shard not given, not run or not finished); nothing "
+                             "written to " + dir + "/lacking (--partial merges them anyway)\n");
+  EXPECT_TRUE(lacking.out.empty()) << lacking.out;
+  EXPECT_FALSE(fs::exists(dir + "/lacking"));
+  const auto partial =
+      run_cli({"sweep", "merge", dir + "/part1", dir + "/part2", "--output", dir + "/partial", "--partial"});
+  ASSERT_EQ(partial.status, 0) << partial.err;
+  EXPECT_TRUE(contains(partial.out, ": " + std::to_string(total - third) + " rows, 0 duplicates dropped, " +
+                                        std::to_string(third) + " runs missing"))
+      << partial.out;
+  EXPECT_EQ(nlohmann::json::parse(read_text(dir + "/partial/experiment.json")).at("status"), "incomplete");
+  // Its report says first that it is incomplete, and marks the findings; the whole one does not.
+  const auto report = run_cli({"report", dir + "/partial", "-o", dir + "/partial-report", "--no-figures"});
+  ASSERT_EQ(report.status, 0) << report.err;
+  EXPECT_EQ(report.out.rfind("incomplete   " + std::to_string(total - third) + " of the sweep's " +
+                                 std::to_string(total) + " planned runs recorded: the findings are on partial data\n",
+                             0),
+            0u)
+      << report.out;
+  const std::string summary = read_text(dir + "/partial-report/summary.md");
+  const std::string note = "**Incomplete run log: " + std::to_string(total - third) + " of the sweep's " +
+                           std::to_string(total) + " planned runs are recorded (a merge of part of the sweep's shards)";
+  ASSERT_TRUE(contains(summary, note)) << summary;
+  EXPECT_LT(summary.find(note), summary.find("From the run log")) << summary;
+  EXPECT_TRUE(contains(summary, "**On partial data**")) << summary;
+  EXPECT_TRUE(contains(summary, "** (partial data) |")) << summary;
+  const auto shard = run_cli({"report", dir + "/part1", "-o", dir + "/shard-report", "--no-figures"});
+  ASSERT_EQ(shard.status, 0) << shard.err;
+  EXPECT_TRUE(contains(read_text(dir + "/shard-report/summary.md"), "(shard 1 of 3: merge the shards"));
+  const auto whole = run_cli({"report", dir + "/merged", "-o", dir + "/whole-report", "--no-figures"});
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  EXPECT_FALSE(contains(whole.out, "partial")) << whole.out;
+  EXPECT_FALSE(contains(read_text(dir + "/whole-report/summary.md"), "partial data"));
+  EXPECT_FALSE(contains(read_text(dir + "/whole-report/summary.md"), "Incomplete run log"));
   ASSERT_EQ(run_cli({"sweep", "--model", dataset("square.xy"), "--points", "3", "--output", dir + "/other", "--quiet"}).status, 0);
   const auto refused = run_cli({"sweep", "merge", dir + "/part1", dir + "/other", "--output", dir + "/bad"});
   EXPECT_EQ(refused.status, 2);

@@ -632,6 +632,47 @@ TEST(Report, BaselineFiguresAreValidSvgAndPng) {
     EXPECT_EQ(row.at("relative_difference"), "0") << row.at("model");
 }
 
+// Issue 22.2: a sweep stopped at 20 of its 60 runs is reported, but the summary says first that
+// the log is incomplete, and every finding is marked as resting on partial data.
+TEST(Report, AnIncompleteLogSaysSoFirst) {
+  const std::string dir = temp_dir();
+  const std::string smoke = source("reports/examples/smoke");
+  fs::create_directory(dir + "/cut");
+  std::istringstream rows(read_text(smoke + "/runs.jsonl"));
+  std::string line, kept;
+  for (int i = 0; i < 20 && std::getline(rows, line); ++i) kept += line + "\n";
+  test::write_text(dir + "/cut/runs.jsonl", kept);
+  fs::copy_file(smoke + "/traces.jsonl", dir + "/cut/traces.jsonl");
+  auto experiment = nlohmann::json::parse(read_text(smoke + "/experiment.json"));
+  ASSERT_EQ(experiment.at("plan_runs"), 60);
+  experiment["status"] = "interrupted";
+  test::write_text(dir + "/cut/experiment.json", experiment.dump(2));
+
+  const auto run = run_cli({"report", dir + "/cut", "-o", dir + "/report", "--no-figures"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out.rfind("incomplete   20 of the sweep's 60 planned runs recorded: the findings are on partial data\n", 0),
+            0u)
+      << run.out;
+  EXPECT_TRUE(contains(run.out, "(partial data)\n")) << run.out;
+  const std::string summary = read_text(dir + "/report/summary.md");
+  EXPECT_EQ(summary.find("# Report: smoke\n\n**Incomplete run log: 20 of the sweep's 60 planned runs are recorded (the "
+                         "sweep was interrupted: holdfast sweep --resume continues it); the findings are on partial "
+                         "data.**\n\nFrom the run log"),
+            summary.find("# Report: "))
+      << summary;
+  const auto findings = read_csv(dir + "/report/findings.csv");
+  std::size_t marked = 0;
+  for (const auto& row : findings) marked += contains(summary, "**" + row.at("verdict") + "** (partial data) |");
+  EXPECT_GT(marked, 0u) << summary;
+
+  // The complete log's report says nothing of the kind.
+  const auto whole = run_cli({"report", smoke, "-o", dir + "/whole", "--no-figures"});
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  EXPECT_FALSE(contains(whole.out, "partial")) << whole.out;
+  EXPECT_FALSE(contains(read_text(dir + "/whole/summary.md"), "partial data"));
+  EXPECT_FALSE(contains(read_text(dir + "/whole/summary.md"), "Incomplete run log"));
+}
+
 TEST(Report, BadInputIsRefusedWithOneLine) {
   const std::string dir = temp_dir();
   fs::create_directory(dir + "/empty-log");

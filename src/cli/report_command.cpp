@@ -53,10 +53,15 @@ int report_command(const ReportCommandOptions& options, const std::vector<std::s
   const report::ReportOutcome outcome = report::write_report(settings);
 
   const auto& r = outcome.report;
+  if (outcome.partial()) {
+    out << fmt::format("incomplete   {} of the sweep's {} planned runs recorded: the findings are on partial data\n",
+                       outcome.recorded, outcome.planned);
+  }
   out << fmt::format("report       {} ({} cases, {} solver labels, {} figures{})\n", options.output, r.cases.size(),
                      r.gaps.size(), outcome.figures.size(), outcome.rendered ? ", SVG and PNG" : ", not rendered");
   for (const auto& f : r.findings) {
-    out << fmt::format("finding      {:<32} {}\n", f.id, report::to_string(f.verdict));
+    out << fmt::format("finding      {:<32} {}{}\n", f.id, report::to_string(f.verdict),
+                       outcome.partial() ? " (partial data)" : "");
   }
   out << fmt::format("drops        {} (monotonicity.csv)\n", r.drops.size());
   if (!options.baseline.empty()) {

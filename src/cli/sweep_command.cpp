@@ -203,6 +203,9 @@ HarnessCommands::HarnessCommands(CLI::App& app)
   merge_ = sweep_->add_subcommand("merge", "merge the run logs of a sweep's shards into the log of the whole sweep");
   merge_->add_option("DIR", sweep.merge_dirs, "the shards' run-log folders")->required();
   merge_->add_option("-o,--output", sweep.merge_output, "the merged run-log folder")->type_name("DIR")->required();
+  merge_->add_flag("--partial", sweep.merge_partial,
+                   "merge even when runs of the sweep are in none of the folders (a shard not run or not finished): "
+                   "the merged log is marked incomplete; without it nothing is written and the exit status is 1");
 
   RecommendOptions& recommend = *recommend_options_;
   recommend_ = app.add_subcommand("recommend", "the smallest number of points m whose best set reaches a target Q1");
@@ -223,7 +226,7 @@ HarnessCommands::HarnessCommands(CLI::App& app)
 bool HarnessCommands::parsed() const { return sweep_->parsed() || recommend_->parsed(); }
 
 int HarnessCommands::run(const std::vector<std::string>& command_line, std::ostream& out, std::ostream& err) {
-  if (merge_->parsed()) return sweep_merge_command(*sweep_options_, out);
+  if (merge_->parsed()) return sweep_merge_command(*sweep_options_, out, err);
   if (sweep_->parsed()) return sweep_command(*sweep_options_, command_line, out, err);
   return recommend_command(*recommend_options_, out, err);
 }
@@ -263,8 +266,16 @@ int sweep_command(const SweepCommandOptions& options, const std::vector<std::str
   return 0;
 }
 
-int sweep_merge_command(const SweepCommandOptions& options, std::ostream& out) {
-  const MergeOutcome outcome = merge_sweeps(options.merge_dirs, options.merge_output);
+int sweep_merge_command(const SweepCommandOptions& options, std::ostream& out, std::ostream& err) {
+  const MergeOutcome outcome = merge_sweeps(options.merge_dirs, options.merge_output, options.merge_partial);
+  // A merge that lacks runs is a failure unless asked for: a forgotten or unfinished shard would
+  // otherwise pass for the whole sweep, and its report's findings rest on part of the data.
+  if (!outcome.written) {
+    err << fmt::format("holdfast: sweep merge: {} of the sweep's {} runs are in none of the {} folders (a shard not "
+                       "given, not run or not finished); nothing written to {} (--partial merges them anyway)\n",
+                       outcome.missing, outcome.planned, options.merge_dirs.size(), options.merge_output);
+    return 1;
+  }
   out << fmt::format("merged {} folders into {}: {} rows, {} duplicates dropped, {} runs missing{}\n",
                      options.merge_dirs.size(), options.merge_output, outcome.rows, outcome.duplicates, outcome.missing,
                      outcome.torn > 0 ? fmt::format(", {} cut-off lines dropped", outcome.torn) : "");

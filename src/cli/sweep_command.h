@@ -29,6 +29,7 @@ struct SweepCommandOptions {
   // sweep merge
   std::vector<std::string> merge_dirs;
   std::string merge_output;
+  bool merge_partial = false;  // --partial: runs missing from the merge are no failure
 };
 
 struct RecommendOptions {
@@ -45,10 +46,10 @@ class HarnessCommands {
  public:
   explicit HarnessCommands(CLI::App& app);
   bool parsed() const;
-  // Exit status: 0 done; 1 a regression check found moved rows, or no m reached the target;
-  // 2 bad usage or input (thrown as InputError / std::invalid_argument); 130 or 143 when
-  // SIGINT or SIGTERM interrupted the runs (every finished run is kept); 3 a forced end
-  // (interrupt.h).
+  // Exit status: 0 done; 1 a regression check found moved rows, no m reached the target, or a
+  // merge lacks runs of the sweep (without --partial); 2 bad usage or input (thrown as
+  // InputError / std::invalid_argument); 130 or 143 when SIGINT or SIGTERM interrupted the runs
+  // (every finished run is kept); 3 a forced end (interrupt.h).
   int run(const std::vector<std::string>& command_line, std::ostream& out, std::ostream& err);
 
  private:
@@ -61,7 +62,7 @@ class HarnessCommands {
 
 int sweep_command(const SweepCommandOptions& options, const std::vector<std::string>& command_line, std::ostream& out,
                   std::ostream& err);
-int sweep_merge_command(const SweepCommandOptions& options, std::ostream& out);
+int sweep_merge_command(const SweepCommandOptions& options, std::ostream& out, std::ostream& err);
 int recommend_command(const RecommendOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace holdfast::cli

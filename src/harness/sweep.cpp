@@ -289,7 +289,7 @@ SweepOutcome run_sweep(const SweepSpec& spec, const Plan& plan, const SweepOptio
   return outcome;
 }
 
-MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& output) {
+MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& output, bool allow_missing) {
   if (dirs.empty()) throw std::invalid_argument("sweep merge: no folder to merge");
   if (holds_run_log(output)) throw InputError(output, 0, "already holds a run log: merge into a new folder");
   MergeOutcome outcome;
@@ -321,12 +321,15 @@ MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
     }
   }
   std::sort(rows.begin(), rows.end(), [](const RunRow& a, const RunRow& b) { return a.run_index < b.run_index; });
+  outcome.rows = rows.size();
+  const std::size_t planned = merged.value("plan_runs", rows.size());
+  outcome.planned = planned;
+  outcome.missing = planned > rows.size() ? planned - rows.size() : 0;
+  if (outcome.missing > 0 && !allow_missing) return outcome;
   recompute_derived(rows);
   make_folder(output);
   write_run_log(output, rows, traces);
-  outcome.rows = rows.size();
-  const std::size_t planned = merged.value("plan_runs", rows.size());
-  outcome.missing = planned > rows.size() ? planned - rows.size() : 0;
+  outcome.written = true;
   merged["shard"] = nullptr;
   merged["shard_runs"] = planned;
   merged["merged_from"] = parts;

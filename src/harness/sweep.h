@@ -80,11 +80,15 @@ struct MergeOutcome {
   std::size_t rows = 0;
   std::size_t duplicates = 0;  // rows found in more than one folder (the first kept)
   std::size_t missing = 0;     // runs of the sweep found in no folder
+  std::size_t planned = 0;     // runs of the whole sweep
   std::size_t torn = 0;
+  bool written = false;        // false: runs were missing and `allow_missing` was not given
 };
 // Merges the run logs of `dirs` (shards of one sweep, or parts of it) into `output`: the rows of
 // every folder once each, in run order, with the derived columns recomputed over all of them.
-// Refuses folders of different sweeps and an output that holds a run log.
-MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& output);
+// Refuses folders of different sweeps and an output that holds a run log. When runs of the sweep
+// are in none of the folders, writes nothing unless `allow_missing` (a merge that forgot a shard
+// would otherwise pass for the whole sweep).
+MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& output, bool allow_missing = true);
 
 }  // namespace holdfast::harness

@@ -1354,6 +1354,30 @@ std::string baseline_markdown(const Report& r, const ReportOptions& options, con
   return md;
 }
 
+}  // namespace
+
+std::string incomplete_note(const harness::RunLog& log, const ReportOutcome& outcome) {
+  const auto& e = log.experiment;
+  const nlohmann::json none;
+  const auto& shard = e.is_object() && e.contains("shard") ? e["shard"] : none;
+  std::string why;
+  if (shard.is_object() && shard.value("count", 1) > 1) {
+    why = fmt::format("shard {} of {}: merge the shards with holdfast sweep merge", shard.value("index", 0),
+                      shard.value("count", 0));
+  } else if (e.is_object() && e.value("status", "") == "incomplete") {
+    why = "a merge of part of the sweep's shards";
+  } else if (e.is_object() && (e.value("status", "") == "interrupted" || e.value("status", "") == "running")) {
+    why = "the sweep was interrupted: holdfast sweep --resume continues it";
+  } else {
+    why = "runs are missing";
+  }
+  return fmt::format("Incomplete run log: {} of the sweep's {} planned runs are recorded ({}); the findings are on "
+                     "partial data",
+                     outcome.recorded, outcome.planned, why);
+}
+
+namespace {
+
 std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* baseline_log,
                              const ReportOptions& options, const ReportOutcome& outcome,
                              const std::vector<Figure>& figures) {
@@ -1364,6 +1388,8 @@ std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* 
   };
   std::string md = "<!-- holdfast report: written by `holdfast report`; regenerate rather than edit -->\n";
   md += fmt::format("# Report: {}\n\n", text_of("name"));
+  // First, so that nobody reads the findings of part of a sweep as those of the whole.
+  if (outcome.partial()) md += "**" + incomplete_note(log, outcome) + ".**\n\n";
   md += fmt::format("From the run log `{}` ({} rows; sweep of {} by holdfast {} at commit {}, {} build, on {}). "
                     "Regenerate with\n\n```\n{}\n```\n\n",
                     options.run_dir, log.rows.size(), text_of("date"), text_of("version"),
@@ -1377,9 +1403,15 @@ std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* 
 
   md += "## The paper's findings\n\nEach finding is tested on `cases.csv` (the best Q1 of any run of each model, m "
         "and mu) with the criterion given; reports/README.md explains the thresholds.\n\n";
+  if (outcome.partial()) {
+    md += fmt::format("**On partial data**: {} of the {} planned runs; a verdict may change once the sweep is "
+                      "complete.\n\n",
+                      outcome.recorded, outcome.planned);
+  }
   md += "| finding | verdict | measured | threshold | criterion and detail |\n|---|---|---|---|---|\n";
   for (const auto& f : r.findings) {
-    md += fmt::format("| {} | **{}** | {} | {} | {}. {} |\n", md_cell(f.claim), to_string(f.verdict),
+    md += fmt::format("| {} | **{}**{} | {} | {} | {}. {} |\n", md_cell(f.claim), to_string(f.verdict),
+                      outcome.partial() ? " (partial data)" : "",
                       short_number(f.measured), short_number(f.threshold), md_cell(f.criterion), md_cell(f.detail));
   }
 
@@ -1667,6 +1699,11 @@ ReportOutcome write_report(const ReportOptions& options) {
   refuse_foreign_output(output);
 
   ReportOutcome outcome;
+  outcome.recorded = log.rows.size();
+  if (log.experiment.is_object() && log.experiment.contains("plan_runs") &&
+      log.experiment["plan_runs"].is_number_unsigned()) {
+    outcome.planned = log.experiment["plan_runs"].get<std::size_t>();
+  }
   outcome.report = analyse(log);
   if (baseline_log) outcome.report.baseline = compare_cases(outcome.report.cases, analyse(*baseline_log).cases);
   const auto figures = figures_of(log, outcome.report, options, several_cone_edges(log));

@@ -210,7 +210,16 @@ struct ReportOutcome {
   std::vector<std::string> figures;  // names without extension, under figures/
   bool rendered = false;             // gnuplot drew them (SVG and PNG of each)
   std::string not_rendered_reason;   // when not
+  // The runs the sweep planned (experiment.json's plan_runs; 0 when the log does not say) and
+  // the rows the log holds: fewer rows than planned is an interrupted sweep, a shard or a partial
+  // merge, whose findings rest on part of the sweep.
+  std::size_t planned = 0, recorded = 0;
+  bool partial() const { return recorded < planned; }
 };
+
+// "Incomplete run log: 9 of the sweep's 24 planned runs are recorded (why); the findings are on
+// partial data": what the summary and the command say first of a partial log.
+std::string incomplete_note(const harness::RunLog& log, const ReportOutcome& outcome);
 
 // Reads the run log (and the baseline's), writes the report into a temporary folder beside
 // `output`, then puts it in place of `output` (a folder; one already there is replaced whole).
