@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -699,6 +700,11 @@ TEST(Report, BadInputIsRefusedWithOneLine) {
        "--baseline " + dir + "/other: not a run log"},
       {{"report", smoke, "--baseline", dir + "/empty-log", "-o", dir + "/r6"},
        "--baseline " + dir + "/empty-log: the run log has no runs"},
+      // A gnuplot the user named that does not exist is a mistake, not a missing installation.
+      {{"report", smoke, "-o", dir + "/r7", "--gnuplot", dir + "/no-gnuplot"},
+       "--gnuplot " + dir + "/no-gnuplot: no such program (or not executable)"},
+      {{"report", smoke, "-o", dir + "/r8", "--gnuplot", "no-such-gnuplot-here"},
+       "--gnuplot no-such-gnuplot-here: no such program on PATH"},
   };
   for (const auto& c : cases) {
     const auto run = run_cli(c.args);
@@ -709,9 +715,15 @@ TEST(Report, BadInputIsRefusedWithOneLine) {
   EXPECT_EQ(read_text(dir + "/other/notes.txt"), "keep me");
   EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"empty-log", "other"}));
 
-  // An earlier report is replaced whole; without gnuplot the data and scripts are still there.
-  const auto first = run_cli({"report", smoke, "-o", dir + "/r", "--gnuplot", dir + "/no-gnuplot"});
+  // An earlier report is replaced whole; without gnuplot on PATH (no --gnuplot) the data and
+  // scripts are still there, with a note.
+  const char* path = std::getenv("PATH");
+  const std::string saved_path = path ? path : "";
+  setenv("PATH", (dir + "/other").c_str(), 1);  // a folder without gnuplot
+  const auto first = run_cli({"report", smoke, "-o", dir + "/r"});
+  setenv("PATH", saved_path.c_str(), 1);
   ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_EQ(first.err, "holdfast report: figures not drawn: gnuplot was not found (apt-get install gnuplot-nox)\n");
   EXPECT_TRUE(contains(first.err, "figures not drawn")) << first.err;
   EXPECT_TRUE(fs::exists(dir + "/r/figures/q1-m-square.xy-swap.gp"));
   EXPECT_FALSE(fs::exists(dir + "/r/figures/q1-m-square.xy-swap.svg"));

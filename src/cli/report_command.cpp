@@ -33,7 +33,10 @@ CLI::App* add_report_command(CLI::App& app, ReportCommandOptions& options) {
   command->add_flag("--no-figures", options.no_figures,
                     "write the figures' data and gnuplot scripts but do not run gnuplot (without gnuplot on PATH "
                     "that is what happens anyway, with a note)");
-  command->add_option("--gnuplot", options.gnuplot, "the gnuplot program to draw with (default: gnuplot on PATH)")
+  command
+      ->add_option("--gnuplot", options.gnuplot,
+                   "the gnuplot program to draw with (default: gnuplot on PATH, the figures skipped with a note when "
+                   "there is none; a PROGRAM given that does not exist is refused)")
       ->type_name("PROGRAM");
   return command;
 }

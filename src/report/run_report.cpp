@@ -1697,6 +1697,14 @@ ReportOutcome write_report(const ReportOptions& options) {
     throw std::invalid_argument(fmt::format("-o {}: is the run log's own folder", options.output));
   }
   refuse_foreign_output(output);
+  // A program the user named is looked for before any work: a mistyped path is bad usage, not the
+  // "gnuplot is not installed" of a machine without the default one.
+  if (options.figures && !options.gnuplot.empty() && find_program(options.gnuplot).empty()) {
+    throw std::invalid_argument(fmt::format("--gnuplot {}: {}", options.gnuplot,
+                                            options.gnuplot.find('/') != std::string::npos
+                                                ? "no such program (or not executable)"
+                                                : "no such program on PATH"));
+  }
 
   ReportOutcome outcome;
   outcome.recorded = log.rows.size();
