@@ -336,6 +336,27 @@ TEST(CliHelp, OtherCommandsMentionTheirFlags) {
   }
 }
 
+// Issue 22.14: recommend takes one model and no config; its help says what its flags do there,
+// not what they do in a sweep.
+TEST(CliHelp, RecommendHelpIsItsOwn) {
+  const CliRun run = run_cli({"recommend", "--help"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string help = unwrapped(run.out);
+  for (const char* sweep_only : {"config", "every model", "--model", "default 1;"}) {
+    EXPECT_FALSE(contains(help, sweep_only)) << sweep_only << "\n" << help;
+  }
+  for (const char* own : {"refine the model K times first", "each m keeps the best Q1 of every variant and seed (default swap)",
+                          "default 0, one per core", "the Q1 a force-closure set must reach",
+                          "tried from the smallest up, stopping at the first that reaches the target"}) {
+    EXPECT_TRUE(contains(help, own)) << own << "\n" << help;
+  }
+  // The sweep's help is unchanged.
+  const std::string sweep = unwrapped(run_cli({"sweep", "--help"}).out);
+  EXPECT_TRUE(contains(sweep, "replaces the config's solvers")) << sweep;
+  EXPECT_TRUE(contains(sweep, "refine every model K times first")) << sweep;
+  EXPECT_TRUE(contains(sweep, "threads of each run (default 1; results never depend on it)")) << sweep;
+}
+
 TEST(CliHelp, SolversListsTheRegistry) {
   const CliRun run = run_cli({"solvers"});
   EXPECT_EQ(run.status, 0);

@@ -37,20 +37,27 @@ CLI::Option* add_optional(CLI::App& command, const std::string& flag, std::optio
   return command.add_option_function<T>(flag, [&target](const T& value) { target = value; }, help);
 }
 
-// The options of a sweep's content, shared by sweep and recommend.
+// The options of a sweep's content, shared by sweep and recommend. Their help differs where the
+// commands do: a sweep's flags replace its config's values, and it runs many models; recommend
+// has no config and one model, and its runs take every core by default.
 void add_sweep_content(CLI::App& command, SweepFlags& flags, bool several_models) {
   const std::string group = "what to run";
+  const bool sweep = several_models;
   if (several_models) {
     command.add_option("--model", flags.models, "a model file or a glob (repeat for more); replaces the config's models")
         ->type_name("FILE")
         ->allow_extra_args(false)
         ->group(group);
   }
-  add_optional(command, "--refine", flags.refine, "refine every model K times first")->type_name("K")->group(group);
+  add_optional(command, "--refine", flags.refine, sweep ? "refine every model K times first" : "refine the model K times first")
+      ->type_name("K")
+      ->group(group);
   command
       .add_option("--solver", flags.solvers,
-                  "a solver variant: [LABEL=]ID[:key=value,...], e.g. anneal:cooling=geometric (repeat for more; "
-                  "* = every solver); replaces the config's solvers")
+                  sweep ? "a solver variant: [LABEL=]ID[:key=value,...], e.g. anneal:cooling=geometric (repeat for more; "
+                          "* = every solver); replaces the config's solvers"
+                        : "a solver variant: [LABEL=]ID[:key=value,...], e.g. anneal:cooling=geometric (repeat for more; "
+                          "* = every solver); each m keeps the best Q1 of every variant and seed (default swap)")
       ->type_name("SPEC")
       ->allow_extra_args(false)
       ->group(group);
@@ -66,18 +73,27 @@ void add_sweep_content(CLI::App& command, SweepFlags& flags, bool several_models
         ->type_name("LIST")
         ->group(group);
   }
-  command.add_option("--cone-edges", flags.cone_edges, "cone edge counts (3D), a list")->type_name("LIST")->group(group);
+  command.add_option("--cone-edges", flags.cone_edges,
+                     sweep ? "cone edge counts (3D), a list" : "cone edge count (3D); a list runs each, and each m keeps the best")
+      ->type_name("LIST")
+      ->group(group);
   add_optional(command, "--cone-norm", flags.cone_norm, "unit-normal or unit-edge")->type_name("NAME")->group(group);
   add_optional(command, "--measure", flags.measure, "what searches maximise: q1 or q2")->type_name("q1|q2")->group(group);
   add_optional(command, "--rank-nonclosure", flags.rank_nonclosure, "signed-q1 or zero")->type_name("NAME")->group(group);
   add_optional(command, "--kernel", flags.kernel, "how Q1 is computed: fast or hull")->type_name("fast|hull")->group(group);
-  command.add_option("--seeds", flags.seeds, "a seed count N (seeds 1..N), or a list of seeds such as 1,7,42 or 5-9")
+  command.add_option("--seeds", flags.seeds,
+                     sweep ? "a seed count N (seeds 1..N), or a list of seeds such as 1,7,42 or 5-9"
+                           : "a seed count N (seeds 1..N), or a list of seeds such as 1,7,42 or 5-9; each m keeps the best "
+                             "run (default 1)")
       ->type_name("N|LIST")
       ->group(group);
-  add_optional(command, "--threads", flags.threads, "threads of each run (default 1; results never depend on it)")
+  add_optional(command, "--threads", flags.threads,
+               sweep ? "threads of each run (default 1; results never depend on it)"
+                     : "threads of each run (default 0, one per core: the runs go one at a time; results never depend on "
+                       "it)")
       ->type_name("N")
       ->group(group);
-  const std::string limits = "limits of every run";
+  const std::string limits = sweep ? "limits of every run" : "limits of every run (every m, variant and seed)";
   add_optional(command, "--max-visited", flags.max_visited, "elements visited by each walk")->type_name("N")->group(limits);
   add_optional(command, "--max-stall", flags.max_stall, "visits without improvement")->type_name("N")->group(limits);
   if (several_models) {  // recommend's --target is its goal
@@ -210,9 +226,11 @@ HarnessCommands::HarnessCommands(CLI::App& app)
   RecommendOptions& recommend = *recommend_options_;
   recommend_ = app.add_subcommand("recommend", "the smallest number of points m whose best set reaches a target Q1");
   recommend_->add_option("MODEL", recommend.model, "model file")->required();
-  recommend_->add_option("--target", recommend.target, "the Q1 to reach")->type_name("Q")->required();
-  recommend_->add_option("--mu", recommend.flags.mu, "friction coefficient")->type_name("X")->default_str("0.1");
-  recommend_->add_option("--points", recommend.flags.points, "the m values to try, in order")
+  recommend_->add_option("--target", recommend.target, "the Q1 a force-closure set must reach")->type_name("Q")->required();
+  recommend_->add_option("--mu", recommend.flags.mu, "friction coefficient (one value)")->type_name("X")->default_str("0.1");
+  recommend_->add_option("--points", recommend.flags.points,
+                         "the m values to try, a list and ranges (e.g. 3-12): tried from the smallest up, stopping at "
+                         "the first that reaches the target")
       ->type_name("LIST")
       ->default_str("2-20");
   add_sweep_content(*recommend_, recommend.flags, /*several_models=*/false);
