@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -632,6 +633,47 @@ TEST(Report, BaselineFiguresAreValidSvgAndPng) {
     EXPECT_EQ(row.at("relative_difference"), "0") << row.at("model");
 }
 
+// Issue 22.2: a sweep stopped at 20 of its 60 runs is reported, but the summary says first that
+// the log is incomplete, and every finding is marked as resting on partial data.
+TEST(Report, AnIncompleteLogSaysSoFirst) {
+  const std::string dir = temp_dir();
+  const std::string smoke = source("reports/examples/smoke");
+  fs::create_directory(dir + "/cut");
+  std::istringstream rows(read_text(smoke + "/runs.jsonl"));
+  std::string line, kept;
+  for (int i = 0; i < 20 && std::getline(rows, line); ++i) kept += line + "\n";
+  test::write_text(dir + "/cut/runs.jsonl", kept);
+  fs::copy_file(smoke + "/traces.jsonl", dir + "/cut/traces.jsonl");
+  auto experiment = nlohmann::json::parse(read_text(smoke + "/experiment.json"));
+  ASSERT_EQ(experiment.at("plan_runs"), 60);
+  experiment["status"] = "interrupted";
+  test::write_text(dir + "/cut/experiment.json", experiment.dump(2));
+
+  const auto run = run_cli({"report", dir + "/cut", "-o", dir + "/report", "--no-figures"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out.rfind("incomplete   20 of the sweep's 60 planned runs recorded: the findings are on partial data\n", 0),
+            0u)
+      << run.out;
+  EXPECT_TRUE(contains(run.out, "(partial data)\n")) << run.out;
+  const std::string summary = read_text(dir + "/report/summary.md");
+  EXPECT_EQ(summary.find("# Report: smoke\n\n**Incomplete run log: 20 of the sweep's 60 planned runs are recorded (the "
+                         "sweep was interrupted: holdfast sweep --resume continues it); the findings are on partial "
+                         "data.**\n\nFrom the run log"),
+            summary.find("# Report: "))
+      << summary;
+  const auto findings = read_csv(dir + "/report/findings.csv");
+  std::size_t marked = 0;
+  for (const auto& row : findings) marked += contains(summary, "**" + row.at("verdict") + "** (partial data) |");
+  EXPECT_GT(marked, 0u) << summary;
+
+  // The complete log's report says nothing of the kind.
+  const auto whole = run_cli({"report", smoke, "-o", dir + "/whole", "--no-figures"});
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  EXPECT_FALSE(contains(whole.out, "partial")) << whole.out;
+  EXPECT_FALSE(contains(read_text(dir + "/whole/summary.md"), "partial data"));
+  EXPECT_FALSE(contains(read_text(dir + "/whole/summary.md"), "Incomplete run log"));
+}
+
 TEST(Report, BadInputIsRefusedWithOneLine) {
   const std::string dir = temp_dir();
   fs::create_directory(dir + "/empty-log");
@@ -658,6 +700,11 @@ TEST(Report, BadInputIsRefusedWithOneLine) {
        "--baseline " + dir + "/other: not a run log"},
       {{"report", smoke, "--baseline", dir + "/empty-log", "-o", dir + "/r6"},
        "--baseline " + dir + "/empty-log: the run log has no runs"},
+      // A gnuplot the user named that does not exist is a mistake, not a missing installation.
+      {{"report", smoke, "-o", dir + "/r7", "--gnuplot", dir + "/no-gnuplot"},
+       "--gnuplot " + dir + "/no-gnuplot: no such program (or not executable)"},
+      {{"report", smoke, "-o", dir + "/r8", "--gnuplot", "no-such-gnuplot-here"},
+       "--gnuplot no-such-gnuplot-here: no such program on PATH"},
   };
   for (const auto& c : cases) {
     const auto run = run_cli(c.args);
@@ -668,9 +715,15 @@ TEST(Report, BadInputIsRefusedWithOneLine) {
   EXPECT_EQ(read_text(dir + "/other/notes.txt"), "keep me");
   EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"empty-log", "other"}));
 
-  // An earlier report is replaced whole; without gnuplot the data and scripts are still there.
-  const auto first = run_cli({"report", smoke, "-o", dir + "/r", "--gnuplot", dir + "/no-gnuplot"});
+  // An earlier report is replaced whole; without gnuplot on PATH (no --gnuplot) the data and
+  // scripts are still there, with a note.
+  const char* path = std::getenv("PATH");
+  const std::string saved_path = path ? path : "";
+  setenv("PATH", (dir + "/other").c_str(), 1);  // a folder without gnuplot
+  const auto first = run_cli({"report", smoke, "-o", dir + "/r"});
+  setenv("PATH", saved_path.c_str(), 1);
   ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_EQ(first.err, "holdfast report: figures not drawn: gnuplot was not found (apt-get install gnuplot-nox)\n");
   EXPECT_TRUE(contains(first.err, "figures not drawn")) << first.err;
   EXPECT_TRUE(fs::exists(dir + "/r/figures/q1-m-square.xy-swap.gp"));
   EXPECT_FALSE(fs::exists(dir + "/r/figures/q1-m-square.xy-swap.svg"));

@@ -274,22 +274,22 @@ void print_contact_set(std::ostream& out, const ContactSet& set) {
   print_contacts(out, set.contacts, set.model().dimension());
 }
 
-int evaluate_command(const EvaluateOptions& options, std::ostream& out) {
+int evaluate_command(const EvaluateOptions& options, std::ostream& out, std::ostream& err) {
   if (!options.sets.empty()) return evaluate_sets_command(options, out);
   const ContactSet set = read_contact_set(options);
   refuse_wrong_dimension(options.pictures, set.model());
   Directions directions;
   const Quality quality = Evaluator(set.table, set.settings.kernel)
                               .evaluate(set.all(), QualityParts::all, options.verify ? &directions : nullptr);
-  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, set.contacts, set.model().dimension());
+  if (!options.contacts_out.empty()) write_contacts_file(options.contacts_out, set.contacts, set.model().dimension(), err);
   Result evaluated;
   evaluated.contacts = set.contacts;
   evaluated.quality = quality;
   write_pictures(options.pictures, set.model(),
-                 result_picture(options.model, evaluated, set.contact.mu, {}, "evaluated as given"));
+                 result_picture(options.model, evaluated, set.contact.mu, {}, "evaluated as given"), err);
   write_result_distance_map(options.pictures, options.model, set.model(),
                             set.contacts.empty() ? -1 : set.contacts.front().element,
-                            to_string(Neighborhood::extended), to_string(DistanceKind::euclidean));
+                            to_string(Neighborhood::extended), to_string(DistanceKind::euclidean), err);
   std::optional<check::CheckResult> verification;
   if (options.verify) verification = run_check(set.table->wrenches(), claim_of(quality, directions));
   const int status = verification && !verification->agrees ? 1 : 0;
@@ -391,7 +391,7 @@ api::Request search_request(const SearchOptions& options) {
 
 }  // namespace
 
-int search_command(const SearchOptions& options, std::ostream& out) {
+int search_command(const SearchOptions& options, std::ostream& out, std::ostream& err) {
   // Settings first: a wrong flag is refused before a large model is read.
   const api::SearchRequest request = api::parse_search_request(search_request(options));
 
@@ -416,7 +416,7 @@ int search_command(const SearchOptions& options, std::ostream& out) {
   const int status = interrupted_status != 0 ? interrupted_status : verification && !verification->agrees ? 1 : 0;
 
   const std::vector<Contact>& final_contacts = polished ? polished->contacts : result.contacts;
-  if (!options.contacts_out.empty()) write_contacts(options.contacts_out, final_contacts, model.dimension());
+  if (!options.contacts_out.empty()) write_contacts_file(options.contacts_out, final_contacts, model.dimension(), err);
   // With --polish the picture shows the polished contacts (on their host elements), beside the
   // elements the search visited.
   report::ResultPicture picture =
@@ -424,7 +424,7 @@ int search_command(const SearchOptions& options, std::ostream& out) {
                      request.case_settings.candidates.value_or(std::vector<int>{}),
                      search_picture_line(result, problem) + (polished ? ", polished" : ""));
   picture.sampled = result.visited_elements;
-  write_pictures(options.pictures, model, picture);
+  write_pictures(options.pictures, model, picture, err);
   auto setting = [&options](const char* name, const std::string& otherwise) {
     const auto it = options.solver_settings.find(name);
     return it != options.solver_settings.end() ? it->second : otherwise;
@@ -433,13 +433,20 @@ int search_command(const SearchOptions& options, std::ostream& out) {
                             result.start_element >= 0 ? result.start_element
                                                       : (result.elements.empty() ? -1 : result.elements.front()),
                             setting("neighborhood", to_string(Neighborhood::extended)),
-                            setting("distance", to_string(DistanceKind::euclidean)));
+                            setting("distance", to_string(DistanceKind::euclidean)), err);
   if (options.model.json) {
     out << json_text(run.json(), 2) << '\n';
   } else {
     print_search(out, options, problem, *run.solver, result);
     if (polished) print_polished(out, problem, result, *polished, *request.polish);
     if (verification) print_check(out, *verification);
+  }
+  // Said on standard error too: a script that reads only the JSON has the status and the exit
+  // status, a person at a terminal this line.
+  if (interrupted_status != 0) {
+    out.flush();
+    err << "holdfast: search interrupted by " << InterruptGuard::signal_name()
+        << ": the best set so far is printed, with status " << to_string(result.status) << '\n';
   }
   return status;
 }
