@@ -1,101 +1,357 @@
 #include "harness/run_row.h"
 
+#include "harness/run_columns.h"
 #include "harness/sweep_spec.h"
 
+#include <holdfast/contact.h>
+#include <holdfast/problem.h>
+#include <holdfast/quality.h>
 #include <holdfast/result_json.h>
 #include <holdfast/text_parsing.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <stdexcept>
 
 namespace holdfast::harness {
+
+// --- The fields of a record of runs.csv ----------------------------------------------------------
+
+CsvFields::CsvFields(const std::vector<std::string>& header, const std::vector<std::string>& fields) : fields_(fields) {
+  for (std::size_t i = 0; i < header.size(); ++i) index_[header[i]] = i;
+}
+
+bool CsvFields::has(const std::string& name) const { return index_.count(name) && index_.at(name) < fields_.size(); }
+
+const std::string& CsvFields::text(const std::string& name) const {
+  if (!has(name)) throw std::invalid_argument("no column '" + name + "'");
+  return fields_[index_.at(name)];
+}
+
+std::string CsvFields::text_or(const std::string& name, const std::string& fallback) const {
+  return has(name) ? text(name) : fallback;
+}
+
+long long CsvFields::integer(const std::string& name) const {
+  const std::string& value = text(name);
+  long long number = 0;
+  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
+  if (value.empty() || error != std::errc() || end != value.data() + value.size()) {
+    throw std::invalid_argument("column " + name + ": '" + value + "' is not a whole number");
+  }
+  return number;
+}
+
+std::uint64_t CsvFields::unsigned_integer(const std::string& name) const {
+  const std::string& value = text(name);
+  std::uint64_t number = 0;
+  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
+  if (value.empty() || error != std::errc() || end != value.data() + value.size()) {
+    throw std::invalid_argument("column " + name + ": '" + value + "' is not a whole number >= 0");
+  }
+  return number;
+}
+
+double CsvFields::number(const std::string& name) const {
+  const std::string& value = text(name);
+  char* end = nullptr;
+  const double number = std::strtod(value.c_str(), &end);
+  if (value.empty() || end != value.c_str() + value.size()) {
+    throw std::invalid_argument("column " + name + ": '" + value + "' is not a number");
+  }
+  return number;
+}
+
+std::optional<double> CsvFields::optional_number(const std::string& name) const {
+  if (!has(name) || text(name).empty()) return std::nullopt;
+  return number(name);
+}
+
+bool CsvFields::flag(const std::string& name) const {
+  const std::string& value = text(name);
+  if (value == "true") return true;
+  if (value == "false") return false;
+  throw std::invalid_argument("column " + name + ": '" + value + "' is not true or false");
+}
+
+std::string column_type(ColumnKind kind) {
+  switch (kind) {
+    case ColumnKind::text: return "text";
+    case ColumnKind::integer: return "integer";
+    case ColumnKind::number: return "number";
+    case ColumnKind::flag: return "boolean";
+    case ColumnKind::ids: return "CSV ids / JSONL list";
+    case ColumnKind::settings:
+    case ColumnKind::limits: return "CSV text / JSONL object";
+  }
+  return "";
+}
+
 namespace {
+
+using Json = nlohmann::ordered_json;
 
 std::string flag_text(bool value) { return value ? "true" : "false"; }
 
-std::string optional_number(const std::optional<double>& value) { return value ? format_number(*value) : ""; }
-
-// The column `name` of a CSV record, by the header.
-class CsvFields {
- public:
-  CsvFields(const std::vector<std::string>& header, const std::vector<std::string>& fields) : fields_(fields) {
-    for (std::size_t i = 0; i < header.size(); ++i) index_[header[i]] = i;
-  }
-  bool has(const std::string& name) const { return index_.count(name) && index_.at(name) < fields_.size(); }
-  const std::string& text(const std::string& name) const {
-    if (!has(name)) throw std::invalid_argument("no column '" + name + "'");
-    return fields_[index_.at(name)];
-  }
-  std::string text_or(const std::string& name, const std::string& fallback) const {
-    return has(name) ? text(name) : fallback;
-  }
-  long long integer(const std::string& name) const {
-    const std::string& value = text(name);
-    long long number = 0;
-    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
-    if (value.empty() || error != std::errc() || end != value.data() + value.size()) {
-      throw std::invalid_argument("column " + name + ": '" + value + "' is not a whole number");
-    }
-    return number;
-  }
-  long long integer_or(const std::string& name, long long fallback) const {
-    return has(name) && !text(name).empty() ? integer(name) : fallback;
-  }
-  std::uint64_t unsigned_integer(const std::string& name) const {
-    const std::string& value = text(name);
-    std::uint64_t number = 0;
-    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
-    if (value.empty() || error != std::errc() || end != value.data() + value.size()) {
-      throw std::invalid_argument("column " + name + ": '" + value + "' is not a whole number >= 0");
-    }
-    return number;
-  }
-  double number(const std::string& name) const {
-    const std::string& value = text(name);
-    char* end = nullptr;
-    const double number = std::strtod(value.c_str(), &end);
-    if (value.empty() || end != value.c_str() + value.size()) {
-      throw std::invalid_argument("column " + name + ": '" + value + "' is not a number");
-    }
-    return number;
-  }
-  std::optional<double> optional_number(const std::string& name) const {
-    if (!has(name) || text(name).empty()) return std::nullopt;
-    return number(name);
-  }
-  bool flag(const std::string& name) const {
-    const std::string& value = text(name);
-    if (value == "true") return true;
-    if (value == "false") return false;
-    throw std::invalid_argument("column " + name + ": '" + value + "' is not true or false");
-  }
-
- private:
-  const std::vector<std::string>& fields_;
-  std::map<std::string, std::size_t> index_;
-};
-
-nlohmann::json optional_json(const std::optional<double>& value) { return value ? nlohmann::json(*value) : nlohmann::json(); }
-nlohmann::json text_or_null(const std::string& text) { return text.empty() ? nlohmann::json() : nlohmann::json(text); }
-std::string text_from(const nlohmann::ordered_json& json) { return json.is_null() ? "" : json.get<std::string>(); }
-std::optional<double> number_from(const nlohmann::ordered_json& json) {
-  return json.is_null() ? std::nullopt : std::optional<double>(json.get<double>());
+// What a reader of runs.csv takes for a column the record lacks (a log from before the column was
+// added), from the record and the columns read so far; for an integer or a number also for an
+// empty field. `required` (an empty function): the column must be there.
+template <class T>
+using Fallback = std::function<T(const CsvFields&, const RunRow&)>;
+const std::nullptr_t required = nullptr;
+template <class T>
+Fallback<T> given(T value) {
+  return [value](const CsvFields&, const RunRow&) { return value; };
 }
 
-Termination limits_from_json(const nlohmann::ordered_json& json) {
+// A column of `kind` holding what `get` reaches in a row: a member pointer, or a lambda returning
+// a reference (for a member of the quality). Compared by value.
+template <class Get>
+RunColumn column(const std::string& name, ColumnKind kind, Get get) {
+  RunColumn column;
+  column.name = name;
+  column.kind = kind;
+  column.same = [get](const RunRow& a, const RunRow& b) { return std::invoke(get, a) == std::invoke(get, b); };
+  return column;
+}
+
+// A column whose field in runs.csv is `to_text` of the value and whose key in runs.jsonl is the
+// value as JSON, or null when it is empty and `null_when_empty`.
+template <class Get, class ToText, class FromText>
+RunColumn text_like(const std::string& name, ColumnKind kind, Get get, ToText to_text, FromText from_text,
+                    bool null_when_empty = false) {
+  using Value = std::decay_t<decltype(std::invoke(get, std::declval<const RunRow&>()))>;
+  RunColumn result = column(name, kind, get);
+  result.to_text = [get, to_text](const RunRow& row) { return to_text(std::invoke(get, row)); };
+  result.from_text = [get, from_text](const CsvFields& csv, RunRow& row) { std::invoke(get, row) = from_text(csv, row); };
+  result.to_json = [get, null_when_empty](const RunRow& row) {
+    const Value& value = std::invoke(get, row);
+    if constexpr (std::is_same_v<Value, std::string>) {
+      if (null_when_empty && value.empty()) return Json();
+    }
+    return Json(value);
+  };
+  result.from_json = [get, null_when_empty](const Json& json, RunRow& row) {
+    if constexpr (std::is_same_v<Value, std::string>) {
+      if (null_when_empty && json.is_null()) {
+        std::invoke(get, row).clear();
+        return;
+      }
+    }
+    std::invoke(get, row) = json.get<Value>();
+  };
+  return result;
+}
+
+// A text, as it is in either file.
+template <class Get>
+RunColumn text(const std::string& name, Get get, Fallback<std::string> fallback) {
+  return text_like(
+      name, ColumnKind::text, get, [](const std::string& value) { return value; },
+      [name, fallback](const CsvFields& csv, const RunRow& row) {
+        return !fallback || csv.has(name) ? csv.text(name) : fallback(csv, row);
+      });
+}
+
+// A text that is null in runs.jsonl when empty ("none"), and empty when runs.csv lacks it.
+template <class Get>
+RunColumn text_or_none(const std::string& name, Get get) {
+  return text_like(
+      name, ColumnKind::text, get, [](const std::string& value) { return value; },
+      [name](const CsvFields& csv, const RunRow&) { return csv.text_or(name, ""); }, /*null_when_empty=*/true);
+}
+
+// The Fallback<T> of a column whose T is its member's type, not deduced from the argument.
+template <class T>
+struct NotDeduced {
+  using type = T;
+};
+
+// A whole number (int, long long or, for the seed, unsigned 64 bits).
+template <class Get, class T = std::decay_t<decltype(std::invoke(std::declval<Get>(), std::declval<const RunRow&>()))>>
+RunColumn integer(const std::string& name, Get get, typename NotDeduced<Fallback<T>>::type fallback) {
+  return text_like(
+      name, ColumnKind::integer, get, [](const T& value) { return std::to_string(value); },
+      [name, fallback](const CsvFields& csv, const RunRow& row) -> T {
+        if (fallback && (!csv.has(name) || csv.text(name).empty())) return fallback(csv, row);
+        if constexpr (std::is_unsigned_v<T>) {
+          return csv.unsigned_integer(name);
+        } else {
+          return static_cast<T>(csv.integer(name));
+        }
+      });
+}
+
+// A number, written as format_number writes it (to read back exactly).
+template <class Get>
+RunColumn number(const std::string& name, Get get, Fallback<double> fallback) {
+  return text_like(
+      name, ColumnKind::number, get, [](double value) { return format_number(value); },
+      [name, fallback](const CsvFields& csv, const RunRow& row) {
+        if (!fallback) return csv.number(name);
+        const auto value = csv.optional_number(name);
+        return value ? *value : fallback(csv, row);
+      });
+}
+
+// A number that may be none: empty in runs.csv, null in runs.jsonl.
+RunColumn optional_number(const std::string& name, std::optional<double> RunRow::*member) {
+  RunColumn result = column(name, ColumnKind::number, member);
+  result.to_text = [member](const RunRow& row) { return row.*member ? format_number(*(row.*member)) : ""; };
+  result.from_text = [name, member](const CsvFields& csv, RunRow& row) { row.*member = csv.optional_number(name); };
+  result.to_json = [member](const RunRow& row) { return row.*member ? Json(*(row.*member)) : Json(); };
+  result.from_json = [member](const Json& json, RunRow& row) {
+    row.*member = json.is_null() ? std::nullopt : std::optional<double>(json.get<double>());
+  };
+  return result;
+}
+
+// An element id that is -1 for none: empty in runs.csv, null in runs.jsonl.
+RunColumn element(const std::string& name, int RunRow::*member) {
+  RunColumn result = column(name, ColumnKind::integer, member);
+  result.to_text = [member](const RunRow& row) { return row.*member >= 0 ? std::to_string(row.*member) : ""; };
+  result.from_text = [name, member](const CsvFields& csv, RunRow& row) {
+    row.*member = csv.has(name) && !csv.text(name).empty() ? static_cast<int>(csv.integer(name)) : -1;
+  };
+  result.to_json = [member](const RunRow& row) { return row.*member >= 0 ? Json(row.*member) : Json(); };
+  result.from_json = [member](const Json& json, RunRow& row) { row.*member = json.is_null() ? -1 : json.get<int>(); };
+  return result;
+}
+
+// true or false.
+template <class Get>
+RunColumn flag(const std::string& name, Get get, Fallback<bool> fallback) {
+  return text_like(name, ColumnKind::flag, get, flag_text, [name, fallback](const CsvFields& csv, const RunRow& row) {
+    return !fallback || csv.has(name) ? csv.flag(name) : fallback(csv, row);
+  });
+}
+
+// Element ids: "18 78 89" in runs.csv, a list in runs.jsonl.
+RunColumn ids(const std::string& name, std::vector<int> RunRow::*member, Fallback<std::vector<int>> fallback) {
+  return text_like(name, ColumnKind::ids, member, ids_text, [name, fallback](const CsvFields& csv, const RunRow& row) {
+    return !fallback || csv.has(name) ? ids_from_text(csv.text(name)) : fallback(csv, row);
+  });
+}
+
+// The settings in effect: "name=value ..." in runs.csv, an object of the same texts in
+// runs.jsonl, in declaration order (hence ordered_json).
+RunColumn settings(const std::string& name) {
+  RunColumn result = column(name, ColumnKind::settings, &RunRow::settings);
+  result.to_text = [](const RunRow& row) { return settings_text(row.settings); };
+  result.from_text = [name](const CsvFields& csv, RunRow& row) { row.settings = settings_from_text(csv.text_or(name, "")); };
+  result.to_json = [](const RunRow& row) {
+    Json json = Json::object();
+    for (const auto& [setting, value] : row.settings) json[setting] = value;
+    return json;
+  };
+  result.from_json = [](const Json& json, RunRow& row) {
+    row.settings.clear();
+    for (const auto& [setting, value] : json.items()) row.settings.emplace_back(setting, value.get<std::string>());
+  };
+  return result;
+}
+
+Termination limits_from_json(const Json& json) {
   Termination limits;
   const NameTable<Limit>& names = limit_names();
   const auto key = [&](Limit limit) { return json_key(names.to_string(limit)); };
-  const auto read = [&](Limit limit) -> const nlohmann::ordered_json& { return json.at(key(limit)); };
+  const auto read = [&](Limit limit) -> const Json& { return json.at(key(limit)); };
   if (!read(Limit::target).is_null()) limits.target_quality = read(Limit::target).get<double>();
   if (!read(Limit::max_visits).is_null()) limits.max_visits = read(Limit::max_visits).get<long long>();
   if (!read(Limit::max_stall).is_null()) limits.max_stall = read(Limit::max_stall).get<long long>();
   if (!read(Limit::max_evaluations).is_null()) limits.max_evaluations = read(Limit::max_evaluations).get<long long>();
   if (!read(Limit::time_limit).is_null()) limits.time_limit = read(Limit::time_limit).get<double>();
   return limits;
+}
+
+// The limits of the run: limits_text in runs.csv ("max-visited=300", only those set), every
+// limit in runs.jsonl (limits_json: null when not set). Compared by their text (a Termination
+// also holds the cancel flag).
+RunColumn limits(const std::string& name) {
+  RunColumn result;
+  result.name = name;
+  result.kind = ColumnKind::limits;
+  result.to_text = [](const RunRow& row) { return limits_text(row.limits); };
+  result.from_text = [name](const CsvFields& csv, RunRow& row) {
+    row.limits = limits_from_text(csv.text_or(name, ""), Origin{"", 0, "column " + name});
+  };
+  result.to_json = [](const RunRow& row) { return Json(limits_json(row.limits)); };
+  result.from_json = [](const Json& json, RunRow& row) { row.limits = limits_from_json(json); };
+  result.same = [](const RunRow& a, const RunRow& b) { return limits_text(a.limits) == limits_text(b.limits); };
+  return result;
+}
+
+RunColumn outcome(RunColumn column) {
+  column.outcome = true;
+  return column;
+}
+RunColumn timing(RunColumn column) {
+  column.timing = true;
+  return column;
+}
+RunColumn derived(RunColumn column) {
+  column.derived = true;
+  return column;
+}
+
+// The members of the quality, for the columns q1 ... force_closure.
+const auto q1 = [](auto& row) -> auto& { return row.quality.q1; };
+const auto q2 = [](auto& row) -> auto& { return row.quality.q2; };
+const auto q3 = [](auto& row) -> auto& { return row.quality.q3; };
+const auto signed_q1 = [](auto& row) -> auto& { return row.quality.signed_q1; };
+const auto force_closure = [](auto& row) -> auto& { return row.quality.force_closure; };
+
+ColumnTable<RunRow> make_run_table() {
+  // The fallbacks are what a log written before the column existed ran with: the defaults of
+  // the case (ContactSettings, Problem), one thread, no warm start, the solver's id as its label.
+  return {
+      text("run_id", &RunRow::run_id, given<std::string>("")),
+      integer("run_index", &RunRow::run_index, given(-1LL)),
+      text("model", &RunRow::model, required),
+      integer("refine", &RunRow::refine, given(0)),
+      text_or_none("candidates", &RunRow::candidates),
+      integer("element_count", &RunRow::element_count, given(0)),
+      integer("dimension", &RunRow::dimension, given(0)),
+      integer("points", &RunRow::points, required),
+      number("mu", &RunRow::mu, required),
+      integer("cone_edges", &RunRow::cone_edges, required),
+      text("cone_norm", &RunRow::cone_norm, given(to_string(ContactSettings{}.cone_norm))),
+      text("measure", &RunRow::measure, given(to_string(Measure::q1))),
+      text("rank_nonclosure", &RunRow::rank_nonclosure, given(to_string(NonClosureRanking::signed_q1))),
+      text("kernel", &RunRow::kernel, given(to_string(Kernel::fast))),
+      text("label", &RunRow::label, [](const CsvFields& csv, const RunRow&) { return csv.text("solver"); }),
+      text("solver", &RunRow::solver, required),
+      settings("settings"),
+      limits("limits"),
+      integer("seed", &RunRow::seed, required),
+      integer("threads", &RunRow::threads, given(1)),
+      flag("warm_start", &RunRow::warm_start, given(false)),
+      text_or_none("warm_from", &RunRow::warm_from),
+      ids("init", &RunRow::init, given(std::vector<int>{})),
+      outcome(text("start", &RunRow::start, given<std::string>(""))),
+      outcome(element("start_element", &RunRow::start_element)),
+      text("status", &RunRow::status, required),
+      text_or_none("error", &RunRow::error),
+      outcome(number("q1", q1, required)),
+      outcome(number("q2", q2, required)),
+      outcome(number("q3", q3, given(0.0))),
+      // Logs from before signed Q1 and force closure: Q1 itself, and whether it is positive.
+      outcome(number("signed_q1", signed_q1, [](const CsvFields&, const RunRow& row) { return row.quality.q1; })),
+      outcome(flag("force_closure", force_closure, [](const CsvFields&, const RunRow& row) { return row.quality.q1 > 0; })),
+      outcome(ids("elements", &RunRow::elements, required)),
+      outcome(integer("evaluations", &RunRow::evaluations, given(0LL))),
+      outcome(integer("pruned", &RunRow::pruned, given(0LL))),
+      outcome(integer("bound_evaluations", &RunRow::bound_evaluations, given(0LL))),
+      outcome(integer("visits", &RunRow::visits, given(0LL))),
+      outcome(timing(number("seconds", &RunRow::seconds, given(0.0)))),
+      derived(optional_number("best_known_q1", &RunRow::best_known_q1)),
+      derived(text_or_none("best_known_source", &RunRow::best_known_source)),
+      derived(text_or_none("best_known_run", &RunRow::best_known_run)),
+      derived(optional_number("gap", &RunRow::gap)),
+  };
 }
 
 bool same_quality(const Quality& a, const Quality& b) {
@@ -136,25 +392,45 @@ StartRow start_from_json(const nlohmann::ordered_json& json) {
   return start;
 }
 
-template <typename T>
-bool differs(const char* name, const T& a, const T& b, std::string* difference) {
-  if (a == b) return false;
-  if (difference) *difference = name;
-  return true;
-}
-
 }  // namespace
 
+const ColumnTable<RunRow>& run_table() {
+  static const ColumnTable<RunRow> table = make_run_table();
+  return table;
+}
+
 const std::vector<std::string>& run_columns() {
-  static const std::vector<std::string> columns = {
-      "run_id",          "run_index",     "model",         "refine",        "candidates",       "element_count",
-      "dimension",       "points",        "mu",            "cone_edges",    "cone_norm",        "measure",
-      "rank_nonclosure", "kernel",        "label",         "solver",        "settings",         "limits",
-      "seed",            "threads",       "warm_start",    "warm_from",     "init",             "start",
-      "start_element",   "status",        "error",         "q1",            "q2",               "q3",
-      "signed_q1",       "force_closure", "elements",      "evaluations",   "pruned",           "bound_evaluations",
-      "visits",          "seconds",       "best_known_q1", "best_known_source", "best_known_run", "gap"};
+  static const std::vector<std::string> columns = column_names(run_table());
   return columns;
+}
+
+nlohmann::ordered_json starts_json(const std::vector<StartRow>& starts) {
+  nlohmann::ordered_json json = nlohmann::ordered_json::array();
+  for (const auto& start : starts) json.push_back(start_json(start));
+  return json;
+}
+
+std::vector<StartRow> starts_from_json(const nlohmann::ordered_json& json) {
+  std::vector<StartRow> starts;
+  for (const auto& start : json) starts.push_back(start_from_json(start));
+  return starts;
+}
+
+bool same_starts(const std::vector<StartRow>& a, const std::vector<StartRow>& b, std::string* difference) {
+  if (a.size() != b.size()) {
+    if (difference) *difference = "starts";
+    return false;
+  }
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const StartRow &x = a[i], &y = b[i];
+    if (x.start != y.start || x.start_element != y.start_element || x.status != y.status ||
+        !same_quality(x.quality, y.quality) || x.elements != y.elements || x.evaluations != y.evaluations ||
+        x.visits != y.visits) {
+      if (difference) *difference = "starts[" + std::to_string(i) + "]";
+      return false;
+    }
+  }
+  return true;
 }
 
 std::string settings_text(const std::vector<std::pair<std::string, std::string>>& settings) {
@@ -192,251 +468,18 @@ std::vector<int> ids_from_text(const std::string& text) {
   return ids;
 }
 
-std::vector<std::string> csv_fields(const RunRow& row) {
-  const bool ran = !row.failed();
-  const auto outcome = [ran](const std::string& text) { return ran ? text : std::string(); };
-  return {row.run_id,
-          std::to_string(row.run_index),
-          row.model,
-          std::to_string(row.refine),
-          row.candidates,
-          std::to_string(row.element_count),
-          std::to_string(row.dimension),
-          std::to_string(row.points),
-          format_number(row.mu),
-          std::to_string(row.cone_edges),
-          row.cone_norm,
-          row.measure,
-          row.rank_nonclosure,
-          row.kernel,
-          row.label,
-          row.solver,
-          settings_text(row.settings),
-          limits_text(row.limits),
-          std::to_string(row.seed),
-          std::to_string(row.threads),
-          flag_text(row.warm_start),
-          row.warm_from,
-          ids_text(row.init),
-          outcome(row.start),
-          outcome(row.start_element >= 0 ? std::to_string(row.start_element) : ""),
-          row.status,
-          row.error,
-          outcome(format_number(row.quality.q1)),
-          outcome(format_number(row.quality.q2)),
-          outcome(format_number(row.quality.q3)),
-          outcome(format_number(row.quality.signed_q1)),
-          outcome(flag_text(row.quality.force_closure)),
-          outcome(ids_text(row.elements)),
-          outcome(std::to_string(row.evaluations)),
-          outcome(std::to_string(row.pruned)),
-          outcome(std::to_string(row.bound_evaluations)),
-          outcome(std::to_string(row.visits)),
-          outcome(format_number(row.seconds)),
-          optional_number(row.best_known_q1),
-          row.best_known_source,
-          row.best_known_run,
-          optional_number(row.gap)};
-}
+std::vector<std::string> csv_fields(const RunRow& row) { return csv_fields(row, run_table()); }
 
 RunRow row_from_csv(const std::vector<std::string>& header, const std::vector<std::string>& fields) {
-  const CsvFields csv(header, fields);
-  RunRow row;
-  row.run_id = csv.text_or("run_id", "");
-  row.run_index = csv.integer_or("run_index", -1);
-  row.model = csv.text("model");
-  row.refine = static_cast<int>(csv.integer_or("refine", 0));
-  row.candidates = csv.text_or("candidates", "");
-  row.element_count = static_cast<int>(csv.integer_or("element_count", 0));
-  row.dimension = static_cast<int>(csv.integer_or("dimension", 0));
-  row.points = static_cast<int>(csv.integer("points"));
-  row.mu = csv.number("mu");
-  row.cone_edges = static_cast<int>(csv.integer("cone_edges"));
-  row.cone_norm = csv.text_or("cone_norm", "unit-normal");
-  row.measure = csv.text_or("measure", "q1");
-  row.rank_nonclosure = csv.text_or("rank_nonclosure", "signed-q1");
-  row.kernel = csv.text_or("kernel", "fast");
-  row.solver = csv.text("solver");
-  row.label = csv.text_or("label", row.solver);
-  row.settings = settings_from_text(csv.text_or("settings", ""));
-  row.limits = limits_from_text(csv.text_or("limits", ""), Origin{"", 0, "column limits"});
-  row.seed = csv.unsigned_integer("seed");
-  row.threads = static_cast<int>(csv.integer_or("threads", 1));
-  row.warm_start = csv.has("warm_start") && csv.flag("warm_start");
-  row.warm_from = csv.text_or("warm_from", "");
-  row.init = ids_from_text(csv.text_or("init", ""));
-  row.status = csv.text("status");
-  row.error = csv.text_or("error", "");
-  if (!row.failed()) {
-    row.start = csv.text_or("start", "");
-    row.start_element = static_cast<int>(csv.integer_or("start_element", -1));
-    row.quality.q1 = csv.number("q1");
-    row.quality.q2 = csv.number("q2");
-    row.quality.q3 = csv.optional_number("q3").value_or(0.0);
-    row.quality.signed_q1 = csv.optional_number("signed_q1").value_or(row.quality.q1);
-    row.quality.force_closure = csv.has("force_closure") ? csv.flag("force_closure") : row.quality.q1 > 0;
-    row.elements = ids_from_text(csv.text("elements"));
-    row.evaluations = csv.integer_or("evaluations", 0);
-    row.pruned = csv.integer_or("pruned", 0);
-    row.bound_evaluations = csv.integer_or("bound_evaluations", 0);
-    row.visits = csv.integer_or("visits", 0);
-    row.seconds = csv.optional_number("seconds").value_or(0.0);
-  }
-  row.best_known_q1 = csv.optional_number("best_known_q1");
-  row.best_known_source = csv.text_or("best_known_source", "");
-  row.best_known_run = csv.text_or("best_known_run", "");
-  row.gap = csv.optional_number("gap");
-  return row;
+  return row_from_csv(header, fields, run_table());
 }
 
-nlohmann::ordered_json row_json(const RunRow& row) {
-  using Json = nlohmann::ordered_json;
-  Json settings = Json::object();
-  for (const auto& [name, value] : row.settings) settings[name] = value;
-  const bool ran = !row.failed();
-  const auto outcome = [ran](Json value) { return ran ? value : Json(); };
-  Json starts = Json::array();
-  for (const auto& start : row.starts) starts.push_back(start_json(start));
-  Json json = Json::object();
-  json["run_id"] = row.run_id;
-  json["run_index"] = row.run_index;
-  json["model"] = row.model;
-  json["refine"] = row.refine;
-  json["candidates"] = Json(text_or_null(row.candidates));
-  json["element_count"] = row.element_count;
-  json["dimension"] = row.dimension;
-  json["points"] = row.points;
-  json["mu"] = row.mu;
-  json["cone_edges"] = row.cone_edges;
-  json["cone_norm"] = row.cone_norm;
-  json["measure"] = row.measure;
-  json["rank_nonclosure"] = row.rank_nonclosure;
-  json["kernel"] = row.kernel;
-  json["label"] = row.label;
-  json["solver"] = row.solver;
-  json["settings"] = settings;
-  json["limits"] = Json(limits_json(row.limits));
-  json["seed"] = row.seed;
-  json["threads"] = row.threads;
-  json["warm_start"] = row.warm_start;
-  json["warm_from"] = Json(text_or_null(row.warm_from));
-  json["init"] = row.init;
-  json["start"] = outcome(row.start);
-  json["start_element"] = outcome(row.start_element >= 0 ? Json(row.start_element) : Json());
-  json["status"] = row.status;
-  json["error"] = Json(text_or_null(row.error));
-  json["q1"] = outcome(row.quality.q1);
-  json["q2"] = outcome(row.quality.q2);
-  json["q3"] = outcome(row.quality.q3);
-  json["signed_q1"] = outcome(row.quality.signed_q1);
-  json["force_closure"] = outcome(row.quality.force_closure);
-  json["elements"] = outcome(row.elements);
-  json["evaluations"] = outcome(row.evaluations);
-  json["pruned"] = outcome(row.pruned);
-  json["bound_evaluations"] = outcome(row.bound_evaluations);
-  json["visits"] = outcome(row.visits);
-  json["seconds"] = outcome(row.seconds);
-  json["best_known_q1"] = Json(optional_json(row.best_known_q1));
-  json["best_known_source"] = Json(text_or_null(row.best_known_source));
-  json["best_known_run"] = Json(text_or_null(row.best_known_run));
-  json["gap"] = Json(optional_json(row.gap));
-  json["starts"] = starts;
-  return json;
-}
+nlohmann::ordered_json row_json(const RunRow& row) { return row_json(row, run_table()); }
 
-RunRow row_from_json(const nlohmann::ordered_json& json) {
-  RunRow row;
-  row.run_id = json.at("run_id").get<std::string>();
-  row.run_index = json.at("run_index").get<long long>();
-  row.model = json.at("model").get<std::string>();
-  row.refine = json.at("refine").get<int>();
-  row.candidates = text_from(json.at("candidates"));
-  row.element_count = json.at("element_count").get<int>();
-  row.dimension = json.at("dimension").get<int>();
-  row.points = json.at("points").get<int>();
-  row.mu = json.at("mu").get<double>();
-  row.cone_edges = json.at("cone_edges").get<int>();
-  row.cone_norm = json.at("cone_norm").get<std::string>();
-  row.measure = json.at("measure").get<std::string>();
-  row.rank_nonclosure = json.at("rank_nonclosure").get<std::string>();
-  row.kernel = json.at("kernel").get<std::string>();
-  row.label = json.at("label").get<std::string>();
-  row.solver = json.at("solver").get<std::string>();
-  for (const auto& [name, value] : json.at("settings").items()) row.settings.emplace_back(name, value.get<std::string>());
-  row.limits = limits_from_json(json.at("limits"));
-  row.seed = json.at("seed").get<std::uint64_t>();
-  row.threads = json.at("threads").get<int>();
-  row.warm_start = json.at("warm_start").get<bool>();
-  row.warm_from = text_from(json.at("warm_from"));
-  row.init = json.at("init").get<std::vector<int>>();
-  row.status = json.at("status").get<std::string>();
-  row.error = text_from(json.at("error"));
-  if (!row.failed()) {
-    row.start = json.at("start").get<std::string>();
-    row.start_element = json.at("start_element").is_null() ? -1 : json.at("start_element").get<int>();
-    row.quality.q1 = json.at("q1").get<double>();
-    row.quality.q2 = json.at("q2").get<double>();
-    row.quality.q3 = json.at("q3").get<double>();
-    row.quality.signed_q1 = json.at("signed_q1").get<double>();
-    row.quality.force_closure = json.at("force_closure").get<bool>();
-    row.elements = json.at("elements").get<std::vector<int>>();
-    row.evaluations = json.at("evaluations").get<long long>();
-    row.pruned = json.at("pruned").get<long long>();
-    row.bound_evaluations = json.at("bound_evaluations").get<long long>();
-    row.visits = json.at("visits").get<long long>();
-    row.seconds = json.at("seconds").get<double>();
-  }
-  row.best_known_q1 = number_from(json.at("best_known_q1"));
-  row.best_known_source = text_from(json.at("best_known_source"));
-  row.best_known_run = text_from(json.at("best_known_run"));
-  row.gap = number_from(json.at("gap"));
-  for (const auto& start : json.at("starts")) row.starts.push_back(start_from_json(start));
-  return row;
-}
+RunRow row_from_json(const nlohmann::ordered_json& json) { return row_from_json(json, run_table()); }
 
 bool same_apart_from_timings(const RunRow& a, const RunRow& b, std::string* difference) {
-  if (differs("run_id", a.run_id, b.run_id, difference) || differs("run_index", a.run_index, b.run_index, difference) ||
-      differs("model", a.model, b.model, difference) || differs("refine", a.refine, b.refine, difference) ||
-      differs("candidates", a.candidates, b.candidates, difference) ||
-      differs("element_count", a.element_count, b.element_count, difference) ||
-      differs("dimension", a.dimension, b.dimension, difference) || differs("points", a.points, b.points, difference) ||
-      differs("mu", a.mu, b.mu, difference) || differs("cone_edges", a.cone_edges, b.cone_edges, difference) ||
-      differs("cone_norm", a.cone_norm, b.cone_norm, difference) || differs("measure", a.measure, b.measure, difference) ||
-      differs("rank_nonclosure", a.rank_nonclosure, b.rank_nonclosure, difference) ||
-      differs("kernel", a.kernel, b.kernel, difference) || differs("label", a.label, b.label, difference) ||
-      differs("solver", a.solver, b.solver, difference) || differs("settings", a.settings, b.settings, difference) ||
-      differs("limits", limits_text(a.limits), limits_text(b.limits), difference) ||
-      differs("seed", a.seed, b.seed, difference) || differs("threads", a.threads, b.threads, difference) ||
-      differs("warm_start", a.warm_start, b.warm_start, difference) ||
-      differs("warm_from", a.warm_from, b.warm_from, difference) || differs("init", a.init, b.init, difference) ||
-      differs("start", a.start, b.start, difference) ||
-      differs("start_element", a.start_element, b.start_element, difference) ||
-      differs("status", a.status, b.status, difference) || differs("error", a.error, b.error, difference) ||
-      differs("elements", a.elements, b.elements, difference) ||
-      differs("evaluations", a.evaluations, b.evaluations, difference) ||
-      differs("pruned", a.pruned, b.pruned, difference) ||
-      differs("bound_evaluations", a.bound_evaluations, b.bound_evaluations, difference) ||
-      differs("visits", a.visits, b.visits, difference) ||
-      differs("best_known_q1", a.best_known_q1, b.best_known_q1, difference) ||
-      differs("best_known_source", a.best_known_source, b.best_known_source, difference) ||
-      differs("best_known_run", a.best_known_run, b.best_known_run, difference) ||
-      differs("gap", a.gap, b.gap, difference) || differs("starts", a.starts.size(), b.starts.size(), difference)) {
-    return false;
-  }
-  if (!same_quality(a.quality, b.quality)) {
-    if (difference) *difference = "quality";
-    return false;
-  }
-  for (std::size_t i = 0; i < a.starts.size(); ++i) {
-    const StartRow &x = a.starts[i], &y = b.starts[i];
-    if (x.start != y.start || x.start_element != y.start_element || x.status != y.status ||
-        !same_quality(x.quality, y.quality) || x.elements != y.elements || x.evaluations != y.evaluations ||
-        x.visits != y.visits) {
-      if (difference) *difference = "starts[" + std::to_string(i) + "]";
-      return false;
-    }
-  }
-  return true;
+  return same_apart_from_timings(a, b, run_table(), difference);
 }
 
 nlohmann::json trace_line_json(const std::string& run_id, const std::vector<TracePoint>& trace) {

@@ -73,7 +73,8 @@ struct RunRow {
   bool failed() const { return status == "error"; }
 };
 
-// The columns of runs.csv, in order; runs.jsonl has the same keys (and `starts`).
+// The columns of runs.csv, in order; runs.jsonl has the same keys (and `starts`). The names of
+// run_table() (run_columns.h), over which the functions below loop.
 const std::vector<std::string>& run_columns();
 
 std::vector<std::string> csv_fields(const RunRow& row);
@@ -92,8 +93,10 @@ std::vector<std::pair<std::string, std::string>> settings_from_text(const std::s
 std::string ids_text(const std::vector<int>& ids);
 std::vector<int> ids_from_text(const std::string& text);
 
-// The same run with the same outcome, apart from timings (seconds, the seconds of the starts)
-// and the derived columns: what must not depend on the job count, the shards or a resume.
+// The same run with the same outcome, apart from timings (seconds, the seconds of the starts):
+// every other column, the derived ones too, must not depend on the job count, the shards or a
+// resume. `difference`, when given, receives the first column that differs, or "starts",
+// "starts[i]".
 bool same_apart_from_timings(const RunRow& a, const RunRow& b, std::string* difference = nullptr);
 
 // A run's improvements, for traces.jsonl: {"run_id", "trace": [{seconds, evaluations, force_closure, value}]}.
