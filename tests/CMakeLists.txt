@@ -34,6 +34,7 @@ add_executable(holdfast_tests
   test_json_schema.cpp
   test_bad_input.cpp
   test_harness.cpp
+  test_run_row.cpp
 )
 target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast::check holdfast::harness holdfast::report holdfast_app GTest::gtest_main
                       OpenMeshCore holdfast_warnings)
