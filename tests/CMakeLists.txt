@@ -35,6 +35,7 @@ add_executable(holdfast_tests
   test_bad_input.cpp
   test_harness.cpp
   test_api.cpp
+  test_run_row.cpp
 )
 target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast::check holdfast::harness holdfast::report holdfast::api holdfast_app GTest::gtest_main
                       OpenMeshCore holdfast_warnings)
