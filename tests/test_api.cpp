@@ -259,3 +259,31 @@ TEST(Termination, TheLimitDeclarationParsesEveryLimitAndItsAbsence) {
 
 }  // namespace
 }  // namespace holdfast
+
+namespace holdfast {
+namespace {
+
+// The line every front end may print: the time left only once a tenth of the work is done
+// (before, "about 0 s left" said nothing), the best value in six digits.
+TEST(Progress, TheLineSaysTheTimeLeftOnlyOnceItMeansSomething) {
+  Progress progress;
+  progress.solver = "swap";
+  progress.done = 50;
+  progress.total = 900;
+  progress.unit = "visits";
+  progress.evaluations = 20;
+  progress.seconds = 0.2;
+  progress.best = 0.09096008232;
+  progress.best_force_closure = true;
+  EXPECT_EQ(progress_line(progress), "swap: 50 of 900 visits, 20 evaluations, best Q1 0.0909601, 0 s");
+  progress.done = 300;
+  progress.seconds = 3.0;
+  EXPECT_EQ(progress_line(progress), "swap: 300 of 900 visits, 20 evaluations, best Q1 0.0909601, 3 s, about 6 s left");
+  progress.total = 0;
+  progress.best.reset();
+  EXPECT_EQ(progress.fraction(), -1.0);
+  EXPECT_EQ(progress_line(progress), "swap: 300 visits, 20 evaluations, best none yet, 3 s");
+}
+
+}  // namespace
+}  // namespace holdfast

@@ -75,7 +75,7 @@ TEST(NameTable, EveryKernelEnumHasACompleteTable) {
   expect_complete(nonclosure_ranking_names(), {NonClosureRanking::signed_q1, NonClosureRanking::zero});
   expect_complete(status_names(), {Status::exhausted, Status::target_reached, Status::stalled, Status::visit_limit,
                                    Status::time_limit, Status::evaluation_limit, Status::proved_optimal,
-                                   Status::cancelled, Status::skipped});
+                                   Status::cancelled, Status::skipped, Status::not_run});
   expect_complete(limit_names(),
                   {Limit::target, Limit::max_visits, Limit::max_stall, Limit::max_evaluations, Limit::time_limit});
 

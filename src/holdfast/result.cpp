@@ -7,13 +7,6 @@
 namespace holdfast {
 namespace {
 
-// Ten significant digits, as every front end prints a quality for a person.
-std::string quality_text(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", value);
-  return text;
-}
-
 std::string limit_text(Limit limit, const Termination& termination) {
   const std::string flag = "--" + limit_names().to_string(limit);
   switch (limit) {
@@ -50,7 +43,7 @@ std::string Result::brief_report() const {
   char cost[160];
   std::snprintf(cost, sizeof cost, "%s after %lld visits, %lld evaluations, %.3g s", to_string(status).c_str(), visits,
                 evaluations, seconds);
-  return solver + ": Q1 " + quality_text(quality.q1) + ", " + (quality.force_closure ? "force closure" : "not force closure") +
+  return solver + ": Q1 " + significant(quality.q1, 10) + ", " + (quality.force_closure ? "force closure" : "not force closure") +
          ", elements " + (ids.empty() ? "(none)" : ids) + "; " + cost;
 }
 

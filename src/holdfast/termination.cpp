@@ -44,7 +44,8 @@ const SettingsDeclaration<Termination>& Termination::declaration() {
                             "stop each walk after N visits without improvement")
           .optional_number(name(Limit::target), &Termination::target_quality, -unbounded, unbounded, "none",
                            "stop once a force-closure set reaches quality Q")
-          .optional_number(name(Limit::time_limit), &Termination::time_limit, 1e-9, unbounded, "none",
+          // Any number here: validate() refuses one that is not positive, in its own words.
+          .optional_number(name(Limit::time_limit), &Termination::time_limit, -unbounded, unbounded, "none",
                            "stop the whole search after S seconds")
           .optional_integer(name(Limit::max_evaluations), &Termination::max_evaluations, 1LL, LLONG_MAX, "none",
                             "stop the whole search after N evaluations");

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace holdfast {
@@ -52,6 +53,12 @@ long long parse_integer(const std::string& token, const std::string& file, long 
   }
   if (errno == ERANGE) throw InputError(file, line, std::string(what) + " is out of range: '" + token + "'");
   return value;
+}
+
+std::string significant(double value, int digits) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*g", digits, value);
+  return text;
 }
 
 std::string format_number(double value) {

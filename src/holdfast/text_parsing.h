@@ -19,6 +19,10 @@ long long parse_integer(const std::string& token, const std::string& file, long 
 // The shortest text that reads back as exactly `value` ("0.1", not "0.10000000000000001").
 std::string format_number(double value);
 
+// `value` to `digits` significant digits, as printf's %g ("0.0909601" for 6): what a person
+// reads (results, progress lines); JSON carries every digit.
+std::string significant(double value, int digits);
+
 // Reads lines, dropping '#' comments, trailing '\r' and blank lines; counts lines from 1.
 class LineReader {
  public:
