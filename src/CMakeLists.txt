@@ -8,6 +8,14 @@ add_library(holdfast_core
   holdfast/model.cpp
   holdfast/polygon_io.cpp
   holdfast/mesh_io.cpp
+  holdfast/mesh_off.cpp
+  holdfast/mesh_obj.cpp
+  holdfast/mesh_ply.cpp
+  holdfast/mesh_stl.cpp
+  holdfast/mesh_om.cpp
+  holdfast/mesh_child_process.cpp
+  holdfast/mesh_topology.cpp
+  holdfast/mesh_writer.cpp
   holdfast/model_io.cpp
   holdfast/contact.cpp
   holdfast/wrench.cpp
@@ -43,5 +51,6 @@ install(DIRECTORY holdfast/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/holdfast
 
 # GCC 12 reports a false -Wmaybe-uninitialized inside OpenMesh's property vectors (an inlined
 # std::vector push_back of a default-constructed point); it is OpenMesh's code, not ours.
-set_source_files_properties(holdfast/mesh_io.cpp PROPERTIES COMPILE_OPTIONS
+# mesh_om.cpp is the one file that includes OpenMesh.
+set_source_files_properties(holdfast/mesh_om.cpp PROPERTIES COMPILE_OPTIONS
                             $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

@@ -6,6 +6,8 @@
 // .om and any other format OpenMesh knows go through OpenMesh, in a child process.
 #pragma once
 
+#include "holdfast/mesh_topology.h"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -27,16 +29,7 @@ struct RawMesh {
 
 RawMesh read_mesh_file(const std::string& path);
 
-// Where a mesh as read fails to be closed: edges used by one triangle (boundary) or by more than
-// two (non-manifold), and the first such edge in file order, for `info` to report.
-struct SurfaceDefects {
-  long boundary_edges = 0;
-  long nonmanifold_edges = 0;
-  std::array<int, 2> first_edge{-1, -1};  // its vertices
-  long first_edge_line = 0;               // the file line of a triangle using it (0: none known)
-  bool closed() const { return boundary_edges == 0 && nonmanifold_edges == 0; }
-};
-SurfaceDefects surface_defects(const RawMesh& mesh);
+// surface_defects(mesh), where a mesh as read fails to be closed: in mesh_topology.h.
 
 // Reads through OpenMesh's IOManager, keeping faces in file order (no topology is built).
 // Coordinates come back rounded to float, as OpenMesh 9.0 reads them. Like every OpenMesh read,

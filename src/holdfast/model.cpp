@@ -1,6 +1,7 @@
 #include "holdfast/model.h"
 
 #include "holdfast/errors.h"
+#include "holdfast/mesh_topology.h"
 #include "holdfast/text_parsing.h"
 
 #include <Eigen/Geometry>
@@ -310,11 +311,6 @@ class SelfIntersection {
   Contact2 best_kind_ = Contact2::none;
 };
 
-std::uint64_t edge_key(int from, int to) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) |
-         static_cast<std::uint32_t>(to);
-}
-
 // Every triangle names three distinct vertices of the `vertex_count`.
 void check_vertex_indices(const std::vector<std::array<int, 3>>& triangles, int vertex_count,
                           const std::string& source, const std::vector<long>& triangle_lines) {
@@ -337,28 +333,9 @@ void check_vertex_indices(const std::vector<std::array<int, 3>>& triangles, int 
 
 // Closed and consistently oriented: every undirected edge used by exactly two triangles, once in
 // each direction. Returns the pairs of triangles that share an edge (the standard adjacency).
-// Sorting the edge uses (rather than hashing them) keeps this fast on meshes of millions of
-// triangles.
 std::vector<std::array<int, 2>> shared_edges(const std::vector<std::array<int, 3>>& triangles,
                                              const std::string& source) {
-  const int nt = static_cast<int>(triangles.size());
-  struct EdgeUse {
-    std::uint64_t key;  // the undirected edge (lower vertex id first)
-    int triangle;
-    bool forward;  // traversed from the lower vertex id to the higher
-    bool operator<(const EdgeUse& other) const {
-      return key != other.key ? key < other.key : triangle < other.triangle;
-    }
-  };
-  std::vector<EdgeUse> uses;
-  uses.reserve(3 * static_cast<std::size_t>(nt));
-  for (int t = 0; t < nt; ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-      uses.push_back({edge_key(std::min(a, b), std::max(a, b)), t, a < b});
-    }
-  }
-  std::sort(uses.begin(), uses.end());
+  const std::vector<EdgeUse> uses = sorted_edge_uses(triangles);
   long open_edges = 0, misoriented_edges = 0;
   std::vector<std::array<int, 2>> edge_pairs;
   edge_pairs.reserve(uses.size() / 2);

@@ -1,0 +1,40 @@
+// OBJ meshes: vertices and faces; every other statement is skipped.
+#include "holdfast/errors.h"
+#include "holdfast/mesh_formats.h"
+#include "holdfast/text_parsing.h"
+
+#include <istream>
+
+namespace holdfast::mesh_formats {
+
+RawMesh read_obj(std::istream& in, const std::string& file) {
+  LineReader reader(in, file);
+  RawMesh mesh;
+  std::string line;
+  while (reader.next(line)) {
+    const auto tokens = split_fields(line);
+    const long at = reader.line_number();
+    if (tokens[0] == "v") {
+      if (tokens.size() < 4) {
+        throw InputError(file, at, "expected 'v x y z', found " + std::to_string(tokens.size() - 1) + " numbers");
+      }
+      mesh.vertices.emplace_back(parse_number(tokens[1], file, at, "x"), parse_number(tokens[2], file, at, "y"),
+                                 parse_number(tokens[3], file, at, "z"));
+    } else if (tokens[0] == "f") {
+      std::vector<long long> ids;
+      for (std::size_t j = 1; j < tokens.size(); ++j) {
+        // "i", "i/t", "i//n" or "i/t/n": the vertex index comes first; negative counts back.
+        const std::string index = tokens[j].substr(0, tokens[j].find('/'));
+        const long long id = parse_integer(index, file, at, "a vertex index");
+        if (id == 0) throw InputError(file, at, "OBJ vertex indices start at 1, found 0");
+        ids.push_back(id > 0 ? id - 1 : static_cast<long long>(mesh.vertices.size()) + id);
+      }
+      add_polygon(mesh, ids, file, at);
+    }
+    // Every other statement (vn, vt, g, o, s, usemtl, mtllib, l, p, ...) carries no geometry we use.
+  }
+  if (mesh.vertices.empty()) throw InputError(file, 0, "no vertices ('v x y z' lines) found");
+  return mesh;
+}
+
+}  // namespace holdfast::mesh_formats
