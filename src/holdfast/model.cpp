@@ -1,5 +1,6 @@
 #include "holdfast/model.h"
 
+#include "holdfast/bounding_box.h"
 #include "holdfast/errors.h"
 #include "holdfast/mesh_topology.h"
 #include "holdfast/text_parsing.h"
@@ -22,18 +23,9 @@ constexpr double kDegenerate = 1e-12;
 
 long line_of(const std::vector<long>& lines, std::size_t i) { return i < lines.size() ? lines[i] : 0; }
 
-double bounding_box_diagonal(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::Vector3d lo = points.front(), hi = points.front();
-  for (const auto& p : points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  return (hi - lo).stableNorm();
-}
-
 // Products of coordinates (areas, volumes, torques) must neither overflow nor underflow.
 double workable_size(const std::vector<Eigen::Vector3d>& points, const std::string& source) {
-  const double diagonal = bounding_box_diagonal(points);
+  const double diagonal = bounding_box(points).diagonal().stableNorm();
   if (!(diagonal >= 1e-100 && diagonal <= 1e100)) {
     throw InputError(source, 0, "the model's size (bounding-box diagonal " + format_number(diagonal) +
                                     ") is outside 1e-100 to 1e100; rescale its coordinates");

@@ -1,5 +1,7 @@
 #include "report/pictures.h"
 
+#include <holdfast/bounding_box.h>
+
 #include <fmt/core.h>
 
 #include <Eigen/Geometry>
@@ -54,11 +56,7 @@ std::string px(double value) { return fmt::format("{:.2f}", value + 0.0); }
 class Frame {
  public:
   Frame(const Model& model, double top) {
-    Eigen::Vector3d low = model.vertices().front(), high = low;
-    for (const auto& vertex : model.vertices()) {
-      low = low.cwiseMin(vertex);
-      high = high.cwiseMax(vertex);
-    }
+    const auto [low, high] = bounding_box(model.vertices());
     const double width = std::max(high.x() - low.x(), 1e-300);
     const double height = std::max(high.y() - low.y(), 1e-300);
     const double available = kWidth - 2 * (kSideMargin + kModelPad);
@@ -191,12 +189,7 @@ Mesh model_mesh(const Model& model, const std::vector<Rgb>& colours) {
 }
 
 double bounding_diagonal(const Model& model) {
-  Eigen::Vector3d low = model.vertices().front(), high = low;
-  for (const auto& vertex : model.vertices()) {
-    low = low.cwiseMin(vertex);
-    high = high.cwiseMax(vertex);
-  }
-  return (high - low).norm();
+  return bounding_box(model.vertices()).diagonal().norm();
 }
 
 // A closed arrow of `sides`-gon rings: a shaft from `tip - length n` to the head, then a cone
