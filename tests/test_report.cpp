@@ -249,6 +249,7 @@ bool is_png(const std::string& path, int* width, int* height) {
 
 report::CaseRow case_row(const std::string& model, int dimension, int m, double mu, double q1) {
   report::CaseRow c;
+  c.series.model = model;
   c.label = model;
   c.dimension = dimension;
   c.points = m;
@@ -339,8 +340,8 @@ TEST(Report, FindingsHoldAndFailByTheirThresholds) {
   // A pawn: a step 6 -> 7 at mu 0.1, a straight line at mu 0.5.
   const std::map<int, double> low{{4, 0.10}, {5, 0.11}, {6, 0.12}, {7, 0.20}, {8, 0.21}, {9, 0.22}};
   for (const auto& [m, q] : low) {
-    cases.push_back(case_row("pawn.off", 3, m, 0.1, q));
-    cases.push_back(case_row("pawn.off", 3, m, 0.5, 0.1 * m));
+    cases.push_back(case_row("pawn-312.off", 3, m, 0.1, q));
+    cases.push_back(case_row("pawn-312.off", 3, m, 0.5, 0.1 * m));
   }
   // A tetrahedron rising 10 % from 4 to 6.
   cases.push_back(case_row("tetrahedron.off", 3, 4, 0.1, 0.9));
@@ -373,14 +374,40 @@ TEST(Report, FindingsHoldAndFailByTheirThresholds) {
   // A pawn with a gentle 6 -> 7 and a bent high-friction line: both fail.
   std::vector<report::CaseRow> gentle;
   for (int m = 4; m <= 9; ++m) {
-    gentle.push_back(case_row("pawn-2.off", 3, m, 0.01, 0.01 * m));
-    gentle.push_back(case_row("pawn-2.off", 3, m, 0.25, m <= 6 ? 0.1 * m : 0.6));
+    gentle.push_back(case_row("pawn-1248.off", 3, m, 0.01, 0.01 * m));
+    gentle.push_back(case_row("pawn-1248.off", 3, m, 0.25, m <= 6 ? 0.1 * m : 0.6));
   }
   const auto bent = report::assess_findings(gentle);
   EXPECT_EQ(finding(bent, "pawn-step-6-7-low-friction").verdict, report::Verdict::does_not_hold);
   EXPECT_NEAR(*finding(bent, "pawn-step-6-7-low-friction").measured, 1.0, 1e-9);
   EXPECT_EQ(finding(bent, "pawn-linear-4-9-high-friction").verdict, report::Verdict::does_not_hold);
   EXPECT_LT(*finding(bent, "pawn-linear-4-9-high-friction").measured, 0.95);
+}
+
+TEST(Report, FindingsAreAboutTheReferenceObjectsByTheirDeclaredNames) {
+  EXPECT_EQ(report::reference_object("datasets/pawn-1248.off"), "pawn");
+  EXPECT_EQ(report::reference_object("elsewhere/pawn-312.off"), "pawn");
+  EXPECT_EQ(report::reference_object("tetrahedron-256.off"), "tetrahedron");
+  EXPECT_EQ(report::reference_object("datasets/ellipse-2x1-400.xy"), "ellipse-2x1");
+  EXPECT_EQ(report::reference_object("datasets/cube.off"), "");
+  EXPECT_EQ(report::reference_object("my-pawn.off"), "");
+  // Every reference object of the table is a file of datasets/.
+  for (const char* file : {"rectangle-3x1.xy", "rectangle-3x1-256.xy", "ellipse-2x1-400.xy", "tetrahedron.off",
+                           "tetrahedron-256.off", "dodecahedron-60.off", "dodecahedron-960.off", "pawn-312.off",
+                           "pawn-1248.off"}) {
+    EXPECT_TRUE(fs::exists(test::dataset(file))) << file;
+    EXPECT_NE(report::reference_object(file), "") << file;
+  }
+  // A model whose file name merely contains "pawn" is not the pawn: the pawn's findings are
+  // not tested on it.
+  std::vector<report::CaseRow> cases;
+  for (int m = 4; m <= 9; ++m) {
+    cases.push_back(case_row("my-pawn.off", 3, m, 0.01, 0.01 * m));
+    cases.push_back(case_row("my-pawn.off", 3, m, 0.25, 0.1 * m));
+  }
+  const auto findings = report::assess_findings(cases);
+  EXPECT_EQ(finding(findings, "pawn-step-6-7-low-friction").verdict, report::Verdict::not_tested);
+  EXPECT_EQ(finding(findings, "pawn-linear-4-9-high-friction").verdict, report::Verdict::not_tested);
 }
 
 TEST(Report, EveryFigureIsAValidSvgAndPng) {

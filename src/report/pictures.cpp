@@ -1,5 +1,7 @@
 #include "report/pictures.h"
 
+#include "report/format.h"
+
 #include <holdfast/bounding_box.h>
 
 #include <fmt/core.h>
@@ -28,9 +30,6 @@ void require_dimension(const Model& model, int dimension, const std::string& wha
 std::string hex(const Rgb& colour) {
   return fmt::format("#{:02x}{:02x}{:02x}", colour.red, colour.green, colour.blue);
 }
-
-// Four significant digits: a picture is looked at, not read for digits (--json has them all).
-std::string short_number(double value) { return fmt::format("{:.4g}", value + 0.0); }
 
 std::vector<bool> membership(const std::vector<int>& ids, int count) {
   std::vector<bool> member(static_cast<std::size_t>(count), false);

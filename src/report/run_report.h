@@ -11,6 +11,11 @@
 //   time_to_target.csv per case and label: seconds and evaluations to come within 1 % and 5 %
 //   findings.csv       the paper's findings, each tested against cases.csv
 //   baseline.csv       with a baseline run log: each case's best Q1 in both logs, side by side
+//
+// The code, one concept a file: tables.cpp (analyse), findings.cpp (the paper's findings, a
+// criterion table), baseline.cpp, csv_tables.cpp, figures.cpp and trace_figures.cpp (the
+// gnuplot scripts and data), summary.cpp (summary.md), gnuplot.cpp (running it) and
+// run_report.cpp (write_report); grouping.h, statistics.h and format.h hold what they share.
 #pragma once
 
 #include <harness/run_log.h>
@@ -130,6 +135,11 @@ inline constexpr double kNearlyLinear = 0.95;      // "nearly linear": R^2 of a 
 
 // Every finding tested against the cases (any order).
 std::vector<Finding> assess_findings(const std::vector<CaseRow>& cases);
+
+// The name datasets/generate.cpp declares a reference object of datasets/ with ("pawn" for
+// datasets/pawn-1248.off, in any folder), empty for any other model: the findings about one
+// object (the pawn's step, the tetrahedron's flat steps) are about the models of that name.
+std::string reference_object(const std::string& model);
 
 // The coefficient of determination of the least-squares line through (x, y), and its slope.
 struct LineFit {

@@ -1,0 +1,79 @@
+#include "report/grouping.h"
+
+#include "report/format.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <set>
+
+namespace holdfast::report {
+namespace {
+
+auto tie_of(const SeriesKey& k) { return std::tie(k.model, k.refine, k.candidates, k.cone_edges, k.cone_norm); }
+
+}  // namespace
+
+bool SeriesKey::operator<(const SeriesKey& other) const { return tie_of(*this) < tie_of(other); }
+bool SeriesKey::operator==(const SeriesKey& other) const { return tie_of(*this) == tie_of(other); }
+
+std::string series_label(const SeriesKey& key, int dimension, bool name_cone_edges) {
+  std::string label = basename_of(key.model);
+  if (key.refine > 0) label += fmt::format(" refined {} time{}", key.refine, key.refine == 1 ? "" : "s");
+  if (!key.candidates.empty()) label += " candidates " + key.candidates;
+  if (dimension == 3 && name_cone_edges) label += fmt::format(", {} cone edges", key.cone_edges);
+  return label;
+}
+
+SeriesKey series_of(const harness::RunRow& row) {
+  return {row.model, row.refine, row.candidates, row.cone_edges, row.cone_norm};
+}
+
+bool usable(const harness::RunRow& row) { return !row.failed() && row.status != "skipped"; }
+
+std::vector<std::string> label_order(const harness::RunLog& log) {
+  std::vector<std::string> order;
+  for (const auto& row : log.rows) {
+    if (std::find(order.begin(), order.end(), row.label) == order.end()) order.push_back(row.label);
+  }
+  return order;
+}
+
+std::size_t label_rank(const std::vector<std::string>& order, const std::string& label) {
+  return static_cast<std::size_t>(std::find(order.begin(), order.end(), label) - order.begin());
+}
+
+ByM by_m_of(const ByMu& by_mu) {
+  ByM by_m;
+  for (const auto& [mu, line] : by_mu) {
+    for (const auto& [m, q] : line) by_m[m][mu] = q;
+  }
+  return by_m;
+}
+
+std::vector<TracePoint> full_trace(const harness::RunLog& log, const harness::RunRow& row) {
+  std::vector<TracePoint> trace;
+  const auto it = log.traces.find(row.run_id);
+  if (it != log.traces.end()) trace = it->second;
+  if (!trace.empty()) {
+    TracePoint end = trace.back();
+    end.seconds = std::max(end.seconds, row.seconds);
+    end.evaluations = std::max(end.evaluations, row.evaluations);
+    trace.push_back(end);
+  }
+  return trace;
+}
+
+bool has_target(const harness::RunRow& row) {
+  return usable(row) && row.measure == "q1" && row.best_known_q1 && *row.best_known_q1 > 0;
+}
+
+bool several_cone_edges(const harness::RunLog& log) {
+  std::set<int> values;
+  for (const auto& row : log.rows) {
+    if (row.dimension == 3) values.insert(row.cone_edges);
+  }
+  return values.size() > 1;
+}
+
+}  // namespace holdfast::report

@@ -1,0 +1,203 @@
+#include "report/summary.h"
+
+#include "report/format.h"
+
+#include <fmt/core.h>
+
+#include <map>
+
+namespace holdfast::report {
+namespace {
+
+std::string settings_phrase(const LabelRow& r) {
+  return r.label + (r.label != r.solver ? " (" + r.solver + ")" : "") + (r.settings.empty() ? "" : ", " + r.settings);
+}
+
+std::string md_cell(std::string text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+// A figure in the summary: its PNG, and a link to its SVG.
+std::string figure_markdown(const Figure& f) {
+  return fmt::format("![{}](figures/{}.png) ([SVG](figures/{}.svg))", f.caption, f.name, f.name);
+}
+
+// The section of the summary that sets this run log beside the baseline's, per model.
+std::string baseline_markdown(const Report& r, const ReportOptions& options, const harness::RunLog& baseline_log,
+                              const std::vector<Figure>& figures) {
+  const auto& e = baseline_log.experiment;
+  auto text_of = [&e](const char* key) {
+    return e.is_object() && e.contains(key) && e[key].is_string() ? e[key].get<std::string>() : std::string("?");
+  };
+  std::string md = fmt::format(
+      "\n## Against the baseline\n\nThe best Q1 of each case (model, m, mu) in this run log against the same case in "
+      "the baseline run log `{}` ({} rows; sweep `{}` of {} at commit {}): relative difference = (Q1 - baseline Q1) / "
+      "baseline Q1, negative where this run found less, equal within {} relative. Evaluations and seconds are the "
+      "totals over each case's runs (seconds are wall time, which the machine's load moves; evaluations do not "
+      "move). Every case is in `baseline.csv`.\n\n",
+      options.baseline, baseline_log.rows.size(), text_of("name"), text_of("date"), text_of("git_commit").substr(0, 12),
+      short_number(kDropTolerance));
+  auto at = [](const BaselineRow* row, bool model) {
+    if (!row) return std::string("—");
+    return fmt::format("{} ({}m = {}, mu = {})", percent(row->relative_difference().value_or(0.0)),
+                       model ? row->model_label + ", " : "", row->points, short_number(row->mu));
+  };
+  std::vector<std::string> order;
+  std::map<std::string, BaselineTally> models;
+  BaselineTally all;
+  for (const auto& row : r.baseline) {
+    if (!models.count(row.model_label)) order.push_back(row.model_label);
+    models[row.model_label].add(row);
+    all.add(row);
+  }
+  md +=
+      "| model | cases in both | lower | equal | higher | mean relative difference | largest drop | largest rise | "
+      "evaluations | baseline evaluations | seconds | baseline seconds "
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& model : order) {
+    const BaselineTally& s = models.at(model);
+    if (s.both == 0) continue;
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(model), s.both,
+                      s.lower, s.equal, s.higher, percent(s.sum / s.both), at(s.drop, false), at(s.rise, false),
+                      s.evaluations, s.baseline_evaluations, short_number(s.seconds), short_number(s.baseline_seconds));
+  }
+  if (all.both > 0) {
+    md += fmt::format(
+        "\nOver the {} cases in both: {} lower, {} equal, {} higher; mean relative difference {}; the largest "
+        "drop {}, the largest rise {}; {} evaluations and {} s here against {} and {} s in the baseline.\n",
+        all.both, all.lower, all.equal, all.higher, percent(all.sum / all.both), at(all.drop, true), at(all.rise, true),
+        all.evaluations, short_number(all.seconds), all.baseline_evaluations, short_number(all.baseline_seconds));
+  } else {
+    md += "\nThe two run logs have no case in common.\n";
+  }
+  if (all.only_here > 0 || all.only_baseline > 0) {
+    md += fmt::format("\n{} only in this run log, {} only in the baseline (left out of the numbers above).\n",
+                      plural(all.only_here, "case"), plural(all.only_baseline, "case"));
+  }
+  md += "\n";
+  for (const auto& f : figures) {
+    if (f.name.rfind("baseline-", 0) == 0) md += figure_markdown(f) + "\n";
+  }
+  return md;
+}
+
+}  // namespace
+
+std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* baseline_log,
+                             const ReportOptions& options, const ReportOutcome& outcome,
+                             const std::vector<Figure>& figures) {
+  const Report& r = outcome.report;
+  const auto& e = log.experiment;
+  auto text_of = [&e](const char* key) {
+    return e.is_object() && e.contains(key) && e[key].is_string() ? e[key].get<std::string>() : std::string("?");
+  };
+  std::string md = "<!-- holdfast report: written by `holdfast report`; regenerate rather than edit -->\n";
+  md += fmt::format("# Report: {}\n\n", text_of("name"));
+  md += fmt::format("From the run log `{}` ({} rows; sweep of {} by holdfast {} at commit {}, {} build, on {}). "
+                    "Regenerate with\n\n```\n{}\n```\n\n",
+                    options.run_dir, log.rows.size(), text_of("date"), text_of("version"),
+                    text_of("git_commit").substr(0, 12), text_of("build_type"), text_of("cpu_model"),
+                    options.command_line.empty() ? "holdfast report " + options.run_dir + " -o " + options.output
+                                                 : options.command_line);
+  md += "The tables are CSV files beside this summary (columns in reports/README.md); the figures are drawn by gnuplot "
+        "from the data and scripts in `figures/` (`cd figures && gnuplot render.gp`).";
+  if (!outcome.rendered) md += " **The figures were not rendered here: " + outcome.not_rendered_reason + ".**";
+  md += "\n\n";
+
+  md += "## The paper's findings\n\nEach finding is tested on `cases.csv` (the best Q1 of any run of each model, m "
+        "and mu) with the criterion given; reports/README.md explains the thresholds.\n\n";
+  md += "| finding | verdict | measured | threshold | criterion and detail |\n|---|---|---|---|---|\n";
+  for (const auto& f : r.findings) {
+    md += fmt::format("| {} | **{}** | {} | {} | {}. {} |\n", md_cell(f.claim), to_string(f.verdict),
+                      short_number(f.measured), short_number(f.threshold), md_cell(f.criterion), md_cell(f.detail));
+  }
+
+  if (baseline_log) md += baseline_markdown(r, options, *baseline_log, figures);
+
+  md += "\n## Q1 against m and mu\n\n";
+  std::string current;
+  for (const auto& row : r.labels) {
+    if (row.model_label + "/" + row.label != current) {
+      current = row.model_label + "/" + row.label;
+      md += fmt::format("\n### {} — {}\n\n", md_cell(row.model_label), md_cell(settings_phrase(row)));
+      const std::string base = slug(row.model_label) + "-" + slug(row.label);
+      for (const auto& f : figures) {
+        if (f.name == "q1-m-" + base || f.name == "q1-map-" + base) {
+          md += figure_markdown(f) + "\n\n";
+        }
+      }
+      md += "| m | mu | runs | best Q1 | median Q1 | worst Q1 | best known | median gap | median evaluations | median "
+            "seconds |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    }
+    md += fmt::format("| {} | {} | {}{} | {} | {} | {} | {} | {} | {} | {} |\n", row.points, short_number(row.mu),
+                      row.runs, row.failed ? fmt::format(" ({} failed)", row.failed) : "", short_number(row.q1_best),
+                      short_number(row.q1_median), short_number(row.q1_worst), short_number(row.best_known_q1),
+                      row.gap_median ? percent(*row.gap_median) : "—", short_number(row.evaluations_median),
+                      short_number(row.seconds_median));
+  }
+
+  md += "\n## Monotonicity\n\nThe optimum can only grow with m and with mu; a heuristic's best Q1 (over its seeds) "
+        "need not. Every drop (`monotonicity.csv`):\n\n";
+  if (r.drops.empty()) {
+    md += "No drop: every label's best Q1 grows (or stays) as m or mu grows.\n";
+  } else {
+    md += "| model | label | along | at | from | to | Q1 from | Q1 to | drop |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& d : r.drops) {
+      const bool m = d.along == "m";
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(d.model_label), md_cell(d.label),
+                        d.along, m ? "mu = " + short_number(d.mu) : fmt::format("m = {}", d.points),
+                        m ? std::to_string(d.points) : short_number(d.mu), short_number(d.to), short_number(d.q1_from),
+                        short_number(d.q1_to), percent(d.relative_drop()));
+    }
+  }
+
+  md += "\n## Gap to the best known Q1, per solver\n\ngap = 1 - Q1 / best known Q1 of the case (an exhaustive optimum "
+        "where the sweep proved one, else the best of any run). `gaps.csv`:\n\n";
+  for (const auto& f : figures) {
+    if (f.name == "gaps") md += figure_markdown(f) + "\n\n";
+  }
+  md += "| label | solver | runs | min | 25 % | median | 75 % | max | mean | at the best | within 1 % | within 5 % "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& g : r.gaps) {
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(g.label), g.solver,
+                      g.runs, percent(g.min), percent(g.q25), percent(g.median), percent(g.q75), percent(g.max),
+                      percent(g.mean), g.at_best, g.within_1, g.within_5);
+  }
+
+  if (!r.starts.empty()) {
+    md += "\n## Which start wins\n\nFor each multi-start solver, how often the kept result came from each start "
+          "(ties go to the earlier start, as the solver keeps them). `starts.csv`:\n\n| label | solver | start | wins "
+          "| of runs | share |\n|---|---|---|---|---|---|\n";
+    for (const auto& s : r.starts) {
+      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", md_cell(s.label), s.solver, s.start, s.wins, s.runs,
+                        percent(static_cast<double>(s.wins) / s.runs));
+    }
+  }
+
+  md +=
+      "\n## Quality against time\n\nFrom `traces.jsonl`: each run's best Q1 so far, as a percentage of the best "
+      "known Q1 of its case. One figure per model and m, one row of panels per mu, against quality evaluations "
+      "(left) and wall time (right), every solver label in each panel: the median over the label's seeds, shaded "
+      "from the worst to the best seed. Time to come within 1 % and 5 % of the best known Q1 (median over seeds, "
+      "a seed that never did counting as infinitely slow: — when half or more never did). "
+      "`time_to_target.csv`:\n\n";
+  md += "| model | m | mu | label | runs | within 1 %: runs | seconds | evaluations | within 5 %: runs | seconds | "
+        "evaluations |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& t : r.targets) {
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(t.model_label), t.points,
+                      short_number(t.mu), md_cell(t.label), t.runs, t.reached_1, short_number(t.seconds_1),
+                      short_number(t.evaluations_1), t.reached_5, short_number(t.seconds_5),
+                      short_number(t.evaluations_5));
+  }
+  md += "\n";
+  for (const auto& f : figures) {
+    if (f.name.rfind("trace-", 0) == 0) {
+      md += figure_markdown(f) + "\n";
+    }
+  }
+  return md;
+}
+
+}  // namespace holdfast::report
