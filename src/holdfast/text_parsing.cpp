@@ -56,8 +56,9 @@ long long parse_integer(const std::string& token, const std::string& file, long 
 }
 
 std::string significant(double value, int digits) {
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
   char text[48];
-  std::snprintf(text, sizeof text, "%.*g", digits, value);
+  std::snprintf(text, sizeof text, "%.*g", digits, value + 0.0);
   return text;
 }
 
