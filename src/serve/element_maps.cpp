@@ -1,0 +1,81 @@
+#include "serve/element_maps.h"
+
+#include <holdfast/element_graph.h>
+#include <holdfast/sampling.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace holdfast::serve {
+namespace {
+
+void check_element(const Model& model, int element, const std::string& flag) {
+  if (element < 0 || element >= model.element_count()) {
+    throw std::invalid_argument("--" + flag + " " + std::to_string(element) + " is not an element (the model has " +
+                                std::to_string(model.element_count()) + ", numbered from 0)");
+  }
+}
+
+ElementGraph graph(const Model& model, const std::string& neighborhood, const std::string& distance) {
+  return ElementGraph(model, neighborhood_from_string(neighborhood), distance_kind_from_string(distance));
+}
+
+}  // namespace
+
+nlohmann::json distance_map(const Model& model, int from, const std::string& neighborhood,
+                            const std::string& distance) {
+  check_element(model, from, "from");
+  const auto distances = graph(model, neighborhood, distance).distances_from(from);
+  nlohmann::json values = nlohmann::json::array();
+  for (double value : distances) values.push_back(std::isfinite(value) ? nlohmann::json(value) : nlohmann::json());
+  return {{"from", from}, {"neighborhood", neighborhood}, {"distance", distance}, {"distances", values}};
+}
+
+nlohmann::json sampling_order(const Model& model, int start, const std::string& neighborhood,
+                              const std::string& distance) {
+  std::vector<int> all(model.element_count());
+  std::iota(all.begin(), all.end(), 0);
+  if (start < 0) start = closest_element(model, all, model.centroid());
+  check_element(model, start, "start");
+  const auto order = farthest_point_order(graph(model, neighborhood, distance), all, start);
+  std::vector<int> rank(model.element_count(), -1);
+  for (std::size_t i = 0; i < order.size(); ++i) rank[order[i]] = static_cast<int>(i);
+  return {{"start", start}, {"neighborhood", neighborhood}, {"distance", distance}, {"order", order}, {"rank", rank}};
+}
+
+nlohmann::json contribution_map(const api::ModelSource& source, const std::vector<int>& elements,
+                                const api::Request& request, const std::atomic<bool>* cancel) {
+  const int n = source.model->element_count();
+  for (int id : elements) check_element(*source.model, id, "elements");
+  std::vector<int> set = elements;
+  std::sort(set.begin(), set.end());
+  if (std::adjacent_find(set.begin(), set.end()) != set.end()) {
+    throw std::invalid_argument("--elements: an element is listed twice");
+  }
+  const auto evaluation = api::evaluation_case(source, request);
+  // The set itself first, then one set per element: with it added, or without it.
+  std::vector<std::vector<int>> sets{set};
+  for (int e = 0; e < n; ++e) {
+    std::vector<int> changed = set;
+    const auto it = std::lower_bound(changed.begin(), changed.end(), e);
+    if (it != changed.end() && *it == e) {
+      changed.erase(it);
+    } else {
+      changed.insert(it, e);
+    }
+    sets.push_back(std::move(changed));
+  }
+  const auto qualities = api::evaluate_many(evaluation, sets, QualityParts::ball_only, 0, cancel);
+  if (cancel && cancel->load()) throw std::runtime_error("the server is stopping");
+  const double base = qualities[0].signed_q1;
+  std::vector<double> contribution(n);
+  for (int e = 0; e < n; ++e) {
+    const bool member = std::binary_search(set.begin(), set.end(), e);
+    contribution[e] = member ? base - qualities[e + 1].signed_q1 : qualities[e + 1].signed_q1 - base;
+  }
+  return {{"signed_q1", base}, {"q1", qualities[0].q1}, {"elements", set}, {"contribution", contribution}};
+}
+
+}  // namespace holdfast::serve

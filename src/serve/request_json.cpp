@@ -1,0 +1,115 @@
+#include "serve/request_json.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace holdfast::serve {
+
+std::string flag_name(const std::string& key) {
+  std::string name = key;
+  for (char& c : name) {
+    if (c == '_') c = '-';
+  }
+  return name;
+}
+
+std::string setting_text(const nlohmann::json& value, const std::string& key) {
+  switch (value.type()) {
+    case nlohmann::json::value_t::string:
+      return value.get<std::string>();
+    case nlohmann::json::value_t::boolean:
+      return value.get<bool>() ? "true" : "false";
+    case nlohmann::json::value_t::number_integer:
+    case nlohmann::json::value_t::number_unsigned:
+    case nlohmann::json::value_t::number_float:
+      return value.dump();  // the shortest text that reads back as the same number
+    case nlohmann::json::value_t::array: {
+      std::string text;
+      for (const auto& item : value) {
+        if (item.is_array() || item.is_object() || item.is_null()) {
+          throw std::invalid_argument("--" + flag_name(key) + ": a list holds numbers or texts, not " +
+                                      std::string(item.type_name()));
+        }
+        text += (text.empty() ? "" : ",") + setting_text(item, key);
+      }
+      return text;
+    }
+    default:
+      throw std::invalid_argument("--" + flag_name(key) + ": expected a number, a text, true/false or a list, not " +
+                                  std::string(value.type_name()));
+  }
+}
+
+api::Request to_request(const nlohmann::json& body, const std::set<std::string>& taken) {
+  api::Request request;
+  for (const auto& item : body.items()) {
+    const std::string name = flag_name(item.key());
+    if (taken.count(name) || item.value().is_null()) continue;
+    if (name.empty()) throw std::invalid_argument("a setting has an empty name");
+    if (request.count(name)) throw std::invalid_argument("--" + name + " is given twice (as '-' and as '_')");
+    request[name] = setting_text(item.value(), item.key());
+  }
+  return request;
+}
+
+std::vector<int> element_ids(const nlohmann::json& value, const std::string& key) {
+  std::vector<int> ids;
+  const auto bad = [&key](const std::string& what) {
+    return std::invalid_argument("--" + key + ": " + what + " is not an element id");
+  };
+  if (value.is_string()) {
+    const std::string text = value.get<std::string>();
+    std::size_t i = 0;
+    while (i < text.size()) {
+      if (text[i] == ',' || text[i] == ' ') {
+        ++i;
+        continue;
+      }
+      std::size_t end = i;
+      while (end < text.size() && text[end] != ',' && text[end] != ' ') ++end;
+      const std::string word = text.substr(i, end - i);
+      for (char c : word) {
+        if (c < '0' || c > '9') throw bad("'" + word + "'");
+      }
+      if (word.size() > 9) throw bad("'" + word + "'");
+      ids.push_back(std::stoi(word));
+      i = end;
+    }
+    return ids;
+  }
+  if (!value.is_array()) throw std::invalid_argument("--" + key + ": expected a list of element ids");
+  for (const auto& item : value) {
+    if (item.is_number_unsigned() || item.is_number_integer()) {
+      const auto id = item.get<long long>();
+      if (id < 0 || id > std::numeric_limits<int>::max()) throw bad(item.dump());
+      ids.push_back(static_cast<int>(id));
+    } else if (item.is_number_float() && std::floor(item.get<double>()) == item.get<double>() &&
+               item.get<double>() >= 0 && item.get<double>() <= std::numeric_limits<int>::max()) {
+      ids.push_back(static_cast<int>(item.get<double>()));
+    } else {
+      throw bad(item.dump());
+    }
+  }
+  return ids;
+}
+
+std::string required_text(const nlohmann::json& body, const std::string& key) {
+  const auto it = body.find(key);
+  if (it == body.end() || it->is_null()) throw std::invalid_argument("the request names no " + key);
+  if (!it->is_string()) throw std::invalid_argument("\"" + key + "\" must be a text");
+  return it->get<std::string>();
+}
+
+nlohmann::json parse_body(const std::string& body) {
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(body);
+  } catch (const nlohmann::json::parse_error& error) {
+    throw std::invalid_argument(std::string("the request body is not JSON: ") + error.what());
+  }
+  if (!json.is_object()) throw std::invalid_argument("the request body must be a JSON object");
+  return json;
+}
+
+}  // namespace holdfast::serve

@@ -1,0 +1,266 @@
+#include "serve/routes.h"
+
+#include "serve/element_maps.h"
+#include "serve/http_error.h"
+#include "serve/model_view.h"
+#include "serve/request_json.h"
+
+#include <holdfast/errors.h>
+
+#include <fmt/format.h>
+#include <httplib.h>
+
+#include <fstream>
+#include <functional>
+#include <new>
+#include <sstream>
+
+namespace holdfast::serve {
+namespace {
+
+using nlohmann::json;
+
+std::string dumped(const json& value) {
+  // Texts from requests may not be UTF-8; replaced rather than thrown on.
+  return value.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+void send(httplib::Response& response, const json& body, int status = 200) {
+  response.status = status;
+  response.set_header("Cache-Control", "no-store");
+  response.set_content(dumped(body), "application/json");
+}
+
+void send_error(httplib::Response& response, int status, const std::string& message) {
+  send(response, json{{"error", message}}, status);
+}
+
+using Handler = std::function<void(const httplib::Request&, httplib::Response&)>;
+
+// The one place that turns exceptions into answers.
+Handler guarded(Handler handler, std::size_t max_body) {
+  return [handler = std::move(handler), max_body](const httplib::Request& request, httplib::Response& response) {
+    try {
+      if (request.body.size() > max_body) {
+        throw HttpError(413, fmt::format("a request body is at most {} bytes here, got {}", max_body, request.body.size()));
+      }
+      handler(request, response);
+    } catch (const HttpError& error) {
+      send_error(response, error.status(), error.what());
+    } catch (const InputError& error) {
+      send_error(response, 400, error.what());
+    } catch (const std::invalid_argument& error) {
+      send_error(response, 400, error.what());
+    } catch (const json::exception& error) {
+      // A member of the wrong type read from a body.
+      send_error(response, 400, std::string("bad request: ") + error.what());
+    } catch (const std::bad_alloc&) {
+      send_error(response, 500, "out of memory");
+    } catch (const std::exception& error) {
+      send_error(response, 500, std::string("internal error: ") + error.what());
+    } catch (...) {
+      send_error(response, 500, "internal error");
+    }
+  };
+}
+
+// A whole number from the query, or `fallback` when absent.
+int query_int(const httplib::Request& request, const std::string& key, int fallback) {
+  if (!request.has_param(key.c_str())) return fallback;
+  const std::string text = request.get_param_value(key.c_str());
+  const json value = json::parse(text, nullptr, false);
+  if (value.is_discarded() || !value.is_number_integer() || value.get<long long>() < -1 ||
+      value.get<long long>() > 1'000'000'000) {
+    throw std::invalid_argument("--" + key + ": '" + text + "' is not a whole number");
+  }
+  return value.get<int>();
+}
+
+std::string query_text(const httplib::Request& request, const std::string& key, const std::string& fallback) {
+  return request.has_param(key.c_str()) ? request.get_param_value(key.c_str()) : fallback;
+}
+
+// "refine" of a body: a whole number (or its text), 0 when absent.
+int body_refine(const json& body) {
+  const auto it = body.find("refine");
+  if (it == body.end() || it->is_null()) return 0;
+  const std::string text = setting_text(*it, "refine");
+  const json value = json::parse(text, nullptr, false);
+  if (value.is_discarded() || !value.is_number_integer()) {
+    throw std::invalid_argument("--refine: '" + text + "' is not a whole number");
+  }
+  const auto level = value.get<long long>();
+  if (level < 0 || level > 12) throw std::invalid_argument("--refine must be from 0 to 12, got " + text);
+  return static_cast<int>(level);
+}
+
+// Q1 and the ids as the command line's text prints them (ten significant digits, ids
+// space-separated), so that the page shows exactly what `holdfast search` shows.
+void add_texts(json& result) {
+  if (result.contains("q1") && result["q1"].is_number()) result["q1_text"] = fmt::format("{:.10g}", result["q1"].get<double>());
+  if (result.contains("elements") && result["elements"].is_array()) {
+    std::string ids;
+    for (const auto& id : result["elements"]) ids += (ids.empty() ? "" : " ") + id.dump();
+    result["elements_text"] = ids;
+  }
+}
+
+std::vector<Contact> body_contacts(const json& value, int dimension) {
+  if (!value.is_array()) throw std::invalid_argument("--contacts: expected a list of contacts");
+  std::vector<Contact> contacts;
+  for (const auto& item : value) {
+    std::vector<double> numbers;
+    if (item.is_object() && item.contains("point") && item.contains("normal")) {
+      for (const auto& x : item.at("point")) numbers.push_back(x.get<double>());
+      for (const auto& x : item.at("normal")) numbers.push_back(x.get<double>());
+    } else if (item.is_array()) {
+      for (const auto& x : item) numbers.push_back(x.get<double>());
+    }
+    if (numbers.size() != static_cast<std::size_t>(2 * dimension)) {
+      throw std::invalid_argument(fmt::format("--contacts: a contact of a {}D model is {} numbers (point, inward "
+                                              "normal) or {{point, normal}}, got {}",
+                                              dimension, 2 * dimension, dumped(item)));
+    }
+    Contact contact;
+    contact.point = Eigen::Vector3d::Zero();
+    contact.normal = Eigen::Vector3d::Zero();
+    for (int i = 0; i < dimension; ++i) {
+      contact.point[i] = numbers[i];
+      contact.normal[i] = numbers[dimension + i];
+    }
+    contacts.push_back(contact);
+  }
+  return contacts;
+}
+
+void serve_file(const StaticFiles& files, const httplib::Request& request, httplib::Response& response) {
+  const auto file = files.find(request.path);
+  if (!file) throw not_found("no page " + request.path);
+  std::ifstream in(file->path, std::ios::binary);
+  if (!in) {
+    throw not_found(file->path.string() + " is missing" +
+                    (file->package == "holdfast" ? std::string() : " (install " + file->package + ")"));
+  }
+  std::ostringstream content;
+  content << in.rdbuf();
+  response.set_header("Cache-Control", "no-cache");
+  response.set_content(content.str(), file->content_type.c_str());
+}
+
+}  // namespace
+
+void add_routes(httplib::Server& server, Services& services) {
+  const std::size_t limit = services.max_body_bytes;
+  const std::size_t upload_limit = services.models.limits().max_upload_bytes;
+  Services* s = &services;
+
+  server.Get("/api/models", guarded([s](const httplib::Request&, httplib::Response& response) {
+               send(response, s->models.list());
+             }, limit));
+  // An upload: the file's bytes as the body, its name in ?name=.
+  server.Post("/api/models", guarded([s](const httplib::Request& request, httplib::Response& response) {
+                send(response, s->models.upload(query_text(request, "name", ""), request.body));
+              }, upload_limit));
+  server.Get(R"(/api/models/(.+))", guarded([s](const httplib::Request& request, httplib::Response& response) {
+               send(response, model_view(s->models.get(request.matches[1], query_int(request, "refine", 0))));
+             }, limit));
+  server.Get("/api/distances", guarded([s](const httplib::Request& request, httplib::Response& response) {
+               const auto source = s->models.get(query_text(request, "model", ""), query_int(request, "refine", 0));
+               send(response, distance_map(*source.model, query_int(request, "from", 0),
+                                           query_text(request, "neighborhood", "extended"),
+                                           query_text(request, "distance", "euclidean")));
+             }, limit));
+  server.Get("/api/sampling", guarded([s](const httplib::Request& request, httplib::Response& response) {
+               const auto source = s->models.get(query_text(request, "model", ""), query_int(request, "refine", 0));
+               send(response, sampling_order(*source.model, query_int(request, "start", -1),
+                                             query_text(request, "neighborhood", "extended"),
+                                             query_text(request, "distance", "euclidean")));
+             }, limit));
+  server.Post("/api/contribution", guarded([s](const httplib::Request& request, httplib::Response& response) {
+                const json body = parse_body(request.body);
+                const auto source = s->models.get(required_text(body, "model"), body_refine(body));
+                const auto elements = element_ids(body.value("elements", json::array()), "elements");
+                const auto settings = to_request(body, {"model", "refine", "elements"});
+                send(response, contribution_map(source, elements, settings, s->stopping));
+              }, limit));
+  server.Post("/api/evaluate", guarded([s](const httplib::Request& request, httplib::Response& response) {
+                const json body = parse_body(request.body);
+                const auto source = s->models.get(required_text(body, "model"), body_refine(body));
+                const auto settings = to_request(body, {"model", "refine", "elements", "contacts"});
+                json result;
+                if (body.contains("contacts") && !body["contacts"].is_null()) {
+                  if (body.contains("elements")) throw std::invalid_argument("give --elements or --contacts, not both");
+                  result = api::evaluate_contacts(source, body_contacts(body["contacts"], source.model->dimension()),
+                                                  settings);
+                } else {
+                  if (!body.contains("elements")) throw std::invalid_argument("--elements or --contacts is required");
+                  result = api::evaluate(source, element_ids(body["elements"], "elements"), settings);
+                }
+                add_texts(result);
+                send(response, result);
+              }, limit));
+  server.Post("/api/search", guarded([s](const httplib::Request& request, httplib::Response& response) {
+                const json body = parse_body(request.body);
+                const auto source = s->models.get(required_text(body, "model"), body_refine(body));
+                const auto settings = to_request(body, {"model", "refine"});
+                if (!settings.count("points")) throw std::invalid_argument("--points is required");
+                const std::string id = s->jobs.start([source, settings](const api::RunCallbacks& callbacks) {
+                  json result = api::search(source, settings, callbacks);
+                  add_texts(result);
+                  return result;
+                });
+                // Settings are checked as the search begins: a refusal comes back as this
+                // request's 400, not as a job that failed.
+                s->jobs.wait_started(id, 1.0);
+                if (const auto refusal = s->jobs.input_failure(id)) {
+                  s->jobs.forget(id);
+                  throw std::invalid_argument(*refusal);
+                }
+                send(response, json{{"job", id}});
+              }, limit));
+  server.Get(R"(/api/jobs/([^/]+))", guarded([s](const httplib::Request& request, httplib::Response& response) {
+               const auto status = s->jobs.status(request.matches[1]);
+               if (!status) throw not_found("no job " + std::string(request.matches[1]));
+               send(response, *status);
+             }, limit));
+  server.Delete(R"(/api/jobs/([^/]+))", guarded([s](const httplib::Request& request, httplib::Response& response) {
+                  if (!s->jobs.cancel(request.matches[1])) throw not_found("no job " + std::string(request.matches[1]));
+                  send(response, *s->jobs.status(request.matches[1]));
+                }, limit));
+  server.Get("/api/solvers", guarded([](const httplib::Request&, httplib::Response& response) {
+               json catalogue = api::solvers();
+               // Which of the case's settings POST /api/evaluate takes (the contact's; a search's
+               // points, measure... are refused there): the page sends only these with a set.
+               json names = json::array();
+               for (const auto& setting : CaseSettings::contact_declaration().settings()) names.push_back(setting.name);
+               catalogue["evaluate_settings"] = names;
+               send(response, catalogue);
+             }, limit));
+  server.Get("/api/runs", guarded([s](const httplib::Request&, httplib::Response& response) {
+               send(response, s->runs.list());
+             }, limit));
+  server.Get(R"(/api/runs/(.+))", guarded([s](const httplib::Request& request, httplib::Response& response) {
+               send(response, s->runs.get(request.matches[1]));
+             }, limit));
+
+  // The page, by a fixed table (static_files.h).
+  server.Get(R"(/|/index\.html|/app\.js|/style\.css|/static/[A-Za-z.]+)",
+             guarded([s](const httplib::Request& request, httplib::Response& response) {
+               serve_file(s->files, request, response);
+             }, limit));
+
+  // What no route matched, and what httplib refused itself (a body over its limit): JSON too.
+  server.set_error_handler([](const httplib::Request& request, httplib::Response& response) {
+    if (!response.body.empty()) return;
+    const std::string message = response.status == 404   ? "no route " + request.method + " " + request.path
+                                : response.status == 413 ? "the request body is too large"
+                                : response.status == 405 ? "method not allowed"
+                                                         : "bad request";
+    send(response, json{{"error", message}}, response.status);
+  });
+  server.set_exception_handler([](const httplib::Request&, httplib::Response& response, std::exception_ptr) {
+    send_error(response, 500, "internal error");
+  });
+}
+
+}  // namespace holdfast::serve
