@@ -5,6 +5,7 @@
 #include "parse_errors.h"
 #include "setting_flags.h"
 #include "report_command.h"
+#include "serve_command.h"
 #include "sweep_command.h"
 
 #include <holdfast/element_graph.h>
@@ -387,6 +388,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   HarnessCommands harness(app);  // sweep, sweep merge, recommend
   ReportCommandOptions report;
   auto* report_cmd = add_report_command(app, report);
+  ServeCommandOptions serve;
+  auto* serve_cmd = add_serve_command(app, serve);
   check_numbers_are_decimal(app);
 
   if (const auto unknown = unknown_flag_message(app, argc, argv)) {
@@ -415,6 +418,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (check_cmd->parsed()) return check_command(check, out);
     if (harness.parsed()) return harness.run(std::vector<std::string>(argv, argv + argc), out, err);
     if (report_cmd->parsed()) return report_command(report, std::vector<std::string>(argv, argv + argc), out, err);
+    if (serve_cmd->parsed()) return serve_command(serve, out, err);
     return solvers_command(solvers, out);
   } catch (const InputError& error) {
     err << "holdfast: " << error.what() << '\n';
