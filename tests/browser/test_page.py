@@ -1,0 +1,237 @@
+#!/usr/bin/python3
+"""The page of `holdfast serve` in headless Chromium (ctest label `browser`).
+
+Starts `holdfast serve --port 0`, reads its first line for the address, then: loads searches from
+the URL and compares #q1 and #elements with the command line's text output; clicks a set and
+compares its Q1 with `holdfast evaluate`; colours by distance, sampling order and contribution;
+cancels a long search from the keyboard (Esc) and checks the best set is kept; opens the compare
+and run-log tabs; and fails on any error in the browser's console. Screenshots go to --output.
+
+Exits 77 (ctest's SKIP_RETURN_CODE) with a message where Chromium, chromedriver or selenium is
+missing.
+"""
+import argparse
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+SKIP = 77
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE = os.path.dirname(os.path.dirname(HERE))
+DATASETS = os.path.join(SOURCE, "datasets")
+REPORTS = os.path.join(SOURCE, "reports")
+
+
+def skip(message):
+    print(f"SKIP: {message}")
+    sys.exit(SKIP)
+
+
+try:
+    from selenium import webdriver
+    from selenium.common.exceptions import TimeoutException
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+    from selenium.webdriver.support.ui import Select, WebDriverWait
+except ImportError:
+    skip("python3-selenium is not installed (apt-get install chromium chromium-driver python3-selenium)")
+
+
+def find_program(names):
+    for name in names:
+        path = shutil.which(name) or (f"/usr/bin/{name}" if os.path.exists(f"/usr/bin/{name}") else None)
+        if path:
+            return path
+    return None
+
+
+class Failures:
+    def __init__(self):
+        self.items = []
+
+    def check(self, condition, message):
+        if condition:
+            print(f"ok: {message}")
+        else:
+            print(f"FAIL: {message}")
+            self.items.append(message)
+
+
+def cli_text(holdfast, args):
+    """The command line's text output, and the value after each label ("Q1", "elements")."""
+    out = subprocess.run([holdfast] + args, check=True, capture_output=True, text=True).stdout
+    fields = {}
+    for line in out.splitlines():
+        match = re.match(r"^(\S+(?: \S+)?)\s{2,}(.*)$", line)
+        if match and match.group(1) not in fields:
+            fields[match.group(1)] = match.group(2).strip()
+    return fields
+
+
+def start_server(holdfast):
+    process = subprocess.Popen([holdfast, "serve", "--port", "0", "--runs", REPORTS],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    line = process.stdout.readline().strip()
+    match = re.fullmatch(r"serving (http://127\.0\.0\.1:\d+/)", line)
+    if not match:
+        process.kill()
+        raise SystemExit(f"FAIL: the first line of holdfast serve is {line!r}; stderr: {process.stderr.read()}")
+    return process, match.group(1)
+
+
+def make_driver():
+    chromium = find_program(["chromium", "chromium-browser", "google-chrome"])
+    driver_path = find_program(["chromedriver"])
+    if not chromium or not driver_path:
+        skip("chromium or chromedriver is not installed (apt-get install chromium chromium-driver)")
+    options = webdriver.ChromeOptions()
+    options.binary_location = chromium
+    for flag in ["--headless=new", "--no-sandbox", "--window-size=1280,800", "--use-angle=swiftshader",
+                 "--enable-unsafe-swiftshader", "--disable-dev-shm-usage"]:
+        options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    try:
+        from selenium.webdriver.chrome.service import Service
+        return webdriver.Chrome(service=Service(driver_path), options=options)
+    except Exception as error:  # a browser that does not start here is a missing prerequisite
+        skip(f"chromium did not start: {error}")
+
+
+def text_of(driver, element_id):
+    return driver.find_element(By.ID, element_id).text.strip()
+
+
+def wait_text(driver, element_id, seconds, unwanted=("–", "", "none")):
+    WebDriverWait(driver, seconds).until(lambda d: text_of(d, element_id) not in unwanted)
+    return text_of(driver, element_id)
+
+
+def console_errors(driver, seen):
+    entries = driver.get_log("browser")
+    seen.extend(entries)
+    return [e for e in entries if e.get("level") == "SEVERE"]
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--holdfast", required=True)
+    parser.add_argument("--output", required=True)
+    args = parser.parse_args()
+    os.makedirs(args.output, exist_ok=True)
+    failures = Failures()
+    driver = make_driver()
+    server, url = start_server(args.holdfast)
+    log = []
+    errors = []
+    try:
+        shot = lambda name: driver.save_screenshot(os.path.join(args.output, name))
+
+        # 1. The square, from the URL: the four midpoints at mu 0.5.
+        driver.get(url + "?model=square.xy&points=4&mu=0.5&solver=swap&run=1")
+        q1 = wait_text(driver, "q1", 60)
+        expected = cli_text(args.holdfast, ["search", os.path.join(DATASETS, "square.xy"), "--points", "4",
+                                            "--mu", "0.5", "--solver", "swap", "--quiet"])
+        failures.check(q1 == expected["Q1"], f"square: #q1 {q1!r} is the command line's {expected['Q1']!r}")
+        failures.check(text_of(driver, "elements") == expected["elements"],
+                       f"square: #elements {text_of(driver, 'elements')!r} is {expected['elements']!r}")
+        # Click the four segments: the set's Q1 is evaluate's.
+        for line in driver.find_elements(By.CSS_SELECTOR, "#view svg line")[:4]:
+            line.click()
+        set_q1 = wait_text(driver, "set-q1", 30)
+        ids = text_of(driver, "set-elements").split()
+        evaluated = cli_text(args.holdfast, ["evaluate", os.path.join(DATASETS, "square.xy"), "--elements",
+                                             ",".join(ids), "--mu", "0.5"])
+        WebDriverWait(driver, 30).until(lambda d: text_of(d, "set-q1") == evaluated["Q1"])
+        failures.check(text_of(driver, "set-q1") == evaluated["Q1"],
+                       f"square: the clicked set {ids} has Q1 {text_of(driver, 'set-q1')!r} = evaluate's {evaluated['Q1']!r}")
+        shot("square.png")
+        errors += console_errors(driver, log)
+
+        # 2. The pawn, 7 points at mu 0.1, 300 visits: the README's main job.
+        driver.get(url + "?model=pawn-1248.off&points=7&mu=0.1&solver=swap&max-visited=300&run=1")
+        q1 = wait_text(driver, "q1", 180)
+        expected = cli_text(args.holdfast, ["search", os.path.join(DATASETS, "pawn-1248.off"), "--points", "7",
+                                            "--mu", "0.1", "--solver", "swap", "--max-visited", "300", "--quiet"])
+        failures.check(q1 == expected["Q1"], f"pawn: #q1 {q1!r} is the command line's {expected['Q1']!r}")
+        failures.check(text_of(driver, "elements") == expected["elements"],
+                       f"pawn: #elements {text_of(driver, 'elements')!r} is {expected['elements']!r}")
+        time.sleep(0.5)
+        shot("pawn.png")
+        # Click triangles on the mesh (clicks, not drags): the set's Q1 is evaluate's.
+        canvas = driver.find_element(By.CSS_SELECTOR, "#view canvas")
+        width, height = canvas.size["width"], canvas.size["height"]
+        for dx, dy in [(0, -0.25), (0, 0.05), (0.04, 0.3), (-0.05, -0.1)]:
+            ActionChains(driver).move_to_element_with_offset(canvas, int(dx * width), int(dy * height)).click().perform()
+            time.sleep(0.2)
+        ids = [i for i in text_of(driver, "set-elements").split() if i != "none"]
+        failures.check(len(ids) >= 2, f"pawn: clicking the mesh picked elements {ids}")
+        if ids:
+            evaluated = cli_text(args.holdfast, ["evaluate", os.path.join(DATASETS, "pawn-1248.off"), "--elements",
+                                                 ",".join(ids), "--mu", "0.1"])
+            try:
+                WebDriverWait(driver, 30).until(lambda d: text_of(d, "set-q1") == evaluated["Q1"])
+            except TimeoutException:
+                pass
+            failures.check(text_of(driver, "set-q1") == evaluated["Q1"],
+                           f"pawn: the clicked set has Q1 {text_of(driver, 'set-q1')!r} = evaluate's {evaluated['Q1']!r}")
+        for mode in ["distance", "sampling", "contribution"]:
+            Select(driver.find_element(By.ID, "colour")).select_by_value(mode)
+            WebDriverWait(driver, 60).until(lambda d: d.find_element(By.ID, "legend").text.strip() != "")
+            time.sleep(0.3)
+            shot(f"pawn-{mode}.png")
+            failures.check(True, f"pawn: coloured by {mode}")
+        errors += console_errors(driver, log)
+
+        # 3. A long search, cancelled from the keyboard: the best set so far is kept.
+        driver.get(url + "?model=pawn-1248.off&points=7&mu=0.1&solver=anneal&max-evaluations=50000000&run=1")
+        WebDriverWait(driver, 60).until(lambda d: "best" in text_of(d, "progress-text"))
+        time.sleep(1.5)
+        shot("cancel-running.png")
+        driver.find_element(By.TAG_NAME, "body").send_keys(Keys.ESCAPE)
+        status = wait_text(driver, "result-status", 60)
+        failures.check(status == "cancelled", f"anneal cancelled with Esc: status {status!r}")
+        failures.check(len(text_of(driver, "elements").split()) == 7, f"the best set so far is kept: {text_of(driver, 'elements')!r}")
+        shot("cancelled.png")
+
+        # 4. The session's results side by side, and a run log.
+        driver.find_element(By.CSS_SELECTOR, ".tab[data-tab=compare]").click()
+        time.sleep(0.5)
+        rows = driver.find_elements(By.CSS_SELECTOR, "#compare-table tr")
+        failures.check(len(rows) >= 2, f"compare: {len(rows) - 1} results in the table")
+        shot("compare.png")
+        driver.find_element(By.CSS_SELECTOR, ".tab[data-tab=runs]").click()
+        try:
+            WebDriverWait(driver, 60).until(lambda d: "runs shown" in text_of(d, "run-count"))
+            failures.check(True, f"run log: {text_of(driver, 'run-count')}")
+            Select(driver.find_element(By.ID, "run-log")).select_by_value("paper-run")
+            WebDriverWait(driver, 60).until(lambda d: "of 252" in text_of(d, "run-count"))
+            time.sleep(0.5)
+        except TimeoutException:
+            failures.check(False, "run log: the charts appeared")
+        shot("runs.png")
+        errors += console_errors(driver, log)
+        failures.check(not errors, "no errors in the browser's console" +
+                       ("" if not errors else ": " + "; ".join(e["message"] for e in errors)))
+    finally:
+        driver.quit()
+        server.send_signal(signal.SIGTERM)
+        try:
+            status = server.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            status = None
+        failures.check(status == 128 + signal.SIGTERM, f"holdfast serve stopped on SIGTERM with status {status}")
+    print(f"screenshots in {args.output}")
+    if failures.items:
+        print(f"{len(failures.items)} failed")
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
