@@ -1,5 +1,7 @@
 #include "serve/request_json.h"
 
+#include <holdfast/element_ids.h>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -56,39 +58,21 @@ api::Request to_request(const nlohmann::json& body, const std::set<std::string>&
 std::vector<int> element_ids(const nlohmann::json& value, const std::string& key) {
   std::vector<int> ids;
   const auto bad = [&key](const std::string& what) {
-    return std::invalid_argument("--" + key + ": " + what + " is not an element id");
+    return std::invalid_argument("--" + key + ": '" + what + "' is not an element id (a whole number >= 0)");
   };
-  if (value.is_string()) {
-    const std::string text = value.get<std::string>();
-    std::size_t i = 0;
-    while (i < text.size()) {
-      if (text[i] == ',' || text[i] == ' ') {
-        ++i;
-        continue;
-      }
-      std::size_t end = i;
-      while (end < text.size() && text[end] != ',' && text[end] != ' ') ++end;
-      const std::string word = text.substr(i, end - i);
-      for (char c : word) {
-        if (c < '0' || c > '9') throw bad("'" + word + "'");
-      }
-      if (word.size() > 9) throw bad("'" + word + "'");
-      ids.push_back(std::stoi(word));
-      i = end;
-    }
-    return ids;
-  }
+  // A text as the command line takes it, by the kernel's one parser of ids.
+  if (value.is_string()) return parse_element_ids(value.get<std::string>(), "--" + key);
   if (!value.is_array()) throw std::invalid_argument("--" + key + ": expected a list of element ids");
   for (const auto& item : value) {
     if (item.is_number_unsigned() || item.is_number_integer()) {
       const auto id = item.get<long long>();
-      if (id < 0 || id > std::numeric_limits<int>::max()) throw bad(item.dump());
+      if (id < 0 || id > std::numeric_limits<int>::max()) throw bad(item.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
       ids.push_back(static_cast<int>(id));
     } else if (item.is_number_float() && std::floor(item.get<double>()) == item.get<double>() &&
                item.get<double>() >= 0 && item.get<double>() <= std::numeric_limits<int>::max()) {
       ids.push_back(static_cast<int>(item.get<double>()));
     } else {
-      throw bad(item.dump());
+      throw bad(item.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     }
   }
   return ids;

@@ -5,6 +5,8 @@
 #include "serve/model_view.h"
 #include "serve/request_json.h"
 
+#include <api/search.h>
+
 #include <holdfast/errors.h>
 
 #include <fmt/format.h>
@@ -204,13 +206,16 @@ void add_routes(httplib::Server& server, Services& services) {
                 const auto source = s->models.get(required_text(body, "model"), body_refine(body));
                 const auto settings = to_request(body, {"model", "refine"});
                 if (!settings.count("points")) throw std::invalid_argument("--points is required");
+                // The settings are checked now, by the same declarations the search uses: a
+                // refusal is this request's 400, not a job that failed.
+                (void)api::parse_search_request(settings);
                 const std::string id = s->jobs.start([source, settings](const api::RunCallbacks& callbacks) {
                   json result = api::search(source, settings, callbacks);
                   add_texts(result);
                   return result;
                 });
-                // Settings are checked as the search begins: a refusal comes back as this
-                // request's 400, not as a job that failed.
+                // What depends on the model (points, candidates) is checked as the search begins:
+                // a refusal there comes back as this request's 400 too.
                 s->jobs.wait_started(id, 1.0);
                 if (const auto refusal = s->jobs.input_failure(id)) {
                   s->jobs.forget(id);

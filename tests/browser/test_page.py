@@ -140,8 +140,10 @@ def main():
         failures.check(text_of(driver, "elements") == expected["elements"],
                        f"square: #elements {text_of(driver, 'elements')!r} is {expected['elements']!r}")
         # Click the four segments: the set's Q1 is evaluate's.
-        for line in driver.find_elements(By.CSS_SELECTOR, "#view svg line")[:4]:
-            line.click()
+        for index in range(4):  # found again each time: the view may be redrawn between clicks
+            line = driver.find_elements(By.CSS_SELECTOR, "#view svg line")[index]
+            ActionChains(driver).move_to_element(line).click().perform()
+            time.sleep(0.2)
         set_q1 = wait_text(driver, "set-q1", 30)
         ids = text_of(driver, "set-elements").split()
         evaluated = cli_text(args.holdfast, ["evaluate", os.path.join(DATASETS, "square.xy"), "--elements",
@@ -179,6 +181,11 @@ def main():
                 pass
             failures.check(text_of(driver, "set-q1") == evaluated["Q1"],
                            f"pawn: the clicked set has Q1 {text_of(driver, 'set-q1')!r} = evaluate's {evaluated['Q1']!r}")
+        # The search's own set, taken as the user's: evaluate gives the search's Q1.
+        driver.find_element(By.ID, "set-from-result").click()
+        WebDriverWait(driver, 30).until(lambda d: text_of(d, "set-q1") == text_of(d, "q1"))
+        failures.check(text_of(driver, "set-q1") == expected["Q1"],
+                       f"pawn: the result's set evaluated again: {text_of(driver, 'set-q1')!r}")
         for mode in ["distance", "sampling", "contribution"]:
             Select(driver.find_element(By.ID, "colour")).select_by_value(mode)
             WebDriverWait(driver, 60).until(lambda d: d.find_element(By.ID, "legend").text.strip() != "")
@@ -187,7 +194,18 @@ def main():
             failures.check(True, f"pawn: coloured by {mode}")
         errors += console_errors(driver, log)
 
-        # 3. A long search, cancelled from the keyboard: the best set so far is kept.
+        # 3. A 20,000-triangle mesh (the pawn refined twice): contacts still drawn and visible.
+        driver.get(url + "?model=pawn-1248.off&refine=2&points=7&mu=0.1&solver=swap&max-visited=300&run=1")
+        q1 = wait_text(driver, "q1", 300)
+        expected = cli_text(args.holdfast, ["search", os.path.join(DATASETS, "pawn-1248.off"), "--refine", "2",
+                                            "--points", "7", "--mu", "0.1", "--solver", "swap", "--max-visited", "300",
+                                            "--quiet"])
+        failures.check(q1 == expected["Q1"], f"pawn refined twice (19968 triangles): #q1 {q1!r} is {expected['Q1']!r}")
+        time.sleep(0.5)
+        shot("pawn-20k.png")
+        errors += console_errors(driver, log)
+
+        # 4. A long search, cancelled from the keyboard: the best set so far is kept.
         driver.get(url + "?model=pawn-1248.off&points=7&mu=0.1&solver=anneal&max-evaluations=50000000&run=1")
         WebDriverWait(driver, 60).until(lambda d: "best" in text_of(d, "progress-text"))
         time.sleep(1.5)
@@ -198,7 +216,7 @@ def main():
         failures.check(len(text_of(driver, "elements").split()) == 7, f"the best set so far is kept: {text_of(driver, 'elements')!r}")
         shot("cancelled.png")
 
-        # 4. The session's results side by side, and a run log.
+        # 5. The session's results side by side, and a run log.
         driver.find_element(By.CSS_SELECTOR, ".tab[data-tab=compare]").click()
         time.sleep(0.5)
         rows = driver.find_elements(By.CSS_SELECTOR, "#compare-table tr")
@@ -217,6 +235,17 @@ def main():
         errors += console_errors(driver, log)
         failures.check(not errors, "no errors in the browser's console" +
                        ("" if not errors else ": " + "; ".join(e["message"] for e in errors)))
+    except Exception:
+        # What the page showed and said when it went wrong.
+        driver.save_screenshot(os.path.join(args.output, "failure.png"))
+        for entry in log + driver.get_log("browser"):
+            print(f"console: {entry.get('level')} {entry.get('message')}")
+        for element_id in ["status", "set-elements", "set-q1", "set-error", "q1", "progress-text"]:
+            try:
+                print(f"#{element_id}: {text_of(driver, element_id)!r}")
+            except Exception:
+                pass
+        raise
     finally:
         driver.quit()
         server.send_signal(signal.SIGTERM)

@@ -305,8 +305,15 @@ const RESULT_COLOUR = [200, 40, 60];
 function elementColours(count) {
   const colours = new Array(count);
   const values = state.colourValues;
+  // The scale spans the 2nd to the 98th percentile: a few extreme elements do not flatten the rest.
   let lo = Infinity, hi = -Infinity;
-  if (values) for (const v of values) if (v !== null && isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+  if (values) {
+    const finite = values.filter((v) => v !== null && isFinite(v)).sort((a, b) => a - b);
+    if (finite.length) {
+      lo = finite[Math.floor(0.02 * (finite.length - 1))];
+      hi = finite[Math.ceil(0.98 * (finite.length - 1))];
+    }
+  }
   for (let e = 0; e < count; ++e) {
     if (values && values[e] !== null && isFinite(values[e])) colours[e] = ramp(hi > lo ? (values[e] - lo) / (hi - lo) : 0.5);
     else colours[e] = BASE;
@@ -341,7 +348,19 @@ class MeshView {
     const c = new THREE.Vector3(view.centroid[0], view.centroid[1], view.centroid[2]);
     this.centroid = c;
     this.camera = new THREE.PerspectiveCamera(35, width / height, this.rho * 0.01, this.rho * 100);
-    this.camera.position.set(c.x + 1.8 * this.rho, c.y + 1.4 * this.rho, c.z + 3.2 * this.rho);
+    // Upright: the model's longest extent is the view's up (a pawn stands on its base).
+    const low = [Infinity, Infinity, Infinity], high = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < view.vertices.length; ++i) {
+      low[i % 3] = Math.min(low[i % 3], view.vertices[i]);
+      high[i % 3] = Math.max(high[i % 3], view.vertices[i]);
+    }
+    const extent = high.map((h, k) => h - low[k]);
+    const up = extent.indexOf(Math.max(...extent));
+    const axes = [new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 1, 0), new THREE.Vector3(0, 0, 1)];
+    this.camera.up.copy(axes[up]);
+    const side = axes[(up + 1) % 3], front = axes[(up + 2) % 3];
+    this.camera.position.copy(c).addScaledVector(front, 3.2 * this.rho).addScaledVector(side, 1.6 * this.rho)
+      .addScaledVector(axes[up], 1.2 * this.rho);
     this.scene.add(new THREE.AmbientLight(0xffffff, 0.55));
     const light = new THREE.DirectionalLight(0xffffff, 0.65);
     light.position.set(1, 2, 3);
@@ -498,7 +517,12 @@ class ContourView {
     this.count = view.element_count;
     this.contacts = [];
     this.mu = 0;
-    this.resizeObserver = new ResizeObserver(() => this.draw());
+    this.size = '';
+    // Redrawn when the view's size changes (not on every layout pass: the lines stay the same).
+    this.resizeObserver = new ResizeObserver(() => {
+      const size = `${container.clientWidth}x${container.clientHeight}`;
+      if (size !== this.size) this.draw();
+    });
     this.resizeObserver.observe(container);
     this.draw();
   }
@@ -507,6 +531,7 @@ class ContourView {
 
   draw() {
     const width = this.container.clientWidth || 600, height = this.container.clientHeight || 500;
+    this.size = `${this.container.clientWidth}x${this.container.clientHeight}`;
     const v = this.view.vertices, n = v.length / 2;
     let minx = Infinity, miny = Infinity, maxx = -Infinity, maxy = -Infinity;
     for (let i = 0; i < n; ++i) {
@@ -541,6 +566,7 @@ class ContourView {
       this.segments.push(line);
     }
     this.markers = document.createElementNS(SVG, 'g');
+    this.markers.setAttribute('pointer-events', 'none');  // clicks reach the segments under the contacts
     svg.appendChild(this.markers);
     this.container.innerHTML = '';
     this.container.appendChild(svg);
@@ -794,6 +820,7 @@ async function runSearch() {
         if (status.progress) setProgress({ ...status.progress, fraction: status.state === 'done' ? 1 : status.progress.fraction });
         showResult(result);
         state.session.push({ body, result, state: status.state });
+        saveSession();
         renderCompare();
         say(`${status.state}: Q1 ${result.q1_text || formatG10(result.q1)} in ${short((Date.now() - started) / 1000)} s`);
       }
@@ -861,6 +888,23 @@ function applyUrlSettings() {
 }
 
 // ---------------------------------------------------------------- compare
+
+// The session's results survive a reload of the page (a new URL), not the closing of the tab.
+function saveSession() {
+  try {
+    sessionStorage.setItem('holdfast-session', JSON.stringify(state.session.slice(-20)));
+  } catch (error) {
+    // Full: the oldest results are dropped until the rest fit.
+    while (state.session.length > 1) {
+      state.session.shift();
+      try { sessionStorage.setItem('holdfast-session', JSON.stringify(state.session)); return; } catch (e) { /* smaller */ }
+    }
+  }
+}
+
+function loadSession() {
+  try { state.session = JSON.parse(sessionStorage.getItem('holdfast-session') || '[]'); } catch (error) { state.session = []; }
+}
 
 function renderCompare() {
   const table = $('compare-table');
@@ -985,13 +1029,17 @@ function drawRunCharts() {
     options: { animation: false, maintainAspectRatio: false, scales: { x: { title: { display: true, text: 'm' } }, y: { title: { display: true, text: 'mean Q1' } } } },
   });
 
-  // Quality against time: each run's trace (at most 24 runs), else its final point.
-  const shown = byMu(bySolver).slice(0, 24);
+  // Quality against time: each run's trace (the first 12 runs the filters keep), else its final point.
+  const shown = byMu(bySolver).slice(0, 12);
   chart('time', $('chart-time'), {
     type: 'scatter',
     data: { datasets: shown.map((r, i) => {
       const trace = state.runLog.traces[r.run_id] || [];
-      const data = trace.length ? trace.map((p) => ({ x: p.seconds, y: p.value })) : [{ x: r.seconds, y: r.q1 }];
+      // The best so far against time (a multi-start trace merges its starts, not in time order).
+      let best = -Infinity;
+      const data = trace.length
+        ? [...trace].sort((a, b) => a.seconds - b.seconds).map((p) => ({ x: p.seconds, y: (best = Math.max(best, p.value)) }))
+        : [{ x: r.seconds, y: r.q1 }];
       return { label: `${r.label || r.solver} m=${r.points} mu=${r.mu} seed ${r.seed}`, data, showLine: true, stepped: true, pointRadius: 1.5, borderColor: palette(i), backgroundColor: palette(i) };
     }) },
     options: { animation: false, maintainAspectRatio: false, plugins: { legend: { display: shown.length <= 8 } },
@@ -1054,6 +1102,7 @@ function wire() {
 
 async function start() {
   wire();
+  loadSession();
   try {
     state.catalogue = await api('GET', '/api/solvers');
     buildForm(state.catalogue);
