@@ -123,6 +123,9 @@ def main():
     parser.add_argument("--output", required=True)
     args = parser.parse_args()
     os.makedirs(args.output, exist_ok=True)
+    stale = os.path.join(args.output, "failure.png")
+    if os.path.exists(stale):
+        os.remove(stale)  # from an earlier run: only this run's failure is shown
     failures = Failures()
     driver = make_driver()
     server, url = start_server(args.holdfast)
