@@ -9,6 +9,7 @@
 #include <chrono>
 #include <csignal>
 #include <ostream>
+#include <stdexcept>
 #include <thread>
 
 namespace holdfast::cli {
@@ -42,8 +43,8 @@ int serve_command(const ServeCommandOptions& options, std::ostream& out, std::os
   settings.port = options.port;
   settings.host = options.host;
   serve::Server server(settings);
-  const int port = server.bind();
 
+  // Said before binding, so that it is said even when the address cannot be bound.
   if (!serve::is_loopback(options.host)) {
     std::string models;
     for (const auto& folder : server.options().models) models += (models.empty() ? "" : ", ") + folder.string();
@@ -53,6 +54,16 @@ int serve_command(const ServeCommandOptions& options, std::ostream& out, std::os
                        "can read the models under {}{}, upload models and run searches on it\n",
                        options.host, models, runs.empty() ? "" : " and the run logs under " + runs);
   }
+  int port = 0;
+  try {
+    port = server.bind();
+  } catch (const std::runtime_error& error) {
+    // Not an internal error: the address is taken or not this machine's (exit 1, as the SPEC's
+    // "any other failure").
+    err << "holdfast serve: " << error.what() << '\n';
+    return 1;
+  }
+
   // A client that goes away mid-answer must not end the program.
   std::signal(SIGPIPE, SIG_IGN);
   InterruptGuard guard;

@@ -79,6 +79,18 @@ TEST(ServeProgram, CtrlCStopsItToo) {
   EXPECT_EQ(stop(child, SIGINT), 130);
 }
 
+// Off loopback the program warns, naming what it exposes. 192.0.2.1 (TEST-NET-1, RFC 5737) is
+// no address of this machine: the warning comes, then the bind fails (exit 1), and nothing is
+// ever exposed by the test.
+TEST(ServeProgram, WarnsOffLoopback) {
+  const CliRun run = run_cli({"serve", "--host", "192.0.2.1", "--port", "0", "--models", datasets()});
+  EXPECT_EQ(run.status, 1) << run.err;
+  EXPECT_NE(run.err.find("warning: listening on 192.0.2.1, not loopback"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find(datasets()), std::string::npos) << run.err;
+  EXPECT_EQ(run.out, "");
+  EXPECT_NE(run.err.find("cannot listen on 192.0.2.1"), std::string::npos) << run.err;
+}
+
 TEST(ServeProgram, AMissingFolderIsBadUsage) {
   const CliRun run = run_cli({"serve", "--models", "/nonexistent-folder-for-holdfast", "--port", "0"});
   EXPECT_EQ(run.status, 2);
