@@ -16,6 +16,23 @@ option(HOLDFAST_BUILD_DATASETS "Build the generator of the reference objects" ON
 option(HOLDFAST_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(HOLDFAST_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only; instruments everything)" OFF)
 
+# The Python module (src/python) needs numpy, which Debian installs for /usr/bin/python3 only: a
+# pyenv or virtualenv python3 first on PATH would otherwise be found, without numpy. Pass
+# -DPython3_EXECUTABLE=... to build for another interpreter.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development NumPy QUIET)
+if(Python3_FOUND AND Python3_NumPy_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+  set(holdfast_python_found ON)
+else()
+  set(holdfast_python_found OFF)
+endif()
+option(HOLDFAST_BUILD_PYTHON "Build the Python module holdfast (pybind11, numpy) into build/python" ${holdfast_python_found})
+
 include(GNUInstallDirs)
 
 # Position-independent code everywhere: the Python module is a shared object that links the
@@ -75,6 +92,16 @@ if(HOLDFAST_BUILD_BENCHMARKS)
 endif()
 if(HOLDFAST_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
+endif()
+# After the tests: src/python registers the pytest suite when they are built.
+if(HOLDFAST_BUILD_PYTHON AND holdfast_python_found)
+  add_subdirectory(src/python)
+elseif(HOLDFAST_BUILD_PYTHON)
+  message(STATUS "holdfast: the Python module is skipped: it needs pybind11 (pybind11-dev) and numpy for "
+                 "${Python3_EXECUTABLE} (python3-dev python3-numpy); found Python3 ${Python3_FOUND}, "
+                 "numpy ${Python3_NumPy_FOUND}, pybind11 ${pybind11_FOUND}")
+else()
+  message(STATUS "holdfast: the Python module is off (HOLDFAST_BUILD_PYTHON)")
 endif()
 
 # Package config, so that another project can find_package(holdfast) and link holdfast::core.

@@ -1,0 +1,577 @@
+// The Python module `holdfast`: the commands of the front ends' library (api/requests.h) as
+// Python functions, models as numpy arrays, results as the dicts the CLI's --json prints.
+//
+// The module declares no setting, default or check of its own: keyword arguments become the
+// request's keys (max_visited=300 -> "max-visited": "300") and the library's declarations parse
+// and check them, with the command line's messages; the help of each function is written at
+// import time from those declarations (api::solvers()). What the module checks itself is only
+// what the command line's text readers check before the library sees a value (array shapes,
+// integer ids), so that no input can crash the interpreter.
+#include "json_python.h"
+#include "python_support.h"
+
+#include <api/requests.h>
+#include <holdfast/errors.h>
+#include <holdfast/model.h>
+#include <holdfast/progress.h>
+#include <holdfast/result_json.h>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <climits>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace holdfast::python {
+namespace py = pybind11;
+
+namespace {
+
+// ---------------------------------------------------------------- models
+
+// A model as Python holds it: the library's model and the name results give it.
+struct PyModel {
+  api::ModelSource source;
+  bool from_file = false;  // loaded from source.name: errors naming that path are about the file
+};
+
+const PyModel* as_model(py::handle object) {
+  if (!py::isinstance<PyModel>(object)) return nullptr;
+  return &object.cast<const PyModel&>();
+}
+
+// A float64 copy (or view) of `object` with `columns` columns, C order: numpy subclasses
+// (trimesh's TrackedArray), other dtypes, F order and nested lists are accepted as numpy
+// converts them.
+py::array_t<double, py::array::c_style | py::array::forcecast> rows_of_numbers(py::handle object, const char* what,
+                                                                               int columns) {
+  auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(object);
+  if (!array) {
+    PyErr_Clear();
+    throw py::value_error(std::string(what) + ": expected an n x " + std::to_string(columns) +
+                          " array of numbers, got " + py::str(py::type::handle_of(object).attr("__name__")).cast<std::string>());
+  }
+  if (array.ndim() != 2 || array.shape(1) != columns) {
+    throw py::value_error(std::string(what) + ": expected an n x " + std::to_string(columns) + " array, got shape " +
+                          py::str(py::tuple(py::cast(std::vector<py::ssize_t>(array.shape(), array.shape() + array.ndim()))))
+                              .cast<std::string>());
+  }
+  return array;
+}
+
+// Integer ids as an int32 C array: refuses floats (numpy would truncate 1.5 to 1 silently) and
+// ids beyond int, keeping the shape.
+py::array_t<int, py::array::c_style | py::array::forcecast> integer_array(py::handle object, const char* what) {
+  py::array array = py::array::ensure(object);
+  if (!array) {
+    PyErr_Clear();
+    throw py::value_error(std::string(what) + ": expected an array of integers");
+  }
+  const char kind = array.dtype().kind();
+  if (array.size() > 0 && kind != 'i' && kind != 'u') {
+    throw py::value_error(std::string(what) + ": expected integers, got an array of " +
+                          py::str(array.dtype()).cast<std::string>());
+  }
+  if (array.size() > 0 && (kind == 'i' || kind == 'u') && array.dtype().itemsize() > 4 - (kind == 'u' ? 1 : 0)) {
+    // Wider than int: each value must fit before the cast narrows it.
+    auto wide = py::array_t<long long, py::array::forcecast>::ensure(array);
+    if (!wide) {  // uint64 beyond int64
+      PyErr_Clear();
+      throw py::value_error(std::string(what) + ": an id is too large");
+    }
+    const long long* data = wide.data();
+    for (py::ssize_t i = 0; i < wide.size(); ++i) {
+      if (data[i] < INT_MIN || data[i] > INT_MAX) {
+        throw py::value_error(std::string(what) + ": " + std::to_string(data[i]) + " is too large for an id");
+      }
+    }
+  }
+  return py::array_t<int, py::array::c_style | py::array::forcecast>::ensure(array);
+}
+
+// Raises the InputError of building a model from arrays: it is about the data, never a file.
+template <typename Build>
+Model built(Build build) {
+  try {
+    return build();
+  } catch (const InputError& error) {
+    throw py::value_error(error.what());
+  }
+}
+
+PyModel model_from_arrays(py::object vertices, py::object faces, py::object contour, py::object name) {
+  const std::string label = name.is_none() ? std::string("<arrays>") : py::str(name).cast<std::string>();
+  if (!contour.is_none()) {
+    if (!vertices.is_none() || !faces.is_none()) {
+      throw py::value_error("Model: give contour= (a 2D contour) or vertices= and faces= (a 3D mesh), not both");
+    }
+    const auto points = rows_of_numbers(contour, "contour", 2);
+    std::vector<Eigen::Vector2d> polygon(points.shape(0));
+    for (py::ssize_t i = 0; i < points.shape(0); ++i) polygon[i] = {points.at(i, 0), points.at(i, 1)};
+    return {api::model_source(built([&] { return Model::polygon(std::move(polygon), label); }), label), false};
+  }
+  if (vertices.is_none() || faces.is_none()) {
+    throw py::value_error("Model: give vertices= and faces= (a 3D mesh), or contour= (a 2D contour)");
+  }
+  const auto points = rows_of_numbers(vertices, "vertices", 3);
+  const auto triangles = integer_array(faces, "faces");
+  if (triangles.ndim() != 2 || triangles.shape(1) != 3) {
+    throw py::value_error("faces: expected an m x 3 array of vertex ids");
+  }
+  std::vector<Eigen::Vector3d> mesh_vertices(points.shape(0));
+  for (py::ssize_t i = 0; i < points.shape(0); ++i) mesh_vertices[i] = {points.at(i, 0), points.at(i, 1), points.at(i, 2)};
+  std::vector<std::array<int, 3>> mesh_triangles(triangles.shape(0));
+  for (py::ssize_t t = 0; t < triangles.shape(0); ++t) {
+    mesh_triangles[t] = {triangles.at(t, 0), triangles.at(t, 1), triangles.at(t, 2)};
+  }
+  return {api::model_source(
+              built([&] { return Model::mesh(std::move(mesh_vertices), std::move(mesh_triangles), label); }), label),
+          false};
+}
+
+std::string fspath(py::handle path) {
+  if (py::isinstance<py::str>(path)) return path.cast<std::string>();
+  // pathlib.Path and other os.PathLike objects (bytes paths decoded as the file system does).
+  py::object text = py::module_::import("os").attr("fsdecode")(py::module_::import("os").attr("fspath")(path));
+  return text.cast<std::string>();
+}
+
+PyModel load(py::handle path, int refine) {
+  const std::string text = fspath(path);
+  PyModel model;
+  with_input_errors([&] { model.source = api::load_model_source(text, refine); }, /*file_errors=*/true);
+  model.from_file = true;
+  return model;
+}
+
+// The model of a call: a Model as it is, or a path read now (with `refine` from the keywords,
+// as the CLI's --refine). Removes "refine" from `settings`.
+PyModel model_of(py::handle model, py::dict& settings) {
+  py::object refine = settings.attr("pop")("refine", py::none());
+  if (const PyModel* given = as_model(model)) {
+    if (!refine.is_none()) {
+      throw py::value_error("refine applies to a model path: this Model is read already (load_model(path, refine=K))");
+    }
+    return *given;
+  }
+  if (!py::isinstance<py::str>(model) && !py::hasattr(model, "__fspath__")) {
+    throw py::type_error("model: expected a holdfast.Model or a path, got " +
+                         py::str(py::type::handle_of(model).attr("__name__")).cast<std::string>());
+  }
+  return load(model, refine.is_none() ? 0 : refine.cast<int>());
+}
+
+// Read-only copies of the model's geometry, so that no caller edits a model in place.
+py::array_t<double> read_only(py::array_t<double> array) {
+  array.attr("flags").attr("writeable") = false;
+  return array;
+}
+
+py::array_t<double> points_array(const std::vector<Eigen::Vector3d>& points, int dimension) {
+  py::array_t<double> array({static_cast<py::ssize_t>(points.size()), static_cast<py::ssize_t>(dimension)});
+  auto out = array.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < out.shape(0); ++i) {
+    for (int k = 0; k < dimension; ++k) out(i, k) = points[i][k];
+  }
+  return read_only(array);
+}
+
+py::array_t<double> element_array(const Model& model, bool normals) {
+  std::vector<Eigen::Vector3d> rows(model.element_count());
+  for (int e = 0; e < model.element_count(); ++e) rows[e] = normals ? model.inward_normal(e) : model.centre(e);
+  return points_array(rows, model.dimension());
+}
+
+py::object faces_array(const Model& model) {
+  if (model.dimension() != 3) return py::none();
+  py::array_t<std::int64_t> array({static_cast<py::ssize_t>(model.triangles().size()), py::ssize_t{3}});
+  auto out = array.mutable_unchecked<2>();
+  for (py::ssize_t t = 0; t < out.shape(0); ++t) {
+    for (int k = 0; k < 3; ++k) out(t, k) = model.triangles()[t][k];
+  }
+  array.attr("flags").attr("writeable") = false;
+  return std::move(array);
+}
+
+std::string model_repr(const PyModel& model) {
+  const Model& m = *model.source.model;
+  return "holdfast.Model(" + py::repr(py::str(model.source.name)).cast<std::string>() + ", " +
+         std::to_string(m.dimension()) + "D, " + std::to_string(m.element_count()) +
+         (m.dimension() == 2 ? " segments" : " triangles") +
+         (model.source.refine > 0 ? ", refined " + std::to_string(model.source.refine) + " times" : "") + ")";
+}
+
+// ---------------------------------------------------------------- element ids and contacts
+
+std::vector<int> ids_of(py::handle object, const char* flag) {
+  if (py::isinstance<py::str>(object)) {
+    throw py::type_error(std::string(flag) + ": expected a sequence of element ids, got a str");
+  }
+  std::vector<int> ids;
+  if (py::isinstance<py::array>(object)) {
+    const auto array = integer_array(object, flag);
+    if (array.ndim() != 1) throw py::value_error(std::string(flag) + ": expected a 1-D sequence of element ids");
+    ids.assign(array.data(), array.data() + array.size());
+  } else {
+    for (py::handle item : py::iter(object)) {
+      // operator.index: ints and numpy integers, not floats (1.5 is no id).
+      PyObject* index = PyNumber_Index(item.ptr());
+      if (index == nullptr) {
+        PyErr_Clear();
+        throw py::value_error(std::string(flag) + ": '" + py::str(item).cast<std::string>() +
+                              "' is not an element id (a whole number >= 0)");
+      }
+      const long long id = PyLong_AsLongLong(index);
+      Py_DECREF(index);
+      if (PyErr_Occurred() || id < INT_MIN || id > INT_MAX) {
+        PyErr_Clear();
+        throw py::value_error(std::string(flag) + ": '" + py::str(item).cast<std::string>() +
+                              "' is not an element id (a whole number >= 0)");
+      }
+      ids.push_back(static_cast<int>(id));
+    }
+  }
+  // The CLI's reader of "3,17,42" refuses a negative id before the library sees it, with this
+  // line; the library checks the range and repeats.
+  for (int id : ids) {
+    if (id < 0) {
+      throw py::value_error(std::string(flag) + ": '" + std::to_string(id) + "' is not an element id (a whole number >= 0)");
+    }
+  }
+  if (ids.empty()) throw py::value_error(std::string(flag) + ": no element ids given");
+  return ids;
+}
+
+// Contacts from a points array and a normals array (n x d each), the normals normalised as the
+// CLI's contacts reader normalises them.
+std::vector<Contact> contacts_of(py::handle points, py::handle normals, int dimension) {
+  const auto p = rows_of_numbers(points, "points", dimension);
+  const auto n = rows_of_numbers(normals, "normals", dimension);
+  if (p.shape(0) != n.shape(0)) {
+    throw py::value_error("points and normals: " + std::to_string(p.shape(0)) + " points but " +
+                          std::to_string(n.shape(0)) + " normals");
+  }
+  if (p.shape(0) == 0) throw py::value_error("points: no contacts given");
+  std::vector<Contact> contacts(p.shape(0));
+  for (py::ssize_t i = 0; i < p.shape(0); ++i) {
+    Contact& contact = contacts[i];
+    contact.point = Eigen::Vector3d(p.at(i, 0), p.at(i, 1), dimension == 3 ? p.at(i, 2) : 0.0);
+    contact.normal = Eigen::Vector3d(n.at(i, 0), n.at(i, 1), dimension == 3 ? n.at(i, 2) : 0.0);
+    if (!contact.point.allFinite() || !contact.normal.allFinite()) {
+      throw py::value_error("contact " + std::to_string(i) + ": coordinates must be finite numbers");
+    }
+    const double length = contact.normal.stableNorm();
+    if (!(length > 1e-300)) throw py::value_error("contact " + std::to_string(i) + ": the contact normal is zero");
+    contact.normal /= length;
+  }
+  return contacts;
+}
+
+// The contacts of a result as one m x 2d array: each row the point, then the inward normal.
+py::object contacts_array(const nlohmann::json& contacts, int dimension) {
+  if (!contacts.is_array() || (dimension != 2 && dimension != 3)) return py::none();
+  py::array_t<double> array({static_cast<py::ssize_t>(contacts.size()), static_cast<py::ssize_t>(2 * dimension)});
+  auto out = array.mutable_unchecked<2>();
+  py::ssize_t row = 0;
+  for (const auto& contact : contacts) {
+    const auto& point = contact.at("point");
+    const auto& normal = contact.at("normal");
+    for (int k = 0; k < dimension; ++k) {
+      out(row, k) = point.at(k).get<double>();
+      out(row, dimension + k) = normal.at(k).get<double>();
+    }
+    ++row;
+  }
+  return std::move(array);
+}
+
+// The dict of a command's JSON, with contacts_array where it has contacts.
+py::dict result_dict(const nlohmann::json& json) {
+  py::dict dict = to_python(json);
+  const auto contacts = json.find("contacts");
+  const auto dimension = json.find("dimension");
+  if (contacts != json.end() && contacts->is_array() && dimension != json.end() && dimension->is_number_integer()) {
+    dict["contacts_array"] = contacts_array(*contacts, dimension->get<int>());
+  }
+  return dict;
+}
+
+// ---------------------------------------------------------------- progress
+
+py::object progress_object(const Progress& progress) { return py::cast(progress); }
+
+// The progress callback for the library, calling `callable` with the GIL; a callable that
+// raises stops the run (its exception is raised when the run returns).
+// The callable is held by the caller for the run's length: the closure keeps a bare pointer,
+// since the library may copy it on threads that do not hold the GIL (a py::object copy would
+// touch its reference count there).
+std::function<void(const Progress&)> progress_callback(py::handle callable, Watch& watch) {
+  if (callable.is_none()) return {};
+  PyObject* function = callable.ptr();
+  return [function, &watch](const Progress& progress) {
+    if (watch.failed()) return;
+    py::gil_scoped_acquire gil;
+    try {
+      py::handle(function)(progress_object(progress));
+    } catch (py::error_already_set& error) {
+      error.restore();
+      watch.fail_with_current_error();
+    }
+  };
+}
+
+// ---------------------------------------------------------------- commands
+
+py::dict evaluate(py::handle model, py::handle elements, py::kwargs kwargs) {
+  py::dict settings = kwargs;
+  const PyModel source = model_of(model, settings);
+  const std::vector<int> ids = ids_of(elements, "--elements");
+  const api::Request request = request_of(settings);
+  nlohmann::json json;
+  with_input_errors(
+      [&] {
+        py::gil_scoped_release release;
+        json = api::evaluate(source.source, ids, request);
+      },
+      source.from_file);
+  return result_dict(json);
+}
+
+py::dict evaluate_contacts(py::handle model, py::handle points, py::handle normals, py::kwargs kwargs) {
+  py::dict settings = kwargs;
+  const PyModel source = model_of(model, settings);
+  const std::vector<Contact> contacts = contacts_of(points, normals, source.source.model->dimension());
+  const api::Request request = request_of(settings);
+  nlohmann::json json;
+  with_input_errors(
+      [&] {
+        py::gil_scoped_release release;
+        json = api::evaluate_contacts(source.source, contacts, request);
+      },
+      source.from_file);
+  return result_dict(json);
+}
+
+py::dict check(py::handle model, py::handle elements, py::kwargs kwargs) {
+  py::dict settings = kwargs;
+  const PyModel source = model_of(model, settings);
+  const std::vector<int> ids = ids_of(elements, "--elements");
+  const api::Request request = request_of(settings);
+  nlohmann::json json;
+  with_input_errors(
+      [&] {
+        py::gil_scoped_release release;
+        json = api::check(source.source, ids, request);
+      },
+      source.from_file);
+  return result_dict(json);
+}
+
+py::dict search(py::handle model, py::object points, py::object progress, py::kwargs kwargs) {
+  py::dict settings = kwargs;
+  const PyModel source = model_of(model, settings);
+  if (!points.is_none()) settings["points"] = points;
+  const api::Request request = request_of(settings);
+  Watch watch;
+  api::RunCallbacks callbacks;
+  callbacks.progress = progress_callback(progress, watch);
+  callbacks.cancel = watch.cancel_flag();
+  nlohmann::json json;
+  with_input_errors([&] { watch.run([&] { json = api::search(source.source, request, callbacks); }); },
+                    source.from_file);
+  py::dict dict = result_dict(json);
+  watch.raise_pending(dict);  // Ctrl-C or a failing callback: raised now, the result attached
+  return dict;
+}
+
+// The sets of evaluate_many: an N x m integer array, or a sequence of sequences (of any lengths).
+std::vector<std::vector<int>> sets_of(py::handle object, int element_count) {
+  std::vector<std::vector<int>> sets;
+  if (py::isinstance<py::array>(object)) {
+    const auto array = integer_array(object, "sets");
+    if (array.ndim() != 2) throw py::value_error("sets: expected an N x m array of element ids");
+    const int* data = array.data();
+    const py::ssize_t m = array.shape(1);
+    sets.resize(array.shape(0));
+    for (py::ssize_t i = 0; i < array.shape(0); ++i) sets[i].assign(data + i * m, data + (i + 1) * m);
+  } else {
+    for (py::handle set : py::iter(object)) sets.push_back(ids_of(set, "sets"));
+  }
+  // The checks of the CLI's --sets reader, with its messages: the library indexes its wrench
+  // table with these ids unchecked.
+  std::vector<int> seen(element_count, -1);
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    const std::string where = "sets: set " + std::to_string(i) + ": ";
+    if (sets[i].empty()) throw py::value_error(where + "no element ids");
+    for (int id : sets[i]) {
+      if (id < 0 || id >= element_count) {
+        throw py::value_error(where + "element " + std::to_string(id) + " is out of range: the model has " +
+                              std::to_string(element_count) + " elements (ids 0 to " + std::to_string(element_count - 1) + ")");
+      }
+      if (seen[id] == static_cast<int>(i)) throw py::value_error(where + "element " + std::to_string(id) + " is repeated");
+      seen[id] = static_cast<int>(i);
+    }
+  }
+  return sets;
+}
+
+py::dict evaluate_many(py::handle model, py::handle sets_object, bool q2, int threads, py::kwargs kwargs) {
+  py::dict settings = kwargs;
+  const PyModel source = model_of(model, settings);
+  const std::vector<std::vector<int>> sets = sets_of(sets_object, source.source.model->element_count());
+  if (threads < 0) throw py::value_error("threads must be >= 0 (0 = one per core), got " + std::to_string(threads));
+  const api::Request request = request_of(settings);
+  std::vector<Quality> qualities;
+  Watch watch;
+  with_input_errors(
+      [&] {
+        watch.run([&] {
+          const api::EvaluationCase evaluation = api::evaluation_case(source.source, request);
+          qualities = api::evaluate_many(evaluation, sets, q2 ? QualityParts::all : QualityParts::ball_only, threads,
+                                         watch.cancel_flag());
+        });
+      },
+      source.from_file);
+  const auto n = static_cast<py::ssize_t>(qualities.size());
+  py::array_t<double> q1(n), signed_q1(n);
+  py::array_t<bool> force_closure(n);
+  py::array_t<double> q2_column(q2 ? n : 0), q3_column(q2 ? n : 0);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    q1.mutable_at(i) = qualities[i].q1;
+    signed_q1.mutable_at(i) = qualities[i].signed_q1;
+    force_closure.mutable_at(i) = qualities[i].force_closure;
+    if (q2) {
+      q2_column.mutable_at(i) = qualities[i].q2;
+      q3_column.mutable_at(i) = qualities[i].q3;
+    }
+  }
+  py::dict columns;
+  columns["q1"] = q1;
+  columns["signed_q1"] = signed_q1;
+  columns["force_closure"] = force_closure;
+  if (q2) {
+    columns["q2"] = q2_column;
+    columns["q3"] = q3_column;
+  }
+  watch.raise_pending(columns);
+  return columns;
+}
+
+// Seconds per call of api::evaluate itself, `repeat` calls in a loop: the baseline of the
+// README's call-overhead benchmark (bench/python_overhead.py).
+double library_evaluate_seconds(const PyModel& model, py::handle elements, int repeat, py::kwargs kwargs) {
+  py::dict settings = kwargs;
+  const std::vector<int> ids = ids_of(elements, "--elements");
+  const api::Request request = request_of(settings);
+  py::gil_scoped_release release;
+  const auto start = std::chrono::steady_clock::now();
+  double sink = 0.0;
+  for (int i = 0; i < repeat; ++i) sink += api::evaluate(model.source, ids, request).at("q1").get<double>();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return sink >= 0.0 ? seconds / std::max(repeat, 1) : seconds;
+}
+
+}  // namespace
+
+void define_sweep(pybind11::module_& module, const Docs& docs);  // sweep_python.cpp
+
+}  // namespace holdfast::python
+
+PYBIND11_MODULE(holdfast, module) {
+  using namespace holdfast;
+  using namespace holdfast::python;
+  namespace py = pybind11;
+  // The docstrings are written from the declarations, once, here: help(holdfast.search) lists
+  // every setting the library takes with its help and default.
+  static const Docs docs = make_docs(api::solvers());
+
+  module.doc() = docs.module.c_str();
+  module.attr("__version__") = HOLDFAST_VERSION;
+
+  py::class_<Progress>(module, "Progress", docs.progress.c_str())
+      .def_readonly("solver", &Progress::solver)
+      .def_readonly("done", &Progress::done)
+      .def_readonly("total", &Progress::total)
+      .def_readonly("unit", &Progress::unit)
+      .def_readonly("best", &Progress::best)
+      .def_readonly("best_force_closure", &Progress::best_force_closure)
+      .def_readonly("evaluations", &Progress::evaluations)
+      .def_readonly("seconds", &Progress::seconds)
+      .def_readonly("detail", &Progress::detail)
+      .def_property_readonly("fraction", &Progress::fraction, "done / total in 0..1; negative when the total is not known")
+      .def("__str__", [](const Progress& progress) { return progress_line(progress); })
+      .def("__repr__", [](const Progress& progress) { return "<holdfast.Progress " + progress_line(progress) + ">"; });
+
+  py::class_<PyModel>(module, "Model", docs.model.c_str())
+      .def(py::init(&model_from_arrays), py::kw_only(), py::arg("vertices") = py::none(), py::arg("faces") = py::none(),
+           py::arg("contour") = py::none(), py::arg("name") = py::none(), docs.model_init.c_str())
+      .def_property_readonly("name", [](const PyModel& m) { return m.source.name; }, "what results call the model")
+      .def_property_readonly("refine", [](const PyModel& m) { return m.source.refine; },
+                             "levels of refinement applied to the file's model")
+      .def_property_readonly("dimension", [](const PyModel& m) { return m.source.model->dimension(); }, "2 or 3")
+      .def_property_readonly("element_count", [](const PyModel& m) { return m.source.model->element_count(); },
+                             "segments (2D) or triangles (3D)")
+      .def_property_readonly("centres", [](const PyModel& m) { return element_array(*m.source.model, false); },
+                             "each element's centre (segment midpoint, triangle centroid), element_count x dimension")
+      .def_property_readonly("normals", [](const PyModel& m) { return element_array(*m.source.model, true); },
+                             "each element's inward unit normal, element_count x dimension")
+      .def_property_readonly("centroid",
+                             [](const PyModel& m) {
+                               const Eigen::Vector3d& c = m.source.model->centroid();
+                               py::array_t<double> array(m.source.model->dimension());
+                               for (int k = 0; k < m.source.model->dimension(); ++k) array.mutable_at(k) = c[k];
+                               return read_only(array);
+                             },
+                             "the area (2D) or volume (3D) centroid")
+      .def_property_readonly("rho",
+                             [](const PyModel& m) { return m.source.model->radius_about(m.source.model->centroid()); },
+                             "the largest distance from the centroid to a vertex (the torque scale is 1/rho)")
+      .def_property_readonly("vertices",
+                             [](const PyModel& m) {
+                               return points_array(m.source.model->vertices(), m.source.model->dimension());
+                             },
+                             "the vertices, n x dimension")
+      .def_property_readonly("faces", [](const PyModel& m) { return faces_array(*m.source.model); },
+                             "3D: the triangles as vertex ids, m x 3 (int64); None for a contour")
+      .def_property_readonly("contour",
+                             [](const PyModel& m) -> py::object {
+                               if (m.source.model->dimension() != 2) return py::none();
+                               return points_array(m.source.model->vertices(), 2);
+                             },
+                             "2D: the contour's vertices in order, n x 2; None for a mesh")
+      .def("info", [](const PyModel& m) { return to_python(api::info(m.source)); }, docs.info.c_str())
+      .def("__repr__", &model_repr);
+
+  module.def("load_model", &load, py::arg("path"), py::arg("refine") = 0, docs.load_model.c_str());
+  module.def(
+      "info",
+      [](py::handle model, py::kwargs kwargs) {
+        py::dict settings = kwargs;
+        const PyModel source = model_of(model, settings);
+        if (py::len(settings) != 0) throw py::value_error("info takes only refine=");
+        return to_python(api::info(source.source));
+      },
+      py::arg("model"), docs.info.c_str());
+  module.def("evaluate", &evaluate, py::arg("model"), py::arg("elements"), docs.evaluate.c_str());
+  module.def("evaluate_contacts", &evaluate_contacts, py::arg("model"), py::arg("points"), py::arg("normals"),
+             docs.evaluate_contacts.c_str());
+  module.def("check", &check, py::arg("model"), py::arg("elements"), docs.check.c_str());
+  module.def("search", &search, py::arg("model"), py::arg("points") = py::none(), py::kw_only(),
+             py::arg("progress") = py::none(), docs.search.c_str());
+  module.def("evaluate_many", &evaluate_many, py::arg("model"), py::arg("sets"), py::kw_only(), py::arg("q2") = false,
+             py::arg("threads") = 0, docs.evaluate_many.c_str());
+  module.def("solvers", [] { return to_python(api::solvers()); }, docs.solvers.c_str());
+  module.def("_library_evaluate_seconds", &library_evaluate_seconds, py::arg("model"), py::arg("elements"),
+             py::arg("repeat"),
+             "seconds per call of the library's evaluate (no Python in the loop): the overhead benchmark's baseline");
+  define_sweep(module, docs);
+}

@@ -1,0 +1,378 @@
+#include "python_support.h"
+
+#include <holdfast/case_settings.h>
+#include <holdfast/result_json.h>
+
+#include <pybind11/numpy.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace holdfast::python {
+namespace py = pybind11;
+
+namespace {
+
+// numpy.generic (numpy scalars), looked up once and kept for the interpreter's life: a static
+// py::object would be released after the interpreter is gone.
+PyObject* numpy_generic() {
+  static PyObject* generic = py::object(py::module_::import("numpy").attr("generic")).release().ptr();
+  return generic;
+}
+
+std::string value_text(py::handle value, const std::string& key, bool in_list) {
+  if (PyBool_Check(value.ptr())) return value.ptr() == Py_True ? "true" : "false";
+  if (PyLong_Check(value.ptr())) return py::str(value).cast<std::string>();
+  // repr, not str: the shortest text that reads back as the same double.
+  if (PyFloat_Check(value.ptr())) return py::repr(value).cast<std::string>();
+  if (PyUnicode_Check(value.ptr())) return value.cast<std::string>();
+  if (PyObject_IsInstance(value.ptr(), numpy_generic()) == 1) return value_text(value.attr("item")(), key, in_list);
+  if (py::isinstance<py::array>(value)) {
+    if (py::array::ensure(value).ndim() > 1) {
+      throw py::type_error(key + ": expected a value or a list of values, got a " +
+                           std::to_string(py::array::ensure(value).ndim()) + "-D array");
+    }
+    return value_text(value.attr("tolist")(), key, in_list);
+  }
+  if (!in_list && (PyList_Check(value.ptr()) || PyTuple_Check(value.ptr()))) {
+    std::string text;
+    bool first = true;
+    for (py::handle item : value) {
+      text += (first ? "" : ",") + value_text(item, key, true);
+      first = false;
+    }
+    return text;
+  }
+  if (py::hasattr(value, "__fspath__")) {
+    return py::module_::import("os").attr("fsdecode")(py::module_::import("os").attr("fspath")(value)).cast<std::string>();
+  }
+  throw py::type_error(key + ": expected a number, text, True/False or a list of them, got " +
+                       py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>());
+}
+
+}  // namespace
+
+api::Request request_of(const py::dict& settings) {
+  api::Request request;
+  for (const auto& item : settings) {
+    if (item.second.is_none()) continue;
+    std::string key = py::str(item.first).cast<std::string>();
+    std::replace(key.begin(), key.end(), '_', '-');
+    request[key] = value_text(item.second, key, false);
+  }
+  return request;
+}
+
+void raise_input_error(const InputError& error, bool file_errors) {
+  PyObject* type = PyExc_ValueError;
+  // A file that cannot be read: the error names it and no line of it. A file that is read but
+  // holds bad data (with or without a line) is a ValueError.
+  if (file_errors && !error.file().empty() && error.line() == 0) {
+    std::error_code failed;
+    const auto status = std::filesystem::status(error.file(), failed);
+    if (!std::filesystem::exists(status)) {
+      type = PyExc_FileNotFoundError;
+    } else if (std::filesystem::is_directory(status)) {
+      type = PyExc_IsADirectoryError;
+    } else if (::access(error.file().c_str(), R_OK) != 0) {
+      type = PyExc_PermissionError;
+    }
+  }
+  PyErr_SetString(type, error.what());
+  throw py::error_already_set();
+}
+
+Watch::~Watch() {
+  if (type_ == nullptr && value_ == nullptr && traceback_ == nullptr) return;
+  py::gil_scoped_acquire gil;
+  Py_XDECREF(type_);
+  Py_XDECREF(value_);
+  Py_XDECREF(traceback_);
+}
+
+void Watch::fail_with_current_error() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (failed_) {
+    PyErr_Clear();  // the first error is the one raised
+  } else {
+    PyErr_Fetch(&type_, &value_, &traceback_);
+    failed_ = true;
+  }
+  cancel_ = true;
+}
+
+void Watch::run(const std::function<void()>& work) {
+  std::exception_ptr failure;
+  std::mutex mutex;
+  std::condition_variable finished;
+  bool done = false;
+  {
+    py::gil_scoped_release release;
+    std::thread worker([&] {
+      try {
+        work();
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      done = true;
+      finished.notify_all();
+    });
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!finished.wait_for(lock, std::chrono::milliseconds(20), [&] { return done; })) {
+      lock.unlock();
+      if (!failed_) {
+        py::gil_scoped_acquire gil;
+        // Runs the Python handlers of the signals that came (SIGINT's raises KeyboardInterrupt).
+        if (PyErr_CheckSignals() != 0) fail_with_current_error();
+      }
+      lock.lock();
+    }
+    lock.unlock();
+    worker.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
+void Watch::raise_pending(py::handle result) {
+  if (!failed_) return;
+  PyErr_NormalizeException(&type_, &value_, &traceback_);
+  if (value_ != nullptr && result && !result.is_none()) {
+    // The best result so far, as the CLI prints it when interrupted: `except KeyboardInterrupt
+    // as e: e.result`.
+    if (PyObject_SetAttrString(value_, "result", result.ptr()) != 0) PyErr_Clear();
+  }
+  if (traceback_ != nullptr) PyException_SetTraceback(value_, traceback_);
+  PyErr_Restore(type_, value_, traceback_);
+  type_ = value_ = traceback_ = nullptr;
+  throw py::error_already_set();
+}
+
+// ---------------------------------------------------------------- docstrings
+
+namespace {
+
+std::string wrapped(const std::string& text, int indent, int width = 92) {
+  std::istringstream words(text);
+  std::string word, line, out;
+  const std::string pad(indent, ' ');
+  while (words >> word) {
+    if (!line.empty() && static_cast<int>(pad.size() + line.size() + 1 + word.size()) > width) {
+      out += pad + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  if (!line.empty()) out += pad + line + "\n";
+  return out;
+}
+
+std::string keyword(const std::string& name) {
+  std::string key = name;
+  std::replace(key.begin(), key.end(), '-', '_');
+  return key;
+}
+
+std::string value_shown(const nlohmann::json& value) {
+  if (value.is_string()) return value.get<std::string>().empty() ? "\"\"" : value.get<std::string>();
+  if (value.is_boolean()) return value.get<bool>() ? "True" : "False";
+  if (value.is_null()) return "not set";
+  return json_text(value);
+}
+
+// One setting: "  max_visited (--max-visited, integer >= 1; default: all)" and its help.
+std::string setting_doc(const nlohmann::json& setting) {
+  const std::string name = setting.value("name", "");
+  std::string line = "  " + keyword(name) + "  (--" + name;
+  const std::string kind = setting.value("kind", "");
+  if (!kind.empty()) line += ", " + kind;
+  if (setting.contains("choices") && setting["choices"].is_array() && !setting["choices"].empty()) {
+    std::string choices;
+    for (const auto& choice : setting["choices"]) choices += (choices.empty() ? "" : "|") + value_shown(choice);
+    line += ": " + choices;
+  }
+  if (setting.contains("minimum") && !setting["minimum"].is_null()) line += ", min " + value_shown(setting["minimum"]);
+  if (setting.contains("maximum") && !setting["maximum"].is_null()) line += ", max " + value_shown(setting["maximum"]);
+  if (setting.contains("default")) line += "; default " + value_shown(setting["default"]);
+  line += ")\n";
+  std::string help = setting.value("help", "");
+  if (setting.contains("only_with") && !setting["only_with"].is_null()) {
+    const auto& only = setting["only_with"];
+    if (only.is_object() && only.contains("setting")) {
+      std::string values;
+      if (only.contains("values")) {
+        for (const auto& v : only["values"]) values += (values.empty() ? "" : " or ") + value_shown(v);
+      }
+      help += " [only with " + keyword(only.value("setting", "")) + "=" + values + "]";
+    }
+  }
+  return line + wrapped(help, 6);
+}
+
+bool is_setting_list(const nlohmann::json& value) {
+  if (!value.is_array() || value.empty()) return false;
+  for (const auto& item : value) {
+    if (!item.is_object() || !item.contains("name") || !item.contains("help")) return false;
+  }
+  return true;
+}
+
+std::string title_of(const std::string& key) {
+  std::string title = key;
+  std::replace(title.begin(), title.end(), '_', ' ');
+  return title;
+}
+
+struct Sections {
+  std::vector<std::pair<std::string, nlohmann::json>> lists;  // title, settings
+};
+
+// Every list of declared settings in api::solvers() but the solvers' own, in its order; the
+// case's from its declaration when the listing has none.
+Sections sections_of(const nlohmann::json& solvers) {
+  Sections sections;
+  bool has_case = false;
+  for (auto it = solvers.begin(); it != solvers.end(); ++it) {
+    if (it.key() == "solvers" || !is_setting_list(it.value())) continue;
+    for (const auto& setting : it.value()) has_case = has_case || setting.value("name", "") == "mu";
+    sections.lists.emplace_back(title_of(it.key()), it.value());
+  }
+  if (!has_case) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& setting : CaseSettings::settings()) list.push_back(setting_json(setting));
+    sections.lists.insert(sections.lists.begin(), {"case settings", list});
+  }
+  return sections;
+}
+
+// The settings of `sections` whose names are in `only` (all when `only` is empty).
+std::string sections_doc(const Sections& sections, const std::set<std::string>& only, const std::set<std::string>& skip = {}) {
+  std::string doc;
+  for (const auto& [title, list] : sections.lists) {
+    std::string body;
+    for (const auto& setting : list) {
+      const std::string name = setting.value("name", "");
+      if ((!only.empty() && !only.count(name)) || skip.count(name)) continue;
+      body += setting_doc(setting);
+    }
+    if (!body.empty()) doc += "\n" + title + ":\n" + body;
+  }
+  return doc;
+}
+
+std::string solvers_doc(const nlohmann::json& solvers) {
+  std::string doc;
+  if (!solvers.contains("solvers")) return doc;
+  for (const auto& solver : solvers["solvers"]) {
+    doc += "\nsolver=\"" + solver.value("id", "") + "\": " + solver.value("summary", "") + "\n";
+    if (solver.contains("limits") && solver["limits"].is_array() && !solver["limits"].empty()) {
+      std::string limits;
+      for (const auto& limit : solver["limits"]) limits += (limits.empty() ? "" : ", ") + keyword(limit.get<std::string>());
+      doc += wrapped("limits it honours: " + limits, 2);
+    }
+    if (solver.contains("settings")) {
+      for (const auto& setting : solver["settings"]) doc += setting_doc(setting);
+    }
+  }
+  return doc;
+}
+
+std::set<std::string> names_of(const std::vector<Setting>& settings) {
+  std::set<std::string> names;
+  for (const auto& setting : settings) names.insert(setting.name);
+  return names;
+}
+
+const char* kKeywords =
+    "Settings are keyword arguments named as the command line's flags with '_' for '-'\n"
+    "(max_visited=300 is --max-visited 300); values are numbers, text, True/False or lists\n"
+    "([1, 2, 3] is 1,2,3). The library checks them: a bad one raises ValueError with the\n"
+    "command line's message. `model` is a holdfast.Model or a path (with refine=K, as --refine).\n";
+
+}  // namespace
+
+Docs make_docs(const nlohmann::json& solvers) {
+  const Sections sections = sections_of(solvers);
+  const std::set<std::string> contact = names_of(CaseSettings::contact_declaration().settings());
+  const std::string contact_doc = sections_doc(sections, contact);
+  Docs docs;
+  docs.module =
+      "holdfast: fixturing (grasping) points on 2D contours and 3D meshes, and the Q1 quality of contact sets.\n\n"
+      "Every function returns the dict the command line's --json prints for the same arguments\n"
+      "(plus contacts_array, the contacts as an m x 2d numpy array: points, then inward normals):\n"
+      "load_model, Model, evaluate, evaluate_contacts, evaluate_many, check, search, solvers,\n"
+      "sweep and read_runs. See help(holdfast.search) for every setting.\n";
+  docs.progress =
+      "A search's progress, given to search(progress=callable): solver, done and total (in unit:\n"
+      "visits, subsets or evaluations; total 0 when not known), fraction, best (the best score so far,\n"
+      "or None), best_force_closure, evaluations, seconds, detail. str() is the CLI's progress line.\n";
+  docs.model =
+      "A closed 2D contour or closed 3D triangle mesh: holdfast.load_model(path) or\n"
+      "Model(vertices=V, faces=F) / Model(contour=P). Its geometry reads as read-only numpy arrays.\n";
+  docs.model_init =
+      "Model(vertices=V, faces=F, name=None): a closed, consistently oriented triangle mesh (V: n x 3\n"
+      "numbers, F: m x 3 vertex ids; trimesh's mesh.vertices and mesh.faces as they are).\n"
+      "Model(contour=P, name=None): a closed polygon (P: n x 2, either orientation).\n"
+      "The checks and messages are those of model files (ValueError); `name` is what results\n"
+      "call the model (default \"<arrays>\").\n";
+  docs.info = "What `holdfast info MODEL --json` prints: dimension, elements, vertices, centroid, closed, rho, ...\n";
+  docs.load_model =
+      "load_model(path, refine=0): the model of a file (.xy/.csv contour, .off/.obj/.ply/.stl/.om mesh),\n"
+      "refined `refine` times (element ids then refer to the refined model). OSError when the file\n"
+      "cannot be read, ValueError when it holds no valid model, with the command line's message.\n";
+  docs.evaluate =
+      "evaluate(model, elements, **settings) -> dict: `holdfast evaluate MODEL --elements IDS --json`:\n"
+      "q1, q2, q3, signed_q1, force_closure, contacts, the settings used, ... (contact at each\n"
+      "element's centre).\n\n" +
+      std::string(kKeywords) + contact_doc;
+  docs.evaluate_contacts =
+      "evaluate_contacts(model, points, normals, **settings) -> dict: `holdfast evaluate MODEL\n"
+      "--contacts FILE --json` for contacts given as arrays (n x dimension each; inward normals,\n"
+      "normalised here as the contacts reader normalises them).\n\n" +
+      std::string(kKeywords) + contact_doc;
+  docs.check =
+      "check(model, elements, **settings) -> dict: `holdfast check MODEL --elements IDS --json`: Q1\n"
+      "checked by linear programs (Ipopt), independently of the kernel; q1=X checks a Q1 computed\n"
+      "elsewhere.\n\n" +
+      std::string(kKeywords) + contact_doc;
+  docs.evaluate_many =
+      "evaluate_many(model, sets, *, q2=False, threads=0, **settings) -> dict of numpy columns:\n"
+      "q1, signed_q1, force_closure (and q2, q3 when q2=True), one row per set of `sets` (an N x m\n"
+      "integer array, or a list of id lists), on `threads` threads (0 = one per core), without the\n"
+      "GIL. The values are evaluate()'s for each set; Ctrl-C raises KeyboardInterrupt.\n\n" +
+      std::string(kKeywords) + contact_doc;
+  docs.search =
+      "search(model, points=None, *, progress=None, **settings) -> dict: `holdfast search MODEL\n"
+      "--points M --json`: solver, q1, q2, q3, elements (sorted), contacts, evaluations, visited,\n"
+      "seconds, status, start, seed and every setting in effect. Runs without the GIL.\n"
+      "progress=callable receives holdfast.Progress events from the solver's threads (serialised);\n"
+      "an exception it raises stops the search and is raised. Ctrl-C stops the search and raises\n"
+      "KeyboardInterrupt, with the best result so far as its `result` attribute.\n\n" +
+      std::string(kKeywords) + sections_doc(sections, {}) + solvers_doc(solvers);
+  docs.solvers =
+      "solvers() -> dict: `holdfast solvers --json`: every solver with its settings and the limits it\n"
+      "honours, and the declarations of the case, run and limit settings.\n";
+  docs.sweep =
+      "sweep(config, output, *, jobs=0, resume=False, progress=None) -> rows: `holdfast sweep CONFIG\n"
+      "--output DIR --jobs N [--resume]`. `config` is a TOML file (bench/configs/README.md) or a dict\n"
+      "of the same fields (model paths relative to its \"root\", by default the current folder).\n"
+      "Returns the rows of the run log (read_runs(output)). progress=callable receives dicts (done,\n"
+      "total, ran, failed, elapsed, text). Ctrl-C stops the runs and raises KeyboardInterrupt; the\n"
+      "finished rows are kept (resume=True continues).\n";
+  docs.read_runs =
+      "read_runs(run_dir) -> the rows of a sweep's run log (runs.jsonl), in run order, one dict per run\n"
+      "with the columns of runs.csv (and starts): a pandas.DataFrame when pandas is installed, else a\n"
+      "list of dicts. as_dicts=True always gives the list.\n";
+  return docs;
+}
+
+}  // namespace holdfast::python
