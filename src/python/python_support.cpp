@@ -66,6 +66,8 @@ api::Request request_of(const py::dict& settings) {
   for (const auto& item : settings) {
     if (item.second.is_none()) continue;
     std::string key = py::str(item.first).cast<std::string>();
+    // lambda_=2.5: PEP 8's trailing underscore for a name that is a Python keyword.
+    if (key.size() > 1 && key.back() == '_') key.pop_back();
     std::replace(key.begin(), key.end(), '_', '-');
     request[key] = value_text(item.second, key, false);
   }
@@ -294,7 +296,8 @@ std::set<std::string> names_of(const std::vector<Setting>& settings) {
 
 const char* kKeywords =
     "Settings are keyword arguments named as the command line's flags with '_' for '-'\n"
-    "(max_visited=300 is --max-visited 300); values are numbers, text, True/False or lists\n"
+    "(max_visited=300 is --max-visited 300; lambda_ for lambda); values are numbers, text,\n"
+    "True/False or lists "
     "([1, 2, 3] is 1,2,3). The library checks them: a bad one raises ValueError with the\n"
     "command line's message. `model` is a holdfast.Model or a path (with refine=K, as --refine).\n";
 

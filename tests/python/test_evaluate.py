@@ -1,0 +1,151 @@
+"""evaluate, evaluate_contacts, check and evaluate_many against the CLI's JSON."""
+
+import numpy as np
+import pytest
+
+import holdfast
+from conftest import MODELS, assert_same_result, model_id, spread_ids
+
+
+def points_for(model):
+    return 4 if model.dimension == 2 else 7
+
+
+def ids_text(ids):
+    return ",".join(map(str, ids))
+
+
+@pytest.mark.parametrize("path", MODELS, ids=model_id)
+def test_evaluate_is_the_cli_evaluate(path, cli):
+    model = holdfast.load_model(path)
+    ids = spread_ids(model.element_count, points_for(model), offset=1)
+    # Defaults, then settings of every kind: a number, a choice, a list of numbers.
+    assert_same_result(holdfast.evaluate(model, ids), cli("evaluate", path, "--elements", ids_text(ids)))
+    origin = [0.1] * model.dimension
+    python = holdfast.evaluate(path, ids, mu=0.25, cone_norm="unit-edge", torque_origin=origin, kernel=None)
+    assert_same_result(python, cli("evaluate", path, "--elements", ids_text(ids), "--mu", 0.25,
+                                   "--cone-norm", "unit-edge", "--torque-origin", ids_text(origin)))
+
+
+def test_evaluate_settings_spelled_as_flags(cli):
+    path = [m for m in MODELS if m.endswith("dodecahedron-60.off")][0]
+    ids = [0, 9, 18, 27, 36, 45, 54]
+    expected = cli("evaluate", path, "--elements", ids_text(ids), "--cone-edges", 5, "--lambda", 2.5, "--kernel", "hull")
+    assert_same_result(holdfast.evaluate(path, ids, cone_edges=5, **{"lambda": 2.5}, kernel="hull"), expected)
+    # lambda is a Python keyword: lambda_ (PEP 8's trailing underscore) names the setting too
+    assert_same_result(holdfast.evaluate(path, ids, cone_edges=5, lambda_=2.5, kernel="hull"), expected)
+    # numpy values are values too
+    assert_same_result(holdfast.evaluate(path, np.array(ids), cone_edges=np.int64(5), **{"lambda": np.float64(2.5)},
+                                         kernel="hull"), expected)
+
+
+@pytest.mark.parametrize("path", MODELS, ids=model_id)
+def test_contacts_array(path):
+    model = holdfast.load_model(path)
+    ids = spread_ids(model.element_count, points_for(model))
+    result = holdfast.evaluate(model, ids)
+    array = result["contacts_array"]
+    d = model.dimension
+    assert array.shape == (len(ids), 2 * d)
+    np.testing.assert_array_equal(array[:, :d], model.centres[ids])
+    np.testing.assert_array_equal(array[:, d:], model.normals[ids])
+    assert [c["point"] for c in result["contacts"]] == array[:, :d].tolist()
+
+
+@pytest.mark.parametrize("path", MODELS, ids=model_id)
+def test_evaluate_contacts_is_the_cli_evaluate_contacts(path, cli, tmp_path):
+    model = holdfast.load_model(path)
+    ids = spread_ids(model.element_count, points_for(model), offset=2)
+    d = model.dimension
+    # Contacts off the element centres: a third of the way to each element's first vertex,
+    # still on the surface.
+    if d == 3:
+        first = model.vertices[model.faces[ids, 0]]
+    else:
+        first = model.contour[ids]
+    points = model.centres[ids] + (first - model.centres[ids]) / 3
+    normals = model.normals[ids] * 2.0  # not unit: normalised on the way in, as the file reader does
+    csv = tmp_path / "contacts.csv"
+    csv.write_text("".join(",".join(repr(float(v)) for v in [*p, *n]) + "\n" for p, n in zip(points, normals)))
+    expected = cli("evaluate", path, "--contacts", csv, "--mu", 0.2)
+    python = holdfast.evaluate_contacts(model, points, normals, mu=0.2)
+    expected_without_file = dict(expected, contacts_file=None)
+    assert_same_result(python, expected_without_file)
+
+
+@pytest.mark.parametrize("path", [m for m in MODELS if m.endswith(("square.xy", "cube.off"))], ids=model_id)
+def test_check_is_the_cli_check(path, cli):
+    model = holdfast.load_model(path)
+    ids = spread_ids(model.element_count, points_for(model))
+    assert_same_result(holdfast.check(model, ids, mu=0.3), cli("check", path, "--elements", ids_text(ids), "--mu", 0.3))
+    assert_same_result(holdfast.check(model, ids, mu=0.3, q1=0.05),
+                       cli("check", path, "--elements", ids_text(ids), "--mu", 0.3, "--q1", 0.05))
+
+
+def random_sets(model, count, m, seed=3):
+    rng = np.random.default_rng(seed)
+    return np.array([rng.choice(model.element_count, m, replace=False) for _ in range(count)])
+
+
+@pytest.mark.parametrize("path", MODELS, ids=model_id)
+def test_evaluate_many_is_evaluate_per_set(path):
+    model = holdfast.load_model(path)
+    sets = random_sets(model, 12, points_for(model))
+    columns = holdfast.evaluate_many(model, sets, q2=True, mu=0.2)
+    assert set(columns) == {"q1", "signed_q1", "force_closure", "q2", "q3"}
+    for i, ids in enumerate(sets):
+        one = holdfast.evaluate(model, ids, mu=0.2)
+        for key in ("q1", "signed_q1", "force_closure", "q2", "q3"):
+            assert columns[key][i] == one[key], (key, i)
+    assert set(holdfast.evaluate_many(model, sets, mu=0.2)) == {"q1", "signed_q1", "force_closure"}
+
+
+def test_evaluate_many_is_the_cli_sets(cli_lines, tmp_path):
+    path = [m for m in MODELS if m.endswith("pawn-312.off")][0]
+    model = holdfast.load_model(path)
+    sets = random_sets(model, 20, 7)
+    sets_file = tmp_path / "sets.txt"
+    sets_file.write_text("".join(ids_text(s) + "\n" for s in sets))
+    rows = cli_lines("evaluate", path, "--sets", sets_file, "--mu", 0.1)
+    columns = holdfast.evaluate_many(path, sets.tolist(), q2=True, mu=0.1)
+    assert len(rows) == len(sets)
+    for i, row in enumerate(rows):
+        for key in ("q1", "signed_q1", "force_closure", "q2", "q3"):
+            assert columns[key][i] == row[key], (key, i)
+
+
+def test_evaluate_many_does_not_depend_on_threads():
+    model = holdfast.load_model([m for m in MODELS if m.endswith("pawn-1248.off")][0])
+    sets = random_sets(model, 400, 7, seed=11)
+    one = holdfast.evaluate_many(model, sets, threads=1)
+    two = holdfast.evaluate_many(model, sets, threads=2)
+    every = holdfast.evaluate_many(model, sets)
+    for key in one:
+        np.testing.assert_array_equal(one[key], two[key])
+        np.testing.assert_array_equal(one[key], every[key])
+    assert one["force_closure"].dtype == np.bool_
+
+
+def test_evaluate_many_accepts_ragged_lists_and_int64():
+    model = holdfast.load_model([m for m in MODELS if m.endswith("square.xy")][0])
+    columns = holdfast.evaluate_many(model, [[0, 1, 2, 3], [0, 2], [1, 2, 3]], mu=0.5)
+    assert columns["q1"][0] == holdfast.evaluate(model, [0, 1, 2, 3], mu=0.5)["q1"]
+    assert columns["q1"][1] == holdfast.evaluate(model, [0, 2], mu=0.5)["q1"]
+    as64 = holdfast.evaluate_many(model, np.array([[0, 1, 2, 3]], dtype=np.int64), mu=0.5)
+    assert as64["q1"][0] == columns["q1"][0]
+
+
+@pytest.mark.parametrize(
+    "sets, message",
+    [
+        ([[0, 1, 99]], r"sets: set 0: element 99 is out of range: the model has 4 elements \(ids 0 to 3\)"),
+        ([[0, 1, 2], [1, 1, 2]], r"sets: set 1: element 1 is repeated"),
+        ([[0, -1, 2]], r"is not an element id"),
+        (np.array([[0.0, 1.0, 2.0]]), r"sets: expected integers"),
+        (np.array([0, 1, 2]), r"sets: expected an N x m array"),
+    ],
+)
+def test_evaluate_many_refuses_bad_sets(sets, message):
+    model = holdfast.load_model([m for m in MODELS if m.endswith("square.xy")][0])
+    with pytest.raises(ValueError, match=message):
+        holdfast.evaluate_many(model, sets)

@@ -1,0 +1,118 @@
+"""sweep and read_runs against `holdfast sweep` and its run log."""
+
+import json
+import os
+import subprocess
+
+import pytest
+
+import holdfast
+from conftest import ROOT, cli_path
+
+# The timings of a row and of its starts; everything else is the same for the same sweep.
+ROW_TIMINGS = {"seconds"}
+
+
+def comparable(rows):
+    def strip(row):
+        row = {k: v for k, v in row.items() if k not in ROW_TIMINGS}
+        if "starts" in row:
+            row["starts"] = [{k: v for k, v in s.items() if k not in ROW_TIMINGS} for s in row["starts"]]
+        return row
+
+    return [strip(r) for r in rows]
+
+
+CONFIG = {
+    "name": "python-test",
+    "points": [3, 4],
+    "mu": [0.1, 0.5],
+    "seeds": 2,
+    "model": [{"path": "datasets/square.xy"}, {"path": "datasets/octahedron.off", "points": [4]}],
+    "solver": [{"id": "swap"}, {"id": "swap", "label": "swap-random", "settings": {"sampling": "random"}},
+               {"id": "exhaustive"}],
+}
+
+CONFIG_TOML = """name = "python-test"
+root = "{root}"
+points = [3, 4]
+mu = [0.1, 0.5]
+seeds = 2
+
+[[model]]
+path = "datasets/square.xy"
+
+[[model]]
+path = "datasets/octahedron.off"
+points = [4]
+
+[[solver]]
+id = "swap"
+
+[[solver]]
+id = "swap"
+label = "swap-random"
+settings = {{ sampling = "random" }}
+
+[[solver]]
+id = "exhaustive"
+"""
+
+
+@pytest.fixture(scope="module")
+def cli_rows(tmp_path_factory):
+    program = cli_path()
+    if program is None:
+        pytest.skip("the holdfast program is not built")
+    folder = tmp_path_factory.mktemp("cli-sweep")
+    config = folder / "config.toml"
+    config.write_text(CONFIG_TOML.format(root=ROOT))
+    out = folder / "runs"
+    done = subprocess.run([program, "sweep", str(config), "--output", str(out), "--jobs", "2", "--quiet"],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    with open(out / "runs.jsonl") as lines:
+        return [json.loads(line) for line in lines if line.strip()]
+
+
+def test_sweep_of_a_dict_is_the_cli_sweep(cli_rows, tmp_path, monkeypatch):
+    monkeypatch.chdir(ROOT)  # a dict's paths are relative to the current folder
+    events = []
+    rows = holdfast.sweep(CONFIG, output=tmp_path / "runs", jobs=2, progress=events.append, as_dicts=True)
+    assert comparable(rows) == comparable(cli_rows)
+    assert events and events[-1]["done"] == events[-1]["total"] == len(rows)
+    assert comparable(holdfast.read_runs(tmp_path / "runs", as_dicts=True)) == comparable(cli_rows)
+
+
+def test_sweep_of_a_file_is_the_cli_sweep(cli_rows, tmp_path):
+    config = tmp_path / "config.toml"
+    config.write_text(CONFIG_TOML.format(root=ROOT))
+    rows = holdfast.sweep(str(config), output=str(tmp_path / "runs"), jobs=1, as_dicts=True)
+    assert comparable(rows) == comparable(cli_rows)
+    # A second sweep into the same folder is refused unless resumed; resumed, nothing runs again.
+    with pytest.raises(ValueError):
+        holdfast.sweep(str(config), output=str(tmp_path / "runs"))
+    again = holdfast.sweep(str(config), output=str(tmp_path / "runs"), resume=True, as_dicts=True)
+    assert again == rows
+
+
+def test_read_runs_gives_a_data_frame_with_pandas(cli_rows, tmp_path):
+    rows = holdfast.sweep(dict(CONFIG, root=ROOT), output=tmp_path / "runs", as_dicts=True)
+    table = holdfast.read_runs(tmp_path / "runs")
+    try:
+        import pandas  # noqa: F401
+    except ImportError:
+        assert table == rows
+    else:
+        assert list(table["run_id"]) == [r["run_id"] for r in rows]
+
+
+def test_bad_configs_raise_value_error(tmp_path):
+    with pytest.raises(ValueError, match="sweep config"):
+        holdfast.sweep(dict(CONFIG, root=ROOT, mu="lots"), output=tmp_path / "a")
+    with pytest.raises(ValueError, match="bogus"):
+        holdfast.sweep(dict(CONFIG, root=ROOT, bogus=1), output=tmp_path / "b")
+    with pytest.raises(OSError):
+        holdfast.sweep(str(tmp_path / "missing.toml"), output=tmp_path / "c")
+    with pytest.raises(OSError):
+        holdfast.read_runs(tmp_path / "nothing-here")
