@@ -9,6 +9,8 @@ if(NOT TARGET holdfast_api)
   return()
 endif()
 
+find_package(tomlplusplus REQUIRED)  # a dict sweep config is written as TOML (sweep_python.cpp)
+
 # Target holdfast_python, file holdfast.<abi>.so: the name `holdfast` is the program's target.
 pybind11_add_module(holdfast_python MODULE holdfast_module.cpp python_support.cpp json_python.cpp sweep_python.cpp)
 set_target_properties(holdfast_python PROPERTIES

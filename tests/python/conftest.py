@@ -102,7 +102,7 @@ def python_json(result):
 
 
 def assert_same_result(python_result, cli_result):
-    a, b = without_timings(python_json(python_result)), without_timings(cli_result)
+    a, b = without_timings(python_json(python_result)), without_timings(python_json(cli_result))
     assert sorted(a) == sorted(b), (set(a) ^ set(b))
     for key in b:
         assert a[key] == b[key], (key, a[key], b[key])
