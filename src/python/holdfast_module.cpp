@@ -321,7 +321,9 @@ std::function<void(const Progress&)> progress_callback(py::handle callable, Watc
     if (watch.failed()) return;
     py::gil_scoped_acquire gil;
     try {
-      py::handle(function)(progress_object(progress));
+      // Not `py::handle(function)(...)`: C++ reads that as declaring a variable named function.
+      py::handle callable_again{function};
+      callable_again(progress_object(progress));
     } catch (py::error_already_set& error) {
       error.restore();
       watch.fail_with_current_error();

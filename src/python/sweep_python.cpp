@@ -182,7 +182,8 @@ py::object sweep(py::handle config, py::handle output, int jobs, bool resume, py
       if (watch.failed()) return;
       py::gil_scoped_acquire gil;
       try {
-        py::handle(callback)(sweep_progress_dict(state));
+        py::handle call{callback};  // not py::handle(callback)(...): that declares a variable
+        call(sweep_progress_dict(state));
       } catch (py::error_already_set& error) {
         error.restore();
         watch.fail_with_current_error();
@@ -192,10 +193,14 @@ py::object sweep(py::handle config, py::handle output, int jobs, bool resume, py
   options.invocation = {{"python", "holdfast.sweep"}, {"folder", fs::current_path().string()},
                         {"config", from_dict ? nlohmann::json("(a dict)") : nlohmann::json(config_path)}};
   try {
+    // The config and the models it names are files: one that cannot be read is an OSError.
+    // The output folder's troubles (a run log there already) are ValueErrors.
+    harness::SweepSpec spec;
+    harness::Plan plan;
     with_input_errors(
         [&] {
           watch.run([&] {
-            const harness::SweepSpec spec = harness::read_sweep_config(config_path, solver_registry());
+            spec = harness::read_sweep_config(config_path, solver_registry());
             if (!from_dict) {
               std::ifstream in(config_path, std::ios::binary);
               std::ostringstream text;
@@ -203,11 +208,12 @@ py::object sweep(py::handle config, py::handle output, int jobs, bool resume, py
               options.config_text = text.str();
             }
             harness::validate(spec, solver_registry());
-            const harness::Plan plan = harness::plan_runs(spec, solver_registry());
-            outcome = harness::run_sweep(spec, plan, options);
+            plan = harness::plan_runs(spec, solver_registry());
           });
         },
-        /*file_errors=*/!from_dict);
+        /*file_errors=*/true);
+    with_input_errors([&] { watch.run([&] { outcome = harness::run_sweep(spec, plan, options); }); },
+                      /*file_errors=*/false);
   } catch (py::error_already_set& error) {
     if (from_dict && error.matches(PyExc_ValueError)) throw py::value_error(renamed(py::str(error.value()), config_path));
     throw;

@@ -17,9 +17,9 @@ PAWN = os.path.join(DATASETS, "pawn-1248.off")
 
 
 def long_search(**extra):
-    # Every element visited on a finer pawn with a tight stall limit off: tens of seconds when
-    # not stopped (the swap walks visit all 4992 triangles).
-    return holdfast.search(PAWN, 7, mu=0.1, refine=1, **extra)
+    # Every element visited on the pawn refined twice: the swap walks visit all 19,968
+    # triangles, tens of seconds when not stopped.
+    return holdfast.search(PAWN, 7, mu=0.1, refine=2, **extra)
 
 
 def stop_after(seconds, action):

@@ -14,7 +14,8 @@ def dataset(name):
 
 
 def points_for(path):
-    return 4 if path.endswith(".xy") else 7
+    # 4 points on a contour, 7 on a mesh, as the README's examples; no more than the elements
+    return min(4 if path.endswith(".xy") else 7, holdfast.load_model(path).element_count)
 
 
 @pytest.mark.parametrize("path", MODELS, ids=model_id)
@@ -37,7 +38,7 @@ def test_swap_is_the_cli_swap(path, cli):
         dict(model="square.xy", points=4, solver="anneal", seed=2, mu=0.0, max_evaluations=500),
         # polish from a set, and from swap's result
         dict(model="square.xy", points=4, mu=0.0, solver="polish", init=[0, 1, 2, 3]),
-        dict(model="cube.off", points=4, solver="polish", init="swap", max_visited=20),
+        dict(model="cube.off", points=4, solver="polish", init="swap", max_evaluations=300),
         # swap's own settings: random sampling and one start
         dict(model="pawn-312.off", points=5, solver="swap", sampling="random", seed=4, starts="closest",
              max_visited=50),
@@ -102,7 +103,9 @@ def test_help_comes_from_the_declarations():
         if key != "solvers" and isinstance(value, list):
             for setting in value:
                 assert "--" + setting["name"] in doc, setting["name"]
-    assert "mu" in holdfast.evaluate.__doc__ and "max_visited" not in holdfast.evaluate.__doc__
+    # evaluate's help lists the contact settings only
+    assert "  mu  (--mu" in holdfast.evaluate.__doc__
+    assert "(--max-visited" not in holdfast.evaluate.__doc__ and "(--max-visited" in doc
 
 
 def test_the_main_job_is_the_cli_main_job():
