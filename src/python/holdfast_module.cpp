@@ -22,11 +22,15 @@
 
 #include <Eigen/Core>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <climits>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -251,8 +255,11 @@ std::vector<int> ids_of(py::handle object, const char* flag) {
   return ids;
 }
 
-// Contacts from a points array and a normals array (n x d each), the normals normalised as the
-// CLI's contacts reader normalises them.
+// Contacts from a points array and a normals array (n x d each), read by the library's contacts
+// reader from a temporary CSV of every digit (%.17g reads back exactly): the normals are then
+// normalised by the very code the CLI's --contacts runs, to the last bit (the same normalisation
+// compiled into this module gave other last bits), with its checks. Its messages name the
+// contacts as the library does for contacts without a file: "contacts:ROW: ...".
 std::vector<Contact> contacts_of(py::handle points, py::handle normals, int dimension) {
   const auto p = rows_of_numbers(points, "points", dimension);
   const auto n = rows_of_numbers(normals, "normals", dimension);
@@ -261,19 +268,39 @@ std::vector<Contact> contacts_of(py::handle points, py::handle normals, int dime
                           std::to_string(n.shape(0)) + " normals");
   }
   if (p.shape(0) == 0) throw py::value_error("points: no contacts given");
-  std::vector<Contact> contacts(p.shape(0));
+  std::string text;
+  char number[32];
   for (py::ssize_t i = 0; i < p.shape(0); ++i) {
-    Contact& contact = contacts[i];
-    contact.point = Eigen::Vector3d(p.at(i, 0), p.at(i, 1), dimension == 3 ? p.at(i, 2) : 0.0);
-    contact.normal = Eigen::Vector3d(n.at(i, 0), n.at(i, 1), dimension == 3 ? n.at(i, 2) : 0.0);
-    if (!contact.point.allFinite() || !contact.normal.allFinite()) {
-      throw py::value_error("contact " + std::to_string(i) + ": coordinates must be finite numbers");
+    for (int k = 0; k < 2 * dimension; ++k) {
+      const double value = k < dimension ? p.at(i, k) : n.at(i, k - dimension);
+      if (!std::isfinite(value)) {
+        throw py::value_error("contacts:" + std::to_string(i + 1) + ": coordinates must be finite numbers");
+      }
+      std::snprintf(number, sizeof number, "%.17g", value);
+      text += (k > 0 ? "," : "") + std::string(number);
     }
-    const double length = contact.normal.stableNorm();
-    if (!(length > 1e-300)) throw py::value_error("contact " + std::to_string(i) + ": the contact normal is zero");
-    contact.normal /= length;
+    text += '\n';
   }
-  return contacts;
+  char path[] = "/tmp/holdfast-contacts-XXXXXX.csv";
+  const int fd = mkstemps(path, 4);
+  if (fd < 0) {
+    PyErr_SetFromErrno(PyExc_OSError);
+    throw py::error_already_set();
+  }
+  const bool written = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+  ::close(fd);
+  struct Remove {
+    const char* path;
+    ~Remove() { std::remove(path); }
+  } remove{path};
+  if (!written) throw py::value_error("contacts: cannot write the temporary file " + std::string(path));
+  try {
+    return read_contacts(path, dimension);
+  } catch (const InputError& error) {
+    std::string message = error.what();
+    if (const auto at = message.find(path); at != std::string::npos) message.replace(at, std::strlen(path), "contacts");
+    throw py::value_error(message);
+  }
 }
 
 // The contacts of a result as one m x 2d array: each row the point, then the inward normal.
@@ -396,32 +423,26 @@ py::dict search(py::handle model, py::object points, py::object progress, py::kw
 }
 
 // The sets of evaluate_many: an N x m integer array, or a sequence of sequences (of any lengths).
-std::vector<std::vector<int>> sets_of(py::handle object, int element_count) {
+// The library checks each set's range and repeats ("sets: element 99 is out of range ...");
+// what the CLI's text reader refuses before (a negative id, an empty set) is refused here with
+// its words.
+std::vector<std::vector<int>> sets_of(py::handle object) {
   std::vector<std::vector<int>> sets;
   if (py::isinstance<py::array>(object)) {
     const auto array = integer_array(object, "sets");
     if (array.ndim() != 2) throw py::value_error("sets: expected an N x m array of element ids");
+    if (array.shape(1) == 0) throw py::value_error("sets: no element ids given");
     const int* data = array.data();
     const py::ssize_t m = array.shape(1);
     sets.resize(array.shape(0));
-    for (py::ssize_t i = 0; i < array.shape(0); ++i) sets[i].assign(data + i * m, data + (i + 1) * m);
+    for (py::ssize_t i = 0; i < array.shape(0); ++i) {
+      sets[i].assign(data + i * m, data + (i + 1) * m);
+      for (int id : sets[i]) {
+        if (id < 0) throw py::value_error("sets: '" + std::to_string(id) + "' is not an element id (a whole number >= 0)");
+      }
+    }
   } else {
     for (py::handle set : py::iter(object)) sets.push_back(ids_of(set, "sets"));
-  }
-  // The checks of the CLI's --sets reader, with its messages: the library indexes its wrench
-  // table with these ids unchecked.
-  std::vector<int> seen(element_count, -1);
-  for (std::size_t i = 0; i < sets.size(); ++i) {
-    const std::string where = "sets: set " + std::to_string(i) + ": ";
-    if (sets[i].empty()) throw py::value_error(where + "no element ids");
-    for (int id : sets[i]) {
-      if (id < 0 || id >= element_count) {
-        throw py::value_error(where + "element " + std::to_string(id) + " is out of range: the model has " +
-                              std::to_string(element_count) + " elements (ids 0 to " + std::to_string(element_count - 1) + ")");
-      }
-      if (seen[id] == static_cast<int>(i)) throw py::value_error(where + "element " + std::to_string(id) + " is repeated");
-      seen[id] = static_cast<int>(i);
-    }
   }
   return sets;
 }
@@ -429,7 +450,7 @@ std::vector<std::vector<int>> sets_of(py::handle object, int element_count) {
 py::dict evaluate_many(py::handle model, py::handle sets_object, bool q2, int threads, py::kwargs kwargs) {
   py::dict settings = kwargs;
   const PyModel source = model_of(model, settings);
-  const std::vector<std::vector<int>> sets = sets_of(sets_object, source.source.model->element_count());
+  const std::vector<std::vector<int>> sets = sets_of(sets_object);
   if (threads < 0) throw py::value_error("threads must be >= 0 (0 = one per core), got " + std::to_string(threads));
   const api::Request request = request_of(settings);
   std::vector<Quality> qualities;

@@ -34,14 +34,15 @@ def cli_path():
 
 @pytest.fixture(scope="session")
 def cli():
-    """run(*args) -> the JSON the program prints with --json (exit status 0 required)."""
+    """run(*args, status=0) -> the JSON the program prints with --json, exiting with `status`
+    (check exits 1 when the Q1 it checks is wrong, and still prints its result)."""
     path = cli_path()
     if path is None:
         pytest.skip("the holdfast program is not built (set HOLDFAST_CLI)")
 
-    def run(*args):
+    def run(*args, status=0):
         done = subprocess.run([path, *map(str, args), "--json"], capture_output=True, text=True, timeout=120)
-        assert done.returncode == 0, done.stderr
+        assert done.returncode == status, done.stderr
         return json.loads(done.stdout)
 
     return run

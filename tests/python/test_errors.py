@@ -142,9 +142,9 @@ def test_contacts_off_the_surface_are_refused(tmp_path, cli_error):
     cli_line = cli_error("evaluate", dataset("cube.off"), "--contacts", csv)
     with pytest.raises(ValueError) as raised:
         holdfast.evaluate_contacts(model, points, normals)
-    # The same problem; the CLI names the file and its line, Python has neither.
-    assert cli_line.split(": ", 1)[1].split(" ")[0] in str(raised.value) or "surface" in str(raised.value)
-    with pytest.raises(ValueError, match="normal is zero"):
+    # The same line, the contacts named "contacts" (the row is the file's line: no header)
+    assert str(raised.value) == cli_line.replace(str(csv), "contacts")
+    with pytest.raises(ValueError, match=r"^contacts:1: the contact normal is zero$"):
         holdfast.evaluate_contacts(model, model.centres[:3], np.zeros((3, 3)))
     with pytest.raises(ValueError, match="points and normals"):
         holdfast.evaluate_contacts(model, model.centres[:3], model.normals[:2])

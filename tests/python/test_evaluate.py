@@ -78,12 +78,14 @@ def test_check_is_the_cli_check(path, cli):
     model = holdfast.load_model(path)
     ids = spread_ids(model.element_count, points_for(model))
     assert_same_result(holdfast.check(model, ids, mu=0.3), cli("check", path, "--elements", ids_text(ids), "--mu", 0.3))
-    assert_same_result(holdfast.check(model, ids, mu=0.3, q1=0.05),
-                       cli("check", path, "--elements", ids_text(ids), "--mu", 0.3, "--q1", 0.05))
+    # A wrong Q1 to check: the CLI exits 1 and prints the disagreement; Python returns it.
+    wrong = holdfast.check(model, ids, mu=0.3, q1=0.05)
+    assert_same_result(wrong, cli("check", path, "--elements", ids_text(ids), "--mu", 0.3, "--q1", 0.05, status=1))
 
 
 def random_sets(model, count, m, seed=3):
     rng = np.random.default_rng(seed)
+    m = min(m, model.element_count)
     return np.array([rng.choice(model.element_count, m, replace=False) for _ in range(count)])
 
 
@@ -95,8 +97,12 @@ def test_evaluate_many_is_evaluate_per_set(path):
     assert set(columns) == {"q1", "signed_q1", "force_closure", "q2", "q3"}
     for i, ids in enumerate(sets):
         one = holdfast.evaluate(model, ids, mu=0.2)
-        for key in ("q1", "signed_q1", "force_closure", "q2", "q3"):
-            assert columns[key][i] == one[key], (key, i)
+        assert columns["force_closure"][i] == one["force_closure"], i
+        # The batch takes its wrenches from the table of every element, evaluate builds one for
+        # the set: the same numbers but for the last bits (the kernel's tolerance is 1e-9
+        # relative). The batch equals the CLI's --sets exactly (the next test).
+        for key in ("q1", "signed_q1", "q2", "q3"):
+            assert columns[key][i] == pytest.approx(one[key], rel=1e-9, abs=1e-15), (key, i)
     assert set(holdfast.evaluate_many(model, sets, mu=0.2)) == {"q1", "signed_q1", "force_closure"}
 
 
@@ -138,9 +144,12 @@ def test_evaluate_many_accepts_ragged_lists_and_int64():
 @pytest.mark.parametrize(
     "sets, message",
     [
-        ([[0, 1, 99]], r"sets: set 0: element 99 is out of range: the model has 4 elements \(ids 0 to 3\)"),
-        ([[0, 1, 2], [1, 1, 2]], r"sets: set 1: element 1 is repeated"),
-        ([[0, -1, 2]], r"is not an element id"),
+        ([[0, 1, 99]], r"^sets: element 99 is out of range: the model has 4 elements \(ids 0 to 3\)$"),
+        (np.array([[0, 1, 99]]), r"^sets: element 99 is out of range"),
+        ([[0, 1, 2], [1, 1, 2]], r"^sets: element 1 is repeated$"),
+        ([[0, -1, 2]], r"^sets: '-1' is not an element id \(a whole number >= 0\)$"),
+        (np.array([[0, -1, 2]]), r"^sets: '-1' is not an element id"),
+        ([[0, 1], []], r"^sets: no element ids given$"),
         (np.array([[0.0, 1.0, 2.0]]), r"sets: expected integers"),
         (np.array([0, 1, 2]), r"sets: expected an N x m array"),
     ],

@@ -42,7 +42,7 @@ def test_ctrl_c_stops_a_search(how):
     assert result["command"] == "search" and len(result["elements"]) == 7
     assert result["status"] != "completed"
     # The module still works.
-    assert holdfast.evaluate(PAWN, result["elements"])["q1"] == pytest.approx(result["q1"], rel=1e-12)
+    assert holdfast.evaluate(PAWN, result["elements"], refine=2)["q1"] == result["q1"]
 
 
 def test_a_raising_progress_callback_stops_the_search():
@@ -63,7 +63,8 @@ def test_a_raising_progress_callback_stops_the_search():
 def test_ctrl_c_stops_evaluate_many():
     model = holdfast.load_model(PAWN)
     rng = np.random.default_rng(5)
-    sets = np.array([rng.choice(model.element_count, 7, replace=False) for _ in range(300_000)])
+    some = np.array([rng.choice(model.element_count, 7, replace=False) for _ in range(1000)])
+    sets = np.tile(some, (300, 1))  # 300,000 sets, a minute's work on one thread
     timer = stop_after(0.3, _thread.interrupt_main)
     started = time.monotonic()
     with pytest.raises(KeyboardInterrupt) as raised:
