@@ -3,11 +3,21 @@
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python_overhead.py [REPEAT]
 
-For each case it times holdfast.evaluate(model, ids, mu=0.1) from Python and the library's
-api::evaluate on the same request in a C++ loop (holdfast._library_evaluate_seconds), and prints
-both per call and their difference: the binding's overhead (keywords to a request, ids, the
-result's JSON as a dict, contacts_array). Then evaluate_many's throughput on 10,000 pawn sets.
-The best of 7 rounds is kept, as timeit does: the other rounds measure the machine's other work.
+Every time is the calling thread's CPU time (time.thread_time, CLOCK_THREAD_CPUTIME_ID), which
+other work on a busy machine does not advance; each is the best of 15 alternating rounds, as
+timeit keeps. Per call of evaluate(model, ids, mu=...), in microseconds:
+
+  library   api::evaluate on the same request in a C++ loop (holdfast._library_evaluate_seconds)
+  Python    holdfast.evaluate from a Python loop
+  e2e       Python - library: everything a call from Python adds, cache effects included
+  binding   evaluate()'s own work around the library call, in a C++ loop on one result
+            (holdfast._binding_seconds): the model argument, keywords to a request, the ids,
+            the GIL released and taken back, the result as a dict with contacts_array
+  dispatch  pybind11's call of a function with evaluate()'s arguments that does nothing
+            (holdfast._noop)
+
+Then evaluate_many's throughput on 10,000 pawn sets (wall time, and per set: the batch's
+overhead per set is the numpy columns' fill).
 """
 
 import datetime
@@ -21,40 +31,46 @@ import numpy as np
 import holdfast
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-REPEAT = int(sys.argv[1]) if len(sys.argv) > 1 else 2000
-ROUNDS = 7
+SCALE = float(sys.argv[1]) if len(sys.argv) > 1 else 1.0  # more calls per round: steadier numbers
+ROUNDS = 15
 
 
-def best_of(function):
-    return min(function() for _ in range(ROUNDS))
+def python_seconds(function, model, ids, settings, repeat):
+    started = time.thread_time()
+    for _ in range(repeat):
+        function(model, ids, **settings)
+    return (time.thread_time() - started) / repeat
 
 
-def python_seconds(model, ids, settings):
-    def once():
-        started = time.perf_counter()
-        for _ in range(REPEAT):
-            holdfast.evaluate(model, ids, **settings)
-        return (time.perf_counter() - started) / REPEAT
-
-    return best_of(once)
+def best_rounds(model, ids, settings, repeat):
+    rounds = {"library": [], "python": [], "binding": [], "dispatch": []}
+    for _ in range(ROUNDS):
+        rounds["library"].append(holdfast._library_evaluate_seconds(model, ids, repeat, **settings))
+        rounds["python"].append(python_seconds(holdfast.evaluate, model, ids, settings, repeat))
+        rounds["binding"].append(holdfast._binding_seconds(model, ids, 20 * repeat, **settings))
+        rounds["dispatch"].append(python_seconds(holdfast._noop, model, ids, settings, 100 * repeat))
+    return {key: min(values) * 1e6 for key, values in rounds.items()}
 
 
 def main():
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     print(f"# {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M} UTC, commit {commit}, "
-          f"Python {sys.version.split()[0]}, {os.cpu_count()} cores, {REPEAT} calls x best of {ROUNDS}")
-    print(f"{'case':<34} {'library us':>11} {'Python us':>10} {'overhead us':>12}")
+          f"Python {sys.version.split()[0]}, {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f}, "
+          f"best of {ROUNDS} alternating rounds")
+    print(f"{'case (CPU us per call)':<40} {'library':>9} {'Python':>9} {'e2e':>7} {'binding':>8} {'dispatch':>9}")
+    # evaluate computes Q2 too (qhull's volume): 0.2 ms for a contour, tens of ms in 3D
     cases = [
-        ("square.xy", [0, 1, 2, 3], dict(mu=0.5)),
-        ("cube.off", [0, 3, 6, 9], dict(mu=0.1)),
-        ("pawn-1248.off", [0, 178, 356, 534, 712, 890, 1068], dict(mu=0.1)),
+        ("square.xy", [0, 1, 2, 3], dict(mu=0.5), 200),
+        ("rectangle-3x1-256.xy", [0, 64, 128, 192], dict(mu=0.2, cone_norm="unit-edge"), 200),
+        ("cube.off", [0, 3, 6, 9], dict(mu=0.1), 5),
+        ("pawn-1248.off", [0, 178, 356, 534, 712, 890, 1068], dict(mu=0.1), 2),
     ]
-    for name, ids, settings in cases:
+    for name, ids, settings, repeat in cases:
         model = holdfast.load_model(os.path.join(ROOT, "datasets", name))
-        library = best_of(lambda: holdfast._library_evaluate_seconds(model, ids, REPEAT, **settings))
-        python = python_seconds(model, ids, settings)
+        t = best_rounds(model, ids, settings, max(1, int(repeat * SCALE)))
         label = f"evaluate {name} m={len(ids)}"
-        print(f"{label:<34} {library * 1e6:11.2f} {python * 1e6:10.2f} {(python - library) * 1e6:12.2f}")
+        print(f"{label:<40} {t['library']:9.1f} {t['python']:9.1f} {t['python'] - t['library']:7.1f} "
+              f"{t['binding']:8.2f} {t['dispatch']:9.2f}")
 
     model = holdfast.load_model(os.path.join(ROOT, "datasets", "pawn-1248.off"))
     rng = np.random.default_rng(1)

@@ -31,6 +31,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <memory>
 #include <string>
 #include <vector>
@@ -489,6 +490,14 @@ py::dict evaluate_many(py::handle model, py::handle sets_object, bool q2, int th
   return columns;
 }
 
+// The calling thread's CPU seconds: the benchmarks' clock, which other work on a busy machine
+// does not advance.
+double thread_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
 // Seconds per call of api::evaluate itself, `repeat` calls in a loop: the baseline of the
 // README's call-overhead benchmark (bench/python_overhead.py).
 double library_evaluate_seconds(const PyModel& model, py::handle elements, int repeat, py::kwargs kwargs) {
@@ -496,11 +505,37 @@ double library_evaluate_seconds(const PyModel& model, py::handle elements, int r
   const std::vector<int> ids = ids_of(elements, "--elements");
   const api::Request request = request_of(settings);
   py::gil_scoped_release release;
-  const auto start = std::chrono::steady_clock::now();
+  const double start = thread_seconds();
   double sink = 0.0;
   for (int i = 0; i < repeat; ++i) sink += api::evaluate(model.source, ids, request).at("q1").get<double>();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = thread_seconds() - start;
   return sink >= 0.0 ? seconds / std::max(repeat, 1) : seconds;
+}
+
+// Seconds per call of what evaluate() does around the library's call, `repeat` times in a loop
+// on one result: the model argument, the keywords as a request, the ids, the GIL released and
+// taken back, the result as a dict with contacts_array. With _noop (pybind11's dispatch of the
+// same arguments) it is the binding's overhead, measured apart from the library's call, whose
+// own time varies more than that from one call to the next on a busy machine.
+double binding_seconds(py::handle model, py::handle elements, int repeat, py::kwargs kwargs) {
+  py::dict given = kwargs;
+  const PyModel first = model_of(model, given);
+  const nlohmann::json json = api::evaluate(first.source, ids_of(elements, "--elements"), request_of(given));
+  const double start = thread_seconds();
+  std::size_t sink = 0;
+  for (int i = 0; i < repeat; ++i) {
+    py::dict settings = py::dict(kwargs);  // pybind11 builds a fresh kwargs dict for every call
+    const PyModel source = model_of(model, settings);
+    const std::vector<int> ids = ids_of(elements, "--elements");
+    const api::Request request = request_of(settings);
+    {
+      py::gil_scoped_release release;
+      sink += ids.size() + request.size() + source.source.name.size();
+    }
+    sink += py::len(result_dict(json));
+  }
+  const double seconds = thread_seconds() - start;
+  return sink > 0 ? seconds / std::max(repeat, 1) : seconds;
 }
 
 }  // namespace
@@ -595,6 +630,11 @@ PYBIND11_MODULE(holdfast, module) {
   module.def("solvers", [] { return to_python(api::solvers()); }, docs.solvers.c_str());
   module.def("_library_evaluate_seconds", &library_evaluate_seconds, py::arg("model"), py::arg("elements"),
              py::arg("repeat"),
-             "seconds per call of the library's evaluate (no Python in the loop): the overhead benchmark's baseline");
+             "CPU seconds per call of the library's evaluate (no Python in the loop): the overhead benchmark's baseline");
+  module.def("_binding_seconds", &binding_seconds, py::arg("model"), py::arg("elements"), py::arg("repeat"),
+             "seconds per call of evaluate()'s own work around the library call (the overhead benchmark)");
+  module.def(
+      "_noop", [](py::handle, py::handle, py::kwargs) {}, py::arg("model"), py::arg("elements"),
+      "evaluate()'s signature doing nothing: pybind11's dispatch cost (the overhead benchmark)");
   define_sweep(module, docs);
 }

@@ -1,9 +1,29 @@
 #include "json_python.h"
 
+#include <string>
+#include <unordered_map>
+
 namespace holdfast::python {
 namespace py = pybind11;
 
 namespace {
+
+// The keys of result objects are a few hundred field names, converted again for every result:
+// kept as interned Python strings (their hash cached), made once each. Bounded, in case some
+// object has keys without end; only touched with the GIL held.
+PyObject* key_object(const std::string& key) {
+  static std::unordered_map<std::string, PyObject*>* keys = new std::unordered_map<std::string, PyObject*>();
+  if (const auto found = keys->find(key); found != keys->end()) {
+    Py_INCREF(found->second);
+    return found->second;
+  }
+  PyObject* object = PyUnicode_DecodeUTF8(key.data(), static_cast<Py_ssize_t>(key.size()), "replace");
+  if (object == nullptr || keys->size() >= 4096) return object;
+  PyUnicode_InternInPlace(&object);
+  Py_INCREF(object);  // the cache's reference, never released
+  keys->emplace(key, object);
+  return object;
+}
 
 // Raw CPython calls rather than pybind11's wrappers: a result is built once per call, and its
 // conversion is most of what a Python call adds to the library's (README, "Python").
@@ -46,9 +66,7 @@ PyObject* convert(const Json& json) {
       if (dict == nullptr) return nullptr;
       for (auto it = json.begin(); it != json.end(); ++it) {
         PyObject* value = convert(it.value());
-        PyObject* key = value == nullptr ? nullptr
-                                         : PyUnicode_DecodeUTF8(it.key().data(),
-                                                                static_cast<Py_ssize_t>(it.key().size()), "replace");
+        PyObject* key = value == nullptr ? nullptr : key_object(it.key());
         const int failed = key == nullptr ? -1 : PyDict_SetItem(dict, key, value);
         Py_XDECREF(key);
         Py_XDECREF(value);

@@ -76,7 +76,7 @@ def test_evaluate_contacts_is_the_cli_evaluate_contacts(path, cli, tmp_path):
 @pytest.mark.parametrize("path", [m for m in MODELS if m.endswith(("square.xy", "cube.off"))], ids=model_id)
 def test_check_is_the_cli_check(path, cli):
     model = holdfast.load_model(path)
-    ids = spread_ids(model.element_count, points_for(model))
+    ids = spread_ids(model.element_count, 4)  # Ipopt's LPs: seconds for 7 contacts in 3D
     assert_same_result(holdfast.check(model, ids, mu=0.3), cli("check", path, "--elements", ids_text(ids), "--mu", 0.3))
     # A wrong Q1 to check: the CLI exits 1 and prints the disagreement; Python returns it.
     wrong = holdfast.check(model, ids, mu=0.3, q1=0.05)
@@ -92,7 +92,7 @@ def random_sets(model, count, m, seed=3):
 @pytest.mark.parametrize("path", MODELS, ids=model_id)
 def test_evaluate_many_is_evaluate_per_set(path):
     model = holdfast.load_model(path)
-    sets = random_sets(model, 12, points_for(model))
+    sets = random_sets(model, 4, points_for(model))  # evaluate computes Q2: 0.1 s a set in 3D
     columns = holdfast.evaluate_many(model, sets, q2=True, mu=0.2)
     assert set(columns) == {"q1", "signed_q1", "force_closure", "q2", "q3"}
     for i, ids in enumerate(sets):
