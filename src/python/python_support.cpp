@@ -178,9 +178,12 @@ std::string wrapped(const std::string& text, int indent, int width = 92) {
   return out;
 }
 
+// The Python keyword of a setting: '_' for '-', and PEP 8's trailing '_' for a name Python
+// reserves (lambda_), which request_of() takes off again.
 std::string keyword(const std::string& name) {
   std::string key = name;
   std::replace(key.begin(), key.end(), '-', '_');
+  if (py::module_::import("keyword").attr("iskeyword")(key).cast<bool>()) key += "_";
   return key;
 }
 

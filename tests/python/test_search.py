@@ -103,8 +103,9 @@ def test_help_comes_from_the_declarations():
         if key != "solvers" and isinstance(value, list):
             for setting in value:
                 assert "--" + setting["name"] in doc, setting["name"]
-    # evaluate's help lists the contact settings only
+    # evaluate's help lists the contact settings only, lambda as the keyword Python allows
     assert "  mu  (--mu" in holdfast.evaluate.__doc__
+    assert "  lambda_  (--lambda" in holdfast.evaluate.__doc__
     assert "(--max-visited" not in holdfast.evaluate.__doc__ and "(--max-visited" in doc
 
 

@@ -30,4 +30,4 @@ print(result["contacts_array"])
 # The same set evaluated again, with more friction, and checked by linear programming.
 print("Q1 at mu 0.3:", holdfast.evaluate(model, result["elements"], mu=0.3)["q1"])
 checked = holdfast.check(model, result["elements"], mu=0.1)
-print("LP check agrees:", checked.get("agrees"), {k: v for k, v in checked.items() if k.startswith("q1")})
+print("LP check:", checked["verdict"], "kernel Q1", checked["kernel_q1"], "LP Q1", checked["lp_q1"])
