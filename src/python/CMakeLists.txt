@@ -26,16 +26,17 @@ target_compile_definitions(holdfast_python PRIVATE HOLDFAST_VERSION="${PROJECT_V
 
 # The stub, for editors and type checkers, next to the module (and PEP 561's marker is for
 # packages only: a single-file module's stub is found beside it).
-add_custom_command(TARGET holdfast_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/holdfast.pyi
-          ${CMAKE_BINARY_DIR}/python/holdfast.pyi
-  VERBATIM)
+# configure_file copies it again whenever it changes (CMake then configures again).
+configure_file(holdfast.pyi ${CMAKE_BINARY_DIR}/python/holdfast.pyi COPYONLY)
 
-# Installed into the interpreter's own site folder, where `import holdfast` finds it.
+# Installed into the interpreter's own site folder, where `import holdfast` finds it, by
+# `cmake --install build --component python`. Its own component, left out of a plain install:
+# the site folder is an absolute path outside --prefix, and `cmake --install build --prefix DIR`
+# (the consumer test's) must not write into the system's Python.
 set(HOLDFAST_PYTHON_INSTALL_DIR "${Python3_SITEARCH}" CACHE PATH
-    "Where `cmake --install` puts the Python module (default: the site folder of ${Python3_EXECUTABLE})")
-install(TARGETS holdfast_python LIBRARY DESTINATION ${HOLDFAST_PYTHON_INSTALL_DIR})
-install(FILES holdfast.pyi DESTINATION ${HOLDFAST_PYTHON_INSTALL_DIR})
+    "Where `cmake --install --component python` puts the module (default: the site folder of ${Python3_EXECUTABLE})")
+install(TARGETS holdfast_python LIBRARY DESTINATION ${HOLDFAST_PYTHON_INSTALL_DIR} COMPONENT python EXCLUDE_FROM_ALL)
+install(FILES holdfast.pyi DESTINATION ${HOLDFAST_PYTHON_INSTALL_DIR} COMPONENT python EXCLUDE_FROM_ALL)
 
 # The pytest suite compares every function with the program's --json output.
 if(HOLDFAST_BUILD_TESTS)
