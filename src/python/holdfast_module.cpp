@@ -452,7 +452,6 @@ py::dict evaluate_many(py::handle model, py::handle sets_object, bool q2, int th
   py::dict settings = kwargs;
   const PyModel source = model_of(model, settings);
   const std::vector<std::vector<int>> sets = sets_of(sets_object);
-  if (threads < 0) throw py::value_error("threads must be >= 0 (0 = one per core), got " + std::to_string(threads));
   const api::Request request = request_of(settings);
   std::vector<Quality> qualities;
   Watch watch;

@@ -158,3 +158,9 @@ def test_evaluate_many_refuses_bad_sets(sets, message):
     model = holdfast.load_model([m for m in MODELS if m.endswith("square.xy")][0])
     with pytest.raises(ValueError, match=message):
         holdfast.evaluate_many(model, sets)
+
+
+def test_evaluate_many_threads_are_checked_by_the_library():
+    model = holdfast.load_model([m for m in MODELS if m.endswith("square.xy")][0])
+    with pytest.raises(ValueError, match="threads"):
+        holdfast.evaluate_many(model, [[0, 1, 2]], threads=-1)
