@@ -97,10 +97,10 @@ endif()
 # After the tests: src/python registers the pytest suite when they are built.
 if(HOLDFAST_BUILD_PYTHON AND holdfast_python_found)
   add_subdirectory(src/python)
-elseif(HOLDFAST_BUILD_PYTHON)
+elseif(NOT holdfast_python_found)
   message(STATUS "holdfast: the Python module is skipped: it needs pybind11 (pybind11-dev) and numpy for "
                  "${Python3_EXECUTABLE} (python3-dev python3-numpy); found Python3 ${Python3_FOUND}, "
-                 "numpy ${Python3_NumPy_FOUND}, pybind11 ${pybind11_FOUND}")
+                 "numpy ${Python3_NumPy_FOUND}, pybind11 ${pybind11_FOUND} (looked for with numpy only)")
 else()
   message(STATUS "holdfast: the Python module is off (HOLDFAST_BUILD_PYTHON)")
 endif()
