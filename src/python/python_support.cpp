@@ -354,7 +354,8 @@ Docs make_docs(const nlohmann::json& solvers) {
       "evaluate_many(model, sets, *, q2=False, threads=0, **settings) -> dict of numpy columns:\n"
       "q1, signed_q1, force_closure (and q2, q3 when q2=True), one row per set of `sets` (an N x m\n"
       "integer array, or a list of id lists), on `threads` threads (0 = one per core), without the\n"
-      "GIL. The values are evaluate()'s for each set; Ctrl-C raises KeyboardInterrupt.\n\n" +
+      "GIL, as `holdfast evaluate --sets` does. Ctrl-C raises KeyboardInterrupt, with the columns as\n"
+      "its `result` attribute (the sets not reached then read 0 and False).\n\n" +
       std::string(kKeywords) + contact_doc;
   docs.search =
       "search(model, points=None, *, progress=None, **settings) -> dict: `holdfast search MODEL\n"
