@@ -6,7 +6,7 @@ import subprocess
 import pytest
 
 import holdfast
-from conftest import DATASETS, MODELS, ROOT, assert_same_result, cli_path, model_id, python_json, without_timings
+from conftest import DATASETS, MODELS, ROOT, assert_same_result, cli_path, model_id
 
 
 def dataset(name):

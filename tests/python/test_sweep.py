@@ -1,7 +1,6 @@
 """sweep and read_runs against `holdfast sweep` and its run log."""
 
 import json
-import os
 import subprocess
 
 import pytest
