@@ -1,5 +1,9 @@
 #include "report/pictures.h"
 
+#include "report/format.h"
+
+#include <holdfast/bounding_box.h>
+
 #include <fmt/core.h>
 
 #include <Eigen/Geometry>
@@ -27,9 +31,6 @@ std::string hex(const Rgb& colour) {
   return fmt::format("#{:02x}{:02x}{:02x}", colour.red, colour.green, colour.blue);
 }
 
-// Four significant digits: a picture is looked at, not read for digits (--json has them all).
-std::string short_number(double value) { return fmt::format("{:.4g}", value + 0.0); }
-
 std::vector<bool> membership(const std::vector<int>& ids, int count) {
   std::vector<bool> member(static_cast<std::size_t>(count), false);
   for (int id : ids) {
@@ -54,11 +55,7 @@ std::string px(double value) { return fmt::format("{:.2f}", value + 0.0); }
 class Frame {
  public:
   Frame(const Model& model, double top) {
-    Eigen::Vector3d low = model.vertices().front(), high = low;
-    for (const auto& vertex : model.vertices()) {
-      low = low.cwiseMin(vertex);
-      high = high.cwiseMax(vertex);
-    }
+    const auto [low, high] = bounding_box(model.vertices());
     const double width = std::max(high.x() - low.x(), 1e-300);
     const double height = std::max(high.y() - low.y(), 1e-300);
     const double available = kWidth - 2 * (kSideMargin + kModelPad);
@@ -191,12 +188,7 @@ Mesh model_mesh(const Model& model, const std::vector<Rgb>& colours) {
 }
 
 double bounding_diagonal(const Model& model) {
-  Eigen::Vector3d low = model.vertices().front(), high = low;
-  for (const auto& vertex : model.vertices()) {
-    low = low.cwiseMin(vertex);
-    high = high.cwiseMax(vertex);
-  }
-  return (high - low).norm();
+  return bounding_box(model.vertices()).diagonal().norm();
 }
 
 // A closed arrow of `sides`-gon rings: a shaft from `tip - length n` to the head, then a cone
