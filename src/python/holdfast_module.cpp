@@ -361,7 +361,10 @@ std::function<void(const Progress&)> progress_callback(py::handle callable, Watc
 
 // ---------------------------------------------------------------- commands
 
-py::dict evaluate(py::handle model, py::handle elements, py::kwargs kwargs) {
+// evaluate and check: a command of the library on a set of element ids.
+using SetCommand = nlohmann::json (*)(const api::ModelSource&, const std::vector<int>&, const api::Request&);
+
+py::dict on_element_set(SetCommand command, py::handle model, py::handle elements, py::kwargs kwargs) {
   py::dict settings = kwargs;
   const PyModel source = model_of(model, settings);
   const std::vector<int> ids = ids_of(elements, "--elements");
@@ -370,10 +373,14 @@ py::dict evaluate(py::handle model, py::handle elements, py::kwargs kwargs) {
   with_input_errors(
       [&] {
         py::gil_scoped_release release;
-        json = api::evaluate(source.source, ids, request);
+        json = command(source.source, ids, request);
       },
       source.from_file);
   return result_dict(json);
+}
+
+py::dict evaluate(py::handle model, py::handle elements, py::kwargs kwargs) {
+  return on_element_set(api::evaluate, model, elements, std::move(kwargs));
 }
 
 py::dict evaluate_contacts(py::handle model, py::handle points, py::handle normals, py::kwargs kwargs) {
@@ -392,18 +399,7 @@ py::dict evaluate_contacts(py::handle model, py::handle points, py::handle norma
 }
 
 py::dict check(py::handle model, py::handle elements, py::kwargs kwargs) {
-  py::dict settings = kwargs;
-  const PyModel source = model_of(model, settings);
-  const std::vector<int> ids = ids_of(elements, "--elements");
-  const api::Request request = request_of(settings);
-  nlohmann::json json;
-  with_input_errors(
-      [&] {
-        py::gil_scoped_release release;
-        json = api::check(source.source, ids, request);
-      },
-      source.from_file);
-  return result_dict(json);
+  return on_element_set(api::check, model, elements, std::move(kwargs));
 }
 
 py::dict search(py::handle model, py::object points, py::object progress, py::kwargs kwargs) {
