@@ -27,6 +27,7 @@ add_library(holdfast_serve STATIC
   model_catalog.cpp
   model_view.cpp
   element_maps.cpp
+  result_picture.cpp
   run_catalog.cpp
   job_table.cpp
   static_files.cpp
@@ -36,7 +37,7 @@ add_library(holdfast_serve STATIC
 add_library(holdfast::serve ALIAS holdfast_serve)
 target_include_directories(holdfast_serve PUBLIC ${PROJECT_SOURCE_DIR}/src)  # <serve/...>
 target_link_libraries(holdfast_serve
-  PUBLIC holdfast::core holdfast::harness holdfast::api nlohmann_json::nlohmann_json PkgConfig::HTTPLIB
+  PUBLIC holdfast::core holdfast::harness holdfast::report holdfast::api nlohmann_json::nlohmann_json PkgConfig::HTTPLIB
          Threads::Threads
   PRIVATE fmt::fmt holdfast_warnings)
 # Where the page and the bundled models are: the source folder, else the installed copy.

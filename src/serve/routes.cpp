@@ -4,6 +4,7 @@
 #include "serve/http_error.h"
 #include "serve/model_view.h"
 #include "serve/request_json.h"
+#include "serve/result_picture.h"
 
 #include <api/search.h>
 
@@ -126,6 +127,10 @@ std::vector<Contact> body_contacts(const json& value, int dimension) {
     Contact contact;
     contact.point = Eigen::Vector3d::Zero();
     contact.normal = Eigen::Vector3d::Zero();
+    // A result's contacts name their host element ({element, point, normal}): kept for pictures.
+    if (item.is_object() && item.contains("element") && item["element"].is_number_integer()) {
+      contact.element = item["element"].get<int>();
+    }
     for (int i = 0; i < dimension; ++i) {
       contact.point[i] = numbers[i];
       contact.normal[i] = numbers[dimension + i];
@@ -200,6 +205,17 @@ void add_routes(httplib::Server& server, Services& services) {
                 }
                 add_texts(result);
                 send(response, result);
+              }, limit));
+  server.Post("/api/picture", guarded([s](const httplib::Request& request, httplib::Response& response) {
+                const json body = parse_body(request.body);
+                const auto source = s->models.get(required_text(body, "model"), body_refine(body));
+                if (!body.contains("contacts")) throw std::invalid_argument("--contacts is required");
+                const auto contacts = body_contacts(body["contacts"], source.model->dimension());
+                const PictureFile picture =
+                    result_picture(source, contacts, to_request(body, {"model", "refine", "contacts"}));
+                response.set_header("Cache-Control", "no-store");
+                response.set_header("Content-Disposition", "attachment; filename=\"picture." + picture.extension + "\"");
+                response.set_content(picture.text, picture.content_type.c_str());
               }, limit));
   server.Post("/api/search", guarded([s](const httplib::Request& request, httplib::Response& response) {
                 const json body = parse_body(request.body);

@@ -142,6 +142,14 @@ def main():
         failures.check(q1 == expected["Q1"], f"square: #q1 {q1!r} is the command line's {expected['Q1']!r}")
         failures.check(text_of(driver, "elements") == expected["elements"],
                        f"square: #elements {text_of(driver, 'elements')!r} is {expected['elements']!r}")
+        # The picture download posts the result's contacts: the server draws the command line's SVG.
+        picture = driver.execute_async_script(
+            "const done = arguments[arguments.length - 1];"
+            "fetch('/api/picture', {method: 'POST', headers: {'Content-Type': 'application/json'},"
+            " body: JSON.stringify(pictureBody(state.result))})"
+            ".then(async (r) => done([r.status, await r.text()])).catch((e) => done([0, String(e)]));")
+        failures.check(picture[0] == 200 and "<svg" in picture[1] and "Q1" in picture[1],
+                       f"square: the picture download answers an SVG (status {picture[0]}: {picture[1][:120]!r})")
         # Click the four segments: the set's Q1 is evaluate's.
         for index in range(4):  # found again each time: the view may be redrawn between clicks
             line = driver.find_elements(By.CSS_SELECTOR, "#view svg line")[index]

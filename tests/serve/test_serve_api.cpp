@@ -124,6 +124,41 @@ TEST_F(ServeApi, EvaluateIsTheCommandLinesObject) {
   EXPECT_EQ(got["elements_text"], text_field(text.out, "elements"));
 }
 
+// The page's picture download is what `evaluate --svg` (2D) or `--ply` (3D) writes, byte for byte.
+TEST_F(ServeApi, PictureIsWhatTheCommandLineDraws) {
+  auto http = client();
+  struct Case {
+    std::string model, ids, extension;
+    std::vector<int> elements;
+  };
+  for (const Case& c : {Case{"square.xy", "0,1,2,3", "svg", {0, 1, 2, 3}},
+                        Case{"pawn-312.off", "0,40,80,120,160,200,240", "ply", {0, 40, 80, 120, 160, 200, 240}}}) {
+    const Answer evaluated = post(http, "/api/evaluate", json{{"model", c.model}, {"elements", c.elements}, {"mu", 0.5}});
+    ASSERT_EQ(evaluated.status, 200) << evaluated.body.dump();
+    const auto picture = http.Post("/api/picture", json{{"model", c.model}, {"contacts", evaluated.body["contacts"]},
+                                                        {"mu", 0.5}}.dump(), "application/json");
+    ASSERT_TRUE(picture);
+    ASSERT_EQ(picture->status, 200) << picture->body;
+    TempFolder out;
+    const std::string path = (out.path() / ("cli." + c.extension)).string();
+    const CliRun cli = run_cli({"evaluate", datasets() + "/" + c.model, "--elements", c.ids, "--mu", "0.5",
+                                "--" + c.extension, path});
+    ASSERT_EQ(cli.status, 0) << cli.err;
+    std::ifstream in(path, std::ios::binary);
+    const std::string drawn((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_FALSE(drawn.empty());
+    EXPECT_EQ(picture->body, drawn) << c.model;
+  }
+  // A contact off the model and a setting that is not the contacts' are refused as the command line refuses them.
+  const Answer off = post(http, "/api/picture", json{{"model", "square.xy"}, {"contacts", json::array({{0.5, 0.5, 1, 0}})}});
+  EXPECT_EQ(off.status, 400) << off.body.dump();
+  const Answer search_setting = post(http, "/api/picture", json{{"model", "square.xy"}, {"points", 3},
+                                                                {"contacts", json::array({{0.5, 0, 0, 1}})}});
+  EXPECT_EQ(search_setting.status, 400);
+  EXPECT_NE(search_setting.body.value("error", "").find("--points does not apply to a picture"), std::string::npos)
+      << search_setting.body.dump();
+}
+
 TEST_F(ServeApi, KeysTakeDashesOrUnderscoresAndValuesAnyJsonType) {
   auto http = client();
   const json set = {0, 40, 80, 120, 160, 200, 240, 280};

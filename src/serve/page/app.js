@@ -736,7 +736,7 @@ async function applyColouring() {
 
 function clearResult() {
   for (const id of ['q1', 'elements', 'q2', 'q3', 'force-closure', 'result-status', 'evaluations', 'seconds']) $(id).textContent = '–';
-  $('download-json').disabled = $('download-csv').disabled = true;
+  $('download-json').disabled = $('download-csv').disabled = $('download-picture').disabled = true;
   if (state.drawing) state.drawing.setContacts([], 0);
 }
 
@@ -750,7 +750,7 @@ function showResult(result) {
   $('result-status').textContent = result.status || '–';
   $('evaluations').textContent = result.evaluations !== undefined ? result.evaluations : '–';
   $('seconds').textContent = result.seconds !== undefined ? short(result.seconds) : '–';
-  $('download-json').disabled = $('download-csv').disabled = false;
+  $('download-json').disabled = $('download-csv').disabled = $('download-picture').disabled = false;
   state.drawing.setContacts(result.contacts || [], Number(result.mu) || 0);
   redraw();
 }
@@ -848,6 +848,29 @@ function download(name, text, type) {
   document.body.appendChild(link);
   link.click();
   setTimeout(() => { URL.revokeObjectURL(link.href); link.remove(); }, 1000);
+}
+
+// The result's contacts with the contact settings it used, as POST /api/picture takes them.
+function pictureBody(result) {
+  const body = { model: state.view.name, refine: state.view.refine || undefined, contacts: result.contacts,
+                 mu: result.mu, 'cone-norm': result.cone_norm, kernel: result.kernel };
+  if (state.view.dimension === 3) body['cone-edges'] = result.cone_edges;
+  if (result.lambda_setting === 'explicit') body.lambda = result.lambda;
+  if (result.torque_origin_setting === 'explicit') body['torque-origin'] = result.torque_origin.join(',');
+  return body;
+}
+
+async function downloadPicture() {
+  const response = await fetch('/api/picture', { method: 'POST', headers: { 'Content-Type': 'application/json' },
+                                                 body: JSON.stringify(pictureBody(state.result)) });
+  if (!response.ok) {
+    let message = `${response.status} ${response.statusText}`;
+    try { message = (await response.json()).error || message; } catch (e) { /* not JSON */ }
+    say(message, true);
+    return;
+  }
+  const extension = state.view.dimension === 2 ? 'svg' : 'ply';
+  download(`${baseName()}-result.${extension}`, await response.text(), response.headers.get('Content-Type'));
 }
 
 function baseName() { return state.view.name.split('/').pop().replace(/\.[^.]+$/, ''); }
@@ -1084,6 +1107,7 @@ function wire() {
   $('set-from-result').addEventListener('click', () => { if (state.result) { state.set = [...state.result.elements]; showSet(); evaluateSet(); redraw(); } });
   $('download-json').addEventListener('click', () => download(`${baseName()}-result.json`, JSON.stringify(state.result, null, 2) + '\n', 'application/json'));
   $('download-csv').addEventListener('click', () => download(`${baseName()}-contacts.csv`, contactsCsv(state.result, state.view.dimension), 'text/csv'));
+  $('download-picture').addEventListener('click', () => downloadPicture());
   for (const id of ['run-log']) $(id).addEventListener('change', showRunLog);
   for (const id of ['run-model', 'run-solver', 'run-mu']) $(id).addEventListener('change', drawRunCharts);
   const drop = $('drop');
