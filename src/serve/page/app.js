@@ -1041,14 +1041,19 @@ function drawRunCharts() {
   }
   $('heat').innerHTML = html + '</table>';
 
-  // Solvers against each other: mean Q1 per m.
+  // Solvers against each other and against the best known Q1 of each case (the run log's
+  // best_known_q1, which holdfast report's gaps are taken from): means over the runs per m.
   const solvers = [...new Set(all.map((r) => r.label || r.solver))];
+  const solverBars = solvers.map((s, i) => ({
+    label: s, backgroundColor: palette(i),
+    data: ms.map((m) => { const rows = byMu(all).filter((r) => (r.label || r.solver) === s && r.points === m); return rows.length ? mean(rows.map((r) => r.q1)) : null; }),
+  }));
+  const known = (r) => r.best_known_q1 !== null && r.best_known_q1 !== undefined;
+  const bestKnown = { type: 'line', label: 'best known', borderColor: '#222', backgroundColor: '#222', borderDash: [4, 3],
+    data: ms.map((m) => { const rows = byMu(all).filter((r) => r.points === m && known(r)); return rows.length ? mean(rows.map((r) => r.best_known_q1)) : null; }) };
   chart('solvers', $('chart-solvers'), {
     type: 'bar',
-    data: { labels: ms.map(String), datasets: solvers.map((s, i) => ({
-      label: s, backgroundColor: palette(i),
-      data: ms.map((m) => { const rows = byMu(all).filter((r) => (r.label || r.solver) === s && r.points === m); return rows.length ? mean(rows.map((r) => r.q1)) : null; }),
-    })) },
+    data: { labels: ms.map(String), datasets: [...solverBars, bestKnown] },
     options: { animation: false, maintainAspectRatio: false, scales: { x: { title: { display: true, text: 'm' } }, y: { title: { display: true, text: 'mean Q1' } } } },
   });
 
