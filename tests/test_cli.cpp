@@ -1377,3 +1377,20 @@ TEST(CliUsability, ContactsLineWrapsAt80Columns) {
   }
   EXPECT_TRUE(wrapped) << run.out;
 }
+
+// The paper states its neighbourhood for the 2D examples too: a search on a contour takes
+// --neighborhood, says it changes nothing, and chooses what it chooses without it.
+TEST(CliSearch, NeighborhoodOnAContourIsAcceptedAndSaidToChangeNothing) {
+  const std::string square = holdfast::test::dataset("lshape.xy");
+  const CliRun plain = run_cli({"search", square, "--points", "4", "--json", "--quiet"});
+  for (const char* neighborhood : {"standard", "extended"}) {
+    const CliRun given = run_cli({"search", square, "--points", "4", "--neighborhood", neighborhood, "--json", "--quiet"});
+    ASSERT_EQ(given.status, 0) << given.err;
+    EXPECT_NE(given.err.find("holdfast: note: --neighborhood changes nothing on a contour"), std::string::npos) << given.err;
+    const auto a = nlohmann::json::parse(plain.out), b = nlohmann::json::parse(given.out);
+    EXPECT_EQ(a["elements"], b["elements"]);
+    EXPECT_EQ(a["q1"], b["q1"]);
+    EXPECT_EQ(b["notes"].size(), 1u);
+  }
+  EXPECT_TRUE(plain.err.empty()) << plain.err;
+}

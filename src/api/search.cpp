@@ -53,8 +53,11 @@ SearchRun run_search(const ModelSource& source, const SearchRequest& request, co
   SearchRun run;
   run.source = source;
   run.request = request;
+  // The paper states its neighbourhood for the 2D examples too, and a sweep takes it for every
+  // model: accepted, and said to change nothing.
   if (source.model->dimension() == 2 && request.solver_settings.count("neighborhood") != 0) {
-    throw std::invalid_argument("--neighborhood applies to 3D models only: a contour's segments meet only at their ends");
+    run.notes.push_back("--neighborhood changes nothing on a contour: its segments meet only at their ends, so "
+                        "both neighbourhoods are the same");
   }
   run.problem = request.case_settings.problem(source.model, source.refine);
   run.solver = find_solver(request.solver).make(request.solver_settings, request.run);
@@ -101,6 +104,7 @@ nlohmann::json SearchRun::json() const {
   const std::string hint = closure_hint(problem->points(), model.dimension(), problem->contact_settings().mu);
   if (!result.quality.force_closure && !hint.empty()) json["hint"] = hint;
   json["version"] = HOLDFAST_VERSION;
+  if (!notes.empty()) json["notes"] = notes;
   if (verification) json["verify"] = check_json(*verification);
   if (request.polish) {
     json["polished"] = polished ? polish_json(*problem, result, *polished, *request.polish) : nlohmann::json();

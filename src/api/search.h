@@ -38,6 +38,7 @@ struct SearchRun {
   std::optional<Result> polished;
   std::optional<check::CheckResult> verification;  // not when cancelled
   bool cancelled = false;                          // the callbacks' cancel flag was set
+  std::vector<std::string> notes;                  // what the request asked that means nothing here
 
   // What `search --json` prints.
   nlohmann::json json() const;

@@ -434,6 +434,7 @@ int search_command(const SearchOptions& options, std::ostream& out, std::ostream
                                                       : (result.elements.empty() ? -1 : result.elements.front()),
                             setting("neighborhood", to_string(Neighborhood::extended)),
                             setting("distance", to_string(DistanceKind::euclidean)), err);
+  for (const auto& note : run.notes) err << "holdfast: note: " << note << '\n';
   if (options.model.json) {
     out << json_text(run.json(), 2) << '\n';
   } else {
