@@ -353,12 +353,15 @@ void print_search(std::ostream& out, const SearchOptions& options, const Problem
   out << fmt::format("status         {} after {} visits, {} evaluations, {:.3f} s\n", to_string(result.status),
                      result.visits, result.evaluations, result.seconds);
   if (!result.start.empty()) {
-    out << fmt::format("best start     {} (element {})\n", result.start, result.start_element);
+    // A start given as a set (--init) or made by another solver has no element of its own.
+    out << fmt::format("best start     {}{}\n", result.start,
+                       result.start_element >= 0 ? fmt::format(" (element {})", result.start_element) : "");
   }
   // Each start with the measure the search ranked it by, so the best start is visibly the best.
   const bool by_volume = problem.measure() == Measure::q2;
   for (const auto& run : result.runs) {
-    out << fmt::format("  start {:<9} element {:<6} {} {:<16} {} after {}\n", run.start, run.start_element,
+    out << fmt::format("  start {:<9} element {:<6} {} {:<16} {} after {}\n", run.start,
+                       run.start_element >= 0 ? std::to_string(run.start_element) : std::string("-"),
                        by_volume ? "Q2" : "Q1", human(by_volume ? run.quality.q2 : run.quality.q1), to_string(run.status),
                        count_of(run.visits, "visit"));
   }
