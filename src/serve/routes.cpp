@@ -162,7 +162,11 @@ void add_routes(httplib::Server& server, Services& services) {
   Services* s = &services;
 
   server.Get("/api/models", guarded([s](const httplib::Request&, httplib::Response& response) {
-               send(response, s->models.list());
+               json list = s->models.list();
+               for (auto& model : list) {
+                 if (model["name"] == s->first_model) model["first"] = true;
+               }
+               send(response, list);
              }, limit));
   // An upload: the file's bytes as the body, its name in ?name=.
   server.Post("/api/models", guarded([s](const httplib::Request& request, httplib::Response& response) {

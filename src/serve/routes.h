@@ -25,6 +25,7 @@ struct Services {
   const StaticFiles& files;
   std::size_t max_body_bytes = 1u << 20;   // every body but an upload's
   const std::atomic<bool>* stopping = nullptr;  // set while the server stops: long requests end
+  std::string first_model;                      // marked "first" in the model list (ServeOptions)
 };
 
 void add_routes(httplib::Server& server, Services& services);

@@ -27,6 +27,8 @@ struct ServeOptions {
   CatalogLimits catalog;
   JobLimits jobs;
   std::filesystem::path page_folder;      // empty: default_page_folder()
+  // The model the page shows when its URL names none: the README's main job's, when served.
+  std::string first_model = "pawn-1248.off";
 };
 
 // The bundled datasets/ folder configured at build time when it exists, its installed copy

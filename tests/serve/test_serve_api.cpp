@@ -59,6 +59,18 @@ TEST_F(ServeApi, ListsEveryReadableModelWithItsSize) {
   EXPECT_EQ(get(http, "/api/models").body, models.body);
 }
 
+// Opened without a model in its URL, the page shows the README's main job's model.
+TEST_F(ServeApi, TheMainJobsModelIsMarkedFirst) {
+  auto http = client();
+  const Answer models = get(http, "/api/models");
+  ASSERT_EQ(models.status, 200);
+  std::vector<std::string> first;
+  for (const auto& model : models.body) {
+    if (model.value("first", false)) first.push_back(model["name"]);
+  }
+  EXPECT_EQ(first, std::vector<std::string>{"pawn-1248.off"});
+}
+
 TEST_F(ServeApi, ModelViewHoldsWhatThePageDraws) {
   auto http = client();
   const Answer view = get(http, "/api/models/square.xy");

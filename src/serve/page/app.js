@@ -1138,7 +1138,7 @@ async function start() {
     applyUrlSettings();
     await loadModels(params.get('model'));
     const name = params.get('model') && state.models.some((m) => m.name === params.get('model')) ? params.get('model')
-               : state.models.length ? state.models[0].name : null;
+               : state.models.length ? (state.models.find((m) => m.first) || state.models[0]).name : null;
     if (!name) { say('no models: serve --models DIR', true); return; }
     $('model').value = name;
     await showModel(name);
