@@ -83,6 +83,8 @@ function isSettingList(value) {
 function defaultText(setting) {
   const value = setting.default;
   if (value === null || value === undefined) return '';
+  // A default outside the allowed range (points: 0, at least 1) means the setting must be given.
+  if (typeof value === 'number' && setting.minimum !== undefined && value < setting.minimum) return '';
   if (typeof value === 'boolean') return value ? 'true' : 'false';
   return String(value);
 }
