@@ -203,6 +203,9 @@ TEST(Api, EvaluateManyEqualsOneAtATimeOnAnyNumberOfThreads) {
     EXPECT_EQ(one[i].force_closure, single["force_closure"].get<bool>()) << i;
   }
   EXPECT_THROW(api::evaluate_many(evaluation, {{0, 99999}}, QualityParts::ball_only), std::invalid_argument);
+  // Ids from a library caller may be negative, which no text parser gives: refused, never indexed.
+  EXPECT_THROW(api::evaluate_many(evaluation, {{0, -1}}, QualityParts::ball_only), std::invalid_argument);
+  EXPECT_THROW(api::evaluate(source, {-3, 1, 2}, {}), std::invalid_argument);
 }
 
 TEST(Api, SearchReportsTypedProgressAndStopsWhenCancelled) {

@@ -87,7 +87,7 @@ std::vector<int> parse_element_ids(const std::string& text, const std::string& f
 void check_element_ids(const std::vector<int>& ids, const Model& model, int refine, const std::string& flag) {
   std::vector<bool> seen(model.element_count(), false);
   for (int id : ids) {
-    if (id >= model.element_count()) {
+    if (id < 0 || id >= model.element_count()) {
       throw std::invalid_argument(flag + ": element " + std::to_string(id) + " is out of range: the model" +
                                   (refine > 0 ? " refined " + (refine == 1 ? std::string("1 time") : std::to_string(refine) + " times") : "") + " has " +
                                   std::to_string(model.element_count()) + " elements (ids 0 to " +
