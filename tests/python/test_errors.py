@@ -81,7 +81,7 @@ SETTING_CASES = [
     ("search", "cube.off", dict(points=4, max_visited=0)),
     ("search", "cube.off", dict(points=4, solver="exhaustive", target=0.1)),
     ("search", "cube.off", dict(points=4, candidates=[0, 1, 99])),
-    ("search", "square.xy", dict(points=3, neighborhood="standard")),
+    ("search", "square.xy", dict(points=3, cone_edges=6)),  # 3D only
     ("search", "cube.off", dict(points=4, sampling="manual", starts="closest")),
 ]
 
@@ -148,3 +148,12 @@ def test_contacts_off_the_surface_are_refused(tmp_path, cli_error):
         holdfast.evaluate_contacts(model, model.centres[:3], np.zeros((3, 3)))
     with pytest.raises(ValueError, match="points and normals"):
         holdfast.evaluate_contacts(model, model.centres[:3], model.normals[:2])
+
+
+def test_neighborhood_on_a_contour_is_taken_with_a_note():
+    """Both neighbourhoods coincide on a contour: taken, and the result says it changed nothing."""
+    plain = holdfast.search(dataset("square.xy"), points=3)
+    given = holdfast.search(dataset("square.xy"), points=3, neighborhood="standard")
+    assert given["elements"] == plain["elements"] and given["q1"] == plain["q1"]
+    assert len(given["notes"]) == 1 and "changes nothing on a contour" in given["notes"][0]
+    assert "notes" not in plain
