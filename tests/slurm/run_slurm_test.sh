@@ -3,7 +3,7 @@
 # sweep. Starts munged, slurmctld and slurmd (as root, configuration from slurm.conf.in, every
 # file under WORK) and stops them at the end. Exit 77 (ctest: skipped) where that cannot start:
 # not root, Slurm or munge not installed (Debian: slurmd slurmctld slurm-client munge), or a
-# cluster that does not come up within 30 seconds.
+# cluster that does not come up within 30 seconds or runs no job within 60.
 #   run_slurm_test.sh HOLDFAST SOURCE_DIR WORK_DIR
 set -uo pipefail
 holdfast=$1 source=$2 work=$3
@@ -46,6 +46,13 @@ for _ in $(seq 1 60); do
   sleep 0.5
 done
 [ -n "$up" ] || skip "the one-node cluster did not come up in 30 s (node state '${state:-none}')"
+# A node that reports idle may still not start jobs (seen on a CI machine: the array waited until
+# ctest's timeout). A trivial job first, bounded: a cluster that runs none is skipped, with its logs.
+if ! timeout 60 sbatch --wait --job-name=holdfast-probe --output="$work/probe.out" --wrap=true > "$work/probe-sbatch.out" 2>&1; then
+  cat "$work/probe-sbatch.out"; squeue 2>&1 | head -5
+  for log in "$work"/*.log; do [ -f "$log" ] && { echo "--- $log"; tail -20 "$log"; }; done
+  skip "the one-node cluster did not run a trivial job within 60 s"
+fi
 
 sweep=(sweep --model "$source/datasets/square.xy" --model "$source/datasets/lshape.xy" --model "$source/datasets/octahedron.off"
        --solver swap --solver rnd=swap:sampling=random --solver exhaustive --points 3-4 --mu 0.1,0.3 --seeds 2 --jobs 1 --quiet)
@@ -53,9 +60,9 @@ sweep=(sweep --model "$source/datasets/square.xy" --model "$source/datasets/lsha
 
 # The job array of the README: task i runs shard i of 3.
 printf -v command '%q ' "$holdfast" "${sweep[@]}"
-sbatch --wait --array=1-3 --job-name=holdfast-sweep --output="$work/task-%a.out" \
+timeout 150 sbatch --wait --array=1-3 --job-name=holdfast-sweep --output="$work/task-%a.out" \
        --wrap="$command --shard \${SLURM_ARRAY_TASK_ID}/3 --output $work/part\${SLURM_ARRAY_TASK_ID}" \
-       > "$work/sbatch.out" 2>&1 || { cat "$work/sbatch.out" "$work"/task-*.out; fail "the job array"; }
+       > "$work/sbatch.out" 2>&1 || { cat "$work/sbatch.out" "$work"/task-*.out; squeue 2>&1 | head -5; fail "the job array (not done within 150 s, or a task failed)"; }
 "$holdfast" sweep merge "$work/part1" "$work/part2" "$work/part3" --output "$work/merged" || fail "the merge"
 
 # The same rows and traces, apart from timings (every "seconds" of runs.jsonl and traces.jsonl).
