@@ -1,0 +1,237 @@
+#include "model_python.h"
+
+#include "json_python.h"
+#include "python_support.h"
+
+#include <holdfast/errors.h>
+#include <holdfast/model.h>
+
+#include <pybind11/stl.h>  // py::cast of a shape (std::vector) in the messages
+
+#include <Eigen/Core>
+
+#include <array>
+#include <climits>
+#include <string>
+#include <vector>
+
+namespace holdfast::python {
+namespace py = pybind11;
+
+namespace {
+
+// Raises the InputError of building a model from arrays: it is about the data, never a file.
+template <typename Build>
+Model built(Build build) {
+  try {
+    return build();
+  } catch (const InputError& error) {
+    throw py::value_error(error.what());
+  }
+}
+
+PyModel model_from_arrays(py::object vertices, py::object faces, py::object contour, py::object name) {
+  const std::string label = name.is_none() ? std::string("<arrays>") : py::str(name).cast<std::string>();
+  if (!contour.is_none()) {
+    if (!vertices.is_none() || !faces.is_none()) {
+      throw py::value_error("Model: give contour= (a 2D contour) or vertices= and faces= (a 3D mesh), not both");
+    }
+    const auto points = rows_of_numbers(contour, "contour", 2);
+    std::vector<Eigen::Vector2d> polygon(points.shape(0));
+    for (py::ssize_t i = 0; i < points.shape(0); ++i) polygon[i] = {points.at(i, 0), points.at(i, 1)};
+    return {api::model_source(built([&] { return Model::polygon(std::move(polygon), label); }), label), false};
+  }
+  if (vertices.is_none() || faces.is_none()) {
+    throw py::value_error("Model: give vertices= and faces= (a 3D mesh), or contour= (a 2D contour)");
+  }
+  const auto points = rows_of_numbers(vertices, "vertices", 3);
+  const auto triangles = integer_array(faces, "faces");
+  if (triangles.ndim() != 2 || triangles.shape(1) != 3) {
+    throw py::value_error("faces: expected an m x 3 array of vertex ids");
+  }
+  std::vector<Eigen::Vector3d> mesh_vertices(points.shape(0));
+  for (py::ssize_t i = 0; i < points.shape(0); ++i) mesh_vertices[i] = {points.at(i, 0), points.at(i, 1), points.at(i, 2)};
+  std::vector<std::array<int, 3>> mesh_triangles(triangles.shape(0));
+  for (py::ssize_t t = 0; t < triangles.shape(0); ++t) {
+    mesh_triangles[t] = {triangles.at(t, 0), triangles.at(t, 1), triangles.at(t, 2)};
+  }
+  return {api::model_source(
+              built([&] { return Model::mesh(std::move(mesh_vertices), std::move(mesh_triangles), label); }), label),
+          false};
+}
+
+std::string fspath(py::handle path) {
+  if (py::isinstance<py::str>(path)) return path.cast<std::string>();
+  // pathlib.Path and other os.PathLike objects (bytes paths decoded as the file system does).
+  py::object text = py::module_::import("os").attr("fsdecode")(py::module_::import("os").attr("fspath")(path));
+  return text.cast<std::string>();
+}
+
+PyModel load(py::handle path, int refine) {
+  const std::string text = fspath(path);
+  PyModel model;
+  with_input_errors([&] { model.source = api::load_model_source(text, refine); }, /*file_errors=*/true);
+  model.from_file = true;
+  return model;
+}
+
+// Read-only copies of the model's geometry, so that no caller edits a model in place.
+py::array_t<double> read_only(py::array_t<double> array) {
+  array.attr("flags").attr("writeable") = false;
+  return array;
+}
+
+py::array_t<double> points_array(const std::vector<Eigen::Vector3d>& points, int dimension) {
+  py::array_t<double> array({static_cast<py::ssize_t>(points.size()), static_cast<py::ssize_t>(dimension)});
+  auto out = array.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < out.shape(0); ++i) {
+    for (int k = 0; k < dimension; ++k) out(i, k) = points[i][k];
+  }
+  return read_only(array);
+}
+
+py::array_t<double> element_array(const Model& model, bool normals) {
+  std::vector<Eigen::Vector3d> rows(model.element_count());
+  for (int e = 0; e < model.element_count(); ++e) rows[e] = normals ? model.inward_normal(e) : model.centre(e);
+  return points_array(rows, model.dimension());
+}
+
+py::object faces_array(const Model& model) {
+  if (model.dimension() != 3) return py::none();
+  py::array_t<std::int64_t> array({static_cast<py::ssize_t>(model.triangles().size()), py::ssize_t{3}});
+  auto out = array.mutable_unchecked<2>();
+  for (py::ssize_t t = 0; t < out.shape(0); ++t) {
+    for (int k = 0; k < 3; ++k) out(t, k) = model.triangles()[t][k];
+  }
+  array.attr("flags").attr("writeable") = false;
+  return std::move(array);
+}
+
+std::string model_repr(const PyModel& model) {
+  const Model& m = *model.source.model;
+  return "holdfast.Model(" + py::repr(py::str(model.source.name)).cast<std::string>() + ", " +
+         std::to_string(m.dimension()) + "D, " + std::to_string(m.element_count()) +
+         (m.dimension() == 2 ? " segments" : " triangles") +
+         (model.source.refine > 0 ? ", refined " + std::to_string(model.source.refine) + " times" : "") + ")";
+}
+
+}  // namespace
+
+py::array_t<double, py::array::c_style | py::array::forcecast> rows_of_numbers(py::handle object, const char* what,
+                                                                               int columns) {
+  auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(object);
+  if (!array) {
+    PyErr_Clear();
+    throw py::value_error(std::string(what) + ": expected an n x " + std::to_string(columns) +
+                          " array of numbers, got " + py::str(py::type::handle_of(object).attr("__name__")).cast<std::string>());
+  }
+  if (array.ndim() != 2 || array.shape(1) != columns) {
+    throw py::value_error(std::string(what) + ": expected an n x " + std::to_string(columns) + " array, got shape " +
+                          py::str(py::tuple(py::cast(std::vector<py::ssize_t>(array.shape(), array.shape() + array.ndim()))))
+                              .cast<std::string>());
+  }
+  return array;
+}
+
+const PyModel* as_model(py::handle object) {
+  if (!py::isinstance<PyModel>(object)) return nullptr;
+  return &object.cast<const PyModel&>();
+}
+
+py::array_t<int, py::array::c_style | py::array::forcecast> integer_array(py::handle object, const char* what) {
+  py::array array = py::array::ensure(object);
+  if (!array) {
+    PyErr_Clear();
+    throw py::value_error(std::string(what) + ": expected an array of integers");
+  }
+  const char kind = array.dtype().kind();
+  if (array.size() > 0 && kind != 'i' && kind != 'u') {
+    throw py::value_error(std::string(what) + ": expected integers, got an array of " +
+                          py::str(array.dtype()).cast<std::string>());
+  }
+  if (array.size() > 0 && (kind == 'i' || kind == 'u') && array.dtype().itemsize() > 4 - (kind == 'u' ? 1 : 0)) {
+    // Wider than int: each value must fit before the cast narrows it.
+    auto wide = py::array_t<long long, py::array::forcecast>::ensure(array);
+    if (!wide) {  // uint64 beyond int64
+      PyErr_Clear();
+      throw py::value_error(std::string(what) + ": an id is too large");
+    }
+    const long long* data = wide.data();
+    for (py::ssize_t i = 0; i < wide.size(); ++i) {
+      if (data[i] < INT_MIN || data[i] > INT_MAX) {
+        throw py::value_error(std::string(what) + ": " + std::to_string(data[i]) + " is too large for an id");
+      }
+    }
+  }
+  return py::array_t<int, py::array::c_style | py::array::forcecast>::ensure(array);
+}
+
+PyModel model_of(py::handle model, py::dict& settings) {
+  py::object refine = settings.attr("pop")("refine", py::none());
+  if (const PyModel* given = as_model(model)) {
+    if (!refine.is_none()) {
+      throw py::value_error("refine applies to a model path: this Model is read already (load_model(path, refine=K))");
+    }
+    return *given;
+  }
+  if (!py::isinstance<py::str>(model) && !py::hasattr(model, "__fspath__")) {
+    throw py::type_error("model: expected a holdfast.Model or a path, got " +
+                         py::str(py::type::handle_of(model).attr("__name__")).cast<std::string>());
+  }
+  return load(model, refine.is_none() ? 0 : refine.cast<int>());
+}
+
+void define_model(py::module_& module, const Docs& docs) {
+  py::class_<PyModel>(module, "Model", docs.model.c_str())
+      .def(py::init(&model_from_arrays), py::kw_only(), py::arg("vertices") = py::none(), py::arg("faces") = py::none(),
+           py::arg("contour") = py::none(), py::arg("name") = py::none(), docs.model_init.c_str())
+      .def_property_readonly("name", [](const PyModel& m) { return m.source.name; }, "what results call the model")
+      .def_property_readonly("refine", [](const PyModel& m) { return m.source.refine; },
+                             "levels of refinement applied to the file's model")
+      .def_property_readonly("dimension", [](const PyModel& m) { return m.source.model->dimension(); }, "2 or 3")
+      .def_property_readonly("element_count", [](const PyModel& m) { return m.source.model->element_count(); },
+                             "segments (2D) or triangles (3D)")
+      .def_property_readonly("centres", [](const PyModel& m) { return element_array(*m.source.model, false); },
+                             "each element's centre (segment midpoint, triangle centroid), element_count x dimension")
+      .def_property_readonly("normals", [](const PyModel& m) { return element_array(*m.source.model, true); },
+                             "each element's inward unit normal, element_count x dimension")
+      .def_property_readonly("centroid",
+                             [](const PyModel& m) {
+                               const Eigen::Vector3d& c = m.source.model->centroid();
+                               py::array_t<double> array(m.source.model->dimension());
+                               for (int k = 0; k < m.source.model->dimension(); ++k) array.mutable_at(k) = c[k];
+                               return read_only(array);
+                             },
+                             "the area (2D) or volume (3D) centroid")
+      .def_property_readonly("rho",
+                             [](const PyModel& m) { return m.source.model->radius_about(m.source.model->centroid()); },
+                             "the largest distance from the centroid to a vertex (the torque scale is 1/rho)")
+      .def_property_readonly("vertices",
+                             [](const PyModel& m) {
+                               return points_array(m.source.model->vertices(), m.source.model->dimension());
+                             },
+                             "the vertices, n x dimension")
+      .def_property_readonly("faces", [](const PyModel& m) { return faces_array(*m.source.model); },
+                             "3D: the triangles as vertex ids, m x 3 (int64); None for a contour")
+      .def_property_readonly("contour",
+                             [](const PyModel& m) -> py::object {
+                               if (m.source.model->dimension() != 2) return py::none();
+                               return points_array(m.source.model->vertices(), 2);
+                             },
+                             "2D: the contour's vertices in order, n x 2; None for a mesh")
+      .def("info", [](const PyModel& m) { return to_python(api::info(m.source)); }, docs.info.c_str())
+      .def("__repr__", &model_repr);
+
+  module.def("load_model", &load, py::arg("path"), py::arg("refine") = 0, docs.load_model.c_str());
+  module.def(
+      "info",
+      [](py::handle model, py::kwargs kwargs) {
+        py::dict settings = kwargs;
+        const PyModel source = model_of(model, settings);
+        if (py::len(settings) != 0) throw py::value_error("info takes only refine=");
+        return to_python(api::info(source.source));
+      },
+      py::arg("model"), docs.info.c_str());
+}
+
+}  // namespace holdfast::python
