@@ -58,10 +58,10 @@ RunRow full_row() {
   row.points = 4;
   row.mu = 0.25;
   row.cone_edges = 6;
-  row.cone_norm = "unit-edge";
-  row.measure = "q2";
-  row.rank_nonclosure = "zero";
-  row.kernel = "hull";
+  row.cone_norm = holdfast::ConeNorm::unit_edge;
+  row.measure = holdfast::Measure::q2;
+  row.rank_nonclosure = holdfast::NonClosureRanking::zero;
+  row.kernel = holdfast::Kernel::hull;
   row.label = "swap-random";
   row.solver = "swap";
   row.settings = {{"sampling", "random"}, {"starts", "closest,furthest,random"}, {"prune", "true"}};
@@ -253,10 +253,10 @@ TEST(RunRowRoundTrip, AnOldLogMissingLaterColumnsReadsTheirDefaults) {
   const RunRow row = row_from_csv(header, {"datasets/square.xy", "3", "0.1", "8", "swap", "4", "exhausted", "0.5", "0.25", "0 1 2"});
   EXPECT_EQ(row.run_id, "");
   EXPECT_EQ(row.run_index, -1);
-  EXPECT_EQ(row.cone_norm, "unit-normal");
-  EXPECT_EQ(row.measure, "q1");
-  EXPECT_EQ(row.rank_nonclosure, "signed-q1");
-  EXPECT_EQ(row.kernel, "fast");
+  EXPECT_EQ(row.cone_norm, holdfast::ConeNorm::unit_normal);
+  EXPECT_EQ(row.measure, holdfast::Measure::q1);
+  EXPECT_EQ(row.rank_nonclosure, holdfast::NonClosureRanking::signed_q1);
+  EXPECT_EQ(row.kernel, holdfast::Kernel::fast);
   EXPECT_EQ(row.label, "swap");  // the solver's id
   EXPECT_EQ(row.threads, 1);
   EXPECT_FALSE(row.warm_start);
@@ -296,10 +296,10 @@ TEST(RunRowCompare, EachColumnButTheTimingsIsNamedByTheComparison) {
   other.points = 5;
   other.mu = 0.5;
   other.cone_edges = 4;
-  other.cone_norm = "unit-normal";
-  other.measure = "q1";
-  other.rank_nonclosure = "signed-q1";
-  other.kernel = "fast";
+  other.cone_norm = holdfast::ConeNorm::unit_normal;
+  other.measure = holdfast::Measure::q1;
+  other.rank_nonclosure = holdfast::NonClosureRanking::signed_q1;
+  other.kernel = holdfast::Kernel::fast;
   other.label = "swap2";
   other.solver = "polish";
   other.settings = {{"sampling", "deterministic"}};

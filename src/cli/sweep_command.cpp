@@ -3,6 +3,7 @@
 #include "interrupt.h"
 #include "output.h"
 #include "progress.h"
+#include "setting_flags.h"
 
 #include <harness/config_file.h>
 #include <harness/recommend.h>
@@ -77,10 +78,7 @@ void add_sweep_content(CLI::App& command, SweepFlags& flags, bool several_models
                      sweep ? "cone edge counts (3D), a list" : "cone edge count (3D); a list runs each, and each m keeps the best")
       ->type_name("LIST")
       ->group(group);
-  add_optional(command, "--cone-norm", flags.cone_norm, "unit-normal or unit-edge")->type_name("NAME")->group(group);
-  add_optional(command, "--measure", flags.measure, "what searches maximise: q1 or q2")->type_name("q1|q2")->group(group);
-  add_optional(command, "--rank-nonclosure", flags.rank_nonclosure, "signed-q1 or zero")->type_name("NAME")->group(group);
-  add_optional(command, "--kernel", flags.kernel, "how Q1 is computed: fast or hull")->type_name("fast|hull")->group(group);
+  add_setting_flags(command, sweep_case_settings(), group, flags.case_settings);
   command.add_option("--seeds", flags.seeds,
                      sweep ? "a seed count N (seeds 1..N), or a list of seeds such as 1,7,42 or 5-9"
                            : "a seed count N (seeds 1..N), or a list of seeds such as 1,7,42 or 5-9; each m keeps the best "
@@ -94,13 +92,12 @@ void add_sweep_content(CLI::App& command, SweepFlags& flags, bool several_models
       ->type_name("N")
       ->group(group);
   const std::string limits = sweep ? "limits of every run" : "limits of every run (every m, variant and seed)";
-  add_optional(command, "--max-visited", flags.max_visited, "elements visited by each walk")->type_name("N")->group(limits);
-  add_optional(command, "--max-stall", flags.max_stall, "visits without improvement")->type_name("N")->group(limits);
-  if (several_models) {  // recommend's --target is its goal
-    add_optional(command, "--target", flags.target, "stop once a force-closure set reaches quality Q")->type_name("Q")->group(limits);
+  std::vector<Setting> limit_settings;
+  for (const auto& setting : Termination::declaration().settings()) {
+    // recommend's --target is its goal.
+    if (several_models || setting.name != limit_names().to_string(Limit::target)) limit_settings.push_back(setting);
   }
-  add_optional(command, "--max-evaluations", flags.max_evaluations, "evaluations of each run")->type_name("N")->group(limits);
-  add_optional(command, "--time-limit", flags.time_limit, "seconds of each run")->type_name("S")->group(limits);
+  add_setting_flags(command, limit_settings, limits, flags.limits);
 }
 
 std::string read_file_text(const std::string& path) {
@@ -113,9 +110,7 @@ std::string read_file_text(const std::string& path) {
 bool any_content_flag(const SweepFlags& flags) {
   return !flags.models.empty() || flags.refine || !flags.solvers.empty() || !flags.common_settings.empty() ||
          !flags.points.empty() || !flags.mu.empty() || !flags.cone_edges.empty() || !flags.seeds.empty() ||
-         flags.cone_norm || flags.measure || flags.rank_nonclosure || flags.kernel || flags.threads ||
-         flags.warm_start || flags.max_visited || flags.max_stall || flags.max_evaluations || flags.target ||
-         flags.time_limit;
+         !flags.case_settings.empty() || flags.threads || flags.warm_start || !flags.limits.empty();
 }
 
 // The sweep to run: the config with the flags over it, or, for a bare --resume, the sweep the

@@ -29,6 +29,9 @@ add_library(holdfast_harness STATIC
   machine_info.cpp
   number_list.cpp
   csv.cpp
+  origin.cpp
+  limits.cpp
+  sweep_case.cpp
   sweep_spec.cpp
   config_toml.cpp
   run_plan.cpp

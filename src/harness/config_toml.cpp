@@ -72,11 +72,6 @@ long long integer_of(const toml::node& node, const Origin& origin) {
   return *node.value<std::int64_t>();
 }
 
-double number_of(const toml::node& node, const Origin& origin) {
-  if (!node.is_number()) origin.refuse("expected a number, found " + type_name(node));
-  return *node.value<double>();
-}
-
 bool boolean_of(const toml::node& node, const Origin& origin) {
   if (!node.is_boolean()) origin.refuse("expected true or false, found " + type_name(node));
   return *node.value<bool>();
@@ -153,23 +148,16 @@ int bounded_int(const toml::node& node, const Origin& origin, long long minimum,
   return static_cast<int>(value);
 }
 
-// [limits] or limits = {...}: the Termination limits, by the names of their flags.
+// [limits] or limits = {...}: the Termination limits, by their declared names.
 Termination read_limits(const toml::node& node, const Origin& origin, std::map<std::string, Origin>& origins) {
   const Fields fields(table_of(node, origin), origin, limit_names().names());
-  Termination limits;
+  GivenSettings given;
   for (const auto& [name, entry] : fields.by_name) {
     const auto& [value, where] = entry;
     origins["limits." + name] = where;
-    switch (*limit_names().find(name)) {
-      case Limit::target: limits.target_quality = number_of(*value, where); break;
-      case Limit::max_visits: limits.max_visits = integer_of(*value, where); break;
-      case Limit::max_stall: limits.max_stall = integer_of(*value, where); break;
-      case Limit::max_evaluations: limits.max_evaluations = integer_of(*value, where); break;
-      case Limit::time_limit: limits.time_limit = number_of(*value, where); break;
-    }
-    validate_limits(limits, where);
+    given[name] = {scalar_text(*value, where), where};
   }
-  return limits;
+  return limits_from_given(given);
 }
 
 // settings = {...}: each value as text (arrays joined by commas, as on the command line).
@@ -277,11 +265,14 @@ std::vector<std::uint64_t> read_seeds(const toml::node& node, const Origin& orig
   return seeds;
 }
 
+// The sweep's own fields, then its case settings (sweep_case_settings()).
 const std::vector<std::string>& top_level_fields() {
-  static const std::vector<std::string> names = {
-      "name",    "root",    "refine",  "points",          "mu",     "cone-edges", "cone-norm",
-      "measure", "rank-nonclosure",    "kernel",          "seeds",  "threads",    "warm-start",
-      "limits",  "settings", "model",  "solver"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all = {"name",  "root",       "refine",     "points", "mu",       "cone-edges", "seeds",
+                                    "threads", "warm-start", "limits", "settings", "model",      "solver"};
+    for (const auto& setting : sweep_case_settings()) all.push_back(setting.name);
+    return all;
+  }();
   return names;
 }
 
@@ -307,10 +298,11 @@ SweepSpec read_table(const toml::table& table, const std::string& path, const So
   if (const auto* value = field("points")) spec.points = int_list(*value, at("points"), 1, 100000);
   if (const auto* value = field("mu")) spec.mu = number_list(*value, at("mu"));
   if (const auto* value = field("cone-edges")) spec.cone_edges = int_list(*value, at("cone-edges"), 3, 1000);
-  if (const auto* value = field("cone-norm")) spec.cone_norm = string_of(*value, at("cone-norm"));
-  if (const auto* value = field("measure")) spec.measure = string_of(*value, at("measure"));
-  if (const auto* value = field("rank-nonclosure")) spec.rank_nonclosure = string_of(*value, at("rank-nonclosure"));
-  if (const auto* value = field("kernel")) spec.kernel = string_of(*value, at("kernel"));
+  GivenSettings case_given;
+  for (const auto& setting : sweep_case_settings()) {
+    if (const auto* value = field(setting.name)) case_given[setting.name] = {list_text(*value, at(setting.name)), at(setting.name)};
+  }
+  spec.case_settings = case_from_given(case_given);
   if (const auto* value = field("seeds")) spec.seeds = read_seeds(*value, at("seeds"));
   if (const auto* value = field("threads")) spec.threads = bounded_int(*value, at("threads"), 0, 1024);
   if (const auto* value = field("warm-start")) spec.warm_start = boolean_of(*value, at("warm-start"));

@@ -12,7 +12,7 @@ RecommendOutcome recommend(const SweepSpec& spec, double target, int jobs, const
                            const std::function<void(const SweepProgress&)>& on_progress, const SolverList& solvers) {
   const Plan plan = plan_runs(spec, solvers);
   std::map<int, std::vector<std::size_t>> by_points;  // ascending m
-  for (const auto& run : plan.runs) by_points[run.points].push_back(run.index);
+  for (const auto& run : plan.runs) by_points[run.case_settings.points].push_back(run.index);
 
   RecommendOutcome outcome;
   std::map<std::size_t, RunRow> finished;

@@ -113,17 +113,28 @@ void link_warm_starts(Plan& plan, const std::map<std::size_t, ChainKey>& chain_o
   std::map<ChainKey, std::map<std::pair<int, double>, std::size_t>> chains;
   for (const auto& [index, key] : chain_of) {
     const RunSpec& run = plan.runs[index];
-    chains[key][{run.points, run.mu}] = index;
+    chains[key][{run.case_settings.points, run.case_settings.mu}] = index;
   }
   for (const auto& [index, key] : chain_of) {
     RunSpec& run = plan.runs[index];
     const auto& chain = chains.at(key);
     for (const auto& [case_values, other] : chain) {
       const auto& [m, mu] = case_values;
-      if (mu == run.mu && m < run.points) run.warm_from_fewer = other;  // the largest smaller m (ascending map)
-      if (m == run.points && mu < run.mu) run.warm_from_lower_mu = other;
+      const CaseSettings& kase = run.case_settings;
+      if (mu == kase.mu && m < kase.points) run.warm_from_fewer = other;  // the largest smaller m (ascending map)
+      if (m == kase.points && mu < kase.mu) run.warm_from_lower_mu = other;
     }
   }
+}
+
+// The case of one run: the sweep's case settings with this model's candidates and these axes.
+CaseSettings case_of(const SweepSpec& spec, const ModelSpec& model_spec, int m, double mu, int cone_edges) {
+  CaseSettings settings = spec.case_settings;
+  if (!model_spec.candidate_ids.empty()) settings.candidates = model_spec.candidate_ids;
+  settings.points = m;
+  settings.mu = mu;
+  settings.cone_edges = cone_edges;
+  return settings;
 }
 
 }  // namespace
@@ -135,6 +146,8 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
     if (!model) model = load(model_spec);
     check_candidates(model_spec, *model);
     check_points(spec, model_spec, *model, model_spec.points ? *model_spec.points : spec.points);
+    // The case settings that depend on the model (a torque origin's coordinates).
+    parsed_at(model_spec.origin, [&] { return spec.case_settings.contact(*model); });
   }
   std::map<std::size_t, ChainKey> chain_of;  // run index -> its warm-start chain
   std::map<ChainKey, std::size_t> chain_unit;
@@ -159,14 +172,7 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
               run.model_path = model_spec.path;
               run.refine = model_spec.refine;
               run.candidates = model_spec.candidates;
-              run.candidate_ids = model_spec.candidate_ids;
-              run.points = m;
-              run.mu = mu;
-              run.cone_edges = spec.cone_edges[e_index];
-              run.cone_norm = spec.cone_norm;
-              run.measure = spec.measure;
-              run.rank_nonclosure = spec.rank_nonclosure;
-              run.kernel = spec.kernel;
+              run.case_settings = case_of(spec, model_spec, m, mu, spec.cone_edges[e_index]);
               run.label = variant.label;
               run.solver = variant.id;
               run.settings = given_settings(spec, variant, entry);
@@ -176,7 +182,7 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
               run.warm_start = variant.warm_start.value_or(spec.warm_start) && declares(entry, "init");
               run.run_id = hash_text(run_key(run, entry));
               if (run.warm_start) {
-                const ChainKey key{m_index, v_index, run.cone_edges, run.seed};
+                const ChainKey key{m_index, v_index, run.case_settings.cone_edges, run.seed};
                 chain_of[run.index] = key;
                 const auto [unit, first] = chain_unit.emplace(key, plan.units);
                 if (first) ++plan.units;
@@ -198,9 +204,17 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
 std::string run_key(const RunSpec& run, const SolverEntry& entry) {
   nlohmann::json settings = nlohmann::json::object();
   for (const auto& [name, value] : canonical_settings(entry, run.settings)) settings[name] = value;
-  return json_text(nlohmann::json::array({run.model, run.refine, run.candidates, run.points, run.mu, run.cone_edges, run.cone_norm,
-                                run.measure, run.rank_nonclosure, run.kernel, run.label, run.solver, settings,
-                                limits_text(run.limits), run.seed, run.warm_start}));
+  const CaseSettings& kase = run.case_settings;
+  nlohmann::json key = nlohmann::json::array(
+      {run.model, run.refine, run.candidates, kase.points, kase.mu, kase.cone_edges, to_string(kase.cone_norm),
+       to_string(kase.measure), to_string(kase.rank_nonclosure), to_string(kase.kernel), run.label, run.solver,
+       settings, limits_text(run.limits), run.seed, run.warm_start});
+  // The case settings without a column of their own, when set: at their defaults they change no
+  // run id (a setting declared later included).
+  nlohmann::json others = nlohmann::json::object();
+  for (const auto& [name, value] : case_settings_without_column(kase)) others[name] = value;
+  if (!others.empty()) key.push_back(others);
+  return json_text(key);
 }
 
 std::vector<std::size_t> shard_runs(const Plan& plan, int shard, int shards) {
@@ -237,16 +251,7 @@ RunSpec run_from_row(const RunRow& row, const std::string& root) {
   run.model_path = fs::path(row.model).is_absolute() ? row.model : (fs::path(root) / row.model).lexically_normal().string();
   run.refine = row.refine;
   run.candidates = row.candidates;
-  if (!row.candidates.empty()) {
-    for (const long long id : parse_integer_list(row.candidates)) run.candidate_ids.push_back(static_cast<int>(id));
-  }
-  run.points = row.points;
-  run.mu = row.mu;
-  run.cone_edges = row.cone_edges;
-  run.cone_norm = row.cone_norm;
-  run.measure = row.measure;
-  run.rank_nonclosure = row.rank_nonclosure;
-  run.kernel = row.kernel;
+  run.case_settings = row.case_settings();
   run.label = row.label;
   run.solver = row.solver;
   for (const auto& [name, value] : row.settings) run.settings[name] = value;

@@ -6,6 +6,7 @@
 #include "harness/run_row.h"
 #include "harness/sweep_spec.h"
 
+#include <holdfast/case_settings.h>
 #include <holdfast/model.h>
 #include <holdfast/settings.h>
 
@@ -27,11 +28,7 @@ struct RunSpec {
   std::string model_path;  // on disk
   int refine = 0;
   std::string candidates;  // as given; empty = every element
-  std::vector<int> candidate_ids;
-  int points = 0;
-  double mu = 0.1;
-  int cone_edges = 8;
-  std::string cone_norm = "unit-normal", measure = "q1", rank_nonclosure = "signed-q1", kernel = "fast";
+  CaseSettings case_settings;  // m, mu, the cone edges and the candidates' ids included
   // The run.
   std::string label, solver;
   ParamMap settings;  // as given, the sweep's common settings that the solver declares included

@@ -1,5 +1,6 @@
 #include "harness/run_row.h"
 
+#include "harness/number_list.h"
 #include "harness/run_columns.h"
 #include "harness/sweep_spec.h"
 
@@ -236,35 +237,53 @@ RunColumn ids(const std::string& name, std::vector<int> RunRow::*member, Fallbac
   });
 }
 
-// The settings in effect: "name=value ..." in runs.csv, an object of the same texts in
-// runs.jsonl, in declaration order (hence ordered_json).
-RunColumn settings(const std::string& name) {
-  RunColumn result = column(name, ColumnKind::settings, &RunRow::settings);
-  result.to_text = [](const RunRow& row) { return settings_text(row.settings); };
-  result.from_text = [name](const CsvFields& csv, RunRow& row) { row.settings = settings_from_text(csv.text_or(name, "")); };
-  result.to_json = [](const RunRow& row) {
-    Json json = Json::object();
-    for (const auto& [setting, value] : row.settings) json[setting] = value;
-    return json;
+// A value of a NameTable, by its name in either file; a log without the column ran with the
+// case's default.
+template <class E>
+RunColumn choice(const std::string& name, E RunRow::*member, const NameTable<E>& names) {
+  RunColumn result = column(name, ColumnKind::text, member);
+  const NameTable<E>* table = &names;
+  result.to_text = [member, table](const RunRow& row) { return table->to_string(row.*member); };
+  result.from_text = [name, member, table](const CsvFields& csv, RunRow& row) {
+    row.*member = csv.has(name) ? table->from_string(csv.text(name)) : RunRow{}.*member;
   };
-  result.from_json = [](const Json& json, RunRow& row) {
-    row.settings.clear();
-    for (const auto& [setting, value] : json.items()) row.settings.emplace_back(setting, value.get<std::string>());
+  result.to_json = [member, table](const RunRow& row) { return Json(table->to_string(row.*member)); };
+  result.from_json = [member, table](const Json& json, RunRow& row) {
+    row.*member = table->from_string(json.get<std::string>());
   };
   return result;
 }
 
-Termination limits_from_json(const Json& json) {
-  Termination limits;
-  const NameTable<Limit>& names = limit_names();
-  const auto key = [&](Limit limit) { return json_key(names.to_string(limit)); };
-  const auto read = [&](Limit limit) -> const Json& { return json.at(key(limit)); };
-  if (!read(Limit::target).is_null()) limits.target_quality = read(Limit::target).get<double>();
-  if (!read(Limit::max_visits).is_null()) limits.max_visits = read(Limit::max_visits).get<long long>();
-  if (!read(Limit::max_stall).is_null()) limits.max_stall = read(Limit::max_stall).get<long long>();
-  if (!read(Limit::max_evaluations).is_null()) limits.max_evaluations = read(Limit::max_evaluations).get<long long>();
-  if (!read(Limit::time_limit).is_null()) limits.time_limit = read(Limit::time_limit).get<double>();
-  return limits;
+// The settings in effect: "name=value ..." in runs.csv, an object of the same texts in
+// runs.jsonl, in declaration order (hence ordered_json); the case settings without a column of
+// their own come first, when set.
+using SettingTexts = std::vector<std::pair<std::string, std::string>>;
+SettingTexts all_settings(const RunRow& row) {
+  SettingTexts all = row.other_case_settings;
+  all.insert(all.end(), row.settings.begin(), row.settings.end());
+  return all;
+}
+void set_settings(RunRow& row, const SettingTexts& all) {
+  row.other_case_settings.clear();
+  row.settings.clear();
+  for (const auto& setting : all) (is_case_setting(setting.first) ? row.other_case_settings : row.settings).push_back(setting);
+}
+
+RunColumn settings(const std::string& name) {
+  RunColumn result = column(name, ColumnKind::settings, all_settings);
+  result.to_text = [](const RunRow& row) { return settings_text(all_settings(row)); };
+  result.from_text = [name](const CsvFields& csv, RunRow& row) { set_settings(row, settings_from_text(csv.text_or(name, ""))); };
+  result.to_json = [](const RunRow& row) {
+    Json json = Json::object();
+    for (const auto& [setting, value] : all_settings(row)) json[setting] = value;
+    return json;
+  };
+  result.from_json = [](const Json& json, RunRow& row) {
+    SettingTexts all;
+    for (const auto& [setting, value] : json.items()) all.emplace_back(setting, value.get<std::string>());
+    set_settings(row, all);
+  };
+  return result;
 }
 
 // The limits of the run: limits_text in runs.csv ("max-visited=300", only those set), every
@@ -279,7 +298,7 @@ RunColumn limits(const std::string& name) {
     row.limits = limits_from_text(csv.text_or(name, ""), Origin{"", 0, "column " + name});
   };
   result.to_json = [](const RunRow& row) { return Json(limits_json(row.limits)); };
-  result.from_json = [](const Json& json, RunRow& row) { row.limits = limits_from_json(json); };
+  result.from_json = [](const Json& json, RunRow& row) { row.limits = limits_from_json(nlohmann::json(json)); };
   result.same = [](const RunRow& a, const RunRow& b) { return limits_text(a.limits) == limits_text(b.limits); };
   return result;
 }
@@ -306,7 +325,7 @@ const auto force_closure = [](auto& row) -> auto& { return row.quality.force_clo
 
 ColumnTable<RunRow> make_run_table() {
   // The fallbacks are what a log written before the column existed ran with: the defaults of
-  // the case (ContactSettings, Problem), one thread, no warm start, the solver's id as its label.
+  // the case (CaseSettings), one thread, no warm start, the solver's id as its label.
   return {
       text("run_id", &RunRow::run_id, given<std::string>("")),
       integer("run_index", &RunRow::run_index, given(-1LL)),
@@ -318,10 +337,10 @@ ColumnTable<RunRow> make_run_table() {
       integer("points", &RunRow::points, required),
       number("mu", &RunRow::mu, required),
       integer("cone_edges", &RunRow::cone_edges, required),
-      text("cone_norm", &RunRow::cone_norm, given(to_string(ContactSettings{}.cone_norm))),
-      text("measure", &RunRow::measure, given(to_string(Measure::q1))),
-      text("rank_nonclosure", &RunRow::rank_nonclosure, given(to_string(NonClosureRanking::signed_q1))),
-      text("kernel", &RunRow::kernel, given(to_string(Kernel::fast))),
+      choice("cone_norm", &RunRow::cone_norm, cone_norm_names()),
+      choice("measure", &RunRow::measure, measure_names()),
+      choice("rank_nonclosure", &RunRow::rank_nonclosure, nonclosure_ranking_names()),
+      choice("kernel", &RunRow::kernel, kernel_names()),
       text("label", &RunRow::label, [](const CsvFields& csv, const RunRow&) { return csv.text("solver"); }),
       text("solver", &RunRow::solver, required),
       settings("settings"),
@@ -496,8 +515,39 @@ std::vector<TracePoint> trace_from_json(const nlohmann::json& json) {
 }
 
 std::string case_key(const RunRow& row) {
-  return json_text(
-      nlohmann::json::array({row.model, row.refine, row.candidates, row.points, row.mu, row.cone_edges, row.cone_norm}));
+  nlohmann::json key = nlohmann::json::array(
+      {row.model, row.refine, row.candidates, row.points, row.mu, row.cone_edges, to_string(row.cone_norm)});
+  if (!row.other_case_settings.empty()) key.push_back(row.other_case_settings);
+  return json_text(key);
+}
+
+CaseSettings RunRow::case_settings() const {
+  CaseSettings settings;
+  settings.cone_norm = cone_norm;
+  settings.measure = measure;
+  settings.rank_nonclosure = rank_nonclosure;
+  settings.kernel = kernel;
+  settings = case_from_texts(ParamMap(other_case_settings.begin(), other_case_settings.end()), settings);
+  settings.points = points;
+  settings.mu = mu;
+  settings.cone_edges = cone_edges;
+  if (!candidates.empty()) {
+    std::vector<int> ids;
+    for (const long long id : parse_integer_list(candidates)) ids.push_back(static_cast<int>(id));
+    settings.candidates = ids;
+  }
+  return settings;
+}
+
+void RunRow::set_case(const CaseSettings& settings) {
+  points = settings.points;
+  mu = settings.mu;
+  cone_edges = settings.cone_edges;
+  cone_norm = settings.cone_norm;
+  measure = settings.measure;
+  rank_nonclosure = settings.rank_nonclosure;
+  kernel = settings.kernel;
+  other_case_settings = case_settings_without_column(settings);
 }
 
 void recompute_derived(std::vector<RunRow>& rows) {
@@ -515,7 +565,7 @@ void recompute_derived(std::vector<RunRow>& rows) {
     if (row.failed()) continue;
     Best& best = cases[case_key(row)];
     if (better(row, best.found)) best.found = &row;
-    if (row.status == "proved-optimal" && row.measure == "q1" && better(row, best.optimum)) best.optimum = &row;
+    if (row.status == "proved-optimal" && row.measure == Measure::q1 && better(row, best.optimum)) best.optimum = &row;
   }
   // Read every best before writing any row (the pointers point into `rows`).
   std::vector<std::pair<double, std::pair<std::string, std::string>>> derived;

@@ -4,6 +4,7 @@
 // a line of runs.csv and a line of runs.jsonl; reports/README.md documents every column.
 #pragma once
 
+#include <holdfast/case_settings.h>
 #include <holdfast/quality.h>
 #include <holdfast/result.h>
 #include <holdfast/termination.h>
@@ -41,8 +42,14 @@ struct RunRow {
   int dimension = 0;
   int points = 0;
   double mu = 0.0;
-  int cone_edges = 8;
-  std::string cone_norm, measure, rank_nonclosure, kernel;
+  int cone_edges = CaseSettings{}.cone_edges;
+  ConeNorm cone_norm = CaseSettings{}.cone_norm;
+  Measure measure = CaseSettings{}.measure;
+  NonClosureRanking rank_nonclosure = CaseSettings{}.rank_nonclosure;
+  Kernel kernel = CaseSettings{}.kernel;
+  // The case settings without a column of their own that differ from their defaults
+  // (case_settings_without_column): written in the settings column, ahead of the solver's.
+  std::vector<std::pair<std::string, std::string>> other_case_settings;
   // The run.
   std::string label, solver;
   // In effect: declared name and value as typed, in declaration order. runs.jsonl writes them as
@@ -71,6 +78,11 @@ struct RunRow {
   std::optional<double> gap;  // 1 - q1 / best_known_q1
 
   bool failed() const { return status == "error"; }
+  // The case of the run (its candidates' ids read from `candidates`); throws
+  // std::invalid_argument for a value the declaration refuses.
+  CaseSettings case_settings() const;
+  // Sets the case's columns from `settings`.
+  void set_case(const CaseSettings& settings);
 };
 
 // The columns of runs.csv, in order; runs.jsonl has the same keys (and `starts`). The names of

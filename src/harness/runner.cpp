@@ -21,13 +21,7 @@ RunRow case_row(const RunSpec& run, const Model& model) {
   row.candidates = run.candidates;
   row.element_count = model.element_count();
   row.dimension = model.dimension();
-  row.points = run.points;
-  row.mu = run.mu;
-  row.cone_edges = run.cone_edges;
-  row.cone_norm = run.cone_norm;
-  row.measure = run.measure;
-  row.rank_nonclosure = run.rank_nonclosure;
-  row.kernel = run.kernel;
+  row.set_case(run.case_settings);
   row.label = run.label;
   row.solver = run.solver;
   for (const auto& [name, value] : run.settings) row.settings.emplace_back(name, value);
@@ -36,16 +30,6 @@ RunRow case_row(const RunSpec& run, const Model& model) {
   row.threads = run.threads;
   row.warm_start = run.warm_start;
   return row;
-}
-
-Problem make_problem(const RunSpec& run, const std::shared_ptr<const Model>& model) {
-  ContactSettings contact;
-  contact.mu = run.mu;
-  contact.cone_edges = run.cone_edges;
-  contact.cone_norm = cone_norm_from_string(run.cone_norm);
-  contact.validate();
-  return Problem(model, contact, run.points, measure_from_string(run.measure), run.candidate_ids,
-                 nonclosure_ranking_from_string(run.rank_nonclosure), kernel_from_string(run.kernel));
 }
 
 void record_result(const Result& result, const Solver& solver, RunRow& row) {
@@ -120,7 +104,8 @@ RunOutput execute_run(const RunSpec& run, const std::shared_ptr<const Model>& mo
   RunRow& row = output.row;
   row = case_row(run, *model);
   try {
-    const Problem problem = make_problem(run, model);
+    const std::unique_ptr<Problem> made = run.case_settings.problem(model, run.refine);
+    const Problem& problem = *made;
     ParamMap params = run.settings;
     if (run.warm_start) {
       const WarmStart warm = warm_start_set(problem, fewer, lower_mu);

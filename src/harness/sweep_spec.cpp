@@ -48,15 +48,6 @@ std::vector<int> to_ints(const std::vector<long long>& values, long long minimum
   return ints;
 }
 
-template <typename Parse>
-auto parsed_at(const Origin& origin, Parse parse) {
-  try {
-    return parse();
-  } catch (const std::invalid_argument& error) {
-    origin.refuse(error.what());
-  }
-}
-
 bool declares(const SolverEntry& entry, const std::string& name) {
   return std::any_of(entry.settings.begin(), entry.settings.end(),
                      [&](const Setting& setting) { return setting.name == name; });
@@ -84,13 +75,6 @@ Origin limit_origin(const SweepSpec& spec, const ModelSpec& model, const SolverV
   if (sets(variant.limits)) return variant.origin_of(name);
   if (sets(model.limits)) return model.origin_of(name);
   return spec.origin_of(name);
-}
-
-void validate_names(const SweepSpec& spec) {
-  parsed_at(spec.origin_of("cone-norm"), [&] { return cone_norm_from_string(spec.cone_norm); });
-  parsed_at(spec.origin_of("measure"), [&] { return measure_from_string(spec.measure); });
-  parsed_at(spec.origin_of("rank-nonclosure"), [&] { return nonclosure_ranking_from_string(spec.rank_nonclosure); });
-  parsed_at(spec.origin_of("kernel"), [&] { return kernel_from_string(spec.kernel); });
 }
 
 void validate_numbers(const SweepSpec& spec) {
@@ -218,35 +202,7 @@ GivenSettings given_from_json(const nlohmann::json& json, const Origin& origin) 
   return settings;
 }
 
-nlohmann::json limits_object(const Termination& limits) {
-  nlohmann::json json = nlohmann::json::object();
-  if (limits.target_quality) json["target"] = *limits.target_quality;
-  if (limits.max_visits) json["max-visited"] = *limits.max_visits;
-  if (limits.max_stall) json["max-stall"] = *limits.max_stall;
-  if (limits.max_evaluations) json["max-evaluations"] = *limits.max_evaluations;
-  if (limits.time_limit) json["time-limit"] = *limits.time_limit;
-  return json;
-}
-
-Termination limits_from_object(const nlohmann::json& json) {
-  Termination limits;
-  if (json.contains("target")) limits.target_quality = json["target"].get<double>();
-  if (json.contains("max-visited")) limits.max_visits = json["max-visited"].get<long long>();
-  if (json.contains("max-stall")) limits.max_stall = json["max-stall"].get<long long>();
-  if (json.contains("max-evaluations")) limits.max_evaluations = json["max-evaluations"].get<long long>();
-  if (json.contains("time-limit")) limits.time_limit = json["time-limit"].get<double>();
-  return limits;
-}
-
 }  // namespace
-
-void Origin::refuse(const std::string& problem) const {
-  throw InputError(file, line, field.empty() ? problem : field + ": " + problem);
-}
-
-Origin Origin::child(const std::string& name, long at_line) const {
-  return {file, at_line >= 0 ? at_line : line, field.empty() ? name : field + "." + name};
-}
 
 Origin ModelSpec::origin_of(const std::string& field) const {
   const auto it = origins.find(field);
@@ -422,15 +378,12 @@ void apply_flags(SweepSpec& spec, const SweepFlags& flags, const std::string& ro
     }
     spec.origins["seeds"] = flag("seeds");
   }
-  const auto set_name = [&](const std::optional<std::string>& value, std::string& target, const std::string& name) {
-    if (!value) return;
-    target = *value;
+  GivenSettings case_given;
+  for (const auto& [name, text] : flags.case_settings) {
+    case_given[name] = {text, flag(name)};
     spec.origins[name] = flag(name);
-  };
-  set_name(flags.cone_norm, spec.cone_norm, "cone-norm");
-  set_name(flags.measure, spec.measure, "measure");
-  set_name(flags.rank_nonclosure, spec.rank_nonclosure, "rank-nonclosure");
-  set_name(flags.kernel, spec.kernel, "kernel");
+  }
+  spec.case_settings = case_from_given(case_given, spec.case_settings);
   if (flags.threads) {
     spec.threads = *flags.threads;
     spec.origins["threads"] = flag("threads");
@@ -441,81 +394,21 @@ void apply_flags(SweepSpec& spec, const SweepFlags& flags, const std::string& ro
     spec.origins["warm-start"] = flag("warm-start");
   }
   // A limit flag sets that limit for every run.
-  const auto set_limit = [&](const auto& value, auto Termination::*member, Limit limit) {
-    if (!value) return;
-    spec.limits.*member = *value;
-    for (auto& model : spec.models) (model.limits.*member).reset();
-    for (auto& variant : spec.solvers) (variant.limits.*member).reset();
-    const std::string name = limit_names().to_string(limit);
+  for (const auto& [name, text] : flags.limits) {
+    spec.limits = limits_from_given({{name, {text, flag(name)}}}, spec.limits);
+    for (auto& model : spec.models) model.limits = without_limit(model.limits, name);
+    for (auto& variant : spec.solvers) variant.limits = without_limit(variant.limits, name);
     spec.origins["limits." + name] = flag(name);
-  };
-  set_limit(flags.target, &Termination::target_quality, Limit::target);
-  set_limit(flags.max_visited, &Termination::max_visits, Limit::max_visits);
-  set_limit(flags.max_stall, &Termination::max_stall, Limit::max_stall);
-  set_limit(flags.max_evaluations, &Termination::max_evaluations, Limit::max_evaluations);
-  set_limit(flags.time_limit, &Termination::time_limit, Limit::time_limit);
+  }
   if (!spec.limits.given_limits().empty() && !spec.origins.count("limits")) spec.origins["limits"] = flag("limits");
   // No solver named: the reference solver, as for `holdfast search`.
   if (spec.solvers.empty()) spec.solvers = parse_solver_spec("swap", spec.origin_of("solver"), solvers);
 }
 
 void validate(const SweepSpec& spec, const SolverList& solvers) {
-  validate_names(spec);
   validate_numbers(spec);
   validate_models(spec);
   validate_solvers(spec, solvers);
-}
-
-std::string limits_text(const Termination& limits) {
-  std::string text;
-  const auto add = [&text](Limit limit, const std::string& value) {
-    text += (text.empty() ? "" : " ") + limit_names().to_string(limit) + "=" + value;
-  };
-  if (limits.target_quality) add(Limit::target, format_number(*limits.target_quality));
-  if (limits.max_visits) add(Limit::max_visits, std::to_string(*limits.max_visits));
-  if (limits.max_stall) add(Limit::max_stall, std::to_string(*limits.max_stall));
-  if (limits.max_evaluations) add(Limit::max_evaluations, std::to_string(*limits.max_evaluations));
-  if (limits.time_limit) add(Limit::time_limit, format_number(*limits.time_limit));
-  return text;
-}
-
-Termination limits_from_text(const std::string& text, const Origin& origin) {
-  Termination limits;
-  for (const auto& item : split_fields(text)) {
-    const auto eq = item.find('=');
-    const auto limit = eq == std::string::npos ? std::nullopt : limit_names().find(item.substr(0, eq));
-    if (!limit) origin.refuse("'" + item + "' is not a limit (expected " + join_alternatives(limit_names().names()) + "=VALUE)");
-    const std::string value = item.substr(eq + 1);
-    const auto number = [&] { return parsed_at(origin, [&] { return parse_number(value, "", 0, "a limit"); }); };
-    const auto whole = [&] { return parsed_at(origin, [&] { return parse_integer(value, "", 0, "a limit"); }); };
-    switch (*limit) {
-      case Limit::target: limits.target_quality = number(); break;
-      case Limit::max_visits: limits.max_visits = whole(); break;
-      case Limit::max_stall: limits.max_stall = whole(); break;
-      case Limit::max_evaluations: limits.max_evaluations = whole(); break;
-      case Limit::time_limit: limits.time_limit = number(); break;
-    }
-  }
-  validate_limits(limits, origin);
-  return limits;
-}
-
-Termination overlay(const Termination& base, const Termination& over) {
-  Termination limits = base;
-  if (over.target_quality) limits.target_quality = over.target_quality;
-  if (over.max_visits) limits.max_visits = over.max_visits;
-  if (over.max_stall) limits.max_stall = over.max_stall;
-  if (over.max_evaluations) limits.max_evaluations = over.max_evaluations;
-  if (over.time_limit) limits.time_limit = over.time_limit;
-  return limits;
-}
-
-void validate_limits(const Termination& limits, const Origin& origin) {
-  try {
-    limits.validate();
-  } catch (const std::invalid_argument& error) {
-    origin.refuse(error.what());
-  }
 }
 
 nlohmann::json sweep_json(const SweepSpec& spec) {
@@ -526,7 +419,7 @@ nlohmann::json sweep_json(const SweepSpec& spec) {
                       {"refine", model.refine},
                       {"points", model.points ? nlohmann::json(*model.points) : nlohmann::json()},
                       {"candidates", model.candidates.empty() ? nlohmann::json() : nlohmann::json(model.candidates)},
-                      {"limits", limits_object(model.limits)},
+                      {"limits", limits_json(model.limits)},
                       {"solvers", model.solvers}});
   }
   nlohmann::json solvers = nlohmann::json::array();
@@ -534,25 +427,25 @@ nlohmann::json sweep_json(const SweepSpec& spec) {
     solvers.push_back({{"label", variant.label},
                        {"id", variant.id},
                        {"settings", given_json(variant.settings)},
-                       {"limits", limits_object(variant.limits)},
+                       {"limits", limits_json(variant.limits)},
                        {"warm_start", variant.warm_start ? nlohmann::json(*variant.warm_start) : nlohmann::json()}});
   }
-  return {{"name", spec.name},
-          {"config_file", spec.config_file},
-          {"models", models},
-          {"solvers", solvers},
-          {"settings", given_json(spec.common_settings)},
-          {"points", spec.points},
-          {"mu", spec.mu},
-          {"cone_edges", spec.cone_edges},
-          {"cone_norm", spec.cone_norm},
-          {"measure", spec.measure},
-          {"rank_nonclosure", spec.rank_nonclosure},
-          {"kernel", spec.kernel},
-          {"seeds", spec.seeds},
-          {"threads", spec.threads},
-          {"warm_start", spec.warm_start},
-          {"limits", limits_object(spec.limits)}};
+  nlohmann::json json = {{"name", spec.name},
+                         {"config_file", spec.config_file},
+                         {"models", models},
+                         {"solvers", solvers},
+                         {"settings", given_json(spec.common_settings)},
+                         {"points", spec.points},
+                         {"mu", spec.mu},
+                         {"cone_edges", spec.cone_edges},
+                         {"seeds", spec.seeds},
+                         {"threads", spec.threads},
+                         {"warm_start", spec.warm_start},
+                         {"limits", limits_json(spec.limits)}};
+  for (const auto& value : spec.case_settings.values(/*search=*/true)) {
+    if (is_case_setting(value.name)) json[json_key(value.name)] = setting_data_json(value.data);
+  }
+  return json;
 }
 
 SweepSpec sweep_from_json(const nlohmann::json& json) {
@@ -570,7 +463,7 @@ SweepSpec sweep_from_json(const nlohmann::json& json) {
       model.candidates = item.at("candidates").get<std::string>();
       model.candidate_ids = to_ints(parse_integer_list(model.candidates), 0, 1'000'000'000, "an element id");
     }
-    model.limits = limits_from_object(item.at("limits"));
+    model.limits = limits_from_json(item.at("limits"));
     model.solvers = item.at("solvers").get<std::vector<std::string>>();
     model.origin = origin.child("models");
     spec.models.push_back(std::move(model));
@@ -581,7 +474,7 @@ SweepSpec sweep_from_json(const nlohmann::json& json) {
     variant.id = item.at("id").get<std::string>();
     variant.origin = origin.child("solvers");
     variant.settings = given_from_json(item.at("settings"), variant.origin);
-    variant.limits = limits_from_object(item.at("limits"));
+    variant.limits = limits_from_json(item.at("limits"));
     if (!item.at("warm_start").is_null()) variant.warm_start = item.at("warm_start").get<bool>();
     spec.solvers.push_back(std::move(variant));
   }
@@ -589,14 +482,16 @@ SweepSpec sweep_from_json(const nlohmann::json& json) {
   spec.points = json.at("points").get<std::vector<int>>();
   spec.mu = json.at("mu").get<std::vector<double>>();
   spec.cone_edges = json.at("cone_edges").get<std::vector<int>>();
-  spec.cone_norm = json.at("cone_norm").get<std::string>();
-  spec.measure = json.at("measure").get<std::string>();
-  spec.rank_nonclosure = json.at("rank_nonclosure").get<std::string>();
-  spec.kernel = json.at("kernel").get<std::string>();
+  GivenSettings case_given;  // a setting added since the sweep began keeps its default
+  for (const auto& setting : sweep_case_settings()) {
+    const std::string key = json_key(setting.name);
+    if (json.contains(key)) case_given[setting.name] = {json_setting_text(json.at(key)), origin.child(key)};
+  }
+  spec.case_settings = case_from_given(case_given);
   spec.seeds = json.at("seeds").get<std::vector<std::uint64_t>>();
   spec.threads = json.at("threads").get<int>();
   spec.warm_start = json.at("warm_start").get<bool>();
-  spec.limits = limits_from_object(json.at("limits"));
+  spec.limits = limits_from_json(json.at("limits"));
   return spec;
 }
 

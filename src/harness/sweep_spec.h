@@ -4,6 +4,11 @@
 // or the flag ("--points: ...").
 #pragma once
 
+#include "harness/limits.h"
+#include "harness/origin.h"
+#include "harness/sweep_case.h"
+
+#include <holdfast/case_settings.h>
 #include <holdfast/settings.h>
 #include <holdfast/termination.h>
 #include <registry.h>
@@ -17,25 +22,6 @@
 #include <vector>
 
 namespace holdfast::harness {
-
-// Where a value of a sweep came from.
-struct Origin {
-  std::string file;   // the config file; empty for a command-line flag
-  long line = 0;      // 0 when there is none
-  std::string field;  // "model[2].points", "solver[1].settings.cooling", "--points"
-  // Throws InputError(file, line, field + ": " + problem), which the command line turns into
-  // exit status 2 and one line.
-  [[noreturn]] void refuse(const std::string& problem) const;
-  // This origin with ".name" appended to the field.
-  Origin child(const std::string& name, long at_line = -1) const;
-};
-
-// A setting as given, with where it was given.
-struct GivenSetting {
-  std::string text;
-  Origin origin;
-};
-using GivenSettings = std::map<std::string, GivenSetting>;
 
 struct ModelSpec {
   std::string name;   // as written, relative to the sweep's root: the `model` column, part of run ids
@@ -71,13 +57,12 @@ struct SweepSpec {
   std::vector<ModelSpec> models;
   std::vector<SolverVariant> solvers;
   GivenSettings common_settings;  // applied to each solver that declares them
+  // The case's axes.
   std::vector<int> points;
-  std::vector<double> mu = {0.1};
-  std::vector<int> cone_edges = {8};
-  std::string cone_norm = "unit-normal";
-  std::string measure = "q1";
-  std::string rank_nonclosure = "signed-q1";
-  std::string kernel = "fast";
+  std::vector<double> mu = {CaseSettings{}.mu};
+  std::vector<int> cone_edges = {CaseSettings{}.cone_edges};
+  // The other case settings (sweep_case.h): one value for every run.
+  CaseSettings case_settings;
   std::vector<std::uint64_t> seeds = {1};
   int threads = 1;  // per run; results never depend on it
   bool warm_start = false;
@@ -97,11 +82,10 @@ struct SweepFlags {
   std::vector<std::string> solvers;  // --solver [LABEL=]ID[:key=value,...]
   std::vector<std::string> common_settings;  // --set key=value
   std::string points, mu, cone_edges, seeds;  // lists and ranges as typed
-  std::optional<std::string> cone_norm, measure, rank_nonclosure, kernel;
+  ParamMap case_settings;  // the other case settings (sweep_case_settings()) by name, as typed
   std::optional<int> threads;
   std::optional<bool> warm_start;
-  std::optional<long long> max_visited, max_stall, max_evaluations;
-  std::optional<double> target, time_limit;
+  ParamMap limits;         // by name (Termination::declaration()), as typed
 };
 
 // The solvers a sweep may name: the registry, or another list (tests add their own).
@@ -127,14 +111,6 @@ void apply_flags(SweepSpec& spec, const SweepFlags& flags, const std::string& ro
 // that does not exist, a limit a solver does not honour, m beyond a model's candidates, ... The
 // models themselves are read by plan_runs.
 void validate(const SweepSpec& spec, const SolverList& solvers);
-
-// "max-visited=300 time-limit=5" (the limits set, in the order of Limit), and back.
-std::string limits_text(const Termination& limits);
-Termination limits_from_text(const std::string& text, const Origin& origin);
-// `over`'s limits where set, else `base`'s.
-Termination overlay(const Termination& base, const Termination& over);
-// Throws through `origin` when a limit is out of range.
-void validate_limits(const Termination& limits, const Origin& origin);
 
 // The sweep as JSON, for experiment.json; sweep_from_json reads it back (for --resume without a
 // config). The fingerprint hashes what decides the runs (not file locations), so that shards on

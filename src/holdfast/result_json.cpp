@@ -1,6 +1,10 @@
 #include "holdfast/result_json.h"
 
+#include "holdfast/text_parsing.h"
+
 #include <algorithm>
+#include <cstdint>
+#include <stdexcept>
 
 namespace holdfast {
 
@@ -76,13 +80,35 @@ nlohmann::json settings_json(const SettingValues& settings) {
 }
 
 nlohmann::json limits_json(const Termination& termination) {
-  const auto optional = [](const auto& value) { return value ? nlohmann::json(*value) : nlohmann::json(); };
-  const NameTable<Limit>& names = limit_names();
-  return {{json_key(names.to_string(Limit::target)), optional(termination.target_quality)},
-          {json_key(names.to_string(Limit::max_visits)), optional(termination.max_visits)},
-          {json_key(names.to_string(Limit::max_stall)), optional(termination.max_stall)},
-          {json_key(names.to_string(Limit::max_evaluations)), optional(termination.max_evaluations)},
-          {json_key(names.to_string(Limit::time_limit)), optional(termination.time_limit)}};
+  nlohmann::json json = nlohmann::json::object();
+  // A limit not set reads as its default (the word for none): Termination{} sets none.
+  const auto& declared = Termination::declaration().settings();
+  const SettingValues values = Termination::declaration().values(termination);
+  for (std::size_t i = 0; i < declared.size(); ++i) {
+    json[json_key(declared[i].name)] =
+        values[i].data == declared[i].default_value ? nlohmann::json() : setting_data_json(values[i].data);
+  }
+  return json;
+}
+
+std::string json_setting_text(const nlohmann::json& value) {
+  if (value.is_string()) return value.get<std::string>();
+  if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
+  if (value.is_number_unsigned()) return std::to_string(value.get<std::uint64_t>());
+  if (value.is_number_integer()) return std::to_string(value.get<std::int64_t>());
+  if (value.is_number()) return format_number(value.get<double>());
+  throw std::invalid_argument("expected a string, a number or a boolean, found " + json_text(value));
+}
+
+Termination limits_from_json(const nlohmann::json& json) {
+  ParamMap texts;
+  for (const auto& setting : Termination::declaration().settings()) {
+    const nlohmann::json& value = json.at(json_key(setting.name));
+    if (!value.is_null()) texts[setting.name] = json_setting_text(value);
+  }
+  Termination limits = Termination::declaration().parse(texts, "the limits");
+  limits.validate();
+  return limits;
 }
 
 nlohmann::json run_settings_json(const RunSettings& run) {

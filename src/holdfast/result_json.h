@@ -41,6 +41,11 @@ nlohmann::json setting_data_json(const SettingData& data);
 nlohmann::json settings_json(const SettingValues& settings);
 // {"target", "max_visited", "max_stall", "max_evaluations", "time_limit"}: null when not set.
 nlohmann::json limits_json(const Termination& termination);
+// limits_json's object back (every key present); throws std::invalid_argument for a bad limit.
+Termination limits_from_json(const nlohmann::json& json);
+// The text a setting's JSON value reads as (setting_data_json's inverse): strings as they are,
+// numbers as format_number writes them.
+std::string json_setting_text(const nlohmann::json& value);
 // {"seed", "threads"}: threads as used (one per hardware thread for 0).
 nlohmann::json run_settings_json(const RunSettings& run);
 

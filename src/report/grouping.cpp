@@ -26,7 +26,7 @@ std::string series_label(const SeriesKey& key, int dimension, bool name_cone_edg
 }
 
 SeriesKey series_of(const harness::RunRow& row) {
-  return {row.model, row.refine, row.candidates, row.cone_edges, row.cone_norm};
+  return {row.model, row.refine, row.candidates, row.cone_edges, to_string(row.cone_norm)};
 }
 
 bool usable(const harness::RunRow& row) { return !row.failed() && row.status != "skipped"; }
@@ -65,7 +65,7 @@ std::vector<TracePoint> full_trace(const harness::RunLog& log, const harness::Ru
 }
 
 bool has_target(const harness::RunRow& row) {
-  return usable(row) && row.measure == "q1" && row.best_known_q1 && *row.best_known_q1 > 0;
+  return usable(row) && row.measure == Measure::q1 && row.best_known_q1 && *row.best_known_q1 > 0;
 }
 
 bool several_cone_edges(const harness::RunLog& log) {

@@ -1,0 +1,81 @@
+#include "harness/sweep_case.h"
+
+#include "harness/run_row.h"
+
+#include <holdfast/result_json.h>
+
+#include <algorithm>
+
+namespace holdfast::harness {
+namespace {
+
+// A sweep's axes and a model's field, given as lists or per model rather than as one value.
+bool swept(const std::string& name) {
+  static const std::vector<std::string> names = {"points", "mu", "cone-edges", "candidates"};
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+}  // namespace
+
+const std::vector<Setting>& sweep_case_settings() {
+  static const std::vector<Setting> settings = [] {
+    std::vector<Setting> kept;
+    for (const auto& setting : CaseSettings::settings()) {
+      if (!swept(setting.name)) kept.push_back(setting);
+    }
+    return kept;
+  }();
+  return settings;
+}
+
+ParamMap case_texts(const CaseSettings& settings) {
+  ParamMap texts;
+  for (const auto& value : settings.values(/*search=*/true)) {
+    if (!swept(value.name)) texts[value.name] = value.text();
+  }
+  return texts;
+}
+
+CaseSettings case_from_texts(const ParamMap& texts, const CaseSettings& base) {
+  ParamMap all;  // every setting of `base`, its axes and candidates too, then `texts` over them
+  for (const auto& value : base.values(/*search=*/true)) {
+    if (value.name != "points" || base.points > 0) all[value.name] = value.text();  // 0: not given
+  }
+  for (const auto& [name, text] : texts) {
+    if (!is_case_setting(name)) throw std::invalid_argument("'" + name + "' is not a case setting of a sweep");
+    all[name] = text;
+  }
+  CaseSettings settings = CaseSettings::take(all, /*search=*/true);
+  // What take() notes of the text it read stays as `base` was given.
+  settings.cone_edges_given = base.cone_edges_given;
+  settings.candidates_file = base.candidates_file;
+  return settings;
+}
+
+CaseSettings case_from_given(const GivenSettings& given, const CaseSettings& base) {
+  ParamMap texts;
+  for (const auto& [name, setting] : given) {
+    texts[name] = setting.text;
+    parsed_at(setting.origin, [&] { return case_from_texts({{name, setting.text}}, base); });
+  }
+  return case_from_texts(texts, base);
+}
+
+std::vector<std::pair<std::string, std::string>> case_settings_without_column(const CaseSettings& settings) {
+  const auto& columns = run_columns();
+  std::vector<std::pair<std::string, std::string>> texts;
+  for (const auto& value : settings.values(/*search=*/true)) {
+    if (swept(value.name) || std::find(columns.begin(), columns.end(), json_key(value.name)) != columns.end()) continue;
+    for (const auto& setting : sweep_case_settings()) {
+      if (setting.name == value.name && setting.default_value != value.data) texts.emplace_back(value.name, value.text());
+    }
+  }
+  return texts;
+}
+
+bool is_case_setting(const std::string& name) {
+  const auto& settings = sweep_case_settings();
+  return std::any_of(settings.begin(), settings.end(), [&](const Setting& setting) { return setting.name == name; });
+}
+
+}  // namespace holdfast::harness

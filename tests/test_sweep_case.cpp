@@ -1,0 +1,197 @@
+// The case settings and the limits in a sweep come from their declarations (CaseSettings,
+// Termination::declaration()): these tests walk every declared one, so a setting or a limit added
+// later is checked here without a test of its own. Each gets a value other than its default and
+// must be a flag of `sweep --help`, a config key, part of experiment.json's sweep, of each run's
+// case and id, and of the run log's row, read back as it was given.
+#include "test_support.h"
+
+#include <harness/config_file.h>
+#include <harness/run_columns.h>
+#include <harness/run_plan.h>
+#include <harness/run_row.h>
+#include <harness/runner.h>
+#include <harness/sweep_case.h>
+#include <harness/sweep_spec.h>
+
+#include <holdfast/errors.h>
+#include <holdfast/result_json.h>
+#include <holdfast/settings.h>
+#include <registry.h>
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+using holdfast::test::contains;
+using holdfast::test::dataset;
+using holdfast::test::run_cli;
+using holdfast::test::temp_dir;
+using holdfast::test::write_text;
+using namespace holdfast::harness;
+using holdfast::ParamMap;
+using holdfast::Setting;
+using holdfast::SettingKind;
+
+// A value of `setting` other than its default that a 2D model (the square) takes. A setting of
+// a shape of its own has no value to derive: it needs a line in `examples`.
+std::string other_value(const Setting& setting) {
+  static const std::map<std::string, std::string> examples = {{"lambda", "2"}, {"torque-origin", "0.25,-0.5"}};
+  if (const auto it = examples.find(setting.name); it != examples.end()) return it->second;
+  const std::string default_text = setting.default_setting().text();
+  switch (setting.kind) {
+    case SettingKind::choice:
+      for (const auto& choice : setting.choices) {
+        if (choice != default_text) return choice;
+      }
+      break;
+    case SettingKind::flag: return default_text == "true" ? "false" : "true";
+    case SettingKind::integer:
+    case SettingKind::number: {
+      const std::string minimum = setting.minimum ? holdfast::to_text(*setting.minimum) : "0";
+      return minimum != default_text ? minimum : holdfast::to_text(setting.default_value) + "1";
+    }
+    default: break;
+  }
+  ADD_FAILURE() << "case setting " << setting.name << ": give it an example value in other_value()";
+  return default_text;
+}
+
+std::string value_in(const holdfast::CaseSettings& settings, const std::string& name) {
+  for (const auto& value : settings.values(/*search=*/true)) {
+    if (value.name == name) return value.text();
+  }
+  return "(not in effect)";
+}
+
+SweepSpec square_sweep(const ParamMap& case_settings, const ParamMap& limits = {}) {
+  SweepFlags flags;
+  flags.models = {dataset("square.xy")};
+  flags.points = "3";
+  flags.case_settings = case_settings;
+  flags.limits = limits;
+  SweepSpec spec;
+  apply_flags(spec, flags, ".", holdfast::solver_registry());
+  validate(spec, holdfast::solver_registry());
+  return spec;
+}
+
+TEST(SweepCaseSettings, AreEveryCaseSettingButTheAxesAndTheCandidates) {
+  std::vector<std::string> names, expected;
+  for (const auto& setting : sweep_case_settings()) names.push_back(setting.name);
+  for (const auto& setting : holdfast::CaseSettings::settings()) {
+    if (setting.name != "points" && setting.name != "mu" && setting.name != "cone-edges" && setting.name != "candidates") {
+      expected.push_back(setting.name);
+    }
+  }
+  EXPECT_EQ(names, expected);
+  EXPECT_FALSE(names.empty());
+}
+
+TEST(SweepCaseSettings, EachIsAFlagOfSweepAndRecommendHelp) {
+  const auto sweep = run_cli({"sweep", "--help"});
+  const auto recommend = run_cli({"recommend", "--help"});
+  for (const auto& setting : sweep_case_settings()) {
+    EXPECT_TRUE(contains(sweep.out, setting.usage())) << setting.name << "\n" << sweep.out;
+    EXPECT_TRUE(contains(recommend.out, setting.usage())) << setting.name;
+  }
+  for (const auto& setting : holdfast::Termination::declaration().settings()) {
+    EXPECT_TRUE(contains(sweep.out, setting.usage())) << setting.name;
+  }
+}
+
+TEST(SweepCaseSettings, EachGivenByFlagOrConfigReachesTheRunItsIdAndItsRow) {
+  const SweepSpec plain = square_sweep({});
+  const Plan plain_plan = plan_runs(plain, holdfast::solver_registry());
+  ASSERT_EQ(plain_plan.runs.size(), 1u);
+  const std::string dir = temp_dir();
+  for (const auto& setting : sweep_case_settings()) {
+    SCOPED_TRACE(setting.name);
+    const std::string value = other_value(setting);
+    ASSERT_NE(value, setting.default_setting().text());
+    // By flag.
+    const SweepSpec spec = square_sweep({{setting.name, value}});
+    EXPECT_EQ(value_in(spec.case_settings, setting.name), value);
+    // By config, under the same name, with the same value.
+    write_text(dir + "/case.toml", "points = [3]\n" + setting.name + " = \"" + value + "\"\n[[model]]\npath = \"" +
+                                       dataset("square.xy") + "\"\n[[solver]]\nid = \"swap\"\n");
+    const SweepSpec configured = read_sweep_config(dir + "/case.toml", holdfast::solver_registry());
+    EXPECT_EQ(value_in(configured.case_settings, setting.name), value);
+    // Through experiment.json and back, with the same fingerprint; and a fingerprint of its own.
+    const SweepSpec back = sweep_from_json(sweep_json(spec));
+    EXPECT_EQ(value_in(back.case_settings, setting.name), value);
+    EXPECT_EQ(fingerprint(back), fingerprint(spec));
+    EXPECT_NE(fingerprint(spec), fingerprint(plain));
+    // In the run's case, under an id of its own.
+    const Plan plan = plan_runs(spec, holdfast::solver_registry());
+    ASSERT_EQ(plan.runs.size(), 1u);
+    const RunSpec& run = plan.runs.front();
+    EXPECT_EQ(value_in(run.case_settings, setting.name), value);
+    EXPECT_NE(run.run_id, plain_plan.runs.front().run_id);
+    // Run, and in its row, through runs.csv and runs.jsonl.
+    const RunOutput output = execute_run(run, plan.model_of(run), holdfast::find_solver("swap"), nullptr, nullptr, nullptr);
+    ASSERT_NE(output.row.status, "error") << output.row.error;
+    EXPECT_EQ(value_in(output.row.case_settings(), setting.name), value);
+    const RunRow from_csv = row_from_csv(run_columns(), csv_fields(output.row));
+    const RunRow from_json = row_from_json(row_json(output.row));
+    EXPECT_EQ(value_in(from_csv.case_settings(), setting.name), value);
+    EXPECT_EQ(value_in(from_json.case_settings(), setting.name), value);
+    std::string difference;
+    EXPECT_TRUE(same_apart_from_timings(from_json, output.row, &difference)) << difference;  // runs.csv has no starts
+    // And the regression check's run of that row is the same run.
+    EXPECT_EQ(value_in(run_from_row(from_csv, ".").case_settings, setting.name), value);
+  }
+}
+
+TEST(SweepCaseSettings, AtItsDefaultASettingChangesNoRunIdAndNoColumn) {
+  ParamMap defaults;
+  for (const auto& setting : sweep_case_settings()) defaults[setting.name] = setting.default_setting().text();
+  const SweepSpec spec = square_sweep(defaults);
+  const Plan plan = plan_runs(spec, holdfast::solver_registry());
+  const Plan plain = plan_runs(square_sweep({}), holdfast::solver_registry());
+  EXPECT_EQ(plan.runs.front().run_id, plain.runs.front().run_id);
+  RunRow row;
+  row.set_case(plan.runs.front().case_settings);
+  EXPECT_TRUE(row.other_case_settings.empty());
+}
+
+TEST(SweepCaseSettings, ABadValueIsRefusedThroughItsFlagOrItsConfigLine) {
+  const std::string dir = temp_dir();
+  for (const auto& setting : sweep_case_settings()) {
+    SCOPED_TRACE(setting.name);
+    const auto by_flag = holdfast::test::input_error([&] { square_sweep({{setting.name, "no-such-value"}}); });
+    ASSERT_TRUE(by_flag.thrown);
+    EXPECT_TRUE(contains(by_flag.message, "--" + setting.name)) << by_flag.message;
+    write_text(dir + "/bad.toml", "points = [3]\n\n" + setting.name + " = \"no-such-value\"\n[[model]]\npath = \"" +
+                                      dataset("square.xy") + "\"\n[[solver]]\nid = \"swap\"\n");
+    const auto by_config = holdfast::test::input_error([&] { read_sweep_config(dir + "/bad.toml", holdfast::solver_registry()); });
+    ASSERT_TRUE(by_config.thrown);
+    EXPECT_EQ(by_config.line, 3);
+    EXPECT_TRUE(contains(by_config.message, setting.name)) << by_config.message;
+  }
+}
+
+// A value of each limit, its text and both JSON shapes: limits_text, runs.jsonl and
+// experiment.json read each back.
+TEST(SweepLimits, EachDeclaredLimitRoundTripsThroughFlagsTextAndJson) {
+  const std::map<std::string, std::string> values = {{"target", "0.5"}, {"time-limit", "30"}};
+  for (const auto& setting : holdfast::Termination::declaration().settings()) {
+    SCOPED_TRACE(setting.name);
+    const auto it = values.find(setting.name);
+    const std::string value = it != values.end() ? it->second : "7";
+    const SweepSpec spec = square_sweep({}, {{setting.name, value}});
+    EXPECT_EQ(limits_text(spec.limits), setting.name + "=" + value);
+    EXPECT_EQ(limits_text(limits_from_text(limits_text(spec.limits), Origin{})), limits_text(spec.limits));
+    const nlohmann::json json = holdfast::limits_json(spec.limits);
+    EXPECT_EQ(json.size(), holdfast::Termination::declaration().settings().size());
+    EXPECT_EQ(limits_text(holdfast::limits_from_json(json)), limits_text(spec.limits));
+    EXPECT_EQ(limits_text(sweep_from_json(sweep_json(spec)).limits), limits_text(spec.limits));
+    EXPECT_EQ(limits_text(without_limit(spec.limits, setting.name)), "");
+    EXPECT_EQ(limits_text(overlay({}, spec.limits)), limits_text(spec.limits));
+  }
+}
+
+}  // namespace
