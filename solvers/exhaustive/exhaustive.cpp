@@ -2,6 +2,7 @@
 
 #include "registry.h"
 
+#include <holdfast/parallel.h>
 #include <holdfast/random.h>
 #include <holdfast/support_bound.h>
 
@@ -16,7 +17,6 @@
 #include <numeric>
 #include <optional>
 #include <stdexcept>
-#include <thread>
 
 namespace holdfast {
 namespace {
@@ -437,7 +437,6 @@ Result ExhaustiveSolver::search(const Problem& problem, const Termination& termi
   const unsigned thread_count =
       static_cast<unsigned>(std::min<std::size_t>(run_settings().thread_count(), prefixes.size()));
   std::vector<ChunkOutcome> outcomes(prefixes.size());
-  std::atomic<std::size_t> next_chunk{0};
   std::atomic<std::uint64_t> covered{0};
   std::mutex mutex;  // guards `stopped` and progress
   std::optional<Status> stopped;
@@ -454,27 +453,20 @@ Result ExhaustiveSolver::search(const Problem& problem, const Termination& termi
     progress.seconds = now;
     report_progress(progress);
   };
-  auto work = [&] {
-    for (;;) {
-      if (const auto stop = termination.budget_exhausted(solve_evaluations(), clock.seconds())) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!stopped) stopped = stop;
-        return;
-      }
-      const std::size_t c = next_chunk.fetch_add(1);
-      if (c >= prefixes.size()) return;
-      ChunkSearch search(problem, candidates, table, first_best, termination, clock, solve_evaluations);
-      outcomes[c] = search.run(prefixes[c], first_rank_with_prefix(prefixes[c], n, m));
-      const std::uint64_t done = covered.fetch_add(outcomes[c].covered) + outcomes[c].covered;
+  parallel_for(prefixes.size(), static_cast<int>(thread_count), [&](std::size_t c) {
+    // Once spent, a budget stays spent: every chunk not begun is skipped.
+    if (const auto stop = termination.budget_exhausted(solve_evaluations(), clock.seconds())) {
       std::lock_guard<std::mutex> lock(mutex);
-      if (search.stop_ && !stopped) stopped = search.stop_;
-      report(done);
+      if (!stopped) stopped = stop;
+      return;
     }
-  };
-  std::vector<std::thread> threads;
-  for (unsigned t = 1; t < thread_count; ++t) threads.emplace_back(work);
-  work();
-  for (auto& thread : threads) thread.join();
+    ChunkSearch search(problem, candidates, table, first_best, termination, clock, solve_evaluations);
+    outcomes[c] = search.run(prefixes[c], first_rank_with_prefix(prefixes[c], n, m));
+    const std::uint64_t done = covered.fetch_add(outcomes[c].covered) + outcomes[c].covered;
+    std::lock_guard<std::mutex> lock(mutex);
+    if (search.stop_ && !stopped) stopped = search.stop_;
+    report(done);
+  });
 
   merge_chunks(outcomes, incumbent, evaluations_before_chunks, problem, result);
   result.status = stopped.value_or(Status::proved_optimal);

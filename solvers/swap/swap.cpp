@@ -1,6 +1,7 @@
 #include "swap/swap.h"
 
 #include <holdfast/element_ids.h>
+#include <holdfast/parallel.h>
 
 #include <holdfast/random.h>
 #include <holdfast/support_bound.h>
@@ -16,7 +17,6 @@
 #include <mutex>
 #include <optional>
 #include <stdexcept>
-#include <thread>
 
 namespace holdfast {
 namespace {
@@ -412,8 +412,7 @@ Result SwapSolver::search(const Problem& problem, const Termination& termination
   }
 
   const std::size_t walks = plans.size();
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t threads = std::min<std::size_t>(run_settings().threads > 0 ? run_settings().threads : hardware, walks);
+  const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(run_settings().thread_count()), walks);
   const std::vector<WalkLimits> limits = share_budgets(termination, walks, threads);
 
   const Stopwatch clock;
@@ -442,30 +441,21 @@ Result SwapSolver::search(const Problem& problem, const Termination& termination
 
   std::vector<WalkOutcome> outcomes(walks);
   std::vector<std::optional<Status>> never_started(walks);  // why a walk did not run
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (;;) {
-      const std::size_t r = next.fetch_add(1);
-      if (r >= walks) return;
-      // Each walk has its own share of the time, so only a cancelled solve starts no more walks.
-      if (termination.cancel && termination.cancel->load(std::memory_order_relaxed)) {
-        outcomes[r].run.solver = name();
-        outcomes[r].run.seed = run_settings().seed;
-        outcomes[r].run.start = plans[r].label;
-        outcomes[r].run.start_element = plans[r].start;
-        outcomes[r].run.status = Status::skipped;
-        never_started[r] = Status::cancelled;
-        continue;
-      }
-      outcomes[r] = walk(problem, termination, limits[r], plans[r], run_settings().seed, options_.prune, clock, shared, report);
-      ++shared.walks_done;
-      report();
+  parallel_for(walks, static_cast<int>(threads), [&](std::size_t r) {
+    // Each walk has its own share of the time, so only a cancelled solve starts no more walks.
+    if (termination.cancel && termination.cancel->load(std::memory_order_relaxed)) {
+      outcomes[r].run.solver = name();
+      outcomes[r].run.seed = run_settings().seed;
+      outcomes[r].run.start = plans[r].label;
+      outcomes[r].run.start_element = plans[r].start;
+      outcomes[r].run.status = Status::skipped;
+      never_started[r] = Status::cancelled;
+      return;
     }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& thread : pool) thread.join();
+    outcomes[r] = walk(problem, termination, limits[r], plans[r], run_settings().seed, options_.prune, clock, shared, report);
+    ++shared.walks_done;
+    report();
+  });
 
   Result result = combine_walks(problem, outcomes, never_started);
   result.solver = name();
