@@ -8,7 +8,9 @@
 
 #include <api/search.h>
 
+#include <holdfast/element_graph.h>
 #include <holdfast/errors.h>
+#include <holdfast/model.h>
 
 #include <fmt/format.h>
 #include <httplib.h>
@@ -178,14 +180,14 @@ void add_routes(httplib::Server& server, Services& services) {
   server.Get("/api/distances", guarded([s](const httplib::Request& request, httplib::Response& response) {
                const auto source = s->models.get(query_text(request, "model", ""), query_int(request, "refine", 0));
                send(response, distance_map(*source.model, query_int(request, "from", 0),
-                                           query_text(request, "neighborhood", "extended"),
-                                           query_text(request, "distance", "euclidean")));
+                                           query_text(request, "neighborhood", to_string(Neighborhood::extended)),
+                                           query_text(request, "distance", to_string(DistanceKind::euclidean))));
              }, limit));
   server.Get("/api/sampling", guarded([s](const httplib::Request& request, httplib::Response& response) {
                const auto source = s->models.get(query_text(request, "model", ""), query_int(request, "refine", 0));
                send(response, sampling_order(*source.model, query_int(request, "start", -1),
-                                             query_text(request, "neighborhood", "extended"),
-                                             query_text(request, "distance", "euclidean")));
+                                             query_text(request, "neighborhood", to_string(Neighborhood::extended)),
+                                             query_text(request, "distance", to_string(DistanceKind::euclidean))));
              }, limit));
   server.Post("/api/contribution", guarded([s](const httplib::Request& request, httplib::Response& response) {
                 const json body = parse_body(request.body);
