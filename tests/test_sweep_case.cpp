@@ -26,12 +26,8 @@
 
 namespace {
 
-using holdfast::test::contains;
-using holdfast::test::dataset;
-using holdfast::test::run_cli;
-using holdfast::test::temp_dir;
-using holdfast::test::write_text;
 using namespace holdfast::harness;
+using namespace holdfast::test;
 using holdfast::ParamMap;
 using holdfast::Setting;
 using holdfast::SettingKind;
@@ -162,12 +158,12 @@ TEST(SweepCaseSettings, ABadValueIsRefusedThroughItsFlagOrItsConfigLine) {
   const std::string dir = temp_dir();
   for (const auto& setting : sweep_case_settings()) {
     SCOPED_TRACE(setting.name);
-    const auto by_flag = holdfast::test::input_error([&] { square_sweep({{setting.name, "no-such-value"}}); });
+    const auto by_flag = input_error([&] { square_sweep({{setting.name, "no-such-value"}}); });
     ASSERT_TRUE(by_flag.thrown);
     EXPECT_TRUE(contains(by_flag.message, "--" + setting.name)) << by_flag.message;
     write_text(dir + "/bad.toml", "points = [3]\n\n" + setting.name + " = \"no-such-value\"\n[[model]]\npath = \"" +
                                       dataset("square.xy") + "\"\n[[solver]]\nid = \"swap\"\n");
-    const auto by_config = holdfast::test::input_error([&] { read_sweep_config(dir + "/bad.toml", holdfast::solver_registry()); });
+    const auto by_config = input_error([&] { read_sweep_config(dir + "/bad.toml", holdfast::solver_registry()); });
     ASSERT_TRUE(by_config.thrown);
     EXPECT_EQ(by_config.line, 3);
     EXPECT_TRUE(contains(by_config.message, setting.name)) << by_config.message;

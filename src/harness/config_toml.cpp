@@ -197,15 +197,11 @@ std::vector<ModelSpec> read_models(const toml::node& node, const Origin& origin,
     if (const auto* value = fields.node("solvers")) shared.solvers = string_list(*value, fields.origin("solvers"));
     for (const auto& [name, found] : fields.by_name) shared.origins.emplace(name, found.second);
     const std::string pattern = string_of(*fields.node("path"), fields.origin("path"));
-    for (auto& model : expand_models(pattern, root, fields.origin("path"))) {
-      model.refine = shared.refine;
-      model.points = shared.points;
-      model.candidates = shared.candidates;
-      model.candidate_ids = shared.candidate_ids;
-      model.limits = shared.limits;
-      model.solvers = shared.solvers;
+    for (const auto& file : expand_models(pattern, root, fields.origin("path"))) {
+      ModelSpec model = shared;  // each file of a glob with the entry's fields
+      model.name = file.name;
+      model.path = file.path;
       model.origin = entry;
-      model.origins = shared.origins;
       models.push_back(std::move(model));
     }
   }
