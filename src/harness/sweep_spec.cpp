@@ -378,9 +378,11 @@ void apply_flags(SweepSpec& spec, const SweepFlags& flags, const std::string& ro
     }
     spec.origins["seeds"] = flag("seeds");
   }
+  // A declared setting's messages name its flag themselves.
+  const Origin declared_flag{"", 0, ""};
   GivenSettings case_given;
   for (const auto& [name, text] : flags.case_settings) {
-    case_given[name] = {text, flag(name)};
+    case_given[name] = {text, declared_flag};
     spec.origins[name] = flag(name);
   }
   spec.case_settings = case_from_given(case_given, spec.case_settings);
@@ -395,7 +397,7 @@ void apply_flags(SweepSpec& spec, const SweepFlags& flags, const std::string& ro
   }
   // A limit flag sets that limit for every run.
   for (const auto& [name, text] : flags.limits) {
-    spec.limits = limits_from_given({{name, {text, flag(name)}}}, spec.limits);
+    spec.limits = limits_from_given({{name, {text, declared_flag}}}, spec.limits);
     for (auto& model : spec.models) model.limits = without_limit(model.limits, name);
     for (auto& variant : spec.solvers) variant.limits = without_limit(variant.limits, name);
     spec.origins["limits." + name] = flag(name);
