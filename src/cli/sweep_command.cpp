@@ -222,7 +222,7 @@ HarnessCommands::HarnessCommands(CLI::App& app)
   recommend_ = app.add_subcommand("recommend", "the smallest number of points m whose best set reaches a target Q1");
   recommend_->add_option("MODEL", recommend.model, "model file")->required();
   recommend_->add_option("--target", recommend.target, "the Q1 a force-closure set must reach")->type_name("Q")->required();
-  recommend_->add_option("--mu", recommend.flags.mu, "friction coefficient (one value)")->type_name("X")->default_str("0.1");
+  recommend_->add_option("--mu", recommend.flags.mu, "friction coefficient (one value)")->type_name("X")->default_str(format_number(CaseSettings{}.mu));
   recommend_->add_option("--points", recommend.flags.points,
                          "the m values to try, a list and ranges (e.g. 3-12): tried from the smallest up, stopping at "
                          "the first that reaches the target")
@@ -343,7 +343,7 @@ int recommend_command(const RecommendOptions& options, std::ostream& out, std::o
   SweepFlags flags = options.flags;
   flags.models = {options.model};
   if (flags.points.empty()) flags.points = "2-20";
-  if (flags.mu.empty()) flags.mu = "0.1";
+  if (flags.mu.empty()) flags.mu = format_number(CaseSettings{}.mu);
   if (!flags.threads) flags.threads = 0;  // one run at a time by default: let it use every core
   SweepSpec spec;
   apply_flags(spec, flags, ".", solver_registry());
