@@ -1,6 +1,7 @@
 // Costs of the kernel's hot paths. Each family has a baseline
 // measured in the same run, so that a change reads as a ratio, not as machine-dependent times.
 #include <holdfast/element_graph.h>
+#include <holdfast/linf_quality.h>
 #include <holdfast/min_norm_point.h>
 #include <holdfast/model_io.h>
 #include <holdfast/problem.h>
@@ -172,5 +173,110 @@ void Q1Arguments(benchmark::internal::Benchmark* benchmark) {
 }
 // Each of the 30 sets once per kernel: the medians come from the same sets for every m.
 BENCHMARK(BM_Q1_FastAgainstHull)->Apply(Q1Arguments)->Unit(benchmark::kMicrosecond)->Iterations(30);
+
+}  // namespace
+
+namespace {
+
+// Force-closure sets of `points` contacts on `object`, mu 0.2, `cone_edges` edges (3D);
+// `edges` receives the edges per contact.
+std::vector<Eigen::MatrixXd> closure_sets(const std::string& object, int points, int cone_edges, std::uint64_t seed,
+                                          int& edges) {
+  ContactSettings contact;
+  contact.mu = 0.2;
+  contact.cone_edges = cone_edges;
+  const Problem problem(model(object), contact, points);
+  edges = problem.wrenches().edges_per_contact();
+  std::vector<Eigen::MatrixXd> sets;
+  Rng rng(seed);
+  for (int tries = 0; sets.size() < 30 && tries < 200000; ++tries) {
+    std::vector<int> all(problem.model().element_count());
+    std::iota(all.begin(), all.end(), 0);
+    rng.shuffle(all);
+    all.resize(points);
+    std::sort(all.begin(), all.end());
+    Eigen::MatrixXd wrenches;
+    problem.wrenches().gather(all, wrenches);
+    if (compute_quality(wrenches, QualityParts::ball_only, Kernel::fast).force_closure) sets.push_back(wrenches);
+  }
+  return sets;
+}
+
+// Q1 under the L-infinity norm (the fast kernel's support-point iteration on the Minkowski sum)
+// against today's L1 Q1, both by the fast kernel on the same force-closure sets in one run:
+// reference object range(0), m = range(1), 8 cone edges. Counters: median microseconds per set
+// of each and their ratio, linf / l1 (the goal: at most 2).
+void BM_Q1_LinfAgainstL1(benchmark::State& state) {
+  const std::string& object = bench::reference_objects()[state.range(0)];
+  int edges = 0;
+  const std::vector<Eigen::MatrixXd> sets = closure_sets(object, static_cast<int>(state.range(1)), 8, 7, edges);
+  if (sets.empty()) {
+    state.SkipWithError("no force-closure set found");
+    return;
+  }
+  std::vector<double> l1_us, linf_us;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Eigen::MatrixXd& wrenches = sets[i++ % sets.size()];
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(compute_quality(wrenches, QualityParts::ball_only, Kernel::fast));
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(compute_linf_quality(wrenches, edges, QualityParts::ball_only, Kernel::fast));
+    const auto t2 = std::chrono::steady_clock::now();
+    l1_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    linf_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
+  }
+  const double l1 = bench::median(l1_us), linf = bench::median(linf_us);
+  state.counters["l1_us"] = l1;
+  state.counters["linf_us"] = linf;
+  state.counters["ratio"] = linf / l1;
+  state.SetLabel(object);
+}
+
+void LinfArguments(benchmark::internal::Benchmark* benchmark) {
+  for (int object = 0; object < 5; ++object) {
+    for (int m : {3, 4, 6, 8, 11}) {
+      if (object >= 2 && m == 3) continue;  // 3 frictional contacts rarely close a 3D object
+      benchmark->Args({object, m});
+    }
+  }
+}
+BENCHMARK(BM_Q1_LinfAgainstL1)->Apply(LinfArguments)->Unit(benchmark::kMicrosecond)->Iterations(90);
+
+// The hull reference under linf (qhull on the (k + 1)^m sums) beside the fast kernel, m = 3..6:
+// range(0) = 0 the rectangle (2D, 3^m sums), 1 the pawn with 3 cone edges (6D, 4^m sums).
+void BM_Q1_LinfHullReference(benchmark::State& state) {
+  const bool pawn = state.range(0) == 1;
+  const int points = static_cast<int>(state.range(1));
+  const std::string object = pawn ? "pawn-1248.off" : "rectangle-3x1-256.xy";
+  int edges = 0;
+  const std::vector<Eigen::MatrixXd> sets = closure_sets(object, points, 3, 11, edges);
+  if (sets.empty()) {
+    state.SkipWithError("no force-closure set found");
+    return;
+  }
+  std::vector<double> hull_us, fast_us;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Eigen::MatrixXd& wrenches = sets[i++ % sets.size()];
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(compute_linf_quality(wrenches, edges, QualityParts::ball_only, Kernel::hull));
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(compute_linf_quality(wrenches, edges, QualityParts::ball_only, Kernel::fast));
+    const auto t2 = std::chrono::steady_clock::now();
+    hull_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    fast_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
+  }
+  const double hull = bench::median(hull_us), fast = bench::median(fast_us);
+  state.counters["hull_us"] = hull;
+  state.counters["fast_us"] = fast;
+  state.counters["sums"] = static_cast<double>(sum_point_count(points, edges));
+  state.counters["ratio"] = hull / fast;
+  state.SetLabel(object);
+}
+BENCHMARK(BM_Q1_LinfHullReference)
+    ->ArgsProduct({{0, 1}, {3, 4, 5, 6}})
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(10);
 
 }  // namespace

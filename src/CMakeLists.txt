@@ -22,6 +22,7 @@ add_library(holdfast_core
   holdfast/wrench.cpp
   holdfast/min_norm_point.cpp
   holdfast/inner_polytope.cpp
+  holdfast/linf_quality.cpp
   holdfast/quality.cpp
   holdfast/support_bound.cpp
   holdfast/problem.cpp

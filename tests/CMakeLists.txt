@@ -15,6 +15,7 @@ add_executable(holdfast_tests
   test_min_norm_point.cpp
   test_quality.cpp
   test_inner_polytope.cpp
+  test_linf_quality.cpp
   test_degenerate_geometry.cpp
   test_invariance.cpp
   test_element_graph.cpp
@@ -37,7 +38,7 @@ add_executable(holdfast_tests
   test_api.cpp
   test_run_row.cpp
 )
-target_link_libraries(holdfast_tests PRIVATE holdfast::core holdfast::solvers holdfast::check holdfast::harness holdfast::report holdfast::api holdfast_app GTest::gtest_main
+target_link_libraries(holdfast_tests PRIVATE Qhull::qhullcpp holdfast::core holdfast::solvers holdfast::check holdfast::harness holdfast::report holdfast::api holdfast_app GTest::gtest_main
                       OpenMeshCore holdfast_warnings)
 target_compile_definitions(holdfast_tests PRIVATE
   HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"

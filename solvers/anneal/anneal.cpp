@@ -173,7 +173,7 @@ class Annealer {
   double trial_bound(int position, int incoming) {
     if (!bounding_ || bounds_.direction_count() == 0) return std::numeric_limits<double>::infinity();
     bounds_.contact_supports(incoming, incoming_supports_);
-    return problem_.value_bound(support_bound(member_supports_, position, &incoming_supports_));
+    return problem_.value_bound(support_bound(member_supports_, position, &incoming_supports_, problem_.force_norm()));
   }
 
   struct Proposal {

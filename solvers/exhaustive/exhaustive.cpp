@@ -425,7 +425,9 @@ Result ExhaustiveSolver::search(const Problem& problem, const Termination& termi
 
   // Only a Q1 search can be bounded (signed Q1 bounds say nothing of the volume).
   std::optional<Incumbent> incumbent;
-  if (options_.prune && problem.measure() == Measure::q1 && m < n) {
+  // The subtree bound is the largest support of a subset's contacts, an L1 bound; under L-infinity
+  // (a sum of the m largest) none is kept yet, so every subset is evaluated.
+  if (options_.prune && problem.measure() == Measure::q1 && problem.force_norm() == ForceNorm::l1 && m < n) {
     incumbent = find_incumbent(problem, candidates, termination, run_settings(), clock, evaluations_at_start,
                                result.bound_evaluations);
   }

@@ -7,7 +7,8 @@
 // stored direction, the largest support of its chosen contacts and of every later candidate
 // (support_bound.h) cannot reach the best known score within the tie tolerance. So the
 // optimum, ties and all, is that of the plain enumeration (prune = false). Each chunk improves
-// its own best, so counts and results do not depend on the thread count.
+// its own best, so counts and results do not depend on the thread count. Under the L-infinity
+// force norm the search enumerates every subset (no bound is kept for it).
 #pragma once
 
 #include <holdfast/solver.h>

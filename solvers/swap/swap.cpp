@@ -132,7 +132,7 @@ WalkOutcome walk(const Problem& problem, const Termination& termination, const W
     bool ruled_out = false;
     if (prune && bounds.direction_count() > 0) {
       bounds.contact_supports(incoming, incoming_supports);
-      ruled_out = !problem.may_beat(support_bound(member_supports, replaced, &incoming_supports), score);
+      ruled_out = !problem.may_beat(support_bound(member_supports, replaced, &incoming_supports, problem.force_norm()), score);
     }
     if (ruled_out) {
       ++run.pruned;

@@ -51,6 +51,7 @@ nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& 
       {"cone_edges", dimension == 2 ? 2 : settings.cone_edges},  // a 2D cone has its two edges
       {"edges_per_contact", settings.mu == 0.0 ? 1 : dimension == 2 ? 2 : settings.cone_edges},
       {"cone_norm", to_string(settings.cone_norm)},
+      {"force_norm", to_string(settings.force_norm)},
       {"lambda", frame.lambda},
       {"lambda_setting", frame.lambda_auto ? "auto" : "explicit"},
       {"rho", frame.rho},

@@ -17,7 +17,7 @@ namespace holdfast::api {
 
 nlohmann::json point_json(const Eigen::Vector3d& point, int dimension);
 nlohmann::json model_json(const Model& model, int refine);
-// mu, cone_edges, cone_norm, lambda (the value used), lambda_setting, rho, torque_origin, ...
+// mu, cone_edges, cone_norm, force_norm, lambda (the value used), lambda_setting, rho, torque_origin, ...
 nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& frame, int dimension);
 
 // Ten significant digits: what a person reads; --json carries every digit.

@@ -23,8 +23,10 @@ check::Claim claim_of(const Quality& quality, const Directions& directions) {
   return claim;
 }
 
-check::CheckResult run_check(const Eigen::MatrixXd& wrenches, const check::Claim& claim) {
-  return check::check_q1(wrenches, claim, check::CheckOptions{});
+check::CheckResult run_check(const Eigen::MatrixXd& wrenches, const check::Claim& claim, const WrenchTable& table) {
+  check::CheckOptions options;
+  if (table.settings().force_norm == ForceNorm::linf) options.linf_edges_per_contact = table.edges_per_contact();
+  return check::check_q1(wrenches, claim, options);
 }
 
 check::CheckResult verify_result(const Problem& problem, const Result& result) {
@@ -34,7 +36,7 @@ check::CheckResult verify_result(const Problem& problem, const Result& result) {
   std::sort(sorted.begin(), sorted.end());
   Eigen::MatrixXd wrenches;
   problem.wrenches().gather(sorted, wrenches);
-  return run_check(wrenches, claim_of(result.quality, directions));
+  return run_check(wrenches, claim_of(result.quality, directions), problem.wrenches());
 }
 
 nlohmann::json check_json(const check::CheckResult& result) {
@@ -109,7 +111,7 @@ SetCheck check_set(const ContactSet& set, std::optional<double> given_q1) {
     claim.source = "given";
     checked.given = true;
   }
-  checked.result = run_check(set.table->wrenches(), claim);
+  checked.result = run_check(set.table->wrenches(), claim, *set.table);
   return checked;
 }
 

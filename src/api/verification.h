@@ -16,8 +16,9 @@ namespace holdfast::api {
 // The kernel's claim for a set it has just evaluated, with the critical directions it returned.
 check::Claim claim_of(const Quality& quality, const Directions& directions);
 
-// The check with the default options (the tolerances the README states).
-check::CheckResult run_check(const Eigen::MatrixXd& wrenches, const check::Claim& claim);
+// The check with the default options (the tolerances the README states), under the force norm of
+// the wrenches' table (the L-infinity LP for `table.settings().force_norm` linf).
+check::CheckResult run_check(const Eigen::MatrixXd& wrenches, const check::Claim& claim, const WrenchTable& table);
 
 // search --verify: the reported Q1 of `result`'s set, checked; the critical directions come from
 // one more evaluation of the set through `problem` (after the search, so its counts are kept).

@@ -90,13 +90,16 @@ void add_block(Triplets& entries, const Eigen::MatrixXd& block, Eigen::Index row
 }
 
 // The ray LPs of several directions as one LP of independent blocks, block k holding (a^k, t_k)
-// and rows  W a^k - t_k u_k = 0,  1.a^k = 1. Its optimum is every block's optimum at once, and
+// and rows  W a^k - t_k u_k = 0,  1.a^k = 1 (L1; under L-infinity, `group` > 0 edges per contact,
+// one row per contact c, sum_j a^k_cj + slack_c = 1 with slack_c >= 0, before t_k). Its optimum is every block's optimum at once, and
 // one Ipopt solve costs far less than one per ray: Ipopt 3.11's fixed cost per solve and per
 // iteration (MUMPS set-up, a hundred getrusage calls an iteration) dwarfs these small systems.
-LinearProgram batched_ray_program(const Eigen::MatrixXd& wrenches, const std::vector<Eigen::VectorXd>& directions) {
+LinearProgram batched_ray_program(const Eigen::MatrixXd& wrenches, const std::vector<Eigen::VectorXd>& directions,
+                                  int group) {
   const Eigen::Index d = wrenches.rows(), n = wrenches.cols();
   const Eigen::Index count = static_cast<Eigen::Index>(directions.size());
-  const Eigen::Index columns = n + 1, rows = d + 1;
+  const Eigen::Index slacks = group > 0 ? n / group : 0;
+  const Eigen::Index columns = n + slacks + 1, rows = d + std::max<Eigen::Index>(slacks, 1);
   LinearProgram lp;
   lp.cost = Eigen::VectorXd::Zero(count * columns);
   lp.equality_rhs = Eigen::VectorXd::Zero(count * rows);
@@ -106,13 +109,14 @@ LinearProgram batched_ray_program(const Eigen::MatrixXd& wrenches, const std::ve
   Triplets entries;
   entries.reserve(static_cast<std::size_t>(count * (d * n + d + n)));
   for (Eigen::Index k = 0; k < count; ++k) {
-    const Eigen::Index row = k * rows, column = k * columns, t = column + n;
+    const Eigen::Index row = k * rows, column = k * columns, t = column + columns - 1;
     add_block(entries, wrenches, row, column);
     for (Eigen::Index i = 0; i < d; ++i) {
       if (directions[k][i] != 0.0) entries.emplace_back(row + i, t, -directions[k][i]);
     }
-    for (Eigen::Index j = 0; j < n; ++j) entries.emplace_back(row + d, column + j, 1.0);
-    lp.equality_rhs[row + d] = 1.0;
+    for (Eigen::Index j = 0; j < n; ++j) entries.emplace_back(row + d + (group > 0 ? j / group : 0), column + j, 1.0);
+    for (Eigen::Index c = 0; c < slacks; ++c) entries.emplace_back(row + d + c, column + n + c, 1.0);
+    lp.equality_rhs.segment(row + d, rows - d).setOnes();
     lp.cost[t] = -1.0;
     lp.lower[t] = -kInfinity;
     lp.start[t] = 0.0;
@@ -152,12 +156,20 @@ LpSolution solve_with_retry(const LinearProgram& lp, const IpoptSettings& settin
 // interior-point solution leaves them near tol, against about 1/d for the face's wrenches.
 constexpr double kSupportWeight = 1e-6;
 
-// max_i y.w_i / y.u: the distance along u to the plane y.x = max_i y.w_i, which supports H, so
-// an upper bound on r(u) for every y with y.u > 0 (+infinity for any other y).
-double dual_bound(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& direction, const Eigen::VectorXd& y) {
-  const double along = y.dot(direction);
+// h(y) / y.u with h(y) = max_i y.w_i (under L-infinity, sum over contacts of max(0, max_j y.w_cj)):
+// the distance along u to the plane y.x = h(y), which supports H, so an upper bound on r(u) for
+// every y with y.u > 0 (+infinity for any other y).
+double dual_bound(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& direction, const Eigen::VectorXd& y,
+                  int group) {
+  const double along = y.size() == direction.size() ? y.dot(direction) : 0.0;  // an empty y bounds nothing
   if (!(along > 0.0) || !std::isfinite(y.squaredNorm())) return kInfinity;
-  return (wrenches.transpose() * y).maxCoeff() / along;
+  const Eigen::VectorXd heights = wrenches.transpose() * y;
+  if (group <= 0) return heights.maxCoeff() / along;
+  double support = 0.0;
+  for (Eigen::Index c = 0; c + group <= heights.size(); c += group) {
+    support += std::max(0.0, heights.segment(c, group).maxCoeff());
+  }
+  return support / along;
 }
 
 // The plane through the wrenches the LP's weights rest on, y.w_i = z for those i, scaled so that
@@ -188,10 +200,13 @@ Eigen::VectorXd plane_through_support(const Eigen::MatrixXd& wrenches, const Eig
 // Ray k of a solved batch: t_k, and the smaller of two dual bounds. Stationarity in t_k gives
 // -1 - u.lambda = 0 and in a^k_i gives w_i.lambda + lambda_last >= 0, so Ipopt's y = -lambda
 // (the block's first d rows) has y.u = 1 and y.w_i <= lambda_last = r(u) at the optimum; the
-// plane through the support is the same y, solved exactly.
+// plane through the support is the same y, solved exactly (L1 only: under L-infinity the face's
+// equations differ per contact, and Ipopt's y alone bounds r(u)).
 Ray read_ray(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& direction, const LpSolution& solution,
-             Eigen::Index k) {
+             Eigen::Index k, int group) {
   const Eigen::Index d = wrenches.rows(), n = wrenches.cols();
+  const Eigen::Index slacks = group > 0 ? n / group : 0;
+  const Eigen::Index columns = n + slacks + 1, rows = d + std::max<Eigen::Index>(slacks, 1);
   Ray ray;
   ray.direction = direction;
   ray.status = solution.status;
@@ -202,11 +217,12 @@ Ray read_ray(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& direction, 
     ray.primal_distance = ray.distance = -kInfinity;
     return ray;
   }
-  ray.primal_distance = solution.x[k * (n + 1) + n];
-  const Eigen::VectorXd weights = solution.x.segment(k * (n + 1), n);
-  for (const Eigen::VectorXd& y : {Eigen::VectorXd(-solution.multipliers.segment(k * (d + 1), d)),
-                                   plane_through_support(wrenches, direction, weights)}) {
-    const double bound = dual_bound(wrenches, direction, y);
+  ray.primal_distance = solution.x[k * columns + columns - 1];
+  const Eigen::VectorXd weights = solution.x.segment(k * columns, n);
+  for (const Eigen::VectorXd& y :
+       {Eigen::VectorXd(-solution.multipliers.segment(k * rows, d)),
+        group > 0 ? Eigen::VectorXd() : plane_through_support(wrenches, direction, weights)}) {
+    const double bound = dual_bound(wrenches, direction, y, group);
     if (bound < ray.dual_distance) {
       ray.dual_distance = bound;
       ray.hit_normal = y.normalized();
@@ -217,12 +233,12 @@ Ray read_ray(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& direction, 
 }
 
 std::vector<Ray> solve_rays(const Eigen::MatrixXd& wrenches, const std::vector<Eigen::VectorXd>& directions,
-                            const IpoptSettings& settings) {
+                            const IpoptSettings& settings, int group) {
   std::vector<Ray> rays;
   if (directions.empty()) return rays;
-  const LpSolution solution = solve_with_retry(batched_ray_program(wrenches, directions), settings);
+  const LpSolution solution = solve_with_retry(batched_ray_program(wrenches, directions, group), settings);
   for (std::size_t k = 0; k < directions.size(); ++k) {
-    rays.push_back(read_ray(wrenches, directions[k], solution, static_cast<Eigen::Index>(k)));
+    rays.push_back(read_ray(wrenches, directions[k], solution, static_cast<Eigen::Index>(k), group));
   }
   return rays;
 }
@@ -253,11 +269,12 @@ void shoot_all(const Eigen::MatrixXd& scaled, double scale, std::vector<Pending>
   for (int step = 0; step <= options.descent_steps && !round.empty(); ++step) {
     std::vector<Eigen::VectorXd> directions;
     for (const auto& pending : round) directions.push_back(pending.direction);
-    std::vector<Ray> rays = solve_rays(scaled, directions, options.ipopt);
+    const int group = options.linf_edges_per_contact;
+    std::vector<Ray> rays = solve_rays(scaled, directions, options.ipopt, group);
     // One infeasible or failed block spoils its whole batch: shoot such a batch ray by ray.
     if (rays.size() > 1 && (rays.front().status == LpStatus::infeasible || rays.front().status == LpStatus::failed)) {
       rays.clear();
-      for (const auto& direction : directions) rays.push_back(solve_rays(scaled, {direction}, options.ipopt).front());
+      for (const auto& direction : directions) rays.push_back(solve_rays(scaled, {direction}, options.ipopt, group).front());
       result.lp_count += static_cast<int>(directions.size());
       for (const auto& ray : rays) {
         result.ipopt_iterations += ray.iterations;
@@ -418,6 +435,9 @@ void CheckOptions::validate() const {
       throw std::invalid_argument(fmt::format("{} must be in [0, 1), got {}", name, value));
     }
   }
+  if (linf_edges_per_contact < 0) {
+    throw std::invalid_argument("edges per contact must be >= 0, got " + std::to_string(linf_edges_per_contact));
+  }
   ipopt.validate();
 }
 
@@ -489,12 +509,13 @@ ClosureLp solve_closure_lp(const Eigen::MatrixXd& wrenches, const IpoptSettings&
   return closure;
 }
 
-Ray shoot_ray(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& direction, const IpoptSettings& settings) {
-  return shoot_rays(wrenches, {direction}, settings).front();
+Ray shoot_ray(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& direction, const IpoptSettings& settings,
+              int linf_edges_per_contact) {
+  return shoot_rays(wrenches, {direction}, settings, linf_edges_per_contact).front();
 }
 
 std::vector<Ray> shoot_rays(const Eigen::MatrixXd& wrenches, const std::vector<Eigen::VectorXd>& directions,
-                            const IpoptSettings& settings) {
+                            const IpoptSettings& settings, int linf_edges_per_contact) {
   std::vector<Eigen::VectorXd> units;
   for (const auto& direction : directions) {
     if (direction.size() != wrenches.rows() || !(direction.norm() > 0.0)) {
@@ -512,7 +533,7 @@ std::vector<Ray> shoot_rays(const Eigen::MatrixXd& wrenches, const std::vector<E
     }
     return rays;
   }
-  return solve_rays(wrenches, units, settings);
+  return solve_rays(wrenches, units, settings, linf_edges_per_contact);
 }
 
 CheckResult check_q1(const Eigen::MatrixXd& wrenches, const Claim& claim, const CheckOptions& options) {

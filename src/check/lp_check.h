@@ -50,6 +50,11 @@ struct CheckOptions {
   // within the LP's accuracy. Ipopt's s lands about 5e-14 * n below the optimum (README).
   double closure_tolerance = 1e-12;
   IpoptSettings ipopt;
+  // > 0: the L-infinity check (each contact's normal force at most 1, H the Minkowski sum of the
+  // contacts' conv(0, w_c1 .. w_ck)), W's columns grouped by contact, this many each: the ray
+  // LP's convexity row becomes one row per contact, sum_j a_cj <= 1. The force-closure LP is the
+  // same (H's cone is W's either way).
+  int linf_edges_per_contact = 0;
 
   void validate() const;  // throws std::invalid_argument naming the bad value
 };
@@ -135,12 +140,13 @@ struct ClosureLp {
   bool retried = false;  // failed once and was tried again (see CheckResult::retries)
 };
 ClosureLp solve_closure_lp(const Eigen::MatrixXd& wrenches, const IpoptSettings& settings = {});
+// `linf_edges_per_contact` as in CheckOptions (0: L1).
 Ray shoot_ray(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& direction,
-              const IpoptSettings& settings = {});
+              const IpoptSettings& settings = {}, int linf_edges_per_contact = 0);
 // Several rays in one Ipopt solve (an LP of independent blocks, one per direction): the same
 // optima, at a fraction of the cost of one solve each. One infeasible ray makes every ray of
 // the batch infeasible.
 std::vector<Ray> shoot_rays(const Eigen::MatrixXd& wrenches, const std::vector<Eigen::VectorXd>& directions,
-                            const IpoptSettings& settings = {});
+                            const IpoptSettings& settings = {}, int linf_edges_per_contact = 0);
 
 }  // namespace holdfast::check

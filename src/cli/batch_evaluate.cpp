@@ -134,8 +134,8 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out) {
       std::string ids;
       for (int id : set.ids) ids += (ids.empty() ? "" : " ") + std::to_string(id);
       out << fmt::format("{},{},{},{},{},{},{},{},{},{}\n", i + 1, set.line, ids, csv_field(set.contacts_file), count,
-                         fmt::format("{:.17g}", quality.q1), fmt::format("{:.17g}", quality.q2),
-                         fmt::format("{:.17g}", quality.q3), fmt::format("{:.17g}", quality.signed_q1),
+                         fmt::format("{:.17g}", quality.q1), quality.volume_known ? fmt::format("{:.17g}", quality.q2) : "",
+                         quality.volume_known ? fmt::format("{:.17g}", quality.q3) : "", fmt::format("{:.17g}", quality.signed_q1),
                          quality.force_closure ? "true" : "false");
     }
   }

@@ -10,6 +10,7 @@
 
 #include <holdfast/contact.h>
 #include <holdfast/element_ids.h>
+#include <holdfast/linf_quality.h>
 #include <holdfast/errors.h>
 #include <holdfast/mesh_io.h>
 #include <holdfast/model_io.h>
@@ -98,8 +99,13 @@ void print_quality(std::ostream& out, const Quality& quality, const std::string&
   out << fmt::format("force closure  {}\n", quality.force_closure ? "yes" : "no");
   if (!quality.force_closure && !hint.empty()) out << fmt::format("hint           {}\n", hint);
   out << fmt::format("Q1             {}\n", human(quality.q1));
-  out << fmt::format("Q2             {}\n", human(quality.q2));
-  out << fmt::format("Q3             {}\n", human(quality.q3));
+  if (quality.volume_known) {
+    out << fmt::format("Q2             {}\n", human(quality.q2));
+    out << fmt::format("Q3             {}\n", human(quality.q3));
+  } else {
+    out << "Q2, Q3         not computed: under --force-norm linf only for sets of at most " << kMaxSumPoints
+        << " sums\n";
+  }
   out << fmt::format("signed Q1      {}\n", human(quality.signed_q1));
 }
 
@@ -271,6 +277,7 @@ void print_contact_set(std::ostream& out, const ContactSet& set) {
   }
   out << labelled_line("contacts are", contact_summary(set.contact, set.frame, set.model().dimension()));
   out << fmt::format("kernel         {}\n", to_string(set.settings.kernel));
+  out << fmt::format("force norm     {}\n", to_string(set.contact.force_norm));
   print_contacts(out, set.contacts, set.model().dimension());
 }
 
@@ -291,7 +298,7 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out, std::ost
                             set.contacts.empty() ? -1 : set.contacts.front().element,
                             to_string(Neighborhood::extended), to_string(DistanceKind::euclidean), err);
   std::optional<check::CheckResult> verification;
-  if (options.verify) verification = run_check(set.table->wrenches(), claim_of(quality, directions));
+  if (options.verify) verification = run_check(set.table->wrenches(), claim_of(quality, directions), *set.table);
   const int status = verification && !verification->agrees ? 1 : 0;
 
   if (options.model.json) {
@@ -346,6 +353,7 @@ void print_search(std::ostream& out, const SearchOptions& options, const Problem
                      to_string(problem.measure()), count_of(static_cast<long long>(problem.candidates().size()), "candidate"));
   out << labelled_line("contacts are", contact_summary(problem.contact_settings(), problem.frame(), model.dimension()));
   out << fmt::format("kernel         {}\n", to_string(problem.kernel()));
+  out << fmt::format("force norm     {}\n", to_string(problem.force_norm()));
   out << fmt::format("settings       {}\n", settings_line(solver.settings(), solver.run_settings()));
   out << fmt::format("elements       {}\n", result.elements.empty() ? "(none)" : join_ids(result.elements));
   print_contacts(out, result.contacts, model.dimension());

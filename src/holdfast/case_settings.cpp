@@ -71,7 +71,11 @@ const SettingsDeclaration<CaseSettings>& CaseSettings::contact_declaration() {
                                        "where torques are taken: centroid, or x,y[,z]")
           .choice("kernel", &CaseSettings::kernel, kernel_names(),
                   "how Q1 is computed: fast (an inner polytope grown toward the nearest facet) or hull (the full "
-                  "qhull hull, the reference); both agree to 1e-9");
+                  "qhull hull, the reference); both agree to 1e-9")
+          .choice("force-norm", &CaseSettings::force_norm, force_norm_names(),
+                  "how contact forces are bounded: l1 (their total normal force is 1, as in the paper) or linf (each "
+                  "contact's normal force at most 1); sets that are not force closure have Q1 0 under both, and "
+                  "searches rank them by the l1 signed Q1");
   return declared;
 }
 
@@ -130,6 +134,7 @@ ContactSettings CaseSettings::contact(const Model& model) const {
   settings.cone_edges = cone_edges;
   settings.cone_norm = cone_norm;
   settings.lambda = lambda;
+  settings.force_norm = force_norm;
   if (torque_origin) {
     if (static_cast<int>(torque_origin->size()) != dimension) {
       throw std::invalid_argument("--torque-origin: a " + std::to_string(dimension) + "D model takes " +

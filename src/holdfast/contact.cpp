@@ -24,6 +24,13 @@ const NameTable<ConeNorm>& cone_norm_names() {
 std::string to_string(ConeNorm norm) { return cone_norm_names().to_string(norm); }
 ConeNorm cone_norm_from_string(const std::string& name) { return cone_norm_names().from_string(name); }
 
+const NameTable<ForceNorm>& force_norm_names() {
+  static const NameTable<ForceNorm> names("force norm", {{ForceNorm::l1, "l1"}, {ForceNorm::linf, "linf"}});
+  return names;
+}
+
+std::string to_string(ForceNorm norm) { return force_norm_names().to_string(norm); }
+
 void ContactSettings::validate() const {
   if (!(mu >= 0.0) || !std::isfinite(mu)) {
     throw std::invalid_argument("friction coefficient mu must be a finite number >= 0, got " + format_number(mu));

@@ -21,12 +21,21 @@ const NameTable<ConeNorm>& cone_norm_names();
 std::string to_string(ConeNorm norm);
 ConeNorm cone_norm_from_string(const std::string& name);  // throws std::invalid_argument
 
+// How the contact forces are bounded (SPEC section 3, Force norm): l1, their total normal force
+// is 1 (the paper's wrench set, conv(W)); linf, each contact's normal force is at most 1 (the
+// Minkowski sum over contacts of conv(0, the contact's edge wrenches)).
+enum class ForceNorm { l1, linf };
+
+const NameTable<ForceNorm>& force_norm_names();
+std::string to_string(ForceNorm norm);
+
 struct ContactSettings {
   double mu = 0.1;                               // Coulomb friction, equal at every contact
   int cone_edges = 8;                            // edges of the polyhedral cone (3D only)
   ConeNorm cone_norm = ConeNorm::unit_normal;
   std::optional<double> lambda;                  // torque scale; empty = auto = 1 / rho
   std::optional<Eigen::Vector3d> torque_origin;  // empty = the object's centroid
+  ForceNorm force_norm = ForceNorm::l1;          // read by the quality measures, not the wrenches
 
   // Throws std::invalid_argument naming the bad value.
   void validate() const;

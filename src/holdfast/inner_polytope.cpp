@@ -69,32 +69,104 @@ int slot_of(const std::array<int, D>& items, int value) {
   return slot;
 }
 
+// The points P is built from and their support oracle: W's columns (L1), or the support points
+// of the Minkowski sum over contacts of conv(0, w_i1 .. w_ik) (L-infinity), found as needed.
 template <int D>
+class ColumnPoints {
+ public:
+  using Vec = Eigen::Matrix<double, D, 1>;
+  explicit ColumnPoints(const Eigen::MatrixXd& wrenches) : points_(wrenches.data(), D, wrenches.cols()) {}
+  auto col(Eigen::Index j) const { return points_.col(j); }
+  Eigen::Index count() const { return points_.cols(); }
+  Eigen::Index max_steps() const { return points_.cols(); }  // every step adds a point not yet in P
+  double support(const Vec& direction, Eigen::Index& argmax) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (Eigen::Index j = 0; j < points_.cols(); ++j) {
+      const double value = points_.col(j).dot(direction);
+      if (value > best) {
+        best = value;
+        argmax = j;
+      }
+    }
+    return best;
+  }
+
+ private:
+  Eigen::Map<const Eigen::Matrix<double, D, Eigen::Dynamic>> points_;
+};
+
+// Starts with W's columns (each is a point of the sum: one contact's edge, zero at the others);
+// a support point is the sum over contacts of the best of 0 and the contact's edges.
+template <int D>
+class SumPoints {
+ public:
+  using Vec = Eigen::Matrix<double, D, 1>;
+  SumPoints(const Eigen::MatrixXd& wrenches, int edges_per_contact, Eigen::Matrix<double, D, Eigen::Dynamic>& store)
+      : wrenches_(wrenches.data(), D, wrenches.cols()), edges_(edges_per_contact), store_(store) {
+    count_ = wrenches.cols();
+    if (store_.cols() < count_ + 64) store_.resize(D, count_ + 64);
+    store_.leftCols(count_) = wrenches_;
+  }
+  auto col(Eigen::Index j) const { return store_.col(j); }
+  Eigen::Index count() const { return count_; }
+  Eigen::Index max_steps() const { return 64 * (wrenches_.cols() + D); }
+  double support(const Vec& direction, Eigen::Index& argmax) {
+    Vec point = Vec::Zero();
+    for (Eigen::Index c = 0; c < wrenches_.cols(); c += edges_) {
+      double best = 0.0;
+      Eigen::Index chosen = -1;
+      for (Eigen::Index j = c; j < c + edges_; ++j) {
+        const double value = wrenches_.col(j).dot(direction);
+        if (value > best) {
+          best = value;
+          chosen = j;
+        }
+      }
+      if (chosen >= 0) point += wrenches_.col(chosen);
+    }
+    // The same choices sum to the same bits: a point seen before is found by equality.
+    for (Eigen::Index q = 0; q < count_; ++q) {
+      if (store_.col(q) == point) {
+        argmax = q;
+        return point.dot(direction);
+      }
+    }
+    if (count_ == store_.cols()) store_.conservativeResize(D, 2 * count_);
+    store_.col(count_) = point;
+    argmax = count_++;
+    return point.dot(direction);
+  }
+
+ private:
+  Eigen::Map<const Eigen::Matrix<double, D, Eigen::Dynamic>> wrenches_;
+  Eigen::Index edges_;
+  Eigen::Matrix<double, D, Eigen::Dynamic>& store_;
+  Eigen::Index count_ = 0;
+};
+
+template <int D, typename Points>
 class InnerPolytope {
  public:
   using Vec = Eigen::Matrix<double, D, 1>;
   using Facet = typename Workspace<D>::Facet;
 
-  InnerPolytope(const Eigen::MatrixXd& wrenches, double scale, Workspace<D>& work)
-      : points_(wrenches.data(), D, wrenches.cols()),
-        scale_(scale),
-        eps_(kRoundingUnits * DBL_EPSILON * scale),
-        work_(work) {
+  InnerPolytope(Points& points, double scale, Workspace<D>& work)
+      : points_(points), scale_(scale), eps_(kRoundingUnits * DBL_EPSILON * scale), work_(work) {
     work_.facets.clear();
     work_.heap.clear();
-    work_.in_polytope.assign(static_cast<std::size_t>(wrenches.cols()), 0);
+    work_.in_polytope.assign(static_cast<std::size_t>(points_.count()), 0);
   }
 
   InnerBall run(const std::vector<int>& seed, Directions* directions) {
     InnerBall ball;
     std::array<int, D + 1> simplex;
     if (!initial_simplex(seed, simplex) || !build_simplex(simplex)) return ball;
-    // Every step adds a point not yet in P, so there are at most n steps.
-    for (Eigen::Index step = 0; step <= points_.cols(); ++step) {
+    for (Eigen::Index step = 0; step <= points_.max_steps(); ++step) {
       const int nearest = pop_nearest();
       const Facet& facet = work_.facets[nearest];
       Eigen::Index support = 0;
-      const double height = support_value(facet.normal, support);
+      const double height = points_.support(facet.normal, support);
+      if (static_cast<std::size_t>(support) >= work_.in_polytope.size()) work_.in_polytope.resize(support + 1, 0);
       if (height - facet.offset <= eps_) {
         ball.outcome = InnerBall::Outcome::supported;
         ball.distance = facet.offset;
@@ -109,18 +181,6 @@ class InnerPolytope {
   }
 
  private:
-  double support_value(const Vec& direction, Eigen::Index& argmax) const {
-    double best = -std::numeric_limits<double>::infinity();
-    for (Eigen::Index j = 0; j < points_.cols(); ++j) {
-      const double value = points_.col(j).dot(direction);
-      if (value > best) {
-        best = value;
-        argmax = j;
-      }
-    }
-    return best;
-  }
-
   // D + 1 affinely independent points: the seed's (those that stand off the others), then the
   // farthest from the affine hull so far, so the simplex is as fat as W allows.
   bool initial_simplex(const std::vector<int>& seed, std::array<int, D + 1>& simplex) const {
@@ -128,7 +188,13 @@ class InnerPolytope {
     int rank = 0, chosen = 0;
     Eigen::Index first = 0;
     if (seed.empty()) {
-      points_.colwise().squaredNorm().maxCoeff(&first);
+      double largest = -1.0;
+      for (Eigen::Index j = 0; j < points_.count(); ++j) {
+        if (points_.col(j).squaredNorm() > largest) {
+          largest = points_.col(j).squaredNorm();
+          first = j;
+        }
+      }
     } else {
       first = seed.front();
     }
@@ -153,7 +219,7 @@ class InnerPolytope {
       double farthest = -1.0;
       Eigen::Index best = -1;
       Vec best_residual = Vec::Zero();
-      for (Eigen::Index j = 0; j < points_.cols(); ++j) {
+      for (Eigen::Index j = 0; j < points_.count(); ++j) {
         const Vec r = residual(j);
         const double distance = r.norm();
         if (distance > farthest) {
@@ -370,7 +436,7 @@ class InnerPolytope {
     for (std::size_t k = 0; k < kept; ++k) directions->push_back(work_.facets[alive[k].second].normal);
   }
 
-  Eigen::Map<const Eigen::Matrix<double, D, Eigen::Dynamic>> points_;
+  Points& points_;
   double scale_;
   double eps_;
   Workspace<D>& work_;
@@ -380,7 +446,17 @@ template <int D>
 InnerBall run_inner_ball(const Eigen::MatrixXd& wrenches, const std::vector<int>& seed, double scale,
                          Directions* directions) {
   thread_local Workspace<D> work;
-  return InnerPolytope<D>(wrenches, scale, work).run(seed, directions);
+  ColumnPoints<D> points(wrenches);
+  return InnerPolytope<D, ColumnPoints<D>>(points, scale, work).run(seed, directions);
+}
+
+template <int D>
+InnerBall run_sum_ball(const Eigen::MatrixXd& wrenches, int edges_per_contact, const std::vector<int>& seed,
+                       double scale, Directions* directions) {
+  thread_local Workspace<D> work;
+  thread_local Eigen::Matrix<double, D, Eigen::Dynamic> store;
+  SumPoints<D> points(wrenches, edges_per_contact, store);
+  return InnerPolytope<D, SumPoints<D>>(points, scale, work).run(seed, directions);
 }
 
 }  // namespace
@@ -390,6 +466,13 @@ InnerBall inner_ball(const Eigen::MatrixXd& wrenches, const std::vector<int>& se
   if (wrenches.rows() == 3) return run_inner_ball<3>(wrenches, seed, scale, directions);
   if (wrenches.rows() == 6) return run_inner_ball<6>(wrenches, seed, scale, directions);
   return InnerBall{};  // other dimensions: the hull
+}
+
+InnerBall inner_sum_ball(const Eigen::MatrixXd& wrenches, int edges_per_contact, const std::vector<int>& seed,
+                         double scale, Directions* directions) {
+  if (wrenches.rows() == 3) return run_sum_ball<3>(wrenches, edges_per_contact, seed, scale, directions);
+  if (wrenches.rows() == 6) return run_sum_ball<6>(wrenches, edges_per_contact, seed, scale, directions);
+  return InnerBall{};
 }
 
 }  // namespace holdfast

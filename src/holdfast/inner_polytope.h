@@ -38,4 +38,12 @@ struct InnerBall {
 InnerBall inner_ball(const Eigen::MatrixXd& wrenches, const std::vector<int>& seed, double scale,
                      Directions* directions = nullptr);
 
+// The same iteration on the Minkowski sum over contacts of conv(0, w_i1 .. w_ik) (the
+// L-infinity wrench set, linf_quality.h), whose support point along n is the sum over contacts
+// of the best of 0 and the contact's edges: P's vertices are such sums, found as needed. The
+// columns of `wrenches` are grouped by contact, `edges_per_contact` each; `seed` indexes them;
+// `scale` bounds the norm of every point of the sum.
+InnerBall inner_sum_ball(const Eigen::MatrixXd& wrenches, int edges_per_contact, const std::vector<int>& seed,
+                         double scale, Directions* directions = nullptr);
+
 }  // namespace holdfast

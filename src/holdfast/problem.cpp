@@ -1,5 +1,7 @@
 #include "holdfast/problem.h"
 
+#include "holdfast/linf_quality.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -86,6 +88,12 @@ Problem::Problem(std::shared_ptr<const Model> model, const ContactSettings& cont
     seen[id] = true;
   }
   if (points_ < 1) throw std::invalid_argument("the number of points must be >= 1, got " + std::to_string(points_));
+  if (measure_ == Measure::q2 && force_norm() == ForceNorm::linf &&
+      sum_point_count(points_, wrenches_->edges_per_contact()) > kMaxSumPoints) {
+    throw std::invalid_argument("--measure q2 with --force-norm linf: " + std::to_string(points_) + " contacts of " +
+                                std::to_string(wrenches_->edges_per_contact()) + " cone edges make more than " +
+                                std::to_string(kMaxSumPoints) + " sums, the most whose hull (and volume) is built");
+  }
   if (points_ > static_cast<int>(candidates_.size())) {
     throw std::invalid_argument("cannot choose " + std::to_string(points_) + " points from " +
                                 std::to_string(candidates_.size()) + " candidate elements");
@@ -118,7 +126,8 @@ Quality Problem::contact_quality(const std::vector<Contact>& contacts, QualityPa
   std::sort(ordered.begin(), ordered.end(),
             [](const Contact* a, const Contact* b) { return canonically_before(*a, *b); });
   contact_wrenches(ordered, model_->dimension(), contact_settings(), frame(), buffer);
-  return compute_quality(buffer, parts, kernel(), directions);
+  const int edges = contacts.empty() ? 0 : static_cast<int>(buffer.cols() / static_cast<Eigen::Index>(contacts.size()));
+  return compute_quality(buffer, force_norm(), edges, parts, kernel(), directions);
 }
 
 bool Problem::may_beat(double signed_q1_bound, const Score& current) const {

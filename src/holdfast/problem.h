@@ -59,6 +59,7 @@ class Problem {
   bool all_elements_are_candidates() const { return all_candidates_; }
   const WrenchTable& wrenches() const { return *wrenches_; }
   Kernel kernel() const { return evaluator_.kernel(); }
+  ForceNorm force_norm() const { return contact_settings().force_norm; }
 
   // Counted evaluation of a set of element ids, computing what the measure needs; `directions`
   // (optional) receives the set's critical directions (see compute_quality).

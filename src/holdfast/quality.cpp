@@ -1,6 +1,7 @@
 #include "holdfast/quality.h"
 
 #include "holdfast/inner_polytope.h"
+#include "holdfast/linf_quality.h"
 #include "holdfast/min_norm_point.h"
 
 #include <Eigen/SVD>
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -167,7 +169,25 @@ std::vector<int> corral_of(const MinNormPoint& nearest) {
   return corral;
 }
 
+// Whether the origin is clearly outside H: its nearest point is away from the origin and every
+// wrench lies strictly beyond the plane through it.
+bool separated_from(const MinNormPoint& nearest, const Eigen::MatrixXd& wrenches, double scale) {
+  const double zero = kZeroDistance * std::max(scale, 1e-300);
+  return nearest.distance > zero &&
+         (wrenches.transpose() * nearest.point).minCoeff() > kZeroDistance * nearest.distance * scale;
+}
+
 }  // namespace
+
+std::optional<double> separated_signed_q1(const Eigen::MatrixXd& wrenches, Directions* directions) {
+  if (directions) directions->clear();
+  if (wrenches.cols() == 0) return std::nullopt;
+  const double scale = std::sqrt(wrenches.colwise().squaredNorm().maxCoeff());
+  const MinNormPoint nearest = min_norm_point(wrenches);
+  if (!separated_from(nearest, wrenches, scale)) return std::nullopt;
+  if (directions) *directions = {-nearest.point / nearest.distance};
+  return -nearest.distance;
+}
 
 Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts, Kernel kernel, Directions* directions) {
   Quality quality;
@@ -181,8 +201,7 @@ Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts, Ker
   // from the origin and every wrench lies strictly beyond the plane through it, the origin is
   // outside H: not force closure, and the hull is needed only for the volume.
   const MinNormPoint nearest = min_norm_point(wrenches);
-  const bool separated = nearest.distance > zero &&
-                         (wrenches.transpose() * nearest.point).minCoeff() > kZeroDistance * nearest.distance * scale;
+  const bool separated = separated_from(nearest, wrenches, scale);
   auto not_force_closure = [&] {
     // On the boundary of H, or H is flat and holds it: the distance is zero.
     quality.signed_q1 = nearest.distance > zero ? -nearest.distance : 0.0;
@@ -249,7 +268,7 @@ Quality Evaluator::compute_set_quality(const std::vector<int>& contacts, Quality
   sorted.assign(contacts.begin(), contacts.end());
   std::sort(sorted.begin(), sorted.end());
   table_->gather(sorted, buffer);
-  return compute_quality(buffer, parts, kernel_, directions);
+  return compute_quality(buffer, table_->settings().force_norm, table_->edges_per_contact(), parts, kernel_, directions);
 }
 
 }  // namespace holdfast

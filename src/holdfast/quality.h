@@ -15,6 +15,7 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct Quality {
   double q3 = 0.0;
   double signed_q1 = 0.0;
   bool force_closure = false;  // the origin lies strictly inside H
+  // False when Q2 and Q3 were asked for but not computed: under the L-infinity force norm they
+  // need the Minkowski sum's hull, built only for small sets (linf_quality.h).
+  bool volume_known = true;
 };
 
 enum class Measure { q1, q2 };
@@ -60,10 +64,16 @@ constexpr int kMaxCriticalDirections = 32;
 Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts = QualityParts::all,
                         Kernel kernel = Kernel::fast, Directions* directions = nullptr);
 
+// The signed Q1 of W (minus the distance from the origin to H) when the origin lies clearly
+// outside H, as compute_quality decides first (a nearest-point computation, microseconds);
+// `directions` then receives -x / |x|. Empty when the origin may be in H.
+std::optional<double> separated_signed_q1(const Eigen::MatrixXd& wrenches, Directions* directions = nullptr);
+
 // Evaluates contact sets against a wrench table and counts every evaluation, so that
 // "evaluations" means the same for every solver. Thread-safe.
 class Evaluator {
  public:
+  // The force norm is the table's (ContactSettings::force_norm).
   explicit Evaluator(std::shared_ptr<const WrenchTable> table, Kernel kernel = Kernel::fast)
       : table_(std::move(table)), kernel_(kernel) {}
 

@@ -5,9 +5,11 @@
 namespace holdfast {
 
 nlohmann::json quality_json(const Quality& quality) {
+  // Q2 and Q3 not computed (the L-infinity norm on a large set) are null.
+  const auto volume = [&](double value) { return quality.volume_known ? nlohmann::json(value) : nlohmann::json(); };
   return {{"q1", quality.q1},
-          {"q2", quality.q2},
-          {"q3", quality.q3},
+          {"q2", volume(quality.q2)},
+          {"q3", volume(quality.q3)},
           {"signed_q1", quality.signed_q1},
           {"force_closure", quality.force_closure}};
 }

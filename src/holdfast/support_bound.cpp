@@ -26,8 +26,19 @@ void SupportBounds::contact_supports(const std::vector<int>& contacts, Eigen::Ma
   }
 }
 
-double support_bound(const Eigen::MatrixXd& member_supports, int left_out, const Eigen::VectorXd* added) {
+double support_bound(const Eigen::MatrixXd& member_supports, int left_out, const Eigen::VectorXd* added,
+                     ForceNorm norm) {
   double bound = std::numeric_limits<double>::infinity();
+  if (norm == ForceNorm::linf) {
+    for (Eigen::Index k = 0; k < member_supports.rows(); ++k) {
+      double height = added ? std::max(0.0, (*added)(k)) : 0.0;
+      for (Eigen::Index c = 0; c < member_supports.cols(); ++c) {
+        if (c != left_out) height += std::max(0.0, member_supports(k, c));
+      }
+      bound = std::min(bound, height);
+    }
+    return bound;
+  }
   for (Eigen::Index k = 0; k < member_supports.rows(); ++k) {
     double height = added ? (*added)(k) : -std::numeric_limits<double>::infinity();
     for (Eigen::Index c = 0; c < member_supports.cols(); ++c) {

@@ -4,7 +4,10 @@
 // support value of a union is the largest of its members'. So for stored unit directions U,
 //   signed Q1(T) <= min over u in U of max over contacts c in T of h_c(u),
 // where h_c(u) is the support value of contact c's cone edges alone. A set whose bound cannot
-// beat the best so far (Problem::may_beat) needs no exact evaluation. The bound never decides
+// beat the best so far (Problem::may_beat) needs no exact evaluation. Under the L-infinity force
+// norm the support of the Minkowski sum is the sum of the members' (each at least 0), so
+//   Q1(T) <= min over u in U of sum over c in T of max(0, h_c(u)),
+// the exact support value along u: leaving member i out and putting j in is h_T - h_i + h_j. The bound never decides
 // for a set: it only rules sets out, so a pruned search chooses what the plain one does.
 #pragma once
 
@@ -43,6 +46,8 @@ class SupportBounds {
 // The bound of a set from its members' support values (one column per member, one row per
 // direction): min over rows of the max over columns, with member `left_out` (if >= 0) left out
 // and the column `added` (if non-null) put in.
-double support_bound(const Eigen::MatrixXd& member_supports, int left_out, const Eigen::VectorXd* added);
+// Under ForceNorm::linf, the sum over columns of the values clamped at 0 instead of the max.
+double support_bound(const Eigen::MatrixXd& member_supports, int left_out, const Eigen::VectorXd* added,
+                     ForceNorm norm = ForceNorm::l1);
 
 }  // namespace holdfast

@@ -469,8 +469,9 @@ py::dict evaluate_many(py::handle model, py::handle sets_object, bool q2, int th
     signed_q1.mutable_at(i) = qualities[i].signed_q1;
     force_closure.mutable_at(i) = qualities[i].force_closure;
     if (q2) {
-      q2_column.mutable_at(i) = qualities[i].q2;
-      q3_column.mutable_at(i) = qualities[i].q3;
+      // NaN where not computed (the L-infinity norm on a large set).
+      q2_column.mutable_at(i) = qualities[i].volume_known ? qualities[i].q2 : std::nan("");
+      q3_column.mutable_at(i) = qualities[i].volume_known ? qualities[i].q3 : std::nan("");
     }
   }
   py::dict columns;

@@ -1,10 +1,12 @@
 """evaluate, evaluate_contacts, check and evaluate_many against the CLI's JSON."""
 
+import os
+
 import numpy as np
 import pytest
 
 import holdfast
-from conftest import MODELS, assert_same_result, model_id, spread_ids
+from conftest import DATASETS, MODELS, assert_same_result, model_id, spread_ids
 
 
 def points_for(model):
@@ -164,3 +166,18 @@ def test_evaluate_many_threads_are_checked_by_the_library():
     model = holdfast.load_model([m for m in MODELS if m.endswith("square.xy")][0])
     with pytest.raises(ValueError, match="threads"):
         holdfast.evaluate_many(model, [[0, 1, 2]], threads=-1)
+
+
+def test_force_norm_linf_is_the_cli_and_the_minkowski_sum(cli):
+    # The force norm comes from the case declaration like every contact setting (issue 21).
+    path = os.path.join(DATASETS, "square.xy")
+    ids = [0, 1, 2, 3]
+    linf = holdfast.evaluate(path, ids, mu=0.5, lambda_=1, force_norm="linf")
+    assert_same_result(linf, cli("evaluate", path, "--elements", "0,1,2,3", "--mu", 0.5, "--lambda", 1,
+                                 "--force-norm", "linf"))
+    l1 = holdfast.evaluate(path, ids, mu=0.5, lambda_=1)
+    assert abs(l1["q1"] - 0.25) < 1e-12
+    assert abs(linf["q1"] - 0.95346) < 1e-5
+    assert linf["force_norm"] == "linf" and l1["force_norm"] == "l1"
+    with pytest.raises(ValueError, match="force-norm"):
+        holdfast.evaluate(path, ids, force_norm="l2")

@@ -855,7 +855,8 @@ function download(name, text, type) {
 // The result's contacts with the contact settings it used, as POST /api/picture takes them.
 function pictureBody(result) {
   const body = { model: state.view.name, refine: state.view.refine || undefined, contacts: result.contacts,
-                 mu: result.mu, 'cone-norm': result.cone_norm, kernel: result.kernel };
+                 mu: result.mu, 'cone-norm': result.cone_norm, kernel: result.kernel,
+                 'force-norm': result.force_norm };
   if (state.view.dimension === 3) body['cone-edges'] = result.cone_edges;
   if (result.lambda_setting === 'explicit') body.lambda = result.lambda;
   if (result.torque_origin_setting === 'explicit') body['torque-origin'] = result.torque_origin.join(',');

@@ -1,0 +1,144 @@
+#include "holdfast/linf_quality.h"
+
+#include "holdfast/inner_polytope.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace holdfast {
+
+long long sum_point_count(int contacts, int edges_per_contact) {
+  long long count = 1;
+  for (int i = 0; i < contacts; ++i) {
+    count *= edges_per_contact + 1;
+    if (count > kMaxSumPoints) return kMaxSumPoints + 1;
+  }
+  return count;
+}
+
+Eigen::MatrixXd sum_points(const Eigen::MatrixXd& wrenches, int edges_per_contact) {
+  const int contacts = edges_per_contact > 0 ? static_cast<int>(wrenches.cols() / edges_per_contact) : 0;
+  const long long count = sum_point_count(contacts, edges_per_contact);
+  if (count > kMaxSumPoints) {
+    throw std::invalid_argument("--force-norm linf with --kernel hull: " + std::to_string(contacts) + " contacts of " +
+                                std::to_string(edges_per_contact) + " cone edges make more than " +
+                                std::to_string(kMaxSumPoints) +
+                                " sums, the most whose hull is built (use --kernel fast)");
+  }
+  Eigen::MatrixXd points(wrenches.rows(), static_cast<Eigen::Index>(count));
+  std::vector<int> choice(static_cast<std::size_t>(contacts), 0);  // 0: the origin; j: edge j - 1
+  for (Eigen::Index p = 0; p < points.cols(); ++p) {
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(wrenches.rows());
+    for (int c = 0; c < contacts; ++c) {
+      if (choice[c] > 0) sum += wrenches.col(static_cast<Eigen::Index>(c) * edges_per_contact + choice[c] - 1);
+    }
+    points.col(p) = sum;
+    for (int c = 0; c < contacts; ++c) {  // the next choice, as an odometer
+      if (++choice[c] <= edges_per_contact) break;
+      choice[c] = 0;
+    }
+  }
+  return points;
+}
+
+namespace {
+
+// L1 counts distances below this fraction of the largest wrench norm as zero (quality.cpp). For
+// a force-closure set the sum lies inside m conv(W), so Q1(linf) <= m Q1(l1): a ball wider than
+// m times that threshold proves force closure under L1 as well.
+constexpr double kZeroDistance = 1e-12;
+
+// The sum over contacts of their longest edge wrench: no point of the sum is longer.
+double sum_scale(const Eigen::MatrixXd& wrenches, int edges_per_contact) {
+  double scale = 0.0;
+  for (Eigen::Index c = 0; c + edges_per_contact <= wrenches.cols(); c += edges_per_contact) {
+    scale += std::sqrt(wrenches.middleCols(c, edges_per_contact).colwise().squaredNorm().maxCoeff());
+  }
+  return scale;
+}
+
+}  // namespace
+
+Quality compute_linf_quality(const Eigen::MatrixXd& wrenches, int edges_per_contact, QualityParts parts, Kernel kernel,
+                             Directions* directions) {
+  if (directions) directions->clear();
+  if (wrenches.cols() == 0 || edges_per_contact <= 0) return compute_quality(wrenches, parts, kernel, directions);
+  const int contacts = static_cast<int>(wrenches.cols() / edges_per_contact);
+  const bool small = sum_point_count(contacts, edges_per_contact) <= kMaxSumPoints;
+  const bool with_volume = parts == QualityParts::all;
+  Quality quality;
+  Quality hull;
+  bool hull_built = false;
+  Directions hull_directions;
+  auto build_hull = [&] {
+    hull = compute_quality(sum_points(wrenches, edges_per_contact), with_volume ? QualityParts::all : QualityParts::ball_only,
+                           Kernel::hull, directions ? &hull_directions : nullptr);
+    hull_built = true;
+  };
+  if (kernel == Kernel::hull) build_hull();  // refused for large sets before anything else runs
+
+  // The verdict is L1's (the sum and conv(W) span the same cone), and so is the signed Q1 of a
+  // set that is not force closure. The fast kernel asks L1 only when the sum's ball does not
+  // decide: the origin clearly outside conv(W), or a ball too thin to prove force closure.
+  std::optional<double> outside;
+  InnerBall ball;
+  Directions ball_directions;
+  if (kernel == Kernel::fast) {
+    outside = separated_signed_q1(wrenches, directions);
+    const double scale = sum_scale(wrenches, edges_per_contact);
+    if (!outside) ball = inner_sum_ball(wrenches, edges_per_contact, {}, scale, directions ? &ball_directions : nullptr);
+    const double largest = std::sqrt(wrenches.colwise().squaredNorm().maxCoeff());
+    const bool decided =
+        ball.outcome == InnerBall::Outcome::supported && ball.distance > contacts * kZeroDistance * largest;
+    if (decided) {
+      quality.force_closure = true;
+      quality.q1 = quality.signed_q1 = ball.distance;
+      if (directions) *directions = std::move(ball_directions);
+    }
+  }
+  if (outside) {
+    quality.signed_q1 = *outside;
+  } else if (!quality.force_closure) {
+    Directions l1_directions;
+    const Quality l1 = compute_quality(wrenches, QualityParts::ball_only, kernel, directions ? &l1_directions : nullptr);
+    quality.force_closure = l1.force_closure;
+    quality.signed_q1 = l1.signed_q1;
+    if (!l1.force_closure) {
+      if (directions) *directions = std::move(l1_directions);
+    } else if (kernel == Kernel::fast && ball.outcome == InnerBall::Outcome::supported && ball.distance > 0.0) {
+      quality.q1 = quality.signed_q1 = ball.distance;
+      if (directions) *directions = std::move(ball_directions);
+    } else {
+      // The hull kernel, or degenerate geometry in the sum's inner polytope: the hull decides.
+      if (!small) {
+        throw std::runtime_error("L-infinity Q1: the inner polytope met degenerate geometry on a set of more than " +
+                                 std::to_string(kMaxSumPoints) + " sums, too many for the hull");
+      }
+      if (!hull_built) build_hull();
+      quality.q1 = quality.signed_q1 = hull.q1;
+      if (directions) *directions = std::move(hull_directions);
+    }
+  }
+  if (with_volume) {
+    if (!hull_built && small) build_hull();
+    if (hull_built) {
+      quality.q2 = hull.q2;
+      quality.q3 = quality.q2 > 0.0 ? quality.q1 / quality.q2 : 0.0;
+    } else {
+      quality.volume_known = false;
+    }
+  }
+  return quality;
+}
+
+Quality compute_quality(const Eigen::MatrixXd& wrenches, ForceNorm norm, int edges_per_contact, QualityParts parts,
+                        Kernel kernel, Directions* directions) {
+  if (norm == ForceNorm::linf) return compute_linf_quality(wrenches, edges_per_contact, parts, kernel, directions);
+  return compute_quality(wrenches, parts, kernel, directions);
+}
+
+}  // namespace holdfast
