@@ -35,12 +35,13 @@ std::vector<double> ElementGraph::distances_from(int source) const {
   return distances;
 }
 
-void ElementGraph::lower_distances(int source, std::vector<double>& nearest) const {
+void ElementGraph::lower_distances(int source, std::vector<double>& nearest, std::vector<int>* lowered) const {
   // Dijkstra that only expands elements whose minimum it lowers: where the new source is not
   // closer, nothing beyond can get closer either (the old minimum obeys the triangle inequality).
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
   nearest[source] = 0.0;
+  if (lowered) lowered->push_back(source);
   queue.emplace(0.0, source);
   while (!queue.empty()) {
     const auto [distance, e] = queue.top();
@@ -51,6 +52,7 @@ void ElementGraph::lower_distances(int source, std::vector<double>& nearest) con
       const double through = distance + step_costs_[k];
       if (through < nearest[next]) {
         nearest[next] = through;
+        if (lowered) lowered->push_back(next);
         queue.emplace(through, next);
       }
     }

@@ -25,8 +25,9 @@ class ElementGraph {
   std::vector<double> distances_from(int source) const;
 
   // nearest[x] = min(nearest[x], distance(source, x)) for every x. Only the part of the graph
-  // where the minimum changes is explored, which makes farthest-point sampling cheap.
-  void lower_distances(int source, std::vector<double>& nearest) const;
+  // where the minimum changes is explored, which makes farthest-point sampling cheap. Every
+  // element lowered is appended to `lowered` (when given), perhaps more than once.
+  void lower_distances(int source, std::vector<double>& nearest, std::vector<int>* lowered = nullptr) const;
 
  private:
   Adjacency adjacency_;
