@@ -19,6 +19,7 @@ add_executable(holdfast_tests
   test_invariance.cpp
   test_element_graph.cpp
   test_sampling.cpp
+  test_quality_parts.cpp
   test_farthest_point_reference.cpp
   test_termination.cpp
   test_swap.cpp

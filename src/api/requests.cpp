@@ -34,7 +34,7 @@ CaseSettings contact_case(const Request& request, const std::string& command) {
 }
 
 nlohmann::json evaluate_set(const ContactSet& set) {
-  const Quality quality = Evaluator(set.table, set.settings.kernel).evaluate(set.all(), QualityParts::all);
+  const Quality quality = Evaluator(set.table, set.settings.kernel).evaluate(set.all(), set.settings.quality);
   return evaluation_json(set, quality);
 }
 

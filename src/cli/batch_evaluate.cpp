@@ -108,18 +108,23 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out) {
   const Kernel kernel = evaluation.settings.kernel;
   const std::vector<SetLine> sets = read_sets(options.sets, model);
   const Evaluator elements(evaluation.elements, kernel);
+  const QualityParts parts = evaluation.settings.quality;
+  // Q2 and Q3 not computed (--quality q1) are empty fields, never 0.
+  auto volume_field = [](const Quality& quality, double value) {
+    return quality.volume_computed ? fmt::format("{:.17g}", value) : std::string();
+  };
 
   if (!options.model.json) out << "set,line,elements,contacts_file,contact_count,q1,q2,q3,signed_q1,force_closure\n";
   for (std::size_t i = 0; i < sets.size(); ++i) {
     const SetLine& set = sets[i];
     Quality quality;
     if (set.contacts_file.empty()) {
-      quality = elements.evaluate(set.ids);
+      quality = elements.evaluate(set.ids, parts);
     } else {
       const Evaluator own(std::make_shared<const WrenchTable>(set.contacts, model.dimension(), settings, frame), kernel);
       std::vector<int> all(set.contacts.size());
       for (std::size_t c = 0; c < all.size(); ++c) all[c] = static_cast<int>(c);
-      quality = own.evaluate(all);
+      quality = own.evaluate(all, parts);
     }
     const std::size_t count = set.contacts_file.empty() ? set.ids.size() : set.contacts.size();
     if (options.model.json) {
@@ -134,8 +139,8 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out) {
       std::string ids;
       for (int id : set.ids) ids += (ids.empty() ? "" : " ") + std::to_string(id);
       out << fmt::format("{},{},{},{},{},{},{},{},{},{}\n", i + 1, set.line, ids, csv_field(set.contacts_file), count,
-                         fmt::format("{:.17g}", quality.q1), fmt::format("{:.17g}", quality.q2),
-                         fmt::format("{:.17g}", quality.q3), fmt::format("{:.17g}", quality.signed_q1),
+                         fmt::format("{:.17g}", quality.q1), volume_field(quality, quality.q2),
+                         volume_field(quality, quality.q3), fmt::format("{:.17g}", quality.signed_q1),
                          quality.force_closure ? "true" : "false");
     }
   }

@@ -98,8 +98,8 @@ void print_quality(std::ostream& out, const Quality& quality, const std::string&
   out << fmt::format("force closure  {}\n", quality.force_closure ? "yes" : "no");
   if (!quality.force_closure && !hint.empty()) out << fmt::format("hint           {}\n", hint);
   out << fmt::format("Q1             {}\n", human(quality.q1));
-  out << fmt::format("Q2             {}\n", human(quality.q2));
-  out << fmt::format("Q3             {}\n", human(quality.q3));
+  out << fmt::format("Q2             {}\n", quality.volume_computed ? human(quality.q2) : "not computed");
+  out << fmt::format("Q3             {}\n", quality.volume_computed ? human(quality.q3) : "not computed");
   out << fmt::format("signed Q1      {}\n", human(quality.signed_q1));
 }
 
@@ -280,7 +280,7 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out, std::ost
   refuse_wrong_dimension(options.pictures, set.model());
   Directions directions;
   const Quality quality = Evaluator(set.table, set.settings.kernel)
-                              .evaluate(set.all(), QualityParts::all, options.verify ? &directions : nullptr);
+                              .evaluate(set.all(), set.settings.quality, options.verify ? &directions : nullptr);
   if (!options.contacts_out.empty()) write_contacts_file(options.contacts_out, set.contacts, set.model().dimension(), err);
   Result evaluated;
   evaluated.contacts = set.contacts;

@@ -71,7 +71,10 @@ const SettingsDeclaration<CaseSettings>& CaseSettings::contact_declaration() {
                                        "where torques are taken: centroid, or x,y[,z]")
           .choice("kernel", &CaseSettings::kernel, kernel_names(),
                   "how Q1 is computed: fast (an inner polytope grown toward the nearest facet) or hull (the full "
-                  "qhull hull, the reference); both agree to 1e-9");
+                  "qhull hull, the reference); both agree to 1e-9")
+          .choice("quality", &CaseSettings::quality, quality_parts_names(),
+                  "what a result reports: all (Q1, Q2 the hull volume, Q3) or q1 (Q1 alone, Q2 and Q3 not "
+                  "computed: the volume is most of the cost of an evaluation in 3D; not with --measure q2)");
   return declared;
 }
 
@@ -152,7 +155,7 @@ std::unique_ptr<Problem> CaseSettings::problem(std::shared_ptr<const Model> mode
   }
   if (points < 1) throw std::invalid_argument("--points is required: the number of fixturing points m");
   return std::make_unique<Problem>(std::move(model), settings, points, measure,
-                                   candidates.value_or(std::vector<int>{}), rank_nonclosure, kernel);
+                                   candidates.value_or(std::vector<int>{}), rank_nonclosure, kernel, quality);
 }
 
 SettingValues CaseSettings::values(bool search) const {

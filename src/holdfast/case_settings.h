@@ -25,6 +25,7 @@ struct CaseSettings {
   std::optional<double> lambda;                  // empty: auto = 1 / rho
   std::optional<std::vector<double>> torque_origin;  // empty: the centroid; else 2 or 3 coordinates
   Kernel kernel = Kernel::fast;
+  QualityParts quality = QualityParts::all;      // q1: Q2 and Q3 (the volume) are not computed
   int points = 0;                                // searches only: the number of contacts m; 0 = not given
   Measure measure = Measure::q1;
   NonClosureRanking rank_nonclosure = NonClosureRanking::signed_q1;
@@ -32,7 +33,7 @@ struct CaseSettings {
   bool cone_edges_given = false;                 // set by take(): --cone-edges typed
   std::string candidates_file;                   // set by take(): the file the candidates came from, for messages
 
-  // mu, cone-edges, cone-norm, lambda, torque-origin, kernel: what evaluating a set needs.
+  // mu, cone-edges, cone-norm, lambda, torque-origin, kernel, quality: what evaluating a set needs.
   static const SettingsDeclaration<CaseSettings>& contact_declaration();
   // points, measure, rank-nonclosure, candidates: what a search adds.
   static const SettingsDeclaration<CaseSettings>& search_declaration();

@@ -62,7 +62,7 @@ bool is_better(const Score& a, const Score& b) {
 }
 
 Problem::Problem(std::shared_ptr<const Model> model, const ContactSettings& contact, int points, Measure measure,
-                 std::vector<int> candidates, NonClosureRanking ranking, Kernel kernel)
+                 std::vector<int> candidates, NonClosureRanking ranking, Kernel kernel, QualityParts reported)
     : model_(std::move(model)),
       wrenches_(element_wrenches(*model_, contact)),
       evaluator_(wrenches_, kernel),
@@ -70,7 +70,11 @@ Problem::Problem(std::shared_ptr<const Model> model, const ContactSettings& cont
       measure_(measure),
       candidates_(std::move(candidates)),
       all_candidates_(candidates_.empty()),
-      ranking_(ranking) {
+      ranking_(ranking),
+      reported_(reported) {
+  if (measure_ == Measure::q2 && reported_ == QualityParts::ball_only) {
+    throw std::invalid_argument("--measure q2 maximises the volume, which --quality q1 leaves out: give --quality all");
+  }
   const int n = model_->element_count();
   if (all_candidates_) {
     candidates_.resize(n);
@@ -106,7 +110,7 @@ Quality Problem::evaluate_contacts(const std::vector<Contact>& contacts, Directi
 }
 
 Quality Problem::report_contacts(const std::vector<Contact>& contacts) const {
-  return contact_quality(contacts, QualityParts::all, nullptr);
+  return contact_quality(contacts, reported_, nullptr);
 }
 
 Quality Problem::contact_quality(const std::vector<Contact>& contacts, QualityParts parts,

@@ -42,11 +42,13 @@ bool is_better(const Score& a, const Score& b);
 
 class Problem {
  public:
-  // `candidates` empty = every element, ascending. Throws std::invalid_argument (or InputError)
-  // naming a bad setting: an id out of range or repeated, points < 1 or > candidates, ...
+  // `candidates` empty = every element, ascending. `reported`: what a result reports (ball_only:
+  // Q1 alone, Q2 and Q3 absent; not with the measure Q2). Throws std::invalid_argument (or
+  // InputError) naming a bad setting: an id out of range or repeated, points < 1 or > candidates, ...
   Problem(std::shared_ptr<const Model> model, const ContactSettings& contact, int points,
           Measure measure = Measure::q1, std::vector<int> candidates = {},
-          NonClosureRanking ranking = NonClosureRanking::signed_q1, Kernel kernel = Kernel::fast);
+          NonClosureRanking ranking = NonClosureRanking::signed_q1, Kernel kernel = Kernel::fast,
+          QualityParts reported = QualityParts::all);
 
   const Model& model() const { return *model_; }
   const ContactSettings& contact_settings() const { return wrenches_->settings(); }
@@ -59,6 +61,7 @@ class Problem {
   bool all_elements_are_candidates() const { return all_candidates_; }
   const WrenchTable& wrenches() const { return *wrenches_; }
   Kernel kernel() const { return evaluator_.kernel(); }
+  QualityParts reported() const { return reported_; }
 
   // Counted evaluation of a set of element ids, computing what the measure needs; `directions`
   // (optional) receives the set's critical directions (see compute_quality).
@@ -66,8 +69,8 @@ class Problem {
   // problem's total (shared by every thread) cannot give.
   Quality evaluate(const std::vector<int>& elements, Directions* directions = nullptr,
                    long long* count = nullptr) const;
-  // Every measure of a chosen set, for the result (not counted).
-  Quality report(const std::vector<int>& elements) const { return evaluator_.report(elements); }
+  // The reported measures of a chosen set, for the result (not counted).
+  Quality report(const std::vector<int>& elements) const { return evaluator_.report(elements, reported_); }
   // The same for contacts anywhere on the surface (moved off the element centres; unit inward
   // normals): wrenches built for these contacts alone, with the problem's contact settings and
   // torque frame, through the problem's kernel; counted like evaluate(). The contacts are taken in a canonical order (host
@@ -75,7 +78,7 @@ class Problem {
   // element centres give exactly what evaluate() gives for their elements.
   Quality evaluate_contacts(const std::vector<Contact>& contacts, Directions* directions = nullptr,
                             long long* count = nullptr) const;
-  // Every measure of such contacts, for the result (not counted).
+  // The reported measures of such contacts, for the result (not counted).
   Quality report_contacts(const std::vector<Contact>& contacts) const;
   Score score(const Quality& quality) const;
   // Whether a set whose signed Q1 is at most `signed_q1_bound` could still rank strictly above
@@ -107,6 +110,7 @@ class Problem {
   std::vector<int> candidates_;
   bool all_candidates_;
   NonClosureRanking ranking_;
+  QualityParts reported_;
 };
 
 }  // namespace holdfast

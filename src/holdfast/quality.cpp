@@ -101,6 +101,12 @@ const NameTable<Kernel>& kernel_names() {
   return names;
 }
 std::string to_string(Kernel kernel) { return kernel_names().to_string(kernel); }
+
+const NameTable<QualityParts>& quality_parts_names() {
+  static const NameTable<QualityParts> names("quality", {{QualityParts::ball_only, "q1"}, {QualityParts::all, "all"}});
+  return names;
+}
+std::string to_string(QualityParts parts) { return quality_parts_names().to_string(parts); }
 Kernel kernel_from_string(const std::string& name) { return kernel_names().from_string(name); }
 
 namespace {
@@ -171,6 +177,7 @@ std::vector<int> corral_of(const MinNormPoint& nearest) {
 
 Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts, Kernel kernel, Directions* directions) {
   Quality quality;
+  quality.volume_computed = parts == QualityParts::all;
   if (directions) directions->clear();
   if (wrenches.cols() == 0) return quality;
   const double scale = std::sqrt(wrenches.colwise().squaredNorm().maxCoeff());
@@ -236,8 +243,8 @@ Quality Evaluator::evaluate(const std::vector<int>& contacts, QualityParts parts
   return compute_set_quality(contacts, parts, directions);
 }
 
-Quality Evaluator::report(const std::vector<int>& contacts) const {
-  return compute_set_quality(contacts, QualityParts::all, nullptr);
+Quality Evaluator::report(const std::vector<int>& contacts, QualityParts parts) const {
+  return compute_set_quality(contacts, parts, nullptr);
 }
 
 Quality Evaluator::compute_set_quality(const std::vector<int>& contacts, QualityParts parts,

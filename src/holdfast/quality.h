@@ -26,6 +26,7 @@ struct Quality {
   double q3 = 0.0;
   double signed_q1 = 0.0;
   bool force_closure = false;  // the origin lies strictly inside H
+  bool volume_computed = true;  // false: Q2 and Q3 were not computed and are absent, not 0
 };
 
 enum class Measure { q1, q2 };
@@ -35,6 +36,8 @@ Measure measure_from_string(const std::string& name);  // throws std::invalid_ar
 
 // What to compute: the volume costs extra, and a Q1 search does not need it.
 enum class QualityParts { ball_only, all };
+const NameTable<QualityParts>& quality_parts_names();  // q1 (ball_only), all
+std::string to_string(QualityParts parts);
 
 // How Q1 is computed. Both agree to 1e-9 relative on every set (a test runs 100,000 through both).
 enum class Kernel {
@@ -69,9 +72,9 @@ class Evaluator {
 
   Quality evaluate(const std::vector<int>& contacts, QualityParts parts = QualityParts::all,
                    Directions* directions = nullptr) const;
-  // All measures of a set already chosen, for reporting; not counted, since no search decision
-  // depends on it.
-  Quality report(const std::vector<int>& contacts) const;
+  // The measures of a set already chosen (all of them by default), for reporting; not counted,
+  // since no search decision depends on it.
+  Quality report(const std::vector<int>& contacts, QualityParts parts = QualityParts::all) const;
   long long evaluations() const { return evaluations_.load(std::memory_order_relaxed); }
   const WrenchTable& table() const { return *table_; }
   Kernel kernel() const { return kernel_; }

@@ -5,9 +5,10 @@
 namespace holdfast {
 
 nlohmann::json quality_json(const Quality& quality) {
+  auto volume_part = [&](double value) { return quality.volume_computed ? nlohmann::json(value) : nlohmann::json(); };
   return {{"q1", quality.q1},
-          {"q2", quality.q2},
-          {"q3", quality.q3},
+          {"q2", volume_part(quality.q2)},
+          {"q3", volume_part(quality.q3)},
           {"signed_q1", quality.signed_q1},
           {"force_closure", quality.force_closure}};
 }

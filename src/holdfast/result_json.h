@@ -22,7 +22,7 @@ std::string json_text(const Json& json, int indent = -1) {
   return json.dump(indent, ' ', false, Json::error_handler_t::replace);
 }
 
-// q1, q2, q3, signed_q1, force_closure.
+// q1, q2, q3, signed_q1, force_closure; q2 and q3 null when not computed (--quality q1).
 nlohmann::json quality_json(const Quality& quality);
 // [{seconds, evaluations, force_closure, value}, ...]: the quality-versus-time curve.
 nlohmann::json trace_json(const std::vector<TracePoint>& trace);

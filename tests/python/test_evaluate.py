@@ -164,3 +164,19 @@ def test_evaluate_many_threads_are_checked_by_the_library():
     model = holdfast.load_model([m for m in MODELS if m.endswith("square.xy")][0])
     with pytest.raises(ValueError, match="threads"):
         holdfast.evaluate_many(model, [[0, 1, 2]], threads=-1)
+
+
+def test_quality_q1_leaves_the_volume_out(cli):
+    """quality="q1" (issue 20): Q2 and Q3 are None, never 0; Q1 and the rest as with quality="all"."""
+    path = [m for m in MODELS if m.endswith("dodecahedron-60.off")][0]
+    ids = [0, 9, 18, 27, 36, 45, 54]
+    full = holdfast.evaluate(path, ids, mu=0.3)
+    alone = holdfast.evaluate(path, ids, mu=0.3, quality="q1")
+    assert full["q2"] > 0
+    assert alone["q2"] is None and alone["q3"] is None
+    assert alone["q1"] == full["q1"] and alone["signed_q1"] == full["signed_q1"]
+    assert_same_result(alone, cli("evaluate", path, "--elements", ids_text(ids), "--mu", 0.3, "--quality", "q1"))
+    searched = holdfast.search(path, points=4, mu=0.3, quality="q1", max_visited=30)
+    assert searched["q2"] is None
+    with pytest.raises(ValueError, match="--quality q1"):
+        holdfast.search(path, points=4, measure="q2", quality="q1")

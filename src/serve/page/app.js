@@ -54,6 +54,11 @@ function say(text, isError) {
 // ---------------------------------------------------------------- numbers as the command line prints them
 
 // printf's %.10g (fmt's {:.10g}), for values the server did not format itself.
+// Q2 and Q3 of a result computed with quality q1 are null: absent, not 0.
+function formatVolume(x) {
+  return x === null ? 'not computed' : formatG10(x);
+}
+
 function formatG10(x) {
   if (x === null || x === undefined) return '–';
   if (!isFinite(x)) return String(x);
@@ -687,8 +692,8 @@ async function evaluateSet() {
     const result = await api('POST', '/api/evaluate', { model: state.view.name, refine: state.view.refine || undefined, elements: state.set, ...contactSettings() });
     if (mine !== evaluation) return;
     $('set-q1').textContent = result.q1_text || formatG10(result.q1);
-    $('set-q2').textContent = formatG10(result.q2);
-    $('set-q3').textContent = formatG10(result.q3);
+    $('set-q2').textContent = formatVolume(result.q2);
+    $('set-q3').textContent = formatVolume(result.q3);
     $('set-force-closure').textContent = result.force_closure ? 'yes' : 'no';
     $('set-error').textContent = result.hint || '';
   } catch (error) {
@@ -746,8 +751,8 @@ function showResult(result) {
   state.result = result;
   $('q1').textContent = result.q1_text || formatG10(result.q1);
   $('elements').textContent = result.elements_text || (result.elements || []).join(' ');
-  $('q2').textContent = formatG10(result.q2);
-  $('q3').textContent = formatG10(result.q3);
+  $('q2').textContent = formatVolume(result.q2);
+  $('q3').textContent = formatVolume(result.q3);
   $('force-closure').textContent = result.force_closure ? 'yes' : 'no';
   $('result-status').textContent = result.status || '–';
   $('evaluations').textContent = result.evaluations !== undefined ? result.evaluations : '–';
@@ -937,7 +942,7 @@ function renderCompare() {
   table.innerHTML = header + state.session.map((entry, i) => {
     const r = entry.result;
     return `<tr><td>${i + 1}</td><td>${escapeHtml(r.model || entry.body.model)}</td><td>${escapeHtml(r.solver || '')}</td><td>${r.points ?? ''}</td>` +
-      `<td>${r.mu ?? ''}</td><td>${r.q1_text || formatG10(r.q1)}</td><td>${formatG10(r.q2)}</td><td>${r.force_closure ? 'yes' : 'no'}</td>` +
+      `<td>${r.mu ?? ''}</td><td>${r.q1_text || formatG10(r.q1)}</td><td>${formatVolume(r.q2)}</td><td>${r.force_closure ? 'yes' : 'no'}</td>` +
       `<td>${escapeHtml(r.status || '')}</td><td>${r.evaluations ?? ''}</td><td>${short(r.seconds)}</td><td class="ids">${escapeHtml(r.elements_text || '')}</td></tr>`;
   }).join('');
   const datasets = state.session.map((entry, i) => ({
