@@ -4,6 +4,7 @@
 
 #include <holdfast/contact.h>
 #include <holdfast/errors.h>
+#include <holdfast/parallel.h>
 #include <holdfast/quality.h>
 #include <holdfast/result_json.h>
 #include <holdfast/text_parsing.h>
@@ -18,6 +19,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace holdfast::cli {
@@ -115,17 +117,22 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out) {
   };
 
   if (!options.model.json) out << "set,line,elements,contacts_file,contact_count,q1,q2,q3,signed_q1,force_closure\n";
-  for (std::size_t i = 0; i < sets.size(); ++i) {
+  // Every set on every core (each writes only its own quality), then the rows in file order.
+  std::vector<Quality> qualities(sets.size());
+  parallel_for(sets.size(), static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), [&](std::size_t i) {
     const SetLine& set = sets[i];
-    Quality quality;
     if (set.contacts_file.empty()) {
-      quality = elements.evaluate(set.ids, parts);
+      qualities[i] = elements.evaluate(set.ids, parts);
     } else {
       const Evaluator own(std::make_shared<const WrenchTable>(set.contacts, model.dimension(), settings, frame), kernel);
       std::vector<int> all(set.contacts.size());
       for (std::size_t c = 0; c < all.size(); ++c) all[c] = static_cast<int>(c);
-      quality = own.evaluate(all, parts);
+      qualities[i] = own.evaluate(all, parts);
     }
+  });
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    const SetLine& set = sets[i];
+    const Quality& quality = qualities[i];
     const std::size_t count = set.contacts_file.empty() ? set.ids.size() : set.contacts.size();
     if (options.model.json) {
       nlohmann::json row = quality_json(quality);
