@@ -93,7 +93,7 @@ int FarthestPointSequence::next() {
   set_leaf(leaf_of_[chosen], kOutOfSequence);
   lowered_.clear();
   graph_.lower_distances(chosen, nearest_, &lowered_);
-  if (lowered_.size() >= candidates_.size() / 4) {  // most leaves change: rebuild in O(n)
+  if (lowered_.size() >= candidates_.size() / 4) {  // a quarter or more change: rebuild, O(n)
     for (std::size_t i = 0; i < candidates_.size(); ++i) {
       if (tree_[leaves_ + i] != kOutOfSequence) tree_[leaves_ + i] = nearest_[candidates_[i]];
     }
