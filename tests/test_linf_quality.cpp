@@ -132,7 +132,7 @@ TEST(LinfQuality, SquareGivesTheMinkowskiSumsBall) {
   const SumHull hull = sum_hull(gathered(linf, {0, 1, 2, 3}), 2);
   expect_relative(a.q1, hull.min_facet_distance, "square");
   expect_relative(a.q2, hull.volume, "square volume");
-  EXPECT_TRUE(a.volume_known);
+  EXPECT_TRUE(a.volume_computed);
 }
 
 TEST(LinfQuality, AgreesWithTheEnumeratedHullOnEveryModel) {
@@ -275,7 +275,7 @@ TEST(LinfQuality, LargeSetsLeaveTheVolumeOutAndTheHullKernelRefuses) {
   const Problem problem(pawn, linf_settings(0.4), 6);
   const std::vector<int> set = {0, 40, 80, 120, 160, 200};
   const Quality q = problem.report(set);
-  EXPECT_FALSE(q.volume_known);
+  EXPECT_FALSE(q.volume_computed);
   const Eigen::MatrixXd w = gathered(problem, set);
   try {
     compute_linf_quality(w, 8, QualityParts::ball_only, Kernel::hull);

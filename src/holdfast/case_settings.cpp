@@ -75,7 +75,10 @@ const SettingsDeclaration<CaseSettings>& CaseSettings::contact_declaration() {
           .choice("force-norm", &CaseSettings::force_norm, force_norm_names(),
                   "how contact forces are bounded: l1 (their total normal force is 1, as in the paper) or linf (each "
                   "contact's normal force at most 1); sets that are not force closure have Q1 0 under both, and "
-                  "searches rank them by the l1 signed Q1");
+                  "searches rank them by the l1 signed Q1")
+          .choice("quality", &CaseSettings::quality, quality_parts_names(),
+                  "what a result reports: all (Q1, Q2 the hull volume, Q3) or q1 (Q1 alone, Q2 and Q3 not "
+                  "computed: the volume is most of the cost of an evaluation in 3D; not with --measure q2)");
   return declared;
 }
 
@@ -157,7 +160,7 @@ std::unique_ptr<Problem> CaseSettings::problem(std::shared_ptr<const Model> mode
   }
   if (points < 1) throw std::invalid_argument("--points is required: the number of fixturing points m");
   return std::make_unique<Problem>(std::move(model), settings, points, measure,
-                                   candidates.value_or(std::vector<int>{}), rank_nonclosure, kernel);
+                                   candidates.value_or(std::vector<int>{}), rank_nonclosure, kernel, quality);
 }
 
 SettingValues CaseSettings::values(bool search) const {

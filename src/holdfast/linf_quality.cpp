@@ -129,7 +129,7 @@ Quality compute_linf_quality(const Eigen::MatrixXd& wrenches, int edges_per_cont
       quality.q2 = hull.q2;
       quality.q3 = quality.q2 > 0.0 ? quality.q1 / quality.q2 : 0.0;
     } else {
-      quality.volume_known = false;
+      quality.volume_computed = false;
     }
   }
   return quality;

@@ -7,7 +7,7 @@
 //              the hull kernel from the hull of the sums of one point per contact from
 //              {0, w_i1 .. w_ik}, (k + 1)^m of them, refused past kMaxSumPoints.
 //   Q2, Q3     the volume of S and Q1 / Q2, from that hull: only for sets of at most
-//              kMaxSumPoints sums (volume_known is false otherwise).
+//              kMaxSumPoints sums (volume_computed is false otherwise).
 //   signed Q1  Q1 for a force-closure set; otherwise the L1 signed Q1 (minus the distance from
 //              the origin to conv(W)), which ranks such sets: S always holds the origin, so its
 //              own support function cannot tell how far a set is from force closure.

@@ -297,8 +297,8 @@ py::dict evaluate_many(py::handle model, py::handle sets_object, bool q2, int th
     force_closure.mutable_at(i) = qualities[i].force_closure;
     if (q2) {
       // NaN where not computed (the L-infinity norm on a large set).
-      q2_column.mutable_at(i) = qualities[i].volume_known ? qualities[i].q2 : std::nan("");
-      q3_column.mutable_at(i) = qualities[i].volume_known ? qualities[i].q3 : std::nan("");
+      q2_column.mutable_at(i) = qualities[i].volume_computed ? qualities[i].q2 : std::nan("");
+      q3_column.mutable_at(i) = qualities[i].volume_computed ? qualities[i].q3 : std::nan("");
     }
   }
   py::dict columns;
