@@ -6,6 +6,7 @@ add_library(holdfast_core
   holdfast/name_table.cpp
   holdfast/text_parsing.cpp
   holdfast/model.cpp
+  holdfast/region.cpp
   holdfast/polygon_geometry.cpp
   holdfast/polygon_io.cpp
   holdfast/mesh_io.cpp

@@ -11,6 +11,8 @@ add_executable(holdfast_tests
   test_result_json.cpp
   test_model.cpp
   test_model_io.cpp
+  test_open_surface.cpp
+  test_region.cpp
   test_wrench.cpp
   test_min_norm_point.cpp
   test_quality.cpp

@@ -130,7 +130,8 @@ TEST(CliErrors, BadMeshFilesNameFileAndLine) {
   write_text(dir + "/bad.off", "OFF\n4 4 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 0 2 9\n3 1 3 2\n");
   expect_usage_error({"info", dir + "/bad.off"}, {dir + "/bad.off:9:", "vertex 9"});
   write_text(dir + "/open.off", "OFF\n4 3 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 0 2 3\n");
-  expect_usage_error({"evaluate", dir + "/open.off", "--elements", "0"}, {dir + "/open.off", "closed mesh"});
+  // Three triangles of a tetrahedron: an open surface, refused naming the option that takes it.
+  expect_usage_error({"evaluate", dir + "/open.off", "--elements", "0"}, {dir + "/open.off", "not closed", "--allow-open"});
 }
 
 TEST(CliErrors, ElementIds) {

@@ -2,6 +2,7 @@
 // Expected values are worked out by hand (comments give the arithmetic) or by brute force.
 #include "test_support.h"
 
+#include <holdfast/contact.h>
 #include <holdfast/errors.h>
 #include <holdfast/model.h>
 #include <holdfast/model_io.h>
@@ -422,10 +423,15 @@ TEST(ModelRefusals, NonFinitePolygonVertex) {
 TEST(ModelRefusals, MeshWithABoundaryCountsThreeEdges) {
   auto triangles = cube_triangles();
   triangles.erase(triangles.begin() + 5);  // the hole's three sides are the only open edges
-  const std::string message = input_error([&] { Model::mesh(cube_vertices(), triangles, "holed.off"); }).message;
+  // Read as an open surface; what evaluates it refuses it unless told --allow-open.
+  const Model holed = Model::mesh(cube_vertices(), triangles, "holed.off");
+  EXPECT_FALSE(holed.closed());
+  EXPECT_EQ(holed.boundary_edges(), 3);
+  const std::string message = input_error([&] { torque_frame(holed, ContactSettings{}); }).message;
   EXPECT_TRUE(contains(message, "holed.off")) << message;
   EXPECT_TRUE(contains(message, "not closed")) << message;
   EXPECT_TRUE(contains(message, ": 3 ")) << message;
+  EXPECT_TRUE(contains(message, "--allow-open")) << message;
 }
 
 TEST(ModelRefusals, ThreeTrianglesOnOneEdge) {

@@ -2,6 +2,7 @@
 // agreement with OpenMesh, precision, errors with file and line, and save_model round trips.
 #include "test_support.h"
 
+#include <holdfast/contact.h>
 #include <holdfast/errors.h>
 #include <holdfast/mesh_io.h>
 #include <holdfast/model.h>
@@ -648,11 +649,16 @@ TEST(MeshIo, SharedClosedMeshesLoadWithTheirTriangleCounts) {
 TEST(MeshIo, SharedTeapotIsRefusedAsOpen) {
   const std::string path = shared_mesh("teapot.obj");
   if (path.empty()) GTEST_SKIP() << "../shared/meshes is missing";
-  const Caught caught = load_error(path);
+  // Read as an open surface (consistently oriented, no edge on three triangles); evaluating it
+  // is refused unless told --allow-open.
+  const Model teapot = load_model(path);
+  EXPECT_FALSE(teapot.closed());
+  const Caught caught = input_error([&] { torque_frame(teapot, ContactSettings{}); });
   EXPECT_TRUE(contains(caught.message, path)) << caught.message;
   EXPECT_TRUE(contains(caught.message, "not closed")) << caught.message;
-  // SOURCES.md: 1,036 boundary or non-manifold edges.
+  // SOURCES.md: 1,036 boundary or non-manifold edges (all of them boundary edges).
   EXPECT_TRUE(contains(caught.message, ": 1036 ")) << caught.message;
+  EXPECT_TRUE(contains(caught.message, "--allow-open")) << caught.message;
   // The file itself has 6,320 triangles (SOURCES.md).
   EXPECT_EQ(read_mesh_file(path).triangles.size(), 6320u);
 }

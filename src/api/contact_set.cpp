@@ -12,9 +12,10 @@ namespace {
 ContactSet resolved(const ModelSource& source, const CaseSettings& settings) {
   ContactSet set;
   set.source = source;
+  set.source.model = settings.surface(source.model);
   set.settings = settings;
-  set.contact = settings.contact(*source.model);
-  set.frame = torque_frame(*source.model, set.contact);
+  set.contact = settings.contact(set.model());
+  set.frame = torque_frame(set.model(), set.contact);
   return set;
 }
 
@@ -67,6 +68,7 @@ nlohmann::json contact_set_json(const ContactSet& set) {
   json["wrenches"] = set.table->wrenches().cols();
   json["kernel"] = to_string(set.settings.kernel);
   json.update(contact_json(set.contact, set.frame, model.dimension()));
+  if (!model.closed()) json["open_surface"] = open_surface_json(model);
   return json;
 }
 

@@ -25,7 +25,7 @@ nlohmann::json model_json(const Model& model, int refine) {
     lo = lo.cwiseMin(v);
     hi = hi.cwiseMax(v);
   }
-  return {
+  nlohmann::json json = {
       {"model", model.source()},
       {"refine", refine},
       {"dimension", model.dimension()},
@@ -33,7 +33,7 @@ nlohmann::json model_json(const Model& model, int refine) {
       {"element_count", model.element_count()},
       {"element_kind", two_d ? "segment" : "triangle"},
       {"vertices", model.vertex_count()},
-      {"closed", true},
+      {"closed", model.closed()},
       {"orientation", two_d ? (model.reversed() ? "clockwise" : "counter-clockwise")
                             : (model.reversed() ? "inward" : "outward")},
       {two_d ? "area" : "volume", model.content()},
@@ -43,6 +43,18 @@ nlohmann::json model_json(const Model& model, int refine) {
       {"bounding_box", {{"min", point_json(lo, model.dimension())}, {"max", point_json(hi, model.dimension())}}},
       {two_d ? "segment_length" : "triangle_area", {{"min", smallest}, {"max", largest}}},
   };
+  // An open surface has no volume: what it has is its boundary and how its normals were taken.
+  if (!model.closed()) {
+    json.erase("volume");
+    json["open_surface"] = open_surface_json(model);
+  }
+  return json;
+}
+
+nlohmann::json open_surface_json(const Model& model) {
+  return {{"boundary_edges", model.boundary_edges()},
+          {"normals", model.reversed() ? "flipped" : "as wound"},
+          {"torque_origin_default", "area centroid"}};
 }
 
 nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& frame, int dimension) {

@@ -18,6 +18,9 @@ namespace holdfast::api {
 nlohmann::json point_json(const Eigen::Vector3d& point, int dimension);
 nlohmann::json model_json(const Model& model, int refine);
 // mu, cone_edges, cone_norm, lambda (the value used), lambda_setting, rho, torque_origin, ...
+// What results say of an open surface (--allow-open): its boundary, its normals ("as wound" or
+// "flipped") and the default torque origin.
+nlohmann::json open_surface_json(const Model& model);
 nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& frame, int dimension);
 
 // Ten significant digits: what a person reads; --json carries every digit.

@@ -69,9 +69,11 @@ EvaluationCase evaluation_case(const ModelSource& source, const Request& request
   EvaluationCase evaluation;
   evaluation.source = source;
   evaluation.settings = contact_case(request, "evaluate");
-  evaluation.contact = evaluation.settings.contact(*source.model);
-  evaluation.frame = torque_frame(*source.model, evaluation.contact);
-  evaluation.elements = std::make_shared<const WrenchTable>(element_contacts(*source.model), source.model->dimension(),
+  evaluation.source.model = evaluation.settings.surface(source.model);
+  const Model& model = *evaluation.source.model;
+  evaluation.contact = evaluation.settings.contact(model);
+  evaluation.frame = torque_frame(model, evaluation.contact);
+  evaluation.elements = std::make_shared<const WrenchTable>(element_contacts(model), model.dimension(),
                                                             evaluation.contact, evaluation.frame);
   return evaluation;
 }

@@ -101,6 +101,7 @@ nlohmann::json SearchRun::json() const {
       problem->all_elements_are_candidates() ? nlohmann::json("all") : nlohmann::json(problem->candidates());
   json["candidate_count"] = problem->candidates().size();
   json.update(contact_json(problem->contact_settings(), problem->frame(), model.dimension()));
+  if (!model.closed()) json["open_surface"] = open_surface_json(model);
   const std::string hint = closure_hint(problem->points(), model.dimension(), problem->contact_settings().mu);
   if (!result.quality.force_closure && !hint.empty()) json["hint"] = hint;
   json["version"] = HOLDFAST_VERSION;

@@ -212,6 +212,8 @@ CLI::App* add_info_command(CLI::App& app, InfoOptions& info) {
                        "for the distance map: each step costs the distance between centres (euclidean) or 1 (discrete)")
       ->type_name(distance_kind_names().choices())
       ->capture_default_str();
+  add_setting_flags(*info_cmd, CaseSettings::surface_settings(), "surface and regions (as search takes them)",
+                    info.surface);
   return info_cmd;
 }
 

@@ -111,9 +111,30 @@ api::ModelSource load_refined_model(const ModelOptions& options, const std::stri
 
 namespace {
 
+// What info adds when regions are given: how many elements they leave to choose from.
+struct InfoSelection {
+  std::optional<std::size_t> count;
+  std::string given;  // the flags, as the settings print them
+};
+
+InfoSelection info_selection(const CaseSettings& settings, const Model& model, int refine) {
+  InfoSelection selection;
+  if (!settings.regions && !settings.excluded_regions) return selection;
+  selection.count = settings.selection(model, refine).size();
+  if (settings.regions) selection.given = "--region " + regions_text(*settings.regions);
+  if (settings.excluded_regions) {
+    selection.given += (selection.given.empty() ? "" : " ") + std::string("--exclude-region ") +
+                       regions_text(*settings.excluded_regions);
+  }
+  return selection;
+}
+
 // info on a mesh that is not closed: what is wrong and where, with closed false (exit 0), as the
-// SPEC asks; every other command refuses such a mesh.
-std::optional<int> report_open_mesh(const InfoOptions& info, std::ostream& out) {
+// SPEC asks. `surface` is the mesh as an open surface when it is one (consistently oriented, no
+// edge on more than two triangles): what --allow-open takes, and info says what that uses; the
+// other commands refuse it without that option, and every other open mesh.
+std::optional<int> report_open_mesh(const InfoOptions& info, std::ostream& out, const Model* surface = nullptr,
+                                    const InfoSelection& selection = {}) {
   const std::string extension = file_extension(info.model.path);
   if (extension == "xy" || extension == "csv") return std::nullopt;
   std::error_code ignored;
@@ -162,6 +183,12 @@ std::optional<int> report_open_mesh(const InfoOptions& info, std::ostream& out) 
         {"surface_area", area},
         {"bounding_box", {{"min", point_json(lo, 3)}, {"max", point_json(hi, 3)}}},
     };
+    if (surface) {
+      json["open_surface"] = api::open_surface_json(*surface);
+      json["centroid"] = point_json(surface->centroid(), 3);  // the area centroid
+      json["rho"] = surface->radius_about(surface->centroid());
+    }
+    if (selection.count) json["selected"] = *selection.count;
     out << json_text(json, 2) << '\n';
     return 0;
   }
@@ -178,7 +205,26 @@ std::optional<int> report_open_mesh(const InfoOptions& info, std::ostream& out) 
                                       defects.first_edge_line > 0 ? fmt::format(" (line {})", defects.first_edge_line) : ""));
   line("surface area", human(area));
   line("bounding box", human_point(lo, 3, scale) + " to " + human_point(hi, 3, scale));
-  line("note", "search, evaluate and check need a closed mesh");
+  if (!surface) {
+    out << labelled_line("note", "search, evaluate and check need a closed mesh, or an open surface (consistently "
+                                 "oriented, no edge on more than two triangles) with --allow-open",
+                         16);
+    return 0;
+  }
+  const double rho = surface->radius_about(surface->centroid());
+  // Long lines wrap under their label, as evaluate's do.
+  out << labelled_line("open surface", std::string("search, evaluate and check take it with --allow-open; normals ") +
+                                           (surface->reversed() ? "flipped (--flip-normals): clockwise seen from outside"
+                                                                : "as its triangles wind: counter-clockwise seen from "
+                                                                  "outside (--flip-normals turns them)"),
+                       16);
+  out << labelled_line("centroid", human_point(surface->centroid(), 3, rho) +
+                                       "  (area centroid: the torque origin unless --torque-origin is given)",
+                       16);
+  line("rho", human(rho) + "  (largest distance from the area centroid to a vertex)");
+  if (selection.count) {
+    line("selected", fmt::format("{} of {} elements ({})", *selection.count, surface->element_count(), selection.given));
+  }
   return 0;
 }
 
@@ -187,6 +233,8 @@ std::optional<int> report_open_mesh(const InfoOptions& info, std::ostream& out) 
 int info_command(const InfoOptions& info, std::ostream& out) {
   const ModelOptions& options = info.model;
   check_distance_map_options(info, nullptr);
+  ParamMap given = info.surface;
+  const CaseSettings settings = CaseSettings::take(given, /*search=*/true);
   api::ModelSource loaded;
   try {
     loaded = load_refined_model(options);
@@ -194,8 +242,12 @@ int info_command(const InfoOptions& info, std::ostream& out) {
     if (const auto status = report_open_mesh(info, out)) return *status;
     throw;
   }
+  loaded.model = settings.surface(loaded.model);
   const Model& model = *loaded.model;
+  const InfoSelection selection = info_selection(settings, model, options.refine);
+  if (!model.closed()) return *report_open_mesh(info, out, &model, selection);
   nlohmann::json json = model_json(model, options.refine);
+  if (selection.count) json["selected"] = *selection.count;
   if (!info.distance_map.empty()) json["distance_map"] = write_distance_map(info, model);
   if (options.json) {
     out << json_text(json, 2) << '\n';
@@ -224,6 +276,9 @@ int info_command(const InfoOptions& info, std::ostream& out) {
   const auto& sizes = json[two_d ? "segment_length" : "triangle_area"];
   line(two_d ? "segment length" : "triangle area",
        human(sizes["min"].get<double>()) + " to " + human(sizes["max"].get<double>()));
+  if (selection.count) {
+    line("selected", fmt::format("{} of {} elements ({})", *selection.count, model.element_count(), selection.given));
+  }
   if (json.contains("distance_map")) {
     const auto& map = json["distance_map"];
     out << fmt::format("distance map {}: from element {}, {} distance, {} neighborhood, largest {}\n",

@@ -40,6 +40,7 @@ struct InfoOptions {
   std::optional<int> from;   // the element distances are measured from
   std::string neighborhood = to_string(Neighborhood::extended);  // as swap's settings
   std::string distance = to_string(DistanceKind::euclidean);
+  ParamMap surface;  // CaseSettings::surface_settings() as typed
 };
 
 struct RefineOptions {

@@ -24,6 +24,23 @@ CLI::Option* add_setting_flag(CLI::App& command, const Setting& setting, const s
   if (command.get_option_no_throw(flag) != nullptr) {
     throw std::logic_error("setting " + setting.name + " is already a flag of '" + command.get_name() + "'");
   }
+  if (setting.repeatable) {
+    // Each occurrence adds to one comma list, as a list is given in Python or JSON.
+    return command
+        .add_option_function<std::vector<std::string>>(
+            flag,
+            [&given, name](const std::vector<std::string>& texts) {
+              std::string joined;
+              for (const auto& text : texts) joined += (joined.empty() ? "" : ",") + text;
+              given[name] = joined;
+            },
+            help)
+        ->type_name(setting.placeholder())
+        ->default_str(setting.default_setting().text())
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  }
   return command
       .add_option_function<std::string>(
           flag, [&given, name](const std::string& text) { given[name] = text; }, help)

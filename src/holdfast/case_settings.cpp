@@ -44,6 +44,10 @@ std::vector<int> parse_candidates(const Setting& setting, const std::string& tex
   return read_element_id_text(text, "--" + setting.name);
 }
 
+std::vector<Region> parse_region_list(const Setting& setting, const std::string& text) {
+  return parse_regions(text, "--" + setting.name);
+}
+
 bool in(const SettingsDeclaration<CaseSettings>& declaration, const std::string& name) {
   for (const auto& setting : declaration.settings()) {
     if (setting.name == name) return true;
@@ -71,7 +75,14 @@ const SettingsDeclaration<CaseSettings>& CaseSettings::contact_declaration() {
                                        "where torques are taken: centroid, or x,y[,z]")
           .choice("kernel", &CaseSettings::kernel, kernel_names(),
                   "how Q1 is computed: fast (an inner polytope grown toward the nearest facet) or hull (the full "
-                  "qhull hull, the reference); both agree to 1e-9");
+                  "qhull hull, the reference); both agree to 1e-9")
+          .flag("allow-open", &CaseSettings::allow_open,
+                "take an open surface (a scan): edges of one triangle allowed, none of more than two, consistently "
+                "oriented; its normals as its triangles wind (counter-clockwise seen from outside), torques about "
+                "its area centroid unless --torque-origin is given")
+          .flag("flip-normals", &CaseSettings::flip_normals,
+                "turn an open surface's normals (its triangles wind clockwise seen from outside)")
+          .only_with("allow-open", {"true"}, "it turns an open surface's normals: give --allow-open");
   return declared;
 }
 
@@ -86,7 +97,21 @@ const SettingsDeclaration<CaseSettings>& CaseSettings::search_declaration() {
                   "search can climb) or zero (all equal, as in the paper)")
           .shaped<std::vector<int>>("candidates", &CaseSettings::candidates, "IDS|FILE", "element ids like 1,2,3 or a file of ids",
                                     "all", parse_candidates, join_element_ids,
-                                    "elements that may be chosen: ids like 1,2,3 or a file of ids");
+                                    "elements that may be chosen: ids like 1,2,3 or a file of ids")
+          .shaped<std::vector<Region>>("region", &CaseSettings::regions, "KIND:ARGS",
+                                       "normal:x,y,z:degrees, box:x0,y0,z0,x1,y1,z1 or group:NAME", "all",
+                                       parse_region_list, regions_text,
+                                       "only elements in this region (repeat for their union; with --candidates, "
+                                       "those of both): normal:x,y,z:degrees (the element's outward normal, pointing "
+                                       "away from the object, within that angle of x,y,z: normal:0,0,-1:30 is the "
+                                       "base), box:x0,y0,z0,x1,y1,z1 (its centre inside), group:NAME (OBJ g or "
+                                       "usemtl, PLY face property NAME=VALUE); 2D: normal:x,y:degrees, box:x0,y0,x1,y1")
+          .repeatable()
+          .shaped<std::vector<Region>>("exclude-region", &CaseSettings::excluded_regions, "KIND:ARGS",
+                                       "normal:x,y,z:degrees, box:x0,y0,z0,x1,y1,z1 or group:NAME", "none",
+                                       parse_region_list, regions_text,
+                                       "no element in this region (repeatable; the forms of --region)")
+          .repeatable();
   return declared;
 }
 
@@ -94,6 +119,17 @@ std::vector<Setting> CaseSettings::settings() {
   std::vector<Setting> all = contact_declaration().settings();
   for (auto& setting : search_declaration().settings()) all.push_back(setting);
   return all;
+}
+
+std::vector<Setting> CaseSettings::surface_settings() {
+  std::vector<Setting> chosen;
+  for (const auto& setting : settings()) {
+    const std::string& name = setting.name;
+    if (name == "allow-open" || name == "flip-normals" || name == "region" || name == "exclude-region") {
+      chosen.push_back(setting);
+    }
+  }
+  return chosen;
 }
 
 CaseSettings CaseSettings::take(ParamMap& given, bool search) {
@@ -115,6 +151,8 @@ CaseSettings CaseSettings::take(ParamMap& given, bool search) {
   settings.measure = search_part.measure;
   settings.rank_nonclosure = search_part.rank_nonclosure;
   settings.candidates = search_part.candidates;
+  settings.regions = search_part.regions;
+  settings.excluded_regions = search_part.excluded_regions;
   settings.cone_edges_given = contact.count("cone-edges") != 0;
   if (settings.candidates && !element_id_list(searched.at("candidates"))) settings.candidates_file = searched.at("candidates");
   return settings;
@@ -130,6 +168,11 @@ ContactSettings CaseSettings::contact(const Model& model) const {
   settings.cone_edges = cone_edges;
   settings.cone_norm = cone_norm;
   settings.lambda = lambda;
+  settings.allow_open = allow_open;
+  if (flip_normals && model.closed()) {
+    throw std::invalid_argument("--flip-normals applies to an open surface: " + model.source() +
+                                " is closed, its normals point inside it");
+  }
   if (torque_origin) {
     if (static_cast<int>(torque_origin->size()) != dimension) {
       throw std::invalid_argument("--torque-origin: a " + std::to_string(dimension) + "D model takes " +
@@ -144,15 +187,40 @@ ContactSettings CaseSettings::contact(const Model& model) const {
   return settings;
 }
 
-std::unique_ptr<Problem> CaseSettings::problem(std::shared_ptr<const Model> model, int refine) const {
-  const ContactSettings settings = contact(*model);
+std::shared_ptr<const Model> CaseSettings::surface(std::shared_ptr<const Model> model) const {
+  if (!flip_normals) return model;
+  contact(*model);  // a closed model refuses the flip, in the flag's words
+  return std::make_shared<const Model>(model->with_normals_flipped());
+}
+
+std::vector<int> CaseSettings::selection(const Model& model, int refine) const {
   if (candidates) {
-    check_element_ids(*candidates, *model, refine,
+    check_element_ids(*candidates, model, refine,
                       candidates_file.empty() ? "--candidates" : "--candidates file " + candidates_file);
   }
+  if (!regions && !excluded_regions) return candidates.value_or(std::vector<int>{});
+  for (const auto& region : regions.value_or(std::vector<Region>{})) check_region(region, model, "--region");
+  for (const auto& region : excluded_regions.value_or(std::vector<Region>{})) {
+    check_region(region, model, "--exclude-region");
+  }
+  std::vector<int> selected = select_elements(model, candidates, regions.value_or(std::vector<Region>{}),
+                                              excluded_regions.value_or(std::vector<Region>{}));
+  if (selected.empty()) {
+    std::string given = regions ? "--region " + regions_text(*regions) : "";
+    if (excluded_regions) given += (given.empty() ? "" : " ") + std::string("--exclude-region ") + regions_text(*excluded_regions);
+    throw std::invalid_argument(given + (candidates ? " with --candidates" : "") + ": selects no element of " +
+                                model.source());
+  }
+  return selected;
+}
+
+std::unique_ptr<Problem> CaseSettings::problem(std::shared_ptr<const Model> model, int refine) const {
+  model = surface(std::move(model));
+  const ContactSettings settings = contact(*model);
+  std::vector<int> chosen_from = selection(*model, refine);
   if (points < 1) throw std::invalid_argument("--points is required: the number of fixturing points m");
-  return std::make_unique<Problem>(std::move(model), settings, points, measure,
-                                   candidates.value_or(std::vector<int>{}), rank_nonclosure, kernel);
+  return std::make_unique<Problem>(std::move(model), settings, points, measure, std::move(chosen_from),
+                                   rank_nonclosure, kernel);
 }
 
 SettingValues CaseSettings::values(bool search) const {

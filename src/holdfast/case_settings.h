@@ -8,6 +8,7 @@
 #include "holdfast/model.h"
 #include "holdfast/problem.h"
 #include "holdfast/quality.h"
+#include "holdfast/region.h"
 #include "holdfast/settings.h"
 
 #include <Eigen/Core>
@@ -29,15 +30,22 @@ struct CaseSettings {
   Measure measure = Measure::q1;
   NonClosureRanking rank_nonclosure = NonClosureRanking::signed_q1;
   std::optional<std::vector<int>> candidates;    // empty: every element; ids in the order given
+  bool allow_open = false;                       // an open surface is taken (else refused, naming the flag)
+  bool flip_normals = false;                     // an open surface's normals turned (only with allow_open)
+  std::optional<std::vector<Region>> regions;    // empty: no restriction; else the union of the regions
+  std::optional<std::vector<Region>> excluded_regions;  // elements in none of these
   bool cone_edges_given = false;                 // set by take(): --cone-edges typed
   std::string candidates_file;                   // set by take(): the file the candidates came from, for messages
 
-  // mu, cone-edges, cone-norm, lambda, torque-origin, kernel: what evaluating a set needs.
+  // mu, cone-edges, cone-norm, lambda, torque-origin, kernel, allow-open, flip-normals: what
+  // evaluating a set needs.
   static const SettingsDeclaration<CaseSettings>& contact_declaration();
-  // points, measure, rank-nonclosure, candidates: what a search adds.
+  // points, measure, rank-nonclosure, candidates, region, exclude-region: what a search adds.
   static const SettingsDeclaration<CaseSettings>& search_declaration();
   // Both, in that order.
   static std::vector<Setting> settings();
+  // allow-open, flip-normals, region, exclude-region: what describing a model (info) takes.
+  static std::vector<Setting> surface_settings();
 
   // The settings of `given` that belong to the case, parsed and checked; the others are left in
   // `given` for the solver, run and limit declarations.
@@ -45,6 +53,13 @@ struct CaseSettings {
 
   // The contact settings against `model` (dimension checks with the command line's messages).
   ContactSettings contact(const Model& model) const;
+  // The surface the case sees: `model`, its normals flipped when flip_normals (which a closed
+  // model refuses).
+  std::shared_ptr<const Model> surface(std::shared_ptr<const Model> model) const;
+  // The elements a search may choose: the candidates (checked, ids of the model refined `refine`
+  // times) within the regions and outside the excluded ones; empty when every element may be.
+  // Throws std::invalid_argument when the regions leave none, or do not suit the model.
+  std::vector<int> selection(const Model& model, int refine = 0) const;
   // The search's problem (points and candidates checked against the model, refined `refine`
   // times, which messages mention).
   std::unique_ptr<Problem> problem(std::shared_ptr<const Model> model, int refine = 0) const;

@@ -106,6 +106,13 @@ void write_contacts(const std::string& path, const std::vector<Contact>& contact
 }
 
 TorqueFrame torque_frame(const Model& model, const ContactSettings& settings) {
+  // Every evaluation and search takes its frame here: the one place an open surface is refused.
+  if (!model.closed() && !settings.allow_open) {
+    throw InputError(model.source(), 0,
+                     "the mesh is not closed: " + std::to_string(model.boundary_edges()) +
+                         " boundary edges (each on one triangle); --allow-open takes it as an open surface, "
+                         "normals as its triangles wind");
+  }
   TorqueFrame frame;
   frame.origin_at_centroid = !settings.torque_origin.has_value();
   frame.origin = settings.torque_origin.value_or(model.centroid());

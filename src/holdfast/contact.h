@@ -27,6 +27,7 @@ struct ContactSettings {
   ConeNorm cone_norm = ConeNorm::unit_normal;
   std::optional<double> lambda;                  // torque scale; empty = auto = 1 / rho
   std::optional<Eigen::Vector3d> torque_origin;  // empty = the object's centroid
+  bool allow_open = false;                       // an open surface (Model::closed() false) is taken
 
   // Throws std::invalid_argument naming the bad value.
   void validate() const;

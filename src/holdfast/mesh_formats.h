@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <functional>
 #include <iosfwd>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,21 @@ constexpr std::size_t kMaxReserve = 1u << 20;
 // Appends a face of `ids` (at least 3, each a valid int) as a fan of triangles from its first
 // vertex, each with the face's file line.
 void add_polygon(RawMesh& mesh, const std::vector<long long>& ids, const std::string& file, long line);
+
+// Gives a reader's faces their group names, one id per distinct set of names (files carry few).
+class GroupLabels {
+ public:
+  explicit GroupLabels(RawMesh& mesh) : mesh_(mesh) {}
+  // The triangles added since the last call carry `names` (none: no group).
+  void label(const std::vector<std::string>& names);
+  // At the end of the file: a file without group names keeps none.
+  void finish();
+
+ private:
+  RawMesh& mesh_;
+  std::map<std::string, int> name_ids_;
+  std::map<std::vector<int>, int> set_ids_;
+};
 
 // Each reads the whole of `in` (opened in binary mode, at its start) as its format; `file` names
 // it in errors.

@@ -5,6 +5,7 @@
 #include "holdfast/mesh_formats.h"
 #include "holdfast/model_io.h"
 
+#include <algorithm>
 #include <fstream>
 #include <limits>
 
@@ -24,6 +25,28 @@ void add_polygon(RawMesh& mesh, const std::vector<long long>& ids, const std::st
     mesh.triangles.push_back({static_cast<int>(ids[0]), static_cast<int>(ids[k]), static_cast<int>(ids[k + 1])});
     mesh.triangle_lines.push_back(line);
   }
+}
+
+void GroupLabels::label(const std::vector<std::string>& names) {
+  int set = -1;
+  if (!names.empty()) {
+    std::vector<int> ids;
+    for (const auto& name : names) {
+      const auto [it, added] = name_ids_.emplace(name, static_cast<int>(mesh_.groups.names.size()));
+      if (added) mesh_.groups.names.push_back(name);
+      ids.push_back(it->second);
+    }
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    const auto [it, added] = set_ids_.emplace(ids, static_cast<int>(mesh_.groups.sets.size()));
+    if (added) mesh_.groups.sets.push_back(ids);
+    set = it->second;
+  }
+  mesh_.groups.of_element.resize(mesh_.triangles.size(), set);
+}
+
+void GroupLabels::finish() {
+  if (mesh_.groups.names.empty()) mesh_.groups = FaceGroups{};
 }
 
 }  // namespace mesh_formats

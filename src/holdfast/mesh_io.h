@@ -7,6 +7,7 @@
 #pragma once
 
 #include "holdfast/mesh_topology.h"
+#include "holdfast/model.h"
 
 #include <Eigen/Core>
 
@@ -17,14 +18,13 @@
 
 namespace holdfast {
 
-class Model;
-
-// A mesh as read: vertices, triangles after fan splitting, and the file line of each triangle's
-// face (0 where the format has no lines).
+// A mesh as read: vertices, triangles after fan splitting, the file line of each triangle's
+// face (0 where the format has no lines) and the file's face groups (OBJ, PLY).
 struct RawMesh {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> triangles;
   std::vector<long> triangle_lines;
+  FaceGroups groups;
 };
 
 RawMesh read_mesh_file(const std::string& path);

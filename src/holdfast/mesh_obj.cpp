@@ -1,4 +1,5 @@
-// OBJ meshes: vertices and faces; every other statement is skipped.
+// OBJ meshes: vertices, faces and the faces' groups (`g` names and the `usemtl` material);
+// every other statement is skipped.
 #include "holdfast/errors.h"
 #include "holdfast/mesh_formats.h"
 #include "holdfast/text_parsing.h"
@@ -10,6 +11,9 @@ namespace holdfast::mesh_formats {
 RawMesh read_obj(std::istream& in, const std::string& file) {
   LineReader reader(in, file);
   RawMesh mesh;
+  GroupLabels labels(mesh);
+  std::vector<std::string> groups;  // of the last `g`
+  std::string material;             // of the last `usemtl`
   std::string line;
   while (reader.next(line)) {
     const auto tokens = split_fields(line);
@@ -30,9 +34,17 @@ RawMesh read_obj(std::istream& in, const std::string& file) {
         ids.push_back(id > 0 ? id - 1 : static_cast<long long>(mesh.vertices.size()) + id);
       }
       add_polygon(mesh, ids, file, at);
+      std::vector<std::string> names = groups;
+      if (!material.empty()) names.push_back(material);
+      labels.label(names);
+    } else if (tokens[0] == "g") {
+      groups.assign(tokens.begin() + 1, tokens.end());
+    } else if (tokens[0] == "usemtl") {
+      material = tokens.size() > 1 ? tokens[1] : "";
     }
-    // Every other statement (vn, vt, g, o, s, usemtl, mtllib, l, p, ...) carries no geometry we use.
+    // Every other statement (vn, vt, o, s, mtllib, l, p, ...) carries nothing we use.
   }
+  labels.finish();
   if (mesh.vertices.empty()) throw InputError(file, 0, "no vertices ('v x y z' lines) found");
   return mesh;
 }

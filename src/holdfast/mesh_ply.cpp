@@ -1,5 +1,6 @@
-// PLY meshes, ASCII and binary (either byte order): the 'vertex' element's x, y and z and the
-// 'face' element's vertex index lists; every other element and property is read past.
+// PLY meshes, ASCII and binary (either byte order): the 'vertex' element's x, y and z, the
+// 'face' element's vertex index lists and its integer properties (as groups NAME=VALUE); every
+// other element and property is read past.
 #include "holdfast/errors.h"
 #include "holdfast/mesh_formats.h"
 #include "holdfast/text_parsing.h"
@@ -200,6 +201,7 @@ RawMesh read_ply(std::istream& in, const std::string& file) {
   if (!ascii) check_binary_ply_size(in, elements, file);
 
   RawMesh mesh;
+  GroupLabels labels(mesh);
   bool have_vertices = false, have_faces = false;
   PlyBinaryInput binary(in, format == "binary_big_endian", file);
   for (const auto& element : elements) {
@@ -247,11 +249,15 @@ RawMesh read_ply(std::istream& in, const std::string& file) {
       };
       Eigen::Vector3d point = Eigen::Vector3d::Zero();
       std::vector<long long> ids;
+      std::vector<std::string> groups;
       for (int p = 0; p < static_cast<int>(element.properties.size()); ++p) {
         const auto& property = element.properties[p];
         if (!property.is_list) {
           const double v = value(property.type);
           if (is_vertex && (p == x || p == y || p == z)) point[p == x ? 0 : p == y ? 1 : 2] = v;
+          if (is_face && property.type != PlyType::float32 && property.type != PlyType::float64 && v == std::floor(v)) {
+            groups.push_back(property.name + "=" + std::to_string(static_cast<long long>(v)));
+          }
           continue;
         }
         const long long count = as_index(value(property.count_type), file, at, where);
@@ -266,9 +272,13 @@ RawMesh read_ply(std::istream& in, const std::string& file) {
         if (!point.allFinite()) throw InputError(file, at, "vertex coordinates must be finite, in " + where);
         mesh.vertices.push_back(point);
       }
-      if (is_face) add_polygon(mesh, ids, file, at);
+      if (is_face) {
+        add_polygon(mesh, ids, file, at);
+        labels.label(groups);
+      }
     }
   }
+  labels.finish();
   if (!have_vertices || !have_faces) throw InputError(file, 0, "the PLY file needs a 'vertex' and a 'face' element");
   return mesh;
 }

@@ -127,19 +127,23 @@ void check_vertex_indices(const std::vector<std::array<int, 3>>& triangles, int 
   }
 }
 
-// Closed and consistently oriented: every undirected edge used by exactly two triangles, once in
-// each direction. Returns the pairs of triangles that share an edge (the standard adjacency).
+// Consistently oriented: every undirected edge used by two triangles, once in each direction, or
+// (an open surface's boundary) by one; `boundary_edges` receives how many are used by one. Returns
+// the pairs of triangles that share an edge (the standard adjacency).
 std::vector<std::array<int, 2>> shared_edges(const std::vector<std::array<int, 3>>& triangles,
-                                             const std::string& source) {
+                                             const std::string& source, long& boundary_edges) {
   const std::vector<EdgeUse> uses = sorted_edge_uses(triangles);
-  long open_edges = 0, misoriented_edges = 0;
+  long nonmanifold_edges = 0, misoriented_edges = 0;
+  boundary_edges = 0;
   std::vector<std::array<int, 2>> edge_pairs;
   edge_pairs.reserve(uses.size() / 2);
   for (std::size_t i = 0; i < uses.size();) {
     std::size_t j = i + 1;
     while (j < uses.size() && uses[j].key == uses[i].key) ++j;
-    if (j - i != 2) {
-      ++open_edges;
+    if (j - i == 1) {
+      ++boundary_edges;
+    } else if (j - i > 2) {
+      ++nonmanifold_edges;
     } else if (uses[i].forward == uses[i + 1].forward) {
       ++misoriented_edges;
     } else {
@@ -147,9 +151,9 @@ std::vector<std::array<int, 2>> shared_edges(const std::vector<std::array<int, 3
     }
     i = j;
   }
-  if (open_edges > 0) {
+  if (nonmanifold_edges > 0) {
     throw InputError(source, 0,
-                     "the mesh is not closed: " + std::to_string(open_edges) +
+                     "the mesh is not closed: " + std::to_string(boundary_edges + nonmanifold_edges) +
                          " boundary or non-manifold edges (every edge must be shared by exactly two triangles)");
   }
   if (misoriented_edges > 0) {
@@ -186,6 +190,25 @@ void check_one_part(int nt, const std::vector<std::array<int, 2>>& edge_pairs, c
 
 }  // namespace
 
+int FaceGroups::find(const std::string& name) const {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+bool FaceGroups::element_has(int element, int name) const {
+  if (element < 0 || element >= static_cast<int>(of_element.size()) || of_element[element] < 0) return false;
+  const auto& set = sets[of_element[element]];
+  return std::find(set.begin(), set.end(), name) != set.end();
+}
+
+std::string FaceGroups::listed() const {
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    text += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  }
+  return text;
+}
+
 const NameTable<Neighborhood>& neighborhood_names() {
   static const NameTable<Neighborhood> names("neighborhood",
                                              {{Neighborhood::standard, "standard"}, {Neighborhood::extended, "extended"}});
@@ -207,14 +230,27 @@ Model Model::polygon(std::vector<Eigen::Vector2d> vertices, std::string source,
 }
 
 Model Model::mesh(std::vector<Eigen::Vector3d> vertices, std::vector<std::array<int, 3>> triangles,
-                  std::string source, std::vector<long> triangle_lines) {
+                  std::string source, std::vector<long> triangle_lines, FaceGroups groups) {
   Model model;
   model.dimension_ = 3;
   model.source_ = std::move(source);
   model.vertices_ = std::move(vertices);
   model.triangles_ = std::move(triangles);
+  if (!groups.of_element.empty() && groups.of_element.size() != model.triangles_.size()) {
+    throw std::invalid_argument("face groups: " + std::to_string(groups.of_element.size()) + " entries for " +
+                                std::to_string(model.triangles_.size()) + " triangles");
+  }
+  model.groups_ = std::move(groups);
   model.build_mesh(triangle_lines);
   return model;
+}
+
+Model Model::with_normals_flipped() const {
+  if (closed()) throw std::invalid_argument("a closed model's normals point inside it: they are not flipped");
+  Model flipped = *this;
+  for (auto& normal : flipped.normals_) normal = -normal;
+  flipped.reversed_ = !reversed_;
+  return flipped;
 }
 
 std::array<int, 3> Model::element_vertices(int e) const {
@@ -310,15 +346,15 @@ void Model::build_polygon(const std::vector<long>& vertex_lines) {
 void Model::build_mesh(const std::vector<long>& triangle_lines) {
   const int nv = vertex_count();
   const int nt = static_cast<int>(triangles_.size());
-  if (nt < 4) {
-    throw InputError(source_, 0, "a closed mesh needs at least 4 triangles, found " + std::to_string(nt));
-  }
+  if (nt == 0) throw InputError(source_, 0, "the mesh has no triangles");
   for (const auto& v : vertices_) {
     if (!v.allFinite()) throw InputError(source_, 0, "vertex coordinates must be finite numbers");
   }
   check_vertex_indices(triangles_, nv, source_, triangle_lines);
-  const std::vector<std::array<int, 2>> edge_pairs = shared_edges(triangles_, source_);
-  check_one_part(nt, edge_pairs, source_);
+  const std::vector<std::array<int, 2>> edge_pairs = shared_edges(triangles_, source_, boundary_edges_);
+  // An open surface (a scan, a surface of patches like the teapot's) has no solid to split: its
+  // patches are taken as one rigid body, as the option that admits it says.
+  if (closed()) check_one_part(nt, edge_pairs, source_);
 
   const double scale = workable_size(vertices_, source_);
   centres_.resize(nt);
@@ -345,21 +381,34 @@ void Model::build_mesh(const std::vector<long>& triangle_lines) {
   Eigen::Vector3d ref = Eigen::Vector3d::Zero();
   for (const auto& v : vertices_) ref += v;
   ref /= nv;
-  double six_volume = 0.0;
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  for (const auto& tri : triangles_) {
-    const Eigen::Vector3d a = vertices_[tri[0]] - ref, b = vertices_[tri[1]] - ref,
-                          c = vertices_[tri[2]] - ref;
-    const double det = a.dot(b.cross(c));
-    six_volume += det;
-    moment += det * (a + b + c);
+  if (closed()) {
+    double six_volume = 0.0;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    for (const auto& tri : triangles_) {
+      const Eigen::Vector3d a = vertices_[tri[0]] - ref, b = vertices_[tri[1]] - ref,
+                            c = vertices_[tri[2]] - ref;
+      const double det = a.dot(b.cross(c));
+      six_volume += det;
+      moment += det * (a + b + c);
+    }
+    if (std::abs(six_volume) <= kDegenerate * scale * scale * scale) {
+      throw InputError(source_, 0, "the mesh encloses zero volume");
+    }
+    reversed_ = six_volume < 0.0;
+    content_ = std::abs(six_volume) / 6.0;
+    centroid_ = ref + moment / (4.0 * six_volume);
+  } else {
+    // No volume: the area centroid, and the winding's side as the outside.
+    double area = 0.0;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    for (int t = 0; t < nt; ++t) {
+      area += sizes_[t];
+      moment += sizes_[t] * (centres_[t] - ref);
+    }
+    reversed_ = false;
+    content_ = 0.0;
+    centroid_ = ref + moment / area;
   }
-  if (std::abs(six_volume) <= kDegenerate * scale * scale * scale) {
-    throw InputError(source_, 0, "the mesh encloses zero volume");
-  }
-  reversed_ = six_volume < 0.0;
-  content_ = std::abs(six_volume) / 6.0;
-  centroid_ = ref + moment / (4.0 * six_volume);
   for (int t = 0; t < nt; ++t) {
     // The winding's normal points outward unless the mesh is reversed.
     const Eigen::Vector3d unit = area_vectors[t] / area_vectors[t].norm();
@@ -416,7 +465,15 @@ Model refine(const Model& model, int times) {
     }
     triangles = std::move(finer);
   }
-  return Model::mesh(std::move(vertices), std::move(triangles), model.source());
+  FaceGroups groups = model.groups();
+  if (!groups.of_element.empty()) {
+    std::vector<int> finer;
+    finer.reserve(groups.of_element.size() << (2 * times));
+    for (int set : groups.of_element) finer.insert(finer.end(), std::size_t{1} << (2 * times), set);
+    groups.of_element = std::move(finer);
+  }
+  const Model refined = Model::mesh(std::move(vertices), std::move(triangles), model.source(), {}, std::move(groups));
+  return model.reversed() && !model.closed() ? refined.with_normals_flipped() : refined;
 }
 
 }  // namespace holdfast

@@ -38,7 +38,8 @@ Model load_model(const std::string& path) {
     return read_polygon(in, path);
   }
   RawMesh mesh = read_mesh_file(path);
-  return Model::mesh(std::move(mesh.vertices), std::move(mesh.triangles), path, std::move(mesh.triangle_lines));
+  return Model::mesh(std::move(mesh.vertices), std::move(mesh.triangles), path, std::move(mesh.triangle_lines),
+                     std::move(mesh.groups));
 }
 
 void save_model(const Model& model, const std::string& path) {

@@ -99,6 +99,9 @@ struct Setting {
   std::string absent;
   // What a setting of its own shape takes, for help and messages ("x,y[,z]", "element ids").
   std::string shape_placeholder, shape_allowed;
+  // The command line takes the flag more than once, its values joined as one comma list (as a
+  // list is given in Python or JSON).
+  bool repeatable = false;
 
   std::string placeholder() const;     // N, X, a|b|c, LIST, TEXT, or empty for a flag
   // On the command line: "--name", or for a flag on by default "--no-name".
@@ -313,6 +316,13 @@ class SettingsDeclaration {
       settings_detail::declaration_error("only_with(" + other + "): not an earlier setting");
     }
     bound_.back().setting.condition = SettingCondition{other, std::move(values), std::move(why_not)};
+    return *this;
+  }
+
+  // The setting declared last may be given more than once on the command line (Setting::repeatable).
+  SettingsDeclaration& repeatable() {
+    if (bound_.empty()) settings_detail::declaration_error("repeatable() follows the setting it marks");
+    bound_.back().setting.repeatable = true;
     return *this;
   }
 

@@ -322,7 +322,8 @@ Docs make_docs(const nlohmann::json& solvers) {
       "visits, subsets or evaluations; total 0 when not known), fraction, best (the best score so far,\n"
       "or None), best_force_closure, evaluations, seconds, detail. str() is the CLI's progress line.\n";
   docs.model =
-      "A closed 2D contour or closed 3D triangle mesh: holdfast.load_model(path) or\n"
+      "A closed 2D contour or 3D triangle mesh (an open surface too, which evaluating takes with\n"
+      "allow_open=True): holdfast.load_model(path) or\n"
       "Model(vertices=V, faces=F) / Model(contour=P). Its geometry reads as read-only numpy arrays.\n";
   docs.model_init =
       "Model(vertices=V, faces=F, name=None): a closed, consistently oriented triangle mesh (V: n x 3\n"
