@@ -36,6 +36,7 @@ struct ContactSettings {
   std::optional<double> lambda;                  // torque scale; empty = auto = 1 / rho
   std::optional<Eigen::Vector3d> torque_origin;  // empty = the object's centroid
   ForceNorm force_norm = ForceNorm::l1;          // read by the quality measures, not the wrenches
+  bool allow_open = false;                       // an open surface (Model::closed() false) is taken
 
   // Throws std::invalid_argument naming the bad value.
   void validate() const;
