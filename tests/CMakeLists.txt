@@ -30,6 +30,7 @@ add_executable(holdfast_tests
   test_lp_check.cpp
   test_pictures.cpp
   test_report.cpp
+  test_report_summary.cpp
   test_cli.cpp
   test_json_schema.cpp
   test_bad_input.cpp

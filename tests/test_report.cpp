@@ -432,7 +432,7 @@ TEST(Report, EveryFigureIsAValidSvgAndPng) {
     const std::string file = fs::path(base).filename().string();
     EXPECT_TRUE(contains(summary, "figures/" + file + ".png")) << file << " is not shown in the summary";
   }
-  EXPECT_EQ(figures, 25);  // 4 models x 3 labels x Q1 against m, 2 heat maps, the gaps, 6 model-and-m traces
+  EXPECT_EQ(figures, 26);  // 4 models x 3 labels x Q1 against m, 2 heat maps, the gaps, the solvers, 6 traces
   const auto q1 = test::xml::parse_xml(read_text(out + "/figures/q1-m-lshape.xy-swap.svg"));
   const std::string text = test::xml::all_text(q1);
   EXPECT_TRUE(contains(text, "lshape.xy: Q1 against m")) << text;

@@ -6,9 +6,12 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
+#include <tuple>
+#include <utility>
 
 namespace holdfast::report {
 namespace {
@@ -116,9 +119,76 @@ Figure gap_figure(const std::vector<GapRow>& gaps) {
   if (index == 0) return {};
   f.script = preamble("Gap to the best known Q1 of each case, per solver\n(gap = 1 - Q1 / best known; 0 = as good as "
                       "the best run or the proved optimum)");
+  // The key at the foot of the figure, under a margin kept for it: "set key below" drew it over
+  // the x axis' label.
   f.script += fmt::format("set xlabel \"gap to the best known Q1 (%)\"\nset ylabel \"fraction of runs with at most "
-                          "this gap\"\nset xrange [0:{}]\nset yrange [0:1.05]\nset key below\n",
+                          "this gap\"\nset xrange [0:{}]\nset yrange [0:1.05]\nset key at screen 0.5, screen 0.015 center bottom "
+                          "horizontal\nset bmargin 6\n",
                           number(std::max(1.0, 1.05 * largest)));
+  f.script += plot + "\n";
+  return f;
+}
+
+// Each solver label's best Q1 in each case, as a percentage of the case's best known Q1, one
+// marker per label, side by side at each case: which solver wins where. Only with two labels or
+// more, and only the cases with a positive best known Q1 (a percentage of 0 says nothing).
+Figure solver_figure(const Report& report) {
+  std::vector<std::string> labels;
+  for (const auto& r : report.labels) {
+    if (std::find(labels.begin(), labels.end(), r.label) == labels.end()) labels.push_back(r.label);
+  }
+  if (labels.size() < 2) return {};
+  std::map<std::tuple<std::string, int, double>, std::size_t> index_of;  // (series label, m, mu) -> x
+  std::vector<const CaseRow*> cases;
+  for (const auto& c : report.cases) {
+    if (std::max(c.q1, c.best_known_q1.value_or(0.0)) <= 0) continue;
+    index_of[{c.label, c.points, c.mu}] = cases.size();
+    cases.push_back(&c);
+  }
+  if (cases.empty()) return {};
+  Figure f{"solvers", "Each solver's best Q1 in each case, as a percentage of the best known Q1 of the case", "", ""};
+  f.width = 1080;
+  f.height = 540;
+  static const int kPointTypes[] = {7, 5, 9, 11, 13, 4, 6, 8};  // filled circle, square, triangles, ...
+  const double spread = 0.6 / static_cast<double>(labels.size());
+  std::string plot = "plot ";
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    f.data += "# " + labels[k] + "\n# case percent_of_best_known model m mu\n";
+    for (const auto& r : report.labels) {
+      const auto it = index_of.find({r.model_label, r.points, r.mu});
+      if (r.label != labels[k] || r.runs == 0 || it == index_of.end()) continue;
+      const CaseRow& c = *cases[it->second];
+      const double best = std::max(c.q1, c.best_known_q1.value_or(0.0));
+      const double x = static_cast<double>(it->second) + (static_cast<double>(k) - 0.5 * (labels.size() - 1)) * spread;
+      f.data += fmt::format("{} {} {} {} {}\n", number(x), number(100 * r.q1_best / best), quoted(c.label), c.points,
+                            number(c.mu));
+    }
+    f.data += "\n\n";
+    plot += fmt::format("{}{} index {} using 1:2 with points pt {} ps 1.1 lc rgb {} title {}", k ? ", \\\n     " : "",
+                        quoted("solvers.dat"), k, kPointTypes[k % std::size(kPointTypes)], quoted(line_colour(k)),
+                        quoted(std::as_const(labels[k])));  // (not std::quoted, which ADL finds for a string)
+  }
+  // The cases along x: "m, mu" at each, the model's name where its cases begin, a line between models.
+  std::string xtics, marks;
+  const bool every_tic = cases.size() <= 48;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const CaseRow& c = *cases[i];
+    if (every_tic || i % ((cases.size() + 47) / 48) == 0) {
+      xtics += fmt::format("{}\"{}, {}\" {}", xtics.empty() ? "" : ", ", c.points, short_number(c.mu), i);
+    }
+    if (i == 0 || cases[i - 1]->label != c.label) {
+      if (i > 0) marks += fmt::format("set arrow from {0}, graph 0 to {0}, graph 1 nohead lc rgb \"#808080\"\n", i - 0.5);
+      marks += fmt::format("set label {} at {}, graph 0.04 left rotate by 90 font \",9\" noenhanced\n",
+                           quoted(c.label), i - 0.3);
+    }
+  }
+  f.script = preamble("Each solver's best Q1 case by case, as a percentage of the best known Q1 of the case\n(the "
+                      "markers of a case side by side; x: m, mu, the cases of cases.csv in its order)");
+  f.script += fmt::format(
+      "set xlabel \"case (m, mu)\" offset 0,-0.5\nset ylabel \"best Q1 (% of the best known)\"\nset xtics ({}) rotate by "
+      "90 right font \",8\"\nset xrange [-0.6:{}]\nset yrange [0:110]\nset ytics 20\nset grid noxtics ytics\n"
+      "set key outside right top vertical\n{}",
+      xtics, number(cases.size() - 0.4), marks);
   f.script += plot + "\n";
   return f;
 }
@@ -260,6 +330,8 @@ std::vector<Figure> figures_of(const harness::RunLog& log, const Report& report,
   for (const auto& key : order) q1_figures(groups.at(key), figures);
   Figure gaps = gap_figure(report.gaps);
   if (!gaps.name.empty()) figures.push_back(std::move(gaps));
+  Figure solvers = solver_figure(report);
+  if (!solvers.name.empty()) figures.push_back(std::move(solvers));
   trace_figures(log, name_cone_edges, figures);
   baseline_figures(report.baseline, log_name(options.run_dir), log_name(options.baseline), figures);
   return figures;

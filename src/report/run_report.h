@@ -88,6 +88,10 @@ struct Drop {
   double relative_drop() const { return q1_from > 0 ? (q1_from - q1_to) / q1_from : 0.0; }
 };
 
+// A run's gap as the report gives it: within the kernel's tie tolerance of 0 it is 0 (a Q1 that
+// exceeds the best known by rounding gives -4.4e-16, which would read as better than the best).
+double reported_gap(double gap);
+
 struct GapRow {
   std::string label, solver;
   int runs = 0;       // finished runs with a gap

@@ -4,6 +4,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <map>
 
 namespace holdfast::report {
@@ -85,6 +86,30 @@ std::string baseline_markdown(const Report& r, const ReportOptions& options, con
 
 }  // namespace
 
+std::string report_title(const harness::RunLog& log) {
+  const auto& e = log.experiment;
+  if (e.is_object() && e.contains("name") && e["name"].is_string() && !e["name"].get<std::string>().empty()) {
+    return e["name"].get<std::string>();
+  }
+  // A sweep of flags alone has no name: its models and solver labels, as the log first names them.
+  std::vector<std::string> models, labels;
+  auto add = [](std::vector<std::string>& list, const std::string& item) {
+    if (std::find(list.begin(), list.end(), item) == list.end()) list.push_back(item);
+  };
+  for (const auto& row : log.rows) {
+    add(models, basename_of(row.model));
+    add(labels, row.label);
+  }
+  auto join = [](const std::vector<std::string>& list, std::size_t most) {
+    std::string text;
+    for (std::size_t i = 0; i < list.size() && i < most; ++i) text += (i ? ", " : "") + list[i];
+    if (list.size() > most) text += fmt::format(" and {} more", list.size() - most);
+    return text;
+  };
+  if (models.empty()) return "an unnamed sweep";
+  return join(models, 4) + " by " + join(labels, 6);
+}
+
 std::string incomplete_note(const harness::RunLog& log, const ReportOutcome& outcome) {
   const auto& e = log.experiment;
   const nlohmann::json none;
@@ -114,7 +139,7 @@ std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* 
     return e.is_object() && e.contains(key) && e[key].is_string() ? e[key].get<std::string>() : std::string("?");
   };
   std::string md = "<!-- holdfast report: written by `holdfast report`; regenerate rather than edit -->\n";
-  md += fmt::format("# Report: {}\n\n", text_of("name"));
+  md += fmt::format("# Report: {}\n\n", report_title(log));
   // First, so that nobody reads the findings of part of a sweep as those of the whole.
   if (outcome.partial()) md += "**" + incomplete_note(log, outcome) + ".**\n\n";
   md += fmt::format("From the run log `{}` ({} rows; sweep of {} by holdfast {} at commit {}, {} build, on {}). "
@@ -135,35 +160,61 @@ std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* 
                       "complete.\n\n",
                       outcome.recorded, outcome.planned);
   }
-  md += "| finding | verdict | measured | threshold | criterion and detail |\n|---|---|---|---|---|\n";
+  // A finding the log has no case for (another object, a range of m or mu it lacks) is named in
+  // one line, not given a row of its own: a custom sweep can test few of them.
+  std::string untested;
+  int tested = 0;
   for (const auto& f : r.findings) {
-    md += fmt::format("| {} | **{}**{} | {} | {} | {}. {} |\n", md_cell(f.claim), to_string(f.verdict),
-                      outcome.partial() ? " (partial data)" : "",
-                      short_number(f.measured), short_number(f.threshold), md_cell(f.criterion), md_cell(f.detail));
+    if (f.verdict == Verdict::not_tested) {
+      untested += (untested.empty() ? "" : "; ") + md_cell(f.claim);
+    } else {
+      ++tested;
+    }
+  }
+  if (tested > 0) {
+    md += "| finding | verdict | measured | threshold | criterion and detail |\n|---|---|---|---|---|\n";
+    for (const auto& f : r.findings) {
+      if (f.verdict == Verdict::not_tested) continue;
+      md += fmt::format("| {} | **{}**{} | {} | {} | {}. {} |\n", md_cell(f.claim), to_string(f.verdict),
+                        outcome.partial() ? " (partial data)" : "", short_number(f.measured),
+                        short_number(f.threshold), md_cell(f.criterion), md_cell(f.detail));
+    }
+  } else {
+    md += "None of the paper's findings can be tested on this run log.\n";
+  }
+  if (!untested.empty()) {
+    md += fmt::format("\nNot tested (the log has no case for {}; `findings.csv` says why): {}.\n",
+                      tested > 0 ? "them" : "any", untested);
   }
 
   if (baseline_log) md += baseline_markdown(r, options, *baseline_log, figures);
 
   md += "\n## Q1 against m and mu\n\n";
-  std::string current;
+  // One section per model and solver label, its cases in one table: the label rows come case by
+  // case (m, mu), so they are gathered by (model, label) in the order each first appears.
+  std::vector<std::vector<const LabelRow*>> sections;
+  std::map<std::pair<std::string, std::string>, std::size_t> section_of;
   for (const auto& row : r.labels) {
-    if (row.model_label + "/" + row.label != current) {
-      current = row.model_label + "/" + row.label;
-      md += fmt::format("\n### {} — {}\n\n", md_cell(row.model_label), md_cell(settings_phrase(row)));
-      const std::string base = slug(row.model_label) + "-" + slug(row.label);
-      for (const auto& f : figures) {
-        if (f.name == "q1-m-" + base || f.name == "q1-map-" + base) {
-          md += figure_markdown(f) + "\n\n";
-        }
-      }
-      md += "| m | mu | runs | best Q1 | median Q1 | worst Q1 | best known | median gap | median evaluations | median "
-            "seconds |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    const auto [it, fresh] = section_of.try_emplace({row.model_label, row.label}, sections.size());
+    if (fresh) sections.emplace_back();
+    sections[it->second].push_back(&row);
+  }
+  for (const auto& rows : sections) {
+    const LabelRow& first = *rows.front();
+    md += fmt::format("\n### {} — {}\n\n", md_cell(first.model_label), md_cell(settings_phrase(first)));
+    const std::string base = slug(first.model_label) + "-" + slug(first.label);
+    for (const auto& f : figures) {
+      if (f.name == "q1-m-" + base || f.name == "q1-map-" + base) md += figure_markdown(f) + "\n\n";
     }
-    md += fmt::format("| {} | {} | {}{} | {} | {} | {} | {} | {} | {} | {} |\n", row.points, short_number(row.mu),
-                      row.runs, row.failed ? fmt::format(" ({} failed)", row.failed) : "", short_number(row.q1_best),
-                      short_number(row.q1_median), short_number(row.q1_worst), short_number(row.best_known_q1),
-                      row.gap_median ? percent(*row.gap_median) : "—", short_number(row.evaluations_median),
-                      short_number(row.seconds_median));
+    md += "| m | mu | runs | best Q1 | median Q1 | worst Q1 | best known | median gap | median evaluations | median "
+          "seconds |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const LabelRow* row : rows) {
+      md += fmt::format("| {} | {} | {}{} | {} | {} | {} | {} | {} | {} | {} |\n", row->points, short_number(row->mu),
+                        row->runs, row->failed ? fmt::format(" ({} failed)", row->failed) : "",
+                        short_number(row->q1_best), short_number(row->q1_median), short_number(row->q1_worst),
+                        short_number(row->best_known_q1), row->gap_median ? percent(*row->gap_median) : "—",
+                        short_number(row->evaluations_median), short_number(row->seconds_median));
+    }
   }
 
   md += "\n## Monotonicity\n\nThe optimum can only grow with m and with mu; a heuristic's best Q1 (over its seeds) "
@@ -192,6 +243,13 @@ std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* 
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(g.label), g.solver,
                       g.runs, percent(g.min), percent(g.q25), percent(g.median), percent(g.q75), percent(g.max),
                       percent(g.mean), g.at_best, g.within_1, g.within_5);
+  }
+
+  for (const auto& f : figures) {
+    if (f.name != "solvers") continue;
+    md += "\n## The solvers case by case\n\nEach solver label's best Q1 in each case (model, m, mu), as a percentage "
+          "of the case's best known Q1 (`table.csv` has the numbers):\n\n" +
+          figure_markdown(f) + "\n";
   }
 
   if (!r.starts.empty()) {

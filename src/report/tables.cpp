@@ -5,12 +5,17 @@
 #include "report/statistics.h"
 
 #include <harness/run_row.h>
+#include <holdfast/sampling.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <tuple>
 
 namespace holdfast::report {
+
+double reported_gap(double gap) { return std::abs(gap) <= kTieTolerance ? 0.0 : gap; }
+
 namespace {
 
 std::vector<CaseRow> cases_of(const harness::RunLog& log, bool name_cone_edges) {
@@ -69,7 +74,7 @@ std::vector<LabelRow> labels_of(const harness::RunLog& log, bool name_cone_edges
       evaluations.push_back(static_cast<double>(row->evaluations));
       seconds.push_back(row->seconds);
       r.seconds_total += row->seconds;
-      if (row->gap) gaps.push_back(*row->gap);
+      if (row->gap) gaps.push_back(reported_gap(*row->gap));
       if (row->best_known_q1) r.best_known_q1 = row->best_known_q1;
     }
     if (r.runs > 0) {
@@ -116,7 +121,7 @@ std::vector<GapRow> gaps_of(const harness::RunLog& log) {
     for (const auto& row : log.rows) {
       if (row.label != label || !usable(row)) continue;
       g.solver = row.solver;
-      if (row.gap) g.sorted.push_back(*row.gap);
+      if (row.gap) g.sorted.push_back(reported_gap(*row.gap));
     }
     std::sort(g.sorted.begin(), g.sorted.end());
     g.runs = static_cast<int>(g.sorted.size());

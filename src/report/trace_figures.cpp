@@ -74,6 +74,9 @@ std::pair<double, double> decades(const std::vector<std::vector<TracePoint>>& tr
   return {std::pow(10.0, from), std::pow(10.0, std::max(to, from + 1))};
 }
 
+// The dash pattern of the i-th line: solid, then dashes and dots of gnuplot's own patterns.
+std::string dash(std::size_t i) { return fmt::format("dt {}", i % 5 + 1); }
+
 }  // namespace
 
 // One figure per series and m, one row of panels per mu (a single row, one line per mu, when the
@@ -168,13 +171,17 @@ void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector
                                       : fmt::format("{}, one line per mu: {}", labels.front(), spread))));
     // A curve: the band from the worst seed to the best (none for a single seed: it would be the
     // line), and the median.
-    auto curve = [&file](const Curve& c, bool by_seconds, const std::string& rgb, bool first_of_plot) {
+    // Each line its own dash pattern as well as its colour: where two solvers' medians coincide
+    // (swap under polish), the one drawn first still shows through the gaps of the other.
+    auto curve = [&file](const Curve& c, bool by_seconds, std::size_t style, bool first_of_plot) {
+      const std::string rgb = quoted(line_colour(style));
       const std::size_t index = c.block + (by_seconds ? 1 : 0);
       std::string text = first_of_plot ? "plot " : ", \\\n     ";
       if (c.seeds > 1) {
         text += fmt::format("{} index {} using 1:3:4 with filledcurves lc rgb {} notitle, \\\n     ", file, index, rgb);
       }
-      return text + fmt::format("{} index {} using 1:2 with lines lw 2 lc rgb {} notitle", file, index, rgb);
+      return text + fmt::format("{} index {} using 1:2 with lines lw 2 {} lc rgb {} notitle", file, index,
+                                dash(style), rgb);
     };
     const auto evaluations = decades(every_trace, false), seconds = decades(every_trace, true);
     for (int r = 0; r < rows; ++r) {
@@ -198,11 +205,11 @@ void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector
         std::string plot;
         if (row_per_mu) {
           for (const Curve& c : panel_rows[r].curves) {
-            plot += curve(c, by_seconds, quoted(line_colour(colour.at(c.label))), plot.empty());
+            plot += curve(c, by_seconds, colour.at(c.label), plot.empty());
           }
         } else {
           for (std::size_t j = 0; j < panel_rows.size(); ++j) {
-            plot += curve(panel_rows[j].curves.front(), by_seconds, quoted(line_colour(j)), plot.empty());
+            plot += curve(panel_rows[j].curves.front(), by_seconds, j, plot.empty());
           }
         }
         f.script += plot + "\n";
@@ -215,14 +222,15 @@ void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector
         const auto& counts = seeds.at(label);
         const std::string count = counts.size() == 1 ? plural(*counts.begin(), "seed")
                                                      : fmt::format("{} to {} seeds", *counts.begin(), *counts.rbegin());
-        entries.push_back(fmt::format("with lines lw 2 lc rgb {} title {}", quoted(line_colour(colour.at(label))),
+        entries.push_back(fmt::format("with lines lw 2 {} lc rgb {} title {}", dash(colour.at(label)),
+                                      quoted(line_colour(colour.at(label))),
                                       quoted(fmt::format("{} ({})", label, count))));
       }
     } else {
       for (std::size_t j = 0; j < panel_rows.size(); ++j) {
         const Row& row = panel_rows[j];
         entries.push_back(fmt::format(
-            "with lines lw 2 lc rgb {} title {}", quoted(line_colour(j)),
+            "with lines lw 2 {} lc rgb {} title {}", dash(j), quoted(line_colour(j)),
             quoted(several_seeds  // else the title says: a single seed
                        ? fmt::format("mu = {} ({})", short_number(row.mu), plural(row.curves.front().seeds, "seed"))
                        : "mu = " + short_number(row.mu))));

@@ -8,7 +8,8 @@ set xlabel "gap to the best known Q1 (%)"
 set ylabel "fraction of runs with at most this gap"
 set xrange [0:105]
 set yrange [0:1.05]
-set key below
+set key at screen 0.5, screen 0.015 center bottom horizontal
+set bmargin 6
 plot "gaps.dat" index 0 using 1:2 with steps lw 2 lc rgb "#0072b2" title "swap (144 runs)", \
      "gaps.dat" index 1 using 1:2 with steps lw 2 lc rgb "#d55e00" title "exhaustive (48 runs)", \
      "gaps.dat" index 2 using 1:2 with steps lw 2 lc rgb "#009e73" title "anneal (144 runs)"

@@ -248,6 +248,14 @@ set terminal pngcairo size 720,480 font "DejaVu Sans,10" background rgb "white"
 set output "gaps.png"
 load "gaps.gp"
 set output
+set terminal svg size 1080,540 dynamic font "DejaVu Sans,12" background rgb "white"
+set output "solvers.svg"
+load "solvers.gp"
+set output
+set terminal pngcairo size 1080,540 font "DejaVu Sans,10" background rgb "white"
+set output "solvers.png"
+load "solvers.gp"
+set output
 set terminal svg size 1080,855 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-dodecahedron-60.off-candidates-0-59-2-m4.svg"
 load "trace-dodecahedron-60.off-candidates-0-59-2-m4.gp"

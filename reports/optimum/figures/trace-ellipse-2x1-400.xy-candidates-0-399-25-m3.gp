@@ -21,10 +21,10 @@ set xrange [1:1000]
 set title "mu = 0.05: best known Q1 0.03768 (the optimum)" noenhanced font ",11"
 unset xlabel
 plot "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 0 using 1:3:4 with filledcurves lc rgb "#0072b2" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 0 using 1:2 with lines lw 2 lc rgb "#0072b2" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 2 using 1:2 with lines lw 2 lc rgb "#d55e00" notitle, \
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 0 using 1:2 with lines lw 2 dt 1 lc rgb "#0072b2" notitle, \
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 2 using 1:2 with lines lw 2 dt 2 lc rgb "#d55e00" notitle, \
      "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 4 using 1:3:4 with filledcurves lc rgb "#009e73" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 4 using 1:2 with lines lw 2 lc rgb "#009e73" notitle
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 4 using 1:2 with lines lw 2 dt 3 lc rgb "#009e73" notitle
 set lmargin at screen 0.5625
 set rmargin at screen 0.985
 set tmargin at screen 0.8713450292
@@ -33,10 +33,10 @@ set xrange [1e-05:0.1]
 set title "mu = 0.05" noenhanced font ",11"
 unset xlabel
 plot "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 1 using 1:3:4 with filledcurves lc rgb "#0072b2" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 1 using 1:2 with lines lw 2 lc rgb "#0072b2" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 3 using 1:2 with lines lw 2 lc rgb "#d55e00" notitle, \
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 1 using 1:2 with lines lw 2 dt 1 lc rgb "#0072b2" notitle, \
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 3 using 1:2 with lines lw 2 dt 2 lc rgb "#d55e00" notitle, \
      "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 5 using 1:3:4 with filledcurves lc rgb "#009e73" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 5 using 1:2 with lines lw 2 lc rgb "#009e73" notitle
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 5 using 1:2 with lines lw 2 dt 3 lc rgb "#009e73" notitle
 set lmargin at screen 0.07
 set rmargin at screen 0.4925
 set tmargin at screen 0.5789473684
@@ -45,10 +45,10 @@ set xrange [1:1000]
 set title "mu = 0.1: best known Q1 0.07826 (the optimum)" noenhanced font ",11"
 unset xlabel
 plot "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 6 using 1:3:4 with filledcurves lc rgb "#0072b2" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 6 using 1:2 with lines lw 2 lc rgb "#0072b2" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 8 using 1:2 with lines lw 2 lc rgb "#d55e00" notitle, \
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 6 using 1:2 with lines lw 2 dt 1 lc rgb "#0072b2" notitle, \
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 8 using 1:2 with lines lw 2 dt 2 lc rgb "#d55e00" notitle, \
      "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 10 using 1:3:4 with filledcurves lc rgb "#009e73" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 10 using 1:2 with lines lw 2 lc rgb "#009e73" notitle
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 10 using 1:2 with lines lw 2 dt 3 lc rgb "#009e73" notitle
 set lmargin at screen 0.5625
 set rmargin at screen 0.985
 set tmargin at screen 0.5789473684
@@ -57,10 +57,10 @@ set xrange [1e-05:0.1]
 set title "mu = 0.1" noenhanced font ",11"
 unset xlabel
 plot "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 7 using 1:3:4 with filledcurves lc rgb "#0072b2" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 7 using 1:2 with lines lw 2 lc rgb "#0072b2" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 9 using 1:2 with lines lw 2 lc rgb "#d55e00" notitle, \
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 7 using 1:2 with lines lw 2 dt 1 lc rgb "#0072b2" notitle, \
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 9 using 1:2 with lines lw 2 dt 2 lc rgb "#d55e00" notitle, \
      "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 11 using 1:3:4 with filledcurves lc rgb "#009e73" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 11 using 1:2 with lines lw 2 lc rgb "#009e73" notitle
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 11 using 1:2 with lines lw 2 dt 3 lc rgb "#009e73" notitle
 set lmargin at screen 0.07
 set rmargin at screen 0.4925
 set tmargin at screen 0.2865497076
@@ -69,10 +69,10 @@ set xrange [1:1000]
 set title "mu = 0.2: best known Q1 0.1587 (the optimum)" noenhanced font ",11"
 set xlabel "quality evaluations"
 plot "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 12 using 1:3:4 with filledcurves lc rgb "#0072b2" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 12 using 1:2 with lines lw 2 lc rgb "#0072b2" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 14 using 1:2 with lines lw 2 lc rgb "#d55e00" notitle, \
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 12 using 1:2 with lines lw 2 dt 1 lc rgb "#0072b2" notitle, \
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 14 using 1:2 with lines lw 2 dt 2 lc rgb "#d55e00" notitle, \
      "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 16 using 1:3:4 with filledcurves lc rgb "#009e73" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 16 using 1:2 with lines lw 2 lc rgb "#009e73" notitle
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 16 using 1:2 with lines lw 2 dt 3 lc rgb "#009e73" notitle
 set lmargin at screen 0.5625
 set rmargin at screen 0.985
 set tmargin at screen 0.2865497076
@@ -81,10 +81,10 @@ set xrange [1e-05:0.1]
 set title "mu = 0.2" noenhanced font ",11"
 set xlabel "wall time since the solve began (s)"
 plot "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 13 using 1:3:4 with filledcurves lc rgb "#0072b2" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 13 using 1:2 with lines lw 2 lc rgb "#0072b2" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 15 using 1:2 with lines lw 2 lc rgb "#d55e00" notitle, \
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 13 using 1:2 with lines lw 2 dt 1 lc rgb "#0072b2" notitle, \
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 15 using 1:2 with lines lw 2 dt 2 lc rgb "#d55e00" notitle, \
      "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 17 using 1:3:4 with filledcurves lc rgb "#009e73" notitle, \
-     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 17 using 1:2 with lines lw 2 lc rgb "#009e73" notitle
+     "trace-ellipse-2x1-400.xy-candidates-0-399-25-m3.dat" index 17 using 1:2 with lines lw 2 dt 3 lc rgb "#009e73" notitle
 set lmargin at screen 0.07
 set rmargin at screen 0.985
 set tmargin at screen 0.9461988304
@@ -99,7 +99,7 @@ set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal samplen 3 width 2
 plot NaN notitle, \
-     keyentry with lines lw 2 lc rgb "#0072b2" title "swap (3 seeds)", \
-     keyentry with lines lw 2 lc rgb "#d55e00" title "exhaustive (1 seed)", \
-     keyentry with lines lw 2 lc rgb "#009e73" title "anneal (3 seeds)"
+     keyentry with lines lw 2 dt 1 lc rgb "#0072b2" title "swap (3 seeds)", \
+     keyentry with lines lw 2 dt 2 lc rgb "#d55e00" title "exhaustive (1 seed)", \
+     keyentry with lines lw 2 dt 3 lc rgb "#009e73" title "anneal (3 seeds)"
 unset multiplot

@@ -20,12 +20,12 @@ set bmargin at screen 0.1182795699
 set xrange [1:1000]
 set title "against quality evaluations" noenhanced font ",11"
 set xlabel "quality evaluations"
-plot "trace-pawn-1248.off-m4.dat" index 0 using 1:2 with lines lw 2 lc rgb "#0072b2" notitle, \
-     "trace-pawn-1248.off-m4.dat" index 2 using 1:2 with lines lw 2 lc rgb "#d55e00" notitle, \
-     "trace-pawn-1248.off-m4.dat" index 4 using 1:2 with lines lw 2 lc rgb "#009e73" notitle, \
-     "trace-pawn-1248.off-m4.dat" index 6 using 1:2 with lines lw 2 lc rgb "#cc79a7" notitle, \
-     "trace-pawn-1248.off-m4.dat" index 8 using 1:2 with lines lw 2 lc rgb "#e69f00" notitle, \
-     "trace-pawn-1248.off-m4.dat" index 10 using 1:2 with lines lw 2 lc rgb "#56b4e9" notitle
+plot "trace-pawn-1248.off-m4.dat" index 0 using 1:2 with lines lw 2 dt 1 lc rgb "#0072b2" notitle, \
+     "trace-pawn-1248.off-m4.dat" index 2 using 1:2 with lines lw 2 dt 2 lc rgb "#d55e00" notitle, \
+     "trace-pawn-1248.off-m4.dat" index 4 using 1:2 with lines lw 2 dt 3 lc rgb "#009e73" notitle, \
+     "trace-pawn-1248.off-m4.dat" index 6 using 1:2 with lines lw 2 dt 4 lc rgb "#cc79a7" notitle, \
+     "trace-pawn-1248.off-m4.dat" index 8 using 1:2 with lines lw 2 dt 5 lc rgb "#e69f00" notitle, \
+     "trace-pawn-1248.off-m4.dat" index 10 using 1:2 with lines lw 2 dt 1 lc rgb "#56b4e9" notitle
 set lmargin at screen 0.5625
 set rmargin at screen 0.985
 set tmargin at screen 0.7634408602
@@ -33,12 +33,12 @@ set bmargin at screen 0.1182795699
 set xrange [1e-05:0.1]
 set title "against wall time" noenhanced font ",11"
 set xlabel "wall time since the solve began (s)"
-plot "trace-pawn-1248.off-m4.dat" index 1 using 1:2 with lines lw 2 lc rgb "#0072b2" notitle, \
-     "trace-pawn-1248.off-m4.dat" index 3 using 1:2 with lines lw 2 lc rgb "#d55e00" notitle, \
-     "trace-pawn-1248.off-m4.dat" index 5 using 1:2 with lines lw 2 lc rgb "#009e73" notitle, \
-     "trace-pawn-1248.off-m4.dat" index 7 using 1:2 with lines lw 2 lc rgb "#cc79a7" notitle, \
-     "trace-pawn-1248.off-m4.dat" index 9 using 1:2 with lines lw 2 lc rgb "#e69f00" notitle, \
-     "trace-pawn-1248.off-m4.dat" index 11 using 1:2 with lines lw 2 lc rgb "#56b4e9" notitle
+plot "trace-pawn-1248.off-m4.dat" index 1 using 1:2 with lines lw 2 dt 1 lc rgb "#0072b2" notitle, \
+     "trace-pawn-1248.off-m4.dat" index 3 using 1:2 with lines lw 2 dt 2 lc rgb "#d55e00" notitle, \
+     "trace-pawn-1248.off-m4.dat" index 5 using 1:2 with lines lw 2 dt 3 lc rgb "#009e73" notitle, \
+     "trace-pawn-1248.off-m4.dat" index 7 using 1:2 with lines lw 2 dt 4 lc rgb "#cc79a7" notitle, \
+     "trace-pawn-1248.off-m4.dat" index 9 using 1:2 with lines lw 2 dt 5 lc rgb "#e69f00" notitle, \
+     "trace-pawn-1248.off-m4.dat" index 11 using 1:2 with lines lw 2 dt 1 lc rgb "#56b4e9" notitle
 set lmargin at screen 0.07
 set rmargin at screen 0.985
 set tmargin at screen 0.9010752688
@@ -53,10 +53,10 @@ set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal samplen 3 width 2
 plot NaN notitle, \
-     keyentry with lines lw 2 lc rgb "#0072b2" title "mu = 0.01", \
-     keyentry with lines lw 2 lc rgb "#d55e00" title "mu = 0.05", \
-     keyentry with lines lw 2 lc rgb "#009e73" title "mu = 0.1", \
-     keyentry with lines lw 2 lc rgb "#cc79a7" title "mu = 0.15", \
-     keyentry with lines lw 2 lc rgb "#e69f00" title "mu = 0.2", \
-     keyentry with lines lw 2 lc rgb "#56b4e9" title "mu = 0.25"
+     keyentry with lines lw 2 dt 1 lc rgb "#0072b2" title "mu = 0.01", \
+     keyentry with lines lw 2 dt 2 lc rgb "#d55e00" title "mu = 0.05", \
+     keyentry with lines lw 2 dt 3 lc rgb "#009e73" title "mu = 0.1", \
+     keyentry with lines lw 2 dt 4 lc rgb "#cc79a7" title "mu = 0.15", \
+     keyentry with lines lw 2 dt 5 lc rgb "#e69f00" title "mu = 0.2", \
+     keyentry with lines lw 2 dt 1 lc rgb "#56b4e9" title "mu = 0.25"
 unset multiplot

@@ -152,6 +152,14 @@ set terminal pngcairo size 720,480 font "DejaVu Sans,10" background rgb "white"
 set output "gaps.png"
 load "gaps.gp"
 set output
+set terminal svg size 1080,540 dynamic font "DejaVu Sans,12" background rgb "white"
+set output "solvers.svg"
+load "solvers.gp"
+set output
+set terminal pngcairo size 1080,540 font "DejaVu Sans,10" background rgb "white"
+set output "solvers.png"
+load "solvers.gp"
+set output
 set terminal svg size 1080,605 dynamic font "DejaVu Sans,12" background rgb "white"
 set output "trace-cube.off-m4.svg"
 load "trace-cube.off-m4.gp"

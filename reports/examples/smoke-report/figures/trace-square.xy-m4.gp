@@ -21,10 +21,10 @@ set xrange [1:10]
 set title "mu = 0.1: best known Q1 0.07071 (the optimum)" noenhanced font ",11"
 unset xlabel
 plot "trace-square.xy-m4.dat" index 0 using 1:3:4 with filledcurves lc rgb "#0072b2" notitle, \
-     "trace-square.xy-m4.dat" index 0 using 1:2 with lines lw 2 lc rgb "#0072b2" notitle, \
+     "trace-square.xy-m4.dat" index 0 using 1:2 with lines lw 2 dt 1 lc rgb "#0072b2" notitle, \
      "trace-square.xy-m4.dat" index 2 using 1:3:4 with filledcurves lc rgb "#d55e00" notitle, \
-     "trace-square.xy-m4.dat" index 2 using 1:2 with lines lw 2 lc rgb "#d55e00" notitle, \
-     "trace-square.xy-m4.dat" index 4 using 1:2 with lines lw 2 lc rgb "#009e73" notitle
+     "trace-square.xy-m4.dat" index 2 using 1:2 with lines lw 2 dt 2 lc rgb "#d55e00" notitle, \
+     "trace-square.xy-m4.dat" index 4 using 1:2 with lines lw 2 dt 3 lc rgb "#009e73" notitle
 set lmargin at screen 0.5625
 set rmargin at screen 0.985
 set tmargin at screen 0.8181818182
@@ -33,10 +33,10 @@ set xrange [1e-06:0.01]
 set title "mu = 0.1" noenhanced font ",11"
 unset xlabel
 plot "trace-square.xy-m4.dat" index 1 using 1:3:4 with filledcurves lc rgb "#0072b2" notitle, \
-     "trace-square.xy-m4.dat" index 1 using 1:2 with lines lw 2 lc rgb "#0072b2" notitle, \
+     "trace-square.xy-m4.dat" index 1 using 1:2 with lines lw 2 dt 1 lc rgb "#0072b2" notitle, \
      "trace-square.xy-m4.dat" index 3 using 1:3:4 with filledcurves lc rgb "#d55e00" notitle, \
-     "trace-square.xy-m4.dat" index 3 using 1:2 with lines lw 2 lc rgb "#d55e00" notitle, \
-     "trace-square.xy-m4.dat" index 5 using 1:2 with lines lw 2 lc rgb "#009e73" notitle
+     "trace-square.xy-m4.dat" index 3 using 1:2 with lines lw 2 dt 2 lc rgb "#d55e00" notitle, \
+     "trace-square.xy-m4.dat" index 5 using 1:2 with lines lw 2 dt 3 lc rgb "#009e73" notitle
 set lmargin at screen 0.07
 set rmargin at screen 0.4925
 set tmargin at screen 0.4049586777
@@ -45,10 +45,10 @@ set xrange [1:10]
 set title "mu = 0.5: best known Q1 0.3536 (the optimum)" noenhanced font ",11"
 set xlabel "quality evaluations"
 plot "trace-square.xy-m4.dat" index 6 using 1:3:4 with filledcurves lc rgb "#0072b2" notitle, \
-     "trace-square.xy-m4.dat" index 6 using 1:2 with lines lw 2 lc rgb "#0072b2" notitle, \
+     "trace-square.xy-m4.dat" index 6 using 1:2 with lines lw 2 dt 1 lc rgb "#0072b2" notitle, \
      "trace-square.xy-m4.dat" index 8 using 1:3:4 with filledcurves lc rgb "#d55e00" notitle, \
-     "trace-square.xy-m4.dat" index 8 using 1:2 with lines lw 2 lc rgb "#d55e00" notitle, \
-     "trace-square.xy-m4.dat" index 10 using 1:2 with lines lw 2 lc rgb "#009e73" notitle
+     "trace-square.xy-m4.dat" index 8 using 1:2 with lines lw 2 dt 2 lc rgb "#d55e00" notitle, \
+     "trace-square.xy-m4.dat" index 10 using 1:2 with lines lw 2 dt 3 lc rgb "#009e73" notitle
 set lmargin at screen 0.5625
 set rmargin at screen 0.985
 set tmargin at screen 0.4049586777
@@ -57,10 +57,10 @@ set xrange [1e-06:0.01]
 set title "mu = 0.5" noenhanced font ",11"
 set xlabel "wall time since the solve began (s)"
 plot "trace-square.xy-m4.dat" index 7 using 1:3:4 with filledcurves lc rgb "#0072b2" notitle, \
-     "trace-square.xy-m4.dat" index 7 using 1:2 with lines lw 2 lc rgb "#0072b2" notitle, \
+     "trace-square.xy-m4.dat" index 7 using 1:2 with lines lw 2 dt 1 lc rgb "#0072b2" notitle, \
      "trace-square.xy-m4.dat" index 9 using 1:3:4 with filledcurves lc rgb "#d55e00" notitle, \
-     "trace-square.xy-m4.dat" index 9 using 1:2 with lines lw 2 lc rgb "#d55e00" notitle, \
-     "trace-square.xy-m4.dat" index 11 using 1:2 with lines lw 2 lc rgb "#009e73" notitle
+     "trace-square.xy-m4.dat" index 9 using 1:2 with lines lw 2 dt 2 lc rgb "#d55e00" notitle, \
+     "trace-square.xy-m4.dat" index 11 using 1:2 with lines lw 2 dt 3 lc rgb "#009e73" notitle
 set lmargin at screen 0.07
 set rmargin at screen 0.985
 set tmargin at screen 0.9239669421
@@ -75,7 +75,7 @@ set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal samplen 3 width 2
 plot NaN notitle, \
-     keyentry with lines lw 2 lc rgb "#0072b2" title "swap (2 seeds)", \
-     keyentry with lines lw 2 lc rgb "#d55e00" title "swap-random (2 seeds)", \
-     keyentry with lines lw 2 lc rgb "#009e73" title "exhaustive (1 seed)"
+     keyentry with lines lw 2 dt 1 lc rgb "#0072b2" title "swap (2 seeds)", \
+     keyentry with lines lw 2 dt 2 lc rgb "#d55e00" title "swap-random (2 seeds)", \
+     keyentry with lines lw 2 dt 3 lc rgb "#009e73" title "exhaustive (1 seed)"
 unset multiplot

@@ -1,0 +1,272 @@
+// What a reader of a report sees (issue 22, items 9, 10 and 13): summary.md has one section per
+// model and solver label, each figure once; a sweep of flags alone has a title, its findings
+// only where the log can test them, a figure of the solvers case by case whose numbers are
+// recomputed here from the tables; trace lines differ in dash as well as colour; gaps round to 0
+// within the tie tolerance.
+#include <gtest/gtest.h>
+#include <harness/csv.h>
+#include <harness/run_log.h>
+#include <harness/run_row.h>
+#include <harness/sweep.h>
+#include <report/run_report.h>
+#include <report/summary.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "test_support.h"
+
+using namespace holdfast;
+using holdfast::test::contains;
+using holdfast::test::dataset;
+using holdfast::test::list_dir;
+using holdfast::test::read_text;
+using holdfast::test::run_cli;
+using holdfast::test::temp_dir;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string source(const std::string& path) { return dataset("../" + path); }
+
+std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
+  const auto records = harness::parse_csv(read_text(path), path);
+  std::vector<std::map<std::string, std::string>> rows;
+  for (std::size_t i = 1; i < records.size(); ++i) {
+    std::map<std::string, std::string> row;
+    for (std::size_t k = 0; k < records[0].fields.size() && k < records[i].fields.size(); ++k) {
+      row[records[0].fields[k]] = records[i].fields[k];
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// summary.md's "Q1 against m and mu": one "### model — label" section per (model, label) of
+// table.csv, in one table of all its rows; every figure of the summary embedded once.
+void expect_one_section_per_label(const std::string& summary, const std::string& table_csv, const std::string& what) {
+  std::set<std::pair<std::string, std::string>> labels;
+  const auto table = read_csv(table_csv);
+  for (const auto& row : table) labels.insert({row.at("model"), row.at("label")});
+  const auto lines = lines_of(summary);
+  std::set<std::string> headings;
+  std::map<std::string, int> embeds;
+  std::size_t sections = 0, label_rows = 0;
+  bool in_q1 = false;
+  for (const auto& line : lines) {
+    if (line.rfind("## ", 0) == 0) in_q1 = line == "## Q1 against m and mu";
+    if (in_q1 && line.rfind("### ", 0) == 0) {
+      ++sections;
+      EXPECT_TRUE(headings.insert(line).second) << what << ": a second section " << line;
+    }
+    // The rows of the per-label tables: "| m | mu | runs | ..." rows begin with a number.
+    if (in_q1 && std::regex_search(line, std::regex("^\\| [0-9]+ \\| "))) ++label_rows;
+    static const std::regex embed("!\\[[^\\]]*\\]\\(figures/([^)]+)\\.png\\)");
+    for (auto it = std::sregex_iterator(line.begin(), line.end(), embed); it != std::sregex_iterator(); ++it) {
+      ++embeds[(*it)[1]];
+    }
+  }
+  EXPECT_EQ(sections, labels.size()) << what;
+  EXPECT_EQ(label_rows, table.size()) << what;
+  EXPECT_FALSE(embeds.empty()) << what;
+  for (const auto& [figure, count] : embeds) EXPECT_EQ(count, 1) << what << ": figure " << figure;
+}
+
+// The report of a fresh sweep by flags alone over two 2D models, two solvers: swap and polish
+// (polish often ends where swap does: the trace lines that hid each other).
+struct FlagsOnlySweep {
+  std::string dir;
+  FlagsOnlySweep() : dir(temp_dir()) {
+    const auto sweep = run_cli({"sweep", "--model", dataset("square.xy"), "--model", dataset("lshape.xy"), "--solver",
+                                "swap", "--solver", "polish", "--points", "3-4", "--mu", "0,0.2", "--quiet", "--output",
+                                dir + "/run"});
+    EXPECT_EQ(sweep.status, 0) << sweep.err;
+    const auto report = run_cli({"report", dir + "/run", "-o", dir + "/report", "--no-figures"});
+    EXPECT_EQ(report.status, 0) << report.err;
+  }
+  std::string report(const std::string& file) const { return dir + "/report/" + file; }
+};
+
+const FlagsOnlySweep& flags_only_sweep() {
+  static const FlagsOnlySweep sweep;
+  return sweep;
+}
+
+}  // namespace
+
+// Issue 22.9: the committed reports had a section per (model, solver) for each case (144
+// sections and 305 embeds of 47 figures in reports/optimum).
+TEST(ReportSummary, CommittedSummariesHaveOneSectionPerModelAndSolverAndEachFigureOnce) {
+  for (const char* committed : {"reports/examples/smoke-report", "reports/paper", "reports/paper-all-elements",
+                                "reports/paper-warm", "reports/optimum"}) {
+    if (!fs::exists(source(committed) + "/summary.md")) continue;
+    expect_one_section_per_label(read_text(source(committed) + "/summary.md"), source(committed) + "/table.csv",
+                                 committed);
+  }
+}
+
+// The committed summary is what the report writes now, from its findings on (above them the
+// summary names the folders and the command it was made with, which differ here).
+TEST(ReportSummary, CommittedSummaryIsRegeneratedFromTheFindingsOn) {
+  const std::string committed = source("reports/optimum");
+  if (!fs::exists(committed + "/summary.md")) GTEST_SKIP() << "no reports/optimum";
+  const std::string out = temp_dir() + "/optimum";
+  const auto run = run_cli({"report", source("reports/optimum-run"), "-o", out, "--no-figures"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  auto from_findings = [](const std::string& text) { return text.substr(text.find("## The paper's findings")); };
+  EXPECT_EQ(from_findings(read_text(out + "/summary.md")), from_findings(read_text(committed + "/summary.md")))
+      << "regenerate with holdfast report reports/optimum-run -o reports/optimum";
+  expect_one_section_per_label(read_text(out + "/summary.md"), out + "/table.csv", "regenerated optimum");
+}
+
+// Issue 22.10: a sweep of flags alone has no name; the title says what it swept.
+TEST(ReportSummary, AFlagsOnlySweepIsTitledByItsModelsAndSolvers) {
+  const auto& sweep = flags_only_sweep();
+  const std::string summary = read_text(sweep.report("summary.md"));
+  EXPECT_TRUE(contains(summary, "\n# Report: square.xy, lshape.xy by swap, polish\n")) << summary.substr(0, 300);
+  const auto log = harness::read_run_log(sweep.dir + "/run");
+  EXPECT_EQ(report::report_title(log), "square.xy, lshape.xy by swap, polish");
+  harness::RunLog named = log;
+  named.experiment["name"] = "mine";
+  EXPECT_EQ(report::report_title(named), "mine");
+}
+
+// Only the findings the log can test get a row; the others are named in one line. findings.csv
+// keeps every finding with its verdict.
+TEST(ReportSummary, UntestedFindingsAreNamedInOneLine) {
+  const auto& sweep = flags_only_sweep();
+  const std::string summary = read_text(sweep.report("summary.md"));
+  int tested = 0, untested = 0;
+  std::string untested_line;
+  for (const auto& line : lines_of(summary)) {
+    if (line.rfind("Not tested (", 0) == 0) untested_line = line;
+  }
+  for (const auto& row : read_csv(sweep.report("findings.csv"))) {
+    const std::string claim = row.at("claim");
+    if (row.at("verdict") == "not tested") {
+      ++untested;
+      EXPECT_TRUE(contains(untested_line, claim)) << claim;
+      EXPECT_FALSE(contains(summary, "| " + claim + " |")) << claim << " has a row of its own";
+    } else {
+      ++tested;
+      EXPECT_TRUE(contains(summary, "| " + claim + " | **" + row.at("verdict") + "**")) << claim;
+    }
+  }
+  EXPECT_GT(untested, 0);  // two small 2D models cannot test the pawn's or the tetrahedron's findings
+  EXPECT_GT(tested, 0);
+  EXPECT_FALSE(contains(summary, "**not tested**"));
+}
+
+// The solvers case by case: each label's best Q1 of each case as a percentage of the case's best
+// known Q1, recomputed here from table.csv and cases.csv; one marker type per label, and the
+// summary shows the figure once.
+TEST(ReportSummary, TheSolversFigureIsRecomputedFromTheTables) {
+  const auto& sweep = flags_only_sweep();
+  std::map<std::tuple<std::string, std::string, std::string>, double> best;  // model, m, mu
+  for (const auto& c : read_csv(sweep.report("cases.csv"))) {
+    double b = std::stod(c.at("q1"));
+    if (!c.at("best_known_q1").empty()) b = std::max(b, std::stod(c.at("best_known_q1")));
+    best[{c.at("model"), c.at("points"), c.at("mu")}] = b;
+  }
+  std::map<std::string, std::map<std::pair<std::string, std::pair<int, double>>, double>> expected;  // label -> case
+  for (const auto& row : read_csv(sweep.report("table.csv"))) {
+    const double b = best.at({row.at("model"), row.at("points"), row.at("mu")});
+    if (b <= 0) continue;
+    expected[row.at("label")][{row.at("model"), {std::stoi(row.at("points")), std::stod(row.at("mu"))}}] =
+        100 * std::stod(row.at("q1_best")) / b;
+  }
+  ASSERT_EQ(expected.size(), 2u);
+  const std::string data = read_text(sweep.report("figures/solvers.dat"));
+  std::string label;
+  std::map<std::string, int> seen;
+  for (const auto& line : lines_of(data)) {
+    if (line.rfind("# ", 0) == 0 && line.rfind("# case", 0) != 0) label = line.substr(2);
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream in(line);
+    double x = 0, percent = 0, mu = 0;
+    int m = 0;
+    std::string model;
+    in >> x >> percent >> std::quoted(model) >> m >> mu;
+    ASSERT_TRUE(expected.count(label)) << label;
+    const auto it = expected[label].find({model, {m, mu}});
+    ASSERT_NE(it, expected[label].end()) << line;
+    EXPECT_NEAR(percent, it->second, 1e-6) << line;
+    ++seen[label];
+  }
+  for (const auto& [name, cases] : expected) EXPECT_EQ(seen[name], static_cast<int>(cases.size())) << name;
+  const std::string script = read_text(sweep.report("figures/solvers.gp"));
+  std::set<std::string> point_types;
+  static const std::regex point_type("with points pt ([0-9]+)");
+  for (auto it = std::sregex_iterator(script.begin(), script.end(), point_type); it != std::sregex_iterator(); ++it) {
+    point_types.insert((*it)[1]);
+  }
+  EXPECT_EQ(point_types.size(), 2u) << script;
+  EXPECT_TRUE(contains(read_text(sweep.report("summary.md")), "](figures/solvers.png)"));
+}
+
+// In a trace figure of several labels each label's lines have a dash pattern of their own, the
+// same in every panel and in the key.
+TEST(ReportSummary, TraceLinesDifferInDashAsWellAsColour) {
+  const auto& sweep = flags_only_sweep();
+  int figures = 0;
+  for (const auto& name : list_dir(sweep.report("figures"))) {
+    if (name.rfind("trace-", 0) != 0 || name.substr(name.size() - 3) != ".gp") continue;
+    ++figures;
+    const std::string script = read_text(sweep.report("figures/" + name));
+    std::map<std::string, std::set<std::string>> dashes_of;  // colour -> dash patterns
+    static const std::regex line("with lines lw 2 dt ([0-9]+) lc rgb \"(#[0-9a-f]+)\"");
+    for (auto it = std::sregex_iterator(script.begin(), script.end(), line); it != std::sregex_iterator(); ++it) {
+      dashes_of[(*it)[2]].insert((*it)[1]);
+    }
+    ASSERT_EQ(dashes_of.size(), 2u) << name;  // swap and polish
+    std::set<std::string> all;
+    for (const auto& [colour, dashes] : dashes_of) {
+      EXPECT_EQ(dashes.size(), 1u) << name << " " << colour;
+      all.insert(dashes.begin(), dashes.end());
+    }
+    EXPECT_EQ(all.size(), 2u) << name;
+  }
+  EXPECT_GT(figures, 0);
+}
+
+// gaps.png: the key in a place of its own, clear of the x axis' label.
+TEST(ReportSummary, TheGapFiguresKeyIsClearOfTheAxisLabel) {
+  const std::string script = read_text(flags_only_sweep().report("figures/gaps.gp"));
+  EXPECT_FALSE(contains(script, "set key below")) << script;
+  EXPECT_TRUE(contains(script, "set key at screen 0.5, screen 0.015 center bottom horizontal\nset bmargin 6\n"))
+      << script;
+}
+
+// Issue 22.13: a Q1 a little above the best known (rounding) gave a gap of -4.44e-16.
+TEST(ReportSummary, GapsWithinTheTieToleranceAreZero) {
+  EXPECT_EQ(report::reported_gap(-4.440892098500626e-16), 0.0);
+  EXPECT_EQ(report::reported_gap(4e-13), 0.0);
+  EXPECT_EQ(report::reported_gap(1e-6), 1e-6);
+  EXPECT_EQ(report::reported_gap(-1e-6), -1e-6);  // a real excess is shown, not hidden
+  for (const char* committed : {"reports/examples/smoke-report", "reports/paper", "reports/paper-all-elements",
+                                "reports/paper-warm", "reports/optimum"}) {
+    if (!fs::exists(source(committed) + "/gaps.csv")) continue;
+    for (const auto& row : read_csv(source(committed) + "/gaps.csv")) {
+      EXPECT_GE(std::stod(row.at("min")), 0.0) << committed << " " << row.at("label");
+    }
+  }
+}
