@@ -1,8 +1,8 @@
-// What a reader of a report sees (issue 22, items 9, 10 and 13): summary.md has one section per
-// model and solver label, each figure once; a sweep of flags alone has a title, its findings
-// only where the log can test them, a figure of the solvers case by case whose numbers are
-// recomputed here from the tables; trace lines differ in dash as well as colour; gaps round to 0
-// within the tie tolerance.
+// What a reader of a report and of a sweep sees (issue 22, items 8-10 and 13): summary.md has one
+// section per model and solver label, each figure once; a sweep of flags alone has a title, its
+// findings only where the log can test them, a figure of the solvers case by case whose numbers
+// are recomputed here from the tables; trace lines differ in dash as well as colour; gaps round
+// to 0 within the tie tolerance; a sweep over models too small for some m runs the rest.
 #include <gtest/gtest.h>
 #include <harness/csv.h>
 #include <harness/run_log.h>
@@ -269,4 +269,47 @@ TEST(ReportSummary, GapsWithinTheTieToleranceAreZero) {
       EXPECT_GE(std::stod(row.at("min")), 0.0) << committed << " " << row.at("label");
     }
   }
+}
+
+// The progress line names a 3D run's cone edges in words; a merge of one folder says "folder".
+TEST(ReportSummary, SweepWordingSaysWhatItCounts) {
+  harness::RunRow row;
+  row.model = "pawn-312.off";
+  row.dimension = 3;
+  row.points = 7;
+  row.mu = 0.1;
+  row.cone_edges = 8;
+  row.label = "swap";
+  row.seed = 1;
+  EXPECT_EQ(harness::describe_run(row), "pawn-312.off m 7 mu 0.1 cone edges 8 swap seed 1");
+  const std::string dir = temp_dir();
+  ASSERT_EQ(run_cli({"sweep", "--model", dataset("square.xy"), "--points", "3", "--quiet", "--output", dir + "/a"}).status,
+            0);
+  const auto merged = run_cli({"sweep", "merge", dir + "/a", "--output", dir + "/merged"});
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  EXPECT_EQ(merged.out.rfind("merged 1 folder into ", 0), 0u) << merged.out;
+}
+
+// Issue 22.8: a sweep by flags over every contour with m = 4 to 6 skips the cases a model is too
+// small for (the square has 4 segments, the triangle 3), names them, and runs the rest.
+TEST(ReportSummary, ASweepSkipsTheCasesAModelIsTooSmallFor) {
+  const std::string dir = temp_dir();
+  const auto run = run_cli({"sweep", "--model", dataset("triangle.xy"), "--model", dataset("square.xy"), "--model",
+                            dataset("lshape.xy"), "--points", "4-6", "--quiet", "--output", dir + "/run"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(contains(run.err, "skipped, too few elements: " + dataset("triangle.xy") + ": m = 4, 5, 6 (3 elements)"))
+      << run.err;
+  EXPECT_TRUE(contains(run.err, "skipped, too few elements: " + dataset("square.xy") + ": m = 5, 6 (4 elements)"))
+      << run.err;
+  std::map<std::string, std::set<int>> ran;
+  for (const auto& row : harness::read_run_log(dir + "/run").rows) ran[fs::path(row.model).filename()].insert(row.points);
+  EXPECT_EQ(ran.count("triangle.xy"), 0u);
+  EXPECT_EQ(ran["square.xy"], (std::set<int>{4}));
+  EXPECT_EQ(ran["lshape.xy"], (std::set<int>{4, 5, 6}));
+  const auto experiment = nlohmann::json::parse(read_text(dir + "/run/experiment.json"));
+  ASSERT_EQ(experiment.at("skipped").size(), 2u);
+  // No model can take m = 7: refused as before, naming the first.
+  test::expect_usage_error({"sweep", "--model", dataset("triangle.xy"), "--model", dataset("square.xy"), "--points",
+                            "7", "--quiet", "--output", dir + "/none"},
+                           {"m = 7 exceeds the 3 elements"});
 }

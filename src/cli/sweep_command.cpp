@@ -264,6 +264,7 @@ int sweep_command(const SweepCommandOptions& options, const std::vector<std::str
   // Everything is checked, and every model read, before the first run.
   const SweepSpec spec = sweep_to_run(options, run.config_text);
   const Plan plan = plan_runs(spec, solver_registry());
+  for (const auto& skipped : plan.skipped) err << "holdfast: sweep: skipped, too few elements: " << skipped << '\n';
   run.invocation = {{"command_line", command_line}, {"folder", fs::current_path().string()}};
 
   InterruptGuard interrupt_guard;
@@ -294,8 +295,8 @@ int sweep_merge_command(const SweepCommandOptions& options, std::ostream& out, s
                        outcome.missing, outcome.planned, options.merge_dirs.size(), options.merge_output);
     return 1;
   }
-  out << fmt::format("merged {} folders into {}: {} rows, {} duplicates dropped, {} runs missing{}\n",
-                     options.merge_dirs.size(), options.merge_output, outcome.rows, outcome.duplicates, outcome.missing,
+  out << fmt::format("merged {} folder{} into {}: {} rows, {} duplicates dropped, {} runs missing{}\n",
+                     options.merge_dirs.size(), options.merge_dirs.size() == 1 ? "" : "s", options.merge_output, outcome.rows, outcome.duplicates, outcome.missing,
                      outcome.torn > 0 ? fmt::format(", {} cut-off lines dropped", outcome.torn) : "");
   return 0;
 }

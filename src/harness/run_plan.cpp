@@ -88,14 +88,31 @@ void check_candidates(const ModelSpec& spec, const Model& model) {
   }
 }
 
-void check_points(const SweepSpec& spec, const ModelSpec& model_spec, const Model& model, const std::vector<int>& points) {
-  const std::size_t candidates =
-      model_spec.candidate_ids.empty() ? static_cast<std::size_t>(model.element_count()) : model_spec.candidate_ids.size();
+std::size_t candidate_count(const ModelSpec& model_spec, const Model& model) {
+  return model_spec.candidate_ids.empty() ? static_cast<std::size_t>(model.element_count())
+                                          : model_spec.candidate_ids.size();
+}
+
+// An m of the sweep's own list that a model cannot take (more than its candidates) is skipped for
+// that model and named in `skipped` (when given), so that a sweep over many models runs what it
+// can; an m of the model's own list is refused, as is every m when no model can take any.
+void check_points(const SweepSpec& spec, const ModelSpec& model_spec, const Model& model, const std::vector<int>& points,
+                  std::vector<std::string>* skipped) {
+  const std::size_t candidates = candidate_count(model_spec, model);
+  std::string too_many;
   for (const int m : points) {
     if (static_cast<std::size_t>(m) <= candidates) continue;
+    if (skipped && !model_spec.points) {
+      too_many += (too_many.empty() ? "" : ", ") + std::to_string(m);
+      continue;
+    }
     const Origin where = model_spec.points ? model_spec.origin_of("points") : spec.origin_of("points");
     where.refuse("m = " + std::to_string(m) + " exceeds the " + std::to_string(candidates) +
                  (model_spec.candidate_ids.empty() ? " elements" : " candidates") + " of " + model_spec.name);
+  }
+  if (!too_many.empty()) {
+    skipped->push_back(model_spec.name + ": m = " + too_many + " (" + std::to_string(candidates) +
+                       (model_spec.candidate_ids.empty() ? " elements)" : " candidates)"));
   }
 }
 
@@ -134,7 +151,7 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
     auto& model = plan.models[{model_spec.name, model_spec.refine}];
     if (!model) model = load(model_spec);
     check_candidates(model_spec, *model);
-    check_points(spec, model_spec, *model, model_spec.points ? *model_spec.points : spec.points);
+    check_points(spec, model_spec, *model, model_spec.points ? *model_spec.points : spec.points, &plan.skipped);
   }
   std::map<std::size_t, ChainKey> chain_of;  // run index -> its warm-start chain
   std::map<ChainKey, std::size_t> chain_unit;
@@ -144,6 +161,7 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
     const auto& points = model_spec.points ? *model_spec.points : spec.points;
     for (std::size_t e_index = 0; e_index < spec.cone_edges.size(); ++e_index) {
       for (const int m : points) {
+        if (static_cast<std::size_t>(m) > candidate_count(model_spec, model)) continue;  // in plan.skipped
         for (const double mu : spec.mu) {
           // 2D cones have two edges, and mu = 0 one: other counts would repeat the same runs.
           if (e_index > 0 && (model.dimension() == 2 || mu == 0.0)) continue;
@@ -189,6 +207,12 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
           }
         }
       }
+    }
+  }
+  if (plan.runs.empty()) {  // every m skipped: refused as too large, naming the first
+    for (const auto& model_spec : spec.models) {
+      check_points(spec, model_spec, *plan.models.at({model_spec.name, model_spec.refine}),
+                   model_spec.points ? *model_spec.points : spec.points, nullptr);
     }
   }
   link_warm_starts(plan, chain_of);

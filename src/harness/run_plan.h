@@ -49,6 +49,9 @@ struct Plan {
   // The models read, by (name, refine).
   std::map<std::pair<std::string, int>, std::shared_ptr<const Model>> models;
   std::size_t units = 0;
+  // The m of the sweep's list that a model has too few candidates for, which it does not run:
+  // "square.xy: m = 5, 6 (4 elements)".
+  std::vector<std::string> skipped;
 
   std::shared_ptr<const Model> model_of(const RunSpec& run) const { return models.at({run.model, run.refine}); }
 };
@@ -56,8 +59,9 @@ struct Plan {
 // Every run of `spec` (which validate() accepted): models in order, then cone edges, m, mu,
 // solver variant and seed. A solver marked deterministic runs with the first seed only; a 2D
 // model, or mu = 0, with the first cone-edge count only (the others would repeat it). Throws
-// InputError naming the model for a file that cannot be read, an m larger than its candidates or
-// a candidate beyond its elements.
+// InputError naming the model for a file that cannot be read, an m larger than its candidates (an
+// m of the sweep's list is skipped for that model and named in `skipped`, unless no model can
+// take any) or a candidate beyond its elements.
 Plan plan_runs(const SweepSpec& spec, const SolverList& solvers);
 
 // The canonical text of a run's case and settings (those that differ from the defaults of

@@ -65,6 +65,7 @@ nlohmann::json new_experiment(const SweepSpec& spec, const Plan& plan, const Swe
   experiment["fingerprint"] = fingerprint(spec);
   experiment["shard"] = {{"index", options.shard}, {"count", options.shards}};
   experiment["plan_runs"] = plan.runs.size();
+  if (!plan.skipped.empty()) experiment["skipped"] = plan.skipped;  // cases a model is too small for
   experiment["shard_runs"] = shard_runs;
   experiment["seeds"] = spec.seeds;
   experiment["limits"] = limits_json(spec.limits);
@@ -114,7 +115,7 @@ std::string describe_run(const RunRow& row) {
   std::string text = row.model;
   if (row.refine > 0) text += " refine " + std::to_string(row.refine);
   text += " m " + std::to_string(row.points) + " mu " + format_number(row.mu);
-  if (row.dimension == 3) text += " k " + std::to_string(row.cone_edges);
+  if (row.dimension == 3) text += " cone edges " + std::to_string(row.cone_edges);
   text += " " + row.label + " seed " + std::to_string(row.seed);
   return text;
 }

@@ -37,7 +37,7 @@ struct SweepProgress {
 };
 // "12/270 runs, 258 left, 0:42 elapsed, about 15:10 left; last: pawn-1248.off m 7 mu 0.1 swap seed 1 Q1 0.0909 (3.2 s)"
 std::string progress_text(const SweepProgress& progress);
-// "pawn-1248.off refine 0 m 7 mu 0.1 k 8 swap seed 1": a run named for people.
+// "pawn-1248.off m 7 mu 0.1 cone edges 8 swap seed 1": a run named for people.
 std::string describe_run(const RunRow& row);
 
 // Runs the runs of `runs` listed in `todo` (positions in `runs`) on `jobs` threads (0 = one per
