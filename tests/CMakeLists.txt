@@ -29,6 +29,7 @@ add_executable(holdfast_tests
   test_registry.cpp
   test_lp_check.cpp
   test_pictures.cpp
+  test_pictures_3d.cpp
   test_report.cpp
   test_report_summary.cpp
   test_cli.cpp
@@ -47,7 +48,7 @@ target_compile_definitions(holdfast_tests PRIVATE
   HOLDFAST_CLI="$<TARGET_FILE:holdfast>")
 add_dependencies(holdfast_tests holdfast)
 # The same false OpenMesh warning as in src/CMakeLists.txt (this file builds an OpenMesh mesh).
-set_source_files_properties(test_model_io.cpp test_pictures.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(test_model_io.cpp test_pictures.cpp test_pictures_3d.cpp PROPERTIES COMPILE_OPTIONS
                             $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 gtest_discover_tests(holdfast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

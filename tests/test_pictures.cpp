@@ -271,8 +271,8 @@ TEST(Pictures, ResultPlyReadsThroughOpenMeshWithTheChosenFacesColoured) {
   EXPECT_TRUE(contains(read_text(path), "comment holdfast result picture: test & <model>: m = 7, mu = 0.2, Q1 = 0.125"));
 
   const Mesh mesh = read_coloured_ply(path);
-  const int faces_per_arrow = 60;
-  ASSERT_EQ(static_cast<int>(mesh.n_faces()), model.element_count() + faces_per_arrow * static_cast<int>(chosen.size()));
+  const int faces_per_arrow = 60, faces_per_contact = faces_per_arrow + 20;  // the arrow, then the marker
+  ASSERT_EQ(static_cast<int>(mesh.n_faces()), model.element_count() + faces_per_contact * static_cast<int>(chosen.size()));
   for (int e = 0; e < model.element_count(); ++e) {
     const bool is_chosen = std::count(chosen.begin(), chosen.end(), e) > 0;
     const bool is_sampled = std::count(sampled.begin(), sampled.end(), e) > 0;
@@ -287,7 +287,7 @@ TEST(Pictures, ResultPlyReadsThroughOpenMeshWithTheChosenFacesColoured) {
     const Eigen::Vector3d& n = model.inward_normal(chosen[k]);
     double closest = 1e300, farthest = 0;
     for (int f = 0; f < faces_per_arrow; ++f) {
-      const auto face = mesh.face_handle(model.element_count() + static_cast<int>(k) * faces_per_arrow + f);
+      const auto face = mesh.face_handle(model.element_count() + static_cast<int>(k) * faces_per_contact + f);
       EXPECT_EQ(face_colour(mesh, face.idx()), report::kArrowColour);
       for (const auto vertex : mesh.fv_range(face)) {
         const auto q = mesh.point(vertex);

@@ -187,6 +187,11 @@ Mesh model_mesh(const Model& model, const std::vector<Rgb>& colours) {
   return mesh;
 }
 
+// Of a 3D result picture, in fractions of the model's bounding diagonal: the arrows' length, the
+// markers' radius, and how far out from the contact its number is written.
+constexpr double kArrowLength = 0.13, kMarkerRadius = 0.018, kLabelDistance = 0.16;
+constexpr int kArrowFaces = 60, kMarkerFaces = 20;
+
 double bounding_diagonal(const Model& model) {
   return bounding_box(model.vertices()).diagonal().norm();
 }
@@ -195,7 +200,7 @@ double bounding_diagonal(const Model& model) {
 // whose tip is `tip`, all wound outward.
 void add_arrow(Mesh& mesh, const Eigen::Vector3d& tip, const Eigen::Vector3d& normal, double size, const Rgb& colour) {
   constexpr int kSides = 12;
-  const double length = 0.13 * size, shaft_radius = 0.006 * size, head_radius = 0.016 * size, head_length = 0.04 * size;
+  const double length = kArrowLength * size, shaft_radius = 0.006 * size, head_radius = 0.016 * size, head_length = 0.04 * size;
   const Eigen::Vector3d d = normal.normalized();
   const Eigen::Vector3d u = d.unitOrthogonal(), v = d.cross(u);  // u x v = d
   const Eigen::Vector3d base = tip - length * d, head = tip - head_length * d;
@@ -225,6 +230,25 @@ void add_arrow(Mesh& mesh, const Eigen::Vector3d& tip, const Eigen::Vector3d& no
     face(base_centre, shaft_low + j, shaft_low + i);     // the cap away from the surface
     face(head_ring + i, head_ring + j, tip_point);       // the cone
     face(head_centre, head_ring + j, head_ring + i);     // the cone's back
+  }
+}
+
+// A marker at a contact: an icosahedron of radius `radius` centred on it (20 faces), so that a
+// contact reads among thousands of triangles whatever the size of its own.
+void add_marker(Mesh& mesh, const Eigen::Vector3d& centre, double radius, const Rgb& colour) {
+  const double t = (1 + std::sqrt(5.0)) / 2;
+  const std::array<Eigen::Vector3d, 12> corners{{{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                                                 {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                                                 {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}}};
+  static constexpr int kFaces[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                        {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                        {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                        {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  const int first = static_cast<int>(mesh.vertices.size());
+  for (const auto& corner : corners) mesh.vertices.push_back(centre + radius * corner.normalized());
+  for (const auto& face : kFaces) {
+    mesh.faces.push_back({first + face[0], first + face[1], first + face[2]});
+    mesh.colours.push_back(colour);
   }
 }
 
@@ -369,8 +393,19 @@ void write_result_svg(const Model& model, const ResultPicture& picture, std::ost
 void write_result_ply(const Model& model, const ResultPicture& picture, std::ostream& out) {
   require_dimension(model, 3, "a PLY picture of a result");
   std::vector<Rgb> colours(static_cast<std::size_t>(model.element_count()), kOtherColour);
-  for (int e : picture.sampled) {
-    if (e >= 0 && e < model.element_count()) colours[static_cast<std::size_t>(e)] = kSampledColour;
+  // Where the search visited every element (an exhaustive search, a long walk on a small mesh),
+  // the sampled colour would cover the model and say nothing: the faces stay plain, and a comment
+  // says so.
+  const std::vector<bool> visited = membership(picture.sampled, model.element_count());
+  const std::vector<bool> offered = picture.candidates.empty()
+                                        ? std::vector<bool>(static_cast<std::size_t>(model.element_count()), true)
+                                        : membership(picture.candidates, model.element_count());
+  bool every_visited = !picture.sampled.empty();
+  for (std::size_t e = 0; e < offered.size(); ++e) every_visited = every_visited && (!offered[e] || visited[e]);
+  if (!every_visited) {
+    for (int e = 0; e < model.element_count(); ++e) {
+      if (visited[static_cast<std::size_t>(e)]) colours[static_cast<std::size_t>(e)] = kSampledColour;
+    }
   }
   for (const auto& contact : picture.contacts) {
     if (contact.element >= 0 && contact.element < model.element_count()) {
@@ -379,15 +414,20 @@ void write_result_ply(const Model& model, const ResultPicture& picture, std::ost
   }
   Mesh mesh = model_mesh(model, colours);
   const double size = bounding_diagonal(model);
-  for (const auto& contact : picture.contacts) add_arrow(mesh, contact.point, contact.normal, size, kArrowColour);
+  for (const auto& contact : picture.contacts) {
+    add_arrow(mesh, contact.point, contact.normal, size, kArrowColour);
+    add_marker(mesh, contact.point, kMarkerRadius * size, kChosenColour);
+  }
 
   std::vector<std::string> comments{"holdfast result picture: " + result_title(picture)};
   if (!picture.how.empty()) comments.push_back(picture.how);
-  comments.push_back(fmt::format("faces 0 to {} are the model's triangles in element order; then one arrow per "
-                                 "contact (its tip on the contact, pointing along the inward normal)",
-                                 model.element_count() - 1));
+  comments.push_back(fmt::format("faces 0 to {} are the model's triangles in element order; then per contact an "
+                                 "arrow of {} faces (its tip on the contact, pointing along the inward normal) and "
+                                 "a marker of {} faces (a ball of radius {:.4g} on the contact)",
+                                 model.element_count() - 1, kArrowFaces, kMarkerFaces, kMarkerRadius * size));
+  if (every_visited) comments.push_back("note every candidate element was sampled: none is marked so");
   comments.push_back("colour chosen " + rgb_words(kChosenColour));
-  comments.push_back("colour sampled " + rgb_words(kSampledColour));
+  if (!every_visited && !picture.sampled.empty()) comments.push_back("colour sampled " + rgb_words(kSampledColour));
   comments.push_back("colour other " + rgb_words(kOtherColour));
   comments.push_back("colour arrow " + rgb_words(kArrowColour));
   for (std::size_t i = 0; i < picture.contacts.size(); ++i) {
@@ -395,6 +435,12 @@ void write_result_ply(const Model& model, const ResultPicture& picture, std::ost
     comments.push_back(fmt::format("contact {} element {} point {:.6g} {:.6g} {:.6g} normal {:.4f} {:.4f} {:.4f}", i + 1,
                                    c.element, c.point.x() + 0.0, c.point.y() + 0.0, c.point.z() + 0.0,
                                    c.normal.x() + 0.0, c.normal.y() + 0.0, c.normal.z() + 0.0));
+  }
+  // Where a viewer writes each contact's number: beyond the arrow's outer end.
+  for (std::size_t i = 0; i < picture.contacts.size(); ++i) {
+    const auto& c = picture.contacts[i];
+    const Eigen::Vector3d at = c.point - kLabelDistance * size * c.normal.normalized();
+    comments.push_back(fmt::format("label {} at {:.6g} {:.6g} {:.6g}", i + 1, at.x() + 0.0, at.y() + 0.0, at.z() + 0.0));
   }
   write_ply(out, mesh, comments);
 }

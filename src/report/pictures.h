@@ -52,10 +52,13 @@ std::string result_title(const ResultPicture& picture);
 // model's bounding box. Self-contained SVG 1.1. Throws std::invalid_argument for a 3D model.
 void write_result_svg(const Model& model, const ResultPicture& picture, std::ostream& out);
 
-// 3D: the mesh, face i being element i, coloured chosen, sampled or other, followed by one arrow
-// per contact (a thin shaft and a cone outside the surface whose tip touches the contact,
-// pointing along the inward normal, as a fixture pin pushes). Triangles face outward whatever the
-// input's orientation. The title and the colours are in the header's comments. Throws
+// 3D: the mesh, face i being element i, coloured chosen, sampled or other (sampled only when the
+// search did not visit every element: else it would colour the whole model), followed for each
+// contact by an arrow (a thin shaft and a cone outside the surface whose tip touches the contact,
+// pointing along the inward normal, as a fixture pin pushes; 60 faces) and a marker (a ball on
+// the contact in the chosen colour, 20 faces), both sized to the model's bounding diagonal.
+// Triangles face outward whatever the input's orientation. The title, the colours, each contact
+// and where to write its number ("label 1 at x y z") are in the header's comments. Throws
 // std::invalid_argument for a 2D model.
 void write_result_ply(const Model& model, const ResultPicture& picture, std::ostream& out);
 
