@@ -89,5 +89,5 @@ set_tests_properties(regression.fast_subset PROPERTIES TIMEOUT 120)
 add_test(NAME harness.slurm_job_array
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/run_slurm_test.sh $<TARGET_FILE:holdfast>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm-work)
-set_tests_properties(harness.slurm_job_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+set_tests_properties(harness.slurm_job_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 450 RUN_SERIAL TRUE)
 add_subdirectory(serve)

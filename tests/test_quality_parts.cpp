@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -65,6 +66,34 @@ TEST(QualityParts, EvaluateJsonAndText) {
 }
 
 // Every row as evaluate gives it alone with the same --quality; Q2 and Q3 empty in CSV.
+// Under either force norm (the L-infinity kernel computes its volume by its own hull), and
+// through a sweep's run log: Q2 and Q3 absent, Q1 that of --quality all.
+TEST(QualityParts, BothForceNormsAndTheRunLogLeaveTheVolumeOut) {
+  for (const char* norm : {"l1", "linf"}) {
+    const std::vector<std::string> base = {"evaluate", dataset("square.xy"), "--elements", "0,1,2,3", "--mu", "0.5",
+                                           "--force-norm", norm, "--json"};
+    std::vector<std::string> alone = base;
+    alone.insert(alone.end(), {"--quality", "q1"});
+    const json all = run_json(base);
+    const json q1 = run_json(alone);
+    EXPECT_GT(all.at("q2").get<double>(), 0.0) << norm;
+    EXPECT_TRUE(q1.at("q2").is_null()) << norm;
+    EXPECT_TRUE(q1.at("q3").is_null()) << norm;
+    EXPECT_EQ(q1.at("q1"), all.at("q1")) << norm;
+  }
+  const std::string out = temp_dir() + "/sweep";
+  const auto sweep = run_cli({"sweep", "--model", dataset("square.xy"), "--solver", "swap", "--points", "4", "--mu", "0.3",
+                              "--force-norm", "linf", "--quality", "q1", "--output", out, "--quiet"});
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  std::ifstream runs(out + "/runs.jsonl");
+  std::string line;
+  ASSERT_TRUE(std::getline(runs, line));
+  const json row = json::parse(line);
+  EXPECT_TRUE(row.at("q2").is_null()) << line;
+  EXPECT_TRUE(row.at("q3").is_null()) << line;
+  EXPECT_GT(row.at("q1").get<double>(), 0.0) << line;
+}
+
 TEST(QualityParts, EvaluateSets) {
   const std::string dir = temp_dir();
   holdfast::test::write_text(dir + "/sets.txt", "0,1,2,3\n0 2\n1,3,2\n");

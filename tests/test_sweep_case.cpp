@@ -35,7 +35,12 @@ using holdfast::SettingKind;
 // A value of `setting` other than its default that a 2D model (the square) takes. A setting of
 // a shape of its own has no value to derive: it needs a line in `examples`.
 std::string other_value(const Setting& setting) {
-  static const std::map<std::string, std::string> examples = {{"lambda", "2"}, {"torque-origin", "0.25,-0.5"}};
+  // The square's elements have their centres at (0.5,0), (1,0.5), (0.5,1), (0,0.5): the region
+  // keeps all four, the excluded one takes the second away, leaving 3 for m = 3.
+  static const std::map<std::string, std::string> examples = {{"lambda", "2"},
+                                                              {"torque-origin", "0.25,-0.5"},
+                                                              {"region", "box:-1,-1,2,2"},
+                                                              {"exclude-region", "box:0.9,0.4,1.1,0.6"}};
   if (const auto it = examples.find(setting.name); it != examples.end()) return it->second;
   const std::string default_text = setting.default_setting().text();
   switch (setting.kind) {
@@ -55,6 +60,10 @@ std::string other_value(const Setting& setting) {
   ADD_FAILURE() << "case setting " << setting.name << ": give it an example value in other_value()";
   return default_text;
 }
+
+// --flip-normals is refused without --allow-open and on a closed model (the square): it is
+// walked on an open surface of its own below.
+bool applies_to_open_surfaces_only(const std::string& name) { return name == "flip-normals"; }
 
 std::string value_in(const holdfast::CaseSettings& settings, const std::string& name) {
   for (const auto& value : settings.values(/*search=*/true)) {
@@ -105,6 +114,7 @@ TEST(SweepCaseSettings, EachGivenByFlagOrConfigReachesTheRunItsIdAndItsRow) {
   ASSERT_EQ(plain_plan.runs.size(), 1u);
   const std::string dir = temp_dir();
   for (const auto& setting : sweep_case_settings()) {
+    if (applies_to_open_surfaces_only(setting.name)) continue;  // FlipNormalsReachesARunOnAnOpenSurface
     SCOPED_TRACE(setting.name);
     const std::string value = other_value(setting);
     ASSERT_NE(value, setting.default_setting().text());
@@ -144,7 +154,9 @@ TEST(SweepCaseSettings, EachGivenByFlagOrConfigReachesTheRunItsIdAndItsRow) {
 
 TEST(SweepCaseSettings, AtItsDefaultASettingChangesNoRunIdAndNoColumn) {
   ParamMap defaults;
-  for (const auto& setting : sweep_case_settings()) defaults[setting.name] = setting.default_setting().text();
+  for (const auto& setting : sweep_case_settings()) {
+    if (!applies_to_open_surfaces_only(setting.name)) defaults[setting.name] = setting.default_setting().text();
+  }
   const SweepSpec spec = square_sweep(defaults);
   const Plan plan = plan_runs(spec, holdfast::solver_registry());
   const Plan plain = plan_runs(square_sweep({}), holdfast::solver_registry());
@@ -152,6 +164,41 @@ TEST(SweepCaseSettings, AtItsDefaultASettingChangesNoRunIdAndNoColumn) {
   RunRow row;
   row.set_case(plan.runs.front().case_settings);
   EXPECT_TRUE(row.other_case_settings.empty());
+}
+
+// The unit box without its lid (triangles wound outward), swept with --allow-open and
+// --flip-normals: both reach the run and its row; without --allow-open the run is an error row
+// naming the option.
+TEST(SweepCaseSettings, FlipNormalsReachesARunOnAnOpenSurface) {
+  const std::string path = temp_dir() + "/lidless.off";
+  write_text(path, "OFF\n8 10 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                   "3 0 2 1\n3 0 3 2\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n");
+  auto sweep_of = [&](const ParamMap& case_settings) {
+    SweepFlags flags;
+    flags.models = {path};
+    flags.points = "4";
+    flags.case_settings = case_settings;
+    SweepSpec spec;
+    apply_flags(spec, flags, ".", holdfast::solver_registry());
+    validate(spec, holdfast::solver_registry());
+    return spec;
+  };
+  const SweepSpec spec = sweep_of({{"allow-open", "true"}, {"flip-normals", "true"}});
+  const Plan plan = plan_runs(spec, holdfast::solver_registry());
+  ASSERT_EQ(plan.runs.size(), 1u);
+  const RunSpec& run = plan.runs.front();
+  const RunOutput output = execute_run(run, plan.model_of(run), holdfast::find_solver("swap"), nullptr, nullptr, nullptr);
+  ASSERT_NE(output.row.status, "error") << output.row.error;
+  EXPECT_EQ(value_in(output.row.case_settings(), "flip-normals"), "true");
+  EXPECT_EQ(value_in(output.row.case_settings(), "allow-open"), "true");
+  EXPECT_EQ(value_in(row_from_json(row_json(output.row)).case_settings(), "flip-normals"), "true");
+  // Without --allow-open the open model is refused, naming the option.
+  const Plan unopened = plan_runs(sweep_of({}), holdfast::solver_registry());
+  ASSERT_EQ(unopened.runs.size(), 1u);
+  const RunOutput refused = execute_run(unopened.runs.front(), unopened.model_of(unopened.runs.front()),
+                                        holdfast::find_solver("swap"), nullptr, nullptr, nullptr);
+  EXPECT_EQ(refused.row.status, "error");
+  EXPECT_TRUE(contains(refused.row.error, "--allow-open")) << refused.row.error;
 }
 
 TEST(SweepCaseSettings, ABadValueIsRefusedThroughItsFlagOrItsConfigLine) {

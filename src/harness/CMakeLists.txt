@@ -36,6 +36,7 @@ add_library(holdfast_harness STATIC
   config_toml.cpp
   run_plan.cpp
   run_row.cpp
+  csv_fields.cpp
   run_log.cpp
   runner.cpp
   sweep.cpp

@@ -19,78 +19,6 @@
 
 namespace holdfast::harness {
 
-// --- The fields of a record of runs.csv ----------------------------------------------------------
-
-CsvFields::CsvFields(const std::vector<std::string>& header, const std::vector<std::string>& fields) : fields_(fields) {
-  for (std::size_t i = 0; i < header.size(); ++i) index_[header[i]] = i;
-}
-
-bool CsvFields::has(const std::string& name) const { return index_.count(name) && index_.at(name) < fields_.size(); }
-
-const std::string& CsvFields::text(const std::string& name) const {
-  if (!has(name)) throw std::invalid_argument("no column '" + name + "'");
-  return fields_[index_.at(name)];
-}
-
-std::string CsvFields::text_or(const std::string& name, const std::string& fallback) const {
-  return has(name) ? text(name) : fallback;
-}
-
-long long CsvFields::integer(const std::string& name) const {
-  const std::string& value = text(name);
-  long long number = 0;
-  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
-  if (value.empty() || error != std::errc() || end != value.data() + value.size()) {
-    throw std::invalid_argument("column " + name + ": '" + value + "' is not a whole number");
-  }
-  return number;
-}
-
-std::uint64_t CsvFields::unsigned_integer(const std::string& name) const {
-  const std::string& value = text(name);
-  std::uint64_t number = 0;
-  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
-  if (value.empty() || error != std::errc() || end != value.data() + value.size()) {
-    throw std::invalid_argument("column " + name + ": '" + value + "' is not a whole number >= 0");
-  }
-  return number;
-}
-
-double CsvFields::number(const std::string& name) const {
-  const std::string& value = text(name);
-  char* end = nullptr;
-  const double number = std::strtod(value.c_str(), &end);
-  if (value.empty() || end != value.c_str() + value.size()) {
-    throw std::invalid_argument("column " + name + ": '" + value + "' is not a number");
-  }
-  return number;
-}
-
-std::optional<double> CsvFields::optional_number(const std::string& name) const {
-  if (!has(name) || text(name).empty()) return std::nullopt;
-  return number(name);
-}
-
-bool CsvFields::flag(const std::string& name) const {
-  const std::string& value = text(name);
-  if (value == "true") return true;
-  if (value == "false") return false;
-  throw std::invalid_argument("column " + name + ": '" + value + "' is not true or false");
-}
-
-std::string column_type(ColumnKind kind) {
-  switch (kind) {
-    case ColumnKind::text: return "text";
-    case ColumnKind::integer: return "integer";
-    case ColumnKind::number: return "number";
-    case ColumnKind::flag: return "boolean";
-    case ColumnKind::ids: return "CSV ids / JSONL list";
-    case ColumnKind::settings:
-    case ColumnKind::limits: return "CSV text / JSONL object";
-  }
-  return "";
-}
-
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -206,6 +134,34 @@ RunColumn optional_number(const std::string& name, std::optional<double> RunRow:
   result.to_json = [member](const RunRow& row) { return row.*member ? Json(*(row.*member)) : Json(); };
   result.from_json = [member](const Json& json, RunRow& row) {
     row.*member = json.is_null() ? std::nullopt : std::optional<double>(json.get<double>());
+  };
+  return result;
+}
+
+// Q2 or Q3, absent when the volume was not computed (--quality q1, or --force-norm linf on a
+// large set): empty in runs.csv, null in runs.jsonl, never 0. A log without the column (Q3 of
+// early logs) has the fallback.
+template <class Get>
+RunColumn volume_number(const std::string& name, Get get, Fallback<double> fallback) {
+  RunColumn result = number(name, get, fallback);
+  result.to_text = [get](const RunRow& row) {
+    return row.quality.volume_computed ? format_number(std::invoke(get, row)) : std::string();
+  };
+  const auto read_text = result.from_text;
+  result.from_text = [name, read_text, get](const CsvFields& csv, RunRow& row) {
+    if (csv.has(name) && csv.text(name).empty()) {
+      row.quality.volume_computed = false;
+      std::invoke(get, row) = 0.0;
+      return;
+    }
+    read_text(csv, row);
+  };
+  result.to_json = [get](const RunRow& row) {
+    return row.quality.volume_computed ? Json(std::invoke(get, row)) : Json();
+  };
+  result.from_json = [get](const Json& json, RunRow& row) {
+    if (json.is_null()) row.quality.volume_computed = false;
+    std::invoke(get, row) = json.is_null() ? 0.0 : json.get<double>();
   };
   return result;
 }
@@ -355,8 +311,8 @@ ColumnTable<RunRow> make_run_table() {
       text("status", &RunRow::status, required),
       text_or_none("error", &RunRow::error),
       outcome(number("q1", q1, required)),
-      outcome(number("q2", q2, required)),
-      outcome(number("q3", q3, given(0.0))),
+      outcome(volume_number("q2", q2, required)),
+      outcome(volume_number("q3", q3, given(0.0))),
       // Logs from before signed Q1 and force closure: Q1 itself, and whether it is positive.
       outcome(number("signed_q1", signed_q1, [](const CsvFields&, const RunRow& row) { return row.quality.q1; })),
       outcome(flag("force_closure", force_closure, [](const CsvFields&, const RunRow& row) { return row.quality.q1 > 0; })),
@@ -374,7 +330,8 @@ ColumnTable<RunRow> make_run_table() {
 }
 
 bool same_quality(const Quality& a, const Quality& b) {
-  return a.q1 == b.q1 && a.q2 == b.q2 && a.q3 == b.q3 && a.signed_q1 == b.signed_q1 && a.force_closure == b.force_closure;
+  return a.q1 == b.q1 && a.q2 == b.q2 && a.q3 == b.q3 && a.signed_q1 == b.signed_q1 && a.force_closure == b.force_closure &&
+         a.volume_computed == b.volume_computed;
 }
 
 nlohmann::ordered_json start_json(const StartRow& start) {
@@ -383,8 +340,8 @@ nlohmann::ordered_json start_json(const StartRow& start) {
   json["start_element"] = start.start_element >= 0 ? nlohmann::json(start.start_element) : nlohmann::json();
   json["status"] = start.status;
   json["q1"] = start.quality.q1;
-  json["q2"] = start.quality.q2;
-  json["q3"] = start.quality.q3;
+  json["q2"] = start.quality.volume_computed ? nlohmann::json(start.quality.q2) : nlohmann::json();
+  json["q3"] = start.quality.volume_computed ? nlohmann::json(start.quality.q3) : nlohmann::json();
   json["signed_q1"] = start.quality.signed_q1;
   json["force_closure"] = start.quality.force_closure;
   json["elements"] = start.elements;
@@ -400,8 +357,9 @@ StartRow start_from_json(const nlohmann::ordered_json& json) {
   start.start_element = json.at("start_element").is_null() ? -1 : json.at("start_element").get<int>();
   start.status = json.at("status").get<std::string>();
   start.quality.q1 = json.at("q1").get<double>();
-  start.quality.q2 = json.at("q2").get<double>();
-  start.quality.q3 = json.at("q3").get<double>();
+  start.quality.volume_computed = !json.at("q2").is_null();
+  start.quality.q2 = start.quality.volume_computed ? json.at("q2").get<double>() : 0.0;
+  start.quality.q3 = start.quality.volume_computed ? json.at("q3").get<double>() : 0.0;
   start.quality.signed_q1 = json.at("signed_q1").get<double>();
   start.quality.force_closure = json.at("force_closure").get<bool>();
   start.elements = json.at("elements").get<std::vector<int>>();

@@ -45,6 +45,12 @@ CaseSettings case_from_texts(const ParamMap& texts, const CaseSettings& base) {
     if (!is_case_setting(name)) throw std::invalid_argument("'" + name + "' is not a case setting of a sweep");
     all[name] = text;
   }
+  // A setting at its default is not given: --flip-normals false needs no --allow-open, and
+  // experiment.json lists every setting.
+  for (const auto& setting : CaseSettings::settings()) {
+    const auto it = all.find(setting.name);
+    if (it != all.end() && setting.name != "points" && it->second == setting.default_setting().text()) all.erase(it);
+  }
   CaseSettings settings = CaseSettings::take(all, /*search=*/true);
   // What take() notes of the text it read stays as `base` was given.
   settings.cone_edges_given = base.cone_edges_given;
@@ -53,10 +59,17 @@ CaseSettings case_from_texts(const ParamMap& texts, const CaseSettings& base) {
 }
 
 CaseSettings case_from_given(const GivenSettings& given, const CaseSettings& base) {
+  // Each checked with those declared before it (a setting's condition names an earlier one:
+  // --flip-normals after --allow-open), so that a refusal names the flag or line at fault.
   ParamMap texts;
+  for (const auto& declared : CaseSettings::settings()) {
+    const auto it = given.find(declared.name);
+    if (it == given.end()) continue;
+    texts[it->first] = it->second.text;
+    parsed_at(it->second.origin, [&] { return case_from_texts(texts, base); });
+  }
   for (const auto& [name, setting] : given) {
-    texts[name] = setting.text;
-    parsed_at(setting.origin, [&] { return case_from_texts({{name, setting.text}}, base); });
+    if (!texts.count(name)) parsed_at(setting.origin, [&] { return case_from_texts({{name, setting.text}}, base); });
   }
   return case_from_texts(texts, base);
 }

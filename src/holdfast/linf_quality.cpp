@@ -123,13 +123,13 @@ Quality compute_linf_quality(const Eigen::MatrixXd& wrenches, int edges_per_cont
       if (directions) *directions = std::move(hull_directions);
     }
   }
+  quality.volume_computed = false;  // until computed below (never with --quality q1)
   if (with_volume) {
     if (!hull_built && small) build_hull();
     if (hull_built) {
       quality.q2 = hull.q2;
       quality.q3 = quality.q2 > 0.0 ? quality.q1 / quality.q2 : 0.0;
-    } else {
-      quality.volume_computed = false;
+      quality.volume_computed = true;
     }
   }
   return quality;

@@ -4,8 +4,10 @@
 
 #include <httplib.h>
 
+#include <chrono>
 #include <stdexcept>
 #include <system_error>
+#include <thread>
 
 namespace holdfast::serve {
 namespace fs = std::filesystem;
@@ -76,11 +78,27 @@ int Server::bind() {
   return port_;
 }
 
-bool Server::listen() { return http_->listen_after_bind(); }
+// httplib's stop() does nothing before its listen loop runs, so a stop (a Ctrl-C just after the
+// "serving" line) could be lost and listen() never return. Each side announces itself before
+// looking at the other (both seq_cst): either listen() sees the stop and returns, or stop()
+// sees the listen and waits for httplib's loop to run before stopping it.
+bool Server::listen() {
+  listening_ = true;
+  if (stopping_) {
+    listening_ = false;
+    return true;
+  }
+  const bool listened = http_->listen_after_bind();
+  listening_ = false;
+  return listened;
+}
 
 void Server::stop() {
   stopping_ = true;
-  if (http_) http_->stop();
+  if (http_) {
+    while (listening_ && !http_->is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    http_->stop();
+  }
   if (jobs_) jobs_->cancel_all();
 }
 

@@ -52,9 +52,11 @@ class Server {
   // Binds to the host and port (0: any free port) and returns the port. Throws
   // std::runtime_error when it cannot.
   int bind();
-  // Answers requests until stop(). Returns false when listening failed.
+  // Answers requests until stop(). Returns false when listening failed; true at once when
+  // stop() came first.
   bool listen();
-  // From any thread: stops listening, cancels the running jobs and waits for them.
+  // From any thread, before or during listen(): stops listening, cancels the running jobs and
+  // waits for them.
   void stop();
 
   int port() const { return port_; }
@@ -72,6 +74,7 @@ class Server {
   std::unique_ptr<Services> services_;
   std::unique_ptr<httplib::Server> http_;
   std::atomic<bool> stopping_{false};
+  std::atomic<bool> listening_{false};  // listen() has begun and not returned
   int port_ = -1;
 };
 

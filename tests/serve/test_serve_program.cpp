@@ -79,6 +79,23 @@ TEST(ServeProgram, CtrlCStopsItToo) {
   EXPECT_EQ(stop(child, SIGINT), 130);
 }
 
+// A stop that comes at once, before the listening loop has started (Ctrl-C just after the
+// "serving" line): httplib's own stop() does nothing then, so the stop was lost and listen()
+// never returned (CtrlCStopsItToo timed out in 2 of 8 runs). Each RunningServer's destructor
+// stops it and joins its listening thread: a lost stop hangs here until ctest's timeout.
+TEST(ServeProgram, AStopRightAfterTheStartIsNeverLost) {
+  TempFolder models;
+  ServeOptions options;
+  options.models = {models.path()};
+  for (int i = 0; i < 200; ++i) RunningServer server(options);
+  // And a stop before listen() is called at all: listen() returns at once.
+  options.port = 0;
+  Server unlistened(options);
+  unlistened.bind();
+  unlistened.stop();
+  EXPECT_TRUE(unlistened.listen());
+}
+
 // Off loopback the program warns, naming what it exposes. 192.0.2.1 (TEST-NET-1, RFC 5737) is
 // no address of this machine: the warning comes, then the bind fails (exit 1), and nothing is
 // ever exposed by the test.
