@@ -188,6 +188,20 @@ std::function<void(const Progress&)> progress_callback(py::handle callable, Watc
 
 // ---------------------------------------------------------------- commands
 
+// A short library call without the GIL (other Python threads run meanwhile), its input errors
+// raised as Python's, its JSON as the result's dict.
+template <typename Call>
+py::dict released_result(Call call, const PyModel& source) {
+  nlohmann::json json;
+  with_input_errors(
+      [&] {
+        py::gil_scoped_release release;
+        json = call();
+      },
+      source.from_file);
+  return result_dict(json);
+}
+
 // evaluate and check: a command of the library on a set of element ids.
 using SetCommand = nlohmann::json (*)(const api::ModelSource&, const std::vector<int>&, const api::Request&);
 
@@ -196,14 +210,7 @@ py::dict on_element_set(SetCommand command, py::handle model, py::handle element
   const PyModel source = model_of(model, settings);
   const std::vector<int> ids = ids_of(elements, "--elements");
   const api::Request request = request_of(settings);
-  nlohmann::json json;
-  with_input_errors(
-      [&] {
-        py::gil_scoped_release release;
-        json = command(source.source, ids, request);
-      },
-      source.from_file);
-  return result_dict(json);
+  return released_result([&] { return command(source.source, ids, request); }, source);
 }
 
 py::dict evaluate(py::handle model, py::handle elements, py::kwargs kwargs) {
@@ -215,14 +222,7 @@ py::dict evaluate_contacts(py::handle model, py::handle points, py::handle norma
   const PyModel source = model_of(model, settings);
   const std::vector<Contact> contacts = contacts_of(points, normals, source.source.model->dimension());
   const api::Request request = request_of(settings);
-  nlohmann::json json;
-  with_input_errors(
-      [&] {
-        py::gil_scoped_release release;
-        json = api::evaluate_contacts(source.source, contacts, request);
-      },
-      source.from_file);
-  return result_dict(json);
+  return released_result([&] { return api::evaluate_contacts(source.source, contacts, request); }, source);
 }
 
 py::dict check(py::handle model, py::handle elements, py::kwargs kwargs) {
