@@ -173,6 +173,12 @@ def main():
         failures.check(q1 == expected["Q1"], f"pawn: #q1 {q1!r} is the command line's {expected['Q1']!r}")
         failures.check(text_of(driver, "elements") == expected["elements"],
                        f"pawn: #elements {text_of(driver, 'elements')!r} is {expected['elements']!r}")
+        # The best-Q1 chart ends at the result's Q1, however short the run was against the polls.
+        chart = driver.execute_script(
+            "return state.progressChart.data.datasets[0].data.map((p) => [p.x, p.y]);")
+        failures.check(len(chart) >= 2 and all(b[0] >= a[0] and b[1] >= a[1] for a, b in zip(chart, chart[1:]))
+                       and f"{chart[-1][1]:.10g}" == expected["Q1"],
+                       f"pawn: the progress chart rises to Q1 {expected['Q1']}: {chart[-3:]}")
         time.sleep(0.5)
         shot("pawn.png")
         # Click triangles on the mesh (clicks, not drags): the set's Q1 is evaluate's.

@@ -775,13 +775,22 @@ function setProgress(progress) {
   $('progress-text').textContent = `${progress.line || `${progress.done} of ${progress.total} ${progress.unit}`} · best ${best}`;
 }
 
+// A trace as the best value so far against time: a multi-start trace merges its starts, not in
+// time order. With the run's seconds, the last best is carried to the run's end.
+function bestSoFar(trace, seconds) {
+  let best = -Infinity;
+  const points = [...trace].sort((a, b) => a.seconds - b.seconds).map((p) => ({ x: p.seconds, y: (best = Math.max(best, p.value)) }));
+  if (points.length && seconds > points[points.length - 1].x) points.push({ x: seconds, y: best });
+  return points;
+}
+
 function progressChart() {
   if (state.progressChart) state.progressChart.destroy();
   state.progressChart = new Chart($('progress-chart'), {
     type: 'scatter',
     data: { datasets: [{ label: 'best', data: [], showLine: true, stepped: true, borderColor: '#2d8a4e', pointRadius: 0, borderWidth: 2 }] },
     options: { animation: false, responsive: true, maintainAspectRatio: false, plugins: { legend: { display: false } },
-               scales: { x: { title: { display: true, text: 's' }, ticks: { maxTicksLimit: 4 } }, y: { ticks: { maxTicksLimit: 3 } } } },
+               scales: { x: { min: 0, title: { display: true, text: 's' }, ticks: { maxTicksLimit: 4 } }, y: { ticks: { maxTicksLimit: 3 } } } },
   });
 }
 
@@ -825,6 +834,12 @@ async function runSearch() {
       else {
         const result = status.result;
         if (status.progress) setProgress({ ...status.progress, fraction: status.state === 'done' ? 1 : status.progress.fraction });
+        // The polled points miss what happened between polls (all of a run shorter than a poll):
+        // the result's trace has every improvement.
+        if (result.trace && result.trace.length) {
+          state.progressChart.data.datasets[0].data = bestSoFar(result.trace, result.seconds);
+          state.progressChart.update();
+        }
         showResult(result);
         state.session.push({ body, result, state: status.state });
         saveSession();
@@ -948,7 +963,7 @@ function renderCompare() {
   }).join('');
   const datasets = state.session.map((entry, i) => ({
     label: `#${i + 1} ${entry.result.solver} m=${entry.result.points} mu=${entry.result.mu}`,
-    data: (entry.result.trace || []).map((p) => ({ x: p.seconds, y: p.value })),
+    data: bestSoFar(entry.result.trace || [], entry.result.seconds),
     showLine: true, stepped: true, pointRadius: 2, borderColor: palette(i), backgroundColor: palette(i),
   }));
   chart('compare', $('compare-chart'), {
@@ -1071,11 +1086,7 @@ function drawRunCharts() {
     type: 'scatter',
     data: { datasets: shown.map((r, i) => {
       const trace = state.runLog.traces[r.run_id] || [];
-      // The best so far against time (a multi-start trace merges its starts, not in time order).
-      let best = -Infinity;
-      const data = trace.length
-        ? [...trace].sort((a, b) => a.seconds - b.seconds).map((p) => ({ x: p.seconds, y: (best = Math.max(best, p.value)) }))
-        : [{ x: r.seconds, y: r.q1 }];
+      const data = trace.length ? bestSoFar(trace, r.seconds) : [{ x: r.seconds, y: r.q1 }];
       return { label: `${r.label || r.solver} m=${r.points} mu=${r.mu} seed ${r.seed}`, data, showLine: true, stepped: true, pointRadius: 1.5, borderColor: palette(i), backgroundColor: palette(i) };
     }) },
     options: { animation: false, maintainAspectRatio: false, plugins: { legend: { display: shown.length <= 8 } },
