@@ -166,7 +166,9 @@ void add_routes(httplib::Server& server, Services& services) {
   server.Get("/api/models", guarded([s](const httplib::Request&, httplib::Response& response) {
                json list = s->models.list();
                for (auto& model : list) {
-                 if (model["name"] == s->first_model) model["first"] = true;
+                 if (model["name"] != s->first_model) continue;
+                 model["first"] = true;
+                 model["first_settings"] = s->first_settings;
                }
                send(response, list);
              }, limit));

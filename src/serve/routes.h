@@ -26,6 +26,7 @@ struct Services {
   std::size_t max_body_bytes = 1u << 20;   // every body but an upload's
   const std::atomic<bool>* stopping = nullptr;  // set while the server stops: long requests end
   std::string first_model;                      // marked "first" in the model list (ServeOptions)
+  std::string first_settings;                   // the page's settings for it, as a URL query
 };
 
 void add_routes(httplib::Server& server, Services& services);

@@ -64,7 +64,8 @@ Server::~Server() { stop(); }
 
 int Server::bind() {
   // The routes hold the services, which live as long as the server.
-  services_ = std::make_unique<Services>(Services{*models_, *runs_, *jobs_, *files_, options_.max_body_bytes, &stopping_, options_.first_model});
+  services_ = std::make_unique<Services>(Services{*models_, *runs_, *jobs_, *files_, options_.max_body_bytes, &stopping_, options_.first_model,
+                                                  options_.first_settings});
   add_routes(*http_, *services_);
   if (options_.port == 0) {
     port_ = http_->bind_to_any_port(options_.host);

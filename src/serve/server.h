@@ -27,8 +27,10 @@ struct ServeOptions {
   CatalogLimits catalog;
   JobLimits jobs;
   std::filesystem::path page_folder;      // empty: default_page_folder()
-  // The model the page shows when its URL names none: the README's main job's, when served.
+  // What the page shows when its URL names no model, when that model is served: the README's main
+  // job (its model, and its settings as a URL query, filled in but not run).
   std::string first_model = "pawn-1248.off";
+  std::string first_settings = "points=7&mu=0.1&max-visited=300";
 };
 
 // The bundled datasets/ folder configured at build time when it exists, its installed copy

@@ -211,6 +211,15 @@ def main():
             failures.check(True, f"pawn: coloured by {mode}")
         errors += console_errors(driver, log)
 
+        # 2b. The bare address opens the README's main job, filled in: Run (the r key) shows its result.
+        driver.get(url)
+        WebDriverWait(driver, 60).until(lambda d: d.execute_script("return !!state.view && !!$('run') && !$('run').disabled"))
+        driver.find_element(By.TAG_NAME, "body").send_keys("r")
+        q1 = wait_text(driver, "q1", 180)
+        failures.check(q1 == expected["Q1"] and text_of(driver, "elements") == expected["elements"],
+                       f"bare address, Run: {q1!r} {text_of(driver, 'elements')!r} is the main job's {expected['Q1']!r}")
+        errors += console_errors(driver, log)
+
         # 3. A 20,000-triangle mesh (the pawn refined twice): contacts still drawn and visible.
         driver.get(url + "?model=pawn-1248.off&refine=2&points=7&mu=0.1&solver=swap&max-visited=300&run=1")
         q1 = wait_text(driver, "q1", 300)

@@ -1159,6 +1159,12 @@ async function start() {
     const name = params.get('model') && state.models.some((m) => m.name === params.get('model')) ? params.get('model')
                : state.models.length ? (state.models.find((m) => m.first) || state.models[0]).name : null;
     if (!name) { say('no models: serve --models DIR', true); return; }
+    // A URL that names no model opens the server's first view: the README's main job, not run.
+    const first = state.models.find((m) => m.name === name && m.first_settings);
+    if (!params.get('model') && first) {
+      for (const [key, value] of new URLSearchParams(first.first_settings)) params.set(key, value);
+      applyUrlSettings();
+    }
     $('model').value = name;
     await showModel(name);
     loadRunLogs().catch((error) => say(error.message, true));
