@@ -184,8 +184,11 @@ TEST(LinfQuality, DegenerateSetsAgreeWithTheHull) {
   // Contacts on one face of the cube, repeated elements' neighbours, frictionless contacts: flat
   // or nearly flat wrench sets, and sums with many coplanar points.
   const auto cube = test::shared_dataset("cube.off");
-  // (mu 1e-7, a set of volume 1e-27, is left out: there both kernels give 7.84e-8 where the LP's
-  // dual bound proves at most 6.96e-8 - an open accuracy limit of nearly flat sums.)
+  // (mu below about 1e-6 is left out: a known bug. For elements 0-3 with 4 cone edges Q1 is
+  // 6.963106238 mu from mu 1e-3 down to 1e-6, and the LP agrees at 1e-7 (at most 6.963e-8), but
+  // the fast kernel falls back to the sums' hull there and qhull, on 625 nearly flat sums, gives
+  // 7.844e-8 at mu 1e-7 and 1.22e-7 at mu 1e-9; qhull in the sums' whitened basis gave
+  // 6.963106e-10 at 1e-9 but fails on the others. Issue 21's note.)
   for (double mu : {0.0, 0.2}) {
     const Problem problem(cube, linf_settings(mu, 4), 1);
     const int k = problem.wrenches().edges_per_contact();
