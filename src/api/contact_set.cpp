@@ -1,5 +1,6 @@
 #include "api/contact_set.h"
 
+#include "api/evaluation_fields.h"
 #include "api/output.h"
 
 #include <holdfast/result_json.h>
@@ -54,32 +55,18 @@ ContactSet pose_set(const ModelSource& source, const CaseSettings& settings, std
   return set;
 }
 
+const char* version_text() { return HOLDFAST_VERSION; }
+
 nlohmann::json contact_set_json(const ContactSet& set) {
-  const Model& model = set.model();
-  nlohmann::json json;
-  json["model"] = set.source.name;
-  json["refine"] = set.source.refine;
-  json["dimension"] = model.dimension();
-  json["element_count"] = model.element_count();
-  json["elements"] = set.by_elements ? nlohmann::json(set.ids) : nlohmann::json();
-  json["contacts"] = contacts_json(set.contacts, model.dimension());
-  json["contacts_file"] = set.contacts_file.empty() ? nlohmann::json() : nlohmann::json(set.contacts_file);
-  json["contact_count"] = set.contacts.size();
-  json["wrenches"] = set.table->wrenches().cols();
-  json["kernel"] = to_string(set.settings.kernel);
-  json.update(contact_json(set.contact, set.frame, model.dimension()));
-  if (!model.closed()) json["open_surface"] = open_surface_json(model);
-  return json;
+  JsonFields out;
+  write_contact_set(out, set);
+  return out.take();
 }
 
 nlohmann::json evaluation_json(const ContactSet& set, const Quality& quality) {
-  nlohmann::json json = quality_json(quality);
-  json["command"] = "evaluate";
-  json.update(contact_set_json(set));
-  const std::string hint = closure_hint(static_cast<int>(set.contacts.size()), set.model().dimension(), set.contact.mu);
-  if (!quality.force_closure && !hint.empty()) json["hint"] = hint;
-  json["version"] = HOLDFAST_VERSION;
-  return json;
+  JsonFields out;
+  write_evaluation(out, set, quality);
+  return out.take();
 }
 
 }  // namespace holdfast::api

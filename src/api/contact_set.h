@@ -39,4 +39,15 @@ nlohmann::json contact_set_json(const ContactSet& set);
 // What `evaluate --json` prints for the set and its quality (without `verify`).
 nlohmann::json evaluation_json(const ContactSet& set, const Quality& quality);
 
+// An evaluation before it is written out (evaluation_json, or write_evaluation of
+// evaluation_fields.h straight into another output): what api::evaluate and
+// api::evaluate_contacts compute, with their checks. Defined in requests.cpp beside them.
+struct Evaluation {
+  ContactSet set;
+  Quality quality;
+};
+Evaluation evaluation_of_elements(const ModelSource& source, const std::vector<int>& elements, const Request& request);
+Evaluation evaluation_of_contacts(const ModelSource& source, const std::vector<Contact>& contacts,
+                                  const Request& request, const std::string& contacts_file = "");
+
 }  // namespace holdfast::api

@@ -1,5 +1,7 @@
 #include "api/output.h"
 
+#include "api/evaluation_fields.h"
+
 #include <fmt/core.h>
 
 #include <cmath>
@@ -52,25 +54,15 @@ nlohmann::json model_json(const Model& model, int refine) {
 }
 
 nlohmann::json open_surface_json(const Model& model) {
-  return {{"boundary_edges", model.boundary_edges()},
-          {"normals", model.reversed() ? "flipped" : "as wound"},
-          {"torque_origin_default", "area centroid"}};
+  JsonFields out;
+  write_open_surface(out, model);
+  return out.take();
 }
 
 nlohmann::json contact_json(const ContactSettings& settings, const TorqueFrame& frame, int dimension) {
-  nlohmann::json json = {
-      {"mu", settings.mu},
-      {"cone_edges", dimension == 2 ? 2 : settings.cone_edges},  // a 2D cone has its two edges
-      {"edges_per_contact", settings.mu == 0.0 ? 1 : dimension == 2 ? 2 : settings.cone_edges},
-      {"cone_norm", to_string(settings.cone_norm)},
-      {"force_norm", to_string(settings.force_norm)},
-      {"lambda", frame.lambda},
-      {"lambda_setting", frame.lambda_auto ? "auto" : "explicit"},
-      {"rho", frame.rho},
-      {"torque_origin", point_json(frame.origin, dimension)},
-      {"torque_origin_setting", frame.origin_at_centroid ? "centroid" : "explicit"},
-  };
-  return json;
+  JsonFields out;
+  write_contact_settings(out, settings, frame, dimension);
+  return out.take();
 }
 
 std::string human(double value) { return fmt::format("{:.10g}", value); }

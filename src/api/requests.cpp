@@ -17,6 +17,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace holdfast::api {
 namespace {
@@ -33,9 +34,9 @@ CaseSettings contact_case(const Request& request, const std::string& command) {
   return settings;
 }
 
-nlohmann::json evaluate_set(const ContactSet& set) {
+Evaluation evaluated(ContactSet set) {
   const Quality quality = Evaluator(set.table, set.settings.kernel).evaluate(set.all(), set.settings.quality);
-  return evaluation_json(set, quality);
+  return {std::move(set), quality};
 }
 
 }  // namespace
@@ -78,13 +79,24 @@ EvaluationCase evaluation_case(const ModelSource& source, const Request& request
   return evaluation;
 }
 
+Evaluation evaluation_of_elements(const ModelSource& source, const std::vector<int>& elements, const Request& request) {
+  return evaluated(element_set(source, contact_case(request, "evaluate"), elements));
+}
+
+Evaluation evaluation_of_contacts(const ModelSource& source, const std::vector<Contact>& contacts,
+                                  const Request& request, const std::string& contacts_file) {
+  return evaluated(pose_set(source, contact_case(request, "evaluate"), contacts, contacts_file));
+}
+
 nlohmann::json evaluate(const ModelSource& source, const std::vector<int>& elements, const Request& request) {
-  return evaluate_set(element_set(source, contact_case(request, "evaluate"), elements));
+  const Evaluation evaluation = evaluation_of_elements(source, elements, request);
+  return evaluation_json(evaluation.set, evaluation.quality);
 }
 
 nlohmann::json evaluate_contacts(const ModelSource& source, const std::vector<Contact>& contacts,
                                  const Request& request, const std::string& contacts_file) {
-  return evaluate_set(pose_set(source, contact_case(request, "evaluate"), contacts, contacts_file));
+  const Evaluation evaluation = evaluation_of_contacts(source, contacts, request, contacts_file);
+  return evaluation_json(evaluation.set, evaluation.quality);
 }
 
 nlohmann::json check(const ModelSource& source, const std::vector<int>& elements, const Request& request) {

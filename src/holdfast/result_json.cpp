@@ -1,5 +1,6 @@
 #include "holdfast/result_json.h"
 
+#include "holdfast/result_fields.h"
 #include "holdfast/text_parsing.h"
 
 #include <algorithm>
@@ -9,12 +10,9 @@
 namespace holdfast {
 
 nlohmann::json quality_json(const Quality& quality) {
-  auto volume_part = [&](double value) { return quality.volume_computed ? nlohmann::json(value) : nlohmann::json(); };
-  return {{"q1", quality.q1},
-          {"q2", volume_part(quality.q2)},
-          {"q3", volume_part(quality.q3)},
-          {"signed_q1", quality.signed_q1},
-          {"force_closure", quality.force_closure}};
+  JsonFields out;
+  write_quality(out, quality);
+  return out.take();
 }
 
 nlohmann::json trace_json(const std::vector<TracePoint>& trace) {
@@ -29,14 +27,9 @@ nlohmann::json trace_json(const std::vector<TracePoint>& trace) {
 }
 
 nlohmann::json contact_pose_json(const Contact& contact, int dimension) {
-  auto coordinates = [dimension](const Eigen::Vector3d& v) {
-    nlohmann::json json = nlohmann::json::array({v.x(), v.y()});
-    if (dimension == 3) json.push_back(v.z());
-    return json;
-  };
-  return {{"element", contact.element >= 0 ? nlohmann::json(contact.element) : nlohmann::json()},
-          {"point", coordinates(contact.point)},
-          {"normal", coordinates(contact.normal)}};
+  JsonFields out;
+  write_contact_pose(out, contact, dimension);
+  return out.take();
 }
 
 nlohmann::json contacts_json(const std::vector<Contact>& contacts, int dimension) {

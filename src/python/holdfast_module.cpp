@@ -10,7 +10,9 @@
 #include "json_python.h"
 #include "model_python.h"
 #include "python_support.h"
+#include "result_python.h"
 
+#include <api/evaluation_fields.h>
 #include <api/requests.h>
 #include <holdfast/errors.h>
 #include <holdfast/model.h>
@@ -34,6 +36,7 @@
 #include <cstring>
 #include <ctime>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -149,6 +152,35 @@ py::object contacts_array(const nlohmann::json& contacts, int dimension) {
   return std::move(array);
 }
 
+// The same array from the contacts themselves.
+py::array_t<double> contacts_array(const std::vector<Contact>& contacts, int dimension) {
+  py::array_t<double> array({static_cast<py::ssize_t>(contacts.size()), static_cast<py::ssize_t>(2 * dimension)});
+  double* out = array.mutable_data();
+  for (const Contact& contact : contacts) {
+    for (int k = 0; k < dimension; ++k) *out++ = contact.point[k];
+    for (int k = 0; k < dimension; ++k) *out++ = contact.normal[k];
+  }
+  return array;
+}
+
+// "contacts_array", interned once (at import).
+PyObject* contacts_array_key() {
+  static PyObject* key = PyUnicode_InternFromString("contacts_array");
+  return key;
+}
+
+// The dict of an evaluation written straight from its set and quality by the writer that
+// evaluation_json() uses (api/evaluation_fields.h), with contacts_array: the JSON's dict
+// without the JSON.
+py::dict evaluation_dict(const api::Evaluation& evaluation) {
+  PyFields out;
+  api::write_evaluation(out, evaluation.set, evaluation.quality);
+  py::dict dict = out.take();
+  const py::array_t<double> array = contacts_array(evaluation.set.contacts, evaluation.set.model().dimension());
+  if (PyDict_SetItem(dict.ptr(), contacts_array_key(), array.ptr()) != 0) throw py::error_already_set();
+  return dict;
+}
+
 // The dict of a command's JSON, with contacts_array where it has contacts.
 py::dict result_dict(const nlohmann::json& json) {
   py::dict dict = to_python(json);
@@ -202,6 +234,19 @@ py::dict released_result(Call call, const PyModel& source) {
   return result_dict(json);
 }
 
+// A library evaluation without the GIL, its input errors raised as Python's, as a dict.
+template <typename Call>
+py::dict released_evaluation(Call call, const PyModel& source) {
+  std::optional<api::Evaluation> evaluation;
+  with_input_errors(
+      [&] {
+        py::gil_scoped_release release;
+        evaluation.emplace(call());
+      },
+      source.from_file);
+  return evaluation_dict(*evaluation);
+}
+
 // evaluate and check: a command of the library on a set of element ids.
 using SetCommand = nlohmann::json (*)(const api::ModelSource&, const std::vector<int>&, const api::Request&);
 
@@ -214,10 +259,28 @@ py::dict on_element_set(SetCommand command, py::handle model, py::handle element
 }
 
 py::dict evaluate(py::handle model, py::handle elements, py::kwargs kwargs) {
-  return on_element_set(api::evaluate, model, elements, std::move(kwargs));
+  py::dict settings = kwargs;
+  const PyModel source = model_of(model, settings);
+  const std::vector<int> ids = ids_of(elements, "--elements");
+  const api::Request request = request_of(settings);
+  return released_evaluation([&] { return api::evaluation_of_elements(source.source, ids, request); }, source);
 }
 
 py::dict evaluate_contacts(py::handle model, py::handle points, py::handle normals, py::kwargs kwargs) {
+  py::dict settings = kwargs;
+  const PyModel source = model_of(model, settings);
+  const std::vector<Contact> contacts = contacts_of(points, normals, source.source.model->dimension());
+  const api::Request request = request_of(settings);
+  return released_evaluation([&] { return api::evaluation_of_contacts(source.source, contacts, request); }, source);
+}
+
+// evaluate and evaluate_contacts as they were made before: the library's JSON converted to a
+// dict (the tests' reference for the dicts written straight away).
+py::dict evaluate_through_json(py::handle model, py::handle elements, py::kwargs kwargs) {
+  return on_element_set(api::evaluate, model, elements, std::move(kwargs));
+}
+
+py::dict evaluate_contacts_through_json(py::handle model, py::handle points, py::handle normals, py::kwargs kwargs) {
   py::dict settings = kwargs;
   const PyModel source = model_of(model, settings);
   const std::vector<Contact> contacts = contacts_of(points, normals, source.source.model->dimension());
@@ -321,16 +384,20 @@ double thread_seconds() {
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
-// Seconds per call of api::evaluate itself, `repeat` calls in a loop: the baseline of the
-// README's call-overhead benchmark (bench/python_overhead.py).
-double library_evaluate_seconds(const PyModel& model, py::handle elements, int repeat, py::kwargs kwargs) {
+// Seconds per call of api::evaluate itself (as_json: the JSON the CLI prints), or of
+// api::evaluation_of_elements (the set and its quality, written out as nothing), `repeat` calls
+// in a loop: the baselines of the README's call-overhead benchmark (bench/python_overhead.py).
+double library_evaluate_seconds(const PyModel& model, py::handle elements, int repeat, bool as_json, py::kwargs kwargs) {
   py::dict settings = kwargs;
   const std::vector<int> ids = ids_of(elements, "--elements");
   const api::Request request = request_of(settings);
   py::gil_scoped_release release;
   const double start = thread_seconds();
   double sink = 0.0;
-  for (int i = 0; i < repeat; ++i) sink += api::evaluate(model.source, ids, request).at("q1").get<double>();
+  for (int i = 0; i < repeat; ++i) {
+    sink += as_json ? api::evaluate(model.source, ids, request).at("q1").get<double>()
+                    : api::evaluation_of_elements(model.source, ids, request).quality.q1;
+  }
   const double seconds = thread_seconds() - start;
   return sink >= 0.0 ? seconds / std::max(repeat, 1) : seconds;
 }
@@ -343,7 +410,7 @@ double library_evaluate_seconds(const PyModel& model, py::handle elements, int r
 double binding_seconds(py::handle model, py::handle elements, int repeat, py::kwargs kwargs) {
   py::dict given = kwargs;
   const PyModel first = model_of(model, given);
-  const nlohmann::json json = api::evaluate(first.source, ids_of(elements, "--elements"), request_of(given));
+  const api::Evaluation evaluation = api::evaluation_of_elements(first.source, ids_of(elements, "--elements"), request_of(given));
   const double start = thread_seconds();
   std::size_t sink = 0;
   for (int i = 0; i < repeat; ++i) {
@@ -355,7 +422,7 @@ double binding_seconds(py::handle model, py::handle elements, int repeat, py::kw
       py::gil_scoped_release release;
       sink += ids.size() + request.size() + source.source.name.size();
     }
-    sink += py::len(result_dict(json));
+    sink += py::len(evaluation_dict(evaluation));
   }
   const double seconds = thread_seconds() - start;
   return sink > 0 ? seconds / std::max(repeat, 1) : seconds;
@@ -374,6 +441,8 @@ PYBIND11_MODULE(holdfast, module) {
   // The docstrings are written from the declarations, once, here: help(holdfast.search) lists
   // every setting the library takes with its help and default.
   static const Docs docs = make_docs(api::solvers());
+  make_result_keys();
+  contacts_array_key();
 
   module.doc() = docs.module.c_str();
   module.attr("__version__") = HOLDFAST_VERSION;
@@ -403,8 +472,12 @@ PYBIND11_MODULE(holdfast, module) {
              py::arg("threads") = 0, docs.evaluate_many.c_str());
   module.def("solvers", [] { return to_python(api::solvers()); }, docs.solvers.c_str());
   module.def("_library_evaluate_seconds", &library_evaluate_seconds, py::arg("model"), py::arg("elements"),
-             py::arg("repeat"),
+             py::arg("repeat"), py::arg("as_json") = true,
              "CPU seconds per call of the library's evaluate (no Python in the loop): the overhead benchmark's baseline");
+  module.def("_evaluate_through_json", &evaluate_through_json, py::arg("model"), py::arg("elements"),
+             "evaluate() as the library's JSON converted to a dict: the tests' reference for evaluate()");
+  module.def("_evaluate_contacts_through_json", &evaluate_contacts_through_json, py::arg("model"), py::arg("points"),
+             py::arg("normals"), "evaluate_contacts() through the JSON: the tests' reference for evaluate_contacts()");
   module.def("_binding_seconds", &binding_seconds, py::arg("model"), py::arg("elements"), py::arg("repeat"),
              "seconds per call of evaluate()'s own work around the library call (the overhead benchmark)");
   module.def(
