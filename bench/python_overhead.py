@@ -5,9 +5,15 @@
 
 Every time is the calling thread's CPU time (time.thread_time, CLOCK_THREAD_CPUTIME_ID), which
 other work on a busy machine does not advance; each is the best of 15 alternating rounds, as
-timeit keeps. Per call of evaluate(model, ids, mu=...), in microseconds:
+timeit keeps, all in one run. Per call of evaluate(model, ids, mu=...), in microseconds:
 
-  library   api::evaluate on the same request in a C++ loop (holdfast._library_evaluate_seconds)
+  library   api::evaluate (the result as the JSON the CLI prints) on the same request in a C++
+            loop (holdfast._library_evaluate_seconds): the baseline
+  no JSON   api::evaluation_of_elements in a C++ loop: the library's work without writing a
+            result, which is what evaluate() calls before writing its dict
+  from Py   api::evaluate called once per iteration of a Python loop, with evaluate()'s
+            arguments, request and GIL release but no result converted (holdfast._library_call):
+            what calling the same library function from an interpreter costs, the result aside
   Python    holdfast.evaluate from a Python loop
   e2e       Python - library: everything a call from Python adds, cache effects included
   binding   evaluate()'s own work around the library call, in a C++ loop on one result
@@ -43,9 +49,11 @@ def python_seconds(function, model, ids, settings, repeat):
 
 
 def best_rounds(model, ids, settings, repeat):
-    rounds = {"library": [], "python": [], "binding": [], "dispatch": []}
+    rounds = {"library": [], "no_json": [], "from_python": [], "python": [], "binding": [], "dispatch": []}
     for _ in range(ROUNDS):
         rounds["library"].append(holdfast._library_evaluate_seconds(model, ids, repeat, **settings))
+        rounds["no_json"].append(holdfast._library_evaluate_seconds(model, ids, repeat, False, **settings))
+        rounds["from_python"].append(python_seconds(holdfast._library_call, model, ids, settings, repeat))
         rounds["python"].append(python_seconds(holdfast.evaluate, model, ids, settings, repeat))
         rounds["binding"].append(holdfast._binding_seconds(model, ids, 20 * repeat, **settings))
         rounds["dispatch"].append(python_seconds(holdfast._noop, model, ids, settings, 100 * repeat))
@@ -57,7 +65,8 @@ def main():
     print(f"# {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M} UTC, commit {commit}, "
           f"Python {sys.version.split()[0]}, {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f}, "
           f"best of {ROUNDS} alternating rounds")
-    print(f"{'case (CPU us per call)':<40} {'library':>9} {'Python':>9} {'e2e':>7} {'binding':>8} {'dispatch':>9}")
+    print(f"{'case (CPU us per call)':<36} {'library':>9} {'no JSON':>9} {'from Py':>9} {'Python':>9} {'e2e':>7} "
+          f"{'binding':>8} {'dispatch':>9}")
     # evaluate computes Q2 too (qhull's volume): 0.2 ms for a contour, tens of ms in 3D
     cases = [
         ("square.xy", [0, 1, 2, 3], dict(mu=0.5), 200),
@@ -69,8 +78,8 @@ def main():
         model = holdfast.load_model(os.path.join(ROOT, "datasets", name))
         t = best_rounds(model, ids, settings, max(1, int(repeat * SCALE)))
         label = f"evaluate {name} m={len(ids)}"
-        print(f"{label:<40} {t['library']:9.1f} {t['python']:9.1f} {t['python'] - t['library']:7.1f} "
-              f"{t['binding']:8.2f} {t['dispatch']:9.2f}")
+        print(f"{label:<36} {t['library']:9.1f} {t['no_json']:9.1f} {t['from_python']:9.1f} {t['python']:9.1f} "
+              f"{t['python'] - t['library']:7.1f} {t['binding']:8.2f} {t['dispatch']:9.2f}")
 
     model = holdfast.load_model(os.path.join(ROOT, "datasets", "pawn-1248.off"))
     rng = np.random.default_rng(1)

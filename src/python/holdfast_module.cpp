@@ -402,6 +402,26 @@ double library_evaluate_seconds(const PyModel& model, py::handle elements, int r
   return sink >= 0.0 ? seconds / std::max(repeat, 1) : seconds;
 }
 
+// evaluate() without its result: the arguments, the request, the GIL released and the library's
+// call (api::evaluate when as_json, else api::evaluation_of_elements, which evaluate() calls),
+// returning only Q1. Called from a Python loop beside evaluate() (bench/python_overhead.py), it
+// parts what a call from Python costs into the result's dict and the rest.
+double library_call(py::handle model, py::handle elements, bool as_json, py::kwargs kwargs) {
+  py::dict settings = kwargs;
+  const PyModel source = model_of(model, settings);
+  const std::vector<int> ids = ids_of(elements, "--elements");
+  const api::Request request = request_of(settings);
+  double q1 = 0.0;
+  with_input_errors(
+      [&] {
+        py::gil_scoped_release release;
+        q1 = as_json ? api::evaluate(source.source, ids, request).at("q1").get<double>()
+                     : api::evaluation_of_elements(source.source, ids, request).quality.q1;
+      },
+      source.from_file);
+  return q1;
+}
+
 // Seconds per call of what evaluate() does around the library's call, `repeat` times in a loop
 // on one result: the model argument, the keywords as a request, the ids, the GIL released and
 // taken back, the result as a dict with contacts_array. With _noop (pybind11's dispatch of the
@@ -474,6 +494,8 @@ PYBIND11_MODULE(holdfast, module) {
   module.def("_library_evaluate_seconds", &library_evaluate_seconds, py::arg("model"), py::arg("elements"),
              py::arg("repeat"), py::arg("as_json") = true,
              "CPU seconds per call of the library's evaluate (no Python in the loop): the overhead benchmark's baseline");
+  module.def("_library_call", &library_call, py::arg("model"), py::arg("elements"), py::arg("as_json") = true,
+             "evaluate() without its result, returning Q1 (the overhead benchmark)");
   module.def("_evaluate_through_json", &evaluate_through_json, py::arg("model"), py::arg("elements"),
              "evaluate() as the library's JSON converted to a dict: the tests' reference for evaluate()");
   module.def("_evaluate_contacts_through_json", &evaluate_contacts_through_json, py::arg("model"), py::arg("points"),

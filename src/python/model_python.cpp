@@ -167,7 +167,15 @@ py::array_t<int, py::array::c_style | py::array::forcecast> integer_array(py::ha
 }
 
 PyModel model_of(py::handle model, py::dict& settings) {
-  py::object refine = settings.attr("pop")("refine", py::none());
+  // dict.pop("refine", None) without looking the method up: on every call of every function.
+  static PyObject* const refine_key = PyUnicode_InternFromString("refine");
+  py::object refine = py::none();
+  if (PyObject* found = PyDict_GetItemWithError(settings.ptr(), refine_key)) {
+    refine = py::reinterpret_borrow<py::object>(found);
+    if (PyDict_DelItem(settings.ptr(), refine_key) != 0) throw py::error_already_set();
+  } else if (PyErr_Occurred()) {
+    throw py::error_already_set();
+  }
   if (const PyModel* given = as_model(model)) {
     if (!refine.is_none()) {
       throw py::value_error("refine applies to a model path: this Model is read already (load_model(path, refine=K))");

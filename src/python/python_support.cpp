@@ -31,8 +31,22 @@ PyObject* numpy_generic() {
 
 std::string value_text(py::handle value, const std::string& key, bool in_list) {
   if (PyBool_Check(value.ptr())) return value.ptr() == Py_True ? "true" : "false";
+  if (PyLong_CheckExact(value.ptr())) {
+    int overflow = 0;
+    const long long number = PyLong_AsLongLongAndOverflow(value.ptr(), &overflow);
+    if (overflow == 0 && !(number == -1 && PyErr_Occurred())) return std::to_string(number);
+    PyErr_Clear();
+  }
   if (PyLong_Check(value.ptr())) return py::str(value).cast<std::string>();
-  // repr, not str: the shortest text that reads back as the same double.
+  // repr, not str: the shortest text that reads back as the same double. A float's repr is
+  // PyOS_double_to_string(x, 'r', 0, Py_DTSF_ADD_DOT_0), called here without the str object.
+  if (PyFloat_CheckExact(value.ptr())) {
+    char* text = PyOS_double_to_string(PyFloat_AS_DOUBLE(value.ptr()), 'r', 0, Py_DTSF_ADD_DOT_0, nullptr);
+    if (text == nullptr) throw py::error_already_set();
+    std::string result(text);
+    PyMem_Free(text);
+    return result;
+  }
   if (PyFloat_Check(value.ptr())) return py::repr(value).cast<std::string>();
   if (PyUnicode_Check(value.ptr())) return value.cast<std::string>();
   if (PyObject_IsInstance(value.ptr(), numpy_generic()) == 1) return value_text(value.attr("item")(), key, in_list);
@@ -65,7 +79,15 @@ api::Request request_of(const py::dict& settings) {
   api::Request request;
   for (const auto& item : settings) {
     if (item.second.is_none()) continue;
-    std::string key = py::str(item.first).cast<std::string>();
+    std::string key;
+    if (PyUnicode_Check(item.first.ptr())) {  // keyword names are: without a str object made again
+      Py_ssize_t size = 0;
+      const char* name = PyUnicode_AsUTF8AndSize(item.first.ptr(), &size);
+      if (name == nullptr) throw py::error_already_set();
+      key.assign(name, static_cast<std::size_t>(size));
+    } else {
+      key = py::str(item.first).cast<std::string>();
+    }
     // lambda_=2.5: PEP 8's trailing underscore for a name that is a Python keyword.
     if (key.size() > 1 && key.back() == '_') key.pop_back();
     std::replace(key.begin(), key.end(), '_', '-');
