@@ -22,6 +22,11 @@ timeit keeps, all in one run. Per call of evaluate(model, ids, mu=...), in micro
   dispatch  pybind11's call of a function with evaluate()'s arguments that does nothing
             (holdfast._noop)
 
+Then what the interpreter's work between calls does to the library's own call: api::evaluation_of_elements
+on the square, once per iteration of a Python loop that also sums the first N items of a list,
+minus the summing alone and the same call in a C++ loop (cold caches; about 1.5 us of it is the
+arguments and the dispatch).
+
 Then evaluate_many's throughput on 10,000 pawn sets (wall time, and per set: the batch's
 overhead per set is the numpy columns' fill).
 """
@@ -60,6 +65,30 @@ def best_rounds(model, ids, settings, repeat):
     return {key: min(values) * 1e6 for key, values in rounds.items()}
 
 
+def interleaved(repeat):
+    model = holdfast.load_model(os.path.join(ROOT, "datasets", "square.xy"))
+    ids, items = [0, 1, 2, 3], list(range(50_000))
+
+    def loop(count, call):
+        started = time.thread_time()
+        for _ in range(repeat):
+            if call:
+                holdfast._library_call(model, ids, False, mu=0.5)
+            if count:
+                sum(items[:count])
+        return (time.thread_time() - started) / repeat
+
+    cells = []
+    for count in (0, 1_000, 10_000, 50_000):
+        both, alone, library = [], [], []
+        for _ in range(ROUNDS):
+            library.append(holdfast._library_evaluate_seconds(model, ids, repeat, False, mu=0.5))
+            both.append(loop(count, True))
+            alone.append(loop(count, False))
+        cells.append(f"{count}: {(min(both) - min(alone) - min(library)) * 1e6:.1f}")
+    print("library call from a Python loop summing N list items between calls, us more than in C++: " + ", ".join(cells))
+
+
 def main():
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     print(f"# {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M} UTC, commit {commit}, "
@@ -80,6 +109,8 @@ def main():
         label = f"evaluate {name} m={len(ids)}"
         print(f"{label:<36} {t['library']:9.1f} {t['no_json']:9.1f} {t['from_python']:9.1f} {t['python']:9.1f} "
               f"{t['python'] - t['library']:7.1f} {t['binding']:8.2f} {t['dispatch']:9.2f}")
+
+    interleaved(max(1, int(300 * SCALE)))
 
     model = holdfast.load_model(os.path.join(ROOT, "datasets", "pawn-1248.off"))
     rng = np.random.default_rng(1)
