@@ -31,6 +31,7 @@ add_library(holdfast_core
   holdfast/element_graph.cpp
   holdfast/solver.cpp
   holdfast/sampling.cpp
+  holdfast/search_memory.cpp
   holdfast/settings.cpp
   holdfast/run_settings.cpp
   holdfast/result_json.cpp

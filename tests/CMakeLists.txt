@@ -11,6 +11,7 @@ add_executable(holdfast_tests
   test_result_json.cpp
   test_model.cpp
   test_model_io.cpp
+  test_big_mesh.cpp
   test_open_surface.cpp
   test_region.cpp
   test_wrench.cpp

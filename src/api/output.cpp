@@ -1,5 +1,7 @@
 #include "api/output.h"
 
+#include <holdfast/search_memory.h>
+
 #include <fmt/core.h>
 
 #include <cmath>
@@ -48,7 +50,15 @@ nlohmann::json model_json(const Model& model, int refine) {
     json.erase("volume");
     json["open_surface"] = open_surface_json(model);
   }
+  json["search_memory"] = search_memory_json(model);
   return json;
+}
+
+nlohmann::json search_memory_json(const Model& model) {
+  const SearchMemory memory = search_memory(model, ContactSettings{}.cone_edges);
+  return {{"bytes", memory.total()},         {"cone_edges", memory.cone_edges}, {"starts", memory.starts},
+          {"model_bytes", memory.model},     {"wrench_table_bytes", memory.wrenches},
+          {"graph_bytes", memory.graph},     {"sequence_bytes", memory.sequences}};
 }
 
 nlohmann::json open_surface_json(const Model& model) {

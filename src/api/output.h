@@ -17,6 +17,9 @@ namespace holdfast::api {
 
 nlohmann::json point_json(const Eigen::Vector3d& point, int dimension);
 nlohmann::json model_json(const Model& model, int refine);
+// The memory a swap search on the model will take (search_memory.h): `bytes` in all and its parts,
+// at the default cone edges and starts.
+nlohmann::json search_memory_json(const Model& model);
 // mu, cone_edges, cone_norm, force_norm, lambda (the value used), lambda_setting, rho, torque_origin, ...
 // What results say of an open surface (--allow-open): its boundary, its normals ("as wound" or
 // "flipped") and the default torque origin.

@@ -44,7 +44,7 @@ ModelSource load_model_source(const std::string& path, int refine, const std::st
   if (refine < 0 || refine > 12) {
     throw std::invalid_argument(flag + " must be from 0 to 12, got " + std::to_string(refine));
   }
-  const Model model = load_model(path);
+  Model model = load_model(path);
   // Refinement multiplies elements by 2 (2D) or 4 (3D) per level; refuse what cannot fit. A 3D
   // model with its wrench table takes about 600 bytes per triangle (3.1 million: 1.9 GB).
   const double factor = std::pow(model.dimension() == 2 ? 2.0 : 4.0, refine);
@@ -52,6 +52,8 @@ ModelSource load_model_source(const std::string& path, int refine, const std::st
     throw std::invalid_argument(fmt::format("{}: {} {} would make {:.3g} elements (at most 1e7)", path, flag, refine,
                                             model.element_count() * factor));
   }
+  // Unrefined, the model as loaded is kept, not copied: a copy of a scan is hundreds of MB.
+  if (refine == 0) return {std::make_shared<const Model>(std::move(model)), path, refine};
   return {std::make_shared<const Model>(holdfast::refine(model, refine)), path, refine};
 }
 

@@ -111,6 +111,18 @@ api::ModelSource load_refined_model(const ModelOptions& options, const std::stri
 
 namespace {
 
+// "1.2 GB (swap, 8 cone edges, 3 starts: ...)": the estimate of search_memory_json, in MB or GB.
+std::string search_memory_text(const nlohmann::json& memory) {
+  const auto size = [](double bytes) {
+    return bytes >= 1e9 ? fmt::format("{:.2f} GB", bytes / 1e9) : fmt::format("{:.0f} MB", std::ceil(bytes / 1e6));
+  };
+  return fmt::format("about {} for a swap search ({} cone edges, {} starts: wrench table {}, model {}, graph {}, "
+                     "sequences {})",
+                     size(memory["bytes"].get<double>()), memory["cone_edges"].get<int>(), memory["starts"].get<int>(),
+                     size(memory["wrench_table_bytes"].get<double>()), size(memory["model_bytes"].get<double>()),
+                     size(memory["graph_bytes"].get<double>()), size(memory["sequence_bytes"].get<double>()));
+}
+
 // What info adds when regions are given: how many elements they leave to choose from.
 struct InfoSelection {
   std::optional<std::size_t> count;
@@ -189,6 +201,7 @@ std::optional<int> report_open_mesh(const InfoOptions& info, std::ostream& out, 
       json["rho"] = surface->radius_about(surface->centroid());
     }
     if (selection.count) json["selected"] = *selection.count;
+    if (surface) json["search_memory"] = api::search_memory_json(*surface);
     out << json_text(json, 2) << '\n';
     return 0;
   }
@@ -225,6 +238,7 @@ std::optional<int> report_open_mesh(const InfoOptions& info, std::ostream& out, 
   if (selection.count) {
     line("selected", fmt::format("{} of {} elements ({})", *selection.count, surface->element_count(), selection.given));
   }
+  line("search memory", search_memory_text(api::search_memory_json(*surface)));
   return 0;
 }
 
@@ -279,6 +293,7 @@ int info_command(const InfoOptions& info, std::ostream& out) {
   if (selection.count) {
     line("selected", fmt::format("{} of {} elements ({})", *selection.count, model.element_count(), selection.given));
   }
+  line("search memory", search_memory_text(json["search_memory"]));
   if (json.contains("distance_map")) {
     const auto& map = json["distance_map"];
     out << fmt::format("distance map {}: from element {}, {} distance, {} neighborhood, largest {}\n",

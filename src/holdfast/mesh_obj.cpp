@@ -15,8 +15,11 @@ RawMesh read_obj(std::istream& in, const std::string& file) {
   std::vector<std::string> groups;  // of the last `g`
   std::string material;             // of the last `usemtl`
   std::string line;
+  std::vector<std::string> tokens;  // each line's fields, reused
+  std::vector<long long> ids;
+  std::vector<std::string> names;
   while (reader.next(line)) {
-    const auto tokens = split_fields(line);
+    split_fields(line, tokens);
     const long at = reader.line_number();
     if (tokens[0] == "v") {
       if (tokens.size() < 4) {
@@ -25,7 +28,7 @@ RawMesh read_obj(std::istream& in, const std::string& file) {
       mesh.vertices.emplace_back(parse_number(tokens[1], file, at, "x"), parse_number(tokens[2], file, at, "y"),
                                  parse_number(tokens[3], file, at, "z"));
     } else if (tokens[0] == "f") {
-      std::vector<long long> ids;
+      ids.clear();
       for (std::size_t j = 1; j < tokens.size(); ++j) {
         // "i", "i/t", "i//n" or "i/t/n": the vertex index comes first; negative counts back.
         const std::string index = tokens[j].substr(0, tokens[j].find('/'));
@@ -34,7 +37,7 @@ RawMesh read_obj(std::istream& in, const std::string& file) {
         ids.push_back(id > 0 ? id - 1 : static_cast<long long>(mesh.vertices.size()) + id);
       }
       add_polygon(mesh, ids, file, at);
-      std::vector<std::string> names = groups;
+      names = groups;
       if (!material.empty()) names.push_back(material);
       labels.label(names);
     } else if (tokens[0] == "g") {

@@ -42,12 +42,13 @@ RawMesh read_off_text(std::istream& in, const std::string& file) {
 
   RawMesh mesh;
   mesh.vertices.reserve(std::min<std::size_t>(nv, kMaxReserve));
+  std::vector<std::string> v;  // each line's fields, reused
   for (long long i = 0; i < nv; ++i) {
     if (!reader.next(line)) {
       throw InputError(file, reader.line_number(),
                        "file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
     }
-    const auto v = split_fields(line);
+    split_fields(line, v);
     if (v.size() < 3) {
       throw InputError(file, reader.line_number(),
                        "expected 3 coordinates per vertex, found " + std::to_string(v.size()));
@@ -56,19 +57,21 @@ RawMesh read_off_text(std::istream& in, const std::string& file) {
     mesh.vertices.emplace_back(parse_number(v[0], file, at, "x"), parse_number(v[1], file, at, "y"),
                                parse_number(v[2], file, at, "z"));
   }
+  std::vector<std::string>& tokens = v;
+  std::vector<long long> ids;
   for (long long f = 0; f < nf; ++f) {
     if (!reader.next(line)) {
       throw InputError(file, reader.line_number(),
                        "file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
     }
-    const auto tokens = split_fields(line);
+    split_fields(line, tokens);
     const long at = reader.line_number();
     const long long k = parse_integer(tokens[0], file, at, "the face's vertex count");
     if (k < 0 || static_cast<long long>(tokens.size()) - 1 < k) {
       throw InputError(file, at, "the face announces " + tokens[0] + " vertices but lists " +
                                      std::to_string(tokens.size() - 1));
     }
-    std::vector<long long> ids;
+    ids.clear();
     for (long long j = 1; j <= k; ++j) ids.push_back(parse_integer(tokens[j], file, at, "a vertex index"));
     add_polygon(mesh, ids, file, at);
   }

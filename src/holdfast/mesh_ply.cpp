@@ -61,11 +61,13 @@ class PlyBinaryInput {
   PlyBinaryInput(std::istream& in, bool big_endian, std::string file)
       : in_(in), swap_(big_endian != host_is_big_endian()), file_(std::move(file)) {}
 
-  double read(PlyType type, const std::string& where) {
+  // `where` names the value's element in the message of a file that ends early.
+  template <typename Where>
+  double read(PlyType type, const Where& where) {
     unsigned char bytes[8];
     const std::size_t size = ply_size_of(type);
     if (!in_.read(reinterpret_cast<char*>(bytes), static_cast<std::streamsize>(size))) {
-      throw InputError(file_, 0, "file ends early, in " + where);
+      throw InputError(file_, 0, "file ends early, in " + where());
     }
     if (swap_) std::reverse(bytes, bytes + size);
     switch (type) {
@@ -100,9 +102,10 @@ class PlyBinaryInput {
   std::string file_;
 };
 
-long long as_index(double value, const std::string& file, long line, const std::string& where) {
+template <typename Where>
+long long as_index(double value, const std::string& file, long line, const Where& where) {
   if (value != std::floor(value) || std::abs(value) > 4e18) {
-    throw InputError(file, line, "expected an integer in " + where);
+    throw InputError(file, line, "expected an integer in " + where());
   }
   return static_cast<long long>(value);
 }
@@ -231,25 +234,28 @@ RawMesh read_ply(std::istream& in, const std::string& file) {
     // An element without properties holds nothing to read (in binary it takes no bytes, and its
     // count could be anything).
     if (element.properties.empty()) continue;
+    // Reused from one element to the next: a million faces allocate nothing each.
+    std::vector<std::string> tokens;
+    std::vector<long long> ids;
+    std::vector<std::string> groups;
     for (long long i = 0; i < element.count; ++i) {
-      const std::string where = "element '" + element.name + "' " + std::to_string(i);
-      std::vector<std::string> tokens;
+      const auto where = [&] { return "element '" + element.name + "' " + std::to_string(i); };
       std::size_t next_token = 0;
       long at = 0;
       if (ascii) {
-        if (!reader.next(line)) throw InputError(file, reader.line_number(), "file ends early, in " + where);
-        tokens = split_fields(line);
+        if (!reader.next(line)) throw InputError(file, reader.line_number(), "file ends early, in " + where());
+        split_fields(line, tokens);
         at = reader.line_number();
       }
       auto value = [&](PlyType type) {
         if (!ascii) return binary.read(type, where);
-        if (next_token >= tokens.size()) throw InputError(file, at, "too few values for " + where);
+        if (next_token >= tokens.size()) throw InputError(file, at, "too few values for " + where());
         (void)type;
         return parse_number(tokens[next_token++], file, at, "a PLY value");
       };
       Eigen::Vector3d point = Eigen::Vector3d::Zero();
-      std::vector<long long> ids;
-      std::vector<std::string> groups;
+      ids.clear();
+      groups.clear();
       for (int p = 0; p < static_cast<int>(element.properties.size()); ++p) {
         const auto& property = element.properties[p];
         if (!property.is_list) {
@@ -261,15 +267,15 @@ RawMesh read_ply(std::istream& in, const std::string& file) {
           continue;
         }
         const long long count = as_index(value(property.count_type), file, at, where);
-        if (count < 0) throw InputError(file, at, "negative list length in " + where);
+        if (count < 0) throw InputError(file, at, "negative list length in " + where());
         for (long long k = 0; k < count; ++k) {
           const double v = value(property.type);
           if (p == indices) ids.push_back(as_index(v, file, at, where));
         }
       }
-      if (ascii && next_token != tokens.size()) throw InputError(file, at, "too many values for " + where);
+      if (ascii && next_token != tokens.size()) throw InputError(file, at, "too many values for " + where());
       if (is_vertex) {
-        if (!point.allFinite()) throw InputError(file, at, "vertex coordinates must be finite, in " + where);
+        if (!point.allFinite()) throw InputError(file, at, "vertex coordinates must be finite, in " + where());
         mesh.vertices.push_back(point);
       }
       if (is_face) {

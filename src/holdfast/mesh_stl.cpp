@@ -9,21 +9,38 @@
 #include <cstdint>
 #include <cstring>
 #include <istream>
-#include <map>
+#include <unordered_map>
 
 namespace holdfast::mesh_formats {
 namespace {
+
+// Corners with exactly equal coordinates (== on doubles, so -0 and 0 are one) share an id.
+struct CornerHash {
+  std::size_t operator()(const std::array<double, 3>& p) const {
+    std::uint64_t hash = 0;
+    for (double coordinate : p) {
+      const double unsigned_zero = coordinate + 0.0;  // -0 + 0 is +0: equal values hash alike
+      std::uint64_t bits;
+      std::memcpy(&bits, &unsigned_zero, sizeof bits);
+      hash = (hash ^ bits) * 0x9e3779b97f4a7c15ull;
+      hash ^= hash >> 29;
+    }
+    return static_cast<std::size_t>(hash);
+  }
+};
+using CornerIds = std::unordered_map<std::array<double, 3>, int, CornerHash>;
 
 RawMesh read_stl_text(std::istream& in, const std::string& file) {
   LineReader reader(in, file, /*strip_comments=*/false);
   RawMesh mesh;
   // STL repeats shared vertices in every facet; exactly equal coordinates are one vertex.
-  std::map<std::array<double, 3>, int> vertex_ids;
+  CornerIds vertex_ids;
   std::vector<long long> facet;
   bool in_facet = false;
   std::string line;
+  std::vector<std::string> tokens;  // each line's fields, reused
   while (reader.next(line)) {
-    const auto tokens = split_fields(line);
+    split_fields(line, tokens);
     const long at = reader.line_number();
     const std::string& keyword = tokens[0];
     if (keyword == "solid" || keyword == "endsolid" || keyword == "outer" || keyword == "endloop") continue;
@@ -36,7 +53,7 @@ RawMesh read_stl_text(std::istream& in, const std::string& file) {
       if (tokens.size() != 4) throw InputError(file, at, "expected 'vertex x y z'");
       const std::array<double, 3> p = {parse_number(tokens[1], file, at, "x"), parse_number(tokens[2], file, at, "y"),
                                        parse_number(tokens[3], file, at, "z")};
-      const auto [it, inserted] = vertex_ids.emplace(p, static_cast<int>(mesh.vertices.size()));
+      const auto [it, inserted] = vertex_ids.try_emplace(p, static_cast<int>(mesh.vertices.size()));
       if (inserted) mesh.vertices.emplace_back(p[0], p[1], p[2]);
       facet.push_back(it->second);
     } else if (keyword == "endfacet") {
@@ -60,7 +77,8 @@ RawMesh read_stl_text(std::istream& in, const std::string& file) {
 // which name them.
 RawMesh read_stl_binary(std::istream& in, std::uint32_t count, const std::string& file) {
   RawMesh mesh;
-  std::map<std::array<double, 3>, int> vertex_ids;
+  CornerIds vertex_ids;
+  vertex_ids.reserve(count / 2 + 3);  // a closed mesh has about half as many vertices as facets
   mesh.triangles.reserve(count);  // the file's size holds them (checked by the caller)
   std::vector<long long> facet(3);
   for (std::uint32_t f = 0; f < count; ++f) {
@@ -75,7 +93,7 @@ RawMesh read_stl_binary(std::istream& in, std::uint32_t count, const std::string
         throw InputError(file, 0, "facet " + std::to_string(f) + " has a corner that is not a finite number");
       }
       const std::array<double, 3> p = {corner[0], corner[1], corner[2]};
-      const auto [it, inserted] = vertex_ids.emplace(p, static_cast<int>(mesh.vertices.size()));
+      const auto [it, inserted] = vertex_ids.try_emplace(p, static_cast<int>(mesh.vertices.size()));
       if (inserted) mesh.vertices.emplace_back(p[0], p[1], p[2]);
       facet[k] = it->second;
     }

@@ -12,19 +12,32 @@ namespace holdfast {
 
 std::vector<std::string> split_fields(const std::string& text, bool commas_separate) {
   std::vector<std::string> fields;
-  std::string current;
-  for (char c : text) {
-    const bool separator = c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' ||
-                           (commas_separate && c == ',');
-    if (separator) {
-      if (!current.empty()) fields.push_back(std::move(current));
-      current.clear();
-    } else {
-      current.push_back(c);
-    }
-  }
-  if (!current.empty()) fields.push_back(std::move(current));
+  split_fields(text, fields, commas_separate);
   return fields;
+}
+
+void split_fields(const std::string& text, std::vector<std::string>& fields, bool commas_separate) {
+  const auto separator = [commas_separate](char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' || (commas_separate && c == ',');
+  };
+  std::size_t count = 0;
+  const std::size_t size = text.size();
+  for (std::size_t at = 0; at < size;) {
+    if (separator(text[at])) {
+      ++at;
+      continue;
+    }
+    std::size_t end = at + 1;
+    while (end < size && !separator(text[end])) ++end;
+    if (count < fields.size()) {
+      fields[count].assign(text, at, end - at);
+    } else {
+      fields.emplace_back(text, at, end - at);
+    }
+    ++count;
+    at = end;
+  }
+  fields.resize(count);
 }
 
 double parse_number(const std::string& token, const std::string& file, long line, const char* what) {

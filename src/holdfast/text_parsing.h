@@ -10,6 +10,9 @@ namespace holdfast {
 
 // Splits on white space, and also on commas when `commas_separate`.
 std::vector<std::string> split_fields(const std::string& text, bool commas_separate = false);
+// The same into `fields`, whose strings are reused: a reader's loop over millions of lines
+// allocates nothing once its lines' fields have been seen.
+void split_fields(const std::string& text, std::vector<std::string>& fields, bool commas_separate = false);
 
 // Parses the whole of `token` as a finite decimal double / a decimal integer, or throws
 // InputError(file, line).
