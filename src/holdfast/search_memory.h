@@ -15,7 +15,7 @@ struct SearchMemory {
   std::uint64_t wrenches = 0;  // the wrench table: every cone edge's wrench, and each normal's
   std::uint64_t graph = 0;     // the element graph of the walks (extended neighbours, step costs)
   std::uint64_t sequences = 0; // the starts' farthest-point trees and distances
-  // A fixed allowance for the program and its libraries (measured: about 20 MB for a small model).
+  // A fixed allowance for the program and its libraries (a search on the square peaks at 16 MiB).
   static constexpr std::uint64_t kProgram = 24ull << 20;
   std::uint64_t total() const { return kProgram + model + wrenches + graph + sequences; }
 };
