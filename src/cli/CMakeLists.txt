@@ -1,5 +1,6 @@
 # The command-line program. Its logic is a library so that tests can run commands in-process.
-add_library(holdfast_app STATIC app.cpp batch_evaluate.cpp check_command.cpp commands.cpp help_format.cpp interrupt.cpp
+add_library(holdfast_app STATIC app.cpp batch_evaluate.cpp check_command.cpp commands.cpp info_command.cpp
+            search_command.cpp result_text.cpp help_format.cpp interrupt.cpp
             parse_errors.cpp picture_output.cpp progress.cpp report_command.cpp setting_flags.cpp
             sweep_command.cpp serve_command.cpp)
 target_include_directories(holdfast_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

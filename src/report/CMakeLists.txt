@@ -2,6 +2,8 @@
 # Apart from the kernel: it reads models, results and run logs and never changes them.
 add_library(holdfast_report STATIC
   pictures.cpp
+  picture_drawing.cpp
+  distance_map.cpp
   format.cpp
   statistics.cpp
   grouping.cpp

@@ -1,8 +1,7 @@
 #include "report/pictures.h"
 
 #include "report/format.h"
-
-#include <holdfast/bounding_box.h>
+#include "report/picture_drawing.h"
 
 #include <fmt/core.h>
 
@@ -11,25 +10,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <ostream>
 #include <stdexcept>
 
 namespace holdfast::report {
 namespace {
 
-// --- Shared -----------------------------------------------------------------------------------
-
-void require_dimension(const Model& model, int dimension, const std::string& what) {
-  if (model.dimension() != dimension) {
-    throw std::invalid_argument(fmt::format("{} draws {}D models; {} is {}D", what, dimension, model.source(),
-                                            model.dimension()));
-  }
-}
-
-std::string hex(const Rgb& colour) {
-  return fmt::format("#{:02x}{:02x}{:02x}", colour.red, colour.green, colour.blue);
-}
+using namespace drawing;
 
 std::vector<bool> membership(const std::vector<int>& ids, int count) {
   std::vector<bool> member(static_cast<std::size_t>(count), false);
@@ -37,81 +24,6 @@ std::vector<bool> membership(const std::vector<int>& ids, int count) {
     if (id >= 0 && id < count) member[static_cast<std::size_t>(id)] = true;
   }
   return member;
-}
-
-// --- SVG --------------------------------------------------------------------------------------
-
-constexpr double kWidth = 600.0;         // what a README shows without scaling
-constexpr double kSideMargin = 16.0;
-constexpr double kModelPad = 46.0;       // room around the contour for the pins and their numbers
-constexpr double kMaxModelHeight = 460.0;
-constexpr const char* kFont = "DejaVu Sans, Helvetica, Arial, sans-serif";
-constexpr const char* kInk = "#2d3748";  // text, contour and pins
-
-std::string px(double value) { return fmt::format("{:.2f}", value + 0.0); }
-
-// Model coordinates to picture pixels: the bounding box scaled uniformly (so that normals keep
-// their angles) into the model area, y pointing up as in the model.
-class Frame {
- public:
-  Frame(const Model& model, double top) {
-    const auto [low, high] = bounding_box(model.vertices());
-    const double width = std::max(high.x() - low.x(), 1e-300);
-    const double height = std::max(high.y() - low.y(), 1e-300);
-    const double available = kWidth - 2 * (kSideMargin + kModelPad);
-    scale_ = std::min(available / width, kMaxModelHeight / height);
-    left_ = (kWidth - scale_ * width) / 2 - scale_ * low.x();
-    top_ = top + kModelPad + scale_ * high.y();
-    bottom_ = top + 2 * kModelPad + scale_ * height;
-  }
-  Eigen::Vector2d point(const Eigen::Vector3d& p) const { return {left_ + scale_ * p.x(), top_ - scale_ * p.y()}; }
-  // A model direction as a unit direction in the picture.
-  static Eigen::Vector2d direction(const Eigen::Vector3d& d) { return Eigen::Vector2d(d.x(), -d.y()).normalized(); }
-  double bottom() const { return bottom_; }  // below the model area
-
- private:
-  double scale_ = 1.0, left_ = 0.0, top_ = 0.0, bottom_ = 0.0;
-};
-
-std::string points_attribute(const std::vector<Eigen::Vector2d>& points) {
-  std::string text;
-  for (const auto& p : points) text += (text.empty() ? "" : " ") + px(p.x()) + "," + px(p.y());
-  return text;
-}
-
-std::string contour_points(const Model& model, const Frame& frame) {
-  std::vector<Eigen::Vector2d> points;
-  for (const auto& vertex : model.vertices()) points.push_back(frame.point(vertex));
-  return points_attribute(points);
-}
-
-// The document is built as a string first: its height depends on what is drawn.
-struct SvgDocument {
-  std::string body;
-  double height = 0.0;
-
-  void text(double x, double y, double size, const std::string& content, const std::string& extra = "") {
-    body += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\" fill=\"{}\"{}>{}</text>\n", px(x), px(y), size, kInk,
-                        extra, xml_escaped(content));
-  }
-  void write(std::ostream& out, const std::string& title) const {
-    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    out << fmt::format(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"{0}\" height=\"{1}\" "
-        "viewBox=\"0 0 {0} {1}\" font-family=\"{2}\">\n",
-        kWidth, px(height), kFont);
-    out << "<title>" << xml_escaped(title) << "</title>\n";
-    out << fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", kWidth, px(height));
-    out << body << "</svg>\n";
-  }
-};
-
-// Title and subtitle; returns the top of what follows.
-double svg_heading(SvgDocument& svg, const std::string& title, const std::string& subtitle) {
-  svg.text(kSideMargin, 26, 16, title, " font-weight=\"bold\"");
-  if (subtitle.empty()) return 36;
-  svg.text(kSideMargin, 46, 12, subtitle);
-  return 54;
 }
 
 // Splits `items` into lines of about `width` characters, joined by `separator`.
@@ -168,23 +80,6 @@ void draw_contact(SvgDocument& svg, const Frame& frame, const Contact& contact, 
   svg.text(label.x(), label.y() + 4.2, 12, std::to_string(number),
            " class=\"number\" text-anchor=\"middle\" font-weight=\"bold\"");
   svg.body += "</g>\n";
-}
-
-// --- PLY --------------------------------------------------------------------------------------
-
-struct Mesh {
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<std::array<int, 3>> faces;
-  std::vector<Rgb> colours;  // one per face
-};
-
-// The model's triangles, face e = element e, wound to face outward (viewers light the front).
-Mesh model_mesh(const Model& model, const std::vector<Rgb>& colours) {
-  Mesh mesh{model.vertices(), model.triangles(), colours};
-  if (model.reversed()) {
-    for (auto& face : mesh.faces) std::swap(face[1], face[2]);
-  }
-  return mesh;
 }
 
 // Of a 3D result picture, in fractions of the model's bounding diagonal: the arrows' length, the
@@ -252,87 +147,7 @@ void add_marker(Mesh& mesh, const Eigen::Vector3d& centre, double radius, const 
   }
 }
 
-std::string comment_text(const std::string& text) {
-  std::string line = text;
-  std::replace(line.begin(), line.end(), '\n', ' ');
-  std::replace(line.begin(), line.end(), '\r', ' ');
-  return line;
-}
-
-void write_ply(std::ostream& out, const Mesh& mesh, const std::vector<std::string>& comments) {
-  out << "ply\nformat ascii 1.0\n";
-  for (const auto& comment : comments) out << "comment " << comment_text(comment) << '\n';
-  out << "element vertex " << mesh.vertices.size() << '\n';
-  out << "property float x\nproperty float y\nproperty float z\n";
-  out << "element face " << mesh.faces.size() << '\n';
-  out << "property list uchar int vertex_indices\n";
-  out << "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
-  for (const auto& p : mesh.vertices) out << fmt::format("{:.7g} {:.7g} {:.7g}\n", p.x() + 0.0, p.y() + 0.0, p.z() + 0.0);
-  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-    const auto& face = mesh.faces[f];
-    const Rgb& colour = mesh.colours[f];
-    out << fmt::format("3 {} {} {} {} {} {}\n", face[0], face[1], face[2], colour.red, colour.green, colour.blue);
-  }
-}
-
-std::string rgb_words(const Rgb& colour) { return fmt::format("{} {} {}", colour.red, colour.green, colour.blue); }
-
-// --- Distance scale ---------------------------------------------------------------------------
-
-// Stops of matplotlib's viridis (a CC0 colour map, designed so that lightness grows evenly and
-// reads for colour-blind eyes), at t = 0, 1/8, ..., 1; linear in between.
-constexpr std::array<Rgb, 9> kScaleStops{{{68, 1, 84},
-                                          {71, 44, 122},
-                                          {59, 81, 139},
-                                          {44, 113, 142},
-                                          {33, 144, 141},
-                                          {39, 173, 129},
-                                          {92, 200, 99},
-                                          {170, 220, 50},
-                                          {253, 231, 37}}};
-
-// Ticks of the colour bar: 0 and the largest distance, and up to three between at round values.
-std::vector<double> scale_ticks(double largest) {
-  if (!(largest > 0)) return {0.0};
-  const double rough = largest / 4;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(rough)));
-  double step = magnitude;
-  for (double factor : {1.0, 2.0, 2.5, 5.0, 10.0}) {
-    if (factor * magnitude >= rough) {
-      step = factor * magnitude;
-      break;
-    }
-  }
-  std::vector<double> ticks{0.0};
-  for (double tick = step; tick < largest * (1 - 0.12); tick += step) ticks.push_back(tick);
-  ticks.push_back(largest);
-  return ticks;
-}
-
-std::string distance_unit(DistanceKind kind) { return kind == DistanceKind::discrete ? "steps" : "model units"; }
-
 }  // namespace
-
-std::string xml_escaped(const std::string& text) {
-  std::string escaped;
-  for (char c : text) {
-    switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      case '\'': escaped += "&apos;"; break;
-      default:
-        // Control characters other than tab and newline are not allowed in XML 1.0 at all.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n') {
-          escaped += ' ';
-        } else {
-          escaped += c;
-        }
-    }
-  }
-  return escaped;
-}
 
 std::string result_title(const ResultPicture& picture) {
   const std::string quality = picture.quality.force_closure
@@ -443,138 +258,6 @@ void write_result_ply(const Model& model, const ResultPicture& picture, std::ost
     comments.push_back(fmt::format("label {} at {:.6g} {:.6g} {:.6g}", i + 1, at.x() + 0.0, at.y() + 0.0, at.z() + 0.0));
   }
   write_ply(out, mesh, comments);
-}
-
-double DistanceMap::largest_finite() const {
-  double largest = 0.0;
-  for (double d : distances) {
-    if (std::isfinite(d)) largest = std::max(largest, d);
-  }
-  return largest;
-}
-
-std::string DistanceMap::title() const {
-  return fmt::format("{}: distance from {} {}", model_label, dimension == 2 ? "segment" : "triangle", from);
-}
-
-DistanceMap distance_map(const Model& model, int from, Neighborhood neighborhood, DistanceKind kind,
-                         std::string model_label) {
-  if (from < 0 || from >= model.element_count()) {
-    throw std::invalid_argument(fmt::format("--from: element {} is out of range: the model has {} elements (ids 0 to {})",
-                                            from, model.element_count(), model.element_count() - 1));
-  }
-  DistanceMap map;
-  map.model_label = std::move(model_label);
-  map.from = from;
-  map.neighborhood = neighborhood;
-  map.kind = kind;
-  map.dimension = model.dimension();
-  map.distances = ElementGraph(model, neighborhood, kind).distances_from(from);
-  return map;
-}
-
-std::string DistanceMap::subtitle() const {
-  if (dimension == 2) {
-    return kind == DistanceKind::discrete ? "discrete distance: each step to the next segment costs 1"
-                                          : "euclidean distance: each step costs the distance between the two midpoints";
-  }
-  const std::string cost = kind == DistanceKind::discrete ? "discrete distance (each step 1)"
-                                                          : "euclidean distance (each step centre to centre)";
-  return cost + " over the " +
-         (neighborhood == Neighborhood::standard ? "standard neighbourhood (triangles sharing an edge)"
-                                                 : "extended neighbourhood (triangles sharing a vertex)");
-}
-
-Rgb scale_colour(double t) {
-  const double clamped = std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0);
-  const double position = clamped * static_cast<double>(kScaleStops.size() - 1);
-  const std::size_t low = std::min(static_cast<std::size_t>(position), kScaleStops.size() - 2);
-  const double f = position - static_cast<double>(low);
-  auto channel = [f](unsigned char a, unsigned char b) {
-    return static_cast<unsigned char>(std::lround((1 - f) * a + f * b));
-  };
-  const Rgb& a = kScaleStops[low];
-  const Rgb& b = kScaleStops[low + 1];
-  return {channel(a.red, b.red), channel(a.green, b.green), channel(a.blue, b.blue)};
-}
-
-Rgb distance_colour(const DistanceMap& map, int element) {
-  if (element == map.from) return kSourceColour;
-  const double d = map.distances[static_cast<std::size_t>(element)];
-  if (!std::isfinite(d)) return kUnreachableColour;
-  const double largest = map.largest_finite();
-  return scale_colour(largest > 0 ? d / largest : 0.0);
-}
-
-void write_distance_map_svg(const Model& model, const DistanceMap& map, std::ostream& out) {
-  require_dimension(model, 2, "an SVG distance map");
-  const std::string title = map.title();
-  SvgDocument svg;
-  const Frame frame(model, svg_heading(svg, title, map.subtitle()));
-  svg.body += fmt::format("<polygon id=\"contour\" points=\"{}\" fill=\"#f1f4f8\" stroke=\"none\"/>\n",
-                          contour_points(model, frame));
-  auto segment = [&](int e, const std::string& stroke, double width, const std::string& id) {
-    const auto ends = model.element_vertices(e);
-    const Eigen::Vector2d a = frame.point(model.vertices()[static_cast<std::size_t>(ends[0])]);
-    const Eigen::Vector2d b = frame.point(model.vertices()[static_cast<std::size_t>(ends[1])]);
-    svg.body += fmt::format(
-        "<line{} x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\" stroke-width=\"{}\" stroke-linecap=\"round\"/>\n",
-        id.empty() ? "" : " id=\"" + id + "\"", px(a.x()), px(a.y()), px(b.x()), px(b.y()), stroke, width);
-  };
-  svg.body += "<g id=\"distances\">\n";
-  for (int e = 0; e < model.element_count(); ++e) {
-    if (e != map.from) segment(e, hex(distance_colour(map, e)), 8, "segment-" + std::to_string(e));
-  }
-  // The source last, white in a dark outline, so that its neighbours' round caps do not cover it.
-  segment(map.from, kInk, 12, "");
-  segment(map.from, hex(kSourceColour), 8, "segment-" + std::to_string(map.from));
-  svg.body += "</g>\n";
-  const Eigen::Vector2d source = frame.point(model.centre(map.from));
-  const Eigen::Vector2d outward = -Frame::direction(model.inward_normal(map.from));
-  const Eigen::Vector2d label = source + 30 * outward;
-  svg.text(label.x(), label.y() + 4, 12, "from " + std::to_string(map.from),
-           " text-anchor=\"middle\" font-weight=\"bold\"");
-
-  // The colour bar: the scale's stops as a gradient, ticks at round distances.
-  const double largest = map.largest_finite();
-  const double bar_left = 60, bar_width = kWidth - 120, bar_top = frame.bottom() + 4, bar_height = 14;
-  svg.body += "<defs><linearGradient id=\"scale\" x1=\"0\" y1=\"0\" x2=\"1\" y2=\"0\">\n";
-  for (std::size_t i = 0; i < kScaleStops.size(); ++i) {
-    svg.body += fmt::format("<stop offset=\"{:.4f}\" stop-color=\"{}\"/>\n",
-                            static_cast<double>(i) / static_cast<double>(kScaleStops.size() - 1), hex(kScaleStops[i]));
-  }
-  svg.body += "</linearGradient></defs>\n";
-  svg.body += fmt::format(
-      "<rect id=\"colour-bar\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"url(#scale)\" stroke=\"{}\" "
-      "stroke-width=\"0.8\"/>\n",
-      px(bar_left), px(bar_top), px(bar_width), px(bar_height), kInk);
-  for (double tick : scale_ticks(largest)) {
-    const double x = bar_left + (largest > 0 ? tick / largest : 0.0) * bar_width;
-    svg.body += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"{3}\" stroke-width=\"0.8\"/>\n",
-                            px(x), px(bar_top + bar_height), px(bar_top + bar_height + 4), kInk);
-    svg.text(x, bar_top + bar_height + 17, 11, fmt::format("{:.3g}", tick), " text-anchor=\"middle\"");
-  }
-  svg.text(kWidth / 2, bar_top + bar_height + 35, 12,
-           fmt::format("distance from segment {} ({}): near dark, far light", map.from, distance_unit(map.kind)),
-           " text-anchor=\"middle\"");
-  svg.height = bar_top + bar_height + 48;
-  svg.write(out, title);
-}
-
-void write_distance_map_ply(const Model& model, const DistanceMap& map, std::ostream& out) {
-  require_dimension(model, 3, "a PLY distance map");
-  std::vector<Rgb> colours;
-  for (int e = 0; e < model.element_count(); ++e) colours.push_back(distance_colour(map, e));
-  const double largest = map.largest_finite();
-  std::vector<std::string> comments{"holdfast distance map: " + map.title(), map.subtitle(),
-                                    fmt::format("faces are the model's triangles in element order; triangle {} (the "
-                                                "source) is {}, unreachable ones {}",
-                                                map.from, rgb_words(kSourceColour), rgb_words(kUnreachableColour))};
-  for (std::size_t i = 0; i < kScaleStops.size(); ++i) {
-    const double t = static_cast<double>(i) / static_cast<double>(kScaleStops.size() - 1);
-    comments.push_back(fmt::format("scale {:.6g} {} {}", t * largest, rgb_words(kScaleStops[i]), distance_unit(map.kind)));
-  }
-  write_ply(out, model_mesh(model, colours), comments);
 }
 
 }  // namespace holdfast::report
