@@ -20,6 +20,7 @@
 #include <memory>
 #include <numeric>
 #include <string>
+#include <utility>
 
 using namespace holdfast;
 using holdfast::bench::model;
@@ -118,6 +119,44 @@ BENCHMARK(BM_RefineAndBuildMesh)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMilli
 
 namespace {
 
+// Up to 30 sets of m random elements of `problem` (m = its points, drawn from `seed`), as wrench
+// matrices: force-closure ones only when `closure_only`, each set's ids sorted when `sorted`.
+std::vector<Eigen::MatrixXd> wrench_sets(const Problem& problem, std::uint64_t seed, bool closure_only, bool sorted) {
+  std::vector<Eigen::MatrixXd> sets;
+  Rng rng(seed);
+  for (int tries = 0; sets.size() < 30 && tries < 200000; ++tries) {
+    std::vector<int> all(problem.model().element_count());
+    std::iota(all.begin(), all.end(), 0);
+    rng.shuffle(all);
+    all.resize(problem.points());
+    if (sorted) std::sort(all.begin(), all.end());
+    Eigen::MatrixXd wrenches;
+    problem.wrenches().gather(all, wrenches);
+    if (closure_only && !compute_quality(wrenches, QualityParts::ball_only, Kernel::fast).force_closure) continue;
+    sets.push_back(wrenches);
+  }
+  return sets;
+}
+
+// `first` then `second` on the next set, once each per iteration: their median microseconds.
+template <typename First, typename Second>
+std::pair<double, double> paired_medians(benchmark::State& state, const std::vector<Eigen::MatrixXd>& sets,
+                                         First first, Second second) {
+  std::vector<double> first_us, second_us;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Eigen::MatrixXd& wrenches = sets[i++ % sets.size()];
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(first(wrenches));
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(second(wrenches));
+    const auto t2 = std::chrono::steady_clock::now();
+    first_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    second_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
+  }
+  return {bench::median(first_us), bench::median(second_us)};
+}
+
 // Exact Q1 by the fast kernel against the hull kernel, side by side on the same sets in one run:
 // reference object range(0), m = range(1), force-closure sets only (range(2) = 1) or random
 // sets (0); mu 0.2, 8 cone edges. Counters: median microseconds per set of each kernel and
@@ -129,35 +168,15 @@ void BM_Q1_FastAgainstHull(benchmark::State& state) {
   ContactSettings contact;
   contact.mu = 0.2;
   const Problem problem(model(object), contact, points);
-  std::vector<Eigen::MatrixXd> sets;
-  Rng rng(static_cast<std::uint64_t>(100 * state.range(0) + points));
-  for (int tries = 0; sets.size() < 30 && tries < 200000; ++tries) {
-    std::vector<int> all(problem.model().element_count());
-    std::iota(all.begin(), all.end(), 0);
-    rng.shuffle(all);
-    all.resize(points);
-    Eigen::MatrixXd wrenches;
-    problem.wrenches().gather(all, wrenches);
-    if (closure_only && !compute_quality(wrenches, QualityParts::ball_only, Kernel::fast).force_closure) continue;
-    sets.push_back(wrenches);
-  }
+  const std::vector<Eigen::MatrixXd> sets =
+      wrench_sets(problem, static_cast<std::uint64_t>(100 * state.range(0) + points), closure_only, /*sorted=*/false);
   if (sets.empty()) {
     state.SkipWithError("no force-closure set found");
     return;
   }
-  std::vector<double> hull_us, fast_us;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Eigen::MatrixXd& wrenches = sets[i++ % sets.size()];
-    const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(compute_quality(wrenches, QualityParts::ball_only, Kernel::hull));
-    const auto t1 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(compute_quality(wrenches, QualityParts::ball_only, Kernel::fast));
-    const auto t2 = std::chrono::steady_clock::now();
-    hull_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-    fast_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
-  }
-  const double hull = bench::median(hull_us), fast = bench::median(fast_us);
+  const auto [hull, fast] = paired_medians(
+      state, sets, [](const Eigen::MatrixXd& w) { return compute_quality(w, QualityParts::ball_only, Kernel::hull); },
+      [](const Eigen::MatrixXd& w) { return compute_quality(w, QualityParts::ball_only, Kernel::fast); });
   state.counters["hull_us"] = hull;
   state.counters["fast_us"] = fast;
   state.counters["ratio"] = hull / fast;
@@ -187,19 +206,7 @@ std::vector<Eigen::MatrixXd> closure_sets(const std::string& object, int points,
   contact.cone_edges = cone_edges;
   const Problem problem(model(object), contact, points);
   edges = problem.wrenches().edges_per_contact();
-  std::vector<Eigen::MatrixXd> sets;
-  Rng rng(seed);
-  for (int tries = 0; sets.size() < 30 && tries < 200000; ++tries) {
-    std::vector<int> all(problem.model().element_count());
-    std::iota(all.begin(), all.end(), 0);
-    rng.shuffle(all);
-    all.resize(points);
-    std::sort(all.begin(), all.end());
-    Eigen::MatrixXd wrenches;
-    problem.wrenches().gather(all, wrenches);
-    if (compute_quality(wrenches, QualityParts::ball_only, Kernel::fast).force_closure) sets.push_back(wrenches);
-  }
-  return sets;
+  return wrench_sets(problem, seed, /*closure_only=*/true, /*sorted=*/true);
 }
 
 // Q1 under the L-infinity norm (the fast kernel's support-point iteration on the Minkowski sum)
@@ -214,19 +221,9 @@ void BM_Q1_LinfAgainstL1(benchmark::State& state) {
     state.SkipWithError("no force-closure set found");
     return;
   }
-  std::vector<double> l1_us, linf_us;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Eigen::MatrixXd& wrenches = sets[i++ % sets.size()];
-    const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(compute_quality(wrenches, QualityParts::ball_only, Kernel::fast));
-    const auto t1 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(compute_linf_quality(wrenches, edges, QualityParts::ball_only, Kernel::fast));
-    const auto t2 = std::chrono::steady_clock::now();
-    l1_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-    linf_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
-  }
-  const double l1 = bench::median(l1_us), linf = bench::median(linf_us);
+  const auto [l1, linf] = paired_medians(
+      state, sets, [](const Eigen::MatrixXd& w) { return compute_quality(w, QualityParts::ball_only, Kernel::fast); },
+      [edges](const Eigen::MatrixXd& w) { return compute_linf_quality(w, edges, QualityParts::ball_only, Kernel::fast); });
   state.counters["l1_us"] = l1;
   state.counters["linf_us"] = linf;
   state.counters["ratio"] = linf / l1;
@@ -255,19 +252,10 @@ void BM_Q1_LinfHullReference(benchmark::State& state) {
     state.SkipWithError("no force-closure set found");
     return;
   }
-  std::vector<double> hull_us, fast_us;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Eigen::MatrixXd& wrenches = sets[i++ % sets.size()];
-    const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(compute_linf_quality(wrenches, edges, QualityParts::ball_only, Kernel::hull));
-    const auto t1 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(compute_linf_quality(wrenches, edges, QualityParts::ball_only, Kernel::fast));
-    const auto t2 = std::chrono::steady_clock::now();
-    hull_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-    fast_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
-  }
-  const double hull = bench::median(hull_us), fast = bench::median(fast_us);
+  const auto [hull, fast] = paired_medians(
+      state, sets,
+      [edges](const Eigen::MatrixXd& w) { return compute_linf_quality(w, edges, QualityParts::ball_only, Kernel::hull); },
+      [edges](const Eigen::MatrixXd& w) { return compute_linf_quality(w, edges, QualityParts::ball_only, Kernel::fast); });
   state.counters["hull_us"] = hull;
   state.counters["fast_us"] = fast;
   state.counters["sums"] = static_cast<double>(sum_point_count(points, edges));

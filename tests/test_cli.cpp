@@ -47,6 +47,7 @@ using holdfast::test::run_cli;
 using holdfast::test::run_cli_process;
 using holdfast::test::shared_mesh;
 using holdfast::test::temp_dir;
+using holdfast::test::unwrapped;
 using holdfast::test::write_text;
 using nlohmann::json;
 
@@ -81,16 +82,6 @@ void drop_seconds(json& value) {
 }
 
 const double kSqrt2 = std::sqrt(2.0);
-
-// Help text with every run of white space made one space: wrapping must not hide a phrase.
-std::string unwrapped(const std::string& text) {
-  std::string flat;
-  for (const char c : text) {
-    const bool space = std::isspace(static_cast<unsigned char>(c));
-    if (!space || (!flat.empty() && flat.back() != ' ')) flat.push_back(space ? ' ' : c);
-  }
-  return flat;
-}
 
 // Every digit, so that a value read back is the value written.
 std::string fmt_double(double value) {

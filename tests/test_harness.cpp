@@ -46,14 +46,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using holdfast::test::contains;
-using holdfast::test::dataset;
-using holdfast::test::expect_same_trace;
-using holdfast::test::read_text;
-using holdfast::test::run_cli;
-using holdfast::test::run_cli_process;
-using holdfast::test::temp_dir;
-using holdfast::test::write_text;
+using namespace holdfast::test;
 using namespace holdfast::harness;
 
 const std::string kSource = fs::path(HOLDFAST_DATASETS_DIR).parent_path().string();

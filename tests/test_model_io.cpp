@@ -25,15 +25,7 @@
 #include <vector>
 
 using namespace holdfast;
-using holdfast::test::Caught;
-using holdfast::test::contains;
-using holdfast::test::dataset;
-using holdfast::test::input_error;
-using holdfast::test::list_dir;
-using holdfast::test::read_text;
-using holdfast::test::shared_mesh;
-using holdfast::test::temp_dir;
-using holdfast::test::write_text;
+using namespace holdfast::test;
 
 namespace {
 

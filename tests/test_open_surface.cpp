@@ -21,9 +21,7 @@ namespace holdfast {
 namespace {
 
 using nlohmann::json;
-using test::contains;
-using test::expect_usage_error;
-using test::run_cli;
+using namespace test;
 
 // The box [0,1]^3, wound outward; triangles 2 and 3 are the lid (z = 1).
 std::vector<Eigen::Vector3d> box_vertices() {

@@ -3,6 +3,7 @@
 // and the chosen contacts numbered with their cones; every PLY reads through OpenMesh with the
 // chosen faces in the chosen colour; a distance map's colours follow distances computed here by
 // breadth-first search; wrong dimensions are refused and leave no file behind.
+#include "test_ply.h"
 #include "test_support.h"
 #include "test_xml.h"
 
@@ -10,9 +11,6 @@
 #include <report/pictures.h>
 
 #include <Eigen/Geometry>
-
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <gtest/gtest.h>
 
@@ -32,12 +30,7 @@
 #include <vector>
 
 using namespace holdfast;
-using holdfast::test::contains;
-using holdfast::test::dataset;
-using holdfast::test::list_dir;
-using holdfast::test::read_text;
-using holdfast::test::run_cli;
-using holdfast::test::temp_dir;
+using namespace holdfast::test;
 using namespace holdfast::test::xml;
 
 namespace {
@@ -99,17 +92,6 @@ void expect_svg_root(const XmlElement& root) {
            e.attributes.count("href");
   });
   EXPECT_TRUE(external.empty());
-}
-
-using Mesh = OpenMesh::TriMesh_ArrayKernelT<>;
-
-Mesh read_coloured_ply(const std::string& path) {
-  Mesh mesh;
-  mesh.request_face_colors();
-  OpenMesh::IO::Options options = OpenMesh::IO::Options::FaceColor;
-  EXPECT_TRUE(OpenMesh::IO::read_mesh(mesh, path, options)) << path;
-  EXPECT_TRUE(options.face_has_color()) << path << ": OpenMesh found no face colours";
-  return mesh;
 }
 
 report::Rgb face_colour(const Mesh& mesh, int face) {

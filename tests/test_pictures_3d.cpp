@@ -3,15 +3,13 @@
 // sampled colour only where it says something (not when every candidate was visited); and
 // reports/pictures/render-ply.sh frames the whole model and writes the numbers (skipped without
 // gnuplot). The geometry is checked here against the model's own vertices.
+#include "test_ply.h"
 #include "test_support.h"
 
 #include <holdfast/model_io.h>
 #include <report/pictures.h>
 
 #include <Eigen/Geometry>
-
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <gtest/gtest.h>
 
@@ -25,24 +23,11 @@
 #include <vector>
 
 using namespace holdfast;
-using holdfast::test::contains;
-using holdfast::test::dataset;
-using holdfast::test::read_text;
-using holdfast::test::temp_dir;
+using namespace holdfast::test;
 
 namespace fs = std::filesystem;
 
 namespace {
-
-using Mesh = OpenMesh::TriMesh_ArrayKernelT<>;
-
-Mesh read_coloured_ply(const std::string& path) {
-  Mesh mesh;
-  mesh.request_face_colors();
-  OpenMesh::IO::Options options = OpenMesh::IO::Options::FaceColor;
-  EXPECT_TRUE(OpenMesh::IO::read_mesh(mesh, path, options)) << path;
-  return mesh;
-}
 
 report::Rgb face_colour(const Mesh& mesh, int face) {
   const auto colour = mesh.color(mesh.face_handle(face));

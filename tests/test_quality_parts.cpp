@@ -17,11 +17,7 @@
 #include <string>
 #include <vector>
 
-using holdfast::test::contains;
-using holdfast::test::dataset;
-using holdfast::test::expect_usage_error;
-using holdfast::test::run_cli;
-using holdfast::test::temp_dir;
+using namespace holdfast::test;
 using json = nlohmann::json;
 
 namespace {

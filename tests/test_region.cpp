@@ -22,9 +22,7 @@ namespace holdfast {
 namespace {
 
 using nlohmann::json;
-using test::contains;
-using test::expect_usage_error;
-using test::run_cli;
+using namespace test;
 
 std::string refusal(const std::string& text, const std::string& flag = "--region") {
   try {

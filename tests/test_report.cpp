@@ -24,11 +24,7 @@
 #include "test_xml.h"
 
 using namespace holdfast;
-using holdfast::test::contains;
-using holdfast::test::list_dir;
-using holdfast::test::read_text;
-using holdfast::test::run_cli;
-using holdfast::test::temp_dir;
+using namespace holdfast::test;
 
 namespace fs = std::filesystem;
 
@@ -38,20 +34,6 @@ std::string source(const std::string& path) { return test::dataset("../" + path)
 
 const char* const kTables[] = {"cases.csv", "table.csv", "monotonicity.csv", "gaps.csv", "starts.csv", "time_to_target.csv",
                                "findings.csv"};
-
-// A CSV file as rows of named fields.
-std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
-  const auto records = harness::parse_csv(read_text(path), path);
-  std::vector<std::map<std::string, std::string>> rows;
-  for (std::size_t i = 1; i < records.size(); ++i) {
-    std::map<std::string, std::string> row;
-    for (std::size_t k = 0; k < records[0].fields.size() && k < records[i].fields.size(); ++k) {
-      row[records[0].fields[k]] = records[i].fields[k];
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 // --- The criteria of reports/README.md, recomputed from cases.csv ----------------------------
 
@@ -216,8 +198,8 @@ std::map<std::string, Recomputed> recompute(const std::vector<std::map<std::stri
 }
 
 void expect_findings_recomputed(const std::string& report_dir) {
-  const auto recomputed = recompute(read_csv(report_dir + "/cases.csv"));
-  const auto findings = read_csv(report_dir + "/findings.csv");
+  const auto recomputed = recompute(read_csv_rows(report_dir + "/cases.csv"));
+  const auto findings = read_csv_rows(report_dir + "/findings.csv");
   ASSERT_EQ(findings.size(), 9u);
   for (const auto& f : findings) {
     const std::string& id = f.at("id");
@@ -551,7 +533,7 @@ TEST(Report, BaselineTableIsRecomputedFromBothRunLogs) {
   using Key = std::tuple<std::string, int, double>;  // model file, m, mu
   auto cases_of = [](const std::string& dir) {
     std::map<Key, Case> cases;
-    for (const auto& row : read_csv(dir + "/runs.csv")) {
+    for (const auto& row : read_csv_rows(dir + "/runs.csv")) {
       EXPECT_TRUE(row.at("refine") == "0" && row.at("candidates").empty());  // the model's name is its file's
       if (row.at("status") == "error" || row.at("status") == "skipped") continue;
       const Key key{fs::path(row.at("model")).filename().string(), std::stoi(row.at("points")),
@@ -565,7 +547,7 @@ TEST(Report, BaselineTableIsRecomputedFromBothRunLogs) {
     return cases;
   };
   const auto here = cases_of(run_dir), there = cases_of(baseline_dir);
-  const auto table = read_csv(out + "/baseline.csv");
+  const auto table = read_csv_rows(out + "/baseline.csv");
   std::set<Key> keys;
   for (const auto& [key, c] : here) keys.insert(key);
   for (const auto& [key, c] : there) keys.insert(key);
@@ -623,7 +605,7 @@ TEST(Report, BaselineFiguresAreValidSvgAndPng) {
   const std::string committed = source("reports/paper");
   if (fs::exists(committed + "/baseline.csv")) {
     std::set<std::string> models;
-    for (const auto& row : read_csv(committed + "/baseline.csv")) models.insert(row.at("model"));
+    for (const auto& row : read_csv_rows(committed + "/baseline.csv")) models.insert(row.at("model"));
     const std::string summary = read_text(committed + "/summary.md");
     for (const auto& model : models) {
       const std::string base = committed + "/figures/baseline-" + model;  // the slug of these names
@@ -656,7 +638,7 @@ TEST(Report, BaselineFiguresAreValidSvgAndPng) {
     EXPECT_TRUE(is_png(base + ".png", &width, &height)) << base;
   }
   EXPECT_EQ(figures, 4);  // the smoke sweep's four models
-  for (const auto& row : read_csv(out + "/baseline.csv"))
+  for (const auto& row : read_csv_rows(out + "/baseline.csv"))
     EXPECT_EQ(row.at("relative_difference"), "0") << row.at("model");
 }
 
@@ -688,7 +670,7 @@ TEST(Report, AnIncompleteLogSaysSoFirst) {
                          "data.**\n\nFrom the run log"),
             summary.find("# Report: "))
       << summary;
-  const auto findings = read_csv(dir + "/report/findings.csv");
+  const auto findings = read_csv_rows(dir + "/report/findings.csv");
   std::size_t marked = 0;
   for (const auto& row : findings) marked += contains(summary, "**" + row.at("verdict") + "** (partial data) |");
   EXPECT_GT(marked, 0u) << summary;

@@ -28,31 +28,13 @@
 #include "test_support.h"
 
 using namespace holdfast;
-using holdfast::test::contains;
-using holdfast::test::dataset;
-using holdfast::test::list_dir;
-using holdfast::test::read_text;
-using holdfast::test::run_cli;
-using holdfast::test::temp_dir;
+using namespace holdfast::test;
 
 namespace fs = std::filesystem;
 
 namespace {
 
 std::string source(const std::string& path) { return dataset("../" + path); }
-
-std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
-  const auto records = harness::parse_csv(read_text(path), path);
-  std::vector<std::map<std::string, std::string>> rows;
-  for (std::size_t i = 1; i < records.size(); ++i) {
-    std::map<std::string, std::string> row;
-    for (std::size_t k = 0; k < records[0].fields.size() && k < records[i].fields.size(); ++k) {
-      row[records[0].fields[k]] = records[i].fields[k];
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -65,7 +47,7 @@ std::vector<std::string> lines_of(const std::string& text) {
 // table.csv, in one table of all its rows; every figure of the summary embedded once.
 void expect_one_section_per_label(const std::string& summary, const std::string& table_csv, const std::string& what) {
   std::set<std::pair<std::string, std::string>> labels;
-  const auto table = read_csv(table_csv);
+  const auto table = read_csv_rows(table_csv);
   for (const auto& row : table) labels.insert({row.at("model"), row.at("label")});
   const auto lines = lines_of(summary);
   std::set<std::string> headings;
@@ -160,7 +142,7 @@ TEST(ReportSummary, UntestedFindingsAreNamedInOneLine) {
   for (const auto& line : lines_of(summary)) {
     if (line.rfind("Not tested (", 0) == 0) untested_line = line;
   }
-  for (const auto& row : read_csv(sweep.report("findings.csv"))) {
+  for (const auto& row : read_csv_rows(sweep.report("findings.csv"))) {
     const std::string claim = row.at("claim");
     if (row.at("verdict") == "not tested") {
       ++untested;
@@ -182,13 +164,13 @@ TEST(ReportSummary, UntestedFindingsAreNamedInOneLine) {
 TEST(ReportSummary, TheSolversFigureIsRecomputedFromTheTables) {
   const auto& sweep = flags_only_sweep();
   std::map<std::tuple<std::string, std::string, std::string>, double> best;  // model, m, mu
-  for (const auto& c : read_csv(sweep.report("cases.csv"))) {
+  for (const auto& c : read_csv_rows(sweep.report("cases.csv"))) {
     double b = std::stod(c.at("q1"));
     if (!c.at("best_known_q1").empty()) b = std::max(b, std::stod(c.at("best_known_q1")));
     best[{c.at("model"), c.at("points"), c.at("mu")}] = b;
   }
   std::map<std::string, std::map<std::pair<std::string, std::pair<int, double>>, double>> expected;  // label -> case
-  for (const auto& row : read_csv(sweep.report("table.csv"))) {
+  for (const auto& row : read_csv_rows(sweep.report("table.csv"))) {
     const double b = best.at({row.at("model"), row.at("points"), row.at("mu")});
     if (b <= 0) continue;
     expected[row.at("label")][{row.at("model"), {std::stoi(row.at("points")), std::stod(row.at("mu"))}}] =
@@ -265,7 +247,7 @@ TEST(ReportSummary, GapsWithinTheTieToleranceAreZero) {
   for (const char* committed : {"reports/examples/smoke-report", "reports/paper", "reports/paper-all-elements",
                                 "reports/paper-warm", "reports/optimum"}) {
     if (!fs::exists(source(committed) + "/gaps.csv")) continue;
-    for (const auto& row : read_csv(source(committed) + "/gaps.csv")) {
+    for (const auto& row : read_csv_rows(source(committed) + "/gaps.csv")) {
       EXPECT_GE(std::stod(row.at("min")), 0.0) << committed << " " << row.at("label");
     }
   }

@@ -2,6 +2,8 @@
 
 #include "app.h"
 
+#include <harness/csv.h>
+
 #include <holdfast/errors.h>
 #include <holdfast/model_io.h>
 
@@ -13,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +23,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -106,6 +110,28 @@ std::vector<std::string> list_dir(const std::string& dir) {
   for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
+}
+
+std::vector<std::map<std::string, std::string>> read_csv_rows(const std::string& path) {
+  const auto records = harness::parse_csv(read_text(path), path);
+  std::vector<std::map<std::string, std::string>> rows;
+  for (std::size_t i = 1; i < records.size(); ++i) {
+    std::map<std::string, std::string> row;
+    for (std::size_t k = 0; k < records[0].fields.size() && k < records[i].fields.size(); ++k) {
+      row[records[0].fields[k]] = records[i].fields[k];
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string unwrapped(const std::string& text) {
+  std::string flat;
+  for (const char c : text) {
+    const bool space = std::isspace(static_cast<unsigned char>(c));
+    if (!space || (!flat.empty() && flat.back() != ' ')) flat.push_back(space ? ' ' : c);
+  }
+  return flat;
 }
 
 CliRun run_cli(const std::vector<std::string>& args) {

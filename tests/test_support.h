@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,12 +43,16 @@ std::string temp_dir();
 void write_text(const std::string& path, const std::string& text);
 std::string read_text(const std::string& path);
 std::vector<std::string> list_dir(const std::string& dir);
+// A CSV file (runs.csv, a report's table) as rows of fields named by its header.
+std::vector<std::map<std::string, std::string>> read_csv_rows(const std::string& path);
 
 struct CliRun {
   int status = -1;
   std::string out;
   std::string err;
 };
+// `text` with every run of white space one space: help text, wrapped to the terminal, as one line.
+std::string unwrapped(const std::string& text);
 // Runs `holdfast ARGS...` in-process (fast); `run_cli_process` spawns the built program.
 CliRun run_cli(const std::vector<std::string>& args);
 CliRun run_cli_process(const std::vector<std::string>& args);
