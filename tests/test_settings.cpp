@@ -160,6 +160,18 @@ TEST(Settings, ASettingOutsideItsConditionIsRefusedAndNotListed) {
   EXPECT_EQ(declared.front().help_text(), "how many");
 }
 
+// Given at its default, such a setting counts as not given (issue 17): a listing of every
+// setting in effect, as experiment.json is, parses back whatever the conditions.
+TEST(Settings, ASettingOutsideItsConditionGivenAtItsDefaultCountsAsNotGiven) {
+  const ToyOptions options = parse({{"order", "manual"}, {"only-with-random", "-2"}});
+  EXPECT_EQ(options.order, Sampling::manual);
+  EXPECT_EQ(options.only_with_random, ToyOptions{}.only_with_random);
+  for (const auto& value : ToyOptions::declaration().values(options)) EXPECT_NE(value.name, "only-with-random");
+  // Any other value is still refused.
+  EXPECT_EQ(refusal({{"order", "manual"}, {"only-with-random", "-1"}}),
+            "--only-with-random does not apply to --order manual, which has no use for it");
+}
+
 TEST(Settings, ValuesAreTypedAndInDeclarationOrder) {
   const SettingValues values = ToyOptions::declaration().values(ToyOptions{});
   ASSERT_EQ(values.size(), 7u);

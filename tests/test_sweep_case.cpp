@@ -166,6 +166,29 @@ TEST(SweepCaseSettings, AtItsDefaultASettingChangesNoRunIdAndNoColumn) {
   EXPECT_TRUE(row.other_case_settings.empty());
 }
 
+// --flip-normals false without --allow-open: at its default it counts as not given
+// (SettingsDeclaration::parse), by flag and by config, and changes no run; true is refused.
+TEST(SweepCaseSettings, FlipNormalsAtItsDefaultNeedsNoAllowOpen) {
+  const std::string plain_id = plan_runs(square_sweep({}), holdfast::solver_registry()).runs.front().run_id;
+  const SweepSpec by_flag = square_sweep({{"flip-normals", "false"}});
+  EXPECT_EQ(plan_runs(by_flag, holdfast::solver_registry()).runs.front().run_id, plain_id);
+  const std::string dir = temp_dir();
+  write_text(dir + "/case.toml", "points = [3]\nflip-normals = false\n[[model]]\npath = \"" + dataset("square.xy") +
+                                     "\"\n[[solver]]\nid = \"swap\"\n");
+  const SweepSpec by_config = read_sweep_config(dir + "/case.toml", holdfast::solver_registry());
+  EXPECT_EQ(plan_runs(by_config, holdfast::solver_registry()).runs.front().run_id, plain_id);
+  // And `holdfast sweep` runs that config.
+  const CliRun swept = run_cli({"sweep", dir + "/case.toml", "--output", dir + "/out", "--quiet"});
+  EXPECT_EQ(swept.status, 0) << swept.err;
+  EXPECT_EQ(value_in(sweep_from_json(sweep_json(by_flag)).case_settings, "flip-normals"), "(not in effect)");
+  try {
+    square_sweep({{"flip-normals", "true"}});
+    ADD_FAILURE() << "--flip-normals true taken without --allow-open";
+  } catch (const std::exception& error) {
+    EXPECT_TRUE(contains(error.what(), "--flip-normals does not apply to --allow-open false")) << error.what();
+  }
+}
+
 // The unit box without its lid (triangles wound outward), swept with --allow-open and
 // --flip-normals: both reach the run and its row; without --allow-open the run is an error row
 // naming the option.

@@ -262,14 +262,11 @@ std::vector<std::uint64_t> read_seeds(const toml::node& node, const Origin& orig
 }
 
 // The sweep's own fields, then its case settings (sweep_case_settings()).
-const std::vector<std::string>& top_level_fields() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> all = {"name",  "root",       "refine",     "points", "mu",       "cone-edges", "seeds",
-                                    "threads", "warm-start", "limits", "settings", "model",      "solver"};
-    for (const auto& setting : sweep_case_settings()) all.push_back(setting.name);
-    return all;
-  }();
-  return names;
+std::vector<std::string> top_level_fields() {
+  std::vector<std::string> all = {"name",  "root",       "refine",     "points", "mu",       "cone-edges", "seeds",
+                                  "threads", "warm-start", "limits", "settings", "model",      "solver"};
+  for (const auto& setting : sweep_case_settings()) all.push_back(setting.name);
+  return all;
 }
 
 SweepSpec read_table(const toml::table& table, const std::string& path, const SolverList& solvers) {

@@ -17,15 +17,12 @@ bool swept(const std::string& name) {
 
 }  // namespace
 
-const std::vector<Setting>& sweep_case_settings() {
-  static const std::vector<Setting> settings = [] {
-    std::vector<Setting> kept;
-    for (const auto& setting : CaseSettings::settings()) {
-      if (!swept(setting.name)) kept.push_back(setting);
-    }
-    return kept;
-  }();
-  return settings;
+std::vector<Setting> sweep_case_settings() {
+  std::vector<Setting> kept;
+  for (const auto& setting : CaseSettings::settings()) {
+    if (!swept(setting.name)) kept.push_back(setting);
+  }
+  return kept;
 }
 
 ParamMap case_texts(const CaseSettings& settings) {
@@ -45,12 +42,8 @@ CaseSettings case_from_texts(const ParamMap& texts, const CaseSettings& base) {
     if (!is_case_setting(name)) throw std::invalid_argument("'" + name + "' is not a case setting of a sweep");
     all[name] = text;
   }
-  // A setting at its default is not given: --flip-normals false needs no --allow-open, and
-  // experiment.json lists every setting.
-  for (const auto& setting : CaseSettings::settings()) {
-    const auto it = all.find(setting.name);
-    if (it != all.end() && setting.name != "points" && it->second == setting.default_setting().text()) all.erase(it);
-  }
+  // A setting at its default counts as not given (SettingsDeclaration::parse): experiment.json
+  // lists every setting, --flip-normals false among them without --allow-open.
   CaseSettings settings = CaseSettings::take(all, /*search=*/true);
   // What take() notes of the text it read stays as `base` was given.
   settings.cone_edges_given = base.cone_edges_given;
@@ -87,7 +80,7 @@ std::vector<std::pair<std::string, std::string>> case_settings_without_column(co
 }
 
 bool is_case_setting(const std::string& name) {
-  const auto& settings = sweep_case_settings();
+  const auto settings = sweep_case_settings();
   return std::any_of(settings.begin(), settings.end(), [&](const Setting& setting) { return setting.name == name; });
 }
 

@@ -16,8 +16,9 @@
 
 namespace holdfast::harness {
 
-// Those case settings, in declaration order.
-const std::vector<Setting>& sweep_case_settings();
+// Those case settings, in declaration order (of the declarations in effect: a test's
+// ScopedCaseDeclarations adds to them).
+std::vector<Setting> sweep_case_settings();
 // Their values in `settings`, every one, by name, as typed: case_from_texts reads them back.
 ParamMap case_texts(const CaseSettings& settings);
 // `texts` (names of sweep_case_settings()) over `base`; throws std::invalid_argument naming a

@@ -6,6 +6,7 @@
 #include <climits>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace holdfast {
 namespace {
@@ -48,6 +49,10 @@ std::vector<Region> parse_region_list(const Setting& setting, const std::string&
   return parse_regions(text, "--" + setting.name);
 }
 
+// A ScopedCaseDeclarations' declarations, while one is alive.
+const SettingsDeclaration<CaseSettings>* scoped_contact = nullptr;
+const SettingsDeclaration<CaseSettings>* scoped_search = nullptr;
+
 bool in(const SettingsDeclaration<CaseSettings>& declaration, const std::string& name) {
   for (const auto& setting : declaration.settings()) {
     if (setting.name == name) return true;
@@ -57,7 +62,7 @@ bool in(const SettingsDeclaration<CaseSettings>& declaration, const std::string&
 
 }  // namespace
 
-const SettingsDeclaration<CaseSettings>& CaseSettings::contact_declaration() {
+const SettingsDeclaration<CaseSettings>& CaseSettings::production_contact_declaration() {
   static const auto declared =
       SettingsDeclaration<CaseSettings>()
           // At most 1e6 too, which ContactSettings::validate says in its own words.
@@ -93,7 +98,7 @@ const SettingsDeclaration<CaseSettings>& CaseSettings::contact_declaration() {
   return declared;
 }
 
-const SettingsDeclaration<CaseSettings>& CaseSettings::search_declaration() {
+const SettingsDeclaration<CaseSettings>& CaseSettings::production_search_declaration() {
   static const auto declared =
       SettingsDeclaration<CaseSettings>()
           .integer("points", &CaseSettings::points, 1, INT_MAX, "number of fixturing points m")
@@ -120,6 +125,29 @@ const SettingsDeclaration<CaseSettings>& CaseSettings::search_declaration() {
                                        "no element in this region (repeatable; the forms of --region)")
           .repeatable();
   return declared;
+}
+
+const SettingsDeclaration<CaseSettings>& CaseSettings::contact_declaration() {
+  return scoped_contact ? *scoped_contact : production_contact_declaration();
+}
+
+const SettingsDeclaration<CaseSettings>& CaseSettings::search_declaration() {
+  return scoped_search ? *scoped_search : production_search_declaration();
+}
+
+ScopedCaseDeclarations::ScopedCaseDeclarations(SettingsDeclaration<CaseSettings> contact,
+                                               SettingsDeclaration<CaseSettings> search)
+    : contact_(std::move(contact)),
+      search_(std::move(search)),
+      previous_contact_(scoped_contact),
+      previous_search_(scoped_search) {
+  scoped_contact = &contact_;
+  scoped_search = &search_;
+}
+
+ScopedCaseDeclarations::~ScopedCaseDeclarations() {
+  scoped_contact = previous_contact_;
+  scoped_search = previous_search_;
 }
 
 std::vector<Setting> CaseSettings::settings() {
@@ -153,13 +181,7 @@ CaseSettings CaseSettings::take(ParamMap& given, bool search) {
     it = given.erase(it);
   }
   CaseSettings settings = contact_declaration().parse(contact, "the contacts");
-  const CaseSettings search_part = search_declaration().parse(searched, "a search");
-  settings.points = search_part.points;
-  settings.measure = search_part.measure;
-  settings.rank_nonclosure = search_part.rank_nonclosure;
-  settings.candidates = search_part.candidates;
-  settings.regions = search_part.regions;
-  settings.excluded_regions = search_part.excluded_regions;
+  search_declaration().parse_into(settings, searched, "a search");
   settings.cone_edges_given = contact.count("cone-edges") != 0;
   if (settings.candidates && !element_id_list(searched.at("candidates"))) settings.candidates_file = searched.at("candidates");
   return settings;

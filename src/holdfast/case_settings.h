@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -36,13 +37,21 @@ struct CaseSettings {
   bool flip_normals = false;                     // an open surface's normals turned (only with allow_open)
   std::optional<std::vector<Region>> regions;    // empty: no restriction; else the union of the regions
   std::optional<std::vector<Region>> excluded_regions;  // elements in none of these
+  // Settings a declaration adds beyond the members above, by name: a test's fake one
+  // (ScopedCaseDeclarations); the production declarations add none.
+  std::map<std::string, SettingData> added;
   bool cone_edges_given = false;                 // set by take(): --cone-edges typed
   std::string candidates_file;                   // set by take(): the file the candidates came from, for messages
 
   // mu, cone-edges, cone-norm, lambda, torque-origin, kernel, force-norm, quality, allow-open,
   // flip-normals: what evaluating a set needs.
-  static const SettingsDeclaration<CaseSettings>& contact_declaration();
+  static const SettingsDeclaration<CaseSettings>& production_contact_declaration();
   // points, measure, rank-nonclosure, candidates, region, exclude-region: what a search adds.
+  static const SettingsDeclaration<CaseSettings>& production_search_declaration();
+  // The declarations in effect, which every front end reads (flags, help, sweep keys, JSON,
+  // the Python module's keywords, the server's listings): the production ones, or those of the
+  // ScopedCaseDeclarations alive.
+  static const SettingsDeclaration<CaseSettings>& contact_declaration();
   static const SettingsDeclaration<CaseSettings>& search_declaration();
   // Both, in that order.
   static std::vector<Setting> settings();
@@ -67,6 +76,23 @@ struct CaseSettings {
   std::unique_ptr<Problem> problem(std::shared_ptr<const Model> model, int refine = 0) const;
   // The settings in effect, in declaration order (the search's only when `search`).
   SettingValues values(bool search) const;
+};
+
+// For its lifetime, `contact` and `search` are the case's declarations in effect: how a test
+// adds a fake setting (bound to CaseSettings::added with SettingsDeclaration::custom, over a
+// copy of a production declaration) and sees every front end take it. Not thread-safe: made
+// before any run starts, on one thread; scopes nest.
+class ScopedCaseDeclarations {
+ public:
+  ScopedCaseDeclarations(SettingsDeclaration<CaseSettings> contact, SettingsDeclaration<CaseSettings> search);
+  ~ScopedCaseDeclarations();
+  ScopedCaseDeclarations(const ScopedCaseDeclarations&) = delete;
+  ScopedCaseDeclarations& operator=(const ScopedCaseDeclarations&) = delete;
+
+ private:
+  SettingsDeclaration<CaseSettings> contact_, search_;
+  const SettingsDeclaration<CaseSettings>* previous_contact_;
+  const SettingsDeclaration<CaseSettings>* previous_search_;
 };
 
 }  // namespace holdfast

@@ -308,6 +308,20 @@ class SettingsDeclaration {
     return add(std::move(setting), assign, check, read);
   }
 
+  // A setting bound through functions of its own rather than a member: `setting` describes it
+  // (its default is read from Options{}), `assign` sets it from its text (throwing
+  // std::invalid_argument through settings_detail::refuse), `read` gives it back. For a setting
+  // added to a declaration at run time, such as a test's fake one (CaseSettings::added).
+  SettingsDeclaration& custom(Setting setting, std::function<void(Options&, const Setting&, const std::string&)> assign,
+                              std::function<SettingData(const Options&)> read) {
+    described(setting.name, setting.help, setting.kind);  // refuses a bad or repeated name
+    auto check = [assign, read](const Options& options, const Setting& declared) {
+      Options scratch = options;
+      assign(scratch, declared, to_text(read(options)));
+    };
+    return add(std::move(setting), assign, check, read);
+  }
+
   // The setting declared last applies only while the earlier setting `other` has one of
   // `values`; `why_not` ends the message that refuses it otherwise.
   SettingsDeclaration& only_with(const std::string& other, std::vector<std::string> values, std::string why_not = "") {
@@ -335,22 +349,31 @@ class SettingsDeclaration {
 
   // Options{} with the given settings parsed in. Throws std::invalid_argument for a name that
   // is not declared ("--x does not apply to `owner` (its settings: ...)"), a bad value, or a
-  // setting whose condition the others rule out.
+  // setting whose condition the others rule out. A setting given at its default counts as not
+  // given (--flip-normals false needs no --allow-open): a listing of every setting in effect,
+  // such as experiment.json, parses back whatever its conditions.
   Options parse(const ParamMap& given, const std::string& owner) const {
+    Options options{};
+    parse_into(options, given, owner);
+    return options;
+  }
+
+  // The same over `options` as they are: the settings of another declaration of the same struct
+  // (a search's over a case's contact settings) parsed in already.
+  void parse_into(Options& options, const ParamMap& given, const std::string& owner) const {
     for (const auto& entry : given) {
       if (index_of(entry.first) < 0) settings_detail::refuse_unknown(entry.first, owner, settings());
     }
-    Options options{};
     for (const auto& bound : bound_) {
       const auto it = given.find(bound.setting.name);
       if (it != given.end()) bound.assign(options, bound.setting, it->second);
     }
     for (const auto& bound : bound_) {
-      if (given.count(bound.setting.name) && !applies(bound, options)) {
+      if (given.count(bound.setting.name) && !applies(bound, options) &&
+          bound.read(options) != bound.setting.default_value) {
         settings_detail::refuse_inapplicable(bound.setting, other_value(bound, options));
       }
     }
-    return options;
   }
 
   // The settings in effect, in declaration order, without those whose condition is not met:

@@ -70,3 +70,13 @@ def test_solvers_list_the_settings():
     names = [setting["name"] for setting in holdfast.solvers()["case_settings"]]
     for name in ("allow-open", "flip-normals", "region", "exclude-region"):
         assert name in names
+
+
+def test_flip_normals_false_needs_no_allow_open():
+    """At its default a setting counts as not given (issue 17): flip_normals=False on a closed
+    model, without allow_open, is taken and changes nothing; True is refused."""
+    square = os.path.join(DATASETS, "square.xy")
+    plain = holdfast.evaluate(square, [0, 1, 2, 3])
+    assert holdfast.evaluate(square, [0, 1, 2, 3], flip_normals=False)["q1"] == plain["q1"]
+    with pytest.raises(ValueError, match="--flip-normals does not apply to --allow-open false"):
+        holdfast.evaluate(square, [0, 1, 2, 3], flip_normals=True)

@@ -2,8 +2,11 @@
 // line's own output as the reference where the API promises the same object.
 #include "serve_test_support.h"
 
+#include "../fake_case_setting.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -187,6 +190,49 @@ TEST_F(ServeApi, KeysTakeDashesOrUnderscoresAndValuesAnyJsonType) {
   EXPECT_EQ(post(http, "/api/evaluate", json{{"model", "pawn-312.off"}, {"elements", set}, {"cone-edges", 4}, {"cone_edges", 4}})
                 .status,
             400);
+}
+
+// --flip-normals false without --allow-open: at its default it counts as not given (issue 17),
+// in a body as on the command line; true is refused.
+TEST_F(ServeApi, FlipNormalsAtItsDefaultNeedsNoAllowOpen) {
+  auto http = client();
+  const Answer plain = post(http, "/api/evaluate", json{{"model", "square.xy"}, {"elements", {0, 1, 2, 3}}});
+  const Answer flip_off = post(http, "/api/evaluate",
+                               json{{"model", "square.xy"}, {"elements", {0, 1, 2, 3}}, {"flip_normals", false}});
+  ASSERT_EQ(flip_off.status, 200) << flip_off.body.dump();
+  EXPECT_EQ(flip_off.body["q1"], plain.body["q1"]);
+  const Answer flip_on = post(http, "/api/evaluate",
+                              json{{"model", "square.xy"}, {"elements", {0, 1, 2, 3}}, {"flip_normals", true}});
+  EXPECT_EQ(flip_on.status, 400);
+  EXPECT_NE(flip_on.body.value("error", "").find("--flip-normals does not apply to --allow-open false"), std::string::npos)
+      << flip_on.body.dump();
+}
+
+// Issue 17: a case setting declared once reaches the server with no code of its own. The fake
+// one of tests/fake_case_setting.h, installed before a server of its own starts, is listed by
+// /api/solvers (among the settings /api/evaluate takes too), taken by /api/evaluate, and a bad
+// value is a 400 naming it.
+TEST(ServeDeclarations, AFakeCaseSettingReachesTheServer) {
+  const ScopedCaseDeclarations fake(holdfast::test::contact_with_fake_setting(),
+                                    CaseSettings::production_search_declaration());
+  ServeOptions options;
+  options.models = {datasets()};
+  RunningServer server(options);
+  auto http = server.client();
+  const Answer listing = get(http, "/api/solvers");
+  ASSERT_EQ(listing.status, 200);
+  const json listed = find_named(listing.body["case_settings"], "fake-grip");
+  ASSERT_TRUE(listed.is_object()) << listing.body.dump();
+  EXPECT_EQ(listed.value("default", json()), 4) << listing.body.dump();
+  EXPECT_EQ(listed.value("maximum", json()), 9);
+  const auto& evaluate_settings = listing.body["evaluate_settings"];
+  EXPECT_NE(std::find(evaluate_settings.begin(), evaluate_settings.end(), "fake-grip"), evaluate_settings.end());
+  const json set = {0, 1, 2, 3};
+  const Answer taken = post(http, "/api/evaluate", json{{"model", "square.xy"}, {"elements", set}, {"fake_grip", 7}});
+  EXPECT_EQ(taken.status, 200) << taken.body.dump();
+  const Answer refused = post(http, "/api/evaluate", json{{"model", "square.xy"}, {"elements", set}, {"fake_grip", 0}});
+  EXPECT_EQ(refused.status, 400);
+  EXPECT_NE(refused.body.value("error", "").find("--fake-grip"), std::string::npos) << refused.body.dump();
 }
 
 TEST_F(ServeApi, BadInputIs400WithTheCommandLinesMessage) {
