@@ -44,6 +44,7 @@ add_executable(holdfast_tests
   test_api.cpp
   test_run_row.cpp
   test_sweep_case.cpp
+  test_dataset.cpp
 )
 target_link_libraries(holdfast_tests PRIVATE Qhull::qhullcpp holdfast::core holdfast::solvers holdfast::check holdfast::harness holdfast::report holdfast::api holdfast_app GTest::gtest_main
                       OpenMeshCore holdfast_warnings)
@@ -82,6 +83,13 @@ add_test(NAME regression.fast_subset
          COMMAND holdfast sweep --check ${PROJECT_SOURCE_DIR}/reports/regression/reference.csv
                  --root ${PROJECT_SOURCE_DIR} --check-max-seconds 0.5 --jobs 2 --quiet)
 set_tests_properties(regression.fast_subset PROPERTIES TIMEOUT 120)
+
+# 1,000 objects laid out as YCB's (every one a folder holding textured.obj) swept in 4 shards
+# through GNU parallel, merged and reported: one model per object (skipped without parallel).
+add_test(NAME harness.dataset_parallel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dataset/run_dataset_test.sh $<TARGET_FILE:holdfast>
+                 ${CMAKE_CURRENT_BINARY_DIR}/dataset-work 1000)
+set_tests_properties(harness.dataset_parallel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # A sweep in 3 shards as a real Slurm job array on a one-node cluster that the script starts and
 # stops (as root, with munge). Its own label; skipped (exit 77) where Slurm or munge is missing

@@ -201,6 +201,7 @@ std::vector<ModelSpec> read_models(const toml::node& node, const Origin& origin,
       ModelSpec model = shared;  // each file of a glob with the entry's fields
       model.name = file.name;
       model.path = file.path;
+      model.hash = file.hash;
       model.origin = entry;
       models.push_back(std::move(model));
     }

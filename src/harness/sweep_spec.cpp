@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <set>
 #include <stdexcept>
 
@@ -291,35 +293,48 @@ std::vector<SolverVariant> parse_solver_spec(const std::string& raw, const Origi
   return {variant};
 }
 
+std::string model_identity(const std::string& file, const std::string& root) {
+  const fs::path absolute = fs::absolute(file).lexically_normal();
+  const fs::path relative = absolute.lexically_relative(fs::absolute(root.empty() ? "." : root).lexically_normal());
+  if (relative.empty() || *relative.begin() == "..") return absolute.string();
+  return relative.string();
+}
+
 std::vector<ModelSpec> expand_models(const std::string& pattern, const std::string& root, const Origin& origin) {
   if (trimmed(pattern).empty()) origin.refuse("an empty model path");
   const bool absolute = fs::path(pattern).is_absolute();
   const std::string prefix = absolute || root.empty() ? std::string() : root + "/";
-  std::vector<std::string> names;
+  std::vector<std::string> files;  // as found, the prefix included
   if (!has_glob_characters(pattern)) {
     if (std::error_code ignored; !fs::is_regular_file(prefix + pattern, ignored)) {
       origin.refuse("'" + pattern + "': no such file" + (absolute ? "" : " (relative to " + (root.empty() ? "." : root) + ")"));
     }
-    names.push_back(pattern);
+    files.push_back(prefix + pattern);
   } else {
     glob_t found{};
     const int status = ::glob((prefix + pattern).c_str(), GLOB_NOSORT, nullptr, &found);
     for (std::size_t i = 0; status == 0 && i < found.gl_pathc; ++i) {
       const std::string match = found.gl_pathv[i];
-      if (std::error_code ignored; fs::is_regular_file(match, ignored)) names.push_back(match.substr(prefix.size()));
+      if (std::error_code ignored; fs::is_regular_file(match, ignored)) files.push_back(match);
     }
     ::globfree(&found);
-    if (names.empty()) origin.refuse("'" + pattern + "' matches no file" + (absolute ? "" : " (relative to " + (root.empty() ? "." : root) + ")"));
-    std::sort(names.begin(), names.end());
+    if (files.empty()) origin.refuse("'" + pattern + "' matches no file" + (absolute ? "" : " (relative to " + (root.empty() ? "." : root) + ")"));
   }
   std::vector<ModelSpec> models;
-  for (const auto& name : names) {
+  for (const auto& file : files) {
     ModelSpec model;
-    model.name = name;
-    model.path = fs::absolute(prefix + name).lexically_normal().string();
+    model.name = model_identity(file, root);
+    model.path = fs::absolute(file).lexically_normal().string();
+    // A file that cannot be read has no hash; plan_runs refuses it with the reader's message.
+    if (std::ifstream in(file, std::ios::binary); in) {
+      std::ostringstream bytes;
+      bytes << in.rdbuf();
+      model.hash = hash_text(bytes.str());
+    }
     model.origin = origin;
     models.push_back(std::move(model));
   }
+  std::sort(models.begin(), models.end(), [](const ModelSpec& a, const ModelSpec& b) { return a.name < b.name; });
   return models;
 }
 
@@ -418,6 +433,7 @@ nlohmann::json sweep_json(const SweepSpec& spec) {
   for (const auto& model : spec.models) {
     models.push_back({{"name", model.name},
                       {"path", model.path},
+                      {"hash", model.hash.empty() ? nlohmann::json() : nlohmann::json(model.hash)},
                       {"refine", model.refine},
                       {"points", model.points ? nlohmann::json(*model.points) : nlohmann::json()},
                       {"candidates", model.candidates.empty() ? nlohmann::json() : nlohmann::json(model.candidates)},
@@ -459,6 +475,7 @@ SweepSpec sweep_from_json(const nlohmann::json& json) {
     ModelSpec model;
     model.name = item.at("name").get<std::string>();
     model.path = item.at("path").get<std::string>();
+    if (item.contains("hash") && item.at("hash").is_string()) model.hash = item.at("hash").get<std::string>();  // not in logs from before it
     model.refine = item.at("refine").get<int>();
     if (!item.at("points").is_null()) model.points = item.at("points").get<std::vector<int>>();
     if (!item.at("candidates").is_null()) {
@@ -500,7 +517,10 @@ SweepSpec sweep_from_json(const nlohmann::json& json) {
 std::string fingerprint(const SweepSpec& spec) {
   nlohmann::json json = sweep_json(spec);
   json.erase("config_file");
-  for (auto& model : json["models"]) model.erase("path");
+  for (auto& model : json["models"]) {  // where the files are, and what they hold, as before the hash was recorded
+    model.erase("path");
+    model.erase("hash");
+  }
   return hash_text(json_text(json));
 }
 

@@ -24,8 +24,11 @@
 namespace holdfast::harness {
 
 struct ModelSpec {
-  std::string name;   // as written, relative to the sweep's root: the `model` column, part of run ids
+  // Its identity, the `model` column and part of run ids: the path relative to the sweep's root
+  // (model_identity), however the file was given.
+  std::string name;
   std::string path;   // where the file is, absolute
+  std::string hash;   // of the file's bytes (hash_text): the same model reached from another root
   int refine = 0;
   std::optional<std::vector<int>> points;  // this model's m values, instead of the sweep's
   std::string candidates;                  // element ids that may be chosen ("0-1247:20"); empty = all
@@ -100,8 +103,13 @@ std::vector<SolverVariant> parse_solver_spec(const std::string& text, const Orig
 // The label a variant gets when none is given: its id, or "id:key=value,..." with its settings.
 std::string default_label(const std::string& id, const GivenSettings& settings);
 
-// Files matching `pattern` (a file name or a glob), relative to `root` unless absolute; the
-// names are as written (relative to root), sorted. Refuses a pattern that matches no file.
+// A model's identity: the path of `file` relative to `root`, normalised ("a/./b/../x.off" is
+// "a/x.off"), whether the file was given relative or absolute; a file outside the root keeps its
+// absolute path.
+std::string model_identity(const std::string& file, const std::string& root);
+
+// Files matching `pattern` (a file name or a glob), relative to `root` unless absolute, named by
+// model_identity, sorted, each with the hash of its bytes. Refuses a pattern that matches no file.
 std::vector<ModelSpec> expand_models(const std::string& pattern, const std::string& root, const Origin& origin);
 
 // The sweep with `flags` applied (see SweepFlags); `root` is where --model paths are relative to.

@@ -3,9 +3,50 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <tuple>
 
 namespace holdfast::report {
+namespace {
+
+// Each model of the log's sweep (experiment.json) by its identity, with the hash of its file;
+// empty for a log from before the hash was recorded.
+std::map<std::string, std::string> model_hashes(const harness::RunLog& log) {
+  std::map<std::string, std::string> hashes;
+  const auto& e = log.experiment;
+  if (!e.is_object() || !e.contains("sweep") || !e["sweep"].is_object() || !e["sweep"].contains("models")) return hashes;
+  for (const auto& model : e["sweep"]["models"]) {
+    if (model.is_object() && model.contains("name") && model.contains("hash") && model["hash"].is_string() &&
+        !model["hash"].get<std::string>().empty()) {
+      hashes[model["name"].get<std::string>()] = model["hash"].get<std::string>();
+    }
+  }
+  return hashes;
+}
+
+}  // namespace
+
+void align_models(const harness::RunLog& log, harness::RunLog& baseline) {
+  std::set<std::string> names;
+  for (const auto& row : log.rows) names.insert(row.model);
+  std::map<std::string, std::vector<std::string>> by_hash;  // hash -> this log's models with it
+  for (const auto& [name, hash] : model_hashes(log)) {
+    if (names.count(name)) by_hash[hash].push_back(name);
+  }
+  std::set<std::string> baseline_names;
+  for (const auto& row : baseline.rows) baseline_names.insert(row.model);
+  std::map<std::string, std::string> renamed;  // the baseline's identity -> this log's
+  for (const auto& [name, hash] : model_hashes(baseline)) {
+    const auto it = by_hash.find(hash);
+    if (names.count(name) || it == by_hash.end() || it->second.size() != 1) continue;
+    // Never onto a name the baseline gives another file.
+    if (!baseline_names.count(it->second.front())) renamed[name] = it->second.front();
+  }
+  for (auto& row : baseline.rows) {
+    const auto it = renamed.find(row.model);
+    if (it != renamed.end()) row.model = it->second;
+  }
+}
 
 std::optional<double> BaselineRow::relative_difference() const {
   if (!q1 || !baseline_q1 || *baseline_q1 == 0) return std::nullopt;

@@ -318,7 +318,7 @@ std::string key_strip(const std::vector<std::string>& entries, int top, int bott
 }
 
 std::vector<Figure> figures_of(const harness::RunLog& log, const Report& report, const ReportOptions& options,
-                               bool name_cone_edges) {
+                               const SeriesNames& names) {
   std::vector<Figure> figures;
   std::map<std::pair<std::string, std::string>, std::vector<const LabelRow*>> groups;
   std::vector<std::pair<std::string, std::string>> order;
@@ -332,7 +332,7 @@ std::vector<Figure> figures_of(const harness::RunLog& log, const Report& report,
   if (!gaps.name.empty()) figures.push_back(std::move(gaps));
   Figure solvers = solver_figure(report);
   if (!solvers.name.empty()) figures.push_back(std::move(solvers));
-  trace_figures(log, name_cone_edges, figures);
+  trace_figures(log, names, figures);
   baseline_figures(report.baseline, log_name(options.run_dir), log_name(options.baseline), figures);
   return figures;
 }

@@ -44,11 +44,11 @@ std::string place_panel(double left, double right, int top, int bottom, int heig
 std::string key_strip(const std::vector<std::string>& entries, int top, int bottom, int height);
 
 // One figure per series and m of the best Q1 so far against evaluations and time (trace_figures.cpp).
-void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector<Figure>& figures);
+void trace_figures(const harness::RunLog& log, const SeriesNames& names, std::vector<Figure>& figures);
 
 // Every figure of the report, in the summary's order.
 std::vector<Figure> figures_of(const harness::RunLog& log, const Report& report, const ReportOptions& options,
-                               bool name_cone_edges);
+                               const SeriesNames& names);
 
 // render.gp: every figure as SVG and PNG, from the figures folder: `cd figures && gnuplot render.gp`.
 std::string render_script(const std::vector<Figure>& figures);

@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 namespace holdfast::report {
@@ -17,8 +18,21 @@ auto tie_of(const SeriesKey& k) { return std::tie(k.model, k.refine, k.candidate
 bool SeriesKey::operator<(const SeriesKey& other) const { return tie_of(*this) < tie_of(other); }
 bool SeriesKey::operator==(const SeriesKey& other) const { return tie_of(*this) == tie_of(other); }
 
-std::string series_label(const SeriesKey& key, int dimension, bool name_cone_edges) {
+SeriesNames series_names(const harness::RunLog& log) {
+  SeriesNames names;
+  names.cone_edges = several_cone_edges(log);
+  std::map<std::string, std::string> model_of;  // slug of a file name -> the first model with it
+  for (const auto& row : log.rows) {
+    const auto [it, fresh] = model_of.try_emplace(slug(basename_of(row.model)), row.model);
+    if (!fresh && it->second != row.model) names.shared_file_names.insert(it->first);
+  }
+  return names;
+}
+
+std::string series_label(const SeriesKey& key, int dimension, const SeriesNames& names) {
   std::string label = basename_of(key.model);
+  if (names.shared_file_names.count(slug(label))) label = key.model;
+  const bool name_cone_edges = names.cone_edges;
   if (key.refine > 0) label += fmt::format(" refined {} time{}", key.refine, key.refine == 1 ? "" : "s");
   if (!key.candidates.empty()) label += " candidates " + key.candidates;
   if (dimension == 3 && name_cone_edges) label += fmt::format(", {} cone edges", key.cone_edges);

@@ -93,7 +93,10 @@ void put_in_place(const fs::path& staged, const fs::path& output) {
 ReportOutcome write_report(const ReportOptions& options) {
   const harness::RunLog log = read_log_folder(options.run_dir, "");
   std::optional<harness::RunLog> baseline_log;
-  if (!options.baseline.empty()) baseline_log = read_log_folder(options.baseline, "--baseline ");
+  if (!options.baseline.empty()) {
+    baseline_log = read_log_folder(options.baseline, "--baseline ");
+    align_models(log, *baseline_log);
+  }
   const fs::path output = fs::path(options.output).lexically_normal();
   if (output.empty() || output.filename() == "." || output.filename() == "..") {
     throw std::invalid_argument(fmt::format("-o {}: name a folder for the report", options.output));
@@ -120,7 +123,7 @@ ReportOutcome write_report(const ReportOptions& options) {
   }
   outcome.report = analyse(log);
   if (baseline_log) outcome.report.baseline = compare_cases(outcome.report.cases, analyse(*baseline_log).cases);
-  const auto figures = figures_of(log, outcome.report, options, several_cone_edges(log));
+  const auto figures = figures_of(log, outcome.report, options, series_names(log));
 
   const fs::path staged = output.string() + ".tmp-" + std::to_string(getpid());
   fs::remove_all(staged, error);

@@ -21,6 +21,7 @@
 #include <harness/run_log.h>
 
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,9 +41,18 @@ struct SeriesKey {
   bool operator==(const SeriesKey& other) const;
 };
 
+// How a log's series are labelled: a model by its file name, unless another model of the log has
+// one that makes the same figure name (two `textured.obj` of a YCB-style dataset): then by its
+// identity, the `model` column (the path relative to the sweep's root).
+struct SeriesNames {
+  bool cone_edges = false;                  // several_cone_edges(log)
+  std::set<std::string> shared_file_names;  // file names that two models of the log have
+};
+SeriesNames series_names(const harness::RunLog& log);
+
 // "pawn-1248.off", "lshape.xy refined 2 times", "... candidates 0-99:2", "..., 4 cone edges"
-// (the cone edges only for a 3D model whose log has several cone-edge values).
-std::string series_label(const SeriesKey& key, int dimension, bool name_cone_edges);
+// (the cone edges only for a 3D model whose log has several cone-edge values), "a/part.xy".
+std::string series_label(const SeriesKey& key, int dimension, const SeriesNames& names);
 
 // Q(model, m, mu): the largest Q1 of any finished run of the case, whatever the solver.
 struct CaseRow {
@@ -183,6 +193,12 @@ struct BaselineTally {
   const BaselineRow* rise = nullptr;
   void add(const BaselineRow& row);
 };
+
+// The baseline's rows with each model renamed to this log's identity of the same file, where the
+// two sweeps name it differently (another root, an absolute path): matched by the hash of the
+// file that experiment.json records for each model, when exactly one model of `log` has it. A
+// log from before the hash was recorded matches by name alone.
+void align_models(const harness::RunLog& log, harness::RunLog& baseline);
 
 // Every case of either table, in the order of cases.csv (series, m, mu).
 std::vector<BaselineRow> compare_cases(const std::vector<CaseRow>& cases, const std::vector<CaseRow>& baseline);

@@ -18,7 +18,7 @@ double reported_gap(double gap) { return std::abs(gap) <= kTieTolerance ? 0.0 : 
 
 namespace {
 
-std::vector<CaseRow> cases_of(const harness::RunLog& log, bool name_cone_edges) {
+std::vector<CaseRow> cases_of(const harness::RunLog& log, const SeriesNames& names) {
   using Key = std::tuple<SeriesKey, int, double>;
   std::map<Key, CaseRow> cases;
   for (const auto& row : log.rows) {
@@ -28,7 +28,7 @@ std::vector<CaseRow> cases_of(const harness::RunLog& log, bool name_cone_edges) 
     CaseRow& c = it->second;
     if (fresh) {
       c.series = series_of(row);
-      c.label = series_label(c.series, row.dimension, name_cone_edges);
+      c.label = series_label(c.series, row.dimension, names);
       c.dimension = row.dimension;
       c.element_count = row.element_count;
       c.points = row.points;
@@ -50,13 +50,13 @@ std::vector<CaseRow> cases_of(const harness::RunLog& log, bool name_cone_edges) 
   return out;
 }
 
-std::vector<LabelRow> labels_of(const harness::RunLog& log, bool name_cone_edges) {
+std::vector<LabelRow> labels_of(const harness::RunLog& log, const SeriesNames& names) {
   std::vector<LabelRow> out;
   for (const auto& [key, rows] : by_case_and_label(log, [](const harness::RunRow&) { return true; })) {
     LabelRow r;
     const auto& first = *rows.front();
     r.series = series_of(first);
-    r.model_label = series_label(r.series, first.dimension, name_cone_edges);
+    r.model_label = series_label(r.series, first.dimension, names);
     r.dimension = first.dimension;
     r.label = first.label;
     r.solver = first.solver;
@@ -153,12 +153,12 @@ std::optional<std::pair<double, double>> reached(const std::vector<TracePoint>& 
   return std::nullopt;
 }
 
-std::vector<TargetRow> targets_of(const harness::RunLog& log, bool name_cone_edges) {
+std::vector<TargetRow> targets_of(const harness::RunLog& log, const SeriesNames& names) {
   std::vector<TargetRow> out;
   for (const auto& [key, rows] : by_case_and_label(log, has_target)) {
     TargetRow t;
     const auto& first = *rows.front();
-    t.model_label = series_label(series_of(first), first.dimension, name_cone_edges);
+    t.model_label = series_label(series_of(first), first.dimension, names);
     t.label = first.label;
     t.points = first.points;
     t.mu = first.mu;
@@ -202,14 +202,14 @@ std::vector<StartWins> starts_of(const harness::RunLog& log) {
 }  // namespace
 
 Report analyse(const harness::RunLog& log) {
-  const bool cone_edges = several_cone_edges(log);
+  const SeriesNames names = series_names(log);
   Report report;
-  report.cases = cases_of(log, cone_edges);
-  report.labels = labels_of(log, cone_edges);
+  report.cases = cases_of(log, names);
+  report.labels = labels_of(log, names);
   report.drops = drops_of(report.labels);
   report.gaps = gaps_of(log);
   report.starts = starts_of(log);
-  report.targets = targets_of(log, cone_edges);
+  report.targets = targets_of(log, names);
   report.findings = assess_findings(report.cases);
   return report;
 }

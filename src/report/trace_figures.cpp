@@ -83,7 +83,7 @@ std::string dash(std::size_t i) { return fmt::format("dt {}", i % 5 + 1); }
 // log has one label for it): each label's best value so far as a percentage of the best known
 // Q1 of the case (model, m, mu), against evaluations (left) and time (right); the median over
 // the label's seeds, shaded from the worst to the best seed.
-void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector<Figure>& figures) {
+void trace_figures(const harness::RunLog& log, const SeriesNames& names, std::vector<Figure>& figures) {
   std::map<std::tuple<SeriesKey, int>, std::map<double, std::map<std::size_t, std::vector<const harness::RunRow*>>>>
       cases;
   for (const auto& [key, rows] : by_case_and_label(log, has_target)) {
@@ -92,7 +92,7 @@ void trace_figures(const harness::RunLog& log, bool name_cone_edges, std::vector
   }
   for (const auto& [key, by_mu] : cases) {
     const auto& first = *by_mu.begin()->second.begin()->second.front();
-    const std::string model = series_label(series_of(first), first.dimension, name_cone_edges);
+    const std::string model = series_label(series_of(first), first.dimension, names);
     Figure f;
     f.name = fmt::format("trace-{}-m{}", slug(model), first.points);
     f.caption =
