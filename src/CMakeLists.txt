@@ -25,6 +25,7 @@ add_library(holdfast_core
   holdfast/inner_polytope.cpp
   holdfast/linf_quality.cpp
   holdfast/quality.cpp
+  holdfast/task_factor.cpp
   holdfast/support_bound.cpp
   holdfast/problem.cpp
   holdfast/termination.cpp

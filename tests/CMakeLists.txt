@@ -33,6 +33,7 @@ add_executable(holdfast_tests
   test_anneal.cpp
   test_registry.cpp
   test_lp_check.cpp
+  test_task_factor.cpp
   test_pictures.cpp
   test_pictures_3d.cpp
   test_report.cpp

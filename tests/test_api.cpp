@@ -120,7 +120,7 @@ TEST(Api, SolversListsTheCaseAndLimitDeclarationsBesideTheSolvers) {
   for (const auto& setting : listed["case_settings"]) case_names.push_back(setting["name"]);
   for (const auto& setting : listed["limit_settings"]) limit_names_listed.push_back(setting["name"]);
   EXPECT_EQ(case_names, (std::vector<std::string>{"mu", "cone-edges", "cone-norm", "lambda", "torque-origin", "kernel",
-                                                  "force-norm", "quality", "allow-open", "flip-normals", "points", "measure", "rank-nonclosure",
+                                                  "force-norm", "quality", "task", "gravity", "allow-open", "flip-normals", "points", "measure", "rank-nonclosure",
                                                   "candidates", "region", "exclude-region"}));
   for (const Limit limit : {Limit::target, Limit::max_visits, Limit::max_stall, Limit::max_evaluations, Limit::time_limit}) {
     EXPECT_NE(std::find(limit_names_listed.begin(), limit_names_listed.end(), limit_names().to_string(limit)),

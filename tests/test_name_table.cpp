@@ -71,7 +71,7 @@ TEST(NameTable, EveryKernelEnumHasACompleteTable) {
   expect_complete(distance_kind_names(), {DistanceKind::euclidean, DistanceKind::discrete});
   expect_complete(neighborhood_names(), {Neighborhood::standard, Neighborhood::extended});
   expect_complete(cone_norm_names(), {ConeNorm::unit_normal, ConeNorm::unit_edge});
-  expect_complete(measure_names(), {Measure::q1, Measure::q2});
+  expect_complete(measure_names(), {Measure::q1, Measure::q2, Measure::task});
   expect_complete(nonclosure_ranking_names(), {NonClosureRanking::signed_q1, NonClosureRanking::zero});
   expect_complete(status_names(), {Status::exhausted, Status::target_reached, Status::stalled, Status::visit_limit,
                                    Status::time_limit, Status::evaluation_limit, Status::proved_optimal,
@@ -85,7 +85,7 @@ TEST(NameTable, EveryKernelEnumHasACompleteTable) {
   EXPECT_EQ(to_string(ConeNorm::unit_edge), "unit-edge");
   EXPECT_EQ(cone_norm_from_string("unit-normal"), ConeNorm::unit_normal);
   EXPECT_EQ(measure_from_string("Q2"), Measure::q2);  // the capital alias
-  EXPECT_EQ(measure_names().names(), (std::vector<std::string>{"q1", "q2"}));
+  EXPECT_EQ(measure_names().names(), (std::vector<std::string>{"q1", "q2", "task"}));
   EXPECT_EQ(to_string(NonClosureRanking::signed_q1), "signed-q1");
   EXPECT_EQ(limit_names().to_string(Limit::max_visits), "max-visited");  // the flag's name
 

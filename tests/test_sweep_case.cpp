@@ -40,7 +40,16 @@ std::string other_value(const Setting& setting) {
   static const std::map<std::string, std::string> examples = {{"lambda", "2"},
                                                               {"torque-origin", "0.25,-0.5"},
                                                               {"region", "box:-1,-1,2,2"},
-                                                              {"exclude-region", "box:0.9,0.4,1.1,0.6"}};
+                                                              {"exclude-region", "box:0.9,0.4,1.1,0.6"},
+                                                              {"gravity", "0,-1"}};
+  if (setting.name == "task") {  // a file: an upward push on the square
+    static const std::string path = [] {
+      const std::string file = temp_dir() + "/task.txt";
+      write_text(file, "0 1 0\n");
+      return file;
+    }();
+    return path;
+  }
   if (const auto it = examples.find(setting.name); it != examples.end()) return it->second;
   const std::string default_text = setting.default_setting().text();
   switch (setting.kind) {

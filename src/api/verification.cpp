@@ -112,6 +112,11 @@ SetCheck check_set(const ContactSet& set, std::optional<double> given_q1) {
     checked.given = true;
   }
   checked.result = run_check(set.table->wrenches(), claim, *set.table);
+  if (checked.kernel.task_factor) {
+    const bool linf = set.table->settings().force_norm == ForceNorm::linf;
+    checked.task = check::check_task_factor(set.table->wrenches(), set.table->tasks(), *checked.kernel.task_factor,
+                                            linf ? set.table->edges_per_contact() : 0);
+  }
   return checked;
 }
 
@@ -120,6 +125,15 @@ nlohmann::json set_check_json(const ContactSet& set, const SetCheck& checked) {
   json["command"] = "check";
   json["kernel_q1"] = checked.kernel.q1;
   json["kernel_force_closure"] = checked.kernel.force_closure;
+  if (checked.task) {
+    const check::TaskCheck& task = *checked.task;
+    json["task_factor"] = task.claimed_factor;
+    json["task_wrench"] = checked.kernel.task_wrench;
+    json["task_check"] = {{"agrees", task.agrees},          {"lp_task_factor", task.lp_factor},
+                          {"lp_task_wrench", task.lp_wrench}, {"lp_rays", task.rays},
+                          {"disagreement", task.disagreement}, {"tolerance", task.tolerance}};
+    json["agrees"] = checked.result.agrees && task.agrees;
+  }
   json.update(contact_set_json(set));
   json["version"] = HOLDFAST_VERSION;
   return json;

@@ -5,9 +5,12 @@
 #include "api/contact_set.h"
 
 #include <check/lp_check.h>
+#include <check/task_check.h>
 #include <holdfast/problem.h>
 #include <holdfast/quality.h>
 #include <holdfast/result.h>
+
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -32,6 +35,7 @@ struct SetCheck {
   Quality kernel;
   check::CheckResult result;
   bool given = false;  // the value checked came from elsewhere
+  std::optional<check::TaskCheck> task;  // with task wrenches: the kernel's task factor against ray LPs
 };
 SetCheck check_set(const ContactSet& set, std::optional<double> given_q1 = std::nullopt);
 // What `check --json` prints.

@@ -116,7 +116,12 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out) {
     return quality.volume_computed ? fmt::format("{:.17g}", value) : std::string();
   };
 
-  if (!options.model.json) out << "set,line,elements,contacts_file,contact_count,q1,q2,q3,signed_q1,force_closure\n";
+  // The task columns only with a task: without one the table is as before.
+  const bool tasked = evaluation.elements->tasks().cols() > 0;
+  if (!options.model.json) {
+    out << "set,line,elements,contacts_file,contact_count,q1,q2,q3,signed_q1,force_closure"
+        << (tasked ? ",task_factor,task_wrench\n" : "\n");
+  }
   // Every set on every core (each writes only its own quality), then the rows in file order.
   std::vector<Quality> qualities(sets.size());
   parallel_for(sets.size(), static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), [&](std::size_t i) {
@@ -145,10 +150,12 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out) {
     } else {
       std::string ids;
       for (int id : set.ids) ids += (ids.empty() ? "" : " ") + std::to_string(id);
-      out << fmt::format("{},{},{},{},{},{},{},{},{},{}\n", i + 1, set.line, ids, csv_field(set.contacts_file), count,
+      out << fmt::format("{},{},{},{},{},{},{},{},{},{}", i + 1, set.line, ids, csv_field(set.contacts_file), count,
                          fmt::format("{:.17g}", quality.q1), volume_field(quality, quality.q2),
                          volume_field(quality, quality.q3), fmt::format("{:.17g}", quality.signed_q1),
                          quality.force_closure ? "true" : "false");
+      if (tasked) out << fmt::format(",{:.17g},{}", quality.task_factor.value_or(0.0), quality.task_wrench);
+      out << '\n';
     }
   }
   return 0;

@@ -93,7 +93,7 @@ void print_check(std::ostream& out, const check::CheckResult& result) {
 int check_command(const CheckCommandOptions& options, std::ostream& out) {
   const ContactSet set = read_contact_set(options.set);
   const api::SetCheck checked = api::check_set(set, options.q1);
-  const int status = checked.result.agrees ? 0 : 1;
+  const int status = checked.result.agrees && (!checked.task || checked.task->agrees) ? 0 : 1;
   if (options.set.model.json) {
     out << json_text(api::set_check_json(set, checked), 2) << '\n';
     return status;
@@ -103,6 +103,13 @@ int check_command(const CheckCommandOptions& options, std::ostream& out) {
     out << fmt::format("kernel Q1      {} (not the value checked)\n", human(checked.kernel.q1));
   }
   print_check(out, checked.result);
+  if (checked.task) {
+    const check::TaskCheck& task = *checked.task;
+    out << fmt::format("task factor    {} (kernel, task wrench {}), {} (ray LPs, task wrench {}): {}\n",
+                       human(task.claimed_factor), checked.kernel.task_wrench, human(task.lp_factor), task.lp_wrench,
+                       task.agrees ? "AGREE" : fmt::format("DISAGREE by {} (tolerance {})", human(task.disagreement),
+                                                           human(task.tolerance)));
+  }
   return status;
 }
 

@@ -101,6 +101,9 @@ void print_quality(std::ostream& out, const Quality& quality, const std::string&
   out << fmt::format("Q2             {}\n", quality.volume_computed ? human(quality.q2) : "not computed");
   out << fmt::format("Q3             {}\n", quality.volume_computed ? human(quality.q3) : "not computed");
   out << fmt::format("signed Q1      {}\n", human(quality.signed_q1));
+  if (quality.task_factor) {
+    out << fmt::format("task factor    {} (limited by task wrench {})\n", human(*quality.task_factor), quality.task_wrench);
+  }
 }
 
 }  // namespace
@@ -317,6 +320,21 @@ ContactSet read_contact_set(const EvaluateOptions& options) {
   return api::pose_set(source, settings, std::move(contacts), options.contacts, std::move(lines));
 }
 
+// The task wrenches a result's task factor refers to, numbered as task_wrench counts them.
+void print_task(std::ostream& out, const ContactSettings& settings, int dimension) {
+  if (settings.task.empty() && !settings.gravity) return;
+  std::string text;
+  if (!settings.task.empty()) text = count_of(static_cast<long long>(settings.task.size()), "wrench") + " of --task";
+  if (settings.gravity) {
+    const Eigen::Vector3d& g = *settings.gravity;
+    text += (text.empty() ? "" : ", then ") + std::string("the weight ") +
+            (dimension == 2 ? fmt::format("({:.6g}, {:.6g})", g.x(), g.y())
+                            : fmt::format("({:.6g}, {:.6g}, {:.6g})", g.x(), g.y(), g.z())) +
+            " through the centroid";
+  }
+  out << fmt::format("task           {}\n", text);
+}
+
 void print_contact_set(std::ostream& out, const ContactSet& set) {
   out << fmt::format("model          {}\n", describe_model(set.model(), set.source.refine));
   if (set.by_elements) {
@@ -327,6 +345,7 @@ void print_contact_set(std::ostream& out, const ContactSet& set) {
   out << labelled_line("contacts are", contact_summary(set.contact, set.frame, set.model().dimension()));
   out << fmt::format("kernel         {}\n", to_string(set.settings.kernel));
   out << fmt::format("force norm     {}\n", to_string(set.contact.force_norm));
+  print_task(out, set.contact, set.model().dimension());
   print_contacts(out, set.contacts, set.model().dimension());
 }
 
@@ -380,7 +399,8 @@ void print_polished(std::ostream& out, const Problem& problem, const Result& sta
                     const PolishOptions& options) {
   const Score before = problem.score(start.quality), after = problem.score(polished.quality);
   const auto measure = [&problem](const Score& score) {
-    return !score.force_closure ? "signed Q1" : problem.measure() == Measure::q1 ? "Q1" : "Q2";
+    if (!score.force_closure) return "signed Q1";
+    return problem.measure() == Measure::q1 ? "Q1" : problem.measure() == Measure::q2 ? "Q2" : "task factor";
   };
   const double gain = polish_gain(problem, start, polished);
   out << fmt::format("polished       {} ({}): {} {} -> {} {}, gain {}{}\n", polished.solver,
@@ -403,6 +423,7 @@ void print_search(std::ostream& out, const SearchOptions& options, const Problem
   out << labelled_line("contacts are", contact_summary(problem.contact_settings(), problem.frame(), model.dimension()));
   out << fmt::format("kernel         {}\n", to_string(problem.kernel()));
   out << fmt::format("force norm     {}\n", to_string(problem.force_norm()));
+  print_task(out, problem.contact_settings(), model.dimension());
   out << fmt::format("settings       {}\n", settings_line(solver.settings(), solver.run_settings()));
   out << fmt::format("elements       {}\n", result.elements.empty() ? "(none)" : join_ids(result.elements));
   print_contacts(out, result.contacts, model.dimension());

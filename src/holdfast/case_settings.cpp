@@ -1,8 +1,11 @@
 #include "holdfast/case_settings.h"
 
 #include "holdfast/element_ids.h"
+#include "holdfast/errors.h"
+#include "holdfast/task_factor.h"
 #include "holdfast/text_parsing.h"
 
+#include <algorithm>
 #include <climits>
 #include <limits>
 #include <stdexcept>
@@ -33,6 +36,23 @@ std::vector<double> parse_point(const Setting& setting, const std::string& text)
     throw std::invalid_argument("--" + setting.name + ": expected " + setting.allowed() + ", got '" + text + "'");
   }
   return point;
+}
+
+// The file's own errors (file:line: problem) under the flag's name, as every setting's are.
+TaskFile parse_task(const Setting& setting, const std::string& text) {
+  try {
+    return {text, read_task_wrenches(text)};
+  } catch (const InputError& error) {
+    throw std::invalid_argument("--" + setting.name + " " + error.what());
+  }
+}
+
+std::vector<double> parse_gravity(const Setting& setting, const std::string& text) {
+  std::vector<double> weight = parse_point(setting, text);
+  if (std::all_of(weight.begin(), weight.end(), [](double v) { return v == 0.0; })) {
+    throw std::invalid_argument("--" + setting.name + ": a zero weight, got '" + text + "'");
+  }
+  return weight;
 }
 
 double parse_scale(const Setting& setting, const std::string& text) {
@@ -83,6 +103,15 @@ const SettingsDeclaration<CaseSettings>& CaseSettings::contact_declaration() {
           .choice("quality", &CaseSettings::quality, quality_parts_names(),
                   "what a result reports: all (Q1, Q2 the hull volume, Q3) or q1 (Q1 alone, Q2 and Q3 not "
                   "computed: the volume is most of the cost of an evaluation in 3D; not with --measure q2)")
+          .shaped<TaskFile>("task", &CaseSettings::task, "FILE", "a file of task wrenches", "none", parse_task,
+                            [](const TaskFile& file) { return file.path; },
+                            "task wrenches, one a line: fx fy tz (2D) or fx fy fz tx ty tz (3D), torques about the "
+                            "torque origin; every result then reports task_factor, the largest s with s t in the "
+                            "wrench set for every task wrench t (0 when one is not resisted)")
+          .shaped<std::vector<double>>("gravity", &CaseSettings::gravity, "X,Y[,Z]", "x,y or x,y,z", "none",
+                                       parse_gravity, join_numbers,
+                                       "a task wrench: the force X,Y[,Z] (the weight) through the centroid, after "
+                                       "the --task wrenches")
           .flag("allow-open", &CaseSettings::allow_open,
                 "take an open surface (a scan): edges of one triangle allowed, none of more than two, consistently "
                 "oriented; its normals as its triangles wind (counter-clockwise seen from outside), torques about "
@@ -98,7 +127,8 @@ const SettingsDeclaration<CaseSettings>& CaseSettings::search_declaration() {
       SettingsDeclaration<CaseSettings>()
           .integer("points", &CaseSettings::points, 1, INT_MAX, "number of fixturing points m")
           .choice("measure", &CaseSettings::measure, measure_names(),
-                  "what the search maximises: q1 (largest ball) or q2 (hull volume)")
+                  "what the search maximises: q1 (largest ball), q2 (hull volume) or task (the task factor, with --task or "
+                  "--gravity; swap and anneal do not prune for it: signed Q1 bounds no task factor)")
           .choice("rank-nonclosure", &CaseSettings::rank_nonclosure, nonclosure_ranking_names(),
                   "how sets that are not force closure rank: signed-q1 (by distance to force closure, so the "
                   "search can climb) or zero (all equal, as in the paper)")
@@ -177,6 +207,23 @@ ContactSettings CaseSettings::contact(const Model& model) const {
   settings.lambda = lambda;
   settings.force_norm = force_norm;
   settings.allow_open = allow_open;
+  const std::size_t task_width = dimension == 2 ? 3 : 6;
+  if (task && task->wrenches.front().size() != task_width) {
+    throw std::invalid_argument("--task " + task->path + ": a " + std::to_string(dimension) + "D model takes " +
+                                std::to_string(task_width) + " components a line (" +
+                                (dimension == 2 ? "fx fy tz" : "fx fy fz tx ty tz") + "), the file has " +
+                                std::to_string(task->wrenches.front().size()));
+  }
+  if (task) settings.task = task->wrenches;
+  if (gravity) {
+    if (static_cast<int>(gravity->size()) != dimension) {
+      throw std::invalid_argument("--gravity: a " + std::to_string(dimension) + "D model takes " +
+                                  (dimension == 2 ? "x,y" : "x,y,z") + ", got '" + join_numbers(*gravity) + "'");
+    }
+    Eigen::Vector3d weight = Eigen::Vector3d::Zero();
+    for (int i = 0; i < dimension; ++i) weight[i] = (*gravity)[i];
+    settings.gravity = weight;
+  }
   if (flip_normals && model.closed()) {
     throw std::invalid_argument("--flip-normals applies to an open surface: " + model.source() +
                                 " is closed, its normals point inside it");

@@ -19,6 +19,12 @@
 
 namespace holdfast {
 
+// A task file (--task) as read: its wrenches, physical, 3 or 6 components each (task_factor.h).
+struct TaskFile {
+  std::string path;
+  std::vector<std::vector<double>> wrenches;
+};
+
 struct CaseSettings {
   double mu = 0.1;
   int cone_edges = 8;                            // 3D only; refused as given for a 2D model
@@ -28,6 +34,8 @@ struct CaseSettings {
   Kernel kernel = Kernel::fast;
   ForceNorm force_norm = ForceNorm::l1;
   QualityParts quality = QualityParts::all;      // q1: Q2 and Q3 (the volume) are not computed
+  std::optional<TaskFile> task;                  // empty: no task wrenches from a file
+  std::optional<std::vector<double>> gravity;    // empty: no weight; else 2 or 3 components
   int points = 0;                                // searches only: the number of contacts m; 0 = not given
   Measure measure = Measure::q1;
   NonClosureRanking rank_nonclosure = NonClosureRanking::signed_q1;
@@ -39,8 +47,8 @@ struct CaseSettings {
   bool cone_edges_given = false;                 // set by take(): --cone-edges typed
   std::string candidates_file;                   // set by take(): the file the candidates came from, for messages
 
-  // mu, cone-edges, cone-norm, lambda, torque-origin, kernel, force-norm, quality, allow-open,
-  // flip-normals: what evaluating a set needs.
+  // mu, cone-edges, cone-norm, lambda, torque-origin, kernel, force-norm, quality, task, gravity,
+  // allow-open, flip-normals: what evaluating a set needs.
   static const SettingsDeclaration<CaseSettings>& contact_declaration();
   // points, measure, rank-nonclosure, candidates, region, exclude-region: what a search adds.
   static const SettingsDeclaration<CaseSettings>& search_declaration();

@@ -123,6 +123,7 @@ TorqueFrame torque_frame(const Model& model, const ContactSettings& settings) {
   TorqueFrame frame;
   frame.origin_at_centroid = !settings.torque_origin.has_value();
   frame.origin = settings.torque_origin.value_or(model.centroid());
+  frame.centroid = model.centroid();
   if (model.dimension() == 2) frame.origin.z() = 0.0;
   // Torques take p - o: far enough away, rounding in that difference swallows where on the
   // object the contacts are (at 1e6 radii, they keep 1e-10 of the radius).

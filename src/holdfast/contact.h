@@ -37,6 +37,11 @@ struct ContactSettings {
   std::optional<Eigen::Vector3d> torque_origin;  // empty = the object's centroid
   ForceNorm force_norm = ForceNorm::l1;          // read by the quality measures, not the wrenches
   bool allow_open = false;                       // an open surface (Model::closed() false) is taken
+  // Task wrenches (task_factor.h), physical: force, then torque about the torque origin (3 or 6
+  // components); and a weight (force) through the centroid, added after them. Read by the task
+  // factor, which scales the torques by lambda as the contacts' are.
+  std::vector<std::vector<double>> task;
+  std::optional<Eigen::Vector3d> gravity;
 
   // Throws std::invalid_argument naming the bad value.
   void validate() const;
@@ -74,6 +79,7 @@ struct TorqueFrame {
   double lambda = 0.0;  // the torque scale used
   bool lambda_auto = true;
   bool origin_at_centroid = true;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // the model's: where --gravity acts
 };
 
 TorqueFrame torque_frame(const Model& model, const ContactSettings& settings);

@@ -1,5 +1,7 @@
 #include "holdfast/problem.h"
 
+#include "holdfast/task_factor.h"
+
 #include "holdfast/linf_quality.h"
 
 #include <algorithm>
@@ -77,6 +79,9 @@ Problem::Problem(std::shared_ptr<const Model> model, const ContactSettings& cont
   if (measure_ == Measure::q2 && reported_ == QualityParts::ball_only) {
     throw std::invalid_argument("--measure q2 maximises the volume, which --quality q1 leaves out: give --quality all");
   }
+  if (measure_ == Measure::task && wrenches_->tasks().cols() == 0) {
+    throw std::invalid_argument("--measure task maximises the task factor: give --task FILE or --gravity X,Y,Z");
+  }
   const int n = model_->element_count();
   if (all_candidates_) {
     candidates_.resize(n);
@@ -106,7 +111,7 @@ Problem::Problem(std::shared_ptr<const Model> model, const ContactSettings& cont
 
 Quality Problem::evaluate(const std::vector<int>& elements, Directions* directions, long long* count) const {
   if (count) ++*count;
-  return evaluator_.evaluate(elements, measure_ == Measure::q1 ? QualityParts::ball_only : QualityParts::all,
+  return evaluator_.evaluate(elements, measure_ == Measure::q2 ? QualityParts::all : QualityParts::ball_only,
                              directions);
 }
 
@@ -114,7 +119,7 @@ Quality Problem::evaluate_contacts(const std::vector<Contact>& contacts, Directi
                                    long long* count) const {
   if (count) ++*count;
   contact_evaluations_.fetch_add(1, std::memory_order_relaxed);
-  return contact_quality(contacts, measure_ == Measure::q1 ? QualityParts::ball_only : QualityParts::all, directions);
+  return contact_quality(contacts, measure_ == Measure::q2 ? QualityParts::all : QualityParts::ball_only, directions);
 }
 
 Quality Problem::report_contacts(const std::vector<Contact>& contacts) const {
@@ -131,7 +136,9 @@ Quality Problem::contact_quality(const std::vector<Contact>& contacts, QualityPa
             [](const Contact* a, const Contact* b) { return canonically_before(*a, *b); });
   contact_wrenches(ordered, model_->dimension(), contact_settings(), frame(), buffer);
   const int edges = contacts.empty() ? 0 : static_cast<int>(buffer.cols() / static_cast<Eigen::Index>(contacts.size()));
-  return compute_quality(buffer, force_norm(), edges, parts, kernel(), directions);
+  Quality quality = compute_quality(buffer, force_norm(), edges, parts, kernel(), directions);
+  add_task_factor(quality, buffer, force_norm(), edges, wrenches_->tasks(), kernel());
+  return quality;
 }
 
 bool Problem::may_beat(double signed_q1_bound, const Score& current) const {
@@ -161,6 +168,13 @@ double Problem::value_bound(double signed_q1_bound) const {
 }
 
 Score Problem::score(const Quality& quality) const {
+  // The task factor: a set that resists every task wrench (factor > 0) beats one that does not,
+  // force closure or not; those rank as by Q1 (the l1 signed Q1), so the search can climb.
+  if (measure_ == Measure::task) {
+    const double factor = quality.task_factor.value_or(0.0);
+    if (factor > 0.0) return {true, factor};
+    return {false, ranking_ == NonClosureRanking::signed_q1 ? quality.signed_q1 : 0.0};
+  }
   if (quality.force_closure) return {true, measure_ == Measure::q1 ? quality.q1 : quality.q2};
   return {false, ranking_ == NonClosureRanking::signed_q1 ? quality.signed_q1 : 0.0};
 }

@@ -3,6 +3,7 @@
 #include "holdfast/inner_polytope.h"
 #include "holdfast/linf_quality.h"
 #include "holdfast/min_norm_point.h"
+#include "holdfast/task_factor.h"
 
 #include <Eigen/SVD>
 
@@ -90,7 +91,7 @@ HullFacts hull_facts(const Eigen::MatrixXd& wrenches, bool with_volume, const ch
 }  // namespace
 
 const NameTable<Measure>& measure_names() {
-  static const NameTable<Measure> names("measure", {{Measure::q1, "q1"}, {Measure::q2, "q2"}},
+  static const NameTable<Measure> names("measure", {{Measure::q1, "q1"}, {Measure::q2, "q2"}, {Measure::task, "task"}},
                                         {{Measure::q1, "Q1"}, {Measure::q2, "Q2"}});
   return names;
 }
@@ -275,7 +276,10 @@ Quality Evaluator::compute_set_quality(const std::vector<int>& contacts, Quality
   sorted.assign(contacts.begin(), contacts.end());
   std::sort(sorted.begin(), sorted.end());
   table_->gather(sorted, buffer);
-  return compute_quality(buffer, table_->settings().force_norm, table_->edges_per_contact(), parts, kernel_, directions);
+  const ForceNorm norm = table_->settings().force_norm;
+  Quality quality = compute_quality(buffer, norm, table_->edges_per_contact(), parts, kernel_, directions);
+  add_task_factor(quality, buffer, norm, table_->edges_per_contact(), table_->tasks(), kernel_);
+  return quality;
 }
 
 }  // namespace holdfast

@@ -28,10 +28,14 @@ struct Quality {
   double signed_q1 = 0.0;
   bool force_closure = false;  // the origin lies strictly inside H
   bool volume_computed = true;  // false: Q2 and Q3 were not computed and are absent, not 0
+  // With task wrenches (--task, --gravity; task_factor.h): the largest s with s t_j in the wrench
+  // set for every j, and the j that limits it; absent without a task.
+  std::optional<double> task_factor;
+  int task_wrench = -1;
 };
 
-enum class Measure { q1, q2 };
-const NameTable<Measure>& measure_names();  // q1, q2 (Q1, Q2 also accepted)
+enum class Measure { q1, q2, task };
+const NameTable<Measure>& measure_names();  // q1, q2, task (Q1, Q2 also accepted)
 std::string to_string(Measure measure);
 Measure measure_from_string(const std::string& name);  // throws std::invalid_argument
 

@@ -10,11 +10,17 @@ namespace holdfast {
 
 nlohmann::json quality_json(const Quality& quality) {
   auto volume_part = [&](double value) { return quality.volume_computed ? nlohmann::json(value) : nlohmann::json(); };
-  return {{"q1", quality.q1},
-          {"q2", volume_part(quality.q2)},
-          {"q3", volume_part(quality.q3)},
-          {"signed_q1", quality.signed_q1},
-          {"force_closure", quality.force_closure}};
+  nlohmann::json json = {{"q1", quality.q1},
+                         {"q2", volume_part(quality.q2)},
+                         {"q3", volume_part(quality.q3)},
+                         {"signed_q1", quality.signed_q1},
+                         {"force_closure", quality.force_closure}};
+  // Absent without a task, so that results and run logs without one stay as they were.
+  if (quality.task_factor) {
+    json["task_factor"] = *quality.task_factor;
+    json["task_wrench"] = quality.task_wrench;
+  }
+  return json;
 }
 
 nlohmann::json trace_json(const std::vector<TracePoint>& trace) {

@@ -69,6 +69,7 @@ WrenchTable::WrenchTable(const std::vector<Contact>& contacts, int dimension, co
     }
     normal_directions_.col(c) = wrench(contacts[c].normal, contacts[c].point, dimension, frame).normalized();
   }
+  tasks_ = task_wrenches(settings, dimension, frame);
   scale_ = wrenches_.size() ? std::sqrt(wrenches_.colwise().squaredNorm().maxCoeff()) : 0.0;
   // The hull takes products of up to six components: keep them far from overflow.
   const double largest = wrenches_.size() ? wrenches_.cwiseAbs().maxCoeff() : 0.0;
@@ -76,6 +77,19 @@ WrenchTable::WrenchTable(const std::vector<Contact>& contacts, int dimension, co
     throw std::invalid_argument("the contact wrenches are too large to compute with (largest component " +
                                 format_number(largest) + ", at most 1e50): lower lambda");
   }
+}
+
+Eigen::MatrixXd task_wrenches(const ContactSettings& settings, int dimension, const TorqueFrame& frame) {
+  const int d = dimension == 2 ? 3 : 6;
+  const Eigen::Index count = static_cast<Eigen::Index>(settings.task.size()) + (settings.gravity ? 1 : 0);
+  Eigen::MatrixXd tasks(d, count);
+  for (std::size_t j = 0; j < settings.task.size(); ++j) {
+    const auto& line = settings.task[j];
+    if (static_cast<int>(line.size()) != d) throw std::invalid_argument("a task wrench of the wrong dimension");
+    for (int i = 0; i < d; ++i) tasks(i, static_cast<Eigen::Index>(j)) = line[i] * (i < dimension ? 1.0 : frame.lambda);
+  }
+  if (settings.gravity) tasks.col(count - 1) = wrench(*settings.gravity, frame.centroid, dimension, frame);
+  return tasks;
 }
 
 void WrenchTable::gather(const std::vector<int>& contacts, Eigen::MatrixXd& out) const {

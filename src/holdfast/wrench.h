@@ -22,6 +22,10 @@ Eigen::Matrix3Xd cone_edges(const Eigen::Vector3d& normal, int dimension, const 
 Eigen::VectorXd wrench(const Eigen::Vector3d& force, const Eigen::Vector3d& point, int dimension,
                        const TorqueFrame& frame);
 
+// The task wrenches of `settings` (its task lines, then its gravity through the frame's centroid)
+// in wrench space, as columns: torques scaled by the frame's lambda as the contacts' are.
+Eigen::MatrixXd task_wrenches(const ContactSettings& settings, int dimension, const TorqueFrame& frame);
+
 class WrenchTable {
  public:
   WrenchTable(const std::vector<Contact>& contacts, int dimension, const ContactSettings& settings,
@@ -38,6 +42,8 @@ class WrenchTable {
   // wrench_dimension() x (contact_count() * edges_per_contact()): contact c owns the columns
   // c * edges_per_contact() .. (c + 1) * edges_per_contact() - 1.
   const Eigen::MatrixXd& wrenches() const { return wrenches_; }
+  // task_wrenches(settings(), dimension(), frame()): no columns without a task.
+  const Eigen::MatrixXd& tasks() const { return tasks_; }
 
   // The unit direction of each contact's normal-force wrench (n, lambda (p - o) x n), one column
   // per contact: the swap heuristic compares these to decide which member a new point replaces.
@@ -54,6 +60,7 @@ class WrenchTable {
   TorqueFrame frame_;
   Eigen::MatrixXd wrenches_;
   Eigen::MatrixXd normal_directions_;
+  Eigen::MatrixXd tasks_;
   double scale_ = 0.0;
 };
 

@@ -309,6 +309,16 @@ py::dict evaluate_many(py::handle model, py::handle sets_object, bool q2, int th
     columns["q2"] = q2_column;
     columns["q3"] = q3_column;
   }
+  if (n > 0 && qualities[0].task_factor) {  // with a task every set has one
+    py::array_t<double> factor(n);
+    py::array_t<int> limiting(n);
+    for (py::ssize_t i = 0; i < n; ++i) {
+      factor.mutable_at(i) = qualities[i].task_factor.value_or(0.0);
+      limiting.mutable_at(i) = qualities[i].task_wrench;
+    }
+    columns["task_factor"] = factor;
+    columns["task_wrench"] = limiting;
+  }
   watch.raise_pending(columns);
   return columns;
 }
