@@ -59,6 +59,7 @@ void print_contact_set(std::ostream& out, const ContactSet& set) {
   out << labelled_line("contacts are", contact_summary(set.contact, set.frame, set.model().dimension()));
   out << fmt::format("kernel         {}\n", to_string(set.settings.kernel));
   out << fmt::format("force norm     {}\n", to_string(set.contact.force_norm));
+  print_task(out, set.contact, set.model().dimension());
   print_contacts(out, set.contacts, set.model().dimension());
 }
 

@@ -36,6 +36,23 @@ void print_quality(std::ostream& out, const Quality& quality, const std::string&
   out << fmt::format("Q2             {}\n", quality.volume_computed ? human(quality.q2) : "not computed");
   out << fmt::format("Q3             {}\n", quality.volume_computed ? human(quality.q3) : "not computed");
   out << fmt::format("signed Q1      {}\n", human(quality.signed_q1));
+  if (quality.task_factor) {
+    out << fmt::format("task factor    {} (limited by task wrench {})\n", human(*quality.task_factor), quality.task_wrench);
+  }
+}
+
+void print_task(std::ostream& out, const ContactSettings& settings, int dimension) {
+  if (settings.task.empty() && !settings.gravity) return;
+  std::string text;
+  if (!settings.task.empty()) text = count_of(static_cast<long long>(settings.task.size()), "wrench") + " of --task";
+  if (settings.gravity) {
+    const Eigen::Vector3d& g = *settings.gravity;
+    text += (text.empty() ? "" : ", then ") + std::string("the weight ") +
+            (dimension == 2 ? fmt::format("({:.6g}, {:.6g})", g.x(), g.y())
+                            : fmt::format("({:.6g}, {:.6g}, {:.6g})", g.x(), g.y(), g.z())) +
+            " through the centroid";
+  }
+  out << fmt::format("task           {}\n", text);
 }
 
 }  // namespace holdfast::cli

@@ -19,5 +19,8 @@ std::string describe_model(const Model& model, int refine);
 void print_contacts(std::ostream& out, const std::vector<Contact>& contacts, int dimension);
 // Force closure and the measures; `hint` follows a set that is not force closure.
 void print_quality(std::ostream& out, const Quality& quality, const std::string& hint = "");
+// The task wrenches a result's task factor refers to, numbered as task_wrench counts them;
+// nothing without a task.
+void print_task(std::ostream& out, const ContactSettings& settings, int dimension);
 
 }  // namespace holdfast::cli

@@ -87,7 +87,8 @@ void print_polished(std::ostream& out, const Problem& problem, const Result& sta
                     const PolishOptions& options) {
   const Score before = problem.score(start.quality), after = problem.score(polished.quality);
   const auto measure = [&problem](const Score& score) {
-    return !score.force_closure ? "signed Q1" : problem.measure() == Measure::q1 ? "Q1" : "Q2";
+    if (!score.force_closure) return "signed Q1";
+    return problem.measure() == Measure::q1 ? "Q1" : problem.measure() == Measure::q2 ? "Q2" : "task factor";
   };
   const double gain = polish_gain(problem, start, polished);
   out << fmt::format("polished       {} ({}): {} {} -> {} {}, gain {}{}\n", polished.solver,
@@ -110,6 +111,7 @@ void print_search(std::ostream& out, const SearchOptions& options, const Problem
   out << labelled_line("contacts are", contact_summary(problem.contact_settings(), problem.frame(), model.dimension()));
   out << fmt::format("kernel         {}\n", to_string(problem.kernel()));
   out << fmt::format("force norm     {}\n", to_string(problem.force_norm()));
+  print_task(out, problem.contact_settings(), model.dimension());
   out << fmt::format("settings       {}\n", settings_line(solver.settings(), solver.run_settings()));
   out << fmt::format("elements       {}\n", result.elements.empty() ? "(none)" : join_ids(result.elements));
   print_contacts(out, result.contacts, model.dimension());

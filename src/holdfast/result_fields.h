@@ -28,7 +28,7 @@ namespace holdfast {
   X(refine) X(dimension) X(element_count) X(elements) X(contacts) X(contacts_file) X(contact_count)    \
   X(wrenches) X(kernel) X(mu) X(cone_edges) X(edges_per_contact) X(cone_norm) X(force_norm) X(lambda) \
   X(lambda_setting) X(rho) X(torque_origin) X(torque_origin_setting) X(open_surface) X(boundary_edges) \
-  X(normals) X(torque_origin_default) X(hint) X(version)
+  X(normals) X(torque_origin_default) X(hint) X(version) X(task_factor) X(task_wrench)
 
 enum class ResultKey : int {
 #define HOLDFAST_RESULT_KEY_ENUM(name) name,
@@ -82,7 +82,8 @@ class JsonFields {
   nlohmann::json json_ = nlohmann::json::object();
 };
 
-// q1, q2, q3, signed_q1, force_closure; q2 and q3 null when not computed (--quality q1).
+// q1, q2, q3, signed_q1, force_closure; q2 and q3 null when not computed (--quality q1);
+// task_factor and task_wrench with a task.
 template <class Out>
 void write_quality(Out& out, const Quality& quality) {
   out.number(ResultKey::q1, quality.q1);
@@ -95,6 +96,11 @@ void write_quality(Out& out, const Quality& quality) {
   }
   out.number(ResultKey::signed_q1, quality.signed_q1);
   out.boolean(ResultKey::force_closure, quality.force_closure);
+  // Absent without a task, so that results and run logs without one stay as they were.
+  if (quality.task_factor) {
+    out.number(ResultKey::task_factor, *quality.task_factor);
+    out.integer(ResultKey::task_wrench, quality.task_wrench);
+  }
 }
 
 // {element, point, normal}: a contact in model coordinates, the normal inward; element null for
