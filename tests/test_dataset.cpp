@@ -4,7 +4,6 @@
 // reached two ways (through a config's root, by an absolute path) is one model for `report
 // --baseline`. The sweep of 1,000 such objects through GNU parallel is tests/dataset.
 #include <gtest/gtest.h>
-#include <harness/csv.h>
 #include <harness/sweep_spec.h>
 
 #include <filesystem>
@@ -18,6 +17,7 @@
 using namespace holdfast;
 using holdfast::test::contains;
 using holdfast::test::list_dir;
+using holdfast::test::read_csv_rows;
 using holdfast::test::read_text;
 using holdfast::test::run_cli;
 using holdfast::test::temp_dir;
@@ -26,20 +26,6 @@ using holdfast::test::write_text;
 namespace fs = std::filesystem;
 
 namespace {
-
-// A CSV file as rows of named fields.
-std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
-  const auto records = harness::parse_csv(read_text(path), path);
-  std::vector<std::map<std::string, std::string>> rows;
-  for (std::size_t i = 1; i < records.size(); ++i) {
-    std::map<std::string, std::string> row;
-    for (std::size_t k = 0; k < records[0].fields.size() && k < records[i].fields.size(); ++k) {
-      row[records[0].fields[k]] = records[i].fields[k];
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 std::set<std::string> column(const std::vector<std::map<std::string, std::string>>& rows, const std::string& name) {
   std::set<std::string> values;
@@ -99,13 +85,13 @@ TEST(DatasetIdentity, SameNamedModelsInDifferentFoldersStayApart) {
   const std::string run = temp_dir() + "/run", report = temp_dir() + "/report";
   const auto swept = run_cli({"sweep", config(data, "parts", "*/part.xy"), "--output", run, "--quiet"});
   ASSERT_EQ(swept.status, 0) << swept.err;
-  const auto rows = read_csv(run + "/runs.csv");
+  const auto rows = read_csv_rows(run + "/runs.csv");
   ASSERT_EQ(rows.size(), 8u);  // 2 models x m 3, 4 x 2 mu, swap
   EXPECT_EQ(column(rows, "model"), (std::set<std::string>{"a/part.xy", "b/part.xy"}));
 
   const auto reported = run_cli({"report", run, "-o", report, "--no-figures"});
   ASSERT_EQ(reported.status, 0) << reported.err;
-  const auto cases = read_csv(report + "/cases.csv");
+  const auto cases = read_csv_rows(report + "/cases.csv");
   ASSERT_EQ(cases.size(), 8u);  // one per model, m and mu: none merged
   EXPECT_EQ(column(cases, "model"), (std::set<std::string>{"a/part.xy", "b/part.xy"}));
   // The square and the rectangle differ: their Q1 at the same (m, mu) are not one case's.
@@ -115,7 +101,7 @@ TEST(DatasetIdentity, SameNamedModelsInDifferentFoldersStayApart) {
   }
   ASSERT_EQ(q1_at_4_02.size(), 2u);
   EXPECT_NE(q1_at_4_02["a/part.xy"], q1_at_4_02["b/part.xy"]);
-  EXPECT_EQ(column(read_csv(report + "/table.csv"), "model"), (std::set<std::string>{"a/part.xy", "b/part.xy"}));
+  EXPECT_EQ(column(read_csv_rows(report + "/table.csv"), "model"), (std::set<std::string>{"a/part.xy", "b/part.xy"}));
 
   // Every figure a file of its own: the summary's figures all written, none twice.
   const auto files = list_dir(report + "/figures");
@@ -145,14 +131,14 @@ TEST(DatasetIdentity, TheSameFileGivenAbsoluteAndThroughARootMatchesInTheBaselin
   const auto second = run_cli({"sweep", "--model", data + "/a/part.xy", "--points", "3-4", "--mu", "0.2,0.4",
                                "--output", absolute, "--quiet"});
   ASSERT_EQ(second.status, 0) << second.err;
-  ASSERT_EQ(column(read_csv(through_root + "/runs.csv"), "model"), (std::set<std::string>{"a/part.xy"}));
-  ASSERT_NE(column(read_csv(absolute + "/runs.csv"), "model"), (std::set<std::string>{"a/part.xy"}));
+  ASSERT_EQ(column(read_csv_rows(through_root + "/runs.csv"), "model"), (std::set<std::string>{"a/part.xy"}));
+  ASSERT_NE(column(read_csv_rows(absolute + "/runs.csv"), "model"), (std::set<std::string>{"a/part.xy"}));
 
   const std::string report = temp_dir() + "/report";
   const auto compared = run_cli({"report", absolute, "--baseline", through_root, "-o", report, "--no-figures"});
   ASSERT_EQ(compared.status, 0) << compared.err;
   EXPECT_TRUE(contains(compared.out, "(4 cases in both, 0 lower here")) << compared.out;
-  const auto rows = read_csv(report + "/baseline.csv");
+  const auto rows = read_csv_rows(report + "/baseline.csv");
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& row : rows) {
     EXPECT_FALSE(row.at("q1").empty());
