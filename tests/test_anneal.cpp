@@ -254,6 +254,96 @@ TEST(Anneal, HonoursTheEvaluationTargetTimeAndCancelLimits) {
   EXPECT_EQ(AnnealSolver({}, seeded(1)).solve(problem, time).status, Status::time_limit);
 }
 
+// The default budget is evaluations-per-candidate x the candidates up to kDefaultBudgetCap: the
+// small models of the reports keep 50 per candidate, a scan of thousands of elements the cap.
+TEST(Anneal, TheDefaultBudgetIsPerCandidateUpToItsCap) {
+  const Problem small(test::shared_dataset("pawn-312.off"), test::contact_settings(0.1, 4), 5);
+  ASSERT_EQ(small.candidates().size(), 312u);
+  EXPECT_EQ(AnnealSolver().default_budget(small), 50 * 312);
+  const Problem large(test::shared_dataset("pawn-1248.off", 1), test::contact_settings(0.1, 4), 5);
+  ASSERT_EQ(large.candidates().size(), 4992u);  // 50 x 4992 = 249,600 is past the cap
+  EXPECT_EQ(AnnealSolver().default_budget(large), AnnealSolver::kDefaultBudgetCap);
+  AnnealOptions fewer;
+  fewer.evaluations_per_candidate = 2;  // 9,984: below the cap, which then does not bind
+  EXPECT_EQ(AnnealSolver(fewer).default_budget(large), 2 * 4992);
+  // The cap binds exactly past kDefaultBudgetCap / evaluations-per-candidate candidates.
+  AnnealOptions more;
+  more.evaluations_per_candidate = AnnealSolver::kDefaultBudgetCap / 4992 + 1;
+  EXPECT_EQ(AnnealSolver(more).default_budget(large), AnnealSolver::kDefaultBudgetCap);
+  more.evaluations_per_candidate -= 1;
+  EXPECT_EQ(AnnealSolver(more).default_budget(large), more.evaluations_per_candidate * 4992);
+}
+
+// Whichever budget ends the run (the default one, --max-evaluations or --time-limit), the
+// schedule follows it to the end: the last progress report is at 100 % and the final temperature.
+TEST(Anneal, TheScheduleCoolsFullyByWhicheverBudgetIsSet) {
+  const Problem problem(test::shared_dataset("pawn-312.off"), test::contact_settings(0.1, 4), 5);
+  AnnealOptions options;
+  options.initial_temperature = 0.01;  // so that the final one is known: 0.01 x final-ratio
+  options.frozen_moves = 0;            // one cycle, no reheats
+  const auto last_report = [&](const Termination& termination, Status expected, const Problem& on) {
+    AnnealSolver solver(options, seeded(3));
+    Progress last;
+    int reports = 0;
+    solver.set_progress([&](const Progress& progress) {
+      last = progress;
+      ++reports;
+    });
+    const Result result = solver.solve(on, termination);
+    EXPECT_EQ(result.status, expected);
+    EXPECT_GT(reports, 1);
+    return std::make_pair(result, last);
+  };
+  const auto final_temperature = [](const Progress& progress) {
+    const auto at = progress.detail.find("T ");
+    return at == std::string::npos ? -1.0 : std::stod(progress.detail.substr(at + 2));
+  };
+  const double cold = options.initial_temperature * options.final_ratio;
+
+  // The default budget, on a model small enough for it to be quick.
+  const Problem lshape(test::shared_dataset("lshape.xy", 1), test::contact_settings(0.2), 4);
+  const auto [by_default, default_end] = last_report(Termination{}, Status::exhausted, lshape);
+  EXPECT_DOUBLE_EQ(default_end.done, 100.0);
+  EXPECT_NEAR(final_temperature(default_end), cold, 1e-3 * cold);
+  EXPECT_LE(by_default.evaluations, AnnealSolver().default_budget(lshape));
+
+  Termination evaluations;
+  evaluations.max_evaluations = 400;
+  const auto [by_evaluations, evaluations_end] = last_report(evaluations, Status::evaluation_limit, problem);
+  EXPECT_DOUBLE_EQ(evaluations_end.done, 100.0);
+  EXPECT_NEAR(final_temperature(evaluations_end), cold, 1e-3 * cold);
+  EXPECT_LE(by_evaluations.evaluations, 400);
+
+  // The time alone: an evaluation budget far out of reach, so that only the clock cools it.
+  Termination time;
+  time.time_limit = 0.3;
+  time.max_evaluations = 1000000000;
+  const auto [by_time, time_end] = last_report(time, Status::time_limit, problem);
+  EXPECT_DOUBLE_EQ(time_end.done, 100.0);
+  EXPECT_NEAR(final_temperature(time_end), cold, 1e-3 * cold);
+  EXPECT_LT(by_time.evaluations, 1000000);
+
+  // Cancelled a tenth of the way: the schedule is still hot, and the result is the best so far.
+  std::atomic<bool> cancelled{false};
+  Termination cancel;
+  cancel.cancel = &cancelled;
+  cancel.max_evaluations = 400;
+  AnnealSolver solver(options, seeded(3));
+  Progress last;
+  solver.set_progress([&](const Progress& progress) {
+    last = progress;
+    if (progress.done > 10.0) cancelled = true;
+  });
+  const Result stopped = solver.solve(problem, cancel);
+  EXPECT_EQ(stopped.status, Status::cancelled);
+  EXPECT_LT(last.done, 100.0);
+  EXPECT_GT(final_temperature(last), cold);
+  EXPECT_EQ(stopped.elements.size(), 5u);
+  EXPECT_DOUBLE_EQ(stopped.quality.q1, problem.report(stopped.elements).q1);
+  EXPECT_FALSE(stopped.trace.empty());
+  EXPECT_DOUBLE_EQ(stopped.trace.back().value, problem.score(problem.report(stopped.elements)).value);
+}
+
 TEST(Anneal, MaximisesTheVolumeForMeasureQ2) {
   const Problem problem(test::shared_dataset("lshape.xy", 1), test::contact_settings(0.2), 4, Measure::q2);
   const Result optimum = ExhaustiveSolver().solve(problem, Termination{});

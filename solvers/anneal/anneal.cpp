@@ -271,10 +271,18 @@ class Annealer {
     const double part = 1.0 / (options_.reheats + 1);
     double from = 0.0, to = part;  // the cycle, in shares of the budget
     int cycle = 0;
+    // The last report says where the schedule ended: 100 % and the final temperature when a
+    // budget ran out, less when the run was stopped early (a target, a cancel).
+    const auto finish = [&](Status status) {
+      const double done = std::min(1.0, progress());
+      report(done, cycle, initial_temperature_ * temperature_fraction(options_.cooling, (done - from) / (to - from),
+                                                                      options_.final_ratio, options_.ingber_dimensions));
+      return status;
+    };
     for (;;) {
-      if (const auto stop = limit_met()) return *stop;
+      if (const auto stop = limit_met()) return finish(*stop);
       const double done = progress();
-      if (done >= 1.0) return Status::exhausted;
+      if (done >= 1.0) return finish(Status::exhausted);
       const bool frozen = options_.frozen_moves > 0 && idle_ >= options_.frozen_moves;
       if (done >= to || frozen) {  // reheat: back to the initial temperature, from the best set
         while (done >= to) to = std::min(1.0, to + part);
@@ -384,7 +392,8 @@ const SettingsDeclaration<AnnealOptions>& AnnealOptions::declaration() {
                   "the probability that a replacement comes from anywhere among the candidates rather than from "
                   "near the member it replaces")
           .integer("evaluations-per-candidate", &AnnealOptions::evaluations_per_candidate, 1LL, 1000000LL,
-                   "the evaluation budget when --max-evaluations is not given: this many per candidate")
+                   "the evaluation budget when --max-evaluations is not given: this many per candidate, at most " +
+                       std::to_string(AnnealSolver::kDefaultBudgetCap) + " in all")
           .choice("distance", &AnnealOptions::distance, distance_kind_names(),
                   "how far a move reaches, and the farthest-point sequence of --init paper: shortest paths over "
                   "neighbours, each step the distance between centres (euclidean) or 1 (discrete)")
@@ -407,7 +416,8 @@ AnnealSolver::AnnealSolver(AnnealOptions options, RunSettings run) : Solver(run)
 }
 
 long long AnnealSolver::default_budget(const Problem& problem) const {
-  return options_.evaluations_per_candidate * static_cast<long long>(problem.candidates().size());
+  return std::min(kDefaultBudgetCap,
+                  options_.evaluations_per_candidate * static_cast<long long>(problem.candidates().size()));
 }
 
 Result AnnealSolver::search(const Problem& problem, const Termination& termination) {

@@ -21,7 +21,8 @@
 // in a row evaluated nothing: every set it reaches is known or refused) reheats from the best
 // set too, cooling again over what is left of its cycle, so that the budget is spent on new
 // sets rather than on a local optimum whose neighbours are all known. The schedule follows the budget: the
-// evaluations (--max-evaluations, or evaluations-per-candidate times the candidates), the time
+// evaluations (--max-evaluations, or evaluations-per-candidate times the candidates up to
+// kDefaultBudgetCap), the time
 // (--time-limit), or the moves (kMovesPerEvaluation per evaluation, for moves that cost none),
 // whichever is furthest spent.
 //
@@ -83,12 +84,19 @@ class AnnealSolver : public Solver {
   // moves all come free (from memory or ruled out) still ends.
   static constexpr double kMovesPerEvaluation = 10.0;
 
+  // The default budget (without --max-evaluations) is at most this many evaluations: it binds
+  // past kDefaultBudgetCap / evaluations-per-candidate candidates (400 at the default 50), so
+  // that a large scan ends in tens of seconds rather than an hour; smaller models keep 50 per
+  // candidate, and with them every committed report.
+  static constexpr long long kDefaultBudgetCap = 20000;
+
   explicit AnnealSolver(AnnealOptions options = {}, RunSettings run = {});
 
   std::string name() const override { return kId; }
   SettingValues settings() const override { return AnnealOptions::declaration().values(options_); }
 
-  // The evaluation budget of a run without --max-evaluations on `problem`.
+  // The evaluation budget of a run without --max-evaluations on `problem`:
+  // evaluations-per-candidate x the candidates, at most kDefaultBudgetCap.
   long long default_budget(const Problem& problem) const;
 
  protected:
