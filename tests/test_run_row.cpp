@@ -79,6 +79,7 @@ RunRow full_row() {
   row.start_element = 12;
   row.status = "stalled";
   row.quality = {0.1234567890123, 0.5, 0.2469135780246, -0.0625, true};
+  row.quality.task_factor = 0.3125;  // a run with a task: the column of some logs is there
   row.elements = {4, 18, 33, 90};
   row.evaluations = 321;
   row.pruned = 45;
@@ -96,7 +97,7 @@ RunRow full_row() {
 
 // `row` through a line of runs.csv (a header line first) and back.
 RunRow through_csv(const RunRow& row) {
-  const auto records = parse_csv(csv_line(run_columns()) + csv_line(csv_fields(row)), "runs.csv");
+  const auto records = parse_csv(csv_line(run_columns(std::vector<RunRow>{row})) + csv_line(csv_fields(row)), "runs.csv");
   return row_from_csv(records.at(0).fields, records.at(1).fields);
 }
 
@@ -191,8 +192,10 @@ TEST(RunRowRoundTrip, AFailedRowHasItsOutcomeEmptyAndTheRestKept) {
   row.error = "the model, a wall";
   row.starts.clear();
   row.gap.reset();
+  row.quality.task_factor.reset();  // a failed run has no outcome, and so no task factor either
   const auto fields = csv_fields(row);
-  const auto& columns = run_columns();
+  const auto columns = run_columns(std::vector<RunRow>{row});
+  EXPECT_EQ(std::count(columns.begin(), columns.end(), "task_factor"), 0);
   const auto json = row_json(row);
   const std::vector<std::string> outcome = {"start",  "start_element", "q1",          "q2",      "q3",
                                             "signed_q1", "force_closure", "elements", "evaluations", "pruned",
@@ -314,6 +317,7 @@ TEST(RunRowCompare, EachColumnButTheTimingsIsNamedByTheComparison) {
   other.status = "exhausted";
   other.error = "odd";
   other.quality = {0.75, 0.625, 0.375, 0.75, false};
+  other.quality.task_factor = 0.5;
   other.elements = {5};
   other.evaluations = 1;
   other.pruned = 2;
@@ -410,7 +414,7 @@ TEST(RunRowTable, TheRolesOfTheColumns) {
   EXPECT_EQ(timings, std::vector<std::string>{"seconds"});
   // "every outcome column below up to `seconds` is empty", and start, start_element before status.
   EXPECT_EQ(outcome, (std::vector<std::string>{"start", "start_element", "q1", "q2", "q3", "signed_q1", "force_closure",
-                                               "elements", "evaluations", "pruned", "bound_evaluations", "visits",
+                                               "task_factor", "elements", "evaluations", "pruned", "bound_evaluations", "visits",
                                                "seconds"}));
   EXPECT_EQ(derived, (std::vector<std::string>{"best_known_q1", "best_known_source", "best_known_run", "gap"}));
   // The derived columns are empty until recompute_derived, which fills every one of them.

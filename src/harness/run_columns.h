@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -64,6 +65,11 @@ struct BasicColumn {
   // Sets the column from the value of its key in a line of runs.jsonl.
   std::function<void(const nlohmann::ordered_json&, Row&)> from_json;
   std::function<bool(const Row&, const Row&)> same;
+  // Empty: a column of every log. Else a column of the logs with a row it holds (a column added
+  // after logs were committed, which must still regenerate byte for byte): in runs.csv's header
+  // only when some row of the log holds it, and a key of a line of runs.jsonl only when that
+  // row holds it; a log or line without it reads as not held.
+  std::function<bool(const Row&)> held;
 
   BasicColumn() = default;
   // A column of a base of Row, in the table of Row (a RunRow column for a row type derived from
@@ -79,7 +85,8 @@ struct BasicColumn {
         from_text(column.from_text),
         to_json(column.to_json),
         from_json(column.from_json),
-        same(column.same) {}
+        same(column.same),
+        held(column.held) {}
 };
 
 template <class Row>
@@ -104,11 +111,32 @@ std::vector<std::string> column_names(const ColumnTable<Row>& table) {
   return names;
 }
 
+// The header of a runs.csv of `rows`: every column of every log, and each column of some logs
+// that a row holds.
+template <class Row>
+std::vector<std::string> column_names(const ColumnTable<Row>& table, const std::vector<Row>& rows) {
+  std::vector<std::string> names;
+  for (const auto& column : table) {
+    if (!column.held || std::any_of(rows.begin(), rows.end(), column.held)) names.push_back(column.name);
+  }
+  return names;
+}
+
+// The fields of `row` under `header` (column_names of its log).
+template <class Row>
+std::vector<std::string> csv_fields(const Row& row, const ColumnTable<Row>& table, const std::vector<std::string>& header) {
+  std::vector<std::string> fields;
+  for (const auto& column : table) {
+    if (std::find(header.begin(), header.end(), column.name) == header.end()) continue;
+    fields.push_back(column.outcome && row.failed() ? std::string() : column.to_text(row));
+  }
+  return fields;
+}
+
+// Under the header of a log of `row` alone.
 template <class Row>
 std::vector<std::string> csv_fields(const Row& row, const ColumnTable<Row>& table) {
-  std::vector<std::string> fields;
-  for (const auto& column : table) fields.push_back(column.outcome && row.failed() ? std::string() : column.to_text(row));
-  return fields;
+  return csv_fields(row, table, column_names(table, std::vector<Row>{row}));
 }
 
 template <class Row>
@@ -132,7 +160,10 @@ Row row_from_csv(const std::vector<std::string>& header, const std::vector<std::
 template <class Row>
 nlohmann::ordered_json row_json(const Row& row, const ColumnTable<Row>& table) {
   nlohmann::ordered_json json = nlohmann::ordered_json::object();
-  for (const auto& column : table) json[column.name] = column.outcome && row.failed() ? nlohmann::ordered_json() : column.to_json(row);
+  for (const auto& column : table) {
+    if (column.held && !column.held(row)) continue;
+    json[column.name] = column.outcome && row.failed() ? nlohmann::ordered_json() : column.to_json(row);
+  }
   json["starts"] = starts_json(row.starts);
   return json;
 }
@@ -142,11 +173,11 @@ template <class Row>
 Row row_from_json(const nlohmann::ordered_json& json, const ColumnTable<Row>& table) {
   Row row;
   for (const auto& column : table) {
-    if (!column.outcome) column.from_json(json.at(column.name), row);
+    if (!column.outcome && (!column.held || json.contains(column.name))) column.from_json(json.at(column.name), row);
   }
   if (!row.failed()) {
     for (const auto& column : table) {
-      if (column.outcome) column.from_json(json.at(column.name), row);
+      if (column.outcome && (!column.held || json.contains(column.name))) column.from_json(json.at(column.name), row);
     }
   }
   row.starts = starts_from_json(json.at("starts"));

@@ -78,8 +78,9 @@ int open_for_append(const std::string& path) {
 }
 
 std::string csv_text(const std::vector<RunRow>& rows) {
-  std::string text = csv_line(run_columns());
-  for (const auto& row : rows) text += csv_line(csv_fields(row));
+  const auto header = run_columns(rows);
+  std::string text = csv_line(header);
+  for (const auto& row : rows) text += csv_line(csv_fields(row, header));
   return text;
 }
 
@@ -166,8 +167,17 @@ RunLogAppender::RunLogAppender(const std::string& dir) {
   traces_ = open_for_append(path_in(dir, kTraces));
   jsonl_ = open_for_append(path_in(dir, kRunsJsonl));
   csv_ = open_for_append(path_in(dir, kRunsCsv));
+  // runs.csv's header: the one there (a resumed sweep), else written with the first row, whose
+  // columns it has (a column of some logs, task_factor, is there when the first row holds it;
+  // runs.jsonl keeps it in any case, and the log is rewritten from runs.jsonl at the end).
   struct stat status {};
-  if (::fstat(csv_, &status) == 0 && status.st_size == 0) write_all(csv_, csv_line(run_columns()), kRunsCsv);
+  if (::fstat(csv_, &status) == 0 && status.st_size > 0) {
+    std::ifstream in(path_in(dir, kRunsCsv), std::ios::binary);
+    std::string line;
+    std::getline(in, line);
+    const auto records = parse_csv(line + "\n", path_in(dir, kRunsCsv));
+    csv_header_ = records.empty() ? run_columns() : records.front().fields;
+  }
 }
 
 RunLogAppender::~RunLogAppender() {
@@ -182,11 +192,16 @@ void RunLogAppender::append(const RunRow& row, const std::vector<TracePoint>& tr
   // its line is there.
   const std::string trace_line = json_text(trace_line_json(row.run_id, trace)) + '\n';
   const std::string json_line = json_text(row_json(row)) + '\n';
-  const std::string csv_row = csv_line(csv_fields(row));
   std::lock_guard<std::mutex> lock(mutex_);
+  std::string csv_text;
+  if (csv_header_.empty()) {
+    csv_header_ = run_columns(std::vector<RunRow>{row});
+    csv_text = csv_line(csv_header_);
+  }
+  csv_text += csv_line(csv_fields(row, csv_header_));
   write_all(traces_, trace_line, kTraces);
   write_all(jsonl_, json_line, kRunsJsonl);
-  write_all(csv_, csv_row, kRunsCsv);
+  write_all(csv_, csv_text, kRunsCsv);
 }
 
 }  // namespace holdfast::harness

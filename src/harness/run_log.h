@@ -47,8 +47,8 @@ void write_run_log(const std::string& dir, const std::vector<RunRow>& rows,
                    const std::map<std::string, std::vector<TracePoint>>& traces);
 void write_experiment(const std::string& dir, const nlohmann::json& experiment);
 
-// Appends finished runs to the three files of `dir` (created, runs.csv with its header, when
-// missing). Thread-safe.
+// Appends finished runs to the three files of `dir` (created when missing; runs.csv's header
+// with the first row). Thread-safe.
 class RunLogAppender {
  public:
   explicit RunLogAppender(const std::string& dir);
@@ -61,6 +61,7 @@ class RunLogAppender {
 
  private:
   int csv_ = -1, jsonl_ = -1, traces_ = -1;
+  std::vector<std::string> csv_header_;  // empty until runs.csv has its header
   std::mutex mutex_;
 };
 

@@ -166,6 +166,21 @@ RunColumn volume_number(const std::string& name, Get get, Fallback<double> fallb
   return result;
 }
 
+// The task factor (--task, --gravity): a column of the logs with a task only, and of each line
+// of runs.jsonl whose run had one; empty in runs.csv for a row without it.
+RunColumn task_factor_column(const std::string& name) {
+  const auto get = [](const RunRow& row) -> const std::optional<double>& { return row.quality.task_factor; };
+  RunColumn result = column(name, ColumnKind::number, get);
+  result.to_text = [get](const RunRow& row) { return get(row) ? format_number(*get(row)) : ""; };
+  result.from_text = [name](const CsvFields& csv, RunRow& row) { row.quality.task_factor = csv.optional_number(name); };
+  result.to_json = [get](const RunRow& row) { return get(row) ? Json(*get(row)) : Json(); };
+  result.from_json = [](const Json& json, RunRow& row) {
+    row.quality.task_factor = json.is_null() ? std::nullopt : std::optional<double>(json.get<double>());
+  };
+  result.held = [get](const RunRow& row) { return get(row).has_value(); };
+  return result;
+}
+
 // An element id that is -1 for none: empty in runs.csv, null in runs.jsonl.
 RunColumn element(const std::string& name, int RunRow::*member) {
   RunColumn result = column(name, ColumnKind::integer, member);
@@ -316,6 +331,7 @@ ColumnTable<RunRow> make_run_table() {
       // Logs from before signed Q1 and force closure: Q1 itself, and whether it is positive.
       outcome(number("signed_q1", signed_q1, [](const CsvFields&, const RunRow& row) { return row.quality.q1; })),
       outcome(flag("force_closure", force_closure, [](const CsvFields&, const RunRow& row) { return row.quality.q1 > 0; })),
+      outcome(task_factor_column("task_factor")),
       outcome(ids("elements", &RunRow::elements, required)),
       outcome(integer("evaluations", &RunRow::evaluations, given(0LL))),
       outcome(integer("pruned", &RunRow::pruned, given(0LL))),
@@ -445,6 +461,12 @@ std::vector<int> ids_from_text(const std::string& text) {
   return ids;
 }
 
+std::vector<std::string> run_columns(const std::vector<RunRow>& rows) { return column_names(run_table(), rows); }
+
+std::vector<std::string> csv_fields(const RunRow& row, const std::vector<std::string>& header) {
+  return csv_fields(row, run_table(), header);
+}
+
 std::vector<std::string> csv_fields(const RunRow& row) { return csv_fields(row, run_table()); }
 
 RunRow row_from_csv(const std::vector<std::string>& header, const std::vector<std::string>& fields) {
@@ -495,6 +517,24 @@ CaseSettings RunRow::case_settings() const {
     settings.candidates = ids;
   }
   return settings;
+}
+
+ForceNorm RunRow::force_norm() const {
+  // The declaration's name for the norm, found as the one setting whose value changes with it,
+  // so that the name is written in the declaration alone.
+  static const std::string name = [] {
+    CaseSettings linf;
+    linf.force_norm = ForceNorm::linf;
+    const SettingValues base = CaseSettings{}.values(/*search=*/true), changed = linf.values(/*search=*/true);
+    for (std::size_t i = 0; i < base.size() && i < changed.size(); ++i) {
+      if (base[i] != changed[i]) return base[i].name;
+    }
+    return std::string();
+  }();
+  for (const auto& [setting, value] : other_case_settings) {
+    if (setting == name) return force_norm_names().from_string(value);
+  }
+  return CaseSettings{}.force_norm;
 }
 
 void RunRow::set_case(const CaseSettings& settings) {

@@ -83,12 +83,21 @@ struct RunRow {
   CaseSettings case_settings() const;
   // Sets the case's columns from `settings`.
   void set_case(const CaseSettings& settings);
+  // The force norm of the case, which has no column: from other_case_settings (l1 when absent),
+  // without reading the rest of the case (a task file need not be where the sweep read it).
+  ForceNorm force_norm() const;
 };
 
 // The columns of runs.csv, in order; runs.jsonl has the same keys (and `starts`). The names of
-// run_table() (run_columns.h), over which the functions below loop.
+// run_table() (run_columns.h), over which the functions below loop; a log has task_factor only
+// when one of its rows has a task.
 const std::vector<std::string>& run_columns();
 
+// The header of a runs.csv of `rows`: run_columns() but a column of some logs no row holds
+// (task_factor without a task).
+std::vector<std::string> run_columns(const std::vector<RunRow>& rows);
+// The fields of `row` under `header` (run_columns of its log), or of a log of `row` alone.
+std::vector<std::string> csv_fields(const RunRow& row, const std::vector<std::string>& header);
 std::vector<std::string> csv_fields(const RunRow& row);
 // Keys in the order of run_columns(), then `starts`.
 nlohmann::ordered_json row_json(const RunRow& row);
