@@ -39,6 +39,7 @@ add_executable(holdfast_tests
   test_pictures_3d.cpp
   test_report.cpp
   test_report_summary.cpp
+  test_report_measures.cpp
   test_cli.cpp
   test_json_schema.cpp
   test_bad_input.cpp

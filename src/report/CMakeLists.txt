@@ -13,6 +13,7 @@ add_library(holdfast_report STATIC
   csv_tables.cpp
   figures.cpp
   trace_figures.cpp
+  measure_figures.cpp
   summary.cpp
   gnuplot.cpp
   run_report.cpp)

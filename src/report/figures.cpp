@@ -328,6 +328,8 @@ std::vector<Figure> figures_of(const harness::RunLog& log, const Report& report,
     groups[key].push_back(&r);
   }
   for (const auto& key : order) q1_figures(groups.at(key), figures);
+  norm_figures(report, names, figures);
+  task_figures(report, figures);
   Figure gaps = gap_figure(report.gaps);
   if (!gaps.name.empty()) figures.push_back(std::move(gaps));
   Figure solvers = solver_figure(report);

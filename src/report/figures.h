@@ -46,6 +46,13 @@ std::string key_strip(const std::vector<std::string>& entries, int top, int bott
 // One figure per series and m of the best Q1 so far against evaluations and time (trace_figures.cpp).
 void trace_figures(const harness::RunLog& log, const SeriesNames& names, std::vector<Figure>& figures);
 
+// Per model and solver label with runs under both force norms, Q1 against m under each
+// (measure_figures.cpp): "q1-norms-MODEL-LABEL".
+void norm_figures(const Report& report, const SeriesNames& names, std::vector<Figure>& figures);
+// Per series and solver label whose runs have a task factor, the best of it against m, one line
+// per mu (measure_figures.cpp): "task-m-MODEL-LABEL".
+void task_figures(const Report& report, std::vector<Figure>& figures);
+
 // Every figure of the report, in the summary's order.
 std::vector<Figure> figures_of(const harness::RunLog& log, const Report& report, const ReportOptions& options,
                                const SeriesNames& names);

@@ -11,7 +11,7 @@
 namespace holdfast::report {
 namespace {
 
-auto tie_of(const SeriesKey& k) { return std::tie(k.model, k.refine, k.candidates, k.cone_edges, k.cone_norm); }
+auto tie_of(const SeriesKey& k) { return std::tie(k.model, k.refine, k.candidates, k.cone_edges, k.cone_norm, k.force_norm); }
 
 }  // namespace
 
@@ -21,6 +21,9 @@ bool SeriesKey::operator==(const SeriesKey& other) const { return tie_of(*this) 
 SeriesNames series_names(const harness::RunLog& log) {
   SeriesNames names;
   names.cone_edges = several_cone_edges(log);
+  // Only then, so that the labels (and the figure names) of every log of one norm stay as they were.
+  names.force_norm = std::any_of(log.rows.begin(), log.rows.end(),
+                                 [](const harness::RunRow& row) { return row.force_norm() == ForceNorm::linf; });
   std::map<std::string, std::string> model_of;  // slug of a file name -> the first model with it
   for (const auto& row : log.rows) {
     const auto [it, fresh] = model_of.try_emplace(slug(basename_of(row.model)), row.model);
@@ -36,11 +39,12 @@ std::string series_label(const SeriesKey& key, int dimension, const SeriesNames&
   if (key.refine > 0) label += fmt::format(" refined {} time{}", key.refine, key.refine == 1 ? "" : "s");
   if (!key.candidates.empty()) label += " candidates " + key.candidates;
   if (dimension == 3 && name_cone_edges) label += fmt::format(", {} cone edges", key.cone_edges);
+  if (names.force_norm && !key.force_norm.empty()) label += ", force norm " + key.force_norm;
   return label;
 }
 
 SeriesKey series_of(const harness::RunRow& row) {
-  return {row.model, row.refine, row.candidates, row.cone_edges, to_string(row.cone_norm)};
+  return {row.model, row.refine, row.candidates, row.cone_edges, to_string(row.cone_norm), to_string(row.force_norm())};
 }
 
 bool usable(const harness::RunRow& row) { return !row.failed() && row.status != "skipped"; }

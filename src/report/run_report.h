@@ -30,13 +30,15 @@ namespace holdfast::report {
 // --- The tables -------------------------------------------------------------------------------
 
 // The series a model gives: its file, refinement and candidates, and the contact settings that
-// are not m or mu (cone edges, normalisation). A figure or a finding is about one series.
+// are not m or mu (cone edges, normalisation, force norm). A figure or a finding is about one
+// series.
 struct SeriesKey {
   std::string model;
   int refine = 0;
   std::string candidates;
   int cone_edges = 8;
   std::string cone_norm;
+  std::string force_norm;  // "l1" or "linf"; empty in a key that stands for both (norm_figures)
   bool operator<(const SeriesKey& other) const;
   bool operator==(const SeriesKey& other) const;
 };
@@ -46,12 +48,14 @@ struct SeriesKey {
 // identity, the `model` column (the path relative to the sweep's root).
 struct SeriesNames {
   bool cone_edges = false;                  // several_cone_edges(log)
+  bool force_norm = false;                  // the log has linf rows: labels name the force norm
   std::set<std::string> shared_file_names;  // file names that two models of the log have
 };
 SeriesNames series_names(const harness::RunLog& log);
 
 // "pawn-1248.off", "lshape.xy refined 2 times", "... candidates 0-99:2", "..., 4 cone edges"
-// (the cone edges only for a 3D model whose log has several cone-edge values), "a/part.xy".
+// (the cone edges only for a 3D model whose log has several cone-edge values), "a/part.xy",
+// "square.xy, force norm linf" (the norm only when the log has linf rows and the key names one).
 std::string series_label(const SeriesKey& key, int dimension, const SeriesNames& names);
 
 // Q(model, m, mu): the largest Q1 of any finished run of the case, whatever the solver.
@@ -85,6 +89,7 @@ struct LabelRow {
   double seconds_total = 0.0;
   std::optional<double> best_known_q1;
   std::optional<double> gap_median;  // of the runs with a gap
+  std::optional<double> task_factor_best;  // the largest task factor of its runs, with a task
 };
 
 // A drop of a label's best Q1 along m (mu fixed) or along mu (m fixed).

@@ -76,6 +76,7 @@ std::vector<LabelRow> labels_of(const harness::RunLog& log, const SeriesNames& n
       r.seconds_total += row->seconds;
       if (row->gap) gaps.push_back(reported_gap(*row->gap));
       if (row->best_known_q1) r.best_known_q1 = row->best_known_q1;
+      if (const auto& factor = row->quality.task_factor) r.task_factor_best = std::max(r.task_factor_best.value_or(*factor), *factor);
     }
     if (r.runs > 0) {
       r.q1_best = *std::max_element(q1.begin(), q1.end());
