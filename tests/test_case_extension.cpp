@@ -146,7 +146,7 @@ TEST_F(FakeCaseSetting, ReachesTheSweepItsConfigExperimentJsonAndTheRunLog) {
   const RunOutput output = execute_run(run, plan.model_of(run), find_solver("swap"), nullptr, nullptr, nullptr);
   ASSERT_NE(output.row.status, "error") << output.row.error;
   EXPECT_EQ(value_in(output.row.case_settings(), kFakeSetting), "7");
-  EXPECT_EQ(value_in(row_from_csv(run_columns(), csv_fields(output.row)).case_settings(), kFakeSetting), "7");
+  EXPECT_EQ(value_in(row_from_csv(run_columns({output.row}), csv_fields(output.row)).case_settings(), kFakeSetting), "7");
   EXPECT_EQ(value_in(row_from_json(row_json(output.row)).case_settings(), kFakeSetting), "7");
   EXPECT_EQ(value_in(run_from_row(row_from_json(row_json(output.row)), ".").case_settings, kFakeSetting), "7");
 }

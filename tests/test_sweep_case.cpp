@@ -150,7 +150,7 @@ TEST(SweepCaseSettings, EachGivenByFlagOrConfigReachesTheRunItsIdAndItsRow) {
     const RunOutput output = execute_run(run, plan.model_of(run), holdfast::find_solver("swap"), nullptr, nullptr, nullptr);
     ASSERT_NE(output.row.status, "error") << output.row.error;
     EXPECT_EQ(value_in(output.row.case_settings(), setting.name), value);
-    const RunRow from_csv = row_from_csv(run_columns(), csv_fields(output.row));
+    const RunRow from_csv = row_from_csv(run_columns({output.row}), csv_fields(output.row));
     const RunRow from_json = row_from_json(row_json(output.row));
     EXPECT_EQ(value_in(from_csv.case_settings(), setting.name), value);
     EXPECT_EQ(value_in(from_json.case_settings(), setting.name), value);
