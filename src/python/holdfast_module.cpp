@@ -250,28 +250,43 @@ py::dict released_evaluation(Call call, const PyModel& source) {
 // evaluate and check: a command of the library on a set of element ids.
 using SetCommand = nlohmann::json (*)(const api::ModelSource&, const std::vector<int>&, const api::Request&);
 
+// A call's arguments read from Python, in the order their errors are reported: the model, the
+// set (element ids or contact poses), the settings.
+template <class Set>
+struct SetArguments {
+  PyModel source;
+  Set set;
+  api::Request request;
+};
+
+SetArguments<std::vector<int>> element_arguments(py::handle model, py::handle elements, py::dict settings) {
+  PyModel source = model_of(model, settings);
+  std::vector<int> ids = ids_of(elements, "--elements");
+  return {std::move(source), std::move(ids), request_of(settings)};
+}
+
+SetArguments<std::vector<Contact>> contact_arguments(py::handle model, py::handle points, py::handle normals,
+                                                     py::dict settings) {
+  PyModel source = model_of(model, settings);
+  std::vector<Contact> contacts = contacts_of(points, normals, source.source.model->dimension());
+  return {std::move(source), std::move(contacts), request_of(settings)};
+}
+
 py::dict on_element_set(SetCommand command, py::handle model, py::handle elements, py::kwargs kwargs) {
-  py::dict settings = kwargs;
-  const PyModel source = model_of(model, settings);
-  const std::vector<int> ids = ids_of(elements, "--elements");
-  const api::Request request = request_of(settings);
-  return released_result([&] { return command(source.source, ids, request); }, source);
+  const auto call = element_arguments(model, elements, kwargs);
+  return released_result([&] { return command(call.source.source, call.set, call.request); }, call.source);
 }
 
 py::dict evaluate(py::handle model, py::handle elements, py::kwargs kwargs) {
-  py::dict settings = kwargs;
-  const PyModel source = model_of(model, settings);
-  const std::vector<int> ids = ids_of(elements, "--elements");
-  const api::Request request = request_of(settings);
-  return released_evaluation([&] { return api::evaluation_of_elements(source.source, ids, request); }, source);
+  const auto call = element_arguments(model, elements, kwargs);
+  return released_evaluation([&] { return api::evaluation_of_elements(call.source.source, call.set, call.request); },
+                             call.source);
 }
 
 py::dict evaluate_contacts(py::handle model, py::handle points, py::handle normals, py::kwargs kwargs) {
-  py::dict settings = kwargs;
-  const PyModel source = model_of(model, settings);
-  const std::vector<Contact> contacts = contacts_of(points, normals, source.source.model->dimension());
-  const api::Request request = request_of(settings);
-  return released_evaluation([&] { return api::evaluation_of_contacts(source.source, contacts, request); }, source);
+  const auto call = contact_arguments(model, points, normals, kwargs);
+  return released_evaluation([&] { return api::evaluation_of_contacts(call.source.source, call.set, call.request); },
+                             call.source);
 }
 
 // evaluate and evaluate_contacts as they were made before: the library's JSON converted to a
@@ -281,11 +296,9 @@ py::dict evaluate_through_json(py::handle model, py::handle elements, py::kwargs
 }
 
 py::dict evaluate_contacts_through_json(py::handle model, py::handle points, py::handle normals, py::kwargs kwargs) {
-  py::dict settings = kwargs;
-  const PyModel source = model_of(model, settings);
-  const std::vector<Contact> contacts = contacts_of(points, normals, source.source.model->dimension());
-  const api::Request request = request_of(settings);
-  return released_result([&] { return api::evaluate_contacts(source.source, contacts, request); }, source);
+  const auto call = contact_arguments(model, points, normals, kwargs);
+  return released_result([&] { return api::evaluate_contacts(call.source.source, call.set, call.request); },
+                         call.source);
 }
 
 py::dict check(py::handle model, py::handle elements, py::kwargs kwargs) {
