@@ -47,13 +47,8 @@ void q1_figures(const std::vector<const LabelRow*>& rows, std::vector<Figure>& f
   std::string plot;
   std::size_t index = 0;
   for (const auto& [mu, by_m] : by_mu) {
-    lines.data += fmt::format("# mu = {}\n# m q1\n", number(mu));
-    for (const auto& [m, q] : by_m) lines.data += fmt::format("{} {}\n", m, number(q));
-    lines.data += "\n\n";
-    plot += fmt::format("{}{} index {} using 1:2 with linespoints lw 2 pt 7 ps 0.9 lc rgb {} title {}",
-                        index ? ", \\\n     " : "plot ", quoted(lines.name + ".dat"), index, quoted(line_colour(index)),
-                        quoted("mu = " + short_number(mu)));
-    ++index;
+    add_line(lines, plot, index, fmt::format("# mu = {}\n# m q1\n", number(mu)), by_m, "pt 7 ps 0.9",
+             line_colour(index), "mu = " + short_number(mu));
   }
   lines.script = preamble(fmt::format("{}: Q1 against m\n{}; {}", first.model_label, solver_phrase(first), seeds));
   lines.script += "set xlabel \"m, number of contact points\"\nset ylabel \"Q1 (dimensionless: torques scaled by "
@@ -292,6 +287,17 @@ std::string quoted(const std::string& text) {
 }
 
 std::string line_colour(std::size_t i) { return kLineColours[i % kLineColours.size()]; }
+
+void add_line(Figure& f, std::string& plot, std::size_t& index, const std::string& header,
+              const std::map<int, double>& line, const std::string& style, const std::string& colour,
+              const std::string& title) {
+  f.data += header;
+  for (const auto& [m, value] : line) f.data += fmt::format("{} {}\n", m, number(value));
+  f.data += "\n\n";
+  plot += fmt::format("{}{} index {} using 1:2 with linespoints lw 2 {} lc rgb {} title {}", index ? ", \\\n     " : "plot ",
+                      quoted(f.name + ".dat"), index, style, quoted(colour), quoted(title));
+  ++index;
+}
 
 std::string preamble(const std::string& title) {
   return "reset\nset encoding utf8\nset title " + quoted(title) +

@@ -8,6 +8,7 @@
 #include <harness/run_log.h>
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,11 @@ std::string line_colour(std::size_t i);
 
 // What every figure script begins with (the terminal is set by render.gp).
 std::string preamble(const std::string& title);
+// One line of a line figure: its block of f's data (`header`, then "m value" rows) and its clause
+// of `plot` ("with linespoints lw 2 <style> lc rgb <colour> title <title>"); `index` counts lines.
+void add_line(Figure& f, std::string& plot, std::size_t& index, const std::string& header,
+              const std::map<int, double>& line, const std::string& style, const std::string& colour,
+              const std::string& title);
 
 // Places the next plot of a multiplot at fixed pixels of a figure `height` pixels high: from
 // `left` to `right` (fractions of the width), `top` to `bottom` pixels from the top.

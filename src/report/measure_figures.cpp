@@ -46,14 +46,9 @@ void norm_figures(const Report& report, const SeriesNames& names, std::vector<Fi
     for (const auto& [norm, by_mu] : lines.by_norm) {
       const bool l1 = norm == "l1";
       for (const auto& [mu, line] : by_mu) {
-        f.data += fmt::format("# force norm {}, mu = {}\n# m q1\n", norm, number(mu));
-        for (const auto& [m, q] : line) f.data += fmt::format("{} {}\n", m, number(q));
-        f.data += "\n\n";
-        plot += fmt::format("{}{} index {} using 1:2 with linespoints lw 2 {} pt {} ps 0.9 lc rgb {} title {}",
-                            index ? ", \\\n     " : "plot ", quoted(f.name + ".dat"), index, l1 ? "dt 1" : "dt 2",
-                            l1 ? 7 : 6, quoted(line_colour(colour_of.at(mu))),
-                            quoted(norm + ", mu = " + short_number(mu)));
-        ++index;
+        add_line(f, plot, index, fmt::format("# force norm {}, mu = {}\n# m q1\n", norm, number(mu)), line,
+                 l1 ? "dt 1 pt 7 ps 0.9" : "dt 2 pt 6 ps 0.9", line_colour(colour_of.at(mu)),
+                 norm + ", mu = " + short_number(mu));
       }
     }
     f.script = preamble(fmt::format("{}: Q1 against m under both force norms\nsolver {}; l1: total normal force 1 "
@@ -82,13 +77,8 @@ void task_figures(const Report& report, std::vector<Figure>& figures) {
     std::string plot;
     std::size_t index = 0;
     for (const auto& [mu, line] : lines.at(key)) {
-      f.data += fmt::format("# mu = {}\n# m task_factor\n", number(mu));
-      for (const auto& [m, factor] : line) f.data += fmt::format("{} {}\n", m, number(factor));
-      f.data += "\n\n";
-      plot += fmt::format("{}{} index {} using 1:2 with linespoints lw 2 pt 7 ps 0.9 lc rgb {} title {}",
-                          index ? ", \\\n     " : "plot ", quoted(f.name + ".dat"), index, quoted(line_colour(index)),
-                          quoted("mu = " + short_number(mu)));
-      ++index;
+      add_line(f, plot, index, fmt::format("# mu = {}\n# m task_factor\n", number(mu)), line, "pt 7 ps 0.9",
+               line_colour(index), "mu = " + short_number(mu));
     }
     f.script = preamble(fmt::format("{}: the task factor against m\nsolver {}; the largest s with s t in the wrench set "
                                     "for every task wrench t (best of the runs per point)",
