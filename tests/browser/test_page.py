@@ -142,6 +142,10 @@ def main():
         failures.check(q1 == expected["Q1"], f"square: #q1 {q1!r} is the command line's {expected['Q1']!r}")
         failures.check(text_of(driver, "elements") == expected["elements"],
                        f"square: #elements {text_of(driver, 'elements')!r} is {expected['elements']!r}")
+        # A run of milliseconds draws one flat line: its value axis is fitted to Q1, not -5..5.
+        axis = driver.execute_script("return [state.progressChart.scales.y.min, state.progressChart.scales.y.max];")
+        failures.check(axis[0] < float(q1) < axis[1] and axis[1] - axis[0] < float(q1),
+                       f"square: the progress chart's value axis {axis} is fitted to Q1 {q1}")
         # The picture download posts the result's contacts: the server draws the command line's SVG.
         picture = driver.execute_async_script(
             "const done = arguments[arguments.length - 1];"

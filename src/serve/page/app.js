@@ -790,8 +790,20 @@ function progressChart() {
     type: 'scatter',
     data: { datasets: [{ label: 'best', data: [], showLine: true, stepped: true, borderColor: '#2d8a4e', pointRadius: 0, borderWidth: 2 }] },
     options: { animation: false, responsive: true, maintainAspectRatio: false, plugins: { legend: { display: false } },
-               scales: { x: { min: 0, title: { display: true, text: 's' }, ticks: { maxTicksLimit: 4 } }, y: { ticks: { maxTicksLimit: 3 } } } },
+               scales: { x: { min: 0, ticks: { maxTicksLimit: 4, callback: (value) => `${short(value)} s` } }, y: { ticks: { maxTicksLimit: 3 } } } },
   });
+}
+
+// Chart.js widens a flat line's axis by 1 either side, which with three ticks reads -5..5 for a
+// Q1 of 0.28: the axis is fitted to the values with a tenth of their size as margin.
+function fitValueAxis(chart) {
+  const values = chart.data.datasets[0].data.map((p) => p.y);
+  if (!values.length) return;
+  const low = Math.min(...values);
+  const high = Math.max(...values);
+  const margin = (high - low) * 0.1 || Math.abs(high) * 0.1 || 1;
+  chart.options.scales.y.min = low - margin;
+  chart.options.scales.y.max = high + margin;
 }
 
 async function runSearch() {
@@ -826,6 +838,7 @@ async function runSearch() {
       setProgress(status.progress);
       if (status.progress.best !== null && status.progress.best !== undefined) {
         state.progressChart.data.datasets[0].data.push({ x: status.progress.seconds, y: status.progress.best });
+        fitValueAxis(state.progressChart);
         state.progressChart.update();
       }
     }
@@ -838,6 +851,7 @@ async function runSearch() {
         // the result's trace has every improvement.
         if (result.trace && result.trace.length) {
           state.progressChart.data.datasets[0].data = bestSoFar(result.trace, result.seconds);
+          fitValueAxis(state.progressChart);
           state.progressChart.update();
         }
         showResult(result);
