@@ -81,14 +81,16 @@ std::string value_in(const holdfast::CaseSettings& settings, const std::string& 
   return "(not in effect)";
 }
 
-SweepSpec square_sweep(const ParamMap& case_settings, const ParamMap& limits = {}) {
+// `root`: the folder --model paths are relative to, which names the model and so the run ids
+// (a model outside it is named by its absolute path).
+SweepSpec square_sweep(const ParamMap& case_settings, const ParamMap& limits = {}, const std::string& root = ".") {
   SweepFlags flags;
   flags.models = {dataset("square.xy")};
   flags.points = "3";
   flags.case_settings = case_settings;
   flags.limits = limits;
   SweepSpec spec;
-  apply_flags(spec, flags, ".", holdfast::solver_registry());
+  apply_flags(spec, flags, root, holdfast::solver_registry());
   validate(spec, holdfast::solver_registry());
   return spec;
 }
@@ -178,10 +180,12 @@ TEST(SweepCaseSettings, AtItsDefaultASettingChangesNoRunIdAndNoColumn) {
 // --flip-normals false without --allow-open: at its default it counts as not given
 // (SettingsDeclaration::parse), by flag and by config, and changes no run; true is refused.
 TEST(SweepCaseSettings, FlipNormalsAtItsDefaultNeedsNoAllowOpen) {
-  const std::string plain_id = plan_runs(square_sweep({}), holdfast::solver_registry()).runs.front().run_id;
-  const SweepSpec by_flag = square_sweep({{"flip-normals", "false"}});
-  EXPECT_EQ(plan_runs(by_flag, holdfast::solver_registry()).runs.front().run_id, plain_id);
+  // The flags' paths are relative to the config's folder, as the config's are: the same model
+  // name, and so the same run ids, from whatever folder the tests run.
   const std::string dir = temp_dir();
+  const std::string plain_id = plan_runs(square_sweep({}, {}, dir), holdfast::solver_registry()).runs.front().run_id;
+  const SweepSpec by_flag = square_sweep({{"flip-normals", "false"}}, {}, dir);
+  EXPECT_EQ(plan_runs(by_flag, holdfast::solver_registry()).runs.front().run_id, plain_id);
   write_text(dir + "/case.toml", "points = [3]\nflip-normals = false\n[[model]]\npath = \"" + dataset("square.xy") +
                                      "\"\n[[solver]]\nid = \"swap\"\n");
   const SweepSpec by_config = read_sweep_config(dir + "/case.toml", holdfast::solver_registry());
