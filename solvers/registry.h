@@ -16,14 +16,17 @@ struct SolverEntry {
   std::string id;
   std::string summary;
   std::vector<Setting> settings;  // declared, in order, with the defaults of its Options
-  std::vector<Limit> honoured_limits;
+  // The limits it honours (its type's honoured_limits()), read when asked: a solver may honour
+  // limits of the table in effect (walk_limits_and), which a ScopedLimitTable changes.
+  std::function<std::vector<Limit>()> honours;
   bool deterministic = false;  // no random choice: every seed gives the same result
   // Throws std::invalid_argument naming a setting that is bad or not declared.
   std::function<std::unique_ptr<Solver>(const ParamMap&, const RunSettings&)> make;
 
+  std::vector<Limit> honoured_limits() const { return honours ? honours() : std::vector<Limit>{}; }
   // Throws std::invalid_argument for a limit of `termination` this solver does not honour.
   void require_honoured(const Termination& termination) const {
-    require_honoured_limits(termination, id, honoured_limits);
+    require_honoured_limits(termination, id, honoured_limits());
   }
 };
 
@@ -31,7 +34,7 @@ struct SolverEntry {
 template <typename S>
 SolverEntry solver_entry() {
   using Options = typename S::Options;
-  return {S::kId, S::kSummary, Options::declaration().settings(), S::honoured_limits(), S::kDeterministic,
+  return {S::kId, S::kSummary, Options::declaration().settings(), &S::honoured_limits, S::kDeterministic,
           [](const ParamMap& params, const RunSettings& run) -> std::unique_ptr<Solver> {
             return std::make_unique<S>(Options::declaration().parse(params, std::string("--solver ") + S::kId), run);
           }};

@@ -48,6 +48,7 @@ add_executable(holdfast_tests
   test_run_row.cpp
   test_sweep_case.cpp
   test_case_extension.cpp
+  test_limit_extension.cpp
   test_dataset.cpp
 )
 target_link_libraries(holdfast_tests PRIVATE Qhull::qhullcpp holdfast::core holdfast::solvers holdfast::check holdfast::harness holdfast::report holdfast::api holdfast_app GTest::gtest_main

@@ -229,11 +229,11 @@ TEST(Registry, EntriesComeFromTheSolverTypes) {
   const SolverEntry& swap = find_solver("swap");
   EXPECT_EQ(swap.id, SwapSolver::kId);
   EXPECT_FALSE(swap.deterministic);
-  EXPECT_EQ(swap.honoured_limits, SwapSolver::honoured_limits());
-  EXPECT_EQ(swap.honoured_limits.size(), 5u);
+  EXPECT_EQ(swap.honoured_limits(), SwapSolver::honoured_limits());
+  EXPECT_EQ(swap.honoured_limits().size(), 5u);
   const SolverEntry& exhaustive = find_solver("exhaustive");
   EXPECT_TRUE(exhaustive.deterministic);
-  EXPECT_EQ(exhaustive.honoured_limits, (std::vector<Limit>{Limit::time_limit, Limit::max_evaluations}));
+  EXPECT_EQ(exhaustive.honoured_limits(), (std::vector<Limit>{Limit::time_limit, Limit::max_evaluations}));
   Termination target;
   target.target_quality = 0.1;
   EXPECT_NO_THROW(swap.require_honoured(target));
@@ -276,7 +276,7 @@ TEST(Registry, EverySolverRepeatsItselfForTheSameSeed) {
   limits.max_evaluations = 400;
   for (const auto& entry : solver_registry()) {
     Termination honoured;
-    for (const Limit limit : entry.honoured_limits) {
+    for (const Limit limit : entry.honoured_limits()) {
       if (limit == Limit::max_evaluations) honoured.max_evaluations = limits.max_evaluations;
     }
     RunSettings run;
@@ -302,8 +302,8 @@ TEST(Registry, TheFrameRefusesLimitsASolverDoesNotHonour) {
   const Problem problem(test::shared_dataset("square.xy"), test::contact_settings(0.5), 4);
   for (const auto& entry : solver_registry()) {
     for (const Limit limit : {Limit::target, Limit::max_visits, Limit::max_stall, Limit::max_evaluations, Limit::time_limit}) {
-      const bool honoured =
-          std::find(entry.honoured_limits.begin(), entry.honoured_limits.end(), limit) != entry.honoured_limits.end();
+      const std::vector<Limit> honours = entry.honoured_limits();
+      const bool honoured = std::find(honours.begin(), honours.end(), limit) != honours.end();
       if (honoured) continue;
       const Termination termination = Termination::declaration().parse({{limit_names().to_string(limit), "5"}}, "the limits");
       EXPECT_THROW(make_solver(entry.id, {})->solve(problem, termination), std::invalid_argument)

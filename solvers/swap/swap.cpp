@@ -360,8 +360,10 @@ void SwapOptions::validate() const {
   throw std::invalid_argument("--init: '" + init + "' is not valid (expected sequence or a comma list of element ids)");
 }
 
+// Each walk stops through should_stop, so every limit of a walk; of the whole solve's, the two
+// budgets it shares among its walks (share_budgets).
 std::vector<Limit> SwapSolver::honoured_limits() {
-  return {Limit::target, Limit::max_visits, Limit::max_stall, Limit::max_evaluations, Limit::time_limit};
+  return walk_limits_and({Limit::max_evaluations, Limit::time_limit});
 }
 
 SwapSolver::SwapSolver(SwapOptions options, RunSettings run) : Solver(run), options_(std::move(options)) {

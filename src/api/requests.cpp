@@ -144,7 +144,7 @@ nlohmann::json solvers() {
     nlohmann::json settings = nlohmann::json::array();
     for (const auto& setting : entry.settings) settings.push_back(setting_json(setting));
     std::vector<std::string> limits;
-    for (const Limit limit : entry.honoured_limits) limits.push_back(limit_names().to_string(limit));
+    for (const Limit limit : entry.honoured_limits()) limits.push_back(limit_names().to_string(limit));
     solvers.push_back({{"id", entry.id},
                        {"summary", entry.summary},
                        {"deterministic", entry.deterministic},

@@ -100,7 +100,7 @@ void add_picture_options(CLI::App& command, PictureOptions& pictures) {
 std::string honoured_by(Limit limit) {
   std::vector<std::string> ids;
   for (const auto& entry : solver_registry()) {
-    const auto& honoured = entry.honoured_limits;
+    const auto honoured = entry.honoured_limits();
     if (std::find(honoured.begin(), honoured.end(), limit) != honoured.end()) ids.push_back(entry.id);
   }
   return " (honoured by " + join_alternatives(ids, "and") + ")";

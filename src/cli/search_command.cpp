@@ -61,7 +61,7 @@ void print_solvers(std::ostream& out) {
   for (const auto& entry : solver_registry()) {
     out << fmt::format("{}: {}\n", entry.id, entry.summary);
     if (entry.deterministic) out << "  deterministic: every seed gives the same result\n";
-    const auto limits = limit_flags(entry.honoured_limits);
+    const auto limits = limit_flags(entry.honoured_limits());
     out << indented_paragraph("limits it honours: " + (limits.empty() ? "none" : join_alternatives(limits, "and")), 2);
     if (entry.settings.empty()) out << "  no settings of its own\n";
     for (const auto& setting : entry.settings) print_setting(out, setting);

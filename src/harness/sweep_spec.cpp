@@ -164,7 +164,7 @@ void validate_solvers(const SweepSpec& spec, const SolverList& solvers) {
     validate_solver_settings(spec, variant, entry);
     validate_warm_start(spec, variant, entry);
     validate_limits(variant.limits, variant.origin_of("limits"));
-    const auto& honoured = entry.honoured_limits;
+    const auto honoured = entry.honoured_limits();
     for (const auto& model : spec.models) {
       if (!model.runs(variant.label)) continue;
       const Termination limits = overlay(overlay(spec.limits, model.limits), variant.limits);

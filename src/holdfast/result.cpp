@@ -7,16 +7,18 @@
 namespace holdfast {
 namespace {
 
-std::string limit_text(Limit limit, const Termination& termination) {
-  const std::string flag = "--" + limit_names().to_string(limit);
-  switch (limit) {
-    case Limit::target: return flag + " " + format_number(termination.target_quality.value_or(0.0));
-    case Limit::max_visits: return flag + " " + std::to_string(termination.max_visits.value_or(0));
-    case Limit::max_stall: return flag + " " + std::to_string(termination.max_stall.value_or(0));
-    case Limit::max_evaluations: return flag + " " + std::to_string(termination.max_evaluations.value_or(0));
-    case Limit::time_limit: return flag + " " + format_number(termination.time_limit.value_or(0.0));
+// The limits stopping with `status` that are set, as "--max-stall 40" (joined by "or"); none
+// set: the first in the table, at 0.
+std::string limit_text(Status status, const Termination& termination) {
+  std::vector<std::string> given;
+  const LimitDeclaration* first = nullptr;
+  for (const auto& entry : limit_table().entries()) {
+    if (entry.stops_with != status) continue;
+    if (!first) first = &entry;
+    if (entry.value(termination)) given.push_back(entry.text(termination));
   }
-  return flag;
+  if (given.empty()) return first ? first->text(termination) : to_string(status);
+  return join_alternatives(given);
 }
 
 }  // namespace
@@ -24,11 +26,11 @@ std::string limit_text(Limit limit, const Termination& termination) {
 std::string status_message(Status status, const Termination& termination) {
   switch (status) {
     case Status::exhausted: return "every candidate was visited";
-    case Status::target_reached: return "the target was reached (" + limit_text(Limit::target, termination) + ")";
-    case Status::stalled: return "no improvement within " + limit_text(Limit::max_stall, termination);
-    case Status::visit_limit: return limit_text(Limit::max_visits, termination) + " reached";
-    case Status::time_limit: return limit_text(Limit::time_limit, termination) + " reached";
-    case Status::evaluation_limit: return limit_text(Limit::max_evaluations, termination) + " reached";
+    case Status::target_reached: return "the target was reached (" + limit_text(Status::target_reached, termination) + ")";
+    case Status::stalled: return "no improvement within " + limit_text(Status::stalled, termination);
+    case Status::visit_limit: return limit_text(Status::visit_limit, termination) + " reached";
+    case Status::time_limit: return limit_text(Status::time_limit, termination) + " reached";
+    case Status::evaluation_limit: return limit_text(Status::evaluation_limit, termination) + " reached";
     case Status::proved_optimal: return "no better set exists";
     case Status::cancelled: return "cancelled: the best set so far";
     case Status::skipped: return "never ran: the budget was spent";
