@@ -276,6 +276,14 @@ TEST(ReportSummary, SweepWordingSaysWhatItCounts) {
 // small for (the square has 4 segments, the triangle 3), names them, and runs the rest.
 TEST(ReportSummary, ASweepSkipsTheCasesAModelIsTooSmallFor) {
   const std::string dir = temp_dir();
+  // Run from the temporary folder: a --model outside the working folder is named by its absolute
+  // path, as the messages below expect, from whatever folder the test binary was started.
+  const fs::path started = fs::current_path();
+  fs::current_path(dir);
+  struct Back {
+    fs::path to;
+    ~Back() { fs::current_path(to); }
+  } back{started};
   const auto run = run_cli({"sweep", "--model", dataset("triangle.xy"), "--model", dataset("square.xy"), "--model",
                             dataset("lshape.xy"), "--points", "4-6", "--quiet", "--output", dir + "/run"});
   ASSERT_EQ(run.status, 0) << run.err;
