@@ -11,10 +11,10 @@
 #   scripts/slurm-sweep.sh finish OUT TASKS
 #       the merge of OUT/part-1 .. OUT/part-TASKS into OUT/merged, and its report in OUT/report.
 #
-# HOLDFAST names the program (default: holdfast on PATH); each task runs with
-# SLURM_CPUS_PER_TASK jobs (sbatch --cpus-per-task, given through SBATCH_CPUS_PER_TASK or
-# SLURM_SWEEP_SBATCH). SLURM_SWEEP_SBATCH: more sbatch options for both jobs ("--partition=x
-# --time=1:00:00"); HOLDFAST_REPORT_FLAGS: flags of the report (--no-figures skips gnuplot).
+# HOLDFAST names the program (default: holdfast on PATH). SLURM_SWEEP_SBATCH: more sbatch options
+# for both jobs ("--cpus-per-task=2 --partition=x --time=1:00:00"); each task runs with
+# SLURM_CPUS_PER_TASK jobs (1 without --cpus-per-task). HOLDFAST_REPORT_FLAGS: flags of the
+# report (--no-figures skips gnuplot).
 # Bad usage: exit 2 and one line naming the problem.
 set -uo pipefail
 
