@@ -40,6 +40,7 @@ add_executable(holdfast_tests
   test_report.cpp
   test_report_summary.cpp
   test_report_measures.cpp
+  test_report_scale.cpp
   test_cli.cpp
   test_json_schema.cpp
   test_bad_input.cpp

@@ -3,16 +3,29 @@
 #include <fmt/core.h>
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 
 namespace holdfast::report {
+namespace {
 
-std::string number(double value) { return significant(value, 10); }
+// The text of significant(value, digits) (printf's %.*g), from std::to_chars, which the standard
+// defines as that printf and which is several times faster: a report of 10^5 rows writes millions.
+std::string fast_significant(double value, int digits) {
+  if (!std::isfinite(value)) return significant(value, digits);
+  char text[48];
+  const auto end = std::to_chars(text, text + sizeof text, value + 0.0, std::chars_format::general, digits).ptr;
+  return std::string(text, end);
+}
+
+}  // namespace
+
+std::string number(double value) { return fast_significant(value, 10); }
 std::string number(const std::optional<double>& value) { return value ? number(*value) : ""; }
-std::string short_number(double value) { return significant(value, 4); }
+std::string short_number(double value) { return fast_significant(value, 4); }
 std::string short_number(const std::optional<double>& value) { return value ? short_number(*value) : "—"; }
-std::string percent(double fraction) { return significant(100.0 * fraction, 3) + " %"; }
+std::string percent(double fraction) { return fast_significant(100.0 * fraction, 3) + " %"; }
 
 std::string plural(int count, const char* noun) { return fmt::format("{} {}{}", count, noun, count == 1 ? "" : "s"); }
 

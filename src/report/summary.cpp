@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 namespace holdfast::report {
 namespace {
@@ -93,12 +94,14 @@ std::string report_title(const harness::RunLog& log) {
   }
   // A sweep of flags alone has no name: its models and solver labels, as the log first names them.
   std::vector<std::string> models, labels;
-  auto add = [](std::vector<std::string>& list, const std::string& item) {
-    if (std::find(list.begin(), list.end(), item) == list.end()) list.push_back(item);
+  std::set<std::string> seen_models, seen_labels;  // (a scan of the list per row is quadratic in the models)
+  auto add = [](std::vector<std::string>& list, std::set<std::string>& seen, const std::string& item) {
+    if (seen.insert(item).second) list.push_back(item);
   };
+  std::set<std::string> model_paths;
   for (const auto& row : log.rows) {
-    add(models, basename_of(row.model));
-    add(labels, row.label);
+    if (model_paths.insert(row.model).second) add(models, seen_models, basename_of(row.model));
+    add(labels, seen_labels, row.label);
   }
   auto join = [](const std::vector<std::string>& list, std::size_t most) {
     std::string text;
@@ -199,13 +202,20 @@ std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* 
     if (fresh) sections.emplace_back();
     sections[it->second].push_back(&row);
   }
+  // A section's figures by name (a scan of every figure per section is quadratic in the models).
+  std::map<std::string, std::vector<std::size_t>> figures_named;
+  for (std::size_t i = 0; i < figures.size(); ++i) figures_named[figures[i].name].push_back(i);
   for (const auto& rows : sections) {
     const LabelRow& first = *rows.front();
     md += fmt::format("\n### {} — {}\n\n", md_cell(first.model_label), md_cell(settings_phrase(first)));
     const std::string base = slug(first.model_label) + "-" + slug(first.label);
-    for (const auto& f : figures) {
-      if (f.name == "q1-m-" + base || f.name == "q1-map-" + base) md += figure_markdown(f) + "\n\n";
+    std::vector<std::size_t> shown;  // in the figures' order
+    for (const char* kind : {"q1-m-", "q1-map-"}) {
+      const auto named = figures_named.find(kind + base);
+      if (named != figures_named.end()) shown.insert(shown.end(), named->second.begin(), named->second.end());
     }
+    std::sort(shown.begin(), shown.end());
+    for (const std::size_t i : shown) md += figure_markdown(figures[i]) + "\n\n";
     md += "| m | mu | runs | best Q1 | median Q1 | worst Q1 | best known | median gap | median evaluations | median "
           "seconds |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const LabelRow* row : rows) {
