@@ -183,12 +183,8 @@ TEST(LinfQuality, AgreesWithTheEnumeratedHullOnEveryModel) {
 TEST(LinfQuality, DegenerateSetsAgreeWithTheHull) {
   // Contacts on one face of the cube, repeated elements' neighbours, frictionless contacts: flat
   // or nearly flat wrench sets, and sums with many coplanar points.
+  // (Nearly flat sums, mu down to 1e-9: NearlyFlatSumsScaleWithMuAndMeetTheLp.)
   const auto cube = test::shared_dataset("cube.off");
-  // (mu below about 1e-6 is left out: a known bug. For elements 0-3 with 4 cone edges Q1 is
-  // 6.963106238 mu from mu 1e-3 down to 1e-6, and the LP agrees at 1e-7 (at most 6.963e-8), but
-  // the fast kernel falls back to the sums' hull there and qhull, on 625 nearly flat sums, gives
-  // 7.844e-8 at mu 1e-7 and 1.22e-7 at mu 1e-9; qhull in the sums' whitened basis gave
-  // 6.963106e-10 at 1e-9 but fails on the others. Issue 21's note.)
   for (double mu : {0.0, 0.2}) {
     const Problem problem(cube, linf_settings(mu, 4), 1);
     const int k = problem.wrenches().edges_per_contact();
@@ -201,6 +197,63 @@ TEST(LinfQuality, DegenerateSetsAgreeWithTheHull) {
       const std::string what = "mu " + std::to_string(mu) + " set of " + std::to_string(set.size());
       expect_relative(fast.q1, hull.q1, what);
       if (fast.force_closure) expect_relative(fast.q1, sum_hull(w, k).min_facet_distance, what);
+    }
+  }
+}
+
+TEST(LinfQuality, NearlyFlatSumsScaleWithMuAndMeetTheLp) {
+  // Contacts whose normal wrenches span fewer dimensions than the space, held by friction only:
+  // the sum is about mu as thick across them as along them, and Q1 is c mu (+ O(mu^3): 1.3e-6
+  // relative at mu 1e-3 on the rectangle). c comes from mu 1e-3, where the sum is round enough for
+  // qhull on the enumerated sums (here, unwhitened); below, the kernel's inner polytope meets the
+  // sum's slivers and both kernels hull the sums in W's whitened basis (qhull's joggle: 1e-7
+  // relative, README "Force norm"). Checked against the closed form c mu, the sum's support
+  // along the reported normal, and the linf ray LP, whose dual bound Ipopt finds to about 1e-13 of
+  // the wrench scale (1.4e-4 of Q1 at mu 1e-9 on the cube).
+  struct Case {
+    std::string model;
+    std::vector<int> set;
+    int cone_edges;
+  };
+  const std::vector<Case> cases = {
+      {"cube.off", {0, 1, 2, 3}, 4},          // two opposite faces: thin across fx, fy, tz
+      {"rectangle-3x1.xy", {0, 2, 4, 6}, 8},  // both long sides: thin across fx
+      {"rectangle-3x1.xy", {0, 1, 4, 6}, 8},
+  };
+  for (const Case& entry : cases) {
+    const auto model = test::shared_dataset(entry.model);
+    auto wrenches_at = [&](double mu) {
+      const Problem problem(model, linf_settings(mu, entry.cone_edges), static_cast<int>(entry.set.size()));
+      return gathered(problem, entry.set);
+    };
+    const int k = Problem(model, linf_settings(1e-3, entry.cone_edges), 4).wrenches().edges_per_contact();
+    const Eigen::MatrixXd round = wrenches_at(1e-3);
+    const double c = sum_hull(round, k).min_facet_distance / 1e-3;
+    ASSERT_GT(c, 0.0) << entry.model;
+    expect_relative(compute_linf_quality(round, k, QualityParts::ball_only).q1, c * 1e-3, entry.model + " mu 1e-3");
+    for (double mu : {1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9}) {
+      const std::string what = entry.model + " mu " + std::to_string(mu);
+      const Eigen::MatrixXd w = wrenches_at(mu);
+      Directions directions;
+      const Quality fast = compute_linf_quality(w, k, QualityParts::all, Kernel::fast, &directions);
+      const Quality hull = compute_linf_quality(w, k, QualityParts::all, Kernel::hull);
+      ASSERT_TRUE(fast.force_closure) << what;
+      EXPECT_NEAR(fast.q1, c * mu, 2e-6 * c * mu) << what;
+      EXPECT_NEAR(hull.q1, fast.q1, 1e-7 * fast.q1) << what;
+      ASSERT_FALSE(directions.empty()) << what;
+      // The reported normal supports the sum at Q1 (h computed here, not by the kernel).
+      EXPECT_NEAR(sum_support(w, k, directions.front()), fast.q1, 1e-7 * fast.q1) << what;
+      // The LP's ray along it stops at Q1; along random directions, no nearer.
+      const check::Ray critical = check::shoot_ray(w, directions.front(), {}, k);
+      const double scale = std::sqrt(w.colwise().squaredNorm().maxCoeff());
+      EXPECT_GE(critical.distance, fast.q1 * (1 - 1e-9)) << what;  // the dual bound is an upper bound
+      EXPECT_NEAR(critical.distance, fast.q1, 1e-6 * fast.q1 + 1e-12 * scale) << what;
+      Rng rng(3);
+      for (int r = 0; r < 3; ++r) {
+        Eigen::VectorXd u(w.rows());
+        for (Eigen::Index i = 0; i < u.size(); ++i) u[i] = rng.uniform() - 0.5;
+        EXPECT_GE(check::shoot_ray(w, u, {}, k).distance, fast.q1 * (1 - 1e-6)) << what;
+      }
     }
   }
 }

@@ -1,6 +1,9 @@
 #include "holdfast/linf_quality.h"
 
+#include "holdfast/hull_in_basis.h"
 #include "holdfast/inner_polytope.h"
+
+#include <Eigen/SVD>
 
 #include <algorithm>
 #include <cmath>
@@ -61,6 +64,32 @@ double sum_scale(const Eigen::MatrixXd& wrenches, int edges_per_contact) {
   return scale;
 }
 
+// W is nearly flat when its singular values spread wider than this (mu 1e-4 on a cube's two
+// opposite faces: 2e-5) and flat below kFlatRatio (quality.cpp's flatness test). qhull on the
+// sums of a nearly flat W merges their thin facets: Q1 9e-6 too large at mu 1e-4, 175x at 1e-9.
+constexpr double kNearlyFlatRatio = 1e-4;
+constexpr double kFlatRatio = 1e-12;
+
+// T = S^-1 U^T from W = U S V^T for a nearly flat W: T W is as wide in every direction.
+std::optional<Eigen::MatrixXd> whitening(const Eigen::MatrixXd& wrenches) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(wrenches, Eigen::ComputeFullU);
+  const Eigen::VectorXd& singular = svd.singularValues();
+  if (singular.size() < wrenches.rows()) return std::nullopt;
+  const double ratio = singular(singular.size() - 1) / singular(0);
+  if (!(ratio < kNearlyFlatRatio && ratio > kFlatRatio)) return std::nullopt;
+  return Eigen::MatrixXd(singular.cwiseInverse().asDiagonal() * svd.matrixU().transpose());
+}
+
+// The hull of the sums, in W's whitened basis when W is nearly flat.
+Quality sum_hull_quality(const Eigen::MatrixXd& wrenches, int edges_per_contact, QualityParts parts,
+                         Directions* directions) {
+  const Eigen::MatrixXd sums = sum_points(wrenches, edges_per_contact);
+  const std::optional<Eigen::MatrixXd> transform = whitening(wrenches);
+  if (!transform) return compute_quality(sums, parts, Kernel::hull, directions);
+  const double scale = std::sqrt(sums.colwise().squaredNorm().maxCoeff());
+  return hull_quality_in_basis(*transform * sums, *transform, scale, parts, directions);
+}
+
 }  // namespace
 
 Quality compute_linf_quality(const Eigen::MatrixXd& wrenches, int edges_per_contact, QualityParts parts, Kernel kernel,
@@ -75,8 +104,8 @@ Quality compute_linf_quality(const Eigen::MatrixXd& wrenches, int edges_per_cont
   bool hull_built = false;
   Directions hull_directions;
   auto build_hull = [&] {
-    hull = compute_quality(sum_points(wrenches, edges_per_contact), with_volume ? QualityParts::all : QualityParts::ball_only,
-                           Kernel::hull, directions ? &hull_directions : nullptr);
+    hull = sum_hull_quality(wrenches, edges_per_contact, with_volume ? QualityParts::all : QualityParts::ball_only,
+                            directions ? &hull_directions : nullptr);
     hull_built = true;
   };
   if (kernel == Kernel::hull) build_hull();  // refused for large sets before anything else runs

@@ -1,10 +1,12 @@
 #include "holdfast/quality.h"
 
+#include "holdfast/hull_in_basis.h"
 #include "holdfast/inner_polytope.h"
 #include "holdfast/linf_quality.h"
 #include "holdfast/min_norm_point.h"
 #include "holdfast/task_factor.h"
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 
 #include <libqhullcpp/Qhull.h>
@@ -63,7 +65,10 @@ void keep_nearest_normals(std::vector<std::pair<double, Eigen::VectorXd>>& facet
   for (std::size_t i = 0; i < kept; ++i) out.push_back(std::move(facets[i].second));
 }
 
-HullFacts hull_facts(const Eigen::MatrixXd& wrenches, bool with_volume, const char* options, bool with_normals) {
+// `transform`, when given, is T with the points T x for the caller's x: a facet n.x' = d is then
+// (T^T n).x = d for the caller, at distance d / |T^T n|, a volume there |det T| times the caller's.
+HullFacts hull_facts(const Eigen::MatrixXd& wrenches, bool with_volume, const char* options, bool with_normals,
+                     const Eigen::MatrixXd* transform = nullptr) {
   HullFacts facts;
   orgQhull::Qhull qhull;
   std::ostringstream quiet;
@@ -76,15 +81,20 @@ HullFacts hull_facts(const Eigen::MatrixXd& wrenches, bool with_volume, const ch
   std::vector<std::pair<double, Eigen::VectorXd>> facets;
   for (const auto& facet : qhull.facetList()) {
     // Facet hyperplanes are n.x + offset = 0 with outward unit n: the origin is -offset inside.
-    const double distance = -facet.hyperplane().offset();
-    min_distance = std::min(min_distance, distance);
-    if (with_normals) {
-      facets.emplace_back(distance, Eigen::Map<const Eigen::VectorXd>(facet.hyperplane().coordinates(), wrenches.rows()));
+    double distance = -facet.hyperplane().offset();
+    const Eigen::Map<const Eigen::VectorXd> normal(facet.hyperplane().coordinates(), wrenches.rows());
+    if (transform) {
+      const Eigen::VectorXd back = transform->transpose() * normal;
+      distance /= back.norm();
+      if (with_normals) facets.emplace_back(distance, back.normalized());
+    } else if (with_normals) {
+      facets.emplace_back(distance, normal);
     }
+    min_distance = std::min(min_distance, distance);
   }
   facts.min_facet_distance = min_distance;
   if (with_normals) keep_nearest_normals(facets, facts.nearest_normals);
-  if (with_volume) facts.volume = qhull.volume();
+  if (with_volume) facts.volume = qhull.volume() / (transform ? std::abs(transform->determinant()) : 1.0);
   return facts;
 }
 
@@ -140,11 +150,12 @@ Eigen::MatrixXd merge_near_duplicates(const Eigen::MatrixXd& wrenches, double ra
 // "duplicate ridge" error): those are retried with wrenches closer than 1e-12, then 1e-11, 1e-10
 // of the scale merged (which moves Q1 by at most that much), and only then joggled ('QJ', which
 // moves Q1 by up to 1e-7 relative: a last resort). Flat input leaves facts.spans false.
-HullFacts robust_hull_facts(const Eigen::MatrixXd& wrenches, double scale, bool with_volume, bool with_normals) {
+HullFacts robust_hull_facts(const Eigen::MatrixXd& wrenches, double scale, bool with_volume, bool with_normals,
+                            const Eigen::MatrixXd* transform = nullptr) {
   HullFacts facts;
   if (wrenches.cols() < wrenches.rows() + 1 || !spans_space(wrenches)) return facts;
   try {
-    return hull_facts(wrenches, with_volume, "", with_normals);
+    return hull_facts(wrenches, with_volume, "", with_normals, transform);
   } catch (const orgQhull::QhullError& error) {
     if (is_flat_input_error(error.errorCode())) return facts;
   }
@@ -152,13 +163,13 @@ HullFacts robust_hull_facts(const Eigen::MatrixXd& wrenches, double scale, bool 
     const Eigen::MatrixXd merged = merge_near_duplicates(wrenches, radius * scale);
     if (merged.cols() == wrenches.cols()) continue;
     try {
-      return hull_facts(merged, with_volume, "", with_normals);
+      return hull_facts(merged, with_volume, "", with_normals, transform);
     } catch (const orgQhull::QhullError& error) {
       if (is_flat_input_error(error.errorCode())) return facts;
     }
   }
   try {
-    return hull_facts(wrenches, with_volume, "QJ", with_normals);
+    return hull_facts(wrenches, with_volume, "QJ", with_normals, transform);
   } catch (const orgQhull::QhullError& error) {
     if (!is_flat_input_error(error.errorCode())) throw std::runtime_error(std::string("qhull failed: ") + error.what());
   }
@@ -252,6 +263,27 @@ Quality compute_quality(const Eigen::MatrixXd& wrenches, QualityParts parts, Ker
     facts = robust_hull_facts(wrenches, scale, true, false);
   }
   if (facts.spans && with_volume) {
+    quality.q2 = facts.volume;
+    quality.q3 = quality.q2 > 0.0 ? quality.q1 / quality.q2 : 0.0;
+  }
+  return quality;
+}
+
+Quality hull_quality_in_basis(const Eigen::MatrixXd& moved, const Eigen::MatrixXd& transform, double scale,
+                              QualityParts parts, Directions* directions) {
+  Quality quality;
+  quality.volume_computed = parts == QualityParts::all;
+  if (directions) directions->clear();
+  if (moved.cols() == 0) return quality;
+  const double moved_scale = std::sqrt(moved.colwise().squaredNorm().maxCoeff());
+  HullFacts facts =
+      robust_hull_facts(moved, moved_scale, quality.volume_computed, directions != nullptr, &transform);
+  if (facts.spans && facts.min_facet_distance > kZeroDistance * std::max(scale, 1e-300)) {
+    quality.force_closure = true;
+    quality.q1 = quality.signed_q1 = facts.min_facet_distance;
+  }
+  if (directions) *directions = std::move(facts.nearest_normals);
+  if (facts.spans && quality.volume_computed) {
     quality.q2 = facts.volume;
     quality.q3 = quality.q2 > 0.0 ? quality.q1 / quality.q2 : 0.0;
   }
