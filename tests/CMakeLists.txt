@@ -104,7 +104,7 @@ add_test(NAME harness.slurm_job_array
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/run_slurm_test.sh $<TARGET_FILE:holdfast>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm-work)
 set_tests_properties(harness.slurm_job_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 450 RUN_SERIAL TRUE)
-# scripts/slurm-sweep.sh (the job array, then the merge and report after it) with a fake sbatch
+# src/harness/slurm-sweep.sh (the job array, then the merge and report after it) with a fake sbatch
 # (tests/slurm/fake-sbatch) on 24 generated objects: the merged log is a single-process sweep's.
 add_test(NAME harness.slurm_array_script
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/run_array_test.sh $<TARGET_FILE:holdfast>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# scripts/slurm-sweep.sh on a generated dataset (OBJECTS folders each holding textured.obj) with
+# src/harness/slurm-sweep.sh on a generated dataset (OBJECTS folders each holding textured.obj) with
 # tests/slurm/fake-sbatch in place of Slurm's sbatch: the array of 3 tasks (each its shard from
 # SLURM_ARRAY_TASK_ID), then the merge and report job after it. The merged log must hold the rows
 # and traces of a single-process sweep of the same config, apart from timings; each task a part
@@ -9,7 +9,7 @@
 set -uo pipefail
 holdfast=$1 source=$2 work=$3 objects=${4:-24}
 fail() { echo "FAILED: $*"; exit 1; }
-script=$source/scripts/slurm-sweep.sh
+script=$source/src/harness/slurm-sweep.sh
 
 rm -rf "$work" && mkdir -p "$work/objects" "$work/bin" || fail "cannot create $work"
 work=$(cd "$work" && pwd)

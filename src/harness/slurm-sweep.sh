@@ -2,13 +2,13 @@
 # A sweep (a config, such as a dataset's: a root and one glob) as a Slurm job array, then its merge
 # and report as one job that waits for every task:
 #
-#   scripts/slurm-sweep.sh submit OUT TASKS CONFIG [SWEEP_FLAG...]
+#   src/harness/slurm-sweep.sh submit OUT TASKS CONFIG [SWEEP_FLAG...]
 #       submits the array (task i runs shard i of TASKS into OUT/part-i) and the finishing job
 #       (OUT/merged, then OUT/report), and prints both job ids.
-#   scripts/slurm-sweep.sh task OUT TASKS CONFIG [SWEEP_FLAG...]
+#   src/harness/slurm-sweep.sh task OUT TASKS CONFIG [SWEEP_FLAG...]
 #       what each array task runs: its shard from SLURM_ARRAY_TASK_ID. With --resume, so that a
 #       requeued or resubmitted task continues its folder rather than starting over.
-#   scripts/slurm-sweep.sh finish OUT TASKS
+#   src/harness/slurm-sweep.sh finish OUT TASKS
 #       the merge of OUT/part-1 .. OUT/part-TASKS into OUT/merged, and its report in OUT/report.
 #
 # HOLDFAST names the program (default: holdfast on PATH). SLURM_SWEEP_SBATCH: more sbatch options
