@@ -12,15 +12,17 @@ timeit keeps, all in one run. Per call of evaluate(model, ids, mu=...), in micro
   no JSON   api::evaluation_of_elements in a C++ loop: the library's work without writing a
             result, which is what evaluate() calls before writing its dict
   from Py   api::evaluate called once per iteration of a Python loop, with evaluate()'s
-            arguments, request and GIL release but no result converted (holdfast._library_call):
-            what calling the same library function from an interpreter costs, the result aside
+            arguments, request and GIL release but no result converted (holdfast._library_call,
+            through pybind11's dispatch): what calling the same library function from an
+            interpreter costs, the result aside
   Python    holdfast.evaluate from a Python loop
   e2e       Python - library: everything a call from Python adds, cache effects included
   binding   evaluate()'s own work around the library call, in a C++ loop on one result
-            (holdfast._binding_seconds): the model argument, keywords to a request, the ids,
-            the GIL released and taken back, the result as a dict with contacts_array
-  dispatch  pybind11's call of a function with evaluate()'s arguments that does nothing
-            (holdfast._noop)
+            (holdfast._binding_seconds): the call's arguments as CPython hands them over, the
+            model, the keywords' request (made once per set of keyword objects), the ids, the
+            GIL released and taken back, the result as a dict with contacts_array
+  dispatch  CPython's call, from a Python loop, of a builtin with evaluate()'s arguments that
+            does nothing (holdfast._noop), as evaluate() is called (not through pybind11)
 
 Then what the interpreter's work between calls does to the library's own call: api::evaluation_of_elements
 on the square, once per iteration of a Python loop that also sums the first N items of a list,

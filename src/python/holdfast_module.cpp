@@ -11,6 +11,7 @@
 #include "model_python.h"
 #include "python_support.h"
 #include "result_python.h"
+#include "sets_python.h"
 
 #include <api/evaluation_fields.h>
 #include <api/requests.h>
@@ -47,93 +48,6 @@ namespace {
 
 // ---------------------------------------------------------------- element ids and contacts
 
-std::vector<int> ids_of(py::handle object, const char* flag) {
-  if (py::isinstance<py::str>(object)) {
-    throw py::type_error(std::string(flag) + ": expected a sequence of element ids, got a str");
-  }
-  std::vector<int> ids;
-  if (py::isinstance<py::array>(object)) {
-    const auto array = integer_array(object, flag);
-    if (array.ndim() != 1) throw py::value_error(std::string(flag) + ": expected a 1-D sequence of element ids");
-    ids.assign(array.data(), array.data() + array.size());
-  } else {
-    for (py::handle item : py::iter(object)) {
-      // operator.index: ints and numpy integers, not floats (1.5 is no id).
-      PyObject* index = PyNumber_Index(item.ptr());
-      if (index == nullptr) {
-        PyErr_Clear();
-        throw py::value_error(std::string(flag) + ": '" + py::str(item).cast<std::string>() +
-                              "' is not an element id (a whole number >= 0)");
-      }
-      const long long id = PyLong_AsLongLong(index);
-      Py_DECREF(index);
-      if (PyErr_Occurred() || id < INT_MIN || id > INT_MAX) {
-        PyErr_Clear();
-        throw py::value_error(std::string(flag) + ": '" + py::str(item).cast<std::string>() +
-                              "' is not an element id (a whole number >= 0)");
-      }
-      ids.push_back(static_cast<int>(id));
-    }
-  }
-  // The CLI's reader of "3,17,42" refuses a negative id before the library sees it, with this
-  // line; the library checks the range and repeats.
-  for (int id : ids) {
-    if (id < 0) {
-      throw py::value_error(std::string(flag) + ": '" + std::to_string(id) + "' is not an element id (a whole number >= 0)");
-    }
-  }
-  if (ids.empty()) throw py::value_error(std::string(flag) + ": no element ids given");
-  return ids;
-}
-
-// Contacts from a points array and a normals array (n x d each), read by the library's contacts
-// reader from a temporary CSV of every digit (%.17g reads back exactly): the normals are then
-// normalised by the very code the CLI's --contacts runs, to the last bit (the same normalisation
-// compiled into this module gave other last bits), with its checks. Its messages name the
-// contacts as the library does for contacts without a file: "contacts:ROW: ...".
-std::vector<Contact> contacts_of(py::handle points, py::handle normals, int dimension) {
-  const auto p = rows_of_numbers(points, "points", dimension);
-  const auto n = rows_of_numbers(normals, "normals", dimension);
-  if (p.shape(0) != n.shape(0)) {
-    throw py::value_error("points and normals: " + std::to_string(p.shape(0)) + " points but " +
-                          std::to_string(n.shape(0)) + " normals");
-  }
-  if (p.shape(0) == 0) throw py::value_error("points: no contacts given");
-  std::string text;
-  char number[32];
-  for (py::ssize_t i = 0; i < p.shape(0); ++i) {
-    for (int k = 0; k < 2 * dimension; ++k) {
-      const double value = k < dimension ? p.at(i, k) : n.at(i, k - dimension);
-      if (!std::isfinite(value)) {
-        throw py::value_error("contacts:" + std::to_string(i + 1) + ": coordinates must be finite numbers");
-      }
-      std::snprintf(number, sizeof number, "%.17g", value);
-      text += (k > 0 ? "," : "") + std::string(number);
-    }
-    text += '\n';
-  }
-  char path[] = "/tmp/holdfast-contacts-XXXXXX.csv";
-  const int fd = mkstemps(path, 4);
-  if (fd < 0) {
-    PyErr_SetFromErrno(PyExc_OSError);
-    throw py::error_already_set();
-  }
-  const bool written = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-  ::close(fd);
-  struct Remove {
-    const char* path;
-    ~Remove() { std::remove(path); }
-  } remove{path};
-  if (!written) throw py::value_error("contacts: cannot write the temporary file " + std::string(path));
-  try {
-    return read_contacts(path, dimension);
-  } catch (const InputError& error) {
-    std::string message = error.what();
-    if (const auto at = message.find(path); at != std::string::npos) message.replace(at, std::strlen(path), "contacts");
-    throw py::value_error(message);
-  }
-}
-
 // The contacts of a result as one m x 2d array: each row the point, then the inward normal.
 py::object contacts_array(const nlohmann::json& contacts, int dimension) {
   if (!contacts.is_array() || (dimension != 2 && dimension != 3)) return py::none();
@@ -152,10 +66,18 @@ py::object contacts_array(const nlohmann::json& contacts, int dimension) {
   return std::move(array);
 }
 
-// The same array from the contacts themselves.
-py::array_t<double> contacts_array(const std::vector<Contact>& contacts, int dimension) {
-  py::array_t<double> array({static_cast<py::ssize_t>(contacts.size()), static_cast<py::ssize_t>(2 * dimension)});
-  double* out = array.mutable_data();
+// The same array from the contacts themselves, made by numpy's constructor directly: array_t's
+// shape and strides vectors and dtype object were a tenth of evaluate()'s own work.
+py::object contacts_array(const std::vector<Contact>& contacts, int dimension) {
+  const auto& numpy = py::detail::npy_api::get();
+  Py_intptr_t shape[2] = {static_cast<Py_intptr_t>(contacts.size()), static_cast<Py_intptr_t>(2 * dimension)};
+  PyObject* descr = numpy.PyArray_DescrFromType_(py::detail::npy_api::NPY_DOUBLE_);
+  if (descr == nullptr) throw py::error_already_set();
+  // Steals descr; C order, owning its data.
+  auto array = py::reinterpret_steal<py::object>(
+      numpy.PyArray_NewFromDescr_(numpy.PyArray_Type_, descr, 2, shape, nullptr, nullptr, 0, nullptr));
+  if (!array) throw py::error_already_set();
+  auto* out = reinterpret_cast<double*>(py::detail::array_proxy(array.ptr())->data);
   for (const Contact& contact : contacts) {
     for (int k = 0; k < dimension; ++k) *out++ = contact.point[k];
     for (int k = 0; k < dimension; ++k) *out++ = contact.normal[k];
@@ -176,7 +98,7 @@ py::dict evaluation_dict(const api::Evaluation& evaluation) {
   PyFields out;
   api::write_evaluation(out, evaluation.set, evaluation.quality);
   py::dict dict = out.take();
-  const py::array_t<double> array = contacts_array(evaluation.set.contacts, evaluation.set.model().dimension());
+  const py::object array = contacts_array(evaluation.set.contacts, evaluation.set.model().dimension());
   if (PyDict_SetItem(dict.ptr(), contacts_array_key(), array.ptr()) != 0) throw py::error_already_set();
   return dict;
 }
@@ -252,41 +174,102 @@ using SetCommand = nlohmann::json (*)(const api::ModelSource&, const std::vector
 
 // A call's arguments read from Python, in the order their errors are reported: the model, the
 // set (element ids or contact poses), the settings.
+// The model and the request are shared, not copied (model_of, cached_request_of).
 template <class Set>
 struct SetArguments {
-  PyModel source;
+  std::shared_ptr<const PyModel> source;
   Set set;
-  api::Request request;
+  std::shared_ptr<const api::Request> request;
 };
 
 SetArguments<std::vector<int>> element_arguments(py::handle model, py::handle elements, py::dict settings) {
-  PyModel source = model_of(model, settings);
+  auto source = model_of(model, settings);
   std::vector<int> ids = ids_of(elements, "--elements");
-  return {std::move(source), std::move(ids), request_of(settings)};
+  return {std::move(source), std::move(ids), cached_request_of(settings)};
 }
 
 SetArguments<std::vector<Contact>> contact_arguments(py::handle model, py::handle points, py::handle normals,
                                                      py::dict settings) {
-  PyModel source = model_of(model, settings);
-  std::vector<Contact> contacts = contacts_of(points, normals, source.source.model->dimension());
-  return {std::move(source), std::move(contacts), request_of(settings)};
+  auto source = model_of(model, settings);
+  std::vector<Contact> contacts = contacts_of(points, normals, source->source.model->dimension());
+  return {std::move(source), std::move(contacts), cached_request_of(settings)};
 }
 
 py::dict on_element_set(SetCommand command, py::handle model, py::handle elements, py::kwargs kwargs) {
   const auto call = element_arguments(model, elements, kwargs);
-  return released_result([&] { return command(call.source.source, call.set, call.request); }, call.source);
+  return released_result([&] { return command(call.source->source, call.set, *call.request); }, *call.source);
+}
+
+py::dict evaluated(const SetArguments<std::vector<int>>& call) {
+  return released_evaluation([&] { return api::evaluation_of_elements(call.source->source, call.set, *call.request); },
+                             *call.source);
 }
 
 py::dict evaluate(py::handle model, py::handle elements, py::kwargs kwargs) {
-  const auto call = element_arguments(model, elements, kwargs);
-  return released_evaluation([&] { return api::evaluation_of_elements(call.source.source, call.set, call.request); },
-                             call.source);
+  return evaluated(element_arguments(model, elements, kwargs));
 }
+
+// ---------------------------------------------------------------- evaluate, called as a builtin
+
+// evaluate() as pybind11 dispatches it, for the calls that evaluate_vectorcall() does not read
+// itself; kept for the interpreter's life.
+PyObject* evaluate_generic = nullptr;
+
+bool is_name(PyObject* key, const char* name) {
+  return PyUnicode_Check(key) && PyUnicode_CompareWithASCIIString(key, name) == 0;
+}
+
+// The arguments of evaluate(model, elements, **settings) read from where CPython's vectorcall
+// puts them, without the tuple and dict that pybind11's dispatch makes (a tenth of what a call
+// added to the library's): two positional arguments, the first a Model, and keywords other
+// than model, elements and refine; nullopt for any other call, which evaluate_generic takes.
+std::optional<SetArguments<std::vector<int>>> fast_element_arguments(PyObject* const* args, Py_ssize_t count,
+                                                                     PyObject* names) {
+  if (count != 2) return std::nullopt;
+  const PyModel* model = as_model(args[0]);
+  if (model == nullptr) return std::nullopt;
+  for (Py_ssize_t i = 0; names != nullptr && i < PyTuple_GET_SIZE(names); ++i) {
+    PyObject* key = PyTuple_GET_ITEM(names, i);
+    if (is_name(key, "refine") || is_name(key, "model") || is_name(key, "elements")) return std::nullopt;
+  }
+  // In element_arguments()'s order, for the same first error.
+  std::vector<int> ids = ids_of(args[1], "--elements");
+  return SetArguments<std::vector<int>>{std::shared_ptr<const PyModel>(std::shared_ptr<const PyModel>(), model),
+                                        std::move(ids), cached_request_of(names, args + 2)};
+}
+
+// A C++ exception raised as Python's, by pybind11's translators, as its dispatcher does.
+PyObject* raise_current_exception() {
+  if (py::detail::apply_exception_translators(py::detail::get_local_internals().registered_exception_translators) ||
+      py::detail::apply_exception_translators(py::detail::get_internals().registered_exception_translators)) {
+    return nullptr;
+  }
+  PyErr_SetString(PyExc_SystemError, "holdfast: an exception escaped the exception translators");
+  return nullptr;
+}
+
+PyObject* evaluate_vectorcall(PyObject*, PyObject* const* args, Py_ssize_t count, PyObject* names) {
+  try {
+    if (auto call = fast_element_arguments(args, count, names)) return evaluated(*call).release().ptr();
+  } catch (...) {
+    return raise_current_exception();
+  }
+  return PyObject_Vectorcall(evaluate_generic, args, static_cast<std::size_t>(count), names);
+}
+
+// What evaluate_vectorcall() costs doing nothing: CPython's call of a builtin (_noop).
+PyObject* noop_vectorcall(PyObject*, PyObject* const*, Py_ssize_t, PyObject*) { Py_RETURN_NONE; }
+
+PyMethodDef evaluate_method{"evaluate", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&evaluate_vectorcall)),
+                            METH_FASTCALL | METH_KEYWORDS, nullptr};
+PyMethodDef noop_method{"_noop", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&noop_vectorcall)),
+                        METH_FASTCALL | METH_KEYWORDS,
+                        "evaluate()'s call doing nothing: CPython's call of a builtin (the overhead benchmark)"};
 
 py::dict evaluate_contacts(py::handle model, py::handle points, py::handle normals, py::kwargs kwargs) {
   const auto call = contact_arguments(model, points, normals, kwargs);
-  return released_evaluation([&] { return api::evaluation_of_contacts(call.source.source, call.set, call.request); },
-                             call.source);
+  return released_evaluation(
+      [&] { return api::evaluation_of_contacts(call.source->source, call.set, *call.request); }, *call.source);
 }
 
 // evaluate and evaluate_contacts as they were made before: the library's JSON converted to a
@@ -297,8 +280,8 @@ py::dict evaluate_through_json(py::handle model, py::handle elements, py::kwargs
 
 py::dict evaluate_contacts_through_json(py::handle model, py::handle points, py::handle normals, py::kwargs kwargs) {
   const auto call = contact_arguments(model, points, normals, kwargs);
-  return released_result([&] { return api::evaluate_contacts(call.source.source, call.set, call.request); },
-                         call.source);
+  return released_result([&] { return api::evaluate_contacts(call.source->source, call.set, *call.request); },
+                         *call.source);
 }
 
 py::dict check(py::handle model, py::handle elements, py::kwargs kwargs) {
@@ -307,7 +290,7 @@ py::dict check(py::handle model, py::handle elements, py::kwargs kwargs) {
 
 py::dict search(py::handle model, py::object points, py::object progress, py::kwargs kwargs) {
   py::dict settings = kwargs;
-  const PyModel source = model_of(model, settings);
+  const auto source = model_of(model, settings);
   if (!points.is_none()) settings["points"] = points;
   const api::Request request = request_of(settings);
   Watch watch;
@@ -315,8 +298,8 @@ py::dict search(py::handle model, py::object points, py::object progress, py::kw
   callbacks.progress = progress_callback(progress, watch);
   callbacks.cancel = watch.cancel_flag();
   nlohmann::json json;
-  with_input_errors([&] { watch.run([&] { json = api::search(source.source, request, callbacks); }); },
-                    source.from_file);
+  with_input_errors([&] { watch.run([&] { json = api::search(source->source, request, callbacks); }); },
+                    source->from_file);
   py::dict dict = result_dict(json);
   watch.raise_pending(dict);  // Ctrl-C or a failing callback: raised now, the result attached
   return dict;
@@ -349,7 +332,7 @@ std::vector<std::vector<int>> sets_of(py::handle object) {
 
 py::dict evaluate_many(py::handle model, py::handle sets_object, bool q2, int threads, py::kwargs kwargs) {
   py::dict settings = kwargs;
-  const PyModel source = model_of(model, settings);
+  const auto source = model_of(model, settings);
   const std::vector<std::vector<int>> sets = sets_of(sets_object);
   const api::Request request = request_of(settings);
   std::vector<Quality> qualities;
@@ -357,12 +340,12 @@ py::dict evaluate_many(py::handle model, py::handle sets_object, bool q2, int th
   with_input_errors(
       [&] {
         watch.run([&] {
-          const api::EvaluationCase evaluation = api::evaluation_case(source.source, request);
+          const api::EvaluationCase evaluation = api::evaluation_case(source->source, request);
           qualities = api::evaluate_many(evaluation, sets, q2 ? QualityParts::all : QualityParts::ball_only, threads,
                                          watch.cancel_flag());
         });
       },
-      source.from_file);
+      source->from_file);
   const auto n = static_cast<py::ssize_t>(qualities.size());
   py::array_t<double> q1(n), signed_q1(n);
   py::array_t<bool> force_closure(n);
@@ -430,40 +413,43 @@ double library_evaluate_seconds(const PyModel& model, py::handle elements, int r
 // returning only Q1. Called from a Python loop beside evaluate() (bench/python_overhead.py), it
 // parts what a call from Python costs into the result's dict and the rest.
 double library_call(py::handle model, py::handle elements, bool as_json, py::kwargs kwargs) {
-  py::dict settings = kwargs;
-  const PyModel source = model_of(model, settings);
-  const std::vector<int> ids = ids_of(elements, "--elements");
-  const api::Request request = request_of(settings);
+  const auto call = element_arguments(model, elements, kwargs);
   double q1 = 0.0;
   with_input_errors(
       [&] {
         py::gil_scoped_release release;
-        q1 = as_json ? api::evaluate(source.source, ids, request).at("q1").get<double>()
-                     : api::evaluation_of_elements(source.source, ids, request).quality.q1;
+        q1 = as_json ? api::evaluate(call.source->source, call.set, *call.request).at("q1").get<double>()
+                     : api::evaluation_of_elements(call.source->source, call.set, *call.request).quality.q1;
       },
-      source.from_file);
+      call.source->from_file);
   return q1;
 }
 
 // Seconds per call of what evaluate() does around the library's call, `repeat` times in a loop
 // on one result: the model argument, the keywords as a request, the ids, the GIL released and
-// taken back, the result as a dict with contacts_array. With _noop (pybind11's dispatch of the
-// same arguments) it is the binding's overhead, measured apart from the library's call, whose
-// own time varies more than that from one call to the next on a busy machine.
+// taken back, the result as a dict with contacts_array. With _noop (CPython's call of a builtin
+// with the same arguments) it is the binding's overhead, measured apart from the library's
+// call, whose own time varies more than that from one call to the next on a busy machine.
 double binding_seconds(py::handle model, py::handle elements, int repeat, py::kwargs kwargs) {
-  py::dict given = kwargs;
-  const PyModel first = model_of(model, given);
-  const api::Evaluation evaluation = api::evaluation_of_elements(first.source, ids_of(elements, "--elements"), request_of(given));
+  // The call as CPython's vectorcall hands it to evaluate_vectorcall(): the arguments, then the
+  // keywords' values, their names in a tuple.
+  std::vector<PyObject*> args{model.ptr(), elements.ptr()};
+  py::list names;
+  for (const auto& item : kwargs) {
+    names.append(item.first);
+    args.push_back(item.second.ptr());
+  }
+  const py::tuple name_tuple(names);
+  const auto first = fast_element_arguments(args.data(), 2, name_tuple.ptr());
+  if (!first) throw py::value_error("_binding_seconds: evaluate() would not read these arguments itself");
+  const api::Evaluation evaluation = api::evaluation_of_elements(first->source->source, first->set, *first->request);
   const double start = thread_seconds();
   std::size_t sink = 0;
   for (int i = 0; i < repeat; ++i) {
-    py::dict settings = py::dict(kwargs);  // pybind11 builds a fresh kwargs dict for every call
-    const PyModel source = model_of(model, settings);
-    const std::vector<int> ids = ids_of(elements, "--elements");
-    const api::Request request = request_of(settings);
+    const auto call = *fast_element_arguments(args.data(), 2, name_tuple.ptr());
     {
       py::gil_scoped_release release;
-      sink += ids.size() + request.size() + source.source.name.size();
+      sink += call.set.size() + call.request->size() + call.source->source.name.size();
     }
     sink += py::len(evaluation_dict(evaluation));
   }
@@ -505,7 +491,17 @@ PYBIND11_MODULE(holdfast, module) {
       .def("__repr__", [](const Progress& progress) { return "<holdfast.Progress " + progress_line(progress) + ">"; });
 
   define_model(module, docs);
-  module.def("evaluate", &evaluate, py::arg("model"), py::arg("elements"), docs.evaluate.c_str());
+  evaluate_generic = py::cpp_function(&evaluate, py::name("evaluate"), py::arg("model"), py::arg("elements"),
+                                      docs.evaluate.c_str())
+                         .release()
+                         .ptr();
+  evaluate_method.ml_doc = docs.evaluate.c_str();
+  for (PyMethodDef* method : {&evaluate_method, &noop_method}) {
+    PyObject* function = PyCFunction_NewEx(method, nullptr, module.attr("__name__").ptr());
+    if (function == nullptr || PyModule_AddObject(module.ptr(), method->ml_name, function) != 0) {
+      throw py::error_already_set();
+    }
+  }
   module.def("evaluate_contacts", &evaluate_contacts, py::arg("model"), py::arg("points"), py::arg("normals"),
              docs.evaluate_contacts.c_str());
   module.def("check", &check, py::arg("model"), py::arg("elements"), docs.check.c_str());
@@ -525,8 +521,5 @@ PYBIND11_MODULE(holdfast, module) {
              py::arg("normals"), "evaluate_contacts() through the JSON: the tests' reference for evaluate_contacts()");
   module.def("_binding_seconds", &binding_seconds, py::arg("model"), py::arg("elements"), py::arg("repeat"),
              "seconds per call of evaluate()'s own work around the library call (the overhead benchmark)");
-  module.def(
-      "_noop", [](py::handle, py::handle, py::kwargs) {}, py::arg("model"), py::arg("elements"),
-      "evaluate()'s signature doing nothing: pybind11's dispatch cost (the overhead benchmark)");
   define_sweep(module, docs);
 }

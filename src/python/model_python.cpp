@@ -12,6 +12,7 @@
 
 #include <array>
 #include <climits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -133,9 +134,25 @@ py::array_t<double, py::array::c_style | py::array::forcecast> rows_of_numbers(p
   return array;
 }
 
+namespace {
+// holdfast.Model's class object, kept from define_model() for the interpreter's life.
+PyTypeObject* model_type = nullptr;
+}  // namespace
+
 const PyModel* as_model(py::handle object) {
-  if (!py::isinstance<PyModel>(object)) return nullptr;
-  return &object.cast<const PyModel&>();
+  // An instance of the class itself is read without pybind11's look-up of the type (a hash of
+  // its C++ name, twice): this is on every call of every function.
+  const bool exact = Py_TYPE(object.ptr()) == model_type;
+  if (!exact && !py::isinstance<PyModel>(object)) return nullptr;
+  auto* instance = reinterpret_cast<py::detail::instance*>(object.ptr());
+  const auto held = exact ? instance->get_value_and_holder()
+                          : instance->get_value_and_holder(py::detail::get_type_info(typeid(PyModel)));
+  // Model.__new__(Model) is an instance that no __init__ filled: its value is no model (the
+  // library read it as one and crashed).
+  if (!held.holder_constructed()) {
+    throw py::type_error("model: this holdfast.Model was never initialised (Model(...) or load_model(path) make one)");
+  }
+  return held.value_ptr<PyModel>();
 }
 
 py::array_t<int, py::array::c_style | py::array::forcecast> integer_array(py::handle object, const char* what) {
@@ -166,7 +183,7 @@ py::array_t<int, py::array::c_style | py::array::forcecast> integer_array(py::ha
   return py::array_t<int, py::array::c_style | py::array::forcecast>::ensure(array);
 }
 
-PyModel model_of(py::handle model, py::dict& settings) {
+std::shared_ptr<const PyModel> model_of(py::handle model, py::dict& settings) {
   // dict.pop("refine", None) without looking the method up: on every call of every function.
   static PyObject* const refine_key = PyUnicode_InternFromString("refine");
   py::object refine = py::none();
@@ -180,17 +197,20 @@ PyModel model_of(py::handle model, py::dict& settings) {
     if (!refine.is_none()) {
       throw py::value_error("refine applies to a model path: this Model is read already (load_model(path, refine=K))");
     }
-    return *given;
+    // Not copied, not owned: the caller's argument keeps the Model alive for the call.
+    return std::shared_ptr<const PyModel>(std::shared_ptr<const PyModel>(), given);
   }
   if (!py::isinstance<py::str>(model) && !py::hasattr(model, "__fspath__")) {
     throw py::type_error("model: expected a holdfast.Model or a path, got " +
                          py::str(py::type::handle_of(model).attr("__name__")).cast<std::string>());
   }
-  return load(model, refine.is_none() ? 0 : refine.cast<int>());
+  return std::make_shared<const PyModel>(load(model, refine.is_none() ? 0 : refine.cast<int>()));
 }
 
 void define_model(py::module_& module, const Docs& docs) {
-  py::class_<PyModel>(module, "Model", docs.model.c_str())
+  py::class_<PyModel> model_class(module, "Model", docs.model.c_str());
+  model_type = reinterpret_cast<PyTypeObject*>(model_class.inc_ref().ptr());
+  model_class
       .def(py::init(&model_from_arrays), py::kw_only(), py::arg("vertices") = py::none(), py::arg("faces") = py::none(),
            py::arg("contour") = py::none(), py::arg("name") = py::none(), docs.model_init.c_str())
       .def_property_readonly("name", [](const PyModel& m) { return m.source.name; }, "what results call the model")
@@ -235,9 +255,9 @@ void define_model(py::module_& module, const Docs& docs) {
       "info",
       [](py::handle model, py::kwargs kwargs) {
         py::dict settings = kwargs;
-        const PyModel source = model_of(model, settings);
+        const auto source = model_of(model, settings);
         if (py::len(settings) != 0) throw py::value_error("info takes only refine=");
-        return to_python(api::info(source.source));
+        return to_python(api::info(source->source));
       },
       py::arg("model"), docs.info.c_str());
 }

@@ -7,6 +7,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <memory>
+
 namespace holdfast::python {
 
 struct Docs;
@@ -31,9 +33,10 @@ pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>
 pybind11::array_t<int, pybind11::array::c_style | pybind11::array::forcecast> integer_array(pybind11::handle object,
                                                                                              const char* what);
 
-// The model of a call: a Model as it is, or a path read now (with `refine` from the keywords,
-// as the CLI's --refine). Removes "refine" from `settings`.
-PyModel model_of(pybind11::handle model, pybind11::dict& settings);
+// The model of a call: a Model as it is (not copied nor owned: valid while `model` is), or a
+// path read now (with `refine` from the keywords, as the CLI's --refine). Removes "refine" from
+// `settings`.
+std::shared_ptr<const PyModel> model_of(pybind11::handle model, pybind11::dict& settings);
 
 // holdfast.Model, load_model and info.
 void define_model(pybind11::module_& module, const Docs& docs);

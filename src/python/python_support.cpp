@@ -13,9 +13,11 @@
 #include <condition_variable>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 namespace holdfast::python {
 namespace py = pybind11;
@@ -74,6 +76,85 @@ std::string value_text(py::handle value, const std::string& key, bool in_list) {
 }
 
 }  // namespace
+
+namespace {
+
+// A value whose text cannot change while the object lives, so that the same object is the same
+// text: the immutable exact types (a list can be changed between two calls).
+bool immutable(PyObject* value) {
+  return value == Py_None || PyFloat_CheckExact(value) || PyLong_CheckExact(value) || PyBool_Check(value) ||
+         PyUnicode_CheckExact(value);
+}
+
+// A request made before, with the keyword objects and values it was made of (references kept
+// while it is cached, so that no other object can take their addresses).
+struct CachedRequest {
+  std::vector<PyObject*> items;  // key, value, key, value, ... in the keywords' order
+  std::shared_ptr<const api::Request> request;
+};
+
+// The last requests made of immutable values, newest last; read and written with the GIL. A
+// loop that calls evaluate(model, ids, mu=0.5) passes the same keyword and value objects each
+// time (the code's constants), and gets the request without its texts made again. No
+// destructor releases the references: the interpreter is gone when statics are destroyed.
+constexpr std::size_t kCachedRequests = 16;
+std::vector<CachedRequest>* cached_requests = new std::vector<CachedRequest>();
+
+bool same_items(const py::dict& settings, const std::vector<PyObject*>& items) {
+  if (items.size() != 2 * static_cast<std::size_t>(PyDict_GET_SIZE(settings.ptr()))) return false;
+  Py_ssize_t position = 0;
+  PyObject* key = nullptr;
+  PyObject* value = nullptr;
+  for (std::size_t i = 0; PyDict_Next(settings.ptr(), &position, &key, &value); i += 2) {
+    if (items[i] != key || items[i + 1] != value) return false;
+  }
+  return true;
+}
+
+bool same_items(PyObject* names, PyObject* const* values, const std::vector<PyObject*>& items) {
+  const Py_ssize_t count = names == nullptr ? 0 : PyTuple_GET_SIZE(names);
+  if (items.size() != 2 * static_cast<std::size_t>(count)) return false;
+  for (Py_ssize_t i = 0; i < count; ++i) {
+    if (items[2 * i] != PyTuple_GET_ITEM(names, i) || items[2 * i + 1] != values[i]) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::shared_ptr<const api::Request> cached_request_of(PyObject* names, PyObject* const* values) {
+  for (const CachedRequest& cached : *cached_requests) {
+    if (same_items(names, values, cached.items)) return cached.request;
+  }
+  py::dict settings;
+  for (Py_ssize_t i = 0; names != nullptr && i < PyTuple_GET_SIZE(names); ++i) {
+    if (PyDict_SetItem(settings.ptr(), PyTuple_GET_ITEM(names, i), values[i]) != 0) throw py::error_already_set();
+  }
+  return cached_request_of(settings);
+}
+
+std::shared_ptr<const api::Request> cached_request_of(const py::dict& settings) {
+  for (const CachedRequest& cached : *cached_requests) {
+    if (same_items(settings, cached.items)) return cached.request;
+  }
+  auto request = std::make_shared<const api::Request>(request_of(settings));
+  CachedRequest entry{{}, request};
+  Py_ssize_t position = 0;
+  PyObject* key = nullptr;
+  PyObject* value = nullptr;
+  while (PyDict_Next(settings.ptr(), &position, &key, &value)) {
+    if (!PyUnicode_CheckExact(key) || !immutable(value)) return request;  // not cached
+    entry.items.push_back(key);
+    entry.items.push_back(value);
+  }
+  for (PyObject* item : entry.items) Py_INCREF(item);
+  if (cached_requests->size() == kCachedRequests) {
+    for (PyObject* item : cached_requests->front().items) Py_DECREF(item);
+    cached_requests->erase(cached_requests->begin());
+  }
+  cached_requests->push_back(std::move(entry));
+  return request;
+}
 
 api::Request request_of(const py::dict& settings) {
   api::Request request;

@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <string>
 
@@ -21,6 +22,13 @@ namespace holdfast::python {
 // "true"/"false", numbers as Python prints them (repr: every digit), lists and 1-D arrays as
 // "1,2,3", paths as text. None means not given. The library parses and checks the texts.
 api::Request request_of(const pybind11::dict& settings);
+
+// request_of() once per distinct set of keyword and value objects, the values immutable (None,
+// float, int, bool, str): the same call made again shares the request made the first time.
+// Needs the GIL; the request stays valid without it.
+std::shared_ptr<const api::Request> cached_request_of(const pybind11::dict& settings);
+// The same of a vectorcall's keywords: their names (a tuple, or nullptr for none) and values.
+std::shared_ptr<const api::Request> cached_request_of(PyObject* names, PyObject* const* values);
 
 // Raises the InputError as Python does for the same trouble: OSError (FileNotFoundError,
 // IsADirectoryError, PermissionError) when `file_errors` and it names a file that cannot be

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <string>
 
 namespace holdfast::python {
 namespace py = pybind11;
@@ -14,6 +15,15 @@ namespace {
 // nlohmann::json's objects); made once at import and kept for the interpreter's life.
 std::array<PyObject*, kResultKeyCount> key_objects{};
 std::array<int, kResultKeyCount> key_rank{};
+
+// The last text written under each key and its str: most texts repeat from one result to the
+// next (the command, the version, the model's name, the settings' names), and a str is
+// immutable, so the same object is shared rather than decoded and freed again on every call.
+struct LastText {
+  std::string text;
+  PyObject* object = nullptr;  // a reference kept for the interpreter's life, as the keys
+};
+std::array<LastText, kResultKeyCount> last_texts;
 
 }  // namespace
 
@@ -56,9 +66,18 @@ void PyFields::integer(ResultKey key, long long value) { put(key, PyLong_FromLon
 void PyFields::boolean(ResultKey key, bool value) { put(key, PyBool_FromLong(value ? 1 : 0)); }
 
 void PyFields::text(ResultKey key, std::string_view value) {
-  // "replace", as json_text() does when the CLI prints: a file name that is not UTF-8 must not
-  // make a result unreadable.
-  put(key, PyUnicode_DecodeUTF8(value.data(), static_cast<Py_ssize_t>(value.size()), "replace"));
+  LastText& last = last_texts[static_cast<int>(key)];
+  if (last.object == nullptr || last.text != value) {
+    // "replace", as json_text() does when the CLI prints: a file name that is not UTF-8 must not
+    // make a result unreadable.
+    PyObject* object = PyUnicode_DecodeUTF8(value.data(), static_cast<Py_ssize_t>(value.size()), "replace");
+    if (object == nullptr) return put(key, nullptr);
+    Py_XDECREF(last.object);
+    last.object = object;
+    last.text.assign(value);
+  }
+  Py_INCREF(last.object);
+  put(key, last.object);
 }
 
 void PyFields::null(ResultKey key) {
@@ -94,7 +113,8 @@ void PyFields::integers(ResultKey key, const std::vector<int>& values) {
 
 PyObject* PyFields::release() {
   if (failed_) return nullptr;
-  PyObject* dict = PyDict_New();
+  // Sized for its keys at once: a result's 30-odd keys would otherwise grow the table 3 times.
+  PyObject* dict = _PyDict_NewPresized(__builtin_popcountll(present_));
   if (dict == nullptr) return nullptr;
   for (std::uint64_t bits = present_; bits != 0; bits &= bits - 1) {
     const int rank = __builtin_ctzll(bits);
