@@ -1,5 +1,6 @@
 #include "holdfast/contact.h"
 
+#include "holdfast/enum_names.h"
 #include "holdfast/errors.h"
 #include "holdfast/model_io.h"
 #include "holdfast/text_parsing.h"
@@ -15,21 +16,10 @@
 
 namespace holdfast {
 
-const NameTable<ConeNorm>& cone_norm_names() {
-  static const NameTable<ConeNorm> names("cone normalisation",
-                                         {{ConeNorm::unit_normal, "unit-normal"}, {ConeNorm::unit_edge, "unit-edge"}});
-  return names;
-}
-
-std::string to_string(ConeNorm norm) { return cone_norm_names().to_string(norm); }
-ConeNorm cone_norm_from_string(const std::string& name) { return cone_norm_names().from_string(name); }
-
-const NameTable<ForceNorm>& force_norm_names() {
-  static const NameTable<ForceNorm> names("force norm", {{ForceNorm::l1, "l1"}, {ForceNorm::linf, "linf"}});
-  return names;
-}
-
-std::string to_string(ForceNorm norm) { return force_norm_names().to_string(norm); }
+HOLDFAST_DEFINE_ENUM_NAMES(ConeNorm, cone_norm, "cone normalisation",
+                           {{ConeNorm::unit_normal, "unit-normal"}, {ConeNorm::unit_edge, "unit-edge"}})
+HOLDFAST_DEFINE_ENUM_PARSER(ConeNorm, cone_norm)
+HOLDFAST_DEFINE_ENUM_NAMES(ForceNorm, force_norm, "force norm", {{ForceNorm::l1, "l1"}, {ForceNorm::linf, "linf"}})
 
 void ContactSettings::validate() const {
   if (!(mu >= 0.0) || !std::isfinite(mu)) {

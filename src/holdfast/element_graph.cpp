@@ -1,5 +1,7 @@
 #include "holdfast/element_graph.h"
 
+#include "holdfast/enum_names.h"
+
 #include <functional>
 #include <limits>
 #include <queue>
@@ -8,14 +10,9 @@
 
 namespace holdfast {
 
-const NameTable<DistanceKind>& distance_kind_names() {
-  static const NameTable<DistanceKind> names("distance",
-                                             {{DistanceKind::euclidean, "euclidean"}, {DistanceKind::discrete, "discrete"}});
-  return names;
-}
-
-std::string to_string(DistanceKind kind) { return distance_kind_names().to_string(kind); }
-DistanceKind distance_kind_from_string(const std::string& name) { return distance_kind_names().from_string(name); }
+HOLDFAST_DEFINE_ENUM_NAMES(DistanceKind, distance_kind, "distance",
+                           {{DistanceKind::euclidean, "euclidean"}, {DistanceKind::discrete, "discrete"}})
+HOLDFAST_DEFINE_ENUM_PARSER(DistanceKind, distance_kind)
 
 ElementGraph::ElementGraph(const Model& model, Neighborhood neighborhood, DistanceKind kind)
     : adjacency_(model.adjacency(neighborhood)) {

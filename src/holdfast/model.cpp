@@ -1,6 +1,7 @@
 #include "holdfast/model.h"
 
 #include "holdfast/bounding_box.h"
+#include "holdfast/enum_names.h"
 #include "holdfast/errors.h"
 #include "holdfast/mesh_topology.h"
 #include "holdfast/polygon_geometry.h"
@@ -209,14 +210,9 @@ std::string FaceGroups::listed() const {
   return text;
 }
 
-const NameTable<Neighborhood>& neighborhood_names() {
-  static const NameTable<Neighborhood> names("neighborhood",
-                                             {{Neighborhood::standard, "standard"}, {Neighborhood::extended, "extended"}});
-  return names;
-}
-
-std::string to_string(Neighborhood neighborhood) { return neighborhood_names().to_string(neighborhood); }
-Neighborhood neighborhood_from_string(const std::string& name) { return neighborhood_names().from_string(name); }
+HOLDFAST_DEFINE_ENUM_NAMES(Neighborhood, neighborhood, "neighborhood",
+                           {{Neighborhood::standard, "standard"}, {Neighborhood::extended, "extended"}})
+HOLDFAST_DEFINE_ENUM_PARSER(Neighborhood, neighborhood)
 
 Model Model::polygon(std::vector<Eigen::Vector2d> vertices, std::string source,
                      std::vector<long> vertex_lines) {

@@ -1,5 +1,6 @@
 #include "holdfast/quality.h"
 
+#include "holdfast/enum_names.h"
 #include "holdfast/inner_polytope.h"
 #include "holdfast/linf_quality.h"
 #include "holdfast/min_norm_point.h"
@@ -90,27 +91,15 @@ HullFacts hull_facts(const Eigen::MatrixXd& wrenches, bool with_volume, const ch
 
 }  // namespace
 
-const NameTable<Measure>& measure_names() {
-  static const NameTable<Measure> names("measure", {{Measure::q1, "q1"}, {Measure::q2, "q2"}, {Measure::task, "task"}},
-                                        {{Measure::q1, "Q1"}, {Measure::q2, "Q2"}});
-  return names;
-}
+HOLDFAST_DEFINE_ENUM_NAMES(Measure, measure, "measure",
+                           {{Measure::q1, "q1"}, {Measure::q2, "q2"}, {Measure::task, "task"}},
+                           {{Measure::q1, "Q1"}, {Measure::q2, "Q2"}})
+HOLDFAST_DEFINE_ENUM_PARSER(Measure, measure)
+HOLDFAST_DEFINE_ENUM_NAMES(Kernel, kernel, "kernel", {{Kernel::fast, "fast"}, {Kernel::hull, "hull"}})
+HOLDFAST_DEFINE_ENUM_PARSER(Kernel, kernel)
 
-std::string to_string(Measure measure) { return measure_names().to_string(measure); }
-Measure measure_from_string(const std::string& name) { return measure_names().from_string(name); }
-
-const NameTable<Kernel>& kernel_names() {
-  static const NameTable<Kernel> names("kernel", {{Kernel::fast, "fast"}, {Kernel::hull, "hull"}});
-  return names;
-}
-std::string to_string(Kernel kernel) { return kernel_names().to_string(kernel); }
-
-const NameTable<QualityParts>& quality_parts_names() {
-  static const NameTable<QualityParts> names("quality", {{QualityParts::ball_only, "q1"}, {QualityParts::all, "all"}});
-  return names;
-}
-std::string to_string(QualityParts parts) { return quality_parts_names().to_string(parts); }
-Kernel kernel_from_string(const std::string& name) { return kernel_names().from_string(name); }
+HOLDFAST_DEFINE_ENUM_NAMES(QualityParts, quality_parts, "quality",
+                           {{QualityParts::ball_only, "q1"}, {QualityParts::all, "all"}})
 
 namespace {
 
