@@ -7,6 +7,7 @@
 #include <check/task_check.h>
 #include <holdfast/model_io.h>
 #include <holdfast/problem.h>
+#include <holdfast/quiet_qhull.h>
 #include <holdfast/random.h>
 #include <holdfast/task_factor.h>
 #include <registry.h>
@@ -28,7 +29,6 @@
 #include <memory>
 #include <optional>
 #include <fstream>
-#include <sstream>
 
 using namespace holdfast;
 
@@ -66,15 +66,13 @@ std::optional<double> brute_force_ray(const Eigen::MatrixXd& w, ForceNorm norm, 
   const Eigen::MatrixXd centred = points.colwise() - points.rowwise().mean();
   const Eigen::VectorXd singular = Eigen::JacobiSVD<Eigen::MatrixXd>(centred).singularValues();
   if (singular(singular.size() - 1) <= 1e-9 * singular(0)) return std::nullopt;
-  orgQhull::Qhull qhull;
-  std::ostringstream quiet;
-  qhull.setErrorStream(&quiet);
-  qhull.setOutputStream(&quiet);
+  std::optional<QuietQhull> hull;
   try {
-    qhull.runQhull("", static_cast<int>(points.rows()), static_cast<int>(points.cols()), points.data(), "Qt");
+    hull.emplace(points, "Qt");
   } catch (const orgQhull::QhullError&) {
     return std::nullopt;
   }
+  orgQhull::Qhull& qhull = hull->qhull();
   const double scale = std::sqrt(points.colwise().squaredNorm().maxCoeff());
   double best = std::numeric_limits<double>::infinity();
   for (const auto& facet : qhull.facetList()) {

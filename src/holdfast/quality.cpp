@@ -4,6 +4,7 @@
 #include "holdfast/inner_polytope.h"
 #include "holdfast/linf_quality.h"
 #include "holdfast/min_norm_point.h"
+#include "holdfast/quiet_qhull.h"
 #include "holdfast/task_factor.h"
 
 #include <Eigen/SVD>
@@ -19,7 +20,6 @@
 #include <limits>
 #include <numeric>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
 namespace holdfast {
@@ -66,12 +66,8 @@ void keep_nearest_normals(std::vector<std::pair<double, Eigen::VectorXd>>& facet
 
 HullFacts hull_facts(const Eigen::MatrixXd& wrenches, bool with_volume, const char* options, bool with_normals) {
   HullFacts facts;
-  orgQhull::Qhull qhull;
-  std::ostringstream quiet;
-  qhull.setErrorStream(&quiet);
-  qhull.setOutputStream(&quiet);
-  qhull.runQhull("", static_cast<int>(wrenches.rows()), static_cast<int>(wrenches.cols()), wrenches.data(),
-                 options);
+  QuietQhull hull(wrenches, options);
+  orgQhull::Qhull& qhull = hull.qhull();
   facts.spans = true;
   double min_distance = std::numeric_limits<double>::infinity();
   std::vector<std::pair<double, Eigen::VectorXd>> facets;

@@ -2,6 +2,7 @@
 
 #include "holdfast/errors.h"
 #include "holdfast/linf_quality.h"
+#include "holdfast/quiet_qhull.h"
 #include "holdfast/text_parsing.h"
 
 #include <Eigen/LU>
@@ -18,7 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
 
 namespace holdfast {
@@ -196,15 +197,13 @@ std::vector<double> hull_rays(const Eigen::MatrixXd& wrenches, ForceNorm norm, i
     return rays;
   }
   const double scale = std::sqrt(points.colwise().squaredNorm().maxCoeff());
-  orgQhull::Qhull qhull;
-  std::ostringstream quiet;
-  qhull.setErrorStream(&quiet);
-  qhull.setOutputStream(&quiet);
+  std::optional<QuietQhull> hull;
   try {
-    qhull.runQhull("", static_cast<int>(points.rows()), static_cast<int>(points.cols()), points.data(), "");
+    hull.emplace(points, "");
   } catch (const orgQhull::QhullError& error) {
     throw std::runtime_error(std::string("task factor: qhull failed: ") + error.what());
   }
+  orgQhull::Qhull& qhull = hull->qhull();
   for (Eigen::Index j = 0; j < tasks.cols(); ++j) {
     const Eigen::VectorXd task = tasks.col(j);
     const double length = task.norm();
