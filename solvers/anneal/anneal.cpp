@@ -411,10 +411,6 @@ void AnnealOptions::validate() const {
   throw std::invalid_argument("--init: '" + init + "' is not valid (expected paper, swap or a comma list of element ids)");
 }
 
-AnnealSolver::AnnealSolver(AnnealOptions options, RunSettings run) : Solver(run), options_(std::move(options)) {
-  options_.validate();
-}
-
 long long AnnealSolver::default_budget(const Problem& problem) const {
   return std::min(kDefaultBudgetCap,
                   options_.evaluations_per_candidate * static_cast<long long>(problem.candidates().size()));

@@ -36,9 +36,9 @@
 
 #include "anneal/schedule.h"
 
+#include <holdfast/declared_solver.h>
 #include <holdfast/element_graph.h>
 #include <holdfast/model.h>
-#include <holdfast/solver.h>
 
 #include <string>
 #include <vector>
@@ -71,14 +71,12 @@ struct AnnealOptions {
   void validate() const;
 };
 
-class AnnealSolver : public Solver {
+class AnnealSolver : public DeclaredSolver<AnnealSolver, AnnealOptions> {
  public:
-  using Options = AnnealOptions;
   static constexpr const char* kId = "anneal";
   static constexpr const char* kSummary = "simulated annealing over m-subsets of the candidates";
   static constexpr bool kDeterministic = false;  // every move is drawn from the seed
   static std::vector<Limit> honoured_limits() { return {Limit::target, Limit::max_evaluations, Limit::time_limit}; }
-  std::vector<Limit> limits() const override { return honoured_limits(); }
 
   // A cycle also ends after this many moves per evaluation of its budget, so that a run whose
   // moves all come free (from memory or ruled out) still ends.
@@ -90,10 +88,7 @@ class AnnealSolver : public Solver {
   // candidate, and with them every committed report.
   static constexpr long long kDefaultBudgetCap = 20000;
 
-  explicit AnnealSolver(AnnealOptions options = {}, RunSettings run = {});
-
-  std::string name() const override { return kId; }
-  SettingValues settings() const override { return AnnealOptions::declaration().values(options_); }
+  explicit AnnealSolver(AnnealOptions options = {}, RunSettings run = {}) : DeclaredSolver(std::move(options), run) {}
 
   // The evaluation budget of a run without --max-evaluations on `problem`:
   // evaluations-per-candidate x the candidates, at most kDefaultBudgetCap.
@@ -103,9 +98,6 @@ class AnnealSolver : public Solver {
   // Throws std::invalid_argument for a limit it does not honour, or an --init set that is not
   // m distinct candidates.
   Result search(const Problem& problem, const Termination& termination) override;
-
- private:
-  AnnealOptions options_;
 };
 
 }  // namespace holdfast

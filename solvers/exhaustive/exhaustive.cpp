@@ -89,10 +89,6 @@ const SettingsDeclaration<ExhaustiveOptions>& ExhaustiveOptions::declaration() {
   return declared;
 }
 
-ExhaustiveSolver::ExhaustiveSolver(ExhaustiveOptions options, RunSettings run) : Solver(run), options_(options) {
-  options_.validate();
-}
-
 namespace {
 
 // Support values of every candidate along the bounding directions (one column per candidate

@@ -11,7 +11,7 @@
 // force norm the search enumerates every subset (no bound is kept for it).
 #pragma once
 
-#include <holdfast/solver.h>
+#include <holdfast/declared_solver.h>
 
 #include <cstdint>
 #include <string>
@@ -33,29 +33,22 @@ struct ExhaustiveOptions {
 // C(n, k), saturated at UINT64_MAX.
 std::uint64_t binomial(std::uint64_t n, std::uint64_t k);
 
-class ExhaustiveSolver : public Solver {
+class ExhaustiveSolver : public DeclaredSolver<ExhaustiveSolver, ExhaustiveOptions> {
  public:
-  using Options = ExhaustiveOptions;
   static constexpr const char* kId = "exhaustive";
   static constexpr const char* kSummary = "every m-subset of the candidates: the proved optimum";
   static constexpr bool kDeterministic = true;
   // A walk's limits (target, visits, stall) mean nothing to an enumeration.
   static std::vector<Limit> honoured_limits() { return {Limit::time_limit, Limit::max_evaluations}; }
-  std::vector<Limit> limits() const override { return honoured_limits(); }
 
   // Runs on `run.thread_count()` threads; the result does not depend on them.
-  explicit ExhaustiveSolver(ExhaustiveOptions options = {}, RunSettings run = {});
-
-  std::string name() const override { return kId; }
-  SettingValues settings() const override { return ExhaustiveOptions::declaration().values(options_); }
+  explicit ExhaustiveSolver(ExhaustiveOptions options = {}, RunSettings run = {})
+      : DeclaredSolver(std::move(options), run) {}
 
  protected:
   // Throws std::invalid_argument when the number of subsets exceeds max_subsets, or for a limit
   // it does not honour.
   Result search(const Problem& problem, const Termination& termination) override;
-
- private:
-  ExhaustiveOptions options_;
 };
 
 }  // namespace holdfast

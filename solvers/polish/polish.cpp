@@ -355,10 +355,6 @@ PolishOptions take_polish_settings(ParamMap& settings) {
   return options;
 }
 
-PolishSolver::PolishSolver(PolishOptions options, RunSettings run) : Solver(run), options_(std::move(options)) {
-  options_.validate();
-}
-
 namespace {
 
 // The start of --solver polish given as element ids: their centres, reported, not counted.

@@ -17,9 +17,9 @@
 // DIRECT-L are deterministic, so a given start always polishes to the same result.
 #pragma once
 
+#include <holdfast/declared_solver.h>
 #include <holdfast/problem.h>
 #include <holdfast/result.h>
-#include <holdfast/solver.h>
 
 #include <nlohmann/json.hpp>
 
@@ -89,28 +89,20 @@ nlohmann::json polish_json(const Problem& problem, const Result& start, const Re
 // the flags of a search, and parses them. What is left belongs to the search's solver.
 PolishOptions take_polish_settings(ParamMap& settings);
 
-class PolishSolver : public Solver {
+class PolishSolver : public DeclaredSolver<PolishSolver, PolishOptions> {
  public:
-  using Options = PolishOptions;
   static constexpr const char* kId = "polish";
   static constexpr const char* kSummary =
       "continuous refinement with NLopt: each contact of a discrete result moves over the surface";
   static constexpr bool kDeterministic = false;  // its default start, swap, has a seeded random start
   static std::vector<Limit> honoured_limits() { return {Limit::target, Limit::max_evaluations, Limit::time_limit}; }
-  std::vector<Limit> limits() const override { return honoured_limits(); }
 
-  explicit PolishSolver(PolishOptions options = {}, RunSettings run = {});
-
-  std::string name() const override { return kId; }
-  SettingValues settings() const override { return PolishOptions::declaration().values(options_); }
+  explicit PolishSolver(PolishOptions options = {}, RunSettings run = {}) : DeclaredSolver(std::move(options), run) {}
 
  protected:
   // The start (init), then polish_result with what is left of the limits. Evaluations, seconds
   // and trace cover both; runs holds the start's result.
   Result search(const Problem& problem, const Termination& termination) override;
-
- private:
-  PolishOptions options_;
 };
 
 }  // namespace holdfast

@@ -364,10 +364,6 @@ std::vector<Limit> SwapSolver::honoured_limits() {
   return {Limit::target, Limit::max_visits, Limit::max_stall, Limit::max_evaluations, Limit::time_limit};
 }
 
-SwapSolver::SwapSolver(SwapOptions options, RunSettings run) : Solver(run), options_(std::move(options)) {
-  options_.validate();
-}
-
 int SwapSolver::member_to_replace(const Problem& problem, const std::vector<int>& set, int incoming) {
   const Eigen::MatrixXd& directions = problem.wrenches().normal_wrench_directions();
   std::vector<double> cosines(set.size());

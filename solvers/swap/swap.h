@@ -16,10 +16,10 @@
 // chosen sets are exactly those of the plain search (prune = false).
 #pragma once
 
+#include <holdfast/declared_solver.h>
 #include <holdfast/element_graph.h>
 #include <holdfast/model.h>
 #include <holdfast/sampling.h>
-#include <holdfast/solver.h>
 
 #include <cstdint>
 #include <string>
@@ -46,20 +46,15 @@ struct SwapOptions {
   void validate() const;
 };
 
-class SwapSolver : public Solver {
+class SwapSolver : public DeclaredSolver<SwapSolver, SwapOptions> {
  public:
-  using Options = SwapOptions;
   static constexpr const char* kId = "swap";
   static constexpr const char* kSummary = "the paper's one-point swap heuristic (reference solver)";
   static constexpr bool kDeterministic = false;  // random starts and random sampling draw from the seed
   static std::vector<Limit> honoured_limits();
-  std::vector<Limit> limits() const override { return honoured_limits(); }
 
   // The starts run in parallel on `run.threads` threads (0 = every core).
-  explicit SwapSolver(SwapOptions options = {}, RunSettings run = {});
-
-  std::string name() const override { return kId; }
-  SettingValues settings() const override { return SwapOptions::declaration().values(options_); }
+  explicit SwapSolver(SwapOptions options = {}, RunSettings run = {}) : DeclaredSolver(std::move(options), run) {}
 
   // The member of `set` that an incoming element replaces: the largest cosine between
   // normal-force wrench directions, ties to the lowest element id. Returns its position in `set`.
@@ -68,9 +63,6 @@ class SwapSolver : public Solver {
  protected:
   // Throws std::invalid_argument for manual sampling without a candidate list.
   Result search(const Problem& problem, const Termination& termination) override;
-
- private:
-  SwapOptions options_;
 };
 
 }  // namespace holdfast
