@@ -4,7 +4,7 @@
 #include "registry.h"
 
 #include <holdfast/element_ids.h>
-
+#include <holdfast/path_settings.h>
 #include <holdfast/random.h>
 #include <holdfast/sampling.h>
 #include <holdfast/support_bound.h>
@@ -351,57 +351,57 @@ bool is_named_init(const std::string& init) { return init == "paper" || init == 
 }  // namespace
 
 const SettingsDeclaration<AnnealOptions>& AnnealOptions::declaration() {
-  constexpr double kUnbounded = std::numeric_limits<double>::infinity();
-  static const auto declared =
-      SettingsDeclaration<AnnealOptions>()
-          .text("init", &AnnealOptions::init,
-                "the set the chain begins with: paper (the first m elements of the farthest-point sequence from "
-                "the element closest to the centroid), swap (the swap's result, which may spend up to half the "
-                "budget) or m element ids (3,17,42)")
-          .choice("cooling", &AnnealOptions::cooling, cooling_names(),
-                  "how the temperature falls over a cycle: geometric (the same factor every move) or ingber "
-                  "(T0 exp(-c k^(1/D)), very fast annealing as in GraspIt!)")
-          .integer("ingber-dimensions", &AnnealOptions::ingber_dimensions, 1, 64,
-                   "Ingber's D, for --cooling ingber: the larger, the steeper the first fall and the longer the "
-                   "cold tail")
-          .number("initial-temperature", &AnnealOptions::initial_temperature, 0.0, kUnbounded,
-                  "the temperature of the first move, in units of the score; 0 sets it from sampled moves")
-          .number("initial-acceptance", &AnnealOptions::initial_acceptance, 0.01, 0.99,
-                  "the probability of accepting, at the start, a worsening move of the average size among the "
-                  "sampled moves")
-          .only_with("initial-temperature", {"0"}, "which is given")
-          .integer("temperature-samples", &AnnealOptions::temperature_samples, 1, 100000,
-                   "moves from the initial set evaluated to set the initial temperature (at most a tenth of the "
-                   "budget)")
-          .only_with("initial-temperature", {"0"}, "which is given")
-          .number("final-ratio", &AnnealOptions::final_ratio, 1e-12, 1.0,
-                  "the temperature at the end of each cycle, over the initial temperature")
-          .integer("reheats", &AnnealOptions::reheats, 0, 1000,
-                   "times the temperature goes back up to the initial one, from the best set so far; the budget "
-                   "is split into reheats + 1 equal cycles")
-          .integer("frozen-moves", &AnnealOptions::frozen_moves, 0, 1000000000,
-                   "moves in a row that evaluate nothing (every set reached is known or refused) after which the "
-                   "chain is frozen and reheats from the best set, cooling again over what is left of its cycle; 0 "
-                   "never")
-          .integer("move-candidates", &AnnealOptions::move_candidates, 1, 64,
-                   "moves drawn for each move made: the one whose support-value bound is largest is tried")
-          .integer("near-choices", &AnnealOptions::near_choices, 1, 1000000,
-                   "the fewest candidates a near move chooses among: when the radius holds fewer, the nearest "
-                   "ones beyond it")
-          .number("global-moves", &AnnealOptions::global_moves, 0.0, 1.0,
-                  "the probability that a replacement comes from anywhere among the candidates rather than from "
-                  "near the member it replaces")
-          .integer("evaluations-per-candidate", &AnnealOptions::evaluations_per_candidate, 1LL, 1000000LL,
-                   "the evaluation budget when --max-evaluations is not given: this many per candidate, at most " +
-                       std::to_string(AnnealSolver::kDefaultBudgetCap) + " in all")
-          .choice("distance", &AnnealOptions::distance, distance_kind_names(),
-                  "how far a move reaches, and the farthest-point sequence of --init paper: shortest paths over "
-                  "neighbours, each step the distance between centres (euclidean) or 1 (discrete)")
-          .choice("neighborhood", &AnnealOptions::neighborhood, neighborhood_names(),
-                  "3D neighbours for those paths: triangles sharing an edge (standard) or a vertex (extended)")
-          .flag("prune", &AnnealOptions::prune,
-                "evaluate every move instead of refusing, unevaluated, those whose support-value bound lies below "
-                "the acceptance threshold drawn for them");
+  static const auto declared = [] {
+    constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+    SettingsDeclaration<AnnealOptions> declaring;
+    declaring
+        .text("init", &AnnealOptions::init,
+              "the set the chain begins with: paper (the first m elements of the farthest-point sequence from "
+              "the element closest to the centroid), swap (the swap's result, which may spend up to half the "
+              "budget) or m element ids (3,17,42)")
+        .choice("cooling", &AnnealOptions::cooling, cooling_names(),
+                "how the temperature falls over a cycle: geometric (the same factor every move) or ingber "
+                "(T0 exp(-c k^(1/D)), very fast annealing as in GraspIt!)")
+        .integer("ingber-dimensions", &AnnealOptions::ingber_dimensions, 1, 64,
+                 "Ingber's D, for --cooling ingber: the larger, the steeper the first fall and the longer the "
+                 "cold tail")
+        .number("initial-temperature", &AnnealOptions::initial_temperature, 0.0, kUnbounded,
+                "the temperature of the first move, in units of the score; 0 sets it from sampled moves")
+        .number("initial-acceptance", &AnnealOptions::initial_acceptance, 0.01, 0.99,
+                "the probability of accepting, at the start, a worsening move of the average size among the "
+                "sampled moves")
+        .only_with("initial-temperature", {"0"}, "which is given")
+        .integer("temperature-samples", &AnnealOptions::temperature_samples, 1, 100000,
+                 "moves from the initial set evaluated to set the initial temperature (at most a tenth of the "
+                 "budget)")
+        .only_with("initial-temperature", {"0"}, "which is given")
+        .number("final-ratio", &AnnealOptions::final_ratio, 1e-12, 1.0,
+                "the temperature at the end of each cycle, over the initial temperature")
+        .integer("reheats", &AnnealOptions::reheats, 0, 1000,
+                 "times the temperature goes back up to the initial one, from the best set so far; the budget "
+                 "is split into reheats + 1 equal cycles")
+        .integer("frozen-moves", &AnnealOptions::frozen_moves, 0, 1000000000,
+                 "moves in a row that evaluate nothing (every set reached is known or refused) after which the "
+                 "chain is frozen and reheats from the best set, cooling again over what is left of its cycle; 0 "
+                 "never")
+        .integer("move-candidates", &AnnealOptions::move_candidates, 1, 64,
+                 "moves drawn for each move made: the one whose support-value bound is largest is tried")
+        .integer("near-choices", &AnnealOptions::near_choices, 1, 1000000,
+                 "the fewest candidates a near move chooses among: when the radius holds fewer, the nearest "
+                 "ones beyond it")
+        .number("global-moves", &AnnealOptions::global_moves, 0.0, 1.0,
+                "the probability that a replacement comes from anywhere among the candidates rather than from "
+                "near the member it replaces")
+        .integer("evaluations-per-candidate", &AnnealOptions::evaluations_per_candidate, 1LL, 1000000LL,
+                 "the evaluation budget when --max-evaluations is not given: this many per candidate, at most " +
+                     std::to_string(AnnealSolver::kDefaultBudgetCap) + " in all");
+    declare_path_settings(declaring, &AnnealOptions::distance, &AnnealOptions::neighborhood,
+                          "how far a move reaches, and the farthest-point sequence of --init paper");
+    declaring.flag("prune", &AnnealOptions::prune,
+                   "evaluate every move instead of refusing, unevaluated, those whose support-value bound lies below "
+                   "the acceptance threshold drawn for them");
+    return declaring;
+  }();
   return declared;
 }
 

@@ -2,7 +2,7 @@
 
 #include <holdfast/element_ids.h>
 #include <holdfast/parallel.h>
-
+#include <holdfast/path_settings.h>
 #include <holdfast/random.h>
 #include <holdfast/support_bound.h>
 #include <holdfast/text_parsing.h>
@@ -324,18 +324,17 @@ Walk plan_walk(const SwapOptions& options_, std::uint64_t seed, const Problem& p
 }  // namespace
 
 const SettingsDeclaration<SwapOptions>& SwapOptions::declaration() {
+  // Farthest-point (deterministic) sampling alone measures distances.
+  const auto deterministic_only = [](SettingsDeclaration<SwapOptions>& setting) {
+    setting.only_with("sampling", {"deterministic"}, "which measures no distances");
+  };
   static const auto declared =
-      SettingsDeclaration<SwapOptions>()
-          .choice("sampling", &SwapOptions::sampling, sampling_names(),
-                  "the order in which a walk tries elements: deterministic (farthest point first), random "
-                  "(seeded) or manual (the --candidates order)")
-          .choice("distance", &SwapOptions::distance, distance_kind_names(),
-                  "farthest-point distance: shortest paths over neighbours, each step the distance between "
-                  "centres (euclidean) or 1 (discrete)")
-          .only_with("sampling", {"deterministic"}, "which measures no distances")
-          .choice("neighborhood", &SwapOptions::neighborhood, neighborhood_names(),
-                  "3D neighbours for those paths: triangles sharing an edge (standard) or a vertex (extended)")
-          .only_with("sampling", {"deterministic"}, "which measures no distances")
+      declare_path_settings(SettingsDeclaration<SwapOptions>().choice(
+                                "sampling", &SwapOptions::sampling, sampling_names(),
+                                "the order in which a walk tries elements: deterministic (farthest point first), "
+                                "random (seeded) or manual (the --candidates order)"),
+                            &SwapOptions::distance, &SwapOptions::neighborhood, "farthest-point distance",
+                            deterministic_only)
           .list("starts", &SwapOptions::starts,
                 ListItems{{"closest", "furthest", "random"}, "element ids", is_element_id},
                 "one walk from each start (closest to or furthest from the centroid, seeded random, or an "
