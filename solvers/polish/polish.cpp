@@ -15,21 +15,33 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace holdfast {
 namespace {
 
 constexpr const char* kInitSwap = "swap";
 
+// Each algorithm once: its name (--polish-algorithm) and the NLopt algorithm it runs.
+struct AlgorithmEntry {
+  PolishAlgorithm value;
+  const char* name;
+  nlopt::algorithm nlopt;
+};
+constexpr AlgorithmEntry kAlgorithms[] = {
+    {PolishAlgorithm::bobyqa, "bobyqa", nlopt::LN_BOBYQA},
+    {PolishAlgorithm::cobyla, "cobyla", nlopt::LN_COBYLA},
+    {PolishAlgorithm::nelder_mead, "nelder-mead", nlopt::LN_NELDERMEAD},
+    {PolishAlgorithm::sbplx, "sbplx", nlopt::LN_SBPLX},
+    {PolishAlgorithm::direct, "direct", nlopt::GN_DIRECT_L},
+};
+
 nlopt::algorithm nlopt_algorithm(PolishAlgorithm algorithm) {
-  switch (algorithm) {
-    case PolishAlgorithm::bobyqa: return nlopt::LN_BOBYQA;
-    case PolishAlgorithm::cobyla: return nlopt::LN_COBYLA;
-    case PolishAlgorithm::nelder_mead: return nlopt::LN_NELDERMEAD;
-    case PolishAlgorithm::sbplx: return nlopt::LN_SBPLX;
-    case PolishAlgorithm::direct: return nlopt::GN_DIRECT_L;
+  for (const auto& entry : kAlgorithms) {
+    if (entry.value == algorithm) return entry.nlopt;
   }
-  return nlopt::LN_BOBYQA;
+  return nlopt::LN_BOBYQA;  // not reached: every value has an entry
 }
 
 [[noreturn]] void refuse_init(const std::string& value, const std::string& why) {
@@ -226,11 +238,11 @@ std::vector<Contact> by_element(std::vector<Contact> contacts) {
 }  // namespace
 
 const NameTable<PolishAlgorithm>& polish_algorithm_names() {
-  static const NameTable<PolishAlgorithm> names("polish algorithm", {{PolishAlgorithm::bobyqa, "bobyqa"},
-                                                                     {PolishAlgorithm::cobyla, "cobyla"},
-                                                                     {PolishAlgorithm::nelder_mead, "nelder-mead"},
-                                                                     {PolishAlgorithm::sbplx, "sbplx"},
-                                                                     {PolishAlgorithm::direct, "direct"}});
+  static const NameTable<PolishAlgorithm> names = [] {
+    std::vector<NameTable<PolishAlgorithm>::Name> listed;
+    for (const auto& entry : kAlgorithms) listed.push_back({entry.value, entry.name});
+    return NameTable<PolishAlgorithm>("polish algorithm", std::move(listed));
+  }();
   return names;
 }
 
