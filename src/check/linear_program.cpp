@@ -1,5 +1,7 @@
 #include "check/linear_program.h"
 
+#include <holdfast/name_table.h>
+
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
@@ -186,19 +188,12 @@ void IpoptSettings::validate() const {
 }
 
 std::string to_string(LpStatus status) {
-  switch (status) {
-    case LpStatus::optimal:
-      return "optimal";
-    case LpStatus::acceptable:
-      return "acceptable";
-    case LpStatus::infeasible:
-      return "infeasible";
-    case LpStatus::skipped:
-      return "skipped";
-    case LpStatus::failed:
-      break;
-  }
-  return "failed";
+  static const NameTable<LpStatus> names("LP status", {{LpStatus::optimal, "optimal"},
+                                                       {LpStatus::acceptable, "acceptable"},
+                                                       {LpStatus::infeasible, "infeasible"},
+                                                       {LpStatus::failed, "failed"},
+                                                       {LpStatus::skipped, "skipped"}});
+  return names.to_string(status);
 }
 
 LpSolution solve_linear_program(const LinearProgram& lp, const IpoptSettings& settings) {

@@ -2,6 +2,7 @@
 
 #include "check/ray_lp.h"
 
+#include <holdfast/name_table.h>
 #include <holdfast/random.h>
 
 #include <Eigen/SVD>
@@ -261,17 +262,11 @@ void CheckOptions::validate() const {
 }
 
 std::string to_string(RaySource source) {
-  switch (source) {
-    case RaySource::critical:
-      return "critical";
-    case RaySource::axis:
-      return "axis";
-    case RaySource::random:
-      return "random";
-    case RaySource::descent:
-      break;
-  }
-  return "descent";
+  static const NameTable<RaySource> names("ray source", {{RaySource::critical, "critical"},
+                                                         {RaySource::axis, "axis"},
+                                                         {RaySource::random, "random"},
+                                                         {RaySource::descent, "descent"}});
+  return names.to_string(source);
 }
 
 Claim kernel_claim(const Eigen::MatrixXd& wrenches, Kernel kernel) {
