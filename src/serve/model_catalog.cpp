@@ -112,20 +112,14 @@ std::shared_ptr<const Model> ModelCatalog::load(const std::string& name, const f
 nlohmann::json ModelCatalog::list() {
   std::map<std::string, fs::path> files;  // name -> path; the first folder wins
   const auto add_folder = [&files](const fs::path& folder, const std::string& prefix) {
-    std::error_code error;
-    fs::recursive_directory_iterator it(folder, fs::directory_options::skip_permission_denied, error), end;
-    for (; !error && it != end; it.increment(error)) {
-      if (it.depth() > 8) {
-        it.disable_recursion_pending();
-        continue;
-      }
+    for_each_below(folder, 8, [&](const fs::directory_entry& entry) {
       std::error_code kind_error;
-      if (!it->is_regular_file(kind_error)) continue;
-      const std::string name = prefix + it->path().lexically_relative(folder).generic_string();
-      if (!is_model_file_name(name) || files.count(name)) continue;
+      if (!entry.is_regular_file(kind_error)) return;
+      const std::string name = prefix + entry.path().lexically_relative(folder).generic_string();
+      if (!is_model_file_name(name) || files.count(name)) return;
       // Listed only when a request for the name would find it: a link out of the folder is not.
-      if (is_inside(folder, it->path())) files.emplace(name, it->path());
-    }
+      if (is_inside(folder, entry.path())) files.emplace(name, entry.path());
+    });
   };
   for (const auto& folder : folders_) add_folder(folder, "");
   add_folder(upload_folder_, kUploads);

@@ -44,19 +44,13 @@ nlohmann::json RunCatalog::list() const {
   std::map<std::string, fs::path> logs;
   for (const auto& folder : folders_) {
     if (harness::holds_run_log(folder.string())) logs.emplace(folder.filename().string(), folder);
-    std::error_code error;
-    fs::recursive_directory_iterator it(folder, fs::directory_options::skip_permission_denied, error), end;
-    for (; !error && it != end; it.increment(error)) {
-      if (it.depth() > 6) {
-        it.disable_recursion_pending();
-        continue;
-      }
+    for_each_below(folder, 6, [&](const fs::directory_entry& entry) {
       std::error_code kind_error;
-      if (!it->is_directory(kind_error) || !is_inside(folder, it->path())) continue;
-      if (harness::holds_run_log(it->path().string())) {
-        logs.emplace(it->path().lexically_relative(folder).generic_string(), it->path());
+      if (!entry.is_directory(kind_error) || !is_inside(folder, entry.path())) return;
+      if (harness::holds_run_log(entry.path().string())) {
+        logs.emplace(entry.path().lexically_relative(folder).generic_string(), entry.path());
       }
-    }
+    });
   }
   nlohmann::json list = nlohmann::json::array();
   for (const auto& [name, path] : logs) {

@@ -45,4 +45,16 @@ std::optional<fs::path> resolve_inside(const fs::path& root, const std::string& 
   return full;
 }
 
+void for_each_below(const fs::path& folder, int max_depth, const std::function<void(const fs::directory_entry&)>& visit) {
+  std::error_code error;
+  fs::recursive_directory_iterator it(folder, fs::directory_options::skip_permission_denied, error), end;
+  for (; !error && it != end; it.increment(error)) {
+    if (it.depth() > max_depth) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    visit(*it);
+  }
+}
+
 }  // namespace holdfast::serve

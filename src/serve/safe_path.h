@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -15,5 +16,10 @@ std::optional<std::filesystem::path> resolve_inside(const std::filesystem::path&
 
 // True when `path` (resolved) is `root` (resolved) or lies under it.
 bool is_inside(const std::filesystem::path& root, const std::filesystem::path& path);
+
+// Calls `visit` on every entry below `folder` down to `max_depth` folders deep, skipping what it
+// may not read and stopping quietly on an error: a served folder is listed as far as it can be.
+void for_each_below(const std::filesystem::path& folder, int max_depth,
+                    const std::function<void(const std::filesystem::directory_entry&)>& visit);
 
 }  // namespace holdfast::serve
