@@ -71,6 +71,14 @@ add_library(holdfast_warnings INTERFACE)
 target_compile_options(holdfast_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${HOLDFAST_WARNINGS_AS_ERRORS}>:-Werror>)
 
+# holdfast_library(NAME SOURCES...): the static library of one part of src/, holdfast_NAME, also
+# named holdfast::NAME, whose headers its users include as <NAME/...> (from src/).
+function(holdfast_library name)
+  add_library(holdfast_${name} STATIC ${ARGN})
+  add_library(holdfast::${name} ALIAS holdfast_${name})
+  target_include_directories(holdfast_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+endfunction()
+
 add_subdirectory(src)
 add_subdirectory(solvers)
 add_subdirectory(src/check)

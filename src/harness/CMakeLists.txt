@@ -24,7 +24,7 @@ if(GIT_FOUND)
 endif()
 configure_file(build_info.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp @ONLY)
 
-add_library(holdfast_harness STATIC
+holdfast_library(harness
   ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp
   machine_info.cpp
   number_list.cpp
@@ -43,8 +43,6 @@ add_library(holdfast_harness STATIC
   regression.cpp
   recommend.cpp
 )
-add_library(holdfast::harness ALIAS holdfast_harness)
-target_include_directories(holdfast_harness PUBLIC ${PROJECT_SOURCE_DIR}/src)  # <harness/...>
 target_link_libraries(holdfast_harness
   PUBLIC holdfast::core holdfast::solvers nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus Threads::Threads holdfast_warnings)

@@ -21,7 +21,7 @@ foreach(script HOLDFAST_THREE_JS HOLDFAST_ORBIT_CONTROLS_JS HOLDFAST_CHART_JS)
   endif()
 endforeach()
 
-add_library(holdfast_serve STATIC
+holdfast_library(serve
   safe_path.cpp
   request_json.cpp
   model_catalog.cpp
@@ -34,8 +34,6 @@ add_library(holdfast_serve STATIC
   routes.cpp
   server.cpp
 )
-add_library(holdfast::serve ALIAS holdfast_serve)
-target_include_directories(holdfast_serve PUBLIC ${PROJECT_SOURCE_DIR}/src)  # <serve/...>
 target_link_libraries(holdfast_serve
   PUBLIC holdfast::core holdfast::harness holdfast::report holdfast::api nlohmann_json::nlohmann_json PkgConfig::HTTPLIB
          Threads::Threads
