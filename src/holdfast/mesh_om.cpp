@@ -18,6 +18,13 @@ namespace holdfast {
 namespace mesh_formats {
 namespace {
 
+// The four colour types a reader may deliver for an element of `Handle`: holdfast uses none.
+#define HOLDFAST_IGNORED_COLOURS(Handle)                       \
+  void set_color(Handle, const OpenMesh::Vec3uc&) override {} \
+  void set_color(Handle, const OpenMesh::Vec4uc&) override {} \
+  void set_color(Handle, const OpenMesh::Vec3f&) override {}  \
+  void set_color(Handle, const OpenMesh::Vec4f&) override {}
+
 // Collects vertices and faces exactly as the reader delivers them, without building topology,
 // so that nothing is merged, dropped or reordered on the way.
 class RawImporter : public OpenMesh::IO::BaseImporter {
@@ -56,10 +63,7 @@ class RawImporter : public OpenMesh::IO::BaseImporter {
   void set_halfedge(VertexHandle, HalfedgeHandle) override {}
   void set_normal(VertexHandle, const OpenMesh::Vec3f&) override {}
   void set_normal(VertexHandle, const OpenMesh::Vec3d&) override {}
-  void set_color(VertexHandle, const OpenMesh::Vec3uc&) override {}
-  void set_color(VertexHandle, const OpenMesh::Vec4uc&) override {}
-  void set_color(VertexHandle, const OpenMesh::Vec3f&) override {}
-  void set_color(VertexHandle, const OpenMesh::Vec4f&) override {}
+  HOLDFAST_IGNORED_COLOURS(VertexHandle)
   void set_texcoord(VertexHandle, const OpenMesh::Vec2f&) override {}
   void set_status(VertexHandle, const StatusInfo&) override {}
   void set_next(HalfedgeHandle, HalfedgeHandle) override {}
@@ -69,17 +73,11 @@ class RawImporter : public OpenMesh::IO::BaseImporter {
   void set_texcoord(VertexHandle, const OpenMesh::Vec3f&) override {}
   void set_texcoord(HalfedgeHandle, const OpenMesh::Vec3f&) override {}
   void set_status(HalfedgeHandle, const StatusInfo&) override {}
-  void set_color(EdgeHandle, const OpenMesh::Vec3uc&) override {}
-  void set_color(EdgeHandle, const OpenMesh::Vec4uc&) override {}
-  void set_color(EdgeHandle, const OpenMesh::Vec3f&) override {}
-  void set_color(EdgeHandle, const OpenMesh::Vec4f&) override {}
+  HOLDFAST_IGNORED_COLOURS(EdgeHandle)
   void set_status(EdgeHandle, const StatusInfo&) override {}
   void set_normal(FaceHandle, const OpenMesh::Vec3f&) override {}
   void set_normal(FaceHandle, const OpenMesh::Vec3d&) override {}
-  void set_color(FaceHandle, const OpenMesh::Vec3uc&) override {}
-  void set_color(FaceHandle, const OpenMesh::Vec4uc&) override {}
-  void set_color(FaceHandle, const OpenMesh::Vec3f&) override {}
-  void set_color(FaceHandle, const OpenMesh::Vec4f&) override {}
+  HOLDFAST_IGNORED_COLOURS(FaceHandle)
   void set_status(FaceHandle, const StatusInfo&) override {}
   void add_texture_information(int, std::string) override {}
 
@@ -89,6 +87,8 @@ class RawImporter : public OpenMesh::IO::BaseImporter {
     return VertexHandle(static_cast<int>(points.size()) - 1);
   }
 };
+
+#undef HOLDFAST_IGNORED_COLOURS
 
 // Runs one OpenMesh read of `path`, an InputError when it fails, with OpenMesh's chatter kept
 // off standard error.
