@@ -1,7 +1,5 @@
 #include "holdfast/element_graph.h"
 
-#include "holdfast/enum_names.h"
-
 #include <functional>
 #include <limits>
 #include <queue>

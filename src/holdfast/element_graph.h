@@ -2,8 +2,8 @@
 // step costing 1 (discrete) or the Euclidean distance between the two centres (euclidean).
 #pragma once
 
+#include "holdfast/enum_names.h"
 #include "holdfast/model.h"
-#include "holdfast/name_table.h"
 
 #include <string>
 #include <vector>
@@ -11,9 +11,7 @@
 namespace holdfast {
 
 enum class DistanceKind { euclidean, discrete };
-const NameTable<DistanceKind>& distance_kind_names();
-std::string to_string(DistanceKind kind);
-DistanceKind distance_kind_from_string(const std::string& name);  // throws std::invalid_argument
+HOLDFAST_DECLARE_ENUM_NAMES(DistanceKind, distance_kind);
 
 class ElementGraph {
  public:
