@@ -1,3 +1,4 @@
+#include "limit_checks.h"
 #include "test_support.h"
 
 #include <anneal/anneal.h>
@@ -237,17 +238,10 @@ TEST(Anneal, HonoursTheEvaluationTargetTimeAndCancelLimits) {
   const Result full = AnnealSolver({}, seeded(1)).solve(problem, more);
   Termination target = more;
   target.target_quality = 0.5 * full.quality.q1;
-  const Result reached = AnnealSolver({}, seeded(1)).solve(problem, target);
-  EXPECT_EQ(reached.status, Status::target_reached);
-  EXPECT_GE(reached.quality.q1, *target.target_quality);
-  EXPECT_LT(reached.evaluations, full.evaluations);
+  const auto run = [&](const Termination& limits) { return AnnealSolver({}, seeded(1)).solve(problem, limits); };
+  test::expect_stops_at_target(run, target, full);
 
-  const std::atomic<bool> cancelled{true};
-  Termination cancel;
-  cancel.cancel = &cancelled;
-  const Result stopped = AnnealSolver({}, seeded(1)).solve(problem, cancel);
-  EXPECT_EQ(stopped.status, Status::cancelled);
-  EXPECT_EQ(stopped.elements.size(), 5u);
+  EXPECT_EQ(test::expect_cancelled(run).elements.size(), 5u);
 
   Termination time;
   time.time_limit = 1e-9;

@@ -1,5 +1,6 @@
 // polish (solvers/polish/polish.h): the refinement of discrete results, its settings and limits,
 // and --polish on the command line.
+#include "limit_checks.h"
 #include "test_support.h"
 
 #include <exhaustive/exhaustive.h>
@@ -14,7 +15,6 @@
 
 #include <Eigen/Geometry>
 
-#include <atomic>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -319,16 +319,10 @@ TEST(PolishSolver, HonoursTheEvaluationTimeTargetAndCancelLimits) {
 
   Termination target;
   target.target_quality = 1.1 * start_q1;
-  const Result reached = solver.solve(problem, target);
-  EXPECT_EQ(reached.status, Status::target_reached);
-  EXPECT_GE(reached.quality.q1, *target.target_quality);
-  EXPECT_LT(reached.evaluations, free_run.evaluations);
+  const auto run = [&](const Termination& limits) { return solver.solve(problem, limits); };
+  test::expect_stops_at_target(run, target, free_run);
 
-  const std::atomic<bool> cancelled{true};
-  Termination cancel;
-  cancel.cancel = &cancelled;
-  const Result stopped = solver.solve(problem, cancel);
-  EXPECT_EQ(stopped.status, Status::cancelled);
+  const Result stopped = test::expect_cancelled(run);
   EXPECT_EQ(stopped.quality.q1, start_q1);
   EXPECT_EQ(stopped.elements, (std::vector<int>{0, 3, 7, 11}));
 
