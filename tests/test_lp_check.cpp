@@ -125,27 +125,17 @@ TEST(LpCheckClosedForm, SimplexMatchesLinearAlgebra) {
   Rng rng(7);
   for (int trial = 0; trial < 8; ++trial) {
     const int d = trial % 2 ? 6 : 3;
-    Eigen::MatrixXd p(d, d + 1);
-    for (int i = 0; i < d; ++i) {
-      for (int r = 0; r < d; ++r) p(r, i) = 2 * rng.uniform() - 1 + (r == i ? 2.0 : 0.0);
-    }
-    p.col(d) = -p.leftCols(d).rowwise().sum() * (0.5 + rng.uniform());
+    Eigen::MatrixXd p = test::simplex_about_origin(rng, d);
+    p.col(d) *= 0.5 + rng.uniform();
     Eigen::MatrixXd system(d + 1, d + 1);
     system << p, Eigen::RowVectorXd::Ones(d + 1);
     const Eigen::VectorXd barycentric = system.fullPivLu().solve(Eigen::VectorXd::Unit(d + 1, d));
     EXPECT_NEAR(check::solve_closure_lp(p).s, barycentric.minCoeff(), 1e-12) << "trial " << trial;
 
     // Facet j omits vertex j; its plane a . x = 1 (the origin is inside, so the offset is > 0).
-    std::vector<Eigen::VectorXd> planes;
+    const std::vector<Eigen::VectorXd> planes = test::simplex_facet_planes(p);
     double q1 = 1e300;
-    for (int omit = 0; omit <= d; ++omit) {
-      Eigen::MatrixXd facet(d, d);
-      for (int i = 0, c = 0; i <= d; ++i) {
-        if (i != omit) facet.col(c++) = p.col(i);
-      }
-      planes.push_back(facet.transpose().fullPivLu().solve(Eigen::VectorXd::Ones(d)));
-      q1 = std::min(q1, 1.0 / planes.back().norm());
-    }
+    for (const auto& a : planes) q1 = std::min(q1, 1.0 / a.norm());
     std::vector<Eigen::VectorXd> directions;
     for (int i = 0; i < 10; ++i) directions.push_back(random_unit(rng, d));
     const auto rays = check::shoot_rays(p, directions);

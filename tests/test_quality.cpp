@@ -52,26 +52,14 @@ TEST(Quality, SimplexAroundTheOriginMatchesLinearAlgebra) {
   for (int trial = 0; trial < 20; ++trial) {
     const int d = trial % 2 ? 6 : 3;
     // d + 1 points whose convex weights 1/(d+1) put the origin strictly inside.
-    Eigen::MatrixXd p(d, d + 1);
-    for (int i = 0; i < d; ++i) {
-      for (int r = 0; r < d; ++r) p(r, i) = 2 * rng.uniform() - 1 + (r == i ? 2.0 : 0.0);
-    }
-    p.col(d) = -p.leftCols(d).rowwise().sum();
+    const Eigen::MatrixXd p = test::simplex_about_origin(rng, d);
     const Quality q = compute_quality(p);
     // Volume |det(p_i - p_0)| / d!; each facet omits one vertex.
     Eigen::MatrixXd edges(d, d);
     for (int i = 1; i <= d; ++i) edges.col(i - 1) = p.col(i) - p.col(0);
     EXPECT_NEAR(q.q2, std::abs(edges.determinant()) / factorial(d), 1e-9 * q.q2);
     double q1 = 1e300;
-    for (int omit = 0; omit <= d; ++omit) {
-      Eigen::MatrixXd facet(d, d);
-      for (int i = 0, c = 0; i <= d; ++i) {
-        if (i != omit) facet.col(c++) = p.col(i);
-      }
-      // The facet's hyperplane a . x = 1 through its d vertices: a = facet^-T 1.
-      const Eigen::VectorXd a = facet.transpose().fullPivLu().solve(Eigen::VectorXd::Ones(d));
-      q1 = std::min(q1, 1.0 / a.norm());
-    }
+    for (const auto& a : test::simplex_facet_planes(p)) q1 = std::min(q1, 1.0 / a.norm());
     EXPECT_NEAR(q.q1, q1, 1e-9 * q1);
   }
 }

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
@@ -197,6 +198,29 @@ std::vector<int> random_subset(Rng& rng, int n, int m) {
   rng.shuffle(all);
   all.resize(m);
   return all;
+}
+
+Eigen::MatrixXd simplex_about_origin(Rng& rng, int d) {
+  Eigen::MatrixXd p(d, d + 1);
+  for (int i = 0; i < d; ++i) {
+    for (int r = 0; r < d; ++r) p(r, i) = 2 * rng.uniform() - 1 + (r == i ? 2.0 : 0.0);
+  }
+  p.col(d) = -p.leftCols(d).rowwise().sum();
+  return p;
+}
+
+std::vector<Eigen::VectorXd> simplex_facet_planes(const Eigen::MatrixXd& simplex) {
+  const auto d = simplex.rows();
+  std::vector<Eigen::VectorXd> planes;
+  for (Eigen::Index omit = 0; omit <= d; ++omit) {
+    Eigen::MatrixXd facet(d, d);
+    for (Eigen::Index i = 0, c = 0; i <= d; ++i) {
+      if (i != omit) facet.col(c++) = simplex.col(i);
+    }
+    // Through its d vertices: a = facet^-T 1.
+    planes.push_back(facet.transpose().fullPivLu().solve(Eigen::VectorXd::Ones(d)));
+  }
+  return planes;
 }
 
 Eigen::MatrixXd hypercube_vertices(int d) {

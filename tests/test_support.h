@@ -79,6 +79,12 @@ Eigen::MatrixXd hypercube_vertices(int d);
 Eigen::MatrixXd cross_polytope_vertices(int d);
 // The largest column norm of W (the wrench scale tolerances are taken against).
 double largest_norm(const Eigen::MatrixXd& wrenches);
+// d + 1 points (columns) about the origin: 2 e_i plus uniform noise in [-1, 1) on every entry
+// (drawn column by column), and the last minus their sum, so that weights 1/(d + 1) balance at 0.
+Eigen::MatrixXd simplex_about_origin(Rng& rng, int d);
+// The facet planes a . x = 1 of the simplex of d + 1 columns with the origin inside, a_j that of
+// the facet omitting vertex j: the facet's distance from the origin is 1 / |a_j|.
+std::vector<Eigen::VectorXd> simplex_facet_planes(const Eigen::MatrixXd& simplex);
 
 // --- Independent computations, deliberately naive -------------------------------------------
 
