@@ -468,27 +468,28 @@ TEST(CliSolvers, JsonListsTheSolversWithTheDefaultsOfTheirOptions) {
 
 // ------------------------------------------------------------------------------------ info
 
-TEST(CliInfo, JsonForTheSquare) {
-  const json info = run_json({"info", dataset("square.xy"), "--json"});
-  EXPECT_EQ(info.at("dimension"), 2);
-  EXPECT_EQ(info.at("elements"), 4);
-  EXPECT_EQ(info.at("vertices"), 4);
+namespace {
+
+// `info DATASET --json` of a closed model: its counts, and its centroid and rho to 1e-15.
+void expect_info(const std::string& name, int elements, int vertices, const std::vector<double>& centroid, double rho) {
+  const json info = run_json({"info", dataset(name), "--json"});
+  EXPECT_EQ(info.at("dimension"), centroid.size());
+  EXPECT_EQ(info.at("elements"), elements);
+  EXPECT_EQ(info.at("vertices"), vertices);
   EXPECT_EQ(info.at("closed"), true);
-  ASSERT_EQ(info.at("centroid").size(), 2u);
-  EXPECT_NEAR(info["centroid"][0].get<double>(), 0.5, 1e-15);
-  EXPECT_NEAR(info["centroid"][1].get<double>(), 0.5, 1e-15);
-  EXPECT_NEAR(info.at("rho").get<double>(), kSqrt2 / 2, 1e-15);  // centre to a corner
+  ASSERT_EQ(info.at("centroid").size(), centroid.size());
+  for (std::size_t k = 0; k < centroid.size(); ++k) EXPECT_NEAR(info["centroid"][k].get<double>(), centroid[k], 1e-15);
+  EXPECT_NEAR(info.at("rho").get<double>(), rho, 1e-15);
+}
+
+}  // namespace
+
+TEST(CliInfo, JsonForTheSquare) {
+  expect_info("square.xy", 4, 4, {0.5, 0.5}, kSqrt2 / 2);  // rho: centre to a corner
 }
 
 TEST(CliInfo, JsonForTheCube) {
-  const json info = run_json({"info", dataset("cube.off"), "--json"});
-  EXPECT_EQ(info.at("dimension"), 3);
-  EXPECT_EQ(info.at("elements"), 12);
-  EXPECT_EQ(info.at("vertices"), 8);
-  EXPECT_EQ(info.at("closed"), true);
-  ASSERT_EQ(info.at("centroid").size(), 3u);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(info["centroid"][k].get<double>(), 0.0, 1e-15);
-  EXPECT_NEAR(info.at("rho").get<double>(), std::sqrt(3.0), 1e-15);  // 0 to (1,1,1)
+  expect_info("cube.off", 12, 8, {0.0, 0.0, 0.0}, std::sqrt(3.0));  // rho: 0 to (1,1,1)
 }
 
 TEST(CliInfo, RefineMultipliesElements) {
@@ -1132,6 +1133,18 @@ Interrupted interrupt_run(const std::vector<std::string>& args, int signal_numbe
   return signal_run(args, {{signal_number, delay}});
 }
 
+// A forced end after `signals`: exit status 3, `says` as the one line on standard error, nothing
+// on standard output. Returned for its timing.
+Interrupted expect_forced_end(const std::vector<std::string>& args, const std::vector<SignalAt>& signals,
+                              const std::string& says) {
+  const Interrupted run = signal_run(args, signals);
+  EXPECT_TRUE(run.exited) << "killed instead of a forced end\n" << run.err;
+  EXPECT_EQ(run.status, 3) << run.err;
+  EXPECT_EQ(run.err, "holdfast: forced end: " + says + "; nothing more is written\n");
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  return run;
+}
+
 }  // namespace
 
 // SPEC 5: SIGINT and SIGTERM stop a search at its next step; the best set so far is printed
@@ -1233,21 +1246,13 @@ TEST(CliProcess, AForcedEndSaysSoAndExits3) {
   ASSERT_GE(writer, 0);
   const std::vector<std::string> args = {"search", pipe, "--points", "3", "--json"};
 
-  const Interrupted grace = signal_run(args, {{SIGTERM, 0.2}, {SIGTERM, 0.2, true}});
-  ASSERT_TRUE(grace.exited) << "killed instead of a forced end\n" << grace.err;
-  EXPECT_EQ(grace.status, 3) << grace.err;
-  EXPECT_EQ(grace.err, "holdfast: forced end: the interrupted command did not stop within 5 s of the second signal; "
-                       "nothing more is written\n");
-  EXPECT_TRUE(grace.out.empty()) << grace.out;
+  const Interrupted grace = expect_forced_end(args, {{SIGTERM, 0.2}, {SIGTERM, 0.2, true}},
+                                              "the interrupted command did not stop within 5 s of the second signal");
   EXPECT_GE(grace.seconds_after_last_signal, 4.9);
   EXPECT_LT(grace.seconds_after_last_signal, 15.0);
 
-  const Interrupted third = signal_run(args, {{SIGINT, 0.2}, {SIGINT, 0.2}, {SIGINT, 0.2, true}});
-  ASSERT_TRUE(third.exited) << "killed instead of a forced end\n" << third.err;
-  EXPECT_EQ(third.status, 3) << third.err;
-  EXPECT_EQ(third.err, "holdfast: forced end: a third signal came before the interrupted command could stop; nothing "
-                       "more is written\n");
-  EXPECT_TRUE(third.out.empty()) << third.out;
+  const Interrupted third = expect_forced_end(args, {{SIGINT, 0.2}, {SIGINT, 0.2}, {SIGINT, 0.2, true}},
+                                              "a third signal came before the interrupted command could stop");
   EXPECT_LT(third.seconds_after_last_signal, 4.0);
   close(writer);
 }

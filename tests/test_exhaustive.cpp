@@ -187,14 +187,13 @@ TEST(Exhaustive, NoSubsetIsForceClosure) {
 TEST(Exhaustive, ThreadCountDoesNotChangeTheResult) {
   const Problem problem(test::shared_dataset("lshape.xy", 1), test::contact_settings(0.15), 4);
   const Result one = ExhaustiveSolver({}, threads(1)).solve(problem, Termination{});
-  const Result two = ExhaustiveSolver({}, threads(2)).solve(problem, Termination{});
-  const Result three = ExhaustiveSolver({}, threads(3)).solve(problem, Termination{});
-  test::expect_same_result(one, two, "1 against 2 threads");
-  test::expect_same_result(one, three, "1 against 3 threads");
-  EXPECT_EQ(one.pruned, two.pruned);
-  EXPECT_EQ(one.pruned, three.pruned);
-  EXPECT_EQ(one.bound_evaluations, two.bound_evaluations);
-  EXPECT_EQ(one.bound_evaluations, three.bound_evaluations);
+  for (const int count : {2, 3}) {
+    const Result more = ExhaustiveSolver({}, threads(count)).solve(problem, Termination{});
+    const std::string what = "1 against " + std::to_string(count) + " threads";
+    test::expect_same_result(one, more, what);
+    EXPECT_EQ(one.pruned, more.pruned) << what;
+    EXPECT_EQ(one.bound_evaluations, more.bound_evaluations) << what;
+  }
 }
 
 // Branch and bound returns the plain enumeration's optimum, ties included, on the reference

@@ -24,6 +24,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace holdfast;
@@ -329,52 +330,60 @@ void compare_point_clouds(int count, std::uint64_t seed, Comparison& comparison)
   }
 }
 
+// A part of random contact sets on the planar or solid models: `count` sets (an LP check every
+// `lp_every`), more than `closures` of them force closure, and at least `frictionless_checks`
+// and `friction_checks` LP checks of each friction kind.
+void expect_contact_sets_agree(bool three_d, int count, int max_points, std::uint64_t seed, long long lp_every,
+                               long long closures, int frictionless_checks, int friction_checks) {
+  Comparison comparison(lp_every);
+  compare_contact_sets(three_d, count, max_points, seed, comparison);
+  EXPECT_EQ(comparison.sets, count);
+  EXPECT_GT(comparison.closure, closures);
+  const std::string kind = three_d ? "solid" : "planar";
+  comparison.expect_lp_checked({kind + ", frictionless"}, frictionless_checks);
+  comparison.expect_lp_checked({kind + ", with friction"}, friction_checks);
+  comparison.print(kind + " contact sets");
+}
+
+// A part made by `compare` of `planar` planar sets (seeds.first) then `solid` solid ones (seeds.second):
+// every kind in `kinds` reaches the LP check (every `lp_every`-th set) at least `at_least` times.
+void expect_planar_and_solid_agree(void (*compare)(bool, int, std::uint64_t, Comparison&), long long lp_every,
+                                   int planar, int solid, std::pair<std::uint64_t, std::uint64_t> seeds,
+                                   const std::vector<std::string>& kinds, long long at_least, const std::string& part) {
+  Comparison comparison(lp_every);
+  compare(false, planar, seeds.first, comparison);
+  compare(true, solid, seeds.second, comparison);
+  EXPECT_EQ(comparison.sets, planar + solid);
+  comparison.expect_lp_checked(kinds, at_least);
+  comparison.print(part);
+}
+
 }  // namespace
 
 // The five parts below add up to 108,000 sets; each prints its counts, those of the LP check
 // among them, so that the totals can be read in the test log.
 TEST(InnerPolytope, AgreesWithTheHullOnPlanarContactSets) {
-  Comparison comparison(500);
-  compare_contact_sets(false, 60000, 11, 1, comparison);
-  EXPECT_EQ(comparison.sets, 60000);
-  EXPECT_GT(comparison.closure, 5000);
-  comparison.expect_lp_checked({"planar, frictionless"}, 15);
-  comparison.expect_lp_checked({"planar, with friction"}, 100);
-  comparison.print("planar contact sets");
+  expect_contact_sets_agree(false, 60000, 11, 1, 500, 5000, 15, 100);
 }
 
 TEST(InnerPolytope, AgreesWithTheHullOnSolidContactSets) {
-  Comparison comparison(100);
-  compare_contact_sets(true, 10000, 6, 2, comparison);
-  EXPECT_EQ(comparison.sets, 10000);
-  EXPECT_GT(comparison.closure, 1000);
-  comparison.expect_lp_checked({"solid, frictionless"}, 10);
-  comparison.expect_lp_checked({"solid, with friction"}, 80);
-  comparison.print("solid contact sets");
+  expect_contact_sets_agree(true, 10000, 6, 2, 100, 1000, 10, 80);
 }
 
+// Every kind of degeneracy reaches the LP check.
 TEST(InnerPolytope, AgreesWithTheHullOnDegenerateSets) {
-  Comparison comparison(160);
-  compare_degenerate_sets(false, 15000, 3, comparison);
-  compare_degenerate_sets(true, 5000, 4, comparison);
-  EXPECT_EQ(comparison.sets, 20000);
-  // Every kind of degeneracy reaches the LP check.
-  comparison.expect_lp_checked({"one contact repeated", "a contact doubled", "flat through the origin",
+  expect_planar_and_solid_agree(compare_degenerate_sets, 160, 15000, 5000, {3, 4},
+                                {"one contact repeated", "a contact doubled", "flat through the origin",
                                  "flat off the origin", "origin on a facet", "near-duplicate wrenches",
                                  "scaled by 0.000001", "scaled by 1000000.000000", "in a subspace of codimension 2"},
-                                5);
-  comparison.print("degenerate sets");
+                                5, "degenerate sets");
 }
 
 TEST(InnerPolytope, AgreesWithTheHullOnCollinearAndCoplanarContacts) {
-  Comparison comparison(25);
-  compare_coplanar_contact_sets(false, 2000, 5, comparison);
-  compare_coplanar_contact_sets(true, 1000, 6, comparison);
-  EXPECT_EQ(comparison.sets, 3000);
-  comparison.expect_lp_checked({"collinear contacts", "collinear contacts and one elsewhere", "coplanar contacts",
+  expect_planar_and_solid_agree(compare_coplanar_contact_sets, 25, 2000, 1000, {5, 6},
+                                {"collinear contacts", "collinear contacts and one elsewhere", "coplanar contacts",
                                  "coplanar contacts and one elsewhere"},
-                                15);
-  comparison.print("collinear and coplanar contact sets");
+                                15, "collinear and coplanar contact sets");
 }
 
 TEST(InnerPolytope, AgreesWithTheHullOnPointClouds) {

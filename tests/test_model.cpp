@@ -232,6 +232,20 @@ TEST(Model3d, TranslatedMeshKeepsVolumeAndMovesCentroid) {
 
 // -------------------------------------------------------------------------------------- refusals
 
+namespace {
+
+// `text` read as the polygon file NAME is refused on `line`: the message begins NAME:LINE: and
+// says `says`.
+void expect_polygon_refused(const std::string& text, const std::string& name, long line, const std::string& says) {
+  std::istringstream in(text);
+  const holdfast::test::Caught caught = input_error([&] { read_polygon(in, name); });
+  EXPECT_EQ(caught.line, line);
+  EXPECT_TRUE(contains(caught.message, name + ":" + std::to_string(line) + ":")) << caught.message;
+  EXPECT_TRUE(contains(caught.message, says)) << caught.message;
+}
+
+}  // namespace
+
 TEST(ModelRefusals, PolygonNeedsThreeVertices) {
   const std::string message = input_error([] { Model::polygon(points2({{0, 0}, {1, 0}}), "two.xy"); }).message;
   EXPECT_TRUE(contains(message, "two.xy")) << message;
@@ -241,23 +255,11 @@ TEST(ModelRefusals, PolygonNeedsThreeVertices) {
 
 TEST(ModelRefusals, RepeatedConsecutiveVertexNamesTheLine) {
   // Line 1 comment, 2 blank, vertices on lines 3, 4, 5 (repeat of 4), 6.
-  std::istringstream in("# a square with a doubled corner\n\n0 0\n1 0\n1 0\n1 1\n0 1\n");
-  const holdfast::test::Caught caught = input_error([&] { read_polygon(in, "dup.xy"); });
-  const long line = caught.line;
-  const std::string& message = caught.message;
-  EXPECT_EQ(line, 5);
-  EXPECT_TRUE(contains(message, "dup.xy:5:")) << message;
-  EXPECT_TRUE(contains(message, "repeats")) << message;
+  expect_polygon_refused("# a square with a doubled corner\n\n0 0\n1 0\n1 0\n1 1\n0 1\n", "dup.xy", 5, "repeats");
 }
 
 TEST(ModelRefusals, LastVertexEqualToFirst) {
-  std::istringstream in("0 0\n1 0\n1 1\n0 1\n0 0\n");
-  const holdfast::test::Caught caught = input_error([&] { read_polygon(in, "closed.xy"); });
-  const long line = caught.line;
-  const std::string& message = caught.message;
-  EXPECT_EQ(line, 5);
-  EXPECT_TRUE(contains(message, "closed.xy:5:")) << message;
-  EXPECT_TRUE(contains(message, "last vertex")) << message;
+  expect_polygon_refused("0 0\n1 0\n1 1\n0 1\n0 0\n", "closed.xy", 5, "last vertex");
   // Also without a file: the message still says what is wrong.
   const std::string direct =
       input_error([] { Model::polygon(points2({{0, 0}, {1, 0}, {1, 1}, {0, 0}})); }).message;

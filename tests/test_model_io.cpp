@@ -33,6 +33,19 @@ Caught load_error(const std::string& path) {
   return input_error([&] { load_model(path); });
 }
 
+// DIR/NAME holding `text` is refused: its error names `line` (0: any line) and says every one
+// of `parts`. Returns what was caught, for the checks of one case.
+Caught expect_refused(const std::string& dir, const std::string& name, const std::string& text, long line,
+                      const std::vector<std::string>& parts = {}) {
+  write_text(dir + "/" + name, text);
+  const Caught caught = load_error(dir + "/" + name);
+  if (line > 0) {
+    EXPECT_EQ(caught.line, line) << name << ": " << caught.message;
+  }
+  for (const auto& part : parts) EXPECT_TRUE(contains(caught.message, part)) << name << ": " << caught.message;
+  return caught;
+}
+
 // -------------------------------------------------------------------------- the test mesh
 // The octahedron of octahedron.off scaled by 1.25 and moved by (0.5, -2, 3): every coordinate is
 // exactly a float (multiples of 1/4 below 8).
@@ -357,20 +370,12 @@ TEST(MeshIo, ObjRelativeIndicesSlashFormsAndIgnoredStatements) {
 
 TEST(MeshIo, ObjErrorsNameTheLine) {
   const std::string dir = temp_dir();
-  write_text(dir + "/zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
-  const Caught zero = load_error(dir + "/zero.obj");
-  EXPECT_EQ(zero.line, 4) << zero.message;
-  write_text(dir + "/far.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 9\nf 1 4 3\n");
-  const Caught far = load_error(dir + "/far.obj");
-  EXPECT_EQ(far.line, 7) << far.message;
-  EXPECT_TRUE(contains(far.message, "vertex 8")) << far.message;
-  write_text(dir + "/back.obj", "v 0 0 0\nv 1 0 0\nf -1 -2 -3\n");
-  const Caught back = load_error(dir + "/back.obj");
-  EXPECT_EQ(back.line, 3) << back.message;
-  write_text(dir + "/short.obj", "v 0 0\n");
-  EXPECT_EQ(load_error(dir + "/short.obj").line, 1);
-  write_text(dir + "/empty.obj", "# nothing\n");
-  EXPECT_TRUE(contains(load_error(dir + "/empty.obj").message, "no vertices"));
+  expect_refused(dir, "zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", 4);
+  expect_refused(dir, "far.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 9\nf 1 4 3\n", 7,
+                 {"vertex 8"});
+  expect_refused(dir, "back.obj", "v 0 0 0\nv 1 0 0\nf -1 -2 -3\n", 3);
+  expect_refused(dir, "short.obj", "v 0 0\n", 1);
+  expect_refused(dir, "empty.obj", "# nothing\n", 0, {"no vertices"});
 }
 
 TEST(MeshIo, OffHeaderWithCountsAndComments) {
@@ -391,76 +396,47 @@ TEST(MeshIo, OffHeaderWithCountsAndComments) {
 TEST(MeshIo, OffErrorsNameTheLine) {
   const std::string dir = temp_dir();
   // Ends after 2 of 6 vertices: the last line read is line 4.
-  write_text(dir + "/short.off", "OFF\n6 8 0\n1 0 0\n-1 0 0\n");
-  const Caught short_vertices = load_error(dir + "/short.off");
-  EXPECT_EQ(short_vertices.line, 4) << short_vertices.message;
-  EXPECT_TRUE(contains(short_vertices.message, "2 of 6 vertices")) << short_vertices.message;
+  expect_refused(dir, "short.off", "OFF\n6 8 0\n1 0 0\n-1 0 0\n", 4, {"2 of 6 vertices"});
 
   const std::string vertices = "1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n";
   // Line 3 + 6 vertices = lines 3..8; faces from line 9; the 4th face (line 12) is bad.
-  write_text(dir + "/announce.off", "OFF\n6 8 0\n" + vertices + "3 0 2 4\n3 2 1 4\n3 1 3 4\n4 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n");
-  const Caught announce = load_error(dir + "/announce.off");
-  EXPECT_EQ(announce.line, 12) << announce.message;
-  EXPECT_TRUE(contains(announce.message, "announces 4")) << announce.message;
-
-  write_text(dir + "/extra.off", "OFF\n6 8 0\n" + vertices + "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n\n3 0 1 2\n");
-  const Caught extra = load_error(dir + "/extra.off");
-  EXPECT_EQ(extra.line, 18) << extra.message;
-  EXPECT_TRUE(contains(extra.message, "after the 8 faces")) << extra.message;
-
-  write_text(dir + "/few-faces.off", "OFF\n6 8 0\n" + vertices + "3 0 2 4\n");
-  const Caught few = load_error(dir + "/few-faces.off");
-  EXPECT_TRUE(contains(few.message, "1 of 8 faces")) << few.message;
-
+  expect_refused(dir, "announce.off",
+                 "OFF\n6 8 0\n" + vertices + "3 0 2 4\n3 2 1 4\n3 1 3 4\n4 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n",
+                 12, {"announces 4"});
+  expect_refused(dir, "extra.off",
+                 "OFF\n6 8 0\n" + vertices +
+                     "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n\n3 0 1 2\n",
+                 18, {"after the 8 faces"});
+  expect_refused(dir, "few-faces.off", "OFF\n6 8 0\n" + vertices + "3 0 2 4\n", 0, {"1 of 8 faces"});
   // An index out of range is reported by the model with the face's line (line 10).
-  write_text(dir + "/range.off", "OFF\n6 8 0\n" + vertices + "3 0 2 4\n3 2 1 6\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n");
-  const Caught range = load_error(dir + "/range.off");
-  EXPECT_EQ(range.line, 10) << range.message;
-  EXPECT_TRUE(contains(range.message, dir + "/range.off:10:")) << range.message;
+  expect_refused(dir, "range.off",
+                 "OFF\n6 8 0\n" + vertices + "3 0 2 4\n3 2 1 6\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n",
+                 10, {dir + "/range.off:10:"});
 
-  write_text(dir + "/header.off", "PLY\n6 8 0\n");
-  EXPECT_EQ(load_error(dir + "/header.off").line, 1);
-  write_text(dir + "/count.off", "OFF\nsix 8 0\n");
-  EXPECT_EQ(load_error(dir + "/count.off").line, 2);
-  write_text(dir + "/badvertex.off", "OFF\n6 8 0\n1 0 0\n-1 0\n");
-  EXPECT_EQ(load_error(dir + "/badvertex.off").line, 4);
+  expect_refused(dir, "header.off", "PLY\n6 8 0\n", 1);
+  expect_refused(dir, "count.off", "OFF\nsix 8 0\n", 2);
+  expect_refused(dir, "badvertex.off", "OFF\n6 8 0\n1 0 0\n-1 0\n", 4);
 }
 
 TEST(MeshIo, PlyHeaderErrors) {
   const std::string dir = temp_dir();
-  write_text(dir + "/noend.ply", "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n");
-  const Caught noend = load_error(dir + "/noend.ply");
-  EXPECT_TRUE(contains(noend.message, "end_header")) << noend.message;
-  EXPECT_TRUE(contains(noend.message, dir + "/noend.ply")) << noend.message;
+  expect_refused(dir, "noend.ply", "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n", 0,
+                 {"end_header", dir + "/noend.ply"});
 
   // Without end_header the data lines are taken for header lines: refused, on the first one.
   const Mesh mesh = exact_octahedron();
   std::string text = ply_ascii_text(mesh);
   text.replace(text.find("end_header\n"), 11, "");
-  write_text(dir + "/noend-data.ply", text);
-  const Caught noend_data = load_error(dir + "/noend-data.ply");
-  EXPECT_EQ(noend_data.line, 10) << noend_data.message;
+  expect_refused(dir, "noend-data.ply", text, 10);
 
-  write_text(dir + "/format.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n");
-  const Caught format = load_error(dir + "/format.ply");
-  EXPECT_EQ(format.line, 2) << format.message;
-  EXPECT_TRUE(contains(format.message, "binary_middle_endian")) << format.message;
-
-  write_text(dir + "/noformat.ply", "ply\nelement vertex 0\nend_header\n");
-  EXPECT_TRUE(contains(load_error(dir + "/noformat.ply").message, "format"));
-
-  write_text(dir + "/noface.ply",
-             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-             "end_header\n0 0 0\n1 0 0\n0 1 0\n");
-  const Caught noface = load_error(dir + "/noface.ply");
-  EXPECT_TRUE(contains(noface.message, "'face'")) << noface.message;
-
-  write_text(dir + "/magic.ply", "PLY\nformat ascii 1.0\n");
-  EXPECT_EQ(load_error(dir + "/magic.ply").line, 1);
-
-  write_text(dir + "/type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n");
-  const Caught type = load_error(dir + "/type.ply");
-  EXPECT_EQ(type.line, 4) << type.message;
+  expect_refused(dir, "format.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n", 2, {"binary_middle_endian"});
+  expect_refused(dir, "noformat.ply", "ply\nelement vertex 0\nend_header\n", 0, {"format"});
+  expect_refused(dir, "noface.ply",
+                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                 "end_header\n0 0 0\n1 0 0\n0 1 0\n",
+                 0, {"'face'"});
+  expect_refused(dir, "magic.ply", "PLY\nformat ascii 1.0\n", 1);
+  expect_refused(dir, "type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n", 4);
 }
 
 TEST(MeshIo, PlyDataErrors) {
@@ -664,14 +640,17 @@ TEST(ModelIo, SaveAndLoadRoundTripsEveryDataset) {
   const std::vector<std::string> polygons = {"square.xy", "triangle.xy", "lshape.xy", "rectangle-3x1.xy",
                                              "rectangle-3x1-256.xy", "ellipse-2x1-400.xy"};
   std::vector<std::string> written;
+  // `model` saved as DIR/FILE and loaded back.
+  const auto written_back = [&](const Model& model, const std::string& file) {
+    save_model(model, dir + "/" + file);
+    written.push_back(file);
+    return load_model(dir + "/" + file);
+  };
   for (const auto& name : meshes) {
     const Model model = load_model(dataset(name));
     for (const char* extension : {"off", "obj", "ply", "stl"}) {
-      const std::string path = dir + "/" + name + "." + extension;
-      SCOPED_TRACE(path);
-      save_model(model, path);
-      written.push_back(name + "." + extension);
-      const Model back = load_model(path);
+      SCOPED_TRACE(name + "." + extension);
+      const Model back = written_back(model, name + "." + extension);
       ASSERT_EQ(back.element_count(), model.element_count());
       if (std::string(extension) == "stl") {
         // STL has no shared vertices: the same corners, facet by facet, and the same vertex count
@@ -693,11 +672,8 @@ TEST(ModelIo, SaveAndLoadRoundTripsEveryDataset) {
   for (const auto& name : polygons) {
     const Model model = load_model(dataset(name));
     for (const char* extension : {"xy", "csv"}) {
-      const std::string path = dir + "/" + name + "." + extension;
-      SCOPED_TRACE(path);
-      save_model(model, path);
-      written.push_back(name + "." + extension);
-      const Model back = load_model(path);
+      SCOPED_TRACE(name + "." + extension);
+      const Model back = written_back(model, name + "." + extension);
       EXPECT_EQ(back.vertices(), model.vertices());
       EXPECT_EQ(back.content(), model.content());
     }

@@ -112,32 +112,29 @@ TEST(RegionSelection, NormalAndBoxAgainstTheGeometry) {
   EXPECT_EQ(selected(square, "box:0.9,0.1,1.1,0.9"), std::vector<int>({1}));
 }
 
+// The selection of `settings` on `model` is refused (std::invalid_argument) saying `says`.
+void expect_selection_refused(const CaseSettings& settings, const Model& model, const std::string& says) {
+  try {
+    settings.selection(model);
+    ADD_FAILURE() << "a selection was taken that should be refused with: " << says;
+  } catch (const std::invalid_argument& error) {
+    EXPECT_TRUE(contains(error.what(), says)) << error.what();
+  }
+}
+
 TEST(RegionSelection, ChecksAgainstTheModel) {
   CaseSettings settings;
   settings.regions = parse_regions("normal:0,1:10", "--region");
   const Model cube = load_model(test::dataset("cube.off"));
-  EXPECT_THROW(settings.selection(cube), std::invalid_argument);
-  try {
-    settings.selection(cube);
-  } catch (const std::invalid_argument& error) {
-    EXPECT_TRUE(contains(error.what(), "--region 'normal:0,1:10': a 3D model takes normal:x,y,z:degrees")) << error.what();
-  }
+  expect_selection_refused(settings, cube, "--region 'normal:0,1:10': a 3D model takes normal:x,y,z:degrees");
+  // An empty selection.
   settings.regions = parse_regions("normal:0,0,1:10", "--region");
   settings.excluded_regions = parse_regions("box:-2,-2,0.5,2,2,2", "--exclude-region");
-  try {
-    settings.selection(cube);
-    ADD_FAILURE() << "an empty selection was taken";
-  } catch (const std::invalid_argument& error) {
-    EXPECT_TRUE(contains(error.what(), "selects no element")) << error.what();
-  }
+  expect_selection_refused(settings, cube, "selects no element");
+  // A group of a file without groups.
   settings.excluded_regions.reset();
   settings.regions = parse_regions("group:lid", "--region");
-  try {
-    settings.selection(cube);
-    ADD_FAILURE() << "a group of a file without groups was taken";
-  } catch (const std::invalid_argument& error) {
-    EXPECT_TRUE(contains(error.what(), "has no groups")) << error.what();
-  }
+  expect_selection_refused(settings, cube, "has no groups");
 }
 
 const char* const kGroupedObj =
