@@ -23,11 +23,7 @@
 #include <vector>
 
 using namespace holdfast;
-using holdfast::test::dataset;
-using holdfast::test::shared_dataset;
-using holdfast::test::shared_mesh;
-using holdfast::test::temp_dir;
-using holdfast::test::write_text;
+using namespace holdfast::test;
 
 namespace {
 

@@ -15,13 +15,7 @@
 #include "test_support.h"
 
 using namespace holdfast;
-using holdfast::test::contains;
-using holdfast::test::list_dir;
-using holdfast::test::read_csv_rows;
-using holdfast::test::read_text;
-using holdfast::test::run_cli;
-using holdfast::test::temp_dir;
-using holdfast::test::write_text;
+using namespace holdfast::test;
 
 namespace fs = std::filesystem;
 

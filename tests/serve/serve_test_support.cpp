@@ -9,7 +9,6 @@
 #include <unistd.h>
 
 namespace holdfast::serve::test {
-namespace fs = std::filesystem;
 
 TempFolder::TempFolder() {
   std::string pattern = (fs::temp_directory_path() / "holdfast-serve-test-XXXXXX").string();

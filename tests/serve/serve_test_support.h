@@ -13,6 +13,10 @@
 
 namespace holdfast::serve::test {
 
+// What every serve test names.
+namespace fs = std::filesystem;
+using nlohmann::json;
+
 // A temporary folder removed at the end.
 class TempFolder {
  public:

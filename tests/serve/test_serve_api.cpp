@@ -14,9 +14,6 @@
 namespace holdfast::serve::test {
 namespace {
 
-namespace fs = std::filesystem;
-using nlohmann::json;
-
 class ServeApi : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {

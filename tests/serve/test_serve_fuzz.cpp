@@ -15,8 +15,6 @@
 namespace holdfast::serve::test {
 namespace {
 
-using nlohmann::json;
-
 // Values of every JSON type, some near the limits of what the settings take.
 json random_value(std::mt19937& rng, int depth = 0) {
   switch (std::uniform_int_distribution<int>(0, 13)(rng)) {

@@ -11,9 +11,6 @@
 namespace holdfast::serve::test {
 namespace {
 
-namespace fs = std::filesystem;
-using nlohmann::json;
-
 // models/ holds square.xy, sub/tetra.off, a link to a file outside and a link to a folder
 // outside; outside/ holds secret.off. runs/ holds a run log and a link to one outside.
 class ServeSafety : public ::testing::Test {
