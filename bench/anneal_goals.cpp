@@ -186,7 +186,7 @@ std::map<std::string, Score> read_optima(const std::string& path) {
     if (tab == std::string::npos) continue;
     std::istringstream values(line.substr(tab + 1));
     Score score;
-    values >> score.force_closure >> score.value;
+    values >> score.resists >> score.value;
     optima[line.substr(0, tab)] = score;
   }
   return optima;
@@ -195,7 +195,7 @@ std::map<std::string, Score> read_optima(const std::string& path) {
 void write_optima(const std::string& path, const std::map<std::string, Score>& optima) {
   std::ofstream out(path);
   out.precision(17);
-  for (const auto& [label, score] : optima) out << label << '\t' << score.force_closure << ' ' << score.value << '\n';
+  for (const auto& [label, score] : optima) out << label << '\t' << score.resists << ' ' << score.value << '\n';
 }
 
 std::vector<Case> selected(std::vector<Case> cases, const std::string& only) {
@@ -229,7 +229,7 @@ int run_small(const Arguments& arguments) {
       std::lock_guard<std::mutex> lock(mutex);
       optima[cases[i].label()] = optimum[i];
     }
-    if (!optimum[i].force_closure) return;  // no force-closure set: no ratio to take
+    if (!optimum[i].resists) return;  // no force-closure set: no ratio to take
     for (int seed = 1; seed <= arguments.seeds; ++seed) {
       const Result annealed = make_solver(arguments.solver, arguments.settings, one_thread(seed))->solve(problem, Termination{});
       ratios[i].push_back(annealed.quality.q1 / optimum[i].value);

@@ -192,7 +192,7 @@ TEST(Anneal, ClimbsFromASetThatIsNotForceClosure) {
   const Problem problem(test::shared_dataset("lshape.xy", 1), test::contact_settings(0.2), 4);
   AnnealOptions options;
   options.init = "0,1,2,3";  // four consecutive segments
-  ASSERT_FALSE(problem.score(problem.report({0, 1, 2, 3})).force_closure);
+  ASSERT_FALSE(problem.score(problem.report({0, 1, 2, 3})).resists);
   const Result result = AnnealSolver(options, seeded(5)).solve(problem, Termination{});
   EXPECT_GT(result.quality.q1, 0.0);
   ASSERT_FALSE(result.trace.empty());

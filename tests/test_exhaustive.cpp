@@ -84,7 +84,7 @@ std::pair<std::vector<int>, Score> brute_force_best(const Problem& problem) {
     const double q1 = test::brute_force_q1(w);
     return Score{q1 > 0.0, q1};
   });
-  if (closure.second.force_closure || problem.ranking() == NonClosureRanking::zero) return closure;
+  if (closure.second.resists || problem.ranking() == NonClosureRanking::zero) return closure;
   return best_by([&](const std::vector<int>& subset) {
     return Score{false, -test::brute_force_distance(subset_wrenches(problem, subset))};
   });
@@ -125,7 +125,7 @@ TEST(Exhaustive, FindsTheBruteForceOptimum) {
     const Problem problem(test::shared_dataset(c.name, c.refinement), test::contact_settings(c.mu, c.edges), c.points, Measure::q1,
                           c.candidates);
     const auto [expected_set, expected] = brute_force_best(problem);
-    ASSERT_TRUE(expected.force_closure) << c.name << ": the case should have force-closure sets";
+    ASSERT_TRUE(expected.resists) << c.name << ": the case should have force-closure sets";
     const long long subsets = static_cast<long long>(binomial(problem.candidates().size(), c.points));
     for (bool prune : {false, true}) {
       ExhaustiveOptions options;
@@ -158,7 +158,7 @@ TEST(Exhaustive, NoSubsetIsForceClosure) {
     const Problem problem(test::shared_dataset("square.xy", 2), test::contact_settings(0.1), 3, Measure::q1,
                           first_halves, ranking);
     const auto [expected_set, expected] = brute_force_best(problem);
-    ASSERT_FALSE(expected.force_closure);
+    ASSERT_FALSE(expected.resists);
     if (ranking == NonClosureRanking::zero) {
       EXPECT_EQ(expected_set, (std::vector<int>{0, 1, 4}));
     } else {

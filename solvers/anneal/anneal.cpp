@@ -130,7 +130,7 @@ class Annealer {
     if (!best_score_ || is_better(evaluated.score, *best_score_)) {
       best_score_ = evaluated.score;
       best_ = evaluated;
-      trace_.push_back({clock_.seconds(), evaluations_, evaluated.score.force_closure, evaluated.score.value});
+      trace_.push_back({clock_.seconds(), evaluations_, evaluated.score.resists, evaluated.score.value});
     } else if (best_.set.empty()) {
       best_ = evaluated;  // a warm start's result, evaluated again: its score is already in the trace
     }
@@ -151,7 +151,7 @@ class Annealer {
   std::optional<Status> limit_met() const {
     SearchState state;
     if (best_score_) {
-      state.best_force_closure = best_score_->force_closure;
+      state.best_force_closure = best_score_->resists;
       state.best_measure = best_score_->value;
     }
     state.evaluations = evaluations_;
@@ -309,7 +309,7 @@ class Annealer {
     progress.seconds = clock_.seconds();
     if (best_score_) {
       progress.best = best_score_->value;
-      progress.best_force_closure = best_score_->force_closure;
+      progress.best_force_closure = best_score_->resists;
     }
     char detail[100];
     std::snprintf(detail, sizeof detail, "cycle %d, %lld moves, T %.3g", cycle + 1, moves_, temperature);

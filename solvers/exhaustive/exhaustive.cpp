@@ -24,7 +24,7 @@ namespace {
 // Exact order of scores (force closure first, then value): survival under the tie margin is
 // monotone in it, which is what the staircase below relies on.
 bool exactly_greater(const Score& a, const Score& b) {
-  if (a.force_closure != b.force_closure) return a.force_closure;
+  if (a.resists != b.resists) return a.resists;
   return a.value > b.value;
 }
 
@@ -257,7 +257,7 @@ class ChunkSearch {
       if (!best_ || is_better(score, *best_)) {
         best_ = score;
         outcome_.improvements.push_back({rank_, score, outcome_.evaluations, clock_.seconds()});
-      } else if (table_ && score.force_closure && !directions.empty()) {
+      } else if (table_ && score.resists && !directions.empty()) {
         learn(directions.front());  // sets that are not force closure cost little to evaluate
       }
       staircase_.feed({rank_, score, set_});
@@ -341,7 +341,7 @@ std::optional<Incumbent> find_incumbent(const Problem& problem, const std::vecto
   }
   const int n = static_cast<int>(candidates.size());
   incumbent.entry = Entry{first_rank_with_prefix(positions, n, problem.points()), incumbent.score, start.elements};
-  incumbent.found = {clock.seconds(), problem.evaluations() - evaluations_at_start, incumbent.score.force_closure,
+  incumbent.found = {clock.seconds(), problem.evaluations() - evaluations_at_start, incumbent.score.resists,
                      incumbent.score.value};
   incumbent.table = std::make_unique<SupportTable>(support_table(
       problem, candidates, bounding_directions(directions, problem.wrenches().wrench_dimension()), bound_evaluations));
@@ -398,7 +398,7 @@ void merge_chunks(std::vector<ChunkOutcome>& outcomes, const std::optional<Incum
       if (best && !is_better(improvement.score, *best)) continue;
       best = improvement.score;
       result.trace.push_back({improvement.seconds, evaluations_so_far + improvement.evaluations,
-                              improvement.score.force_closure, improvement.score.value});
+                              improvement.score.resists, improvement.score.value});
     }
     evaluations_so_far += outcome.evaluations;
     result.pruned += outcome.pruned;

@@ -85,7 +85,7 @@ class Polisher {
   // whose score is `start_score`. Returns the best places, empty when none beat the start.
   std::vector<SurfacePlace> run(const Score& start_score) {
     best_score_ = start_score;
-    trace_.push_back({0.0, 0, start_score.force_closure, start_score.value});
+    trace_.push_back({0.0, 0, start_score.resists, start_score.value});
     stop_ = target_met() ? std::optional<Status>(Status::target_reached) : out_of_budget();
     for (std::int64_t round = 0; round < options_.rounds && !stop_; ++round) {
       if (!improve_in_one_round()) break;
@@ -109,7 +109,7 @@ class Polisher {
   }
 
   bool target_met() const {
-    return termination_.target_quality && best_score_.force_closure &&
+    return termination_.target_quality && best_score_.resists &&
            best_score_.value >= *termination_.target_quality;
   }
 
@@ -173,7 +173,7 @@ class Polisher {
         best_score_ = score;
         best_places_ = std::move(places);
         improved_ = true;
-        trace_.push_back({clock_.seconds(), evaluations_, score.force_closure, score.value});
+        trace_.push_back({clock_.seconds(), evaluations_, score.resists, score.value});
         if (target_met()) {
           stop_ = Status::target_reached;
           opt_->force_stop();
@@ -387,7 +387,7 @@ Result start_from_elements(const Problem& problem, std::vector<int> ids, std::ui
   start.elements = ids;
   start.quality = problem.report(ids);
   const Score score = problem.score(start.quality);
-  start.trace.push_back({0.0, 0, score.force_closure, score.value});
+  start.trace.push_back({0.0, 0, score.resists, score.value});
   return start;
 }
 

@@ -78,7 +78,7 @@ WalkOutcome walk(const Problem& problem, const Termination& termination, const W
 
   long long evaluations = 0;
   auto trace_point = [&](const Score& score, long long visits) {
-    run.trace.push_back({started + clock.seconds(), evaluations, score.force_closure, score.value});
+    run.trace.push_back({started + clock.seconds(), evaluations, score.resists, score.value});
     outcome.trace_visits.push_back(visits);
   };
   auto offer = [&](const Score& score) {
@@ -110,7 +110,7 @@ WalkOutcome walk(const Problem& problem, const Termination& termination, const W
   long long stall = 0;
   for (;;) {
     SearchState state;
-    state.best_force_closure = score.force_closure;
+    state.best_force_closure = score.resists;
     state.best_measure = score.value;
     state.visits = visits;
     state.stall = stall;
@@ -433,7 +433,7 @@ Result SwapSolver::search(const Problem& problem, const Termination& termination
       std::lock_guard<std::mutex> lock(shared.mutex);
       if (shared.best) {
         progress.best = shared.best->value;
-        progress.best_force_closure = shared.best->force_closure;
+        progress.best_force_closure = shared.best->resists;
       }
     }
     report_progress(progress);

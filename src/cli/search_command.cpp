@@ -87,7 +87,7 @@ void print_polished(std::ostream& out, const Problem& problem, const Result& sta
                     const PolishOptions& options) {
   const Score before = problem.score(start.quality), after = problem.score(polished.quality);
   const auto measure = [&problem](const Score& score) {
-    if (!score.force_closure) return "signed Q1";
+    if (!score.resists) return "signed Q1";
     return problem.measure() == Measure::q1 ? "Q1" : problem.measure() == Measure::q2 ? "Q2" : "task factor";
   };
   const double gain = polish_gain(problem, start, polished);

@@ -61,7 +61,7 @@ NonClosureRanking nonclosure_ranking_from_string(const std::string& name) {
 }
 
 bool is_better(const Score& a, const Score& b) {
-  if (a.force_closure != b.force_closure) return a.force_closure;
+  if (a.resists != b.resists) return a.resists;
   return a.value - b.value > kQualityTolerance * std::max(std::abs(a.value), std::abs(b.value));
 }
 
@@ -148,15 +148,15 @@ bool Problem::may_beat(double signed_q1_bound, const Score& current) const {
   const double margin = kBoundMargin * wrenches_->scale();
   const double bound = signed_q1_bound + margin;
   // Force closure needs a positive signed Q1, and beats any set that is not force closure.
-  if (!current.force_closure && bound > 0.0) return true;
-  if (!current.force_closure && ranking_ == NonClosureRanking::zero) return false;
+  if (!current.resists && bound > 0.0) return true;
+  if (!current.resists && ranking_ == NonClosureRanking::zero) return false;
   return bound - current.value > kQualityTolerance * std::abs(current.value);
 }
 
 bool Problem::may_reach(double signed_q1_bound, const Score& best) const {
   if (measure_ != Measure::q1) return true;
   const double bound = signed_q1_bound + kBoundMargin * wrenches_->scale();
-  if (!best.force_closure && (bound > 0.0 || ranking_ == NonClosureRanking::zero)) return true;
+  if (!best.resists && (bound > 0.0 || ranking_ == NonClosureRanking::zero)) return true;
   // is_better(best, set) needs best - set > tolerance * max(|best|, |set|); twice the tolerance
   // covers the larger magnitude of a set below a negative best.
   return best.value - bound <= 2.0 * kQualityTolerance * std::abs(best.value);

@@ -27,8 +27,10 @@ NonClosureRanking nonclosure_ranking_from_string(const std::string& name);
 
 // How good a set is for a search. Compare with is_better().
 struct Score {
-  bool force_closure = false;
-  double value = 0.0;  // the measure for force-closure sets, else per NonClosureRanking
+  // The set resists what the measure asks, and beats every set that does not: every wrench
+  // (force closure) under q1 and q2, every task wrench (task factor > 0) under task.
+  bool resists = false;
+  double value = 0.0;  // the measure for sets that resist, else per NonClosureRanking
 };
 
 // Relative margin within which two qualities count as equal: rounding, not a better set.
