@@ -1,9 +1,11 @@
 // The task factor (task_factor.h) against independent computations: the wrench set's points
 // (0 and W, or the Minkowski sum's enumerated sums) hulled by qhull here and the ray cast
 // against its facets here, and the LP check's ray LP per task wrench (Ipopt); closed forms on
-// the square; invariance to the model's size and placement; searches with --measure task.
+// the square; invariance to the model's size and placement; searches with --measure task, and
+// search --verify's check of the factor.
 #include "test_support.h"
 
+#include <api/verification.h>
 #include <check/task_check.h>
 #include <holdfast/model_io.h>
 #include <holdfast/problem.h>
@@ -406,4 +408,62 @@ TEST(TaskFactor, SweepsSearchForIt) {
     ++rows;
   }
   EXPECT_EQ(rows, 2);
+}
+
+// search --verify with a task: the reported task factor is checked by a ray LP per task wrench
+// (as `check` does), under both norms; the verdict says it agrees, and a falsified factor (above
+// or below the true one) is caught. Without a task, no task check.
+TEST(TaskFactor, SearchVerifyChecksIt) {
+  const std::string dir = test::temp_dir();
+  const std::string square = test::dataset("square.xy");
+  const std::string task = dir + "/task.txt";
+  test::write_text(task, "0 1 0\n0 0 1\n");
+  for (const char* norm : {"l1", "linf"}) {
+    SCOPED_TRACE(norm);
+    const std::vector<std::string> args = {"search", square, "--points", "4", "--mu", "0.5", "--lambda", "1", "--task",
+                                           task, "--force-norm", norm, "--verify"};
+    std::vector<std::string> json_args = args;
+    json_args.push_back("--json");
+    const auto run = test::run_cli(json_args);
+    ASSERT_EQ(run.status, 0) << run.err << run.out;
+    const auto json = nlohmann::json::parse(run.out);
+    const double factor = json.at("task_factor").get<double>();
+    ASSERT_GT(factor, 0.0);
+    const auto& verify = json.at("verify");
+    EXPECT_TRUE(verify.at("agrees").get<bool>());
+    EXPECT_TRUE(verify.at("task_check").at("agrees").get<bool>());
+    EXPECT_NEAR(verify.at("task_check").at("lp_task_factor").get<double>(), factor, 1e-7 * factor);
+    if (std::string(norm) == "l1") EXPECT_NEAR(factor, 0.25, 1e-12);  // EveryResultReportsIt's closed form
+    const auto text = test::run_cli(args);
+    ASSERT_EQ(text.status, 0) << text.err;
+    EXPECT_TRUE(test::contains(text.out, "task factor")) << text.out;
+    EXPECT_TRUE(test::contains(text.out, "(ray LPs, task wrench")) << text.out;
+    EXPECT_FALSE(test::contains(text.out, "DISAGREE")) << text.out;
+  }
+  // A falsified claim, through the function search --verify calls.
+  const auto model = std::make_shared<const Model>(load_model(square));
+  ContactSettings settings = test::contact_settings(0.5);
+  settings.lambda = 1.0;
+  settings.task = {{0, 1, 0}, {0, 0, 1}};
+  const Problem problem(model, settings, 4, Measure::task);
+  Result result = make_solver("swap", {})->solve(problem, Termination{});
+  ASSERT_TRUE(result.quality.task_factor);
+  const double factor = *result.quality.task_factor;
+  const auto agreed = api::verify_task_factor(problem, result);
+  ASSERT_TRUE(agreed);
+  EXPECT_TRUE(agreed->agrees);
+  EXPECT_NEAR(agreed->lp_factor, 0.25, 1e-7);
+  for (const double wrong : {1.01 * factor, 0.99 * factor}) {
+    result.quality.task_factor = wrong;
+    const auto caught = api::verify_task_factor(problem, result);
+    ASSERT_TRUE(caught);
+    EXPECT_FALSE(caught->agrees) << wrong;
+    EXPECT_NEAR(caught->disagreement, factor - wrong, 1e-7);
+  }
+  // Without a task: no task check, in the API or the JSON.
+  result.quality.task_factor.reset();
+  EXPECT_FALSE(api::verify_task_factor(problem, result));
+  const auto plain = test::run_cli({"search", square, "--points", "4", "--mu", "0.5", "--verify", "--json"});
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_FALSE(nlohmann::json::parse(plain.out).at("verify").contains("task_check"));
 }

@@ -80,7 +80,10 @@ SearchRun run_search(const ModelSource& source, const SearchRequest& request, co
   }
   run.cancelled = callbacks.cancel != nullptr && callbacks.cancel->load();
   // A cancelled run is reported as it stands, unchecked.
-  if (request.verify && !run.cancelled) run.verification = verify_result(*run.problem, run.result);
+  if (request.verify && !run.cancelled) {
+    run.verification = verify_result(*run.problem, run.result);
+    run.task_verification = verify_task_factor(*run.problem, run.result);
+  }
   return run;
 }
 
@@ -107,6 +110,10 @@ nlohmann::json SearchRun::json() const {
   json["version"] = HOLDFAST_VERSION;
   if (!notes.empty()) json["notes"] = notes;
   if (verification) json["verify"] = check_json(*verification);
+  if (verification && task_verification) {
+    json["verify"]["task_check"] = task_check_json(*task_verification);
+    json["verify"]["agrees"] = verified();  // as `check --json`'s: both checks
+  }
   if (request.polish) {
     json["polished"] = polished ? polish_json(*problem, result, *polished, *request.polish) : nlohmann::json();
   }

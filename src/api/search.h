@@ -6,6 +6,7 @@
 #include "api/requests.h"
 
 #include <check/lp_check.h>
+#include <check/task_check.h>
 #include <polish/polish.h>
 
 #include <memory>
@@ -37,9 +38,14 @@ struct SearchRun {
   Result result;
   std::optional<Result> polished;
   std::optional<check::CheckResult> verification;  // not when cancelled
+  std::optional<check::TaskCheck> task_verification;  // the same, of the task factor, with a task
   bool cancelled = false;                          // the callbacks' cancel flag was set
   std::vector<std::string> notes;                  // what the request asked that means nothing here
 
+  // --verify's verdict: the LP check, and the task check with a task, agree (true unverified).
+  bool verified() const {
+    return (!verification || verification->agrees) && (!task_verification || task_verification->agrees);
+  }
   // What `search --json` prints.
   nlohmann::json json() const;
 };

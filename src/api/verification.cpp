@@ -12,6 +12,15 @@ namespace {
 // JSON has no infinity or NaN: such values are written as null.
 nlohmann::json finite_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
 
+// The set's wrenches, as the check takes them (in ascending element order).
+Eigen::MatrixXd set_wrenches(const Problem& problem, const Result& result) {
+  std::vector<int> sorted = result.elements;
+  std::sort(sorted.begin(), sorted.end());
+  Eigen::MatrixXd wrenches;
+  problem.wrenches().gather(sorted, wrenches);
+  return wrenches;
+}
+
 }  // namespace
 
 check::Claim claim_of(const Quality& quality, const Directions& directions) {
@@ -32,11 +41,21 @@ check::CheckResult run_check(const Eigen::MatrixXd& wrenches, const check::Claim
 check::CheckResult verify_result(const Problem& problem, const Result& result) {
   Directions directions;
   problem.evaluate(result.elements, &directions);
-  std::vector<int> sorted = result.elements;
-  std::sort(sorted.begin(), sorted.end());
-  Eigen::MatrixXd wrenches;
-  problem.wrenches().gather(sorted, wrenches);
-  return run_check(wrenches, claim_of(result.quality, directions), problem.wrenches());
+  return run_check(set_wrenches(problem, result), claim_of(result.quality, directions), problem.wrenches());
+}
+
+std::optional<check::TaskCheck> verify_task_factor(const Problem& problem, const Result& result) {
+  if (!result.quality.task_factor) return std::nullopt;
+  const WrenchTable& table = problem.wrenches();
+  const bool linf = table.settings().force_norm == ForceNorm::linf;
+  return check::check_task_factor(set_wrenches(problem, result), table.tasks(), *result.quality.task_factor,
+                                  linf ? table.edges_per_contact() : 0);
+}
+
+nlohmann::json task_check_json(const check::TaskCheck& task) {
+  return {{"agrees", task.agrees},          {"lp_task_factor", task.lp_factor},
+          {"lp_task_wrench", task.lp_wrench}, {"lp_rays", task.rays},
+          {"disagreement", task.disagreement}, {"tolerance", task.tolerance}};
 }
 
 nlohmann::json check_json(const check::CheckResult& result) {
@@ -129,9 +148,7 @@ nlohmann::json set_check_json(const ContactSet& set, const SetCheck& checked) {
     const check::TaskCheck& task = *checked.task;
     json["task_factor"] = task.claimed_factor;
     json["task_wrench"] = checked.kernel.task_wrench;
-    json["task_check"] = {{"agrees", task.agrees},          {"lp_task_factor", task.lp_factor},
-                          {"lp_task_wrench", task.lp_wrench}, {"lp_rays", task.rays},
-                          {"disagreement", task.disagreement}, {"tolerance", task.tolerance}};
+    json["task_check"] = task_check_json(task);
     json["agrees"] = checked.result.agrees && task.agrees;
   }
   json.update(contact_set_json(set));

@@ -26,8 +26,13 @@ check::CheckResult run_check(const Eigen::MatrixXd& wrenches, const check::Claim
 // search --verify: the reported Q1 of `result`'s set, checked; the critical directions come from
 // one more evaluation of the set through `problem` (after the search, so its counts are kept).
 check::CheckResult verify_result(const Problem& problem, const Result& result);
+// search --verify with task wrenches: the reported task factor of `result`'s set against a ray LP
+// per task wrench (check_task_factor); empty without a task.
+std::optional<check::TaskCheck> verify_task_factor(const Problem& problem, const Result& result);
 
 nlohmann::json check_json(const check::CheckResult& result);
+// The task check's part of the JSON: {"agrees", "lp_task_factor", "lp_task_wrench", ...}.
+nlohmann::json task_check_json(const check::TaskCheck& task);
 
 // `check`: the kernel's Q1 of the set (ball only), then the LP check of it, or of `given_q1`, a
 // value computed elsewhere (throws std::invalid_argument unless it is a number >= 0).

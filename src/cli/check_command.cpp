@@ -90,6 +90,13 @@ void print_check(std::ostream& out, const check::CheckResult& result) {
   out << fmt::format("verdict        {}: {}\n", result.agrees ? "AGREE" : "DISAGREE", result.verdict);
 }
 
+void print_task_check(std::ostream& out, const check::TaskCheck& task, int kernel_wrench) {
+  out << fmt::format("task factor    {} (kernel, task wrench {}), {} (ray LPs, task wrench {}): {}\n",
+                     human(task.claimed_factor), kernel_wrench, human(task.lp_factor), task.lp_wrench,
+                     task.agrees ? "AGREE" : fmt::format("DISAGREE by {} (tolerance {})", human(task.disagreement),
+                                                         human(task.tolerance)));
+}
+
 int check_command(const CheckCommandOptions& options, std::ostream& out) {
   const ContactSet set = read_contact_set(options.set);
   const api::SetCheck checked = api::check_set(set, options.q1);
@@ -103,13 +110,7 @@ int check_command(const CheckCommandOptions& options, std::ostream& out) {
     out << fmt::format("kernel Q1      {} (not the value checked)\n", human(checked.kernel.q1));
   }
   print_check(out, checked.result);
-  if (checked.task) {
-    const check::TaskCheck& task = *checked.task;
-    out << fmt::format("task factor    {} (kernel, task wrench {}), {} (ray LPs, task wrench {}): {}\n",
-                       human(task.claimed_factor), checked.kernel.task_wrench, human(task.lp_factor), task.lp_wrench,
-                       task.agrees ? "AGREE" : fmt::format("DISAGREE by {} (tolerance {})", human(task.disagreement),
-                                                           human(task.tolerance)));
-  }
+  if (checked.task) print_task_check(out, *checked.task, checked.kernel.task_wrench);
   return status;
 }
 

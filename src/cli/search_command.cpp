@@ -182,7 +182,7 @@ int search_command(const SearchOptions& options, std::ostream& out, std::ostream
   // An interrupted run is reported as it stands, unchecked, with the status that says so.
   const int interrupted_status = InterruptGuard::exit_status();
   const auto& verification = run.verification;
-  const int status = interrupted_status != 0 ? interrupted_status : verification && !verification->agrees ? 1 : 0;
+  const int status = interrupted_status != 0 ? interrupted_status : run.verified() ? 0 : 1;
 
   const std::vector<Contact>& final_contacts = polished ? polished->contacts : result.contacts;
   if (!options.contacts_out.empty()) write_contacts_file(options.contacts_out, final_contacts, model.dimension(), err);
@@ -210,6 +210,7 @@ int search_command(const SearchOptions& options, std::ostream& out, std::ostream
     print_search(out, options, problem, *run.solver, result);
     if (polished) print_polished(out, problem, result, *polished, *request.polish);
     if (verification) print_check(out, *verification);
+    if (run.task_verification) print_task_check(out, *run.task_verification, result.quality.task_wrench);
   }
   // Said on standard error too: a script that reads only the JSON has the status and the exit
   // status, a person at a terminal this line.
