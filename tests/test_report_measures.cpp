@@ -189,6 +189,15 @@ TEST(ReportMeasures, ASweepWithGravityHasTheTaskFactorColumnAndItsFigure) {
     EXPECT_NEAR(blocks.at("mu = " + mu).at(row.points), *row.quality.task_factor, 1e-9 * (1 + *row.quality.task_factor));
   }
   EXPECT_TRUE(contains(read_text(dir + "/report/summary.md"), "](figures/" + names[0].substr(0, names[0].size() - 4) + ".png)"));
+  // table.csv: each label's largest task factor over its runs (one run a case here), the run log's.
+  const auto table = read_csv_rows(dir + "/report/table.csv");
+  ASSERT_EQ(table.size(), log.rows.size());
+  std::map<Case, double> factors;
+  for (const auto& t : table) factors[{std::stoi(t.at("points")), std::stod(t.at("mu"))}] = std::stod(t.at("task_factor_best"));
+  for (const auto& row : log.rows) {
+    EXPECT_NEAR(factors.at({row.points, row.mu}), *row.quality.task_factor, 1e-9 * (1 + *row.quality.task_factor));
+  }
+  EXPECT_GT(factors.at({4, 0.5}), 0.0);  // a case that resists the weight
 }
 
 TEST(ReportMeasures, AnL1LogWithoutATaskHasNeither) {
@@ -203,6 +212,7 @@ TEST(ReportMeasures, AnL1LogWithoutATaskHasNeither) {
   const auto report = run_cli({"report", run, "-o", dir + "/report", "--no-figures"});
   ASSERT_EQ(report.status, 0) << report.err;
   for (const auto& c : read_csv_rows(dir + "/report/cases.csv")) EXPECT_EQ(c.at("model"), "square.xy");
+  EXPECT_FALSE(contains(lines_of(read_text(dir + "/report/table.csv")).at(0), "task_factor"));
   EXPECT_TRUE(figures_named(dir + "/report", "q1-norms-").empty());
   EXPECT_TRUE(figures_named(dir + "/report", "task-m-").empty());
   const std::string summary = read_text(dir + "/report/summary.md");

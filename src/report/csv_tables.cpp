@@ -4,6 +4,8 @@
 
 #include <harness/csv.h>
 
+#include <algorithm>
+
 namespace holdfast::report {
 namespace {
 
@@ -23,16 +25,24 @@ std::string cases_csv(const std::vector<CaseRow>& cases) {
 }
 
 std::string labels_csv(const std::vector<LabelRow>& labels) {
-  std::string text = csv({"model", "label", "solver", "points", "mu", "runs", "failed", "q1_best", "q1_median",
-                          "q1_worst", "evaluations_median", "seconds_median", "seconds_total", "best_known_q1",
-                          "gap_median", "settings"});
+  // task_factor_best only when a run has a task factor: the committed reports have none, and
+  // stay byte for byte.
+  const bool task = std::any_of(labels.begin(), labels.end(), [](const LabelRow& r) { return r.task_factor_best.has_value(); });
+  std::vector<std::string> header = {"model", "label", "solver", "points", "mu", "runs", "failed", "q1_best", "q1_median",
+                                     "q1_worst", "evaluations_median", "seconds_median", "seconds_total", "best_known_q1",
+                                     "gap_median", "settings"};
+  if (task) header.insert(header.end() - 1, "task_factor_best");
+  std::string text = csv(header);
   for (const auto& r : labels) {
     const bool any = r.runs > 0;
-    text += csv({r.model_label, r.label, r.solver, std::to_string(r.points), number(r.mu), std::to_string(r.runs),
-                 std::to_string(r.failed), any ? number(r.q1_best) : "", any ? number(r.q1_median) : "",
-                 any ? number(r.q1_worst) : "", any ? number(r.evaluations_median) : "",
-                 any ? number(r.seconds_median) : "", number(r.seconds_total), number(r.best_known_q1),
-                 number(r.gap_median), r.settings});
+    std::vector<std::string> fields = {
+        r.model_label, r.label, r.solver, std::to_string(r.points), number(r.mu), std::to_string(r.runs),
+        std::to_string(r.failed), any ? number(r.q1_best) : "", any ? number(r.q1_median) : "",
+        any ? number(r.q1_worst) : "", any ? number(r.evaluations_median) : "",
+        any ? number(r.seconds_median) : "", number(r.seconds_total), number(r.best_known_q1),
+        number(r.gap_median), r.settings};
+    if (task) fields.insert(fields.end() - 1, number(r.task_factor_best));
+    text += csv(fields);
   }
   return text;
 }
