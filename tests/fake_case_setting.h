@@ -35,4 +35,11 @@ inline SettingsDeclaration<CaseSettings> contact_with_fake_setting() {
   return declared;
 }
 
+// The same setting declared a sweep axis (Setting::axis): a sweep given a list runs each value.
+inline SettingsDeclaration<CaseSettings> contact_with_fake_axis() {
+  SettingsDeclaration<CaseSettings> declared = contact_with_fake_setting();
+  declared.axis();
+  return declared;
+}
+
 }  // namespace holdfast::test

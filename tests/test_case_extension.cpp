@@ -151,4 +151,30 @@ TEST_F(FakeCaseSetting, ReachesTheSweepItsConfigExperimentJsonAndTheRunLog) {
   EXPECT_EQ(value_in(run_from_row(row_from_json(row_json(output.row)), ".").case_settings, kFakeSetting), "7");
 }
 
+// Declared an axis (.axis()), the fake setting is one of a sweep with no other code: a list of
+// values by flag or config runs each, under ids of their own, and experiment.json lists them.
+// Not declared one, a list is no value of it.
+TEST(FakeCaseAxis, ASettingDeclaredAnAxisIsSweptWithNoOtherCode) {
+  const ScopedCaseDeclarations fake(contact_with_fake_axis(), CaseSettings::production_search_declaration());
+  const SweepSpec spec = square_sweep({{kFakeSetting, "3,7"}});
+  const Plan plan = plan_runs(spec, solver_registry());
+  ASSERT_EQ(plan.runs.size(), 2u);
+  EXPECT_EQ(value_in(plan.runs[0].case_settings, kFakeSetting), "3");
+  EXPECT_EQ(value_in(plan.runs[1].case_settings, kFakeSetting), "7");
+  EXPECT_NE(plan.runs[0].run_id, plan.runs[1].run_id);
+  EXPECT_EQ(plan.runs[1].run_id, plan_runs(square_sweep({{kFakeSetting, "7"}}), solver_registry()).runs.front().run_id);
+  EXPECT_EQ(sweep_json(spec).at("fake_grip"), nlohmann::json::parse("[3, 7]"));
+  EXPECT_EQ(fingerprint(sweep_from_json(sweep_json(spec))), fingerprint(spec));
+  const std::string dir = temp_dir();
+  write_text(dir + "/axis.toml", "points = [3]\nfake-grip = [3, 7]\n[[model]]\npath = \"" + dataset("square.xy") +
+                                     "\"\n[[solver]]\nid = \"swap\"\n");
+  const SweepSpec configured = read_sweep_config(dir + "/axis.toml", solver_registry());
+  ASSERT_EQ(configured.case_axes.size(), 1u);
+  EXPECT_EQ(configured.case_axes.front().values, (std::vector<std::string>{"3", "7"}));
+}
+
+TEST_F(FakeCaseSetting, NotDeclaredAnAxisItTakesOneValue) {
+  EXPECT_THROW(square_sweep({{kFakeSetting, "3,7"}}), std::exception);
+}
+
 }  // namespace

@@ -2,7 +2,8 @@
 // log with runs under both force norms keeps them apart (two series, and a figure of Q1 under
 // both), a sweep with --gravity has the task_factor column in runs.csv and runs.jsonl (read back,
 // rewritten byte for byte, each value the one `holdfast evaluate` gives its set) and a figure of
-// it; a log of l1 runs without a task has neither.
+// it, and table.csv's task_factor_best; a log of l1 runs without a task has neither. One sweep
+// over both norms gives the rows of a sweep under each.
 #include <gtest/gtest.h>
 #include <harness/csv.h>
 #include <harness/run_log.h>
@@ -141,6 +142,51 @@ TEST(ReportMeasures, ALogWithBothForceNormsHasTwoSeriesAndTheBothNormsFigure) {
     ++embeds;
   }
   EXPECT_EQ(embeds, 1u);
+}
+
+// Issue 21: the force norm a sweep axis. One sweep over both norms runs each case under each: its
+// rows are those of a sweep under each norm alone (the same sets, Q1 and run ids: an l1 run keeps
+// the id it has in a sweep without the axis), experiment.json lists the axis, and the report
+// draws the both-norms figure from it.
+TEST(ReportMeasures, ASweepOverBothForceNormsGivesEachNormsRowsAndTheBothNormsFigure) {
+  const std::string dir = temp_dir();
+  const auto both = harness::read_run_log(square_sweep(dir, "both", {"--force-norm", "l1,linf"}));
+  const auto l1 = harness::read_run_log(square_sweep(dir, "l1", {}));
+  const auto linf = harness::read_run_log(square_sweep(dir, "linf", {"--force-norm", "linf"}));
+  ASSERT_EQ(both.rows.size(), 8u);
+  EXPECT_EQ(both.experiment.at("sweep").at("force_norm"), nlohmann::json::parse(R"(["l1", "linf"])"));
+  EXPECT_EQ(l1.experiment.at("sweep").at("force_norm"), "l1");
+  std::map<std::string, const harness::RunRow*> alone;  // by run id
+  for (const auto* log : {&l1, &linf}) {
+    for (const auto& row : log->rows) alone[row.run_id] = &row;
+  }
+  std::map<ForceNorm, int> per_norm;
+  for (const auto& row : both.rows) {
+    ++per_norm[row.force_norm()];
+    ASSERT_TRUE(alone.count(row.run_id)) << "run " << row.run_id << " is in no single-norm sweep";
+    const harness::RunRow& single = *alone.at(row.run_id);
+    EXPECT_EQ(row.force_norm(), single.force_norm());
+    EXPECT_EQ(row.elements, single.elements) << row.run_id;
+    EXPECT_EQ(row.quality.q1, single.quality.q1) << row.run_id;
+    EXPECT_EQ(row.best_known_q1, single.best_known_q1) << row.run_id;  // each norm's cases apart
+  }
+  EXPECT_EQ(per_norm[ForceNorm::l1], 4);
+  EXPECT_EQ(per_norm[ForceNorm::linf], 4);
+
+  const auto report = run_cli({"report", dir + "/both", "-o", dir + "/report", "--no-figures"});
+  ASSERT_EQ(report.status, 0) << report.err;
+  const auto names = figures_named(dir + "/report", "q1-norms-");
+  ASSERT_EQ(names.size(), 1u);
+  const auto blocks = blocks_of(read_text(dir + "/report/figures/" + names[0]));
+  ASSERT_EQ(blocks.size(), 4u);
+  for (const auto* log : {&l1, &linf}) {
+    const std::string norm = log == &l1 ? "l1" : "linf";
+    for (const auto& [key, q] : q1_of(*log)) {
+      const std::string mu = key.second == 0 ? "0" : "0.5";
+      EXPECT_NEAR(blocks.at("force norm " + norm + ", mu = " + mu).at(key.first), q, 1e-9 * (1 + q));
+    }
+  }
+  EXPECT_TRUE(contains(read_text(dir + "/report/summary.md"), "## Q1 under both force norms"));
 }
 
 TEST(ReportMeasures, ASweepWithGravityHasTheTaskFactorColumnAndItsFigure) {

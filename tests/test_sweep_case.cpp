@@ -249,6 +249,79 @@ TEST(SweepCaseSettings, ABadValueIsRefusedThroughItsFlagOrItsConfigLine) {
   }
 }
 
+// Each setting its declaration marks an axis (Setting::axis: the force norm) takes a list, by
+// flag and by config, and the sweep runs each value: the runs of the default keep the ids of a
+// sweep without the list, the others those of a sweep of that value alone; experiment.json lists
+// the axis and reads back to the same sweep. A value listed twice is refused, naming the flag or
+// the config line; recommend takes one value.
+TEST(SweepCaseSettings, EachAxisTakesAListAndTheSweepRunsEachValue) {
+  const std::string dir = temp_dir();
+  int axes = 0;
+  for (const auto& setting : sweep_case_settings()) {
+    if (!setting.axis) continue;
+    ++axes;
+    SCOPED_TRACE(setting.name);
+    const std::string base = setting.default_setting().text(), other = other_value(setting);
+    const std::string list = base + "," + other;
+    const SweepSpec spec = square_sweep({{setting.name, list}});
+    ASSERT_EQ(spec.case_axes.size(), 1u);
+    EXPECT_EQ(spec.case_axes.front().values, (std::vector<std::string>{base, other}));
+    const Plan plan = plan_runs(spec, holdfast::solver_registry());
+    ASSERT_EQ(plan.runs.size(), 2u);
+    const auto single_id = [&](const std::string& value) {
+      return plan_runs(square_sweep({{setting.name, value}}), holdfast::solver_registry()).runs.front().run_id;
+    };
+    EXPECT_EQ(value_in(plan.runs[0].case_settings, setting.name), base);
+    EXPECT_EQ(value_in(plan.runs[1].case_settings, setting.name), other);
+    EXPECT_EQ(plan.runs[0].run_id, plan_runs(square_sweep({}), holdfast::solver_registry()).runs.front().run_id);
+    EXPECT_EQ(plan.runs[1].run_id, single_id(other));
+    // By config, as an array.
+    write_text(dir + "/axis.toml", "points = [3]\n" + setting.name + " = [\"" + base + "\", \"" + other +
+                                       "\"]\n[[model]]\npath = \"" + dataset("square.xy") + "\"\n[[solver]]\nid = \"swap\"\n");
+    const SweepSpec configured = read_sweep_config(dir + "/axis.toml", holdfast::solver_registry());
+    ASSERT_EQ(configured.case_axes.size(), 1u);
+    EXPECT_EQ(configured.case_axes.front().values, spec.case_axes.front().values);
+    // experiment.json: the axis as an array, read back to the same sweep.
+    const auto json = sweep_json(spec);
+    ASSERT_TRUE(json.at(holdfast::json_key(setting.name)).is_array()) << json.dump();
+    EXPECT_EQ(json.at(holdfast::json_key(setting.name)).size(), 2u);
+    const SweepSpec back = sweep_from_json(json);
+    ASSERT_EQ(back.case_axes.size(), 1u);
+    EXPECT_EQ(back.case_axes.front().values, spec.case_axes.front().values);
+    EXPECT_EQ(fingerprint(back), fingerprint(spec));
+    EXPECT_NE(fingerprint(spec), fingerprint(square_sweep({{setting.name, other}})));
+    // A flag of one value over a config's list ends the axis.
+    SweepFlags flags;
+    flags.case_settings = {{setting.name, other}};
+    SweepSpec overridden = configured;
+    apply_flags(overridden, flags, ".", holdfast::solver_registry());
+    EXPECT_TRUE(overridden.case_axes.empty());
+    EXPECT_EQ(value_in(overridden.case_settings, setting.name), other);
+    // Refused: a value listed twice, a bad value in the list.
+    const auto twice = input_error([&] { square_sweep({{setting.name, other + "," + other}}); });
+    ASSERT_TRUE(twice.thrown);
+    EXPECT_TRUE(contains(twice.message, "--" + setting.name) && contains(twice.message, "listed twice")) << twice.message;
+    const auto bad = input_error([&] { square_sweep({{setting.name, base + ",no-such-value"}}); });
+    ASSERT_TRUE(bad.thrown);
+    EXPECT_TRUE(contains(bad.message, "--" + setting.name) && contains(bad.message, "no-such-value")) << bad.message;
+    write_text(dir + "/twice.toml", "points = [3]\n\n" + setting.name + " = [\"" + other + "\", \"" + other +
+                                        "\"]\n[[model]]\npath = \"" + dataset("square.xy") + "\"\n[[solver]]\nid = \"swap\"\n");
+    const auto by_config = input_error([&] { read_sweep_config(dir + "/twice.toml", holdfast::solver_registry()); });
+    ASSERT_TRUE(by_config.thrown);
+    EXPECT_EQ(by_config.line, 3);
+    const auto recommend = run_cli({"recommend", dataset("square.xy"), "--target", "0.1", "--" + setting.name, list});
+    EXPECT_EQ(recommend.status, 2);
+    EXPECT_TRUE(contains(recommend.err, "--" + setting.name)) << recommend.err;
+  }
+  EXPECT_GE(axes, 1);
+  // A setting that is no axis takes one value: a list is not one of its values.
+  for (const auto& setting : sweep_case_settings()) {
+    if (setting.axis || setting.kind != SettingKind::choice) continue;
+    const auto list = input_error([&] { square_sweep({{setting.name, setting.choices.at(0) + "," + setting.choices.at(1)}}); });
+    EXPECT_TRUE(list.thrown) << setting.name;
+  }
+}
+
 // A value of each limit, its text and both JSON shapes: limits_text, runs.jsonl and
 // experiment.json read each back.
 TEST(SweepLimits, EachDeclaredLimitRoundTripsThroughFlagsTextAndJson) {

@@ -78,7 +78,11 @@ void add_sweep_content(CLI::App& command, SweepFlags& flags, bool several_models
                      sweep ? "cone edge counts (3D), a list" : "cone edge count (3D); a list runs each, and each m keeps the best")
       ->type_name("LIST")
       ->group(group);
-  add_setting_flags(command, sweep_case_settings(), group, flags.case_settings);
+  std::vector<Setting> case_settings = sweep_case_settings();
+  for (auto& setting : case_settings) {
+    if (sweep && setting.axis) setting.help += " (a comma list runs each)";
+  }
+  add_setting_flags(command, case_settings, group, flags.case_settings);
   command.add_option("--seeds", flags.seeds,
                      sweep ? "a seed count N (seeds 1..N), or a list of seeds such as 1,7,42 or 5-9"
                            : "a seed count N (seeds 1..N), or a list of seeds such as 1,7,42 or 5-9; each m keeps the best "
@@ -349,6 +353,7 @@ int recommend_command(const RecommendOptions& options, std::ostream& out, std::o
   SweepSpec spec;
   apply_flags(spec, flags, ".", solver_registry());
   if (spec.mu.size() != 1) throw std::invalid_argument("--mu: recommend takes one friction value");
+  if (!spec.case_axes.empty()) throw std::invalid_argument("--" + spec.case_axes.front().name + ": recommend takes one value");
   validate(spec, solver_registry());
 
   InterruptGuard interrupt_guard;

@@ -296,7 +296,7 @@ SweepSpec read_table(const toml::table& table, const std::string& path, const So
   for (const auto& setting : sweep_case_settings()) {
     if (const auto* value = field(setting.name)) case_given[setting.name] = {list_text(*value, at(setting.name)), at(setting.name)};
   }
-  spec.case_settings = case_from_given(case_given);
+  apply_case_given(case_given, spec.case_settings, spec.case_axes);
   if (const auto* value = field("seeds")) spec.seeds = read_seeds(*value, at("seeds"));
   if (const auto* value = field("threads")) spec.threads = bounded_int(*value, at("threads"), 0, 1024);
   if (const auto* value = field("warm-start")) spec.warm_start = boolean_of(*value, at("warm-start"));

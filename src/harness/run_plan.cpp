@@ -120,8 +120,10 @@ struct ChainKey {
   std::size_t model, variant;
   int cone_edges;
   std::uint64_t seed;
+  std::size_t kase;  // the point of the case axes' grid: a chain keeps one force norm
   bool operator<(const ChainKey& other) const {
-    return std::tie(model, variant, cone_edges, seed) < std::tie(other.model, other.variant, other.cone_edges, other.seed);
+    return std::tie(model, variant, cone_edges, seed, kase) <
+           std::tie(other.model, other.variant, other.cone_edges, other.seed, other.kase);
   }
 };
 
@@ -144,9 +146,10 @@ void link_warm_starts(Plan& plan, const std::map<std::size_t, ChainKey>& chain_o
   }
 }
 
-// The case of one run: the sweep's case settings with this model's candidates and these axes.
-CaseSettings case_of(const SweepSpec& spec, const ModelSpec& model_spec, int m, double mu, int cone_edges) {
-  CaseSettings settings = spec.case_settings;
+// The case of one run: the sweep's case settings (a point of the case axes' grid) with this
+// model's candidates and these axes.
+CaseSettings case_of(const CaseSettings& base, const ModelSpec& model_spec, int m, double mu, int cone_edges) {
+  CaseSettings settings = base;
   if (!model_spec.candidate_ids.empty()) settings.candidates = model_spec.candidate_ids;
   settings.points = m;
   settings.mu = mu;
@@ -158,13 +161,18 @@ CaseSettings case_of(const SweepSpec& spec, const ModelSpec& model_spec, int m, 
 
 Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
   Plan plan;
+  const std::vector<CaseSettings> grid = case_grid(spec.case_settings, spec.case_axes);
+  std::vector<std::pair<double, std::size_t>> mu_and_case;  // each mu, then each point of the grid
+  for (const double mu : spec.mu) {
+    for (std::size_t c_index = 0; c_index < grid.size(); ++c_index) mu_and_case.emplace_back(mu, c_index);
+  }
   for (const auto& model_spec : spec.models) {
     auto& model = plan.models[{model_spec.name, model_spec.refine}];
     if (!model) model = load(model_spec);
     check_candidates(model_spec, *model);
     check_points(spec, model_spec, *model, model_spec.points ? *model_spec.points : spec.points, &plan.skipped);
     // The case settings that depend on the model (a torque origin's coordinates).
-    parsed_at(model_spec.origin, [&] { return spec.case_settings.contact(*model); });
+    for (const auto& kase : grid) parsed_at(model_spec.origin, [&] { return kase.contact(*model); });
   }
   std::map<std::size_t, ChainKey> chain_of;  // run index -> its warm-start chain
   std::map<ChainKey, std::size_t> chain_unit;
@@ -175,7 +183,7 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
     for (std::size_t e_index = 0; e_index < spec.cone_edges.size(); ++e_index) {
       for (const int m : points) {
         if (static_cast<std::size_t>(m) > candidate_count(model_spec, model)) continue;  // in plan.skipped
-        for (const double mu : spec.mu) {
+        for (const auto& [mu, c_index] : mu_and_case) {
           // 2D cones have two edges, and mu = 0 one: other counts would repeat the same runs.
           if (e_index > 0 && (model.dimension() == 2 || mu == 0.0)) continue;
           for (std::size_t v_index = 0; v_index < spec.solvers.size(); ++v_index) {
@@ -190,7 +198,7 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
               run.model_path = model_spec.path;
               run.refine = model_spec.refine;
               run.candidates = model_spec.candidates;
-              run.case_settings = case_of(spec, model_spec, m, mu, spec.cone_edges[e_index]);
+              run.case_settings = case_of(grid[c_index], model_spec, m, mu, spec.cone_edges[e_index]);
               run.label = variant.label;
               run.solver = variant.id;
               run.settings = given_settings(spec, variant, entry);
@@ -200,7 +208,7 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
               run.warm_start = variant.warm_start.value_or(spec.warm_start) && declares(entry, "init");
               run.run_id = hash_text(run_key(run, entry));
               if (run.warm_start) {
-                const ChainKey key{m_index, v_index, run.case_settings.cone_edges, run.seed};
+                const ChainKey key{m_index, v_index, run.case_settings.cone_edges, run.seed, c_index};
                 chain_of[run.index] = key;
                 const auto [unit, first] = chain_unit.emplace(key, plan.units);
                 if (first) ++plan.units;

@@ -5,9 +5,31 @@
 #include <holdfast/result_json.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace holdfast::harness {
 namespace {
+
+bool is_axis(const std::string& name) {
+  const auto settings = sweep_case_settings();
+  return std::any_of(settings.begin(), settings.end(),
+                     [&](const Setting& setting) { return setting.name == name && setting.axis; });
+}
+
+// "l1, linf" -> {"l1", "linf"}.
+std::vector<std::string> split_values(const std::string& text) {
+  std::vector<std::string> values;
+  std::string::size_type begin = 0;
+  for (;;) {
+    const auto comma = text.find(',', begin);
+    std::string value = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    value.erase(0, value.find_first_not_of(" \t"));
+    value.erase(value.find_last_not_of(" \t") + 1);
+    values.push_back(value);
+    if (comma == std::string::npos) return values;
+    begin = comma + 1;
+  }
+}
 
 // A sweep's axes and a model's field, given as lists or per model rather than as one value.
 bool swept(const std::string& name) {
@@ -65,6 +87,78 @@ CaseSettings case_from_given(const GivenSettings& given, const CaseSettings& bas
     if (!texts.count(name)) parsed_at(setting.origin, [&] { return case_from_texts({{name, setting.text}}, base); });
   }
   return case_from_texts(texts, base);
+}
+
+void apply_case_given(const GivenSettings& given, CaseSettings& settings, CaseAxes& axes) {
+  GivenSettings single;
+  std::vector<std::pair<std::string, std::vector<std::string>>> listed;
+  for (const auto& entry : given) {  // not a structured binding: clang 14 cannot capture one
+    const std::string& name = entry.first;
+    axes.erase(std::remove_if(axes.begin(), axes.end(), [&](const CaseAxis& axis) { return axis.name == name; }),
+               axes.end());
+    if (is_axis(name) && entry.second.text.find(',') != std::string::npos) {
+      listed.emplace_back(name, split_values(entry.second.text));
+    } else {
+      single.insert(entry);
+    }
+  }
+  settings = case_from_given(single, settings);
+  // Each value checked over the single settings (a value's condition may name one of them).
+  for (const auto& entry : listed) {
+    const std::string& name = entry.first;
+    const std::vector<std::string>& values = entry.second;
+    const Origin& origin = given.at(name).origin;
+    CaseAxis axis{name, {}};
+    for (const auto& value : values) {
+      parsed_at(origin, [&] {
+        if (std::find(axis.values.begin(), axis.values.end(), value) != axis.values.end()) {
+          throw std::invalid_argument("--" + name + ": '" + value + "' is listed twice");
+        }
+        return case_from_texts({{name, value}}, settings);
+      });
+      axis.values.push_back(value);
+    }
+    axes.push_back(std::move(axis));
+  }
+  const auto settings_order = sweep_case_settings();
+  const auto rank = [&](const CaseAxis& axis) {
+    return std::find_if(settings_order.begin(), settings_order.end(),
+                        [&](const Setting& setting) { return setting.name == axis.name; }) -
+           settings_order.begin();
+  };
+  std::stable_sort(axes.begin(), axes.end(), [&](const CaseAxis& a, const CaseAxis& b) { return rank(a) < rank(b); });
+}
+
+std::vector<CaseSettings> case_grid(const CaseSettings& base, const CaseAxes& axes) {
+  std::vector<CaseSettings> grid = {base};
+  for (const auto& axis : axes) {
+    std::vector<CaseSettings> next;
+    for (const auto& kase : grid) {
+      for (const auto& value : axis.values) next.push_back(case_from_texts({{axis.name, value}}, kase));
+    }
+    grid = std::move(next);
+  }
+  return grid;
+}
+
+void add_axes_json(const CaseAxes& axes, nlohmann::json& json) {
+  for (const auto& axis : axes) {
+    nlohmann::json values = nlohmann::json::array();
+    for (const auto& value : axis.values) {
+      // As the setting's own key writes one value: typed (a number as a number).
+      for (const auto& parsed : case_from_texts({{axis.name, value}}).values(/*search=*/true)) {
+        if (parsed.name == axis.name) values.push_back(setting_data_json(parsed.data));
+      }
+    }
+    json[json_key(axis.name)] = values;
+  }
+}
+
+std::string case_json_text(const nlohmann::json& value) {
+  if (!value.is_array()) return json_setting_text(value);
+  std::string text;
+  for (const auto& item : value) text += (text.empty() ? "" : ",") + json_setting_text(item);
+  return text;
 }
 
 std::vector<std::pair<std::string, std::string>> case_settings_without_column(const CaseSettings& settings) {

@@ -400,7 +400,7 @@ void apply_flags(SweepSpec& spec, const SweepFlags& flags, const std::string& ro
     case_given[name] = {text, declared_flag};
     spec.origins[name] = flag(name);
   }
-  spec.case_settings = case_from_given(case_given, spec.case_settings);
+  apply_case_given(case_given, spec.case_settings, spec.case_axes);
   if (flags.threads) {
     spec.threads = *flags.threads;
     spec.origins["threads"] = flag("threads");
@@ -463,6 +463,7 @@ nlohmann::json sweep_json(const SweepSpec& spec) {
   for (const auto& value : spec.case_settings.values(/*search=*/true)) {
     if (is_case_setting(value.name)) json[json_key(value.name)] = setting_data_json(value.data);
   }
+  add_axes_json(spec.case_axes, json);
   return json;
 }
 
@@ -504,9 +505,9 @@ SweepSpec sweep_from_json(const nlohmann::json& json) {
   GivenSettings case_given;  // a setting added since the sweep began keeps its default
   for (const auto& setting : sweep_case_settings()) {
     const std::string key = json_key(setting.name);
-    if (json.contains(key)) case_given[setting.name] = {json_setting_text(json.at(key)), origin.child(key)};
+    if (json.contains(key)) case_given[setting.name] = {case_json_text(json.at(key)), origin.child(key)};
   }
-  spec.case_settings = case_from_given(case_given);
+  apply_case_given(case_given, spec.case_settings, spec.case_axes);
   spec.seeds = json.at("seeds").get<std::vector<std::uint64_t>>();
   spec.threads = json.at("threads").get<int>();
   spec.warm_start = json.at("warm_start").get<bool>();

@@ -64,8 +64,9 @@ struct SweepSpec {
   std::vector<int> points;
   std::vector<double> mu = {CaseSettings{}.mu};
   std::vector<int> cone_edges = {CaseSettings{}.cone_edges};
-  // The other case settings (sweep_case.h): one value for every run.
+  // The other case settings (sweep_case.h): one value for every run, but those of case_axes.
   CaseSettings case_settings;
+  CaseAxes case_axes;  // an axis setting given several values (the force norm): each is run
   std::vector<std::uint64_t> seeds = {1};
   int threads = 1;  // per run; results never depend on it
   bool warm_start = false;

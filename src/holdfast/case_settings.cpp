@@ -105,6 +105,7 @@ const SettingsDeclaration<CaseSettings>& CaseSettings::production_contact_declar
                   "how contact forces are bounded: l1 (their total normal force is 1, as in the paper) or linf (each "
                   "contact's normal force at most 1); sets that are not force closure have Q1 0 under both, and "
                   "searches rank them by the l1 signed Q1")
+          .axis()
           .choice("quality", &CaseSettings::quality, quality_parts_names(),
                   "what a result reports: all (Q1, Q2 the hull volume, Q3) or q1 (Q1 alone, Q2 and Q3 not "
                   "computed: the volume is most of the cost of an evaluation in 3D; not with --measure q2)")

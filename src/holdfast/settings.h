@@ -102,6 +102,8 @@ struct Setting {
   // The command line takes the flag more than once, its values joined as one comma list (as a
   // list is given in Python or JSON).
   bool repeatable = false;
+  // A sweep may take a list of its values and run each, as it does m and mu (harness/sweep_case.h).
+  bool axis = false;
 
   std::string placeholder() const;     // N, X, a|b|c, LIST, TEXT, or empty for a flag
   // On the command line: "--name", or for a flag on by default "--no-name".
@@ -337,6 +339,18 @@ class SettingsDeclaration {
   SettingsDeclaration& repeatable() {
     if (bound_.empty()) settings_detail::declaration_error("repeatable() follows the setting it marks");
     bound_.back().setting.repeatable = true;
+    return *this;
+  }
+
+  // The setting declared last may be a sweep's axis (Setting::axis): a choice, a flag or a
+  // number, whose values hold no comma, so that "l1,linf" lists two.
+  SettingsDeclaration& axis() {
+    if (bound_.empty()) settings_detail::declaration_error("axis() follows the setting it marks");
+    Setting& setting = bound_.back().setting;
+    if (setting.kind == SettingKind::list || setting.kind == SettingKind::text) {
+      settings_detail::declaration_error("setting '" + setting.name + "': a list or a text cannot be an axis");
+    }
+    setting.axis = true;
     return *this;
   }
 
