@@ -433,7 +433,9 @@ TEST(TaskFactor, SearchVerifyChecksIt) {
     EXPECT_TRUE(verify.at("agrees").get<bool>());
     EXPECT_TRUE(verify.at("task_check").at("agrees").get<bool>());
     EXPECT_NEAR(verify.at("task_check").at("lp_task_factor").get<double>(), factor, 1e-7 * factor);
-    if (std::string(norm) == "l1") EXPECT_NEAR(factor, 0.25, 1e-12);  // EveryResultReportsIt's closed form
+    if (std::string(norm) == "l1") {
+      EXPECT_NEAR(factor, 0.25, 1e-12);  // EveryResultReportsIt's closed form
+    }
     const auto text = test::run_cli(args);
     ASSERT_EQ(text.status, 0) << text.err;
     EXPECT_TRUE(test::contains(text.out, "task factor")) << text.out;
