@@ -6,6 +6,7 @@
 // same flag is refused, so what takes it is the declaration. (The server itself:
 // tests/serve/test_serve_api.cpp, FakeCaseSettingReachesTheServer.)
 #include "fake_case_setting.h"
+#include "sweep_from_flags.h"
 #include "test_support.h"
 
 #include <api/requests.h>
@@ -47,10 +48,7 @@ SweepSpec square_sweep(const ParamMap& case_settings) {
   flags.models = {dataset("square.xy")};
   flags.points = "3";
   flags.case_settings = case_settings;
-  SweepSpec spec;
-  apply_flags(spec, flags, ".", solver_registry());
-  validate(spec, solver_registry());
-  return spec;
+  return sweep_from_flags(flags);
 }
 
 TEST(FakeCaseSettingAbsent, IsRefusedWithoutItsDeclaration) {

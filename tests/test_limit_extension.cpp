@@ -5,6 +5,7 @@
 // build, and the listings (`solvers --json`, the server's /api/solvers) all take it, with no
 // other code. Without it the same flag is refused, so what takes it is the table.
 #include "fake_limit.h"
+#include "sweep_from_flags.h"
 #include "test_support.h"
 
 #include <api/requests.h>
@@ -52,10 +53,7 @@ SweepSpec pawn_sweep(const ParamMap& limits, const std::string& solver = "swap:s
   flags.points = "4";
   flags.solvers = {solver};
   flags.limits = limits;
-  SweepSpec spec;
-  apply_flags(spec, flags, ".", solver_registry());
-  validate(spec, solver_registry());
-  return spec;
+  return sweep_from_flags(flags);
 }
 
 TEST(FakeLimitAbsent, IsRefusedWithoutItsEntry) {

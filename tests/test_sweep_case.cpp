@@ -4,6 +4,7 @@
 // must be a flag of `sweep --help`, a config key, part of experiment.json's sweep, of each run's
 // case and id, and of the run log's row, read back as it was given.
 #include "test_support.h"
+#include "sweep_from_flags.h"
 
 #include <harness/config_file.h>
 #include <harness/run_columns.h>
@@ -214,10 +215,7 @@ TEST(SweepCaseSettings, FlipNormalsReachesARunOnAnOpenSurface) {
     flags.models = {path};
     flags.points = "4";
     flags.case_settings = case_settings;
-    SweepSpec spec;
-    apply_flags(spec, flags, ".", holdfast::solver_registry());
-    validate(spec, holdfast::solver_registry());
-    return spec;
+    return holdfast::test::sweep_from_flags(flags);
   };
   const SweepSpec spec = sweep_of({{"allow-open", "true"}, {"flip-normals", "true"}});
   const Plan plan = plan_runs(spec, holdfast::solver_registry());

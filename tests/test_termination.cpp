@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -38,20 +39,20 @@ TEST(Termination, EachLimitStopsWithItsStatus) {
   EXPECT_FALSE(target.should_stop(state).has_value());
   state.best_force_closure = true;
 
-  Termination stall;
-  stall.max_stall = 4;
-  EXPECT_EQ(stall.should_stop(state), Status::stalled);
+  // Each of the walk's and the budget's limits, met by the state, stops with its status.
+  const std::vector<std::pair<std::function<void(Termination&)>, Status>> met = {
+      {[](Termination& t) { t.max_stall = 4; }, Status::stalled},
+      {[](Termination& t) { t.max_visits = 10; }, Status::visit_limit},
+      {[](Termination& t) { t.max_evaluations = 7; }, Status::evaluation_limit},
+      {[](Termination& t) { t.time_limit = 1.5; }, Status::time_limit}};
+  for (const auto& [set_limit, status] : met) {
+    Termination limit;
+    set_limit(limit);
+    EXPECT_EQ(limit.should_stop(state), status) << to_string(status);
+  }
   Termination visits;
-  visits.max_visits = 10;
-  EXPECT_EQ(visits.should_stop(state), Status::visit_limit);
   visits.max_visits = 11;
   EXPECT_FALSE(visits.should_stop(state).has_value());
-  Termination evaluations;
-  evaluations.max_evaluations = 7;
-  EXPECT_EQ(evaluations.should_stop(state), Status::evaluation_limit);
-  Termination time;
-  time.time_limit = 1.5;
-  EXPECT_EQ(time.should_stop(state), Status::time_limit);
   std::atomic<bool> cancel{false};
   Termination cancelled;
   cancelled.cancel = &cancel;

@@ -8,9 +8,19 @@
 #include <fmt/core.h>
 
 #include <map>
+#include <string>
 #include <utility>
 
 namespace holdfast::report {
+namespace {
+
+// The axes of a figure against m with a key of its lines at the top left.
+std::string against_m_axes(const std::string& ylabel, const std::string& key_title) {
+  return "set xlabel \"m, number of contact points\"\nset ylabel \"" + ylabel + "\"\nset key left top title \"" +
+         key_title + "\"\nset xtics 1\nset offsets 0.3, 0.3, graph 0.05, graph 0.05\nset yrange [0:*]\n";
+}
+
+}  // namespace
 
 void norm_figures(const Report& report, const SeriesNames& names, std::vector<Figure>& figures) {
   struct Lines {
@@ -54,10 +64,7 @@ void norm_figures(const Report& report, const SeriesNames& names, std::vector<Fi
     f.script = preamble(fmt::format("{}: Q1 against m under both force norms\nsolver {}; l1: total normal force 1 "
                                     "(solid), linf: each contact's at most 1 (dashed)",
                                     lines.model_label, key.second));
-    f.script += "set xlabel \"m, number of contact points\"\nset ylabel \"Q1 (dimensionless: torques scaled by "
-                "lambda)\"\nset key left top title \"force norm, friction\"\nset xtics 1\nset offsets 0.3, 0.3, graph "
-                "0.05, graph 0.05\nset yrange [0:*]\n" +
-                plot + "\n";
+    f.script += against_m_axes("Q1 (dimensionless: torques scaled by lambda)", "force norm, friction") + plot + "\n";
     figures.push_back(std::move(f));
   }
 }
@@ -83,10 +90,7 @@ void task_figures(const Report& report, std::vector<Figure>& figures) {
     f.script = preamble(fmt::format("{}: the task factor against m\nsolver {}; the largest s with s t in the wrench set "
                                     "for every task wrench t (best of the runs per point)",
                                     key.first, key.second));
-    f.script += "set xlabel \"m, number of contact points\"\nset ylabel \"task factor s (the contacts' force per unit "
-                "of task is 1 / s)\"\nset key left top title \"friction\"\nset xtics 1\nset offsets 0.3, 0.3, graph "
-                "0.05, graph 0.05\nset yrange [0:*]\n" +
-                plot + "\n";
+    f.script += against_m_axes("task factor s (the contacts' force per unit of task is 1 / s)", "friction") + plot + "\n";
     figures.push_back(std::move(f));
   }
 }
