@@ -18,7 +18,6 @@
 #include <holdfast/model_io.h>
 #include <holdfast/problem.h>
 #include <registry.h>
-#include <swap/swap.h>
 
 #include <algorithm>
 #include <atomic>
@@ -276,7 +275,7 @@ int run_reference(const Arguments& arguments) {
     const Problem problem = problem_of(cases[i]);
     Termination paper;
     if (cases[i].max_visits) paper.max_visits = cases[i].max_visits;
-    const Result swapped = SwapSolver({}, one_thread()).solve(problem, paper);
+    const Result swapped = make_solver("swap", {}, one_thread())->solve(problem, paper);
     swap_q1[i] = swapped.quality.q1;
     swap_evaluations[i] = swapped.evaluations;
     Termination same;

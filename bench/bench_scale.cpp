@@ -11,7 +11,7 @@
 #include <holdfast/model_io.h>
 #include <holdfast/problem.h>
 #include <holdfast/sampling.h>
-#include <swap/swap.h>
+#include <registry.h>
 
 #include <benchmark/benchmark.h>
 
@@ -91,7 +91,7 @@ void BM_Search_AgainstElementCount(benchmark::State& state) {
     const Problem problem(arm, contact, 7);
     RunSettings run;
     run.threads = 2;
-    result = SwapSolver(SwapOptions{}, run).solve(problem, Termination{});
+    result = make_solver("swap", {}, run)->solve(problem, Termination{});
     seconds = seconds_since(start);
   }
   state.counters["triangles"] = arm->element_count();

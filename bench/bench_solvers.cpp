@@ -6,7 +6,7 @@
 //   build/bench/holdfast_bench_solvers --benchmark_filter=Swap
 #include <exhaustive/exhaustive.h>
 #include <holdfast/problem.h>
-#include <swap/swap.h>
+#include <registry.h>
 
 #include <benchmark/benchmark.h>
 
@@ -41,11 +41,9 @@ Result run_swap(const std::string& object, int points, double mu, const Configur
                         configuration.kernel);
   Termination limits;
   if (const long long cap = bench::paper_visit_cap(object)) limits.max_visits = cap;
-  SwapOptions options;
-  options.prune = configuration.prune;
   RunSettings run;
   run.threads = configuration.threads;
-  return SwapSolver(options, run).solve(problem, limits);
+  return make_solver("swap", {{"prune", configuration.prune ? "true" : "false"}}, run)->solve(problem, limits);
 }
 
 // The paper's swap on reference object range(0) for m = range(1), mu 0.1, with its visit cap:
@@ -180,12 +178,11 @@ void BM_PaperSweepAllElements(benchmark::State& state) {
           auto one_side = [&](const Configuration& configuration, double& seconds) {
             const Problem problem(model(object), contact, m, Measure::q1, {}, NonClosureRanking::signed_q1,
                                   configuration.kernel);
-            SwapOptions options;
-            options.prune = configuration.prune;
             RunSettings run;
             run.threads = configuration.threads;
             const auto start = std::chrono::steady_clock::now();
-            const Result result = SwapSolver(options, run).solve(problem, Termination{});
+            const Result result =
+                make_solver("swap", {{"prune", configuration.prune ? "true" : "false"}}, run)->solve(problem, Termination{});
             seconds += seconds_since(start);
             return result.elements;
           };
