@@ -273,7 +273,7 @@ void add_routes(httplib::Server& server, Services& services) {
              }, limit));
 
   // The page, by a fixed table (static_files.h).
-  server.Get(R"(/|/index\.html|/app\.js|/style\.css|/static/[A-Za-z.]+)",
+  server.Get(R"(/|/index\.html|/[a-z]+\.js|/style\.css|/static/[A-Za-z.]+)",
              guarded([s](const httplib::Request& request, httplib::Response& response) {
                serve_file(s->files, request, response);
              }, limit));

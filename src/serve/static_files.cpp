@@ -32,7 +32,9 @@ StaticFiles::StaticFiles(fs::path page_folder)
   const std::string js = "text/javascript; charset=utf-8";
   table_["/"] = {page_folder_ / "index.html", "text/html; charset=utf-8", "holdfast"};
   table_["/index.html"] = table_["/"];
-  table_["/app.js"] = {page_folder_ / "app.js", js, "holdfast"};
+  for (const char* script : {"app.js", "form.js", "view.js", "logs.js"}) {  // the page's, in index.html's order
+    table_[std::string("/") + script] = {page_folder_ / script, js, "holdfast"};
+  }
   table_["/style.css"] = {page_folder_ / "style.css", "text/css; charset=utf-8", "holdfast"};
   table_["/static/three.min.js"] = {
       script(HOLDFAST_SERVE_THREE_JS, "/usr/share/javascript/three/build/three.min.js"), js, "libjs-three"};

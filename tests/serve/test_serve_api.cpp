@@ -446,7 +446,19 @@ TEST_F(ServeApi, PageAndItsScriptsAreServedLocally) {
   // No script from elsewhere: every src is one of ours.
   EXPECT_EQ(page->body.find("http://"), std::string::npos);
   EXPECT_EQ(page->body.find("https://"), std::string::npos);
-  EXPECT_EQ(http.Get("/app.js")->status, 200);
+  // Every script of the page's own is served (the Debian packages' below, where installed).
+  int own_scripts = 0;
+  for (std::size_t at = page->body.find("<script src=\""); at != std::string::npos;
+       at = page->body.find("<script src=\"", at + 1)) {
+    const std::size_t begin = at + 13, end = page->body.find('"', begin);
+    const std::string src = page->body.substr(begin, end - begin);
+    if (src.rfind("/static/", 0) == 0) continue;
+    ++own_scripts;
+    const auto answer = http.Get(src);
+    EXPECT_EQ(answer->status, 200) << src;
+    EXPECT_NE(answer->get_header_value("Content-Type").find("javascript"), std::string::npos) << src;
+  }
+  EXPECT_EQ(own_scripts, 4);
   EXPECT_EQ(http.Get("/style.css")->status, 200);
   for (const char* script : {"/static/three.min.js", "/static/OrbitControls.js", "/static/chart.min.js"}) {
     const auto answer = http.Get(script);
