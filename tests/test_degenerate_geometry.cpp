@@ -8,7 +8,7 @@
 #include <holdfast/model_io.h>
 #include <holdfast/problem.h>
 #include <holdfast/random.h>
-#include <swap/swap.h>
+#include <registry.h>
 
 #include <gtest/gtest.h>
 
@@ -79,7 +79,7 @@ TEST(DegenerateGeometry, TinyAndHugeModelsGiveTheSameResults) {
         Termination limits;
         if (!cube) limits.max_visits = 40;
         const Result result =
-            cube ? ExhaustiveSolver().solve(problem, limits) : SwapSolver().solve(problem, limits);
+            make_solver(cube ? "exhaustive" : "swap", {})->solve(problem, limits);
         const std::string what = name + " scaled " + std::to_string(scale) + " " + to_string(kernel);
         if (expected.empty()) {
           expected = result.elements;

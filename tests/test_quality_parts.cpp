@@ -5,7 +5,6 @@
 
 #include <holdfast/case_settings.h>
 #include <holdfast/problem.h>
-#include <swap/swap.h>
 
 #include <gtest/gtest.h>
 
