@@ -30,6 +30,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <tuple>
 #include <fstream>
 
 using namespace holdfast;
@@ -411,34 +412,38 @@ TEST(TaskFactor, SweepsSearchForIt) {
 // search --verify with a task: the reported task factor is checked by a ray LP per task wrench
 // (as `check` does), under both norms; the verdict says it agrees, and a falsified factor (above
 // or below the true one) is caught. Without a task, no task check.
-TEST(TaskFactor, SearchVerifyChecksIt) {
+TEST(TaskFactor, SearchAndEvaluateVerifyCheckIt) {
   const std::string dir = test::temp_dir();
   const std::string square = test::dataset("square.xy");
   const std::string task = dir + "/task.txt";
   test::write_text(task, "0 1 0\n0 0 1\n");
-  for (const char* norm : {"l1", "linf"}) {
-    SCOPED_TRACE(norm);
-    const std::vector<std::string> args = {"search", square, "--points", "4", "--mu", "0.5", "--lambda", "1", "--task",
-                                           task, "--force-norm", norm, "--verify"};
-    std::vector<std::string> json_args = args;
-    json_args.push_back("--json");
-    const auto run = test::run_cli(json_args);
-    ASSERT_EQ(run.status, 0) << run.err << run.out;
-    const auto json = nlohmann::json::parse(run.out);
-    const double factor = json.at("task_factor").get<double>();
-    ASSERT_GT(factor, 0.0);
-    const auto& verify = json.at("verify");
-    EXPECT_TRUE(verify.at("agrees").get<bool>());
-    EXPECT_TRUE(verify.at("task_check").at("agrees").get<bool>());
-    EXPECT_NEAR(verify.at("task_check").at("lp_task_factor").get<double>(), factor, 1e-7 * factor);
-    if (std::string(norm) == "l1") {
-      EXPECT_NEAR(factor, 0.25, 1e-12);  // EveryResultReportsIt's closed form
+  // search's best set of 4 on the square is its four sides: evaluate checks the same set.
+  for (const auto& [command, set_flag, set] : {std::tuple<const char*, const char*, const char*>{"search", "--points", "4"},
+                                               {"evaluate", "--elements", "0,1,2,3"}}) {
+    for (const char* norm : {"l1", "linf"}) {
+      SCOPED_TRACE(std::string(command) + " " + norm);
+      const std::vector<std::string> args = {command, square, set_flag, set, "--mu", "0.5", "--lambda", "1", "--task",
+                                             task, "--force-norm", norm, "--verify"};
+      std::vector<std::string> json_args = args;
+      json_args.push_back("--json");
+      const auto run = test::run_cli(json_args);
+      ASSERT_EQ(run.status, 0) << run.err << run.out;
+      const auto json = nlohmann::json::parse(run.out);
+      const double factor = json.at("task_factor").get<double>();
+      ASSERT_GT(factor, 0.0);
+      const auto& verify = json.at("verify");
+      EXPECT_TRUE(verify.at("agrees").get<bool>());
+      EXPECT_TRUE(verify.at("task_check").at("agrees").get<bool>());
+      EXPECT_NEAR(verify.at("task_check").at("lp_task_factor").get<double>(), factor, 1e-7 * factor);
+      if (std::string(norm) == "l1") {
+        EXPECT_NEAR(factor, 0.25, 1e-12);  // EveryResultReportsIt's closed form
+      }
+      const auto text = test::run_cli(args);
+      ASSERT_EQ(text.status, 0) << text.err;
+      EXPECT_TRUE(test::contains(text.out, "task factor")) << text.out;
+      EXPECT_TRUE(test::contains(text.out, "(ray LPs, task wrench")) << text.out;
+      EXPECT_FALSE(test::contains(text.out, "DISAGREE")) << text.out;
     }
-    const auto text = test::run_cli(args);
-    ASSERT_EQ(text.status, 0) << text.err;
-    EXPECT_TRUE(test::contains(text.out, "task factor")) << text.out;
-    EXPECT_TRUE(test::contains(text.out, "(ray LPs, task wrench")) << text.out;
-    EXPECT_FALSE(test::contains(text.out, "DISAGREE")) << text.out;
   }
   // A falsified claim, through the function search --verify calls.
   const auto model = std::make_shared<const Model>(load_model(square));

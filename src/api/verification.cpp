@@ -44,12 +44,24 @@ check::CheckResult verify_result(const Problem& problem, const Result& result) {
   return run_check(set_wrenches(problem, result), claim_of(result.quality, directions), problem.wrenches());
 }
 
+namespace {
+
+// The ray LPs of `table`'s task wrenches into the wrench set of `wrenches`, under the table's norm.
+check::TaskCheck task_check(const Eigen::MatrixXd& wrenches, const WrenchTable& table, double factor) {
+  const bool linf = table.settings().force_norm == ForceNorm::linf;
+  return check::check_task_factor(wrenches, table.tasks(), factor, linf ? table.edges_per_contact() : 0);
+}
+
+}  // namespace
+
 std::optional<check::TaskCheck> verify_task_factor(const Problem& problem, const Result& result) {
   if (!result.quality.task_factor) return std::nullopt;
-  const WrenchTable& table = problem.wrenches();
-  const bool linf = table.settings().force_norm == ForceNorm::linf;
-  return check::check_task_factor(set_wrenches(problem, result), table.tasks(), *result.quality.task_factor,
-                                  linf ? table.edges_per_contact() : 0);
+  return task_check(set_wrenches(problem, result), problem.wrenches(), *result.quality.task_factor);
+}
+
+std::optional<check::TaskCheck> verify_task_factor(const WrenchTable& table, const Quality& quality) {
+  if (!quality.task_factor) return std::nullopt;
+  return task_check(table.wrenches(), table, *quality.task_factor);
 }
 
 nlohmann::json task_check_json(const check::TaskCheck& task) {
@@ -131,11 +143,7 @@ SetCheck check_set(const ContactSet& set, std::optional<double> given_q1) {
     checked.given = true;
   }
   checked.result = run_check(set.table->wrenches(), claim, *set.table);
-  if (checked.kernel.task_factor) {
-    const bool linf = set.table->settings().force_norm == ForceNorm::linf;
-    checked.task = check::check_task_factor(set.table->wrenches(), set.table->tasks(), *checked.kernel.task_factor,
-                                            linf ? set.table->edges_per_contact() : 0);
-  }
+  checked.task = verify_task_factor(*set.table, checked.kernel);
   return checked;
 }
 

@@ -29,6 +29,8 @@ check::CheckResult verify_result(const Problem& problem, const Result& result);
 // search --verify with task wrenches: the reported task factor of `result`'s set against a ray LP
 // per task wrench (check_task_factor); empty without a task.
 std::optional<check::TaskCheck> verify_task_factor(const Problem& problem, const Result& result);
+// evaluate --verify and check with task wrenches: the same for the whole of `table`'s set.
+std::optional<check::TaskCheck> verify_task_factor(const WrenchTable& table, const Quality& quality);
 
 nlohmann::json check_json(const check::CheckResult& result);
 // The task check's part of the JSON: {"agrees", "lp_task_factor", "lp_task_wrench", ...}.

@@ -80,18 +80,28 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out, std::ost
                             set.contacts.empty() ? -1 : set.contacts.front().element,
                             to_string(Neighborhood::extended), to_string(DistanceKind::euclidean), err);
   std::optional<check::CheckResult> verification;
-  if (options.verify) verification = run_check(set.table->wrenches(), claim_of(quality, directions), *set.table);
-  const int status = verification && !verification->agrees ? 1 : 0;
+  std::optional<check::TaskCheck> task_verification;
+  if (options.verify) {
+    verification = run_check(set.table->wrenches(), claim_of(quality, directions), *set.table);
+    task_verification = api::verify_task_factor(*set.table, quality);
+  }
+  const bool agrees = (!verification || verification->agrees) && (!task_verification || task_verification->agrees);
+  const int status = agrees ? 0 : 1;
 
   if (options.model.json) {
     nlohmann::json json = api::evaluation_json(set, quality);
     if (verification) json["verify"] = check_json(*verification);
+    if (task_verification) {  // as search --verify's: both checks in "agrees"
+      json["verify"]["task_check"] = api::task_check_json(*task_verification);
+      json["verify"]["agrees"] = agrees;
+    }
     out << json_text(json, 2) << '\n';
     return status;
   }
   print_contact_set(out, set);
   print_quality(out, quality, closure_hint(static_cast<int>(set.contacts.size()), set.model().dimension(), set.contact.mu));
   if (verification) print_check(out, *verification);
+  if (task_verification) print_task_check(out, *task_verification, quality.task_wrench);
   return status;
 }
 
