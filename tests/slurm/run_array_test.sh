@@ -50,12 +50,9 @@ for i in 1 2 3; do
 done
 [ -s "$work/array/report/cases.csv" ] || { cat "$work/array/logs/finish.out"; fail "the finishing job made no report"; }
 
-# The same rows and traces, apart from timings (every "seconds" of runs.jsonl and traces.jsonl).
-untimed() { sed -E 's/"seconds":[-0-9.e+]+/"seconds":0/g' "$1"; }
-for file in runs.jsonl traces.jsonl; do
-  diff <(untimed "$work/single/$file") <(untimed "$work/array/merged/$file") > "$work/$file.diff" \
-    || { head -5 "$work/$file.diff"; fail "the merged $file differs from the single-process sweep's"; }
-done
+# The same rows and traces, apart from timings.
+. "$source/tests/slurm/same_logs.sh"
+same_logs_apart_from_timings "$work/single" "$work/array/merged" "the single-process sweep's"
 rows=$(wc -l < "$work/array/merged/runs.jsonl")
 [ "$rows" -eq $((objects * 4)) ] || fail "$rows rows merged, expected $((objects * 4)) (2 mu x 2 solvers per object)"
 parts=$(cat "$work"/array/part-{1,2,3}/runs.jsonl | wc -l)

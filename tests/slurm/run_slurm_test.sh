@@ -69,12 +69,9 @@ timeout 120 sbatch --wait --array=1-3 --job-name=holdfast-sweep --output="$work/
        > "$work/sbatch.out" 2>&1 || { cat "$work/sbatch.out" "$work"/task-*.out; timeout 5 squeue 2>&1 | head -5; fail "the job array (not done within 120 s, or a task failed)"; }
 timeout 60 "$holdfast" sweep merge "$work/part1" "$work/part2" "$work/part3" --output "$work/merged" || fail "the merge"
 
-# The same rows and traces, apart from timings (every "seconds" of runs.jsonl and traces.jsonl).
-untimed() { sed -E 's/"seconds":[-0-9.e+]+/"seconds":0/g' "$1"; }
-for file in runs.jsonl traces.jsonl; do
-  diff <(untimed "$work/all/$file") <(untimed "$work/merged/$file") > "$work/$file.diff" \
-    || { head -5 "$work/$file.diff"; fail "the merged $file differs from the unsharded sweep's"; }
-done
+# The same rows and traces, apart from timings.
+. "$source/tests/slurm/same_logs.sh"
+same_logs_apart_from_timings "$work/all" "$work/merged" "the unsharded sweep's"
 rows=$(wc -l < "$work/merged/runs.jsonl")
 [ "$rows" -gt 0 ] || fail "no rows"
 for i in 1 2 3; do [ -s "$work/part$i/runs.jsonl" ] || fail "task $i wrote no rows"; done
