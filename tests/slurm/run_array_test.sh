@@ -51,7 +51,7 @@ done
 [ -s "$work/array/report/cases.csv" ] || { cat "$work/array/logs/finish.out"; fail "the finishing job made no report"; }
 
 # The same rows and traces, apart from timings.
-. "$source/tests/slurm/same_logs.sh"
+. "$source/tests/slurm/same_logs.sh" && declare -F same_logs_apart_from_timings > /dev/null || fail "tests/slurm/same_logs.sh did not load"
 same_logs_apart_from_timings "$work/single" "$work/array/merged" "the single-process sweep's"
 rows=$(wc -l < "$work/array/merged/runs.jsonl")
 [ "$rows" -eq $((objects * 4)) ] || fail "$rows rows merged, expected $((objects * 4)) (2 mu x 2 solvers per object)"

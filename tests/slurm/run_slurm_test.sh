@@ -70,7 +70,7 @@ timeout 120 sbatch --wait --array=1-3 --job-name=holdfast-sweep --output="$work/
 timeout 60 "$holdfast" sweep merge "$work/part1" "$work/part2" "$work/part3" --output "$work/merged" || fail "the merge"
 
 # The same rows and traces, apart from timings.
-. "$source/tests/slurm/same_logs.sh"
+. "$source/tests/slurm/same_logs.sh" && declare -F same_logs_apart_from_timings > /dev/null || fail "tests/slurm/same_logs.sh did not load"
 same_logs_apart_from_timings "$work/all" "$work/merged" "the unsharded sweep's"
 rows=$(wc -l < "$work/merged/runs.jsonl")
 [ "$rows" -gt 0 ] || fail "no rows"
