@@ -26,6 +26,16 @@ std::string figure_markdown(const Figure& f) {
   return fmt::format("![{}](figures/{}.png) ([SVG](figures/{}.svg))", f.caption, f.name, f.name);
 }
 
+// A section of the figures whose names begin with `prefix` (none: no section), after its text.
+std::string figure_section(const std::vector<Figure>& figures, const std::string& prefix, const std::string& title,
+                           const std::string& text) {
+  std::string shown;
+  for (const auto& f : figures) {
+    if (f.name.rfind(prefix, 0) == 0) shown += figure_markdown(f) + "\n\n";
+  }
+  return shown.empty() ? std::string() : "\n## " + title + "\n\n" + text + "\n\n" + shown;
+}
+
 // The section of the summary that sets this run log beside the baseline's, per model.
 std::string baseline_markdown(const Report& r, const ReportOptions& options, const harness::RunLog& baseline_log,
                               const std::vector<Figure>& figures) {
@@ -228,27 +238,14 @@ std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* 
   }
 
   // A model and solver label with runs under both force norms: its Q1 under each, in one figure.
-  std::string norms;
-  for (const auto& f : figures) {
-    if (f.name.rfind("q1-norms-", 0) == 0) norms += figure_markdown(f) + "\n\n";
-  }
-  if (!norms.empty()) {
-    md += "\n## Q1 under both force norms\n\nThe best Q1 of each case under l1 (the contacts' total normal force "
-          "at most 1, solid) and under linf (each contact's at most 1, dashed), per model and solver label; the "
-          "sections above have each norm's numbers.\n\n" +
-          norms;
-  }
-
-  std::string tasks;
-  for (const auto& f : figures) {
-    if (f.name.rfind("task-m-", 0) == 0) tasks += figure_markdown(f) + "\n\n";
-  }
-  if (!tasks.empty()) {
-    md += "\n## The task factor\n\nThe largest task factor of each case's runs (the largest s such that s t lies in "
-          "the wrench set for every task wrench t: the fixture's safety factor against the task), per model and "
-          "solver label. The run logs have each run's in the column `task_factor`.\n\n" +
-          tasks;
-  }
+  md += figure_section(figures, "q1-norms-", "Q1 under both force norms",
+                       "The best Q1 of each case under l1 (the contacts' total normal force at most 1, solid) and under "
+                       "linf (each contact's at most 1, dashed), per model and solver label; the sections above have "
+                       "each norm's numbers.");
+  md += figure_section(figures, "task-m-", "The task factor",
+                       "The largest task factor of each case's runs (the largest s such that s t lies in the wrench set "
+                       "for every task wrench t: the fixture's safety factor against the task), per model and solver "
+                       "label. The run logs have each run's in the column `task_factor`.");
 
   md += "\n## Monotonicity\n\nThe optimum can only grow with m and with mu; a heuristic's best Q1 (over its seeds) "
         "need not. Every drop (`monotonicity.csv`):\n\n";
