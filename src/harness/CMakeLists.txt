@@ -36,6 +36,7 @@ holdfast_library(harness
   config_toml.cpp
   run_plan.cpp
   run_row.cpp
+  run_table.cpp
   csv_fields.cpp
   run_log.cpp
   runner.cpp

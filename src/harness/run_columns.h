@@ -2,7 +2,7 @@
 // an outcome, derived) and how it is written to and read from a field of runs.csv and a key of
 // runs.jsonl; the header of runs.csv, csv_fields, row_from_csv, row_json, row_from_json and
 // same_apart_from_timings (run_row.h) are loops over run_table(). A new column is one entry of
-// run_table() in run_row.cpp (and a line of reports/README.md, which a test checks).
+// run_table() in run_table.cpp (and a line of reports/README.md, which a test checks).
 //
 // The loops are templates over the row type so that a test can build a table of a row type
 // derived from RunRow with one more column and see every reader and writer pick it up.
