@@ -311,6 +311,28 @@ TEST(LinfQuality, NearlyFlatSetsOfManySumsAreEvaluatedOrRefusedByName) {
   }
 }
 
+TEST(LinfCli, SearchGoesOnPastSetsBeyondTheKernel) {
+  // The refined cube's two opposite faces, 4 cone edges, 6 points: every set is nearly flat, and
+  // at mu 1e-6 and 1e-7 some are beyond the kernel (the test above). The search ranks those below
+  // the sets it can evaluate, says how many it met, and finishes (it stopped with the refusal
+  // before) with a set whose Q1 is linear in mu, as the nearly flat cube's is.
+  std::vector<double> q1_over_mu;
+  for (const std::string mu : {"1e-6", "1e-7"}) {
+    const test::CliRun run = test::run_cli({"search", test::dataset("cube.off"), "--refine", "1", "--points", "6",
+                                            "--mu", mu, "--cone-edges", "4", "--force-norm", "linf", "--region",
+                                            "normal:0,0,1:1", "--region", "normal:0,0,-1:1", "--json", "--quiet"});
+    ASSERT_EQ(run.status, 0) << mu << ": " << run.err;
+    const auto json = nlohmann::json::parse(run.out);
+    ASSERT_TRUE(json["force_closure"].get<bool>()) << mu;
+    q1_over_mu.push_back(json["q1"].get<double>() / std::stod(mu));
+    if (json.contains("unevaluable_sets")) {
+      EXPECT_GT(json["unevaluable_sets"].get<long long>(), 0) << mu;
+      EXPECT_TRUE(test::contains(json["message"].get<std::string>(), "beyond the linf kernel")) << json["message"];
+    }
+  }
+  EXPECT_NEAR(q1_over_mu[0], q1_over_mu[1], 1e-6 * q1_over_mu[0]);
+}
+
 TEST(LinfQuality, LinfRayLpMeetsTheKernel) {
   // The LP check's ray LP with sum_j a_cj <= 1 per contact: r(u) >= Q1 along every direction,
   // r(u*) = Q1 along the kernel's nearest facet normal; and the whole check agrees.

@@ -176,7 +176,7 @@ Quality compute_linf_quality(const Eigen::MatrixXd& wrenches, int edges_per_cont
       if (!small) {
         // Valid input beyond the kernel (a nearly flat set at mu 1e-6 and below, whose whitened
         // iteration did not finish either): refused by name, as input the kernel cannot evaluate.
-        throw std::invalid_argument("--force-norm linf: the kernel's iteration met degenerate geometry (as nearly flat "
+        throw UnevaluableSet("--force-norm linf: the kernel's iteration met degenerate geometry (as nearly flat "
                                     "sets, held almost by friction alone at a small mu, do) on a nearly flat set of " +
                                     std::to_string(contacts) + " contacts, whose more than " +
                                     std::to_string(kMaxSumPoints) +

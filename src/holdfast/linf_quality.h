@@ -19,6 +19,8 @@
 
 #include <Eigen/Core>
 
+#include <stdexcept>
+
 namespace holdfast {
 
 // The largest number of sums whose hull is built: 9^4 (4 contacts of 8 edges in 3D), 3^8 (8
@@ -36,9 +38,20 @@ double sum_scale(const Eigen::MatrixXd& wrenches, int edges_per_contact);
 // std::invalid_argument naming the count when there are more than kMaxSumPoints.
 Eigen::MatrixXd sum_points(const Eigen::MatrixXd& wrenches, int edges_per_contact);
 
+// A force-closure set whose Q1 under linf the fast kernel cannot evaluate: a nearly flat set (held
+// almost by friction alone, at mu 1e-5 and below) of more than kMaxSumPoints sums, on which both
+// of its iterations meet degenerate geometry. Input beyond the kernel: evaluating it is refused
+// by name (exit 2, ValueError), and a search ranks it below every set that resists
+// (Problem::evaluate) and goes on.
+class UnevaluableSet : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 // The measures of the columns of `wrenches` (grouped by contact, `edges_per_contact` each)
 // under the L-infinity norm; `directions` as compute_quality gives them, for S. The hull kernel
-// throws std::invalid_argument for sets of more than kMaxSumPoints sums.
+// throws std::invalid_argument for sets of more than kMaxSumPoints sums; the fast kernel throws
+// UnevaluableSet as said there.
 Quality compute_linf_quality(const Eigen::MatrixXd& wrenches, int edges_per_contact,
                              QualityParts parts = QualityParts::all, Kernel kernel = Kernel::fast,
                              Directions* directions = nullptr);

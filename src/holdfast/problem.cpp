@@ -111,15 +111,33 @@ Problem::Problem(std::shared_ptr<const Model> model, const ContactSettings& cont
 
 Quality Problem::evaluate(const std::vector<int>& elements, Directions* directions, long long* count) const {
   if (count) ++*count;
-  return evaluator_.evaluate(elements, measure_ == Measure::q2 ? QualityParts::all : QualityParts::ball_only,
-                             directions);
+  try {
+    return evaluator_.evaluate(elements, measure_ == Measure::q2 ? QualityParts::all : QualityParts::ball_only,
+                               directions);
+  } catch (const UnevaluableSet&) {
+    return unevaluable(directions);
+  }
 }
 
 Quality Problem::evaluate_contacts(const std::vector<Contact>& contacts, Directions* directions,
                                    long long* count) const {
   if (count) ++*count;
   contact_evaluations_.fetch_add(1, std::memory_order_relaxed);
-  return contact_quality(contacts, measure_ == Measure::q2 ? QualityParts::all : QualityParts::ball_only, directions);
+  try {
+    return contact_quality(contacts, measure_ == Measure::q2 ? QualityParts::all : QualityParts::ball_only,
+                           directions);
+  } catch (const UnevaluableSet&) {
+    return unevaluable(directions);
+  }
+}
+
+Quality Problem::unevaluable(Directions* directions) const {
+  unevaluable_.fetch_add(1, std::memory_order_relaxed);
+  if (directions) directions->clear();  // no bound to prune with
+  // Signed Q1 0, not force closure: above every set that is not force closure (the set is, by
+  // L1's verdict), so a search climbing out of those goes on climbing, and below every set that
+  // resists, so it is never chosen over one whose quality is known.
+  return Quality{};
 }
 
 Quality Problem::report_contacts(const std::vector<Contact>& contacts) const {

@@ -67,7 +67,9 @@ class Problem {
   QualityParts reported() const { return reported_; }
 
   // Counted evaluation of a set of element ids, computing what the measure needs; `directions`
-  // (optional) receives the set's critical directions (see compute_quality).
+  // (optional) receives the set's critical directions (see compute_quality). A set the linf
+  // kernel cannot evaluate (UnevaluableSet, linf_quality.h) is counted in unevaluable_sets() and
+  // scores as a set that does not resist with signed Q1 0; report() still refuses it.
   // `count`, when given, is incremented as well: the own count of a walk or a thread, which the
   // problem's total (shared by every thread) cannot give.
   Quality evaluate(const std::vector<int>& elements, Directions* directions = nullptr,
@@ -100,14 +102,18 @@ class Problem {
   long long evaluations() const {
     return evaluator_.evaluations() + contact_evaluations_.load(std::memory_order_relaxed);
   }
+  // Evaluations so far that met a set the kernel cannot evaluate (counted in evaluations() too).
+  long long unevaluable_sets() const { return unevaluable_.load(std::memory_order_relaxed); }
 
  private:
   Quality contact_quality(const std::vector<Contact>& contacts, QualityParts parts, Directions* directions) const;
+  Quality unevaluable(Directions* directions) const;
 
   std::shared_ptr<const Model> model_;
   std::shared_ptr<const WrenchTable> wrenches_;
   Evaluator evaluator_;
   mutable std::atomic<long long> contact_evaluations_{0};
+  mutable std::atomic<long long> unevaluable_{0};
   int points_;
   Measure measure_;
   std::vector<int> candidates_;

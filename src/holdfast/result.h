@@ -35,6 +35,9 @@ struct Result {
   long long pruned = 0;             // sets ruled out by a bound, never evaluated
   long long bound_evaluations = 0;  // support-value bounds computed (support_bound.h)
   long long visits = 0;        // elements visited (walk-based solvers)
+  // Evaluations that met a set the linf kernel cannot evaluate (Problem::evaluate), ranked below
+  // every set that resists; the message says so when there are any.
+  long long unevaluable = 0;
   // Which elements the search visited, ascending, for pictures: a walk-based solver's visits
   // (swap: the union over its walks). Empty when the solver does not record them; exhaustive
   // enumerates subsets of every candidate and visits none in this sense.

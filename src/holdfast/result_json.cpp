@@ -48,6 +48,7 @@ nlohmann::json result_json(const Result& result) {
   json["pruned"] = result.pruned;
   json["bound_evaluations"] = result.bound_evaluations;
   json["visited"] = result.visits;
+  if (result.unevaluable > 0) json["unevaluable_sets"] = result.unevaluable;
   json["seconds"] = result.seconds;
   // A solver without starts (exhaustive) gives null, not an empty name.
   json["start"] = result.start.empty() ? nlohmann::json() : nlohmann::json(result.start);

@@ -1,5 +1,7 @@
 #include "holdfast/solver.h"
 
+#include <string>
+
 namespace holdfast {
 namespace {
 
@@ -17,11 +19,18 @@ Result Solver::solve(const Problem& problem, const Termination& termination) {
   termination.validate();
   require_honoured_limits(termination, name(), limits());
   const Stopwatch clock;
+  const long long unevaluable_before = problem.unevaluable_sets();
   Result result = search(problem, termination);
   result.solver = name();
   result.seed = run_.seed;
   result.seconds = clock.seconds();
   if (result.message.empty()) result.message = status_message(result.status, termination);
+  result.unevaluable = problem.unevaluable_sets() - unevaluable_before;
+  if (result.unevaluable > 0) {
+    result.message += "; " + std::to_string(result.unevaluable) +
+                      (result.unevaluable == 1 ? " evaluation" : " evaluations") +
+                      " met a nearly flat set beyond the linf kernel, ranked below every force-closure set";
+  }
   add_element_contacts(problem, result);
   for (auto& run : result.runs) add_element_contacts(problem, run);
   return result;
