@@ -30,6 +30,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <tuple>
 #include <fstream>
 
@@ -321,6 +322,48 @@ TEST(TaskFactor, EverySolverMaximisesIt) {
   }
   // A search for the task factor needs a task.
   EXPECT_THROW(Problem(model, test::contact_settings(0.3), 3, Measure::task), std::invalid_argument);
+}
+
+TEST(TaskFactor, ScalesInverselyWithTheTaskFromTinyToHuge) {
+  // s(c t) = s(t) / c for every c: the factor comes from t's direction and length without forming
+  // |t| (whose square overflowed from 1e154, and which was infinite near 1e308: an internal
+  // error under the fast kernel, a factor of 0 under the hull's); tasks beyond 1e-250 .. finite
+  // are refused by name.
+  const std::string square = test::dataset("square.xy");
+  auto factor = [&](const std::vector<std::string>& task, const std::string& kernel) {
+    std::vector<std::string> args = {"evaluate", square, "--elements", "0,1,2,3", "--mu", "0.5", "--lambda", "1",
+                                     "--kernel", kernel, "--json"};
+    args.insert(args.end(), task.begin(), task.end());
+    const test::CliRun run = test::run_cli(args);
+    EXPECT_EQ(run.status, 0) << run.err;
+    return run.status == 0 ? nlohmann::json::parse(run.out)["task_factor"].get<double>() : 0.0;
+  };
+  const std::string dir = test::temp_dir();
+  for (const std::string kernel : {"fast", "hull"}) {
+    const double unit = factor({"--gravity", "0.6,-0.8"}, kernel);
+    ASSERT_GT(unit, 0.0) << kernel;
+    for (const double c : {1e-240, 1e-160, 1e160, 1e200, 1e300}) {
+      std::ostringstream weight;
+      weight.precision(17);
+      weight << 0.6 * c << "," << -0.8 * c;
+      EXPECT_NEAR(factor({"--gravity", weight.str()}, kernel) * c, unit, 1e-12 * unit) << kernel << " c " << c;
+    }
+    const std::string huge = dir + "/huge.txt";
+    test::write_text(huge, "1e308 -1e308 0.5e308\n");
+    const std::string plain = dir + "/plain.txt";
+    test::write_text(plain, "1 -1 0.5\n");
+    EXPECT_NEAR(factor({"--task", huge}, kernel) * 1e308, factor({"--task", plain}, kernel),
+                1e-6 * factor({"--task", plain}, kernel))  // 1e-308 and below are subnormal: fewer digits
+        << kernel;
+  }
+  const std::string tiny = dir + "/tiny.txt";
+  test::write_text(tiny, "1 0 0\n1e-300 0 0\n");
+  test::expect_usage_error({"evaluate", square, "--elements", "0,1,2,3", "--task", tiny}, {"--task", "wrench 2", "small"});
+  const std::string beyond = dir + "/beyond.txt";
+  test::write_text(beyond, "0 0 1.7e308\n");
+  test::expect_usage_error({"evaluate", square, "--elements", "0,1,2,3", "--lambda", "2", "--task", beyond},
+                           {"--task", "wrench 1", "large"});
+  test::expect_usage_error({"evaluate", square, "--elements", "0,1,2,3", "--gravity", "1e-300,0"}, {"--gravity", "small"});
 }
 
 TEST(TaskFactor, TaskFileErrorsNameTheFileAndLine) {

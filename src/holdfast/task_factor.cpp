@@ -155,10 +155,25 @@ double ray_simplex(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& task,
   return std::max(tableau(s_row, columns), 0.0);
 }
 
+// A task wrench t as a unit vector, and the ray along t from the ray along it: |t| is never
+// formed, since its square overflows from components of 1e154 and vanishes below 1e-162, and
+// |t| itself overflows near 1e308.
+struct TaskDirection {
+  explicit TaskDirection(const Eigen::VectorXd& task) : largest(task.cwiseAbs().maxCoeff()) {
+    if (!(largest > 0.0)) throw std::invalid_argument("task factor: a zero task wrench");
+    unit = task / largest;
+    relative = unit.norm();  // in [1, sqrt(6)]
+    unit /= relative;
+  }
+  double ray_along_task(double ray_along_unit) const { return ray_along_unit / relative / largest; }
+  double largest;
+  double relative = 1.0;
+  Eigen::VectorXd unit;
+};
+
 double simplex_ray(const Eigen::MatrixXd& wrenches, ForceNorm norm, int edges_per_contact,
                    const Eigen::VectorXd& task) {
-  const double length = task.norm();
-  if (!(length > 0.0)) throw std::invalid_argument("task factor: a zero task wrench");
+  const TaskDirection direction(task);
   const double scale = wrenches.size() ? std::sqrt(wrenches.colwise().squaredNorm().maxCoeff()) : 0.0;
   if (!(scale > 0.0)) return 0.0;
   std::vector<int> group(static_cast<std::size_t>(wrenches.cols()), 0);
@@ -168,7 +183,7 @@ double simplex_ray(const Eigen::MatrixXd& wrenches, ForceNorm norm, int edges_pe
     groups = static_cast<int>((wrenches.cols() + edges_per_contact - 1) / edges_per_contact);
   }
   const Eigen::MatrixXd scaled = wrenches / scale;
-  return ray_simplex(scaled, task / length, group, groups) * scale / length;
+  return direction.ray_along_task(ray_simplex(scaled, direction.unit, group, groups) * scale);
 }
 
 // conv(0, W) (l1) or the sums (linf): the points whose hull is the wrench set.
@@ -205,19 +220,17 @@ std::vector<double> hull_rays(const Eigen::MatrixXd& wrenches, ForceNorm norm, i
   }
   orgQhull::Qhull& qhull = hull->qhull();
   for (Eigen::Index j = 0; j < tasks.cols(); ++j) {
-    const Eigen::VectorXd task = tasks.col(j);
-    const double length = task.norm();
-    if (!(length > 0.0)) throw std::invalid_argument("task factor: a zero task wrench");
+    const TaskDirection direction(tasks.col(j));
     double best = std::numeric_limits<double>::infinity();
     for (const auto& facet : qhull.facetList()) {
       const Eigen::Map<const Eigen::VectorXd> normal(facet.hyperplane().coordinates(), points.rows());
-      const double along = normal.dot(task) / length;
+      const double along = normal.dot(direction.unit);
       if (along <= kParallel) continue;
       double offset = -facet.hyperplane().offset();  // the origin is `offset` inside the facet's plane
       if (offset <= 1e-12 * scale) offset = 0.0;     // a facet through the origin
       best = std::min(best, offset / along);
     }
-    rays.push_back(std::isfinite(best) ? best / length : 0.0);
+    rays.push_back(std::isfinite(best) ? direction.ray_along_task(best) : 0.0);
   }
   return rays;
 }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace holdfast {
 
@@ -70,6 +71,17 @@ WrenchTable::WrenchTable(const std::vector<Contact>& contacts, int dimension, co
     normal_directions_.col(c) = wrench(contacts[c].normal, contacts[c].point, dimension, frame).normalized();
   }
   tasks_ = task_wrenches(settings, dimension, frame);
+  for (Eigen::Index j = 0; j < tasks_.cols(); ++j) {
+    // The factor is about the contact wrenches' size (at most 1e50, below) over the task's: keep
+    // it far from overflow, and the task's torque, scaled by lambda, finite.
+    const double largest = tasks_.col(j).cwiseAbs().maxCoeff();
+    if (largest >= 1e-250 && std::isfinite(largest)) continue;
+    const bool weight = settings.gravity && j == tasks_.cols() - 1;
+    throw std::invalid_argument((weight ? std::string("--gravity") : "--task, wrench " + std::to_string(j + 1)) +
+                                ": too " + (largest < 1e-250 ? "small" : "large") +
+                                " to compute with (largest component " + format_number(largest) +
+                                " once torques are scaled by lambda; from 1e-250 up and finite): give it in other units");
+  }
   scale_ = wrenches_.size() ? std::sqrt(wrenches_.colwise().squaredNorm().maxCoeff()) : 0.0;
   // The hull takes products of up to six components: keep them far from overflow.
   const double largest = wrenches_.size() ? wrenches_.cwiseAbs().maxCoeff() : 0.0;
