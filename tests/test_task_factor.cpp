@@ -356,6 +356,10 @@ TEST(TaskFactor, ScalesInverselyWithTheTaskFromTinyToHuge) {
                 1e-6 * factor({"--task", plain}, kernel))  // 1e-308 and below are subnormal: fewer digits
         << kernel;
   }
+  const test::CliRun verified = test::run_cli({"evaluate", square, "--elements", "0,1,2,3", "--mu", "0.5", "--lambda",
+                                               "1", "--gravity", "6e199,-8e199", "--verify"});
+  EXPECT_EQ(verified.status, 0) << verified.out << verified.err;  // the LP check's rays as well
+  EXPECT_TRUE(test::contains(verified.out, "(ray LPs, task wrench 0): AGREE")) << verified.out;
   const std::string tiny = dir + "/tiny.txt";
   test::write_text(tiny, "1 0 0\n1e-300 0 0\n");
   test::expect_usage_error({"evaluate", square, "--elements", "0,1,2,3", "--task", tiny}, {"--task", "wrench 2", "small"});

@@ -2,6 +2,8 @@
 
 #include "check/lp_check.h"
 
+#include <holdfast/task_factor.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -18,22 +20,25 @@ TaskCheck check_task_factor(const Eigen::MatrixXd& wrenches, const Eigen::Matrix
     points.col(wrenches.cols()).setZero();
   }
   std::vector<Eigen::VectorXd> directions;
-  for (Eigen::Index j = 0; j < tasks.cols(); ++j) directions.push_back(tasks.col(j));
+  std::vector<TaskDirection> units;
+  for (Eigen::Index j = 0; j < tasks.cols(); ++j) {
+    units.emplace_back(tasks.col(j));
+    directions.push_back(units.back().unit);
+  }
   const std::vector<Ray> rays = directions.empty() ? std::vector<Ray>{}
                                                    : shoot_rays(points, directions, settings, linf_edges_per_contact);
   const double scale = wrenches.size() ? std::sqrt(wrenches.colwise().squaredNorm().maxCoeff()) : 0.0;
   double floor = 0.0;
   for (std::size_t j = 0; j < rays.size(); ++j) {
-    const double length = tasks.col(static_cast<Eigen::Index>(j)).norm();
     // The LP shoots along t / |t|: r(t) is its distance over |t|.
-    const double ray = std::max(0.0, rays[j].distance) / length;
+    const double ray = units[j].ray_along_task(std::max(0.0, rays[j].distance));
     check.rays.push_back(ray);
     check.statuses.push_back(rays[j].status);
     if (check.lp_wrench < 0 || ray < check.lp_factor - 1e-12 * check.lp_factor) {
       check.lp_factor = ray;
       check.lp_wrench = static_cast<int>(j);
     }
-    floor = std::max(floor, 1e-8 * scale / length);
+    floor = std::max(floor, units[j].ray_along_task(1e-8 * scale));
   }
   check.disagreement = check.lp_factor - claimed_factor;
   check.tolerance = std::max(1e-7 * claimed_factor, floor);

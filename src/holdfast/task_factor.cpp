@@ -59,6 +59,13 @@ std::vector<std::vector<double>> read_task_wrenches(const std::string& path) {
   return wrenches;
 }
 
+TaskDirection::TaskDirection(const Eigen::VectorXd& task) : largest(task.cwiseAbs().maxCoeff()) {
+  if (!(largest > 0.0)) throw std::invalid_argument("task factor: a zero task wrench");
+  unit = task / largest;
+  relative = unit.norm();
+  unit /= relative;
+}
+
 namespace {
 
 // Tableau entries below this (the LP runs on W / its scale and a unit task) are zeros.
@@ -154,22 +161,6 @@ double ray_simplex(const Eigen::MatrixXd& wrenches, const Eigen::VectorXd& task,
   }
   return std::max(tableau(s_row, columns), 0.0);
 }
-
-// A task wrench t as a unit vector, and the ray along t from the ray along it: |t| is never
-// formed, since its square overflows from components of 1e154 and vanishes below 1e-162, and
-// |t| itself overflows near 1e308.
-struct TaskDirection {
-  explicit TaskDirection(const Eigen::VectorXd& task) : largest(task.cwiseAbs().maxCoeff()) {
-    if (!(largest > 0.0)) throw std::invalid_argument("task factor: a zero task wrench");
-    unit = task / largest;
-    relative = unit.norm();  // in [1, sqrt(6)]
-    unit /= relative;
-  }
-  double ray_along_task(double ray_along_unit) const { return ray_along_unit / relative / largest; }
-  double largest;
-  double relative = 1.0;
-  Eigen::VectorXd unit;
-};
 
 double simplex_ray(const Eigen::MatrixXd& wrenches, ForceNorm norm, int edges_per_contact,
                    const Eigen::VectorXd& task) {

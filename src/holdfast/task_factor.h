@@ -40,6 +40,17 @@ struct TaskFactor {
   int limiting = -1;  // the task wrench (column) that limits it: the lowest index among ties
 };
 
+// A task wrench t as a unit vector, and the ray along t from the ray along that unit: |t| is
+// never formed, since its square overflows from components of 1e154 and vanishes below 1e-162,
+// and |t| itself overflows near 1e308. Throws std::invalid_argument for a zero t.
+struct TaskDirection {
+  explicit TaskDirection(const Eigen::VectorXd& task);
+  double ray_along_task(double ray_along_unit) const { return ray_along_unit / relative / largest; }
+  double largest = 0.0;   // max |t_i|
+  double relative = 1.0;  // |t| / largest, in [1, sqrt(6)]
+  Eigen::VectorXd unit;
+};
+
 // r(t) for one task wrench t (in wrench space: torques already scaled), as described above.
 // `edges_per_contact` groups W's columns for linf. The hull kernel throws std::invalid_argument
 // for linf sets of more than kMaxSumPoints sums.
