@@ -40,6 +40,13 @@ void write_contact_settings(Out& out, const ContactSettings& settings, const Tor
   out.text(ResultKey::torque_origin_setting, frame.origin_at_centroid ? "centroid" : "explicit");
 }
 
+// task and gravity as their flags take them ("none" when not given): the task a task factor is of.
+template <class Out>
+void write_task_settings(Out& out, const CaseSettings& settings) {
+  out.text(ResultKey::task, settings.printed("task"));
+  out.text(ResultKey::gravity, settings.printed("gravity"));
+}
+
 // model, refine, dimension, element_count, elements, contacts, contacts_file, contact_count,
 // wrenches, kernel, the contact settings and, for an open surface, open_surface.
 template <class Out>
@@ -64,6 +71,7 @@ void write_contact_set(Out& out, const ContactSet& set) {
   out.integer(ResultKey::wrenches, static_cast<long long>(set.table->wrenches().cols()));
   out.text(ResultKey::kernel, to_string(set.settings.kernel));
   write_contact_settings(out, set.contact, set.frame, model.dimension());
+  write_task_settings(out, set.settings);
   if (!model.closed()) out.object(ResultKey::open_surface, [&](auto& inner) { write_open_surface(inner, model); });
 }
 

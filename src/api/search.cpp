@@ -103,6 +103,11 @@ nlohmann::json SearchRun::json() const {
   json["candidates"] =
       problem->all_elements_are_candidates() ? nlohmann::json("all") : nlohmann::json(problem->candidates());
   json["candidate_count"] = problem->candidates().size();
+  // What the candidates were chosen by, as typed: `candidates` alone lists thousands of ids.
+  json["region"] = request.case_settings.printed("region");
+  json["exclude_region"] = request.case_settings.printed("exclude-region");
+  json["task"] = request.case_settings.printed("task");
+  json["gravity"] = request.case_settings.printed("gravity");
   json.update(contact_json(problem->contact_settings(), problem->frame(), model.dimension()));
   if (!model.closed()) json["open_surface"] = open_surface_json(model);
   const std::string hint = closure_hint(problem->points(), model.dimension(), problem->contact_settings().mu);

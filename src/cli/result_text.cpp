@@ -44,7 +44,7 @@ void print_quality(std::ostream& out, const Quality& quality, const std::string&
 void print_task(std::ostream& out, const ContactSettings& settings, int dimension) {
   if (settings.task.empty() && !settings.gravity) return;
   std::string text;
-  if (!settings.task.empty()) text = count_of(static_cast<long long>(settings.task.size()), "wrench") + " of --task";
+  if (!settings.task.empty()) text = count_of(static_cast<long long>(settings.task.size()), "wrench", "wrenches") + " of --task";
   if (settings.gravity) {
     const Eigen::Vector3d& g = *settings.gravity;
     text += (text.empty() ? "" : ", then ") + std::string("the weight ") +

@@ -41,10 +41,23 @@ std::vector<double> parse_point(const Setting& setting, const std::string& text)
 
 // The file's own errors (file:line: problem) under the flag's name, as every setting's are.
 TaskFile parse_task(const Setting& setting, const std::string& text) {
+  if (is_inline_task(text)) {
+    try {
+      return {text, parse_inline_task(text, "--" + setting.name)};
+    } catch (const InputError& error) {
+      const std::string place = error.line() > 0 ? ", wrench " + std::to_string(error.line()) : "";
+      throw std::invalid_argument("--" + setting.name + " '" + text + "'" + place + ": " + error.problem());
+    }
+  }
   try {
     return {text, read_task_wrenches(text)};
   } catch (const InputError& error) {
-    throw std::invalid_argument("--" + setting.name + " " + error.what());
+    const std::string& problem = error.problem();
+    const std::string message = "--" + setting.name + " " + error.what();
+    if (error.line() == 0 && (problem.rfind("cannot open", 0) == 0 || problem.rfind("is a folder", 0) == 0)) {
+      throw UnreadableSettingFile(message, error.file());
+    }
+    throw std::invalid_argument(message);
   }
 }
 
@@ -109,10 +122,11 @@ const SettingsDeclaration<CaseSettings>& CaseSettings::production_contact_declar
           .choice("quality", &CaseSettings::quality, quality_parts_names(),
                   "what a result reports: all (Q1, Q2 the hull volume, Q3) or q1 (Q1 alone, Q2 and Q3 not "
                   "computed: the volume is most of the cost of an evaluation in 3D; not with --measure q2)")
-          .shaped<TaskFile>("task", &CaseSettings::task, "FILE", "a file of task wrenches", "none", parse_task,
+          .shaped<TaskFile>("task", &CaseSettings::task, "FILE", "a file of task wrenches (or inline ones)", "none", parse_task,
                             [](const TaskFile& file) { return file.path; },
                             "task wrenches, one a line: fx fy tz (2D) or fx fy fz tx ty tz (3D), torques about the "
-                            "torque origin; every result then reports task_factor, the largest s with s t in the "
+                            "torque origin (or inline, ';' between wrenches: 0,0,-1;1,0,0, as Python's "
+                            "task=[[0, 0, -1], [1, 0, 0]] arrives); every result then reports task_factor, the largest s with s t in the "
                             "wrench set for every task wrench t (0 when one is not resisted)")
           .shaped<std::vector<double>>("gravity", &CaseSettings::gravity, "X,Y[,Z]", "x,y or x,y,z", "none",
                                        parse_gravity, join_numbers,
@@ -307,6 +321,13 @@ SettingValues CaseSettings::values(bool search) const {
     for (auto& value : search_declaration().values(*this)) all.push_back(value);
   }
   return all;
+}
+
+std::string CaseSettings::printed(const std::string& name) const {
+  for (const auto& value : values(/*search=*/true)) {
+    if (value.name == name) return value.text();
+  }
+  throw std::logic_error("no case setting --" + name);
 }
 
 }  // namespace holdfast

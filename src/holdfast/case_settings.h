@@ -84,6 +84,8 @@ struct CaseSettings {
   std::unique_ptr<Problem> problem(std::shared_ptr<const Model> model, int refine = 0) const;
   // The settings in effect, in declaration order (the search's only when `search`).
   SettingValues values(bool search) const;
+  // One setting's value as its flag takes it ("none" or "all" when not given).
+  std::string printed(const std::string& name) const;
 };
 
 // For its lifetime, `contact` and `search` are the case's declarations in effect: how a test

@@ -23,4 +23,17 @@ class InputError : public std::runtime_error {
   std::string problem_;
 };
 
+// A setting that names a file the program cannot read (--task FILE): a bad setting, so an
+// std::invalid_argument naming the flag (a sweep's config then adds its line), that still tells
+// which file, so that Python raises OSError for it as for a model file.
+class UnreadableSettingFile : public std::invalid_argument {
+ public:
+  UnreadableSettingFile(const std::string& message, std::string file)
+      : std::invalid_argument(message), file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
 }  // namespace holdfast

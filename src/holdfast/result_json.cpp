@@ -138,6 +138,7 @@ nlohmann::json setting_json(const Setting& setting) {
     if (!setting.other_items.empty()) json["other_items"] = setting.other_items;
   }
   if (!setting.absent.empty()) json["absent"] = setting.absent;  // the word for "not set", also the default
+  if (!setting.shape_allowed.empty()) json["shape"] = setting.shape_allowed;  // a point, a file: not any list
   if (setting.minimum) json["minimum"] = setting_data_json(*setting.minimum);
   if (setting.maximum) json["maximum"] = setting_data_json(*setting.maximum);
   if (setting.condition) {

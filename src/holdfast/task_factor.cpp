@@ -20,16 +20,16 @@
 #include <fstream>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 namespace holdfast {
 
-std::vector<std::vector<double>> read_task_wrenches(const std::string& path) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder, not a task file");
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open the task file");
-  LineReader reader(in, path);
+namespace {
+
+// The wrenches of `in`, one a line, named `name` in the errors.
+std::vector<std::vector<double>> read_task_lines(std::istream& in, const std::string& name) {
+  LineReader reader(in, name);
   std::vector<std::vector<double>> wrenches;
   std::string line;
   std::size_t width = 0;
@@ -37,26 +37,50 @@ std::vector<std::vector<double>> read_task_wrenches(const std::string& path) {
     const long number = reader.line_number();
     const auto fields = split_fields(line, /*commas_separate=*/true);
     if (fields.size() != 3 && fields.size() != 6) {
-      throw InputError(path, number,
+      throw InputError(name, number,
                        "expected a wrench 'fx fy tz' (2D) or 'fx fy fz tx ty tz' (3D), found " +
                            std::to_string(fields.size()) + " fields");
     }
     if (width != 0 && fields.size() != width) {
-      throw InputError(path, number,
+      throw InputError(name, number,
                        std::to_string(fields.size()) + " fields where the lines before have " + std::to_string(width));
     }
     width = fields.size();
     std::vector<double> wrench;
     bool zero = true;
     for (const auto& field : fields) {
-      wrench.push_back(parse_number(field, path, number, "task wrench component"));
+      wrench.push_back(parse_number(field, name, number, "task wrench component"));
       zero = zero && wrench.back() == 0.0;
     }
-    if (zero) throw InputError(path, number, "a zero wrench: every factor would scale it");
+    if (zero) throw InputError(name, number, "a zero wrench: every factor would scale it");
     wrenches.push_back(std::move(wrench));
   }
-  if (wrenches.empty()) throw InputError(path, 0, "no task wrench in the file");
+  if (wrenches.empty()) throw InputError(name, 0, "no task wrench in the file");
   return wrenches;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> read_task_wrenches(const std::string& path) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder, not a task file");
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "cannot open the task file");
+  return read_task_lines(in, path);
+}
+
+bool is_inline_task(const std::string& text) {
+  if (text.find_first_of("0123456789") == std::string::npos) return false;
+  if (text.find_first_not_of("0123456789eE+-.,; \t") != std::string::npos) return false;
+  std::error_code ignored;
+  return !std::filesystem::exists(text, ignored);
+}
+
+std::vector<std::vector<double>> parse_inline_task(const std::string& text, const std::string& name) {
+  std::string lines = text;
+  std::replace(lines.begin(), lines.end(), ';', '\n');
+  std::istringstream in(lines);
+  return read_task_lines(in, name);
 }
 
 TaskDirection::TaskDirection(const Eigen::VectorXd& task) : largest(task.cwiseAbs().maxCoeff()) {

@@ -35,6 +35,12 @@ namespace holdfast {
 // any wrench.
 std::vector<std::vector<double>> read_task_wrenches(const std::string& path);
 
+// Task wrenches given inline, as Python's task=[[fx, fy, tz], ...] arrives: "fx,fy,tz;fx,fy,tz",
+// ';' between wrenches. A text of numbers, commas, semicolons and blanks that names no file is
+// inline (is_inline_task); its errors name `name` and the wrench's place as the line.
+bool is_inline_task(const std::string& text);
+std::vector<std::vector<double>> parse_inline_task(const std::string& text, const std::string& name);
+
 struct TaskFactor {
   double factor = 0.0;
   int limiting = -1;  // the task wrench (column) that limits it: the lowest index among ties

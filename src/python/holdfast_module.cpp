@@ -294,6 +294,14 @@ PYBIND11_MODULE(holdfast, module) {
   static const Docs docs = make_docs(api::solvers());
   make_result_keys();
   contacts_array_key();
+  // A setting naming a file that cannot be read (--task FILE): OSError, as for a model file.
+  py::register_exception_translator([](std::exception_ptr raised) {
+    try {
+      if (raised) std::rethrow_exception(raised);
+    } catch (const UnreadableSettingFile& error) {
+      PyErr_SetString(unreadable_file_error(error.file()), error.what());
+    }
+  });
 
   module.doc() = docs.module.c_str();
   module.attr("__version__") = HOLDFAST_VERSION;

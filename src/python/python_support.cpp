@@ -53,17 +53,31 @@ std::string value_text(py::handle value, const std::string& key, bool in_list) {
   if (PyUnicode_Check(value.ptr())) return value.cast<std::string>();
   if (PyObject_IsInstance(value.ptr(), numpy_generic()) == 1) return value_text(value.attr("item")(), key, in_list);
   if (py::isinstance<py::array>(value)) {
-    if (py::array::ensure(value).ndim() > 1) {
-      throw py::type_error(key + ": expected a value or a list of values, got a " +
-                           std::to_string(py::array::ensure(value).ndim()) + "-D array");
+    const auto dimensions = py::array::ensure(value).ndim();
+    if (dimensions > 2 || (dimensions == 2 && in_list)) {
+      throw py::type_error(key + ": expected a value, a list of values or a list of rows, got a " +
+                           std::to_string(dimensions) + "-D array" + (in_list ? " in a list" : ""));
     }
     return value_text(value.attr("tolist")(), key, in_list);
   }
-  if (!in_list && (PyList_Check(value.ptr()) || PyTuple_Check(value.ptr()))) {
+  auto is_sequence = [](py::handle item) {
+    return PyList_Check(item.ptr()) || PyTuple_Check(item.ptr()) || py::isinstance<py::array>(item);
+  };
+  if (!in_list && is_sequence(value)) {
+    // A list of rows (task=[[0, 0, -1], [1, 0, 0]], a 2-D array): rows joined by ';', as the
+    // inline form of the settings that take rows reads them.
+    bool rows = py::len(value) > 0;
+    for (py::handle item : value) rows = rows && is_sequence(item);
+    for (py::handle item : value) {
+      if (!rows) break;
+      for (py::handle inner : py::iterable(py::reinterpret_borrow<py::object>(item))) {
+        if (is_sequence(inner)) throw py::type_error(key + ": expected a list of rows of values, got deeper lists");
+      }
+    }
     std::string text;
     bool first = true;
     for (py::handle item : value) {
-      text += (first ? "" : ",") + value_text(item, key, true);
+      text += (first ? "" : rows ? ";" : ",") + (rows ? value_text(item, key, false) : value_text(item, key, true));
       first = false;
     }
     return text;
@@ -177,20 +191,22 @@ api::Request request_of(const py::dict& settings) {
   return request;
 }
 
+PyObject* unreadable_file_error(const std::string& file) {
+  std::error_code failed;
+  const auto status = std::filesystem::status(file, failed);
+  if (!std::filesystem::exists(status)) return PyExc_FileNotFoundError;
+  if (std::filesystem::is_directory(status)) return PyExc_IsADirectoryError;
+  if (::access(file.c_str(), R_OK) != 0) return PyExc_PermissionError;
+  return PyExc_OSError;
+}
+
 void raise_input_error(const InputError& error, bool file_errors) {
   PyObject* type = PyExc_ValueError;
   // A file that cannot be read: the error names it and no line of it. A file that is read but
   // holds bad data (with or without a line) is a ValueError.
   if (file_errors && !error.file().empty() && error.line() == 0) {
-    std::error_code failed;
-    const auto status = std::filesystem::status(error.file(), failed);
-    if (!std::filesystem::exists(status)) {
-      type = PyExc_FileNotFoundError;
-    } else if (std::filesystem::is_directory(status)) {
-      type = PyExc_IsADirectoryError;
-    } else if (::access(error.file().c_str(), R_OK) != 0) {
-      type = PyExc_PermissionError;
-    }
+    type = unreadable_file_error(error.file());
+    if (type == PyExc_OSError) type = PyExc_ValueError;  // readable after all: the data is wrong
   }
   PyErr_SetString(type, error.what());
   throw py::error_already_set();
@@ -301,7 +317,7 @@ std::string value_shown(const nlohmann::json& value) {
 std::string setting_doc(const nlohmann::json& setting) {
   const std::string name = setting.value("name", "");
   std::string line = "  " + keyword(name) + "  (--" + name;
-  const std::string kind = setting.value("kind", "");
+  const std::string kind = setting.value("shape", setting.value("kind", ""));
   if (!kind.empty()) line += ", " + kind;
   if (setting.contains("choices") && setting["choices"].is_array() && !setting["choices"].empty()) {
     std::string choices;

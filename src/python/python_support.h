@@ -30,6 +30,9 @@ std::shared_ptr<const api::Request> cached_request_of(const pybind11::dict& sett
 // The same of a vectorcall's keywords: their names (a tuple, or nullptr for none) and values.
 std::shared_ptr<const api::Request> cached_request_of(PyObject* names, PyObject* const* values);
 
+// The OSError subclass for a file that cannot be read (missing, a folder, no permission);
+// OSError itself when it can be read after all.
+PyObject* unreadable_file_error(const std::string& file);
 // Raises the InputError as Python does for the same trouble: OSError (FileNotFoundError,
 // IsADirectoryError, PermissionError) when `file_errors` and it names a file that cannot be
 // read, else ValueError; the message is the CLI's line without its "holdfast: ".

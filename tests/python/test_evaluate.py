@@ -197,3 +197,39 @@ def test_quality_q1_leaves_the_volume_out(cli):
     assert searched["q2"] is None
     with pytest.raises(ValueError, match="--quality q1"):
         holdfast.search(path, points=4, measure="q2", quality="q1")
+
+
+def test_task_wrenches_as_data_are_the_cli_task_file(cli, tmp_path):
+    """task= takes the wrenches themselves (a list of rows or a 2-D array) as well as a file: the
+    same factor as the CLI's --task FILE, and the result names the task it is of."""
+    path = os.path.join(DATASETS, "square.xy")
+    ids = [0, 1, 2, 3]
+    rows = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.25]]
+    task_file = tmp_path / "task.txt"
+    task_file.write_text("".join(" ".join(map(str, row)) + "\n" for row in rows))
+    from_file = cli("evaluate", path, "--elements", "0,1,2,3", "--mu", 0.5, "--task", task_file)
+    assert from_file["task"] == str(task_file)
+    for given in (rows, np.array(rows), [tuple(row) for row in rows]):
+        result = holdfast.evaluate(path, ids, mu=0.5, task=given)
+        assert result["task_factor"] == from_file["task_factor"]
+        assert result["task_wrench"] == from_file["task_wrench"]
+        assert_same_result(result, cli("evaluate", path, "--elements", "0,1,2,3", "--mu", 0.5, "--task", result["task"]))
+    assert holdfast.evaluate(path, ids, mu=0.5, task=[1, 0, -0.5])["task_factor"] > 0  # one wrench, one row
+    assert holdfast.evaluate(path, ids, mu=0.5)["task"] == "none"
+    with pytest.raises(ValueError, match="wrench 2.*found 2 fields"):
+        holdfast.evaluate(path, ids, task=[[1, 0, 0], [1, 0]])
+    with pytest.raises(ValueError, match="zero wrench"):
+        holdfast.evaluate(path, ids, task=[[0, 0, 0]])
+    with pytest.raises(TypeError, match="deeper"):
+        holdfast.evaluate(path, ids, task=[[[1, 0, 0]]])
+    with pytest.raises(TypeError, match="3-D array"):
+        holdfast.evaluate(path, ids, task=np.zeros((2, 2, 3)))
+    # A task file that cannot be read is an OSError, as a model file is; one read but wrong a ValueError.
+    with pytest.raises(FileNotFoundError):
+        holdfast.evaluate(path, ids, task=str(tmp_path / "missing.txt"))
+    with pytest.raises(IsADirectoryError):
+        holdfast.evaluate(path, ids, task=str(tmp_path))
+    bad = tmp_path / "bad.txt"
+    bad.write_text("1 2\n")
+    with pytest.raises(ValueError, match="bad.txt:1"):
+        holdfast.evaluate(path, ids, task=str(bad))
