@@ -192,6 +192,9 @@ TEST(RegionFrontEnds, CommandLineRepeatsAndIntersectsWithCandidates) {
   ASSERT_EQ(run.status, 0) << run.err;
   const json result = json::parse(run.out);
   EXPECT_EQ(result.at("candidates").get<std::vector<int>>(), union_of);
+  // The result names the regions as typed (the search can be run again from it), not only their ids.
+  EXPECT_EQ(result.at("region"), "normal:0,0,-1:40,box:-10,-10,0.5,10,10,10");
+  EXPECT_EQ(result.at("exclude_region"), "none");
   for (int e : result.at("elements").get<std::vector<int>>()) {
     EXPECT_TRUE(std::find(union_of.begin(), union_of.end(), e) != union_of.end()) << e;
   }
