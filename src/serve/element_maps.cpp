@@ -33,11 +33,11 @@ nlohmann::json distance_map(const Model& model, int from, const std::string& nei
   return {{"from", from}, {"neighborhood", neighborhood}, {"distance", distance}, {"distances", values}};
 }
 
-nlohmann::json sampling_order(const Model& model, int start, const std::string& neighborhood,
+nlohmann::json sampling_order(const Model& model, std::optional<int> given_start, const std::string& neighborhood,
                               const std::string& distance) {
   std::vector<int> all(model.element_count());
   std::iota(all.begin(), all.end(), 0);
-  if (start < 0) start = closest_element(model, all, model.centroid());
+  const int start = given_start ? *given_start : closest_element(model, all, model.centroid());
   check_element(model, start, "start");
   const auto order = farthest_point_order(graph(model, neighborhood, distance), all, start);
   std::vector<int> rank(model.element_count(), -1);

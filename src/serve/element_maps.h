@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,8 @@ nlohmann::json distance_map(const Model& model, int from, const std::string& nei
                             const std::string& distance);
 
 // {"start", "order": [ids in the farthest-point order], "rank": [position of each element]}; the
-// start defaults to the element closest to the centroid (the paper's first start).
-nlohmann::json sampling_order(const Model& model, int start, const std::string& neighborhood,
+// start, when not given, is the element closest to the centroid (the paper's first start).
+nlohmann::json sampling_order(const Model& model, std::optional<int> start, const std::string& neighborhood,
                               const std::string& distance);
 
 // {"q1", "signed_q1", "contribution": [...]}: for an element outside the set, the signed Q1 gained

@@ -58,7 +58,7 @@ ModelCatalog::~ModelCatalog() {
   fs::remove_all(upload_folder_, error);
 }
 
-fs::path ModelCatalog::resolve(const std::string& name) const {
+fs::path ModelCatalog::resolve(const std::string& name) {
   const auto is_file = [](const fs::path& path) {
     std::error_code error;
     return fs::is_regular_file(path, error);
@@ -74,7 +74,20 @@ fs::path ModelCatalog::resolve(const std::string& name) const {
       if (path && is_file(*path)) return *path;
     }
   }
-  throw not_found("no model '" + name + "' (GET /api/models lists them)");
+  throw unknown_model(name);
+}
+
+// Named as the command line names a file it cannot find, with what there is instead (the first
+// few names: a server may hold hundreds).
+HttpError ModelCatalog::unknown_model(const std::string& name) {
+  constexpr std::size_t kNamesShown = 12;
+  std::string names;
+  const nlohmann::json served = list();
+  for (std::size_t i = 0; i < served.size() && i < kNamesShown; ++i) {
+    names += (i == 0 ? "" : ", ") + served[i]["name"].get<std::string>();
+  }
+  if (served.size() > kNamesShown) names += fmt::format(" and {} more", served.size() - kNamesShown);
+  return not_found("unknown model '" + name + "' (the server has: " + (names.empty() ? "none" : names) + ")");
 }
 
 std::shared_ptr<const Model> ModelCatalog::load(const std::string& name, const fs::path& path) {
@@ -90,7 +103,7 @@ std::shared_ptr<const Model> ModelCatalog::load(const std::string& name, const f
       return it->second.model;
     }
   }
-  Loaded loaded{size, time, nullptr, ""};
+  Loaded loaded{size, time, nullptr, "", name};
   if (size > limits_.max_model_file_bytes) {
     loaded.error = fmt::format("{}: {} bytes, more than the server reads ({})", name, size, limits_.max_model_file_bytes);
   } else {
@@ -107,6 +120,18 @@ std::shared_ptr<const Model> ModelCatalog::load(const std::string& name, const f
   loaded_[path.string()] = loaded;
   if (!loaded.model) throw InputError(loaded.error);
   return loaded.model;
+}
+
+std::string ModelCatalog::named(std::string message) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  // Longest first where one path begins another (a.off, a.off.obj): by name, backwards.
+  for (auto it = loaded_.rbegin(); it != loaded_.rend(); ++it) {
+    const auto& [path, loaded] = *it;
+    for (auto at = message.find(path); at != std::string::npos; at = message.find(path, at + loaded.name.size())) {
+      message.replace(at, path.size(), loaded.name);
+    }
+  }
+  return message;
 }
 
 nlohmann::json ModelCatalog::list() {

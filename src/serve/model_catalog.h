@@ -5,6 +5,8 @@
 // (size or time) is read again.
 #pragma once
 
+#include "serve/http_error.h"
+
 #include <api/requests.h>
 
 #include <nlohmann/json.hpp>
@@ -45,6 +47,10 @@ class ModelCatalog {
   // does not load is removed again and refused (400); past the limits, 413.
   nlohmann::json upload(const std::string& file_name, const std::string& content);
 
+  // `message` with the path of every model loaded replaced by its name: over HTTP a model is
+  // named by its name, never by where the server keeps it.
+  std::string named(std::string message);
+
   const std::filesystem::path& upload_folder() const { return upload_folder_; }
   const CatalogLimits& limits() const { return limits_; }
 
@@ -54,8 +60,10 @@ class ModelCatalog {
     std::filesystem::file_time_type time;
     std::shared_ptr<const Model> model;  // null when the file does not load
     std::string error;
+    std::string name;  // as served
   };
-  std::filesystem::path resolve(const std::string& name) const;  // throws 404
+  std::filesystem::path resolve(const std::string& name);  // throws unknown_model(name)
+  HttpError unknown_model(const std::string& name);
   std::shared_ptr<const Model> load(const std::string& name, const std::filesystem::path& path);
 
   std::vector<std::filesystem::path> folders_;

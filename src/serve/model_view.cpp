@@ -1,5 +1,11 @@
 #include "serve/model_view.h"
 
+#include <holdfast/case_settings.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 namespace holdfast::serve {
 namespace {
 
@@ -12,6 +18,22 @@ nlohmann::json flat(const Points& points, int dimension) {
     for (int i = 0; i < dimension; ++i) values.push_back(static_cast<float>(point[i]));
   }
   return values;
+}
+
+// The contact settings this model refuses even at their defaults (cone-edges on a contour, whose
+// cones have their 2 edges): asked of the declarations and the checks every front end runs, one
+// setting at a time, so that the page need not know which they are.
+std::vector<std::string> inapplicable_settings(const Model& model) {
+  std::vector<std::string> refused;
+  for (const auto& setting : CaseSettings::contact_declaration().settings()) {
+    ParamMap given{{setting.name, setting.default_setting().text()}};
+    try {
+      (void)CaseSettings::take(given, /*search=*/false).contact(model);
+    } catch (const std::invalid_argument&) {
+      refused.push_back(setting.name);
+    }
+  }
+  return refused;
 }
 
 }  // namespace
@@ -42,6 +64,7 @@ nlohmann::json model_view(const api::ModelSource& source) {
   view["normals"] = flat(normals, d);
   view["centroid"] = std::vector<double>(model.centroid().data(), model.centroid().data() + d);
   view["rho"] = model.radius_about(model.centroid());
+  view["inapplicable_settings"] = inapplicable_settings(model);
   return view;
 }
 

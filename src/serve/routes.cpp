@@ -15,9 +15,11 @@
 #include <fmt/format.h>
 #include <httplib.h>
 
+#include <algorithm>
 #include <fstream>
 #include <functional>
 #include <new>
+#include <optional>
 #include <sstream>
 
 namespace holdfast::serve {
@@ -41,44 +43,91 @@ void send_error(httplib::Response& response, int status, const std::string& mess
 }
 
 using Handler = std::function<void(const httplib::Request&, httplib::Response&)>;
+// A route that takes a body: the body read by the route itself (read_body).
+using BodyHandler = std::function<void(const httplib::Request&, const std::string& body, httplib::Response&)>;
 
-// The one place that turns exceptions into answers.
-Handler guarded(Handler handler, std::size_t max_body) {
-  return [handler = std::move(handler), max_body](const httplib::Request& request, httplib::Response& response) {
-    try {
-      if (request.body.size() > max_body) {
-        throw HttpError(413, fmt::format("a request body is at most {} bytes here, got {}", max_body, request.body.size()));
-      }
-      handler(request, response);
-    } catch (const HttpError& error) {
-      send_error(response, error.status(), error.what());
-    } catch (const InputError& error) {
-      send_error(response, 400, error.what());
-    } catch (const std::invalid_argument& error) {
-      send_error(response, 400, error.what());
-    } catch (const json::exception& error) {
-      // A member of the wrong type read from a body.
-      send_error(response, 400, std::string("bad request: ") + error.what());
-    } catch (const std::bad_alloc&) {
-      send_error(response, 500, "out of memory");
-    } catch (const std::exception& error) {
-      send_error(response, 500, std::string("internal error: ") + error.what());
-    } catch (...) {
-      send_error(response, 500, "internal error");
-    }
+// The one place that turns exceptions into answers; their messages name models by name.
+void answer_errors(ModelCatalog& models, httplib::Response& response, const std::function<void()>& handle) {
+  const auto refuse = [&](int status, const std::string& message) { send_error(response, status, models.named(message)); };
+  try {
+    handle();
+  } catch (const HttpError& error) {
+    refuse(error.status(), error.what());
+  } catch (const InputError& error) {
+    refuse(400, error.what());
+  } catch (const std::invalid_argument& error) {
+    refuse(400, error.what());
+  } catch (const json::exception& error) {
+    // A member of the wrong type read from a body.
+    refuse(400, std::string("bad request: ") + error.what());
+  } catch (const std::bad_alloc&) {
+    refuse(500, "out of memory");
+  } catch (const std::exception& error) {
+    refuse(500, std::string("internal error: ") + error.what());
+  } catch (...) {
+    refuse(500, "internal error");
+  }
+}
+
+Handler guarded(ModelCatalog& models, Handler handler) {
+  return [&models, handler = std::move(handler)](const httplib::Request& request, httplib::Response& response) {
+    answer_errors(models, response, [&] { handler(request, response); });
   };
 }
 
-// A whole number from the query, or `fallback` when absent.
+// The body, read here rather than by httplib, whose own reading parses a body sent as
+// application/x-www-form-urlencoded (what curl -d and --data-binary send by default) and refuses
+// it past a compiled-in 8 KB. The whole body is read (the connection stays usable); past
+// `max_body` it is refused.
+std::string read_body(const httplib::Request& request, const httplib::ContentReader& reader, std::size_t max_body) {
+  if (request.is_multipart_form_data()) {
+    throw std::invalid_argument("a multipart form (curl -F) is not taken: send the file's bytes as the body "
+                                "(curl --data-binary @FILE)");
+  }
+  std::string body;
+  std::size_t size = 0;
+  const bool read = reader([&](const char* data, std::size_t length) {
+    size += length;
+    if (size <= max_body) body.append(data, length);
+    return true;
+  });
+  // httplib refuses a declared length past its own cap (the largest of our limits) unread.
+  const auto declared = request.get_header_value<std::uint64_t>("Content-Length");
+  if (size > max_body || declared > max_body) {
+    throw HttpError(413, fmt::format("a request body is at most {} bytes here, got {}", max_body,
+                                     std::max<std::uint64_t>(size, declared)));
+  }
+  if (!read) throw std::invalid_argument("the request body could not be read");
+  return body;
+}
+
+httplib::Server::HandlerWithContentReader guarded(ModelCatalog& models, BodyHandler handler, std::size_t max_body) {
+  return [&models, handler = std::move(handler), max_body](const httplib::Request& request, httplib::Response& response,
+                                                           const httplib::ContentReader& reader) {
+    answer_errors(models, response, [&] { handler(request, read_body(request, reader, max_body), response); });
+  };
+}
+
+// A whole number >= 0 from the query, or `fallback` when absent.
 int query_int(const httplib::Request& request, const std::string& key, int fallback) {
   if (!request.has_param(key.c_str())) return fallback;
   const std::string text = request.get_param_value(key.c_str());
   const json value = json::parse(text, nullptr, false);
-  if (value.is_discarded() || !value.is_number_integer() || value.get<long long>() < -1 ||
+  if (value.is_discarded() || !value.is_number_integer() || value.get<long long>() < 0 ||
       value.get<long long>() > 1'000'000'000) {
-    throw std::invalid_argument("--" + key + ": '" + text + "' is not a whole number");
+    throw std::invalid_argument("--" + key + ": '" + text + "' is not a whole number >= 0");
   }
   return value.get<int>();
+}
+
+std::optional<int> optional_query_int(const httplib::Request& request, const std::string& key) {
+  if (!request.has_param(key.c_str())) return std::nullopt;
+  return query_int(request, key, 0);
+}
+
+int required_query_int(const httplib::Request& request, const std::string& key) {
+  if (!request.has_param(key.c_str())) throw std::invalid_argument("the request names no " + key + " (?" + key + "=E, an element id)");
+  return query_int(request, key, 0);
 }
 
 std::string query_text(const httplib::Request& request, const std::string& key, const std::string& fallback) {
@@ -142,6 +191,21 @@ std::vector<Contact> body_contacts(const json& value, int dimension) {
   return contacts;
 }
 
+// A search's model and settings, checked now by the same declarations the search uses: a refusal
+// is the request's 400 (404 for an unknown model), not a job that failed.
+struct SearchBody {
+  api::ModelSource source;
+  api::Request settings;
+  api::SearchRequest parsed;
+};
+
+SearchBody checked_search(Services& services, const json& body, bool needs_points = true) {
+  SearchBody search{services.models.get(required_text(body, "model"), body_refine(body)), to_request(body, {"model", "refine"}), {}};
+  if (needs_points && !search.settings.count("points")) throw std::invalid_argument("--points is required");
+  search.parsed = api::parse_search_request(search.settings);
+  return search;
+}
+
 void serve_file(const StaticFiles& files, const httplib::Request& request, httplib::Response& response) {
   const auto file = files.find(request.path);
   if (!file) throw not_found("no page " + request.path);
@@ -163,7 +227,7 @@ void add_routes(httplib::Server& server, Services& services) {
   const std::size_t upload_limit = services.models.limits().max_upload_bytes;
   Services* s = &services;
 
-  server.Get("/api/models", guarded([s](const httplib::Request&, httplib::Response& response) {
+  server.Get("/api/models", guarded(s->models, [s](const httplib::Request&, httplib::Response& response) {
                json list = s->models.list();
                for (auto& model : list) {
                  if (model["name"] != s->first_model) continue;
@@ -171,35 +235,35 @@ void add_routes(httplib::Server& server, Services& services) {
                  model["first_settings"] = s->first_settings;
                }
                send(response, list);
-             }, limit));
+             }));
   // An upload: the file's bytes as the body, its name in ?name=.
-  server.Post("/api/models", guarded([s](const httplib::Request& request, httplib::Response& response) {
-                send(response, s->models.upload(query_text(request, "name", ""), request.body));
+  server.Post("/api/models", guarded(s->models, [s](const httplib::Request& request, const std::string& content, httplib::Response& response) {
+                send(response, s->models.upload(query_text(request, "name", ""), content));
               }, upload_limit));
-  server.Get(R"(/api/models/(.+))", guarded([s](const httplib::Request& request, httplib::Response& response) {
+  server.Get(R"(/api/models/(.+))", guarded(s->models, [s](const httplib::Request& request, httplib::Response& response) {
                send(response, model_view(s->models.get(request.matches[1], query_int(request, "refine", 0))));
-             }, limit));
-  server.Get("/api/distances", guarded([s](const httplib::Request& request, httplib::Response& response) {
+             }));
+  server.Get("/api/distances", guarded(s->models, [s](const httplib::Request& request, httplib::Response& response) {
                const auto source = s->models.get(query_text(request, "model", ""), query_int(request, "refine", 0));
-               send(response, distance_map(*source.model, query_int(request, "from", 0),
+               send(response, distance_map(*source.model, required_query_int(request, "from"),
                                            query_text(request, "neighborhood", to_string(Neighborhood::extended)),
                                            query_text(request, "distance", to_string(DistanceKind::euclidean))));
-             }, limit));
-  server.Get("/api/sampling", guarded([s](const httplib::Request& request, httplib::Response& response) {
+             }));
+  server.Get("/api/sampling", guarded(s->models, [s](const httplib::Request& request, httplib::Response& response) {
                const auto source = s->models.get(query_text(request, "model", ""), query_int(request, "refine", 0));
-               send(response, sampling_order(*source.model, query_int(request, "start", -1),
+               send(response, sampling_order(*source.model, optional_query_int(request, "start"),
                                              query_text(request, "neighborhood", to_string(Neighborhood::extended)),
                                              query_text(request, "distance", to_string(DistanceKind::euclidean))));
-             }, limit));
-  server.Post("/api/contribution", guarded([s](const httplib::Request& request, httplib::Response& response) {
-                const json body = parse_body(request.body);
+             }));
+  server.Post("/api/contribution", guarded(s->models, [s](const httplib::Request&, const std::string& text, httplib::Response& response) {
+                const json body = parse_body(text);
                 const auto source = s->models.get(required_text(body, "model"), body_refine(body));
                 const auto elements = element_ids(body.value("elements", json::array()), "elements");
                 const auto settings = to_request(body, {"model", "refine", "elements"});
                 send(response, contribution_map(source, elements, settings, s->stopping));
               }, limit));
-  server.Post("/api/evaluate", guarded([s](const httplib::Request& request, httplib::Response& response) {
-                const json body = parse_body(request.body);
+  server.Post("/api/evaluate", guarded(s->models, [s](const httplib::Request&, const std::string& text, httplib::Response& response) {
+                const json body = parse_body(text);
                 const auto source = s->models.get(required_text(body, "model"), body_refine(body));
                 const auto settings = to_request(body, {"model", "refine", "elements", "contacts"});
                 json result;
@@ -214,8 +278,8 @@ void add_routes(httplib::Server& server, Services& services) {
                 add_texts(result);
                 send(response, result);
               }, limit));
-  server.Post("/api/picture", guarded([s](const httplib::Request& request, httplib::Response& response) {
-                const json body = parse_body(request.body);
+  server.Post("/api/picture", guarded(s->models, [s](const httplib::Request&, const std::string& text, httplib::Response& response) {
+                const json body = parse_body(text);
                 const auto source = s->models.get(required_text(body, "model"), body_refine(body));
                 if (!body.contains("contacts")) throw std::invalid_argument("--contacts is required");
                 const auto contacts = body_contacts(body["contacts"], source.model->dimension());
@@ -225,15 +289,27 @@ void add_routes(httplib::Server& server, Services& services) {
                 response.set_header("Content-Disposition", "attachment; filename=\"picture." + picture.extension + "\"");
                 response.set_content(picture.text, picture.content_type.c_str());
               }, limit));
-  server.Post("/api/search", guarded([s](const httplib::Request& request, httplib::Response& response) {
-                const json body = parse_body(request.body);
-                const auto source = s->models.get(required_text(body, "model"), body_refine(body));
-                const auto settings = to_request(body, {"model", "refine"});
-                if (!settings.count("points")) throw std::invalid_argument("--points is required");
-                // The settings are checked now, by the same declarations the search uses: a
-                // refusal is this request's 400, not a job that failed.
-                (void)api::parse_search_request(settings);
-                const std::string id = s->jobs.start([source, settings](const api::RunCallbacks& callbacks) {
+  // A search's body checked as /api/search checks it, with the model, and nothing run: the page
+  // checks the settings its URL gives before it takes them. A URL may show a model without
+  // naming points: its settings are then checked as for one point. The verdict is the answer
+  // (200), a refusal with the status /api/search would give: a browser logs no failed request.
+  server.Post("/api/search/check", guarded(s->models, [s](const httplib::Request&, const std::string& text, httplib::Response& response) {
+                const json body = parse_body(text);
+                httplib::Response verdict;
+                answer_errors(s->models, verdict, [&] {
+                  SearchBody search = checked_search(*s, body, /*needs_points=*/false);
+                  search.parsed.case_settings.points = std::max(search.parsed.case_settings.points, 1);
+                  (void)search.parsed.case_settings.problem(search.source.model, search.source.refine);
+                });
+                if (verdict.body.empty()) {
+                  send(response, json{{"accepted", true}});
+                } else {
+                  send(response, json{{"accepted", false}, {"status", verdict.status}, {"error", json::parse(verdict.body)["error"]}});
+                }
+              }, limit));
+  server.Post("/api/search", guarded(s->models, [s](const httplib::Request&, const std::string& text, httplib::Response& response) {
+                const SearchBody search = checked_search(*s, parse_body(text));
+                const std::string id = s->jobs.start([source = search.source, settings = search.settings](const api::RunCallbacks& callbacks) {
                   json result = api::search(source, settings, callbacks);
                   add_texts(result);
                   return result;
@@ -247,16 +323,17 @@ void add_routes(httplib::Server& server, Services& services) {
                 }
                 send(response, json{{"job", id}});
               }, limit));
-  server.Get(R"(/api/jobs/([^/]+))", guarded([s](const httplib::Request& request, httplib::Response& response) {
-               const auto status = s->jobs.status(request.matches[1]);
+  server.Get(R"(/api/jobs/([^/]+))", guarded(s->models, [s](const httplib::Request& request, httplib::Response& response) {
+               auto status = s->jobs.status(request.matches[1]);
                if (!status) throw not_found("no job " + std::string(request.matches[1]));
+               if ((*status)["error"].is_string()) (*status)["error"] = s->models.named((*status)["error"]);
                send(response, *status);
-             }, limit));
-  server.Delete(R"(/api/jobs/([^/]+))", guarded([s](const httplib::Request& request, httplib::Response& response) {
+             }));
+  server.Delete(R"(/api/jobs/([^/]+))", guarded(s->models, [s](const httplib::Request& request, httplib::Response& response) {
                   if (!s->jobs.cancel(request.matches[1])) throw not_found("no job " + std::string(request.matches[1]));
                   send(response, *s->jobs.status(request.matches[1]));
-                }, limit));
-  server.Get("/api/solvers", guarded([](const httplib::Request&, httplib::Response& response) {
+                }));
+  server.Get("/api/solvers", guarded(s->models, [](const httplib::Request&, httplib::Response& response) {
                json catalogue = api::solvers();
                // Which of the case's settings POST /api/evaluate takes (the contact's; a search's
                // points, measure... are refused there): the page sends only these with a set.
@@ -264,19 +341,19 @@ void add_routes(httplib::Server& server, Services& services) {
                for (const auto& setting : CaseSettings::contact_declaration().settings()) names.push_back(setting.name);
                catalogue["evaluate_settings"] = names;
                send(response, catalogue);
-             }, limit));
-  server.Get("/api/runs", guarded([s](const httplib::Request&, httplib::Response& response) {
+             }));
+  server.Get("/api/runs", guarded(s->models, [s](const httplib::Request&, httplib::Response& response) {
                send(response, s->runs.list());
-             }, limit));
-  server.Get(R"(/api/runs/(.+))", guarded([s](const httplib::Request& request, httplib::Response& response) {
+             }));
+  server.Get(R"(/api/runs/(.+))", guarded(s->models, [s](const httplib::Request& request, httplib::Response& response) {
                send(response, s->runs.get(request.matches[1]));
-             }, limit));
+             }));
 
   // The page, by a fixed table (static_files.h).
   server.Get(R"(/|/index\.html|/[a-z]+\.js|/style\.css|/static/[A-Za-z.]+)",
-             guarded([s](const httplib::Request& request, httplib::Response& response) {
+             guarded(s->models, [s](const httplib::Request& request, httplib::Response& response) {
                serve_file(s->files, request, response);
-             }, limit));
+             }));
 
   // What no route matched, and what httplib refused itself (a body over its limit): JSON too.
   server.set_error_handler([](const httplib::Request& request, httplib::Response& response) {

@@ -2,7 +2,7 @@
 # free loopback port, the refusals, a bounded fuzz of malformed requests, the safety of names,
 # and the program itself (first line, SIGTERM). Label `serve`: `ctest -L serve`.
 add_executable(holdfast_serve_tests test_serve_api.cpp test_serve_safety.cpp test_serve_fuzz.cpp
-               test_serve_program.cpp serve_test_support.cpp)
+               test_serve_program.cpp test_serve_requests.cpp serve_test_support.cpp)
 target_link_libraries(holdfast_serve_tests PRIVATE holdfast::serve holdfast_app GTest::gtest_main holdfast_warnings)
 target_compile_definitions(holdfast_serve_tests PRIVATE
   HOLDFAST_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"
