@@ -3,7 +3,8 @@
 
 Starts `holdfast serve --port 0`, reads its first line for the address, then: loads searches from
 the URL and compares #q1 and #elements with the command line's text output; clicks a set and
-compares its Q1 with `holdfast evaluate`; colours by distance, sampling order and contribution;
+compares its Q1 with `holdfast evaluate`; refuses URLs naming an unknown model, setting or value
+(one error line, the URL kept, nothing run); colours by distance, sampling order and contribution;
 cancels a long search from the keyboard (Esc) and checks the best set is kept; opens the compare
 and run-log tabs; and fails on any error in the browser's console. Screenshots go to --output.
 
@@ -169,9 +170,43 @@ def main():
         shot("square.png")
         errors += console_errors(driver, log)
 
+        # 1b. A URL the server refuses (an unknown model, setting or value) runs nothing: one error
+        # line, shown in full, names what is wrong, and the URL stays as given.
+        refused = [
+            ("?model=sqare.xy&points=4&mu=0.5&run=1", "unknown model 'sqare.xy' (the server has: "),
+            ("?model=../../etc/passwd&points=4&run=1", "unknown model '../../etc/passwd'"),
+            ("?model=square.xy&points=4&mu=0.5&max-visits=10&run=1", "--max-visits "),
+            ("?model=square.xy&points=4&solver=nosuch&run=1", "unknown solver 'nosuch'"),
+            ("?model=square.xy&points=4&mu=abc&run=1", "--mu"),
+            ("?model=square.xy&points=4&cone-edges=8&run=1", "--cone-edges applies to 3D models only"),
+        ]
+        for query, words in refused:
+            driver.get(url + query)
+            WebDriverWait(driver, 30).until(lambda d: d.execute_script("return !!state.view") and text_of(d, "error"))
+            said = text_of(driver, "error")
+            failures.check(words in said, f"refused {query}: the error line {said[:90]!r}... says {words!r}")
+            shown = driver.execute_script("const e = $('error'); return [e.scrollWidth <= e.clientWidth, e.offsetHeight];")
+            failures.check(shown[0] and shown[1] > 0, f"refused {query}: the error line is shown in full {shown}")
+            failures.check(driver.current_url == url + query, f"refused {query}: the URL stays {driver.current_url!r}")
+            time.sleep(0.3)  # a search would have started by now
+            failures.check(driver.execute_script("return state.job === null && state.result === null")
+                           and text_of(driver, "q1") == "–", f"refused {query}: nothing ran")
+            if query.startswith("?model=sqare"):
+                shot("refused-model.png")
+        # A contour's cones have 2 edges: its form has no cone-edges field; a mesh's has.
+        failures.check(driver.execute_script("return findField('cone-edges') === undefined && state.view.dimension === 2"),
+                       "square: the form shows no cone-edges")
+        # A flag the form has as a checkbox is named by its label; noise in a legend bound reads 0.
+        words = driver.execute_script("return inPageWords('open: --allow-open takes it; --mu 0.5');")
+        failures.check(words == 'open: the "allow-open" checkbox takes it; --mu 0.5', f"a checkbox is named by its label: {words!r}")
+        bounds = driver.execute_script("return [legendBound(-1.38778e-17, -1.38778e-17, 0.2), legendBound(0.2, -1.38778e-17, 0.2)];")
+        failures.check(bounds == ["0", "0.2"], f"legend bounds {bounds} read 0 and 0.2")
+        errors += console_errors(driver, log)
+
         # 2. The pawn, 7 points at mu 0.1, 300 visits: the README's main job.
         driver.get(url + "?model=pawn-1248.off&points=7&mu=0.1&solver=swap&max-visited=300&run=1")
         q1 = wait_text(driver, "q1", 180)
+        failures.check(driver.execute_script("return findField('cone-edges') !== undefined"), "pawn: the form shows cone-edges")
         expected = cli_text(args.holdfast, ["search", os.path.join(DATASETS, "pawn-1248.off"), "--points", "7",
                                             "--mu", "0.1", "--solver", "swap", "--max-visited", "300", "--quiet"])
         failures.check(q1 == expected["Q1"], f"pawn: #q1 {q1!r} is the command line's {expected['Q1']!r}")
@@ -270,7 +305,7 @@ def main():
         driver.save_screenshot(os.path.join(args.output, "failure.png"))
         for entry in log + driver.get_log("browser"):
             print(f"console: {entry.get('level')} {entry.get('message')}")
-        for element_id in ["status", "set-elements", "set-q1", "set-error", "q1", "progress-text"]:
+        for element_id in ["status", "error", "set-elements", "set-q1", "set-error", "q1", "progress-text"]:
             try:
                 print(f"#{element_id}: {text_of(driver, element_id)!r}")
             except Exception:

@@ -45,10 +45,23 @@ async function api(method, path, body, raw) {
 
 function modelPath(name) { return name.split('/').map(encodeURIComponent).join('/'); }
 
+// The status line, or an error in the error line under it (shown in full, wrapped), which stays
+// until the next status.
 function say(text, isError) {
-  const status = $('status');
-  status.textContent = text || '';
-  status.style.color = isError ? '#ff9c8f' : '#ffd98a';
+  $('status').textContent = isError ? '' : text || '';
+  const error = $('error');
+  error.textContent = isError ? inPageWords(text) : '';
+  error.hidden = !isError;
+}
+
+// A server message names the command line's flags: a flag the form has as a checkbox is named by
+// the checkbox's label instead ("--allow-open false": the "allow-open" checkbox unticked).
+function inPageWords(message) {
+  return String(message).replace(/--([a-z][a-z0-9-]*)( true| false)?/g, (flag, name, value) => {
+    const field = state.groups.flatMap((g) => g.fields).find((f) => f.setting.name === name);
+    if (!field || field.setting.kind !== 'flag') return flag;
+    return `the "${name}" checkbox${value ? (value === ' true' ? ' ticked' : ' unticked') : ''}`;
+  });
 }
 
 // ---------------------------------------------------------------- numbers as the command line prints them
@@ -94,11 +107,11 @@ async function loadModels(select) {
   if (select && state.models.some((m) => m.name === select)) box.value = select;
 }
 
-async function showModel(name) {
+async function showModel(name, refine = params.get('refine')) {
   say(`loading ${name}…`);
-  const refine = params.get('refine');
   const view = await api('GET', `/api/models/${modelPath(name)}${refine ? `?refine=${encodeURIComponent(refine)}` : ''}`);
   state.view = view;
+  refreshConditions();  // the model's inapplicable settings hidden
   state.result = null;
   state.set = [];
   state.picked = null;
@@ -149,7 +162,7 @@ async function evaluateSet() {
     $('set-force-closure').textContent = result.force_closure ? 'yes' : 'no';
     $('set-error').textContent = result.hint || '';
   } catch (error) {
-    if (mine === evaluation) $('set-error').textContent = error.message;
+    if (mine === evaluation) $('set-error').textContent = inPageWords(error.message);
   }
 }
 
@@ -381,26 +394,41 @@ function wire() {
   });
 }
 
+// What a URL holds besides the settings: the view (run on load, the tab shown).
+const PAGE_KEYS = ['run', 'tab'];
+
+// The URL's model and settings, checked by the server as a search checks them: the refusal's
+// message, or null. The page fills in nothing it refuses (an unknown model, setting or value).
+async function urlRefusal(model) {
+  const body = { model };
+  for (const [key, value] of params.entries()) if (!PAGE_KEYS.includes(key) && key !== 'model') body[key] = value;
+  const verdict = await api('POST', '/api/search/check', body);
+  return verdict.accepted ? null : verdict.error;
+}
+
 async function start() {
   wire();
   loadSession();
   try {
     state.catalogue = await api('GET', '/api/solvers');
     buildForm(state.catalogue);
-    applyUrlSettings();
-    await loadModels(params.get('model'));
-    const name = params.get('model') && state.models.some((m) => m.name === params.get('model')) ? params.get('model')
-               : state.models.length ? (state.models.find((m) => m.first) || state.models[0]).name : null;
-    if (!name) { say('no models: serve --models DIR', true); return; }
+    const asked = params.get('model');
+    await loadModels(asked);
+    const first = state.models.find((m) => m.first) || state.models[0];
+    if (!first) { say('no models: serve --models DIR', true); return; }
     // A URL that names no model opens the server's first view: the README's main job, not run.
-    const first = state.models.find((m) => m.name === name && m.first_settings);
-    if (!params.get('model') && first) {
+    if (asked === null && first.first_settings) {
       for (const [key, value] of new URLSearchParams(first.first_settings)) params.set(key, value);
-      applyUrlSettings();
     }
+    let refusal = await urlRefusal(asked === null ? first.name : asked);
+    const unplaced = refusal === null ? applyUrlSettings() : [];
+    if (unplaced.length) refusal = `the page has no field for ${unplaced.join(', ')} (given in the URL)`;
+    // Refused, the URL stays as given and the form at its defaults, on a model the server has.
+    const name = refusal === null || state.models.some((m) => m.name === asked) ? asked || first.name : first.name;
     $('model').value = name;
-    await showModel(name);
+    await showModel(name, refusal === null ? params.get('refine') : null);
     loadRunLogs().catch((error) => say(error.message, true));
+    if (refusal !== null) { say(refusal, true); return; }
     if (params.get('tab')) switchTab(params.get('tab'));
     if (params.get('run') === '1') await runSearch();
   } catch (error) {

@@ -156,13 +156,15 @@ function chosenSolver() {
 }
 
 // The groups and fields that apply now: the chosen solver's settings, the limits it honours,
-// and no setting whose only_with condition is not met.
+// no setting whose only_with condition is not met, and none the model refuses (cone-edges in 2D).
 function activeFields() {
   const solver = chosenSolver();
+  const inapplicable = new Set((state.view && state.view.inapplicable_settings) || []);
   const fields = [];
   for (const group of state.groups) {
     if (group.kind === 'solver' && group.solver.id !== solver.id) continue;
     for (const field of group.fields) {
+      if (group.kind === 'case' && inapplicable.has(field.setting.name)) continue;
       if (group.kind === 'limits' && solver.limits && !solver.limits.includes(field.setting.name)) continue;
       const condition = field.setting.only_with;
       if (condition) {

@@ -61,17 +61,20 @@ function updateUrl() {
   history.replaceState(null, '', `/?${query.toString()}`);
 }
 
+// Fills the form from the URL (checked by the server first: urlRefusal). Returns the settings
+// the form has no field for, which the page then refuses too rather than run without them.
 function applyUrlSettings() {
   if (params.get('solver') && $('solver')) { $('solver').value = params.get('solver'); refreshConditions(); }
+  const settings = [...params.entries()].filter(([key]) => !['model', 'run', 'refine', 'solver', 'tab'].includes(key));
   // Twice: a setting whose condition another one sets appears after the first pass.
   for (let pass = 0; pass < 2; ++pass) {
-    for (const [key, value] of params.entries()) {
-      if (['model', 'run', 'refine', 'solver', 'tab'].includes(key)) continue;
+    for (const [key, value] of settings) {
       const field = findField(key);
       if (field) field.set(value);
     }
     refreshConditions();
   }
+  return settings.map(([key]) => key).filter((key) => !findField(key));
 }
 
 // ---------------------------------------------------------------- compare

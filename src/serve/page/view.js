@@ -18,6 +18,12 @@ const BASE = [176, 190, 208];
 const SET_COLOUR = [240, 140, 30];
 const RESULT_COLOUR = [200, 40, 60];
 
+// A bound of the colour scale lo..hi as shown: rounding noise against the scale (-1.4e-17
+// beside 0.2) reads 0.
+function legendBound(x, lo, hi) {
+  return short(Math.abs(x) < 1e-9 * Math.max(Math.abs(lo), Math.abs(hi)) ? 0 : x);
+}
+
 function elementColours(count) {
   const colours = new Array(count);
   const values = state.colourValues;
@@ -40,7 +46,7 @@ function elementColours(count) {
   const legend = $('legend');
   if (values && isFinite(lo)) {
     const [a, b, c] = [ramp(0), ramp(0.5), ramp(1)];
-    legend.innerHTML = `${short(lo)} <span class="ramp" style="background:linear-gradient(90deg,rgb(${a}),rgb(${b}),rgb(${c}))"></span> ${short(hi)}`;
+    legend.innerHTML = `${legendBound(lo, lo, hi)} <span class="ramp" style="background:linear-gradient(90deg,rgb(${a}),rgb(${b}),rgb(${c}))"></span> ${legendBound(hi, lo, hi)}`;
   } else {
     legend.textContent = '';
   }
