@@ -197,8 +197,13 @@ def main():
         failures.check(driver.execute_script("return findField('cone-edges') === undefined && state.view.dimension === 2"),
                        "square: the form shows no cone-edges")
         # A flag the form has as a checkbox is named by its label; noise in a legend bound reads 0.
-        words = driver.execute_script("return inPageWords('open: --allow-open takes it; --mu 0.5');")
-        failures.check(words == 'open: the "allow-open" checkbox takes it; --mu 0.5', f"a checkbox is named by its label: {words!r}")
+        for message, expected_words in [
+                ("open: --allow-open takes it; --mu 0.5", 'open: the "allow-open" checkbox takes it; --mu 0.5'),
+                ("--flip-normals does not apply to --allow-open false: give --allow-open",
+                 'the "flip-normals" checkbox does not apply to the "allow-open" checkbox unticked: tick the "allow-open" checkbox'),
+                ("(its settings: --starts, --prune, --init)", "(its settings: --starts, --prune, --init)")]:
+            words = driver.execute_script("return inPageWords(arguments[0]);", message)
+            failures.check(words == expected_words, f"a checkbox is named by its label: {words!r}")
         bounds = driver.execute_script("return [legendBound(-1.38778e-17, -1.38778e-17, 0.2), legendBound(0.2, -1.38778e-17, 0.2)];")
         failures.check(bounds == ["0", "0.2"], f"legend bounds {bounds} read 0 and 0.2")
         errors += console_errors(driver, log)

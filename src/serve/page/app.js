@@ -55,12 +55,15 @@ function say(text, isError) {
 }
 
 // A server message names the command line's flags: a flag the form has as a checkbox is named by
-// the checkbox's label instead ("--allow-open false": the "allow-open" checkbox unticked).
+// the checkbox's label instead ("--allow-open false": the "allow-open" checkbox unticked; "give
+// --allow-open": tick it), except in a list of flags ("its settings: --prune, --init").
 function inPageWords(message) {
-  return String(message).replace(/--([a-z][a-z0-9-]*)( true| false)?/g, (flag, name, value) => {
+  return String(message).replace(/(give )?--([a-z][a-z0-9-]*)(?![a-z0-9-]*[,)])( true| false)?/g, (flag, give, name, value) => {
     const field = state.groups.flatMap((g) => g.fields).find((f) => f.setting.name === name);
     if (!field || field.setting.kind !== 'flag') return flag;
-    return `the "${name}" checkbox${value ? (value === ' true' ? ' ticked' : ' unticked') : ''}`;
+    const box = `the "${name}" checkbox`;
+    if (give) return `tick ${box}`;
+    return `${box}${value ? (value === ' true' ? ' ticked' : ' unticked') : ''}`;
   });
 }
 
