@@ -1277,6 +1277,19 @@ TEST(CliUsability, StartLinesShowTheRankedMeasureAndCountsReadWell) {
   const CliRun q2 = run_cli({"search", dataset("square.xy"), "--points", "4", "--measure", "q2", "--mu", "0.5"});
   EXPECT_TRUE(contains(q2.out, "  start closest   element 0      Q2 ")) << q2.out;
   EXPECT_FALSE(contains(q2.out, "      Q1 ")) << q2.out;
+  // Under --measure task, the task factor: the best start has the largest.
+  const CliRun task = run_cli({"search", dataset("pawn-312.off"), "--points", "7", "--mu", "0.1", "--max-visited",
+                               "60", "--gravity", "0,0,-1", "--measure", "task", "--json"});
+  ASSERT_EQ(task.status, 0) << task.err;
+  const json searched = json::parse(task.out);
+  ASSERT_EQ(searched.at("runs").size(), 3u);  // closest, furthest, random
+  const CliRun task_text = run_cli({"search", dataset("pawn-312.off"), "--points", "7", "--mu", "0.1", "--max-visited",
+                                    "60", "--gravity", "0,0,-1", "--measure", "task"});
+  for (const auto& run : searched.at("runs")) {
+    EXPECT_TRUE(contains(task_text.out, fmt::format("task factor {:.10g}", run.at("task_factor").get<double>())))
+        << task_text.out;
+    EXPECT_LE(run.at("task_factor").get<double>(), searched.at("task_factor").get<double>());
+  }
   const CliRun q1 = run_cli({"search", dataset("square.xy"), "--points", "1", "--refine", "1"});
   EXPECT_TRUE(contains(q1.out, "swap for 1 point, measure q1, 8 candidates")) << q1.out;
   EXPECT_TRUE(contains(q1.out, "refined 1 time)")) << q1.out;

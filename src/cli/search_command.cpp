@@ -124,12 +124,15 @@ void print_search(std::ostream& out, const SearchOptions& options, const Problem
                        result.start_element >= 0 ? fmt::format(" (element {})", result.start_element) : "");
   }
   // Each start with the measure the search ranked it by, so the best start is visibly the best.
-  const bool by_volume = problem.measure() == Measure::q2;
+  const Measure measure = problem.measure();
+  const char* measure_label = measure == Measure::q2 ? "Q2" : measure == Measure::task ? "task factor" : "Q1";
   for (const auto& run : result.runs) {
+    const double value = measure == Measure::q2     ? run.quality.q2
+                         : measure == Measure::task ? run.quality.task_factor.value_or(0.0)
+                                                    : run.quality.q1;
     out << fmt::format("  start {:<9} element {:<6} {} {:<16} {} after {}\n", run.start,
-                       run.start_element >= 0 ? std::to_string(run.start_element) : std::string("-"),
-                       by_volume ? "Q2" : "Q1", human(by_volume ? run.quality.q2 : run.quality.q1), to_string(run.status),
-                       count_of(run.visits, "visit"));
+                       run.start_element >= 0 ? std::to_string(run.start_element) : std::string("-"), measure_label,
+                       human(value), to_string(run.status), count_of(run.visits, "visit"));
   }
 }
 
