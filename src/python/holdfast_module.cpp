@@ -332,7 +332,7 @@ PYBIND11_MODULE(holdfast, module) {
       throw py::error_already_set();
     }
   }
-  module.def("evaluate_contacts", &evaluate_contacts, py::arg("model"), py::arg("points"), py::arg("normals"),
+  module.def("evaluate_contacts", &evaluate_contacts, py::arg("model"), py::arg("points"), py::arg("normals") = py::none(),
              docs.evaluate_contacts.c_str());
   module.def("check", &check, py::arg("model"), py::arg("elements"), docs.check.c_str());
   module.def("search", &search, py::arg("model"), py::arg("points") = py::none(), py::kw_only(),
@@ -343,7 +343,7 @@ PYBIND11_MODULE(holdfast, module) {
   module.def("_evaluate_through_json", &evaluate_through_json, py::arg("model"), py::arg("elements"),
              "evaluate() as the library's JSON converted to a dict: the tests' reference for evaluate()");
   module.def("_evaluate_contacts_through_json", &evaluate_contacts_through_json, py::arg("model"), py::arg("points"),
-             py::arg("normals"), "evaluate_contacts() through the JSON: the tests' reference for evaluate_contacts()");
+             py::arg("normals") = py::none(), "evaluate_contacts() through the JSON: the tests' reference for evaluate_contacts()");
   define_overhead(module);
   define_sweep(module, docs);
 }

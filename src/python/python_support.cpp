@@ -461,9 +461,11 @@ Docs make_docs(const nlohmann::json& solvers) {
       "element's centre).\n\n" +
       std::string(kKeywords) + contact_doc;
   docs.evaluate_contacts =
-      "evaluate_contacts(model, points, normals, **settings) -> dict: `holdfast evaluate MODEL\n"
+      "evaluate_contacts(model, points, normals=None, **settings) -> dict: `holdfast evaluate MODEL\n"
       "--contacts FILE --json` for contacts given as arrays (n x dimension each; inward normals,\n"
-      "normalised here as the contacts reader normalises them).\n\n" +
+      "normalised here as the contacts reader normalises them), or as one n x 2 dimension array\n"
+      "without normals, each row the point then the normal: a result's contacts_array, so that\n"
+      "evaluate_contacts(model, result[\"contacts_array\"]) evaluates a result's contacts again.\n\n" +
       std::string(kKeywords) + contact_doc;
   docs.check =
       "check(model, elements, **settings) -> dict: `holdfast check MODEL --elements IDS --json`: Q1\n"

@@ -87,6 +87,19 @@ std::vector<int> ids_of(py::handle object, const char* flag) {
 // compiled into this module gave other last bits), with its checks. Its messages name the
 // contacts as the library does for contacts without a file: "contacts:ROW: ...".
 std::vector<Contact> contacts_of(py::handle points, py::handle normals, int dimension) {
+  if (normals.is_none()) {
+    // One n x 2d array, each row the point, then the inward normal: a result's contacts_array.
+    const py::object rows = py::module_::import("numpy").attr("asarray")(points, "float64");
+    const py::object shape = rows.attr("shape");
+    if (py::len(shape) != 2 || py::int_(shape[py::int_(1)]).cast<long>() != 2 * dimension) {
+      throw py::value_error("contacts: without normals, an n x " + std::to_string(2 * dimension) +
+                            " array (each row a point, then its inward normal, as a result's contacts_array), got "
+                            "shape " + py::repr(shape).cast<std::string>());
+    }
+    const py::object columns = rows.attr("T");
+    return contacts_of(columns[py::slice(0, dimension, 1)].attr("T"),
+                       columns[py::slice(dimension, 2 * dimension, 1)].attr("T"), dimension);
+  }
   const auto p = rows_of_numbers(points, "points", dimension);
   const auto n = rows_of_numbers(normals, "normals", dimension);
   if (p.shape(0) != n.shape(0)) {

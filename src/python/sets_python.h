@@ -16,7 +16,8 @@ namespace holdfast::python {
 std::vector<int> ids_of(pybind11::handle object, const char* flag);
 
 // Contacts from an n x d points array and an n x d normals array, through the library's
-// contacts reader (its normalisation and checks, to the last bit).
+// contacts reader (its normalisation and checks, to the last bit); `normals` None: `points` is
+// n x 2d, each row the point then the normal (a result's contacts_array).
 std::vector<Contact> contacts_of(pybind11::handle points, pybind11::handle normals, int dimension);
 
 }  // namespace holdfast::python

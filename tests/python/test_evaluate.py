@@ -52,6 +52,15 @@ def test_contacts_array(path):
     np.testing.assert_array_equal(array[:, :d], model.centres[ids])
     np.testing.assert_array_equal(array[:, d:], model.normals[ids])
     assert [c["point"] for c in result["contacts"]] == array[:, :d].tolist()
+    # A result's contacts_array evaluates again as it is, without normals given: the same quality
+    # to rounding (the contacts reader normalises the unit normals again, as --contacts does).
+    again = holdfast.evaluate_contacts(model, array)
+    assert again["force_closure"] == result["force_closure"]
+    for key in ("q1", "signed_q1"):
+        assert again[key] == pytest.approx(result[key], rel=1e-12, abs=1e-15), key
+    assert_same_result(again, holdfast.evaluate_contacts(model, array[:, :d], array[:, d:]))
+    with pytest.raises(ValueError, match=f"n x {2 * d} array"):
+        holdfast.evaluate_contacts(model, array[:, :d])
 
 
 @pytest.mark.parametrize("path", MODELS, ids=model_id)
