@@ -32,8 +32,10 @@ check::Claim claim_of(const Quality& quality, const Directions& directions) {
   return claim;
 }
 
-check::CheckResult run_check(const Eigen::MatrixXd& wrenches, const check::Claim& claim, const WrenchTable& table) {
+check::CheckResult run_check(const Eigen::MatrixXd& wrenches, const check::Claim& claim, const WrenchTable& table,
+                             const std::atomic<bool>* cancel) {
   check::CheckOptions options;
+  options.ipopt.cancel = cancel;
   if (table.settings().force_norm == ForceNorm::linf) options.linf_edges_per_contact = table.edges_per_contact();
   return check::check_q1(wrenches, claim, options);
 }
@@ -47,9 +49,12 @@ check::CheckResult verify_result(const Problem& problem, const Result& result) {
 namespace {
 
 // The ray LPs of `table`'s task wrenches into the wrench set of `wrenches`, under the table's norm.
-check::TaskCheck task_check(const Eigen::MatrixXd& wrenches, const WrenchTable& table, double factor) {
+check::TaskCheck task_check(const Eigen::MatrixXd& wrenches, const WrenchTable& table, double factor,
+                            const std::atomic<bool>* cancel = nullptr) {
   const bool linf = table.settings().force_norm == ForceNorm::linf;
-  return check::check_task_factor(wrenches, table.tasks(), factor, linf ? table.edges_per_contact() : 0);
+  check::IpoptSettings settings;
+  settings.cancel = cancel;
+  return check::check_task_factor(wrenches, table.tasks(), factor, linf ? table.edges_per_contact() : 0, settings);
 }
 
 }  // namespace
@@ -59,9 +64,10 @@ std::optional<check::TaskCheck> verify_task_factor(const Problem& problem, const
   return task_check(set_wrenches(problem, result), problem.wrenches(), *result.quality.task_factor);
 }
 
-std::optional<check::TaskCheck> verify_task_factor(const WrenchTable& table, const Quality& quality) {
+std::optional<check::TaskCheck> verify_task_factor(const WrenchTable& table, const Quality& quality,
+                                                   const std::atomic<bool>* cancel) {
   if (!quality.task_factor) return std::nullopt;
-  return task_check(table.wrenches(), table, *quality.task_factor);
+  return task_check(table.wrenches(), table, *quality.task_factor, cancel);
 }
 
 nlohmann::json task_check_json(const check::TaskCheck& task) {
@@ -127,7 +133,7 @@ nlohmann::json check_json(const check::CheckResult& result) {
   };
 }
 
-SetCheck check_set(const ContactSet& set, std::optional<double> given_q1) {
+SetCheck check_set(const ContactSet& set, std::optional<double> given_q1, const std::atomic<bool>* cancel) {
   if (given_q1 && !(*given_q1 >= 0.0 && std::isfinite(*given_q1))) {
     throw std::invalid_argument(fmt::format("--q1 must be a number >= 0, got {}", *given_q1));
   }
@@ -142,8 +148,13 @@ SetCheck check_set(const ContactSet& set, std::optional<double> given_q1) {
     claim.source = "given";
     checked.given = true;
   }
-  checked.result = run_check(set.table->wrenches(), claim, *set.table);
-  checked.task = verify_task_factor(*set.table, checked.kernel);
+  checked.result = run_check(set.table->wrenches(), claim, *set.table, cancel);
+  checked.cancelled = checked.result.cancelled;
+  if (!checked.cancelled) checked.task = verify_task_factor(*set.table, checked.kernel, cancel);
+  if (checked.task && checked.task->cancelled) {
+    checked.task.reset();
+    checked.cancelled = true;
+  }
   return checked;
 }
 
@@ -152,6 +163,7 @@ nlohmann::json set_check_json(const ContactSet& set, const SetCheck& checked) {
   json["command"] = "check";
   json["kernel_q1"] = checked.kernel.q1;
   json["kernel_force_closure"] = checked.kernel.force_closure;
+  json["cancelled"] = checked.cancelled;
   if (checked.task) {
     const check::TaskCheck& task = *checked.task;
     json["task_factor"] = task.claimed_factor;
@@ -159,6 +171,7 @@ nlohmann::json set_check_json(const ContactSet& set, const SetCheck& checked) {
     json["task_check"] = task_check_json(task);
     json["agrees"] = checked.result.agrees && task.agrees;
   }
+  if (checked.cancelled) json["agrees"] = false;  // an unfinished check agrees with nothing
   json.update(contact_set_json(set));
   json["version"] = HOLDFAST_VERSION;
   return json;

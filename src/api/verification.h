@@ -10,6 +10,7 @@
 #include <holdfast/quality.h>
 #include <holdfast/result.h>
 
+#include <atomic>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -20,8 +21,10 @@ namespace holdfast::api {
 check::Claim claim_of(const Quality& quality, const Directions& directions);
 
 // The check with the default options (the tolerances the README states), under the force norm of
-// the wrenches' table (the L-infinity LP for `table.settings().force_norm` linf).
-check::CheckResult run_check(const Eigen::MatrixXd& wrenches, const check::Claim& claim, const WrenchTable& table);
+// the wrenches' table (the L-infinity LP for `table.settings().force_norm` linf); `cancel`, when
+// set, stops it (CheckResult::cancelled).
+check::CheckResult run_check(const Eigen::MatrixXd& wrenches, const check::Claim& claim, const WrenchTable& table,
+                             const std::atomic<bool>* cancel = nullptr);
 
 // search --verify: the reported Q1 of `result`'s set, checked; the critical directions come from
 // one more evaluation of the set through `problem` (after the search, so its counts are kept).
@@ -29,22 +32,28 @@ check::CheckResult verify_result(const Problem& problem, const Result& result);
 // search --verify with task wrenches: the reported task factor of `result`'s set against a ray LP
 // per task wrench (check_task_factor); empty without a task.
 std::optional<check::TaskCheck> verify_task_factor(const Problem& problem, const Result& result);
-// evaluate --verify and check with task wrenches: the same for the whole of `table`'s set.
-std::optional<check::TaskCheck> verify_task_factor(const WrenchTable& table, const Quality& quality);
+// evaluate --verify and check with task wrenches: the same for the whole of `table`'s set;
+// `cancel` as for run_check.
+std::optional<check::TaskCheck> verify_task_factor(const WrenchTable& table, const Quality& quality,
+                                                   const std::atomic<bool>* cancel = nullptr);
 
 nlohmann::json check_json(const check::CheckResult& result);
 // The task check's part of the JSON: {"agrees", "lp_task_factor", "lp_task_wrench", ...}.
 nlohmann::json task_check_json(const check::TaskCheck& task);
 
 // `check`: the kernel's Q1 of the set (ball only), then the LP check of it, or of `given_q1`, a
-// value computed elsewhere (throws std::invalid_argument unless it is a number >= 0).
+// value computed elsewhere (throws std::invalid_argument unless it is a number >= 0). `cancel`,
+// when set, stops the LPs: the kernel's Q1 stands, the check is unfinished.
 struct SetCheck {
   Quality kernel;
   check::CheckResult result;
   bool given = false;  // the value checked came from elsewhere
   std::optional<check::TaskCheck> task;  // with task wrenches: the kernel's task factor against ray LPs
+  // `cancel` stopped the LP check (result.cancelled) or the task check (then left out of `task`).
+  bool cancelled = false;
 };
-SetCheck check_set(const ContactSet& set, std::optional<double> given_q1 = std::nullopt);
+SetCheck check_set(const ContactSet& set, std::optional<double> given_q1 = std::nullopt,
+                   const std::atomic<bool>* cancel = nullptr);
 // What `check --json` prints.
 nlohmann::json set_check_json(const ContactSet& set, const SetCheck& checked);
 

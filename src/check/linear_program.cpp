@@ -24,7 +24,8 @@ double ipopt_bound(double bound) { return std::max(-kIpoptInfinity, std::min(kIp
 // and Jacobian are constant and the Hessian of the Lagrangian is zero (no entries at all).
 class LinearTnlp : public Ipopt::TNLP {
  public:
-  LinearTnlp(const LinearProgram& lp, LpSolution& solution) : lp_(lp), solution_(solution) {}
+  LinearTnlp(const LinearProgram& lp, LpSolution& solution, const std::atomic<bool>* cancel)
+      : lp_(lp), solution_(solution), cancel_(cancel) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -90,6 +91,13 @@ class LinearTnlp : public Ipopt::TNLP {
     return true;  // no entries: nothing to fill, in the structure call or after
   }
 
+  // Called by Ipopt after each iteration: false stops the solve (User_Requested_Stop).
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    return cancel_ == nullptr || !cancel_->load();
+  }
+
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
                          const Ipopt::Number*, Ipopt::Index m, const Ipopt::Number*, const Ipopt::Number* lambda,
                          Ipopt::Number obj_value, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
@@ -102,6 +110,7 @@ class LinearTnlp : public Ipopt::TNLP {
   using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
   const LinearProgram& lp_;
   LpSolution& solution_;
+  const std::atomic<bool>* cancel_;
 };
 
 LpStatus status_of(Ipopt::ApplicationReturnStatus status) {
@@ -112,6 +121,8 @@ LpStatus status_of(Ipopt::ApplicationReturnStatus status) {
       return LpStatus::acceptable;
     case Ipopt::Infeasible_Problem_Detected:
       return LpStatus::infeasible;
+    case Ipopt::User_Requested_Stop:
+      return LpStatus::cancelled;
     default:
       return LpStatus::failed;
   }
@@ -192,7 +203,8 @@ std::string to_string(LpStatus status) {
                                                        {LpStatus::acceptable, "acceptable"},
                                                        {LpStatus::infeasible, "infeasible"},
                                                        {LpStatus::failed, "failed"},
-                                                       {LpStatus::skipped, "skipped"}});
+                                                       {LpStatus::skipped, "skipped"},
+                                                       {LpStatus::cancelled, "cancelled"}});
   return names.to_string(status);
 }
 
@@ -202,6 +214,12 @@ LpSolution solve_linear_program(const LinearProgram& lp, const IpoptSettings& se
   LpSolution solution;
   solution.x = lp.start;
   solution.multipliers = Eigen::VectorXd::Zero(lp.equality_rhs.size());
+  // Cancelled already: no Ipopt at all (nor a wait for another thread's solve).
+  if (settings.cancel != nullptr && settings.cancel->load()) {
+    solution.status = LpStatus::cancelled;
+    solution.ipopt_status = static_cast<int>(Ipopt::User_Requested_Stop);
+    return solution;
+  }
 
   std::lock_guard<std::mutex> guard(mumps_lock());
   // No console journal at all (create_console_out = false): nothing can reach standard output.
@@ -211,7 +229,7 @@ LpSolution solve_linear_program(const LinearProgram& lp, const IpoptSettings& se
   if (app->Initialize("") != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("Ipopt refused the LP check's options");
   }
-  const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new LinearTnlp(lp, solution);
+  const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new LinearTnlp(lp, solution, settings.cancel);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
   solution.ipopt_status = static_cast<int>(status);
   solution.status = status_of(status);

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include <atomic>
 #include <string>
 
 namespace holdfast::check {
@@ -31,6 +32,9 @@ struct IpoptSettings {
   int max_iterations = 300;            // max_iter
   double max_seconds = 60.0;           // max_cpu_time of one LP
   bool mehrotra = false;               // mehrotra_algorithm: faster, less robust (linear_program.cpp)
+  // Set to true from elsewhere (a signal handler, another thread) to stop the solve at its next
+  // iteration, with LpStatus::cancelled; null: never.
+  const std::atomic<bool>* cancel = nullptr;
 
   void validate() const;  // throws std::invalid_argument naming the bad value
 };
@@ -41,6 +45,7 @@ enum class LpStatus {
   infeasible,  // Infeasible_Problem_Detected: no x satisfies the constraints
   failed,      // anything else (iteration or time limit, numerical trouble)
   skipped,     // not solved: the caller knew the answer without it
+  cancelled,   // stopped by IpoptSettings::cancel before it converged: its x means nothing
 };
 std::string to_string(LpStatus status);
 

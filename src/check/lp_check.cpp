@@ -83,18 +83,24 @@ void count_start(RaySource source, CheckResult& result) {
 }
 
 // Shoots the starts, then in each round the normals of the planes the last round's rays hit,
-// for the rays whose descent lowered r(u). Each round is one batched LP.
+// for the rays whose descent lowered r(u). Each round is one batched LP. A cancelled solve ends
+// it: that round is dropped, rays and counts (result.cancelled says so).
 void shoot_all(const Eigen::MatrixXd& scaled, double scale, std::vector<Pending> round, const CheckOptions& options,
                CheckResult& result) {
   for (int step = 0; step <= options.descent_steps && !round.empty(); ++step) {
     std::vector<Eigen::VectorXd> directions;
     for (const auto& pending : round) directions.push_back(pending.direction);
     const int group = options.linf_edges_per_contact;
+    const auto cancelled = [&result](const Ray& ray) { return result.cancelled = ray.status == LpStatus::cancelled; };
     std::vector<Ray> rays = solve_rays(scaled, directions, options.ipopt, group);
+    if (cancelled(rays.front())) return;
     // One infeasible or failed block spoils its whole batch: shoot such a batch ray by ray.
     if (rays.size() > 1 && (rays.front().status == LpStatus::infeasible || rays.front().status == LpStatus::failed)) {
       rays.clear();
-      for (const auto& direction : directions) rays.push_back(solve_rays(scaled, {direction}, options.ipopt, group).front());
+      for (const auto& direction : directions) {
+        rays.push_back(solve_rays(scaled, {direction}, options.ipopt, group).front());
+        if (cancelled(rays.back())) return;
+      }
       result.lp_count += static_cast<int>(directions.size());
       for (const auto& ray : rays) {
         result.ipopt_iterations += ray.iterations;
@@ -171,8 +177,33 @@ void summarise_rays(CheckResult& result) {
 
 std::string number(double value) { return fmt::format("{:.10g}", value); }
 
+// A cancelled check's verdict: how far the LPs got.
+std::string interrupted_verdict(const CheckResult& result) {
+  if (result.closure_status == LpStatus::cancelled) {
+    return "interrupted: Ipopt was still on the force-closure LP, and no ray was shot";
+  }
+  const std::string closure = result.closure_status == LpStatus::failed
+                                  ? "Ipopt failed on the force-closure LP"
+                                  : fmt::format("the force-closure LP found s = {:.3g}", result.closure_s);
+  if (result.rays.empty()) return fmt::format("interrupted: {}; the first rays had not finished", closure);
+  if (result.best_ray < 0) {
+    return fmt::format("interrupted: {}; {} rays were shot before the stop, Ipopt failed on each", closure,
+                       result.rays.size());
+  }
+  return fmt::format("interrupted: {}; {} rays were shot before the stop, and the smallest r(u) so far, {}, only "
+                     "bounds Q1 from above",
+                     closure, result.rays.size(), number(result.rays[static_cast<std::size_t>(result.best_ray)].distance));
+}
+
 // The verdict, once the LPs have run.
 void judge(CheckResult& result, const CheckOptions& options) {
+  if (result.cancelled) {
+    // No estimate, so no disagreement either (JSON null).
+    result.agrees = false;
+    result.lp_q1 = result.disagreement = std::numeric_limits<double>::quiet_NaN();
+    result.verdict = interrupted_verdict(result);
+    return;
+  }
   const Claim& claim = result.claim;
   const double floor = options.absolute_tolerance * result.scale;
   const bool flat = result.flat();
@@ -327,7 +358,9 @@ CheckResult check_q1(const Eigen::MatrixXd& wrenches, const Claim& claim, const 
   }
   const ClosureLp closure = solve_closure_lp(flat ? Eigen::MatrixXd(span.transpose() * scaled) : scaled, options.ipopt);
   result.closure_status = closure.status;
-  result.closure_s = closure.status == LpStatus::failed ? std::numeric_limits<double>::quiet_NaN() : closure.s;
+  result.cancelled = closure.status == LpStatus::cancelled;
+  result.closure_s = closure.status == LpStatus::failed || result.cancelled ? std::numeric_limits<double>::quiet_NaN()
+                                                                             : closure.s;
   result.lp_count = 1;
   result.ipopt_iterations = closure.iterations;
   result.retries = closure.retried ? 1 : 0;
@@ -337,7 +370,7 @@ CheckResult check_q1(const Eigen::MatrixXd& wrenches, const Claim& claim, const 
   // most). Rays run when the claim says force closure, when s says the origin may be inside, and
   // when the force-closure LP failed: then they alone measure H.
   const bool closure_failed = closure.status == LpStatus::failed;
-  const bool rays_needed = !flat && (closure_failed || (closure.s >= -result.closure_threshold &&
+  const bool rays_needed = !flat && !result.cancelled && (closure_failed || (closure.s >= -result.closure_threshold &&
                                                          (claim.force_closure || closure.s > 0.0)));
   if (rays_needed) {
     shoot_all(scaled, result.scale, start_directions(claim, wrenches.rows(), options.seed, options.random_directions),

@@ -122,6 +122,10 @@ struct CheckResult {
                                    // algorithm (Mehrotra's or not), then at 1000 x the tolerance
   long long ipopt_iterations = 0;
   double seconds = 0.0;
+  // options.ipopt.cancel stopped an LP: the check is unfinished (the rays of the round it stopped
+  // in dropped), it does not agree, lp_q1 and disagreement are NaN, and its verdict reads
+  // "interrupted: " and how far the LPs got.
+  bool cancelled = false;
   bool agrees = false;
   std::string verdict;             // one sentence: why it agrees or not
 
@@ -129,7 +133,8 @@ struct CheckResult {
   bool flat() const { return span_dimension < wrench_dimension; }
 };
 
-// Checks `claim` against the LPs on `wrenches` (d x n columns).
+// Checks `claim` against the LPs on `wrenches` (d x n columns); options.ipopt.cancel stops it
+// (CheckResult::cancelled).
 CheckResult check_q1(const Eigen::MatrixXd& wrenches, const Claim& claim, const CheckOptions& options = {});
 
 // The two LPs on their own, for tests and other callers; wrenches are used as given.

@@ -21,6 +21,10 @@ TaskCheck check_task_factor(const Eigen::MatrixXd& wrenches, const Eigen::Matrix
   for (Eigen::Index j = 0; j < tasks.cols(); ++j) directions.push_back(tasks.col(j));
   const std::vector<Ray> rays = directions.empty() ? std::vector<Ray>{}
                                                    : shoot_rays(points, directions, settings, linf_edges_per_contact);
+  if (!rays.empty() && rays.front().status == LpStatus::cancelled) {  // one batch: every ray was stopped
+    check.cancelled = true;
+    return check;
+  }
   const double scale = wrenches.size() ? std::sqrt(wrenches.colwise().squaredNorm().maxCoeff()) : 0.0;
   double floor = 0.0;
   for (std::size_t j = 0; j < rays.size(); ++j) {

@@ -24,6 +24,7 @@ struct TaskCheck {
   // leaves a flat set at once lands up to ~1e-9 of the scale above 0 (measured in the tests).
   double tolerance = 0.0;
   bool agrees = false;
+  bool cancelled = false;     // settings.cancel stopped the LP: nothing above is measured, and it does not agree
 };
 
 // `tasks` in wrench space (torques scaled), as columns; `linf_edges_per_contact` as in

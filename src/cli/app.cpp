@@ -356,7 +356,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (refine_cmd->parsed()) return refine_command(refine, out);
     if (evaluate_cmd->parsed()) return evaluate_command(evaluate, out, err);
     if (search_cmd->parsed()) return search_command(search, out, err);
-    if (check_cmd->parsed()) return check_command(check, out);
+    if (check_cmd->parsed()) return check_command(check, out, err);
     if (harness.parsed()) return harness.run(std::vector<std::string>(argv, argv + argc), out, err);
     if (report_cmd->parsed()) return report_command(report, std::vector<std::string>(argv, argv + argc), out, err);
     if (serve_cmd->parsed()) return serve_command(serve, out, err);

@@ -1,6 +1,7 @@
 #include "check_command.h"
 
 #include "commands.h"
+#include "interrupt.h"
 #include "output.h"
 
 #include <holdfast/quality.h>
@@ -27,6 +28,8 @@ std::string closure_summary(const check::CheckResult& result) {
       return "infeasible: the origin is not even in the wrenches' affine hull";
     case check::LpStatus::failed:
       return "Ipopt failed, retries included: the rays alone decide";
+    case check::LpStatus::cancelled:
+      return "interrupted before it finished";
     case check::LpStatus::optimal:
     case check::LpStatus::acceptable:
       break;
@@ -97,20 +100,55 @@ void print_task_check(std::ostream& out, const check::TaskCheck& task, int kerne
                                                          human(task.tolerance)));
 }
 
-int check_command(const CheckCommandOptions& options, std::ostream& out) {
+namespace {
+
+// How far a cancelled check's LPs got: its verdict reads "interrupted: " and that (lp_check.h).
+std::string lp_progress(const check::CheckResult& result) {
+  const std::string& verdict = result.verdict;
+  return verdict.substr(std::min(verdict.size(), verdict.find(": ") + 2));
+}
+
+// What an interrupted check had established: the kernel's Q1, and how far the LPs got.
+std::string interrupted_summary(const api::SetCheck& checked) {
+  const std::string kernel = fmt::format("the kernel's Q1 of the set is {} ({}force closure)", human(checked.kernel.q1),
+                                         checked.kernel.force_closure ? "" : "not ");
+  if (checked.result.cancelled) {
+    return kernel + "; the LP check had not finished, so it has no verdict (" + lp_progress(checked.result) + ")";
+  }
+  if (checked.cancelled) return kernel + "; the LP check of Q1 finished, the task check had not";
+  return kernel + "; the LP check had finished, its verdict is printed";
+}
+
+}  // namespace
+
+int check_command(const CheckCommandOptions& options, std::ostream& out, std::ostream& err) {
+  // From here on, so that a signal during the model's load stops the LPs before they begin.
+  InterruptGuard guard;
   const ContactSet set = read_contact_set(options.set);
-  const api::SetCheck checked = api::check_set(set, options.q1);
-  const int status = checked.result.agrees && (!checked.task || checked.task->agrees) ? 0 : 1;
+  const api::SetCheck checked = api::check_set(set, options.q1, InterruptGuard::flag());
+  const int interrupted_status = InterruptGuard::exit_status();
+  const bool agrees = !checked.cancelled && checked.result.agrees && (!checked.task || checked.task->agrees);
+  const int status = interrupted_status != 0 ? interrupted_status : agrees ? 0 : 1;
   if (options.set.model.json) {
     out << json_text(api::set_check_json(set, checked), 2) << '\n';
-    return status;
+  } else {
+    print_contact_set(out, set);
+    if (checked.given || checked.result.cancelled) {
+      out << fmt::format("kernel Q1      {}{}\n", human(checked.kernel.q1),
+                         checked.given ? " (not the value checked)" : "");
+    }
+    if (checked.result.cancelled) {
+      out << fmt::format("verdict        INTERRUPTED: {}\n", lp_progress(checked.result));
+    } else {
+      print_check(out, checked.result);
+    }
+    if (checked.task) print_task_check(out, *checked.task, checked.kernel.task_wrench);
   }
-  print_contact_set(out, set);
-  if (checked.given) {
-    out << fmt::format("kernel Q1      {} (not the value checked)\n", human(checked.kernel.q1));
+  if (interrupted_status != 0) {
+    out.flush();
+    err << "holdfast: check interrupted by " << InterruptGuard::signal_name() << ": " << interrupted_summary(checked)
+        << '\n';
   }
-  print_check(out, checked.result);
-  if (checked.task) print_task_check(out, *checked.task, checked.kernel.task_wrench);
   return status;
 }
 

@@ -95,7 +95,7 @@ int refine_command(const RefineOptions& options, std::ostream& out);
 int evaluate_command(const EvaluateOptions& options, std::ostream& out, std::ostream& err);
 int search_command(const SearchOptions& options, std::ostream& out, std::ostream& err);
 int solvers_command(const SolversOptions& options, std::ostream& out);
-int check_command(const CheckCommandOptions& options, std::ostream& out);  // check_command.cpp
+int check_command(const CheckCommandOptions& options, std::ostream& out, std::ostream& err);  // check_command.cpp
 
 // The contact set of --elements or --contacts (exactly one), with its model, settings and
 // wrenches (one contact per table entry, in the order given).
