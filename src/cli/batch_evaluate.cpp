@@ -1,5 +1,6 @@
 #include "batch_evaluate.h"
 
+#include "interrupt.h"
 #include "output.h"
 
 #include <holdfast/contact.h>
@@ -14,11 +15,15 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace holdfast::cli {
@@ -92,15 +97,21 @@ std::string csv_field(const std::string& text) {
   return quoted + "\"";
 }
 
+// The rows are written in batches of about this many bytes, or sooner when the writer catches up
+// with the evaluation: each batch whole and flushed.
+constexpr std::size_t kRowBatchBytes = 1 << 16;
+
 }  // namespace
 
-int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out) {
+int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out, std::ostream& err) {
   if (!options.elements.empty() || !options.contacts.empty()) {
     throw std::invalid_argument("--sets evaluates the sets of its file: give it without --elements or --contacts");
   }
   if (!options.contacts_out.empty() || options.verify) {
     throw std::invalid_argument("--sets writes one row per set: --contacts-out and --verify take a single set");
   }
+  // From here on, so that a signal while the model or the sets are read stops before the first set.
+  InterruptGuard guard;
   // One table of every element's centre contact serves all id sets.
   const api::EvaluationCase evaluation = api::evaluation_case(load_refined_model(options.model), options.case_settings);
   const Model& model = *evaluation.source.model;
@@ -114,29 +125,10 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out) {
   auto volume_field = [](const Quality& quality, double value) {
     return quality.volume_computed ? fmt::format("{:.17g}", value) : std::string();
   };
-
   // The task columns only with a task: without one the table is as before.
   const bool tasked = evaluation.elements->tasks().cols() > 0;
-  if (!options.model.json) {
-    out << "set,line,elements,contacts_file,contact_count,q1,q2,q3,signed_q1,force_closure"
-        << (tasked ? ",task_factor,task_wrench\n" : "\n");
-  }
-  // Every set on every core (each writes only its own quality), then the rows in file order.
-  std::vector<Quality> qualities(sets.size());
-  parallel_for(sets.size(), thread_count(0), [&](std::size_t i) {
+  auto row_text = [&](std::size_t i, const Quality& quality) {
     const SetLine& set = sets[i];
-    if (set.contacts_file.empty()) {
-      qualities[i] = elements.evaluate(set.ids, parts);
-    } else {
-      const Evaluator own(std::make_shared<const WrenchTable>(set.contacts, model.dimension(), settings, frame), kernel);
-      std::vector<int> all(set.contacts.size());
-      for (std::size_t c = 0; c < all.size(); ++c) all[c] = static_cast<int>(c);
-      qualities[i] = own.evaluate(all, parts);
-    }
-  });
-  for (std::size_t i = 0; i < sets.size(); ++i) {
-    const SetLine& set = sets[i];
-    const Quality& quality = qualities[i];
     const std::size_t count = set.contacts_file.empty() ? set.ids.size() : set.contacts.size();
     if (options.model.json) {
       nlohmann::json row = quality_json(quality);
@@ -145,19 +137,85 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out) {
       row["elements"] = set.contacts_file.empty() ? nlohmann::json(set.ids) : nlohmann::json();
       row["contacts_file"] = set.contacts_file.empty() ? nlohmann::json() : nlohmann::json(set.contacts_file);
       row["contact_count"] = count;
-      out << json_text(row) << '\n';
-    } else {
-      std::string ids;
-      for (int id : set.ids) ids += (ids.empty() ? "" : " ") + std::to_string(id);
-      out << fmt::format("{},{},{},{},{},{},{},{},{},{}", i + 1, set.line, ids, csv_field(set.contacts_file), count,
-                         fmt::format("{:.17g}", quality.q1), volume_field(quality, quality.q2),
-                         volume_field(quality, quality.q3), fmt::format("{:.17g}", quality.signed_q1),
-                         quality.force_closure ? "true" : "false");
-      if (tasked) out << fmt::format(",{:.17g},{}", quality.task_factor.value_or(0.0), quality.task_wrench);
-      out << '\n';
+      return json_text(row) + '\n';
     }
+    std::string ids;
+    for (int id : set.ids) ids += (ids.empty() ? "" : " ") + std::to_string(id);
+    std::string row = fmt::format("{},{},{},{},{},{},{},{},{},{}", i + 1, set.line, ids, csv_field(set.contacts_file),
+                                  count, fmt::format("{:.17g}", quality.q1), volume_field(quality, quality.q2),
+                                  volume_field(quality, quality.q3), fmt::format("{:.17g}", quality.signed_q1),
+                                  quality.force_closure ? "true" : "false");
+    if (tasked) row += fmt::format(",{:.17g},{}", quality.task_factor.value_or(0.0), quality.task_wrench);
+    return row + '\n';
+  };
+
+  if (!options.model.json) {
+    out << "set,line,elements,contacts_file,contact_count,q1,q2,q3,signed_q1,force_closure"
+        << (tasked ? ",task_factor,task_wrench\n" : "\n");
   }
-  return 0;
+  // Every set on every core (each writes only its own quality), in a thread of its own, while this
+  // one writes the rows in file order as they are ready. An interruption stops the evaluation at
+  // the sets under way: the rows written then end at a row boundary, each whole and flushed.
+  const std::atomic<bool>& interrupted = *InterruptGuard::flag();
+  std::vector<Quality> qualities(sets.size());
+  const std::unique_ptr<std::atomic<bool>[]> ready(new std::atomic<bool>[sets.size()]);
+  for (std::size_t i = 0; i < sets.size(); ++i) ready[i].store(false);
+  std::atomic<bool> evaluation_over{false};
+  std::exception_ptr evaluation_error;
+  std::thread evaluator([&] {
+    try {
+      parallel_for(sets.size(), thread_count(0), [&](std::size_t i) {
+        if (interrupted.load()) return;
+        const SetLine& set = sets[i];
+        if (set.contacts_file.empty()) {
+          qualities[i] = elements.evaluate(set.ids, parts);
+        } else {
+          const Evaluator own(std::make_shared<const WrenchTable>(set.contacts, model.dimension(), settings, frame),
+                              kernel);
+          std::vector<int> all(set.contacts.size());
+          for (std::size_t c = 0; c < all.size(); ++c) all[c] = static_cast<int>(c);
+          qualities[i] = own.evaluate(all, parts);
+        }
+        ready[i].store(true, std::memory_order_release);
+      });
+    } catch (...) {
+      evaluation_error = std::current_exception();
+    }
+    evaluation_over.store(true, std::memory_order_release);
+  });
+  std::size_t written = 0;
+  std::string rows;
+  const auto flush_rows = [&] {
+    out << rows << std::flush;
+    rows.clear();
+  };
+  while (written < sets.size()) {
+    if (ready[written].load(std::memory_order_acquire)) {
+      rows += row_text(written, qualities[written]);
+      ++written;
+      if (rows.size() >= kRowBatchBytes) flush_rows();
+      continue;
+    }
+    // Caught up with the evaluation: what is ready goes out now, then wait for the next set.
+    if (!rows.empty()) flush_rows();
+    const bool over = evaluation_over.load(std::memory_order_acquire);
+    if (ready[written].load(std::memory_order_acquire)) continue;  // made ready just before the end
+    if (over) break;  // interrupted (or failed) before this set
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  flush_rows();
+  evaluator.join();
+  if (evaluation_error) std::rethrow_exception(evaluation_error);
+  const int interrupted_status = InterruptGuard::exit_status();
+  if (interrupted_status != 0 && written < sets.size()) {
+    err << fmt::format("holdfast: evaluate interrupted by {}: {} of {} sets evaluated, their rows written; the other "
+                       "{} were not evaluated\n",
+                       InterruptGuard::signal_name(), written, sets.size(), sets.size() - written);
+  } else if (interrupted_status != 0) {
+    err << fmt::format("holdfast: evaluate interrupted by {}: all {} sets had been evaluated, their rows written\n",
+                       InterruptGuard::signal_name(), sets.size());
+  }
+  return interrupted_status;
 }
 
 }  // namespace holdfast::cli

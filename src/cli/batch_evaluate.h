@@ -11,7 +11,8 @@ namespace holdfast::cli {
 // Each line of options.sets is one set: element ids ("3,17,42" or "3 17 42") or the path of a
 // contacts file (relative to the sets file's folder). Every line is read and checked before the
 // first row is written, so a bad line (named by file and line) leaves no partial output. Rows
-// are CSV with a header, or JSON Lines with --json.
-int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out);
+// are CSV with a header, or JSON Lines with --json. SIGINT or SIGTERM stops it between two rows:
+// the rows so far are written whole, `err` says how many, and it returns 130 or 143.
+int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace holdfast::cli

@@ -64,7 +64,7 @@ void print_contact_set(std::ostream& out, const ContactSet& set) {
 }
 
 int evaluate_command(const EvaluateOptions& options, std::ostream& out, std::ostream& err) {
-  if (!options.sets.empty()) return evaluate_sets_command(options, out);
+  if (!options.sets.empty()) return evaluate_sets_command(options, out, err);
   const ContactSet set = read_contact_set(options);
   refuse_wrong_dimension(options.pictures, set.model());
   Directions directions;
