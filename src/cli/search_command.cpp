@@ -115,7 +115,11 @@ void print_search(std::ostream& out, const SearchOptions& options, const Problem
   out << fmt::format("settings       {}\n", settings_line(solver.settings(), solver.run_settings()));
   out << fmt::format("elements       {}\n", result.elements.empty() ? "(none)" : join_ids(result.elements));
   print_contacts(out, result.contacts, model.dimension());
-  print_quality(out, result.quality, closure_hint(problem.points(), model.dimension(), problem.contact_settings().mu));
+  if (result.contacts.empty()) {
+    out << "quality        none: no set was evaluated\n";
+  } else {
+    print_quality(out, result.quality, closure_hint(problem.points(), model.dimension(), problem.contact_settings().mu));
+  }
   out << fmt::format("status         {} after {} visits, {} evaluations, {:.3f} s\n", to_string(result.status),
                      result.visits, result.evaluations, result.seconds);
   if (!result.start.empty()) {
@@ -128,9 +132,51 @@ void print_search(std::ostream& out, const SearchOptions& options, const Problem
   for (const auto& run : result.runs) {
     out << fmt::format("  start {:<9} element {:<6} {} {:<16} {} after {}\n", run.start,
                        run.start_element >= 0 ? std::to_string(run.start_element) : std::string("-"),
-                       by_volume ? "Q2" : "Q1", human(by_volume ? run.quality.q2 : run.quality.q1), to_string(run.status),
+                       by_volume ? "Q2" : "Q1",
+                       run.contacts.empty() ? std::string("-") : human(by_volume ? run.quality.q2 : run.quality.q1),
+                       to_string(run.status),
                        count_of(run.visits, "visit"));
   }
+}
+
+// --contacts-out, --svg, --ply and --distance-map, of a run that has a set.
+void write_result_files(const SearchOptions& options, const api::SearchRun& run, std::ostream& err) {
+  const Problem& problem = *run.problem;
+  const Model& model = problem.model();
+  const Result& result = run.result;
+  const std::optional<Result>& polished = run.polished;
+  const api::SearchRequest& request = run.request;
+  const std::vector<Contact>& final_contacts = polished ? polished->contacts : result.contacts;
+  if (!options.contacts_out.empty()) write_contacts_file(options.contacts_out, final_contacts, model.dimension(), err);
+  // With --polish the picture shows the polished contacts (on their host elements), beside the
+  // elements the search visited.
+  report::ResultPicture picture =
+      result_picture(options.model, polished ? *polished : result, problem.contact_settings().mu,
+                     request.case_settings.candidates.value_or(std::vector<int>{}),
+                     search_picture_line(result, problem) + (polished ? ", polished" : ""));
+  picture.sampled = result.visited_elements;
+  write_pictures(options.pictures, model, picture, err);
+  auto setting = [&options](const char* name, const std::string& otherwise) {
+    const auto it = options.solver_settings.find(name);
+    return it != options.solver_settings.end() ? it->second : otherwise;
+  };
+  write_result_distance_map(options.pictures, options.model, model,
+                            result.start_element >= 0 ? result.start_element
+                                                      : (result.elements.empty() ? -1 : result.elements.front()),
+                            setting("neighborhood", to_string(Neighborhood::extended)),
+                            setting("distance", to_string(DistanceKind::euclidean)), err);
+}
+
+// The files asked for that a run without a set leaves unwritten, named in one line.
+void say_files_not_written(const SearchOptions& options, std::ostream& err) {
+  std::vector<std::string> files;
+  for (const std::string* file : {&options.contacts_out, &options.pictures.svg, &options.pictures.ply,
+                                  &options.pictures.distance_map}) {
+    if (!file->empty()) files.push_back(*file);
+  }
+  if (files.empty()) return;
+  err << fmt::format("holdfast: no set was evaluated, so {} {} not written\n", join_alternatives(files, "and"),
+                     files.size() == 1 ? "was" : "were");
 }
 
 }  // namespace
@@ -184,25 +230,12 @@ int search_command(const SearchOptions& options, std::ostream& out, std::ostream
   const auto& verification = run.verification;
   const int status = interrupted_status != 0 ? interrupted_status : run.verified() ? 0 : 1;
 
-  const std::vector<Contact>& final_contacts = polished ? polished->contacts : result.contacts;
-  if (!options.contacts_out.empty()) write_contacts_file(options.contacts_out, final_contacts, model.dimension(), err);
-  // With --polish the picture shows the polished contacts (on their host elements), beside the
-  // elements the search visited.
-  report::ResultPicture picture =
-      result_picture(options.model, polished ? *polished : result, problem.contact_settings().mu,
-                     request.case_settings.candidates.value_or(std::vector<int>{}),
-                     search_picture_line(result, problem) + (polished ? ", polished" : ""));
-  picture.sampled = result.visited_elements;
-  write_pictures(options.pictures, model, picture, err);
-  auto setting = [&options](const char* name, const std::string& otherwise) {
-    const auto it = options.solver_settings.find(name);
-    return it != options.solver_settings.end() ? it->second : otherwise;
-  };
-  write_result_distance_map(options.pictures, options.model, model,
-                            result.start_element >= 0 ? result.start_element
-                                                      : (result.elements.empty() ? -1 : result.elements.front()),
-                            setting("neighborhood", to_string(Neighborhood::extended)),
-                            setting("distance", to_string(DistanceKind::euclidean)), err);
+  // Cancelled before it evaluated a set: nothing to draw or write but the result saying so.
+  if (result.contacts.empty()) {
+    say_files_not_written(options, err);
+  } else {
+    write_result_files(options, run, err);
+  }
   for (const auto& note : run.notes) err << "holdfast: note: " << note << '\n';
   if (options.model.json) {
     out << json_text(run.json(), 2) << '\n';
@@ -217,7 +250,9 @@ int search_command(const SearchOptions& options, std::ostream& out, std::ostream
   if (interrupted_status != 0) {
     out.flush();
     err << "holdfast: search interrupted by " << InterruptGuard::signal_name()
-        << ": the best set so far is printed, with status " << to_string(result.status) << '\n';
+        << (result.contacts.empty() ? " before it evaluated a set: no set is printed, status "
+                                    : ": the best set so far is printed, with status ")
+        << to_string(result.status) << '\n';
   }
   return status;
 }

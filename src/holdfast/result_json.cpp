@@ -40,6 +40,11 @@ nlohmann::json contacts_json(const std::vector<Contact>& contacts, int dimension
 
 nlohmann::json result_json(const Result& result) {
   nlohmann::json json = quality_json(result.quality);
+  // No set (a search cancelled before its first evaluation, a start that never ran): no measure
+  // either, rather than a quality of 0 that no set has.
+  if (result.contacts.empty()) {
+    for (const char* key : {"q1", "q2", "q3", "signed_q1", "force_closure"}) json[key] = nullptr;
+  }
   json["elements"] = result.elements;
   json["contacts"] = contacts_json(result.contacts, result.dimension);
   json["status"] = to_string(result.status);

@@ -31,7 +31,7 @@ nlohmann::json contact_pose_json(const Contact& contact, int dimension);
 nlohmann::json contacts_json(const std::vector<Contact>& contacts, int dimension);
 // The qualities and elements, contacts, status, evaluations (exact), pruned, bound_evaluations, visited,
 // seconds, start, start_element,
-// seed, trace (not the runs: see solve_json).
+// seed, trace (not the runs: see solve_json). Without contacts (no set) the qualities are null.
 nlohmann::json result_json(const Result& result);
 
 // A setting's name as a JSON key: "max-subsets" -> "max_subsets".

@@ -24,7 +24,11 @@ Result Solver::solve(const Problem& problem, const Termination& termination) {
   result.solver = name();
   result.seed = run_.seed;
   result.seconds = clock.seconds();
-  if (result.message.empty()) result.message = status_message(result.status, termination);
+  if (result.message.empty()) {
+    const bool no_set = result.elements.empty() && result.contacts.empty();
+    result.message = no_set && result.status == Status::cancelled ? "cancelled before any set was evaluated"
+                                                                  : status_message(result.status, termination);
+  }
   result.unevaluable = problem.unevaluable_sets() - unevaluable_before;
   if (result.unevaluable > 0) {
     result.message += "; " + std::to_string(result.unevaluable) +
