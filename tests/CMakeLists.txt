@@ -41,7 +41,9 @@ add_executable(holdfast_tests
   test_report_summary.cpp
   test_report_measures.cpp
   test_report_scale.cpp
+  signal_run.cpp
   test_cli.cpp
+  test_cli_interrupt.cpp
   test_json_schema.cpp
   test_bad_input.cpp
   test_harness.cpp
