@@ -4,6 +4,7 @@
 #include "test_support.h"
 
 #include <check/lp_check.h>
+#include <check/task_check.h>
 #include <holdfast/problem.h>
 #include <holdfast/quality.h>
 #include <holdfast/random.h>
@@ -17,6 +18,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -170,6 +172,31 @@ TEST(LpCheck, OriginOutsideTheHull) {
   EXPECT_EQ(result.lp_q1, 0.0);
   EXPECT_TRUE(result.rays.empty());  // s < 0 settles it
   EXPECT_FALSE(result.lp_force_closure);
+}
+
+// A cancel flag set before the check stops its first LP: no estimate, no agreement, and a
+// verdict that says so (the flag set during a solve: CliInterrupt's tests, through Ipopt's
+// intermediate callback).
+TEST(LpCheck, ACancelFlagStopsTheCheck) {
+  const Eigen::MatrixXd cube = test::hypercube_vertices(3);
+  const std::atomic<bool> cancel{true};
+  CheckOptions options = quick_options();
+  options.ipopt.cancel = &cancel;
+  const CheckResult result = check::check_q1(cube, check::kernel_claim(cube), options);
+  EXPECT_TRUE(result.cancelled);
+  EXPECT_FALSE(result.agrees);
+  EXPECT_EQ(result.closure_status, LpStatus::cancelled);
+  EXPECT_TRUE(result.rays.empty());
+  EXPECT_TRUE(std::isnan(result.lp_q1));
+  EXPECT_EQ(result.verdict, "interrupted: Ipopt was still on the force-closure LP, and no ray was shot");
+  EXPECT_EQ(check::shoot_ray(cube, Eigen::Vector3d::UnitX(), options.ipopt).status, LpStatus::cancelled);
+  // The task check's ray LPs alike: cancelled, measuring nothing, agreeing with nothing.
+  const check::TaskCheck task = check::check_task_factor(cube, Eigen::Matrix3d::Identity(), 1.0, 0, options.ipopt);
+  EXPECT_TRUE(task.cancelled);
+  EXPECT_FALSE(task.agrees);
+  EXPECT_TRUE(task.rays.empty());
+  // Not cancelled, the same check agrees.
+  EXPECT_TRUE(check::check_q1(cube, check::kernel_claim(cube), quick_options()).agrees);
 }
 
 TEST(LpCheck, OriginOffTheAffineHullIsInfeasible) {
