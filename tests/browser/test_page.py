@@ -12,6 +12,7 @@ Exits 77 (ctest's SKIP_RETURN_CODE) with a message where Chromium, chromedriver 
 missing.
 """
 import argparse
+import json
 import os
 import re
 import shutil
@@ -74,8 +75,23 @@ def cli_text(holdfast, args):
     return fields
 
 
-def start_server(holdfast):
-    process = subprocess.Popen([holdfast, "serve", "--port", "0", "--runs", REPORTS],
+def interrupted_run_log(folder):
+    """A copy of the paper's run log cut after 13 of its 252 runs, as an interrupted sweep leaves it."""
+    log = os.path.join(folder, "interrupted-run")
+    os.makedirs(log, exist_ok=True)
+    source = os.path.join(REPORTS, "paper-run")
+    with open(os.path.join(source, "experiment.json")) as f:
+        experiment = json.load(f)
+    experiment.update(status="interrupted", rows=13)
+    with open(os.path.join(log, "experiment.json"), "w") as f:
+        json.dump(experiment, f)
+    with open(os.path.join(source, "runs.jsonl")) as f, open(os.path.join(log, "runs.jsonl"), "w") as out:
+        out.writelines(f.readlines()[:13])
+    return folder
+
+
+def start_server(holdfast, runs_folder):
+    process = subprocess.Popen([holdfast, "serve", "--port", "0", "--runs", REPORTS, "--runs", runs_folder],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     line = process.stdout.readline().strip()
     match = re.fullmatch(r"serving (http://127\.0\.0\.1:\d+/)", line)
@@ -129,7 +145,7 @@ def main():
         os.remove(stale)  # from an earlier run: only this run's failure is shown
     failures = Failures()
     driver = make_driver()
-    server, url = start_server(args.holdfast)
+    server, url = start_server(args.holdfast, interrupted_run_log(os.path.join(args.output, "run-logs")))
     log = []
     errors = []
     try:
@@ -296,6 +312,14 @@ def main():
         try:
             WebDriverWait(driver, 60).until(lambda d: "runs shown" in text_of(d, "run-count"))
             failures.check(True, f"run log: {text_of(driver, 'run-count')}")
+            Select(driver.find_element(By.ID, "run-log")).select_by_value("paper-run")
+            WebDriverWait(driver, 60).until(lambda d: "of 252" in text_of(d, "run-count"))
+            failures.check("planned" not in text_of(driver, "run-count"), f"a finished run log: {text_of(driver, 'run-count')}")
+            Select(driver.find_element(By.ID, "run-log")).select_by_value("interrupted-run")
+            WebDriverWait(driver, 60).until(lambda d: "of 13" in text_of(d, "run-count"))
+            failures.check("interrupted: 13 of 252 planned runs" in text_of(driver, "run-count") and
+                           "--resume" in text_of(driver, "run-count"),
+                           f"an interrupted run log says so: {text_of(driver, 'run-count')}")
             Select(driver.find_element(By.ID, "run-log")).select_by_value("paper-run")
             WebDriverWait(driver, 60).until(lambda d: "of 252" in text_of(d, "run-count"))
             time.sleep(0.5)

@@ -170,6 +170,15 @@ async function showRunLog() {
   drawRunCharts();
 }
 
+// A sweep that stopped before its plan (interrupted, or still running): say so, and how to finish it.
+function incompleteNote(experiment, done) {
+  if (!experiment || !(experiment.shard_runs > 0)) return '';
+  const planned = experiment.shard_runs;
+  if (done >= planned && experiment.status !== 'interrupted' && experiment.status !== 'running') return '';
+  const how = experiment.status === 'running' ? 'still running' : 'holdfast sweep --resume finishes it';
+  return ` (${experiment.status || 'unfinished'}: ${done} of ${planned} planned runs; ${how})`;
+}
+
 function mean(values) { return values.reduce((a, b) => a + b, 0) / values.length; }
 
 function drawRunCharts() {
@@ -178,7 +187,7 @@ function drawRunCharts() {
   const all = state.runLog.rows.filter((r) => r.status !== 'error' && r.model === model);
   const bySolver = all.filter((r) => !solver || (r.label || r.solver) === solver);
   const byMu = (rows) => rows.filter((r) => mu === '' || String(r.mu) === mu);
-  $('run-count').textContent = `${byMu(bySolver).length} runs shown of ${state.runLog.rows.length}`;
+  $('run-count').textContent = `${byMu(bySolver).length} runs shown of ${state.runLog.rows.length}` + incompleteNote(state.runLog.experiment, state.runLog.rows.length);
   const ms = [...new Set(all.map((r) => r.points))].sort((a, b) => a - b);
   const mus = [...new Set(all.map((r) => r.mu))].sort((a, b) => a - b);
 
@@ -221,7 +230,7 @@ function drawRunCharts() {
   chart('solvers', $('chart-solvers'), {
     type: 'bar',
     data: { labels: ms.map(String), datasets: [...solverBars, bestKnown] },
-    options: { animation: false, maintainAspectRatio: false, scales: { x: { title: { display: true, text: 'm' } }, y: { title: { display: true, text: 'mean Q1' } } } },
+    options: { animation: false, maintainAspectRatio: false, scales: { x: { title: { display: true, text: 'm' } }, y: { beginAtZero: true, title: { display: true, text: 'mean Q1' } } } },
   });
 
   // Quality against time: each run's trace (the first 12 runs the filters keep), else its final point.
