@@ -135,6 +135,37 @@ TEST(CliInterrupt, ACheckStoppedBeforeItsLpsSaysWhatItHas) {
   EXPECT_TRUE(contains(run.err, "holdfast: check interrupted by SIGTERM: the kernel's Q1")) << run.err;
 }
 
+// evaluate --verify interrupted before its LPs: the quality whole, the check's verdict INTERRUPTED,
+// a line on standard error, 130 or 143 (it ran its LPs to the end, or was killed, before).
+TEST(CliInterrupt, AnEvaluateVerifyStoppedBeforeItsLpsWritesTheQuality) {
+  const std::string square = read_text(dataset("square.xy"));
+  {
+    LatePipe model("square.xy", square);
+    const Interrupted run = signal_run({"evaluate", model.path(), "--elements", "0,1,2,3", "--mu", "0.3", "--verify"},
+                                       {{SIGINT, 0.2}}, [&] { model.deliver(); });
+    ASSERT_TRUE(run.exited) << "killed by the signal\n" << run.err;
+    EXPECT_EQ(run.status, 130) << run.err;
+    EXPECT_TRUE(contains(run.out, "\nQ1             ")) << run.out;
+    EXPECT_TRUE(contains(run.out, "verdict        INTERRUPTED: ")) << run.out;
+    EXPECT_FALSE(contains(run.out, "AGREE")) << run.out;
+    EXPECT_EQ(run.err, "holdfast: evaluate interrupted by SIGINT: the quality above is complete; the LP check of "
+                       "--verify had not finished, so it has no verdict\n");
+  }
+  LatePipe model("square.xy", square);
+  const Interrupted run = signal_run(
+      {"evaluate", model.path(), "--elements", "0,1,2,3", "--mu", "0.3", "--verify", "--gravity", "0,-1", "--json"},
+      {{SIGTERM, 0.2}, {SIGTERM, 0.0, true}}, [&] { model.deliver(); });
+  ASSERT_TRUE(run.exited) << "killed by a signal\n" << run.err;
+  EXPECT_EQ(run.status, 143) << run.err;
+  json result;
+  ASSERT_NO_THROW(result = json::parse(run.out)) << "not one whole JSON object\n" << run.out;
+  EXPECT_GT(result.at("q1").get<double>(), 0.0);
+  EXPECT_GT(result.at("task_factor").get<double>(), 0.0);
+  EXPECT_EQ(result.at("verify").at("cancelled"), true);
+  EXPECT_EQ(result.at("verify").at("agrees"), false);
+  EXPECT_FALSE(result.at("verify").contains("task_check"));
+}
+
 // Interrupted within its LPs (27 s uninterrupted, 156 contacts of 8 cone edges), the check stops
 // at Ipopt's next iteration, its JSON whole.
 TEST(CliInterrupt, ACheckStoppedWithinItsLpsEndsAtOnce) {

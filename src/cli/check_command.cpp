@@ -67,9 +67,19 @@ std::string rays_summary(const check::CheckResult& result) {
   return text;
 }
 
+// How far a cancelled check's LPs got: its verdict reads "interrupted: " and that (lp_check.h).
+std::string lp_progress(const check::CheckResult& result) {
+  const std::string& verdict = result.verdict;
+  return verdict.substr(std::min(verdict.size(), verdict.find(": ") + 2));
+}
+
 }  // namespace
 
 void print_check(std::ostream& out, const check::CheckResult& result) {
+  if (result.cancelled) {
+    out << fmt::format("verdict        INTERRUPTED: {}\n", lp_progress(result));
+    return;
+  }
   const check::CheckOptions options;
   const check::Claim& claim = result.claim;
   out << fmt::format("LP check       {} Q1 against Ipopt's LPs; tolerance {} = max({} x Q1, {} x largest wrench {})\n",
@@ -102,12 +112,6 @@ void print_task_check(std::ostream& out, const check::TaskCheck& task, int kerne
 
 namespace {
 
-// How far a cancelled check's LPs got: its verdict reads "interrupted: " and that (lp_check.h).
-std::string lp_progress(const check::CheckResult& result) {
-  const std::string& verdict = result.verdict;
-  return verdict.substr(std::min(verdict.size(), verdict.find(": ") + 2));
-}
-
 // What an interrupted check had established: the kernel's Q1, and how far the LPs got.
 std::string interrupted_summary(const api::SetCheck& checked) {
   const std::string kernel = fmt::format("the kernel's Q1 of the set is {} ({}force closure)", human(checked.kernel.q1),
@@ -137,11 +141,7 @@ int check_command(const CheckCommandOptions& options, std::ostream& out, std::os
       out << fmt::format("kernel Q1      {}{}\n", human(checked.kernel.q1),
                          checked.given ? " (not the value checked)" : "");
     }
-    if (checked.result.cancelled) {
-      out << fmt::format("verdict        INTERRUPTED: {}\n", lp_progress(checked.result));
-    } else {
-      print_check(out, checked.result);
-    }
+    print_check(out, checked.result);
     if (checked.task) print_task_check(out, *checked.task, checked.kernel.task_wrench);
   }
   if (interrupted_status != 0) {

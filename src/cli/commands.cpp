@@ -3,6 +3,7 @@
 
 #include "batch_evaluate.h"
 #include "check_command.h"
+#include "interrupt.h"
 #include "help_format.h"
 #include "output.h"
 #include "picture_output.h"
@@ -27,6 +28,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 
@@ -65,6 +67,9 @@ void print_contact_set(std::ostream& out, const ContactSet& set) {
 
 int evaluate_command(const EvaluateOptions& options, std::ostream& out, std::ostream& err) {
   if (!options.sets.empty()) return evaluate_sets_command(options, out, err);
+  // --verify's LPs may take many seconds: a signal stops them, and the quality is still written.
+  std::optional<InterruptGuard> guard;
+  if (options.verify) guard.emplace();
   const ContactSet set = read_contact_set(options);
   refuse_wrong_dimension(options.pictures, set.model());
   Directions directions;
@@ -81,12 +86,29 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out, std::ost
                             to_string(Neighborhood::extended), to_string(DistanceKind::euclidean), err);
   std::optional<check::CheckResult> verification;
   std::optional<check::TaskCheck> task_verification;
+  bool verify_cancelled = false;
   if (options.verify) {
-    verification = run_check(set.table->wrenches(), claim_of(quality, directions), *set.table);
-    task_verification = api::verify_task_factor(*set.table, quality);
+    verification = run_check(set.table->wrenches(), claim_of(quality, directions), *set.table, InterruptGuard::flag());
+    verify_cancelled = verification->cancelled;
+    if (!verify_cancelled) {
+      task_verification = api::verify_task_factor(*set.table, quality, InterruptGuard::flag());
+      if (task_verification && task_verification->cancelled) {
+        task_verification.reset();  // as check drops it
+        verify_cancelled = true;
+      }
+    }
   }
-  const bool agrees = (!verification || verification->agrees) && (!task_verification || task_verification->agrees);
-  const int status = agrees ? 0 : 1;
+  const bool agrees = !verify_cancelled && (!verification || verification->agrees) &&
+                      (!task_verification || task_verification->agrees);
+  const int interrupted_status = options.verify ? InterruptGuard::exit_status() : 0;
+  const int status = interrupted_status != 0 ? interrupted_status : agrees ? 0 : 1;
+  // After the result: its quality is whole; only the LPs' verdict is missing.
+  const auto say_interrupted = [&] {
+    if (interrupted_status == 0) return;
+    out.flush();
+    err << "holdfast: evaluate interrupted by " << InterruptGuard::signal_name()
+        << ": the quality above is complete; the LP check of --verify had not finished, so it has no verdict\n";
+  };
 
   if (options.model.json) {
     nlohmann::json json = api::evaluation_json(set, quality);
@@ -95,13 +117,19 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out, std::ost
       json["verify"]["task_check"] = api::task_check_json(*task_verification);
       json["verify"]["agrees"] = agrees;
     }
+    if (verify_cancelled) {  // as check --json's
+      json["verify"]["cancelled"] = true;
+      json["verify"]["agrees"] = false;
+    }
     out << json_text(json, 2) << '\n';
+    say_interrupted();
     return status;
   }
   print_contact_set(out, set);
   print_quality(out, quality, closure_hint(static_cast<int>(set.contacts.size()), set.model().dimension(), set.contact.mu));
   if (verification) print_check(out, *verification);
   if (task_verification) print_task_check(out, *task_verification, quality.task_wrench);
+  say_interrupted();
   return status;
 }
 
