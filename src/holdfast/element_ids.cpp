@@ -10,14 +10,9 @@
 #include <stdexcept>
 
 namespace holdfast {
-namespace {
-
-// Digits, commas and spaces: a list typed on the command line rather than a file's path.
 bool typed_as_list(const std::string& text) {
   return std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) || c == ',' || c == ' '; });
 }
-
-}  // namespace
 
 std::optional<std::vector<int>> element_id_list(const std::string& text) {
   std::vector<int> ids;

@@ -23,9 +23,15 @@ std::vector<int> parse_element_ids(const std::string& text, const std::string& f
 // throws std::invalid_argument naming `flag`.
 void check_element_ids(const std::vector<int>& ids, const Model& model, int refine, const std::string& flag);
 
+// Digits, commas and spaces: ids typed as a list rather than a file's path.
+bool typed_as_list(const std::string& text);
+
 // "1,2,3" or the path of a file of ids (separated by commas, spaces or lines; '#' comments), not
 // yet checked against a model.
 std::vector<int> read_element_id_text(const std::string& text, const std::string& flag);
+
+// Digits, commas and spaces: ids typed as a list rather than a file's path.
+bool typed_as_list(const std::string& text);
 
 // "1,2,3" or the path of a file of ids (separated by commas, spaces or lines; '#' comments),
 // checked against `model`: what --candidates takes. Files that cannot be read or hold other

@@ -1,7 +1,9 @@
 #include "serve/request_json.h"
 
 #include <holdfast/element_ids.h>
+#include <holdfast/task_factor.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -27,6 +29,13 @@ std::string setting_text(const nlohmann::json& value, const std::string& key) {
     case nlohmann::json::value_t::number_float:
       return value.dump();  // the shortest text that reads back as the same number
     case nlohmann::json::value_t::array: {
+      // A list of rows ("task": [[0, 0, -1], [1, 0, 0]]): rows joined by ';', as from Python.
+      const bool rows = !value.empty() && std::all_of(value.begin(), value.end(), [](const auto& row) { return row.is_array(); });
+      if (rows) {
+        std::string text;
+        for (const auto& row : value) text += (text.empty() ? "" : ";") + setting_text(row, key);
+        return text;
+      }
       std::string text;
       for (const auto& item : value) {
         if (item.is_array() || item.is_object() || item.is_null()) {
@@ -51,6 +60,17 @@ api::Request to_request(const nlohmann::json& body, const std::set<std::string>&
     if (name.empty()) throw std::invalid_argument("a setting has an empty name");
     if (request.count(name)) throw std::invalid_argument("--" + name + " is given twice (as '-' and as '_')");
     request[name] = setting_text(item.value(), item.key());
+  }
+  // No setting names a file on the server: it would read any file it may, and quote it in its
+  // errors. The task's wrenches come inline, the candidates as ids.
+  if (const auto task = request.find("task"); task != request.end() && task->second != "none" &&
+                                              !is_inline_task(task->second)) {
+    throw std::invalid_argument("--task: over HTTP the task wrenches come inline (\"fx,fy,tz;fx,fy,tz\" or a list of "
+                                "rows), not as a file on the server");
+  }
+  if (const auto ids = request.find("candidates"); ids != request.end() && ids->second != "all" &&
+                                                   !typed_as_list(ids->second)) {
+    throw std::invalid_argument("--candidates: over HTTP element ids (a list, or \"1,2,3\"), not a file on the server");
   }
   return request;
 }

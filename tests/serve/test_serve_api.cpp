@@ -116,6 +116,34 @@ TEST_F(ServeApi, UnknownModelIs404WithAnError) {
   EXPECT_EQ(post(http, "/api/evaluate", json{{"model", "nope.xy"}, {"elements", {0}}}).status, 404);
 }
 
+TEST_F(ServeApi, NoSettingReadsAFileOnTheServer) {
+  // --task and --candidates take files on the command line; over HTTP the server would read any
+  // file it may and quote it in its errors. They come inline instead (a task as rows, as from Python).
+  auto http = client();
+  const TempFolder folder;
+  const std::string secret = (folder.path() / "secret.txt").string();
+  std::ofstream(secret) << "password hunter2 x\n";
+  for (const json& body : {json{{"model", "square.xy"}, {"elements", {0, 1, 2, 3}}, {"task", secret}},
+                           json{{"model", "square.xy"}, {"elements", {0, 1, 2, 3}}, {"task", "/etc/passwd"}}}) {
+    const Answer refused = post(http, "/api/evaluate", body);
+    EXPECT_EQ(refused.status, 400) << refused.body.dump();
+    const std::string error = refused.body.value("error", "");
+    EXPECT_NE(error.find("--task: over HTTP"), std::string::npos) << error;
+    EXPECT_EQ(error.find("password"), std::string::npos) << error;
+  }
+  const Answer ids = post(http, "/api/search", json{{"model", "square.xy"}, {"points", 3}, {"candidates", secret}});
+  EXPECT_EQ(ids.status, 400) << ids.body.dump();
+  EXPECT_NE(ids.body.value("error", "").find("--candidates: over HTTP"), std::string::npos) << ids.body.dump();
+  const Answer rows = post(http, "/api/evaluate", json{{"model", "square.xy"}, {"elements", {0, 1, 2, 3}}, {"mu", 0.5},
+                                                       {"task", {{0, -1, 0}, {1, 0, 0}}}});
+  ASSERT_EQ(rows.status, 200) << rows.body.dump();
+  const CliRun cli = run_cli({"evaluate", datasets() + "/square.xy", "--elements", "0,1,2,3", "--mu", "0.5", "--task",
+                              "0,-1,0;1,0,0", "--json"});
+  ASSERT_EQ(cli.status, 0) << cli.err;
+  EXPECT_EQ(rows.body.at("task_factor"), json::parse(cli.out).at("task_factor"));
+  EXPECT_EQ(rows.body.at("task"), "0,-1,0;1,0,0");
+}
+
 TEST_F(ServeApi, EvaluateIsTheCommandLinesObject) {
   auto http = client();
   const std::string square = datasets() + "/square.xy";
