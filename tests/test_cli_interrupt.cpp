@@ -87,7 +87,7 @@ std::string random_sets(int count, int points, int elements) {
 // The number N of "N of M sets evaluated" in evaluate's interruption line; -1 when missing.
 long long evaluated_count(const std::string& err, long long total, const std::string& signal_name) {
   const std::regex line("holdfast: evaluate interrupted by " + signal_name + ": ([0-9]+) of " + std::to_string(total) +
-                        " sets evaluated, their rows written; the other ([0-9]+) were not evaluated\n");
+                        " sets evaluated, their rows written; the other ([0-9]+) were not written\n");
   std::smatch match;
   if (!std::regex_match(err, match, line)) return -1;
   const long long done = std::stoll(match[1]);

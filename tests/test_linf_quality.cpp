@@ -333,6 +333,18 @@ TEST(LinfCli, SearchGoesOnPastSetsBeyondTheKernel) {
   EXPECT_NEAR(q1_over_mu[0], q1_over_mu[1], 1e-6 * q1_over_mu[0]);
 }
 
+TEST(LinfCli, EvaluateSetsNamesTheSetBeyondTheKernelAndWritesNoPartialTable) {
+  // The second set (two opposite faces of the refined cube at mu 1e-7) is beyond the kernel: the
+  // refusal names the sets file and its line, and no row is written, not even the first set's.
+  const std::string sets = test::temp_dir() + "/flat-sets.txt";
+  test::write_text(sets, "1 2 4 5 9 14\n# the cube's two faces\n8 9 10 0 1 2\n");
+  const test::CliRun run = test::run_cli({"evaluate", test::dataset("cube.off"), "--refine", "1", "--sets", sets, "--mu",
+                                          "1e-7", "--force-norm", "linf", "--cone-edges", "4"});
+  EXPECT_EQ(run.status, 2) << run.out << run.err;
+  EXPECT_EQ(run.out, "");
+  EXPECT_TRUE(test::contains(run.err, sets + ":3: --force-norm linf")) << run.err;
+}
+
 TEST(LinfQuality, LinfRayLpMeetsTheKernel) {
   // The LP check's ray LP with sum_j a_cj <= 1 per contact: r(u) >= Q1 along every direction,
   // r(u*) = Q1 along the kernel's nearest facet normal; and the whole check agrees.

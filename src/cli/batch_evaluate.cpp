@@ -97,8 +97,7 @@ std::string csv_field(const std::string& text) {
   return quoted + "\"";
 }
 
-// The rows are written in batches of about this many bytes, or sooner when the writer catches up
-// with the evaluation: each batch whole and flushed.
+// The rows are written in pieces of about this many bytes.
 constexpr std::size_t kRowBatchBytes = 1 << 16;
 
 }  // namespace
@@ -149,24 +148,20 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out, std
     return row + '\n';
   };
 
-  if (!options.model.json) {
-    out << "set,line,elements,contacts_file,contact_count,q1,q2,q3,signed_q1,force_closure"
-        << (tasked ? ",task_factor,task_wrench\n" : "\n");
-  }
-  // Every set on every core (each writes only its own quality), in a thread of its own, while this
-  // one writes the rows in file order as they are ready. An interruption stops the evaluation at
-  // the sets under way: the rows written then end at a row boundary, each whole and flushed.
+  // Every set on every core (each writes only its own quality). The rows go out together at the
+  // end, so that a set the kernel refuses (named by its line) leaves no partial table; a signal
+  // stops the evaluation at the sets under way, and the rows of those before the first one missing
+  // are written.
   const std::atomic<bool>& interrupted = *InterruptGuard::flag();
   std::vector<Quality> qualities(sets.size());
   const std::unique_ptr<std::atomic<bool>[]> ready(new std::atomic<bool>[sets.size()]);
   for (std::size_t i = 0; i < sets.size(); ++i) ready[i].store(false);
-  std::atomic<bool> evaluation_over{false};
   std::exception_ptr evaluation_error;
-  std::thread evaluator([&] {
-    try {
-      parallel_for(sets.size(), thread_count(0), [&](std::size_t i) {
-        if (interrupted.load()) return;
-        const SetLine& set = sets[i];
+  try {
+    parallel_for(sets.size(), thread_count(0), [&](std::size_t i) {
+      if (interrupted.load()) return;
+      const SetLine& set = sets[i];
+      try {
         if (set.contacts_file.empty()) {
           qualities[i] = elements.evaluate(set.ids, parts);
         } else {
@@ -176,40 +171,33 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out, std
           for (std::size_t c = 0; c < all.size(); ++c) all[c] = static_cast<int>(c);
           qualities[i] = own.evaluate(all, parts);
         }
-        ready[i].store(true, std::memory_order_release);
-      });
-    } catch (...) {
-      evaluation_error = std::current_exception();
-    }
-    evaluation_over.store(true, std::memory_order_release);
-  });
+      } catch (const std::invalid_argument& error) {  // input the kernel refuses: which set it was
+        throw InputError(options.sets, set.line, error.what());
+      }
+      ready[i].store(true, std::memory_order_release);
+    });
+  } catch (...) {
+    evaluation_error = std::current_exception();
+  }
+  const int interrupted_status = InterruptGuard::exit_status();
+  if (evaluation_error && interrupted_status == 0) std::rethrow_exception(evaluation_error);
   std::size_t written = 0;
   std::string rows;
-  const auto flush_rows = [&] {
-    out << rows << std::flush;
-    rows.clear();
-  };
-  while (written < sets.size()) {
-    if (ready[written].load(std::memory_order_acquire)) {
-      rows += row_text(written, qualities[written]);
-      ++written;
-      if (rows.size() >= kRowBatchBytes) flush_rows();
-      continue;
-    }
-    // Caught up with the evaluation: what is ready goes out now, then wait for the next set.
-    if (!rows.empty()) flush_rows();
-    const bool over = evaluation_over.load(std::memory_order_acquire);
-    if (ready[written].load(std::memory_order_acquire)) continue;  // made ready just before the end
-    if (over) break;  // interrupted (or failed) before this set
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  if (!options.model.json) {
+    rows = std::string("set,line,elements,contacts_file,contact_count,q1,q2,q3,signed_q1,force_closure") +
+           (tasked ? ",task_factor,task_wrench\n" : "\n");
   }
-  flush_rows();
-  evaluator.join();
-  if (evaluation_error) std::rethrow_exception(evaluation_error);
-  const int interrupted_status = InterruptGuard::exit_status();
+  for (; written < sets.size() && ready[written].load(std::memory_order_acquire); ++written) {
+    rows += row_text(written, qualities[written]);
+    if (rows.size() >= kRowBatchBytes) {
+      out << rows;
+      rows.clear();
+    }
+  }
+  out << rows << std::flush;
   if (interrupted_status != 0 && written < sets.size()) {
     err << fmt::format("holdfast: evaluate interrupted by {}: {} of {} sets evaluated, their rows written; the other "
-                       "{} were not evaluated\n",
+                       "{} were not written\n",
                        InterruptGuard::signal_name(), written, sets.size(), sets.size() - written);
   } else if (interrupted_status != 0) {
     err << fmt::format("holdfast: evaluate interrupted by {}: all {} sets had been evaluated, their rows written\n",
