@@ -317,6 +317,7 @@ TEST(LinfCli, SearchGoesOnPastSetsBeyondTheKernel) {
   // the sets it can evaluate, says how many it met, and finishes (it stopped with the refusal
   // before) with a set whose Q1 is linear in mu, as the nearly flat cube's is.
   std::vector<double> q1_over_mu;
+  long long met = 0;
   for (const std::string mu : {"1e-6", "1e-7"}) {
     const test::CliRun run = test::run_cli({"search", test::dataset("cube.off"), "--refine", "1", "--points", "6",
                                             "--mu", mu, "--cone-edges", "4", "--force-norm", "linf", "--region",
@@ -326,11 +327,13 @@ TEST(LinfCli, SearchGoesOnPastSetsBeyondTheKernel) {
     ASSERT_TRUE(json["force_closure"].get<bool>()) << mu;
     q1_over_mu.push_back(json["q1"].get<double>() / std::stod(mu));
     if (json.contains("unevaluable_sets")) {
+      met += json["unevaluable_sets"].get<long long>();
       EXPECT_GT(json["unevaluable_sets"].get<long long>(), 0) << mu;
       EXPECT_TRUE(test::contains(json["message"].get<std::string>(), "beyond the linf kernel")) << json["message"];
     }
   }
   EXPECT_NEAR(q1_over_mu[0], q1_over_mu[1], 1e-6 * q1_over_mu[0]);
+  EXPECT_GT(met, 0) << "no set beyond the kernel was met: the test no longer tests the search going past one";
 }
 
 TEST(LinfCli, EvaluateSetsNamesTheSetBeyondTheKernelAndWritesNoPartialTable) {

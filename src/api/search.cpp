@@ -1,5 +1,6 @@
 #include "api/search.h"
 
+#include "api/evaluation_fields.h"
 #include "api/output.h"
 #include "api/verification.h"
 
@@ -106,8 +107,9 @@ nlohmann::json SearchRun::json() const {
   // What the candidates were chosen by, as typed: `candidates` alone lists thousands of ids.
   json["region"] = request.case_settings.printed("region");
   json["exclude_region"] = request.case_settings.printed("exclude-region");
-  json["task"] = request.case_settings.printed("task");
-  json["gravity"] = request.case_settings.printed("gravity");
+  JsonFields task;
+  write_task_settings(task, request.case_settings);
+  json.update(task.take());
   json.update(contact_json(problem->contact_settings(), problem->frame(), model.dimension()));
   if (!model.closed()) json["open_surface"] = open_surface_json(model);
   const std::string hint = closure_hint(problem->points(), model.dimension(), problem->contact_settings().mu);

@@ -41,6 +41,7 @@ std::vector<double> parse_point(const Setting& setting, const std::string& text)
 
 // The file's own errors (file:line: problem) under the flag's name, as every setting's are.
 TaskFile parse_task(const Setting& setting, const std::string& text) {
+  if (text.empty()) throw std::invalid_argument("--" + setting.name + ": no task wrench given");
   if (is_inline_task(text)) {
     try {
       return {text, parse_inline_task(text, "--" + setting.name)};
@@ -51,13 +52,10 @@ TaskFile parse_task(const Setting& setting, const std::string& text) {
   }
   try {
     return {text, read_task_wrenches(text)};
+  } catch (const UnreadableFile& error) {
+    throw UnreadableSettingFile("--" + setting.name + " " + error.what(), error.file());
   } catch (const InputError& error) {
-    const std::string& problem = error.problem();
-    const std::string message = "--" + setting.name + " " + error.what();
-    if (error.line() == 0 && (problem.rfind("cannot open", 0) == 0 || problem.rfind("is a folder", 0) == 0)) {
-      throw UnreadableSettingFile(message, error.file());
-    }
-    throw std::invalid_argument(message);
+    throw std::invalid_argument("--" + setting.name + " " + error.what());
   }
 }
 
@@ -248,7 +246,7 @@ ContactSettings CaseSettings::contact(const Model& model) const {
   if (task && task->wrenches.front().size() != task_width) {
     throw std::invalid_argument("--task " + task->path + ": a " + std::to_string(dimension) + "D model takes " +
                                 std::to_string(task_width) + " components a line (" +
-                                (dimension == 2 ? "fx fy tz" : "fx fy fz tx ty tz") + "), the file has " +
+                                (dimension == 2 ? "fx fy tz" : "fx fy fz tx ty tz") + "), its wrenches have " +
                                 std::to_string(task->wrenches.front().size()));
   }
   if (task) settings.task = task->wrenches;

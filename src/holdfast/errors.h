@@ -23,6 +23,13 @@ class InputError : public std::runtime_error {
   std::string problem_;
 };
 
+// A file that cannot be read at all (missing, a folder, no permission), as against one that holds
+// bad data: a reader's InputError of the file alone.
+class UnreadableFile : public InputError {
+ public:
+  UnreadableFile(std::string file, std::string problem) : InputError(std::move(file), 0, std::move(problem)) {}
+};
+
 // A setting that names a file the program cannot read (--task FILE): a bad setting, so an
 // std::invalid_argument naming the flag (a sweep's config then adds its line), that still tells
 // which file, so that Python raises OSError for it as for a model file.

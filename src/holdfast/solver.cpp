@@ -33,7 +33,7 @@ Result Solver::solve(const Problem& problem, const Termination& termination) {
   if (result.unevaluable > 0) {
     result.message += "; " + std::to_string(result.unevaluable) +
                       (result.unevaluable == 1 ? " evaluation" : " evaluations") +
-                      " met a nearly flat set beyond the linf kernel, ranked below every force-closure set";
+                      " met a nearly flat set beyond the linf kernel, ranked below every set whose Q1 is known";
   }
   add_element_contacts(problem, result);
   for (auto& run : result.runs) add_element_contacts(problem, run);

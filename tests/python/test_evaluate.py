@@ -229,6 +229,9 @@ def test_task_wrenches_as_data_are_the_cli_task_file(cli, tmp_path):
         holdfast.evaluate(path, ids, task=[[1, 0, 0], [1, 0]])
     with pytest.raises(ValueError, match="zero wrench"):
         holdfast.evaluate(path, ids, task=[[0, 0, 0]])
+    for empty in ([], [[]], ""):
+        with pytest.raises(ValueError, match="no task wrench given"):
+            holdfast.evaluate(path, ids, task=empty)
     with pytest.raises(TypeError, match="deeper"):
         holdfast.evaluate(path, ids, task=[[[1, 0, 0]]])
     with pytest.raises(TypeError, match="3-D array"):

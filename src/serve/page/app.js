@@ -221,11 +221,13 @@ function showResult(result) {
   $('elements').textContent = result.elements_text || (result.elements || []).join(' ');
   $('q2').textContent = formatVolume(result.q2);
   $('q3').textContent = formatVolume(result.q3);
-  $('force-closure').textContent = result.force_closure ? 'yes' : 'no';
+  // null: no set was evaluated (a search cancelled before its first), not "no".
+  $('force-closure').textContent = result.force_closure === null || result.force_closure === undefined ? '–' : result.force_closure ? 'yes' : 'no';
   $('result-status').textContent = result.status || '–';
   $('evaluations').textContent = result.evaluations !== undefined ? result.evaluations : '–';
   $('seconds').textContent = result.seconds !== undefined ? short(result.seconds) : '–';
-  $('download-json').disabled = $('download-csv').disabled = $('download-picture').disabled = false;
+  $('download-json').disabled = $('download-csv').disabled = false;
+  $('download-picture').disabled = !(result.contacts && result.contacts.length);  // as the CLI draws no empty set
   state.drawing.setContacts(result.contacts || [], Number(result.mu) || 0);
   redraw();
 }
