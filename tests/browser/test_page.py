@@ -313,15 +313,15 @@ def main():
             WebDriverWait(driver, 60).until(lambda d: "runs shown" in text_of(d, "run-count"))
             failures.check(True, f"run log: {text_of(driver, 'run-count')}")
             Select(driver.find_element(By.ID, "run-log")).select_by_value("paper-run")
-            WebDriverWait(driver, 60).until(lambda d: "of 252" in text_of(d, "run-count"))
+            WebDriverWait(driver, 60).until(lambda d: "shown of 252" in text_of(d, "run-count"))
             failures.check("planned" not in text_of(driver, "run-count"), f"a finished run log: {text_of(driver, 'run-count')}")
             Select(driver.find_element(By.ID, "run-log")).select_by_value("interrupted-run")
-            WebDriverWait(driver, 60).until(lambda d: "of 13" in text_of(d, "run-count"))
+            WebDriverWait(driver, 60).until(lambda d: "shown of 13" in text_of(d, "run-count"))
             failures.check("interrupted: 13 of 252 planned runs" in text_of(driver, "run-count") and
                            "--resume" in text_of(driver, "run-count"),
                            f"an interrupted run log says so: {text_of(driver, 'run-count')}")
             Select(driver.find_element(By.ID, "run-log")).select_by_value("paper-run")
-            WebDriverWait(driver, 60).until(lambda d: "of 252" in text_of(d, "run-count"))
+            WebDriverWait(driver, 60).until(lambda d: "shown of 252" in text_of(d, "run-count"))
             time.sleep(0.5)
         except TimeoutException:
             failures.check(False, "run log: the charts appeared")
