@@ -456,6 +456,32 @@ TEST(TaskFactor, SweepsSearchForIt) {
   EXPECT_EQ(rows, 2);
 }
 
+TEST(TaskFactor, ASweepConfigGivesTheTaskAsRows) {
+  // task = [[...], [...]] in a sweep's TOML: the inline form, as from Python and over HTTP.
+  const std::string dir = test::temp_dir();
+  const std::string lshape = test::dataset("lshape.xy");
+  test::write_text(dir + "/task.toml", "points = [3]\nmu = 0.3\nmeasure = \"task\"\ntask = [[0, -1, 0], [0.5, -1, 0]]\n"
+                                       "[[model]]\npath = \"" + lshape + "\"\n[[solver]]\nid = \"exhaustive\"\n");
+  const auto sweep = test::run_cli({"sweep", dir + "/task.toml", "--output", dir + "/out", "--quiet"});
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  std::ifstream runs(dir + "/out/runs.jsonl");
+  std::string line;
+  ASSERT_TRUE(std::getline(runs, line));
+  const auto row = nlohmann::json::parse(line);
+  const auto alone = test::run_cli({"search", lshape, "--solver", "exhaustive", "--points", "3", "--mu", "0.3",
+                                    "--measure", "task", "--task", "0,-1,0;0.5,-1,0", "--json"});
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  const auto result = nlohmann::json::parse(alone.out);
+  EXPECT_EQ(row.at("elements"), result.at("elements")) << line;
+  EXPECT_EQ(row.at("task_factor"), result.at("task_factor")) << line;
+  EXPECT_GT(result.at("task_factor").get<double>(), 0.0);
+  test::write_text(dir + "/deep.toml", "points = [3]\ntask = [[[0, -1, 0]]]\n[[model]]\npath = \"" + lshape +
+                                       "\"\n[[solver]]\nid = \"swap\"\n");
+  const auto deep = test::run_cli({"sweep", dir + "/deep.toml", "--output", dir + "/deep", "--quiet"});
+  EXPECT_EQ(deep.status, 2);
+  EXPECT_TRUE(test::contains(deep.err, "deep.toml:2")) << deep.err;
+}
+
 // search --verify with a task: the reported task factor is checked by a ray LP per task wrench
 // (as `check` does), under both norms; the verdict says it agrees, and a falsified factor (above
 // or below the true one) is caught. Without a task, no task check.
