@@ -282,7 +282,9 @@ class Annealer {
     for (;;) {
       if (const auto stop = limit_met()) return finish(*stop);
       const double done = progress();
-      if (done >= 1.0) return finish(Status::exhausted);
+      // The clock read again here may have passed the time limit since limit_met() read it: then
+      // the limit ended the run, not the budget of the schedule.
+      if (done >= 1.0) return finish(limit_met().value_or(Status::exhausted));
       const bool frozen = options_.frozen_moves > 0 && idle_ >= options_.frozen_moves;
       if (done >= to || frozen) {  // reheat: back to the initial temperature, from the best set
         while (done >= to) to = std::min(1.0, to + part);
