@@ -334,6 +334,22 @@ TEST(LinfCli, SearchGoesOnPastSetsBeyondTheKernel) {
   }
   EXPECT_NEAR(q1_over_mu[0], q1_over_mu[1], 1e-6 * q1_over_mu[0]);
   EXPECT_GT(met, 0) << "no set beyond the kernel was met: the test no longer tests the search going past one";
+  // At mu 1e-9 a walk ends on such a set: it reports no set (null measures, a message saying
+  // why), and the search reports the best of the other walks (it stopped with the refusal before).
+  const test::CliRun tiny = test::run_cli({"search", test::dataset("cube.off"), "--refine", "1", "--points", "6",
+                                           "--mu", "1e-9", "--cone-edges", "4", "--force-norm", "linf", "--region",
+                                           "normal:0,0,1:1", "--region", "normal:0,0,-1:1", "--json", "--quiet"});
+  ASSERT_EQ(tiny.status, 0) << tiny.err;
+  const auto searched = nlohmann::json::parse(tiny.out);
+  EXPECT_TRUE(searched["force_closure"].get<bool>());
+  int unknown = 0;
+  for (const auto& run : searched["runs"]) {
+    if (!run["q1"].is_null()) continue;
+    ++unknown;
+    EXPECT_TRUE(run["elements"].empty()) << run.dump();
+    EXPECT_TRUE(test::contains(run["message"].get<std::string>(), "beyond the linf kernel")) << run.dump();
+  }
+  EXPECT_GT(unknown, 0) << "no walk ended on a set beyond the kernel: the test no longer tests that case";
 }
 
 TEST(LinfCli, EvaluateSetsNamesTheSetBeyondTheKernelAndWritesNoPartialTable) {

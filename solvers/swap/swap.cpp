@@ -1,6 +1,7 @@
 #include "swap/swap.h"
 
 #include <holdfast/element_ids.h>
+#include <holdfast/linf_quality.h>
 #include <holdfast/parallel.h>
 #include <holdfast/path_settings.h>
 #include <holdfast/random.h>
@@ -50,6 +51,8 @@ struct WalkOutcome {
   std::vector<long long> evaluations_after;
   // For each point of run.trace, the number of elements visited when it was recorded.
   std::vector<long long> trace_visits;
+  // The kernel's refusal of the set the walk ended on (UnevaluableSet): the walk then reports no set.
+  std::optional<std::string> refusal;
 };
 
 // Progress of every walk of one solve, for the progress line.
@@ -164,7 +167,17 @@ WalkOutcome walk(const Problem& problem, const Termination& termination, const W
   std::sort(set.begin(), set.end());
   std::sort(run.visited_elements.begin(), run.visited_elements.end());
   run.elements = set;
-  run.quality = problem.report(set);
+  try {
+    run.quality = problem.report(set);
+  } catch (const UnevaluableSet& refusal) {
+    // A set beyond the linf kernel has no Q1 to report: the walk reports no set (its measures
+    // null), names it, and the search takes the best of the other walks.
+    outcome.refusal = refusal.what();
+    std::string ids;
+    for (int id : set) ids += (ids.empty() ? "" : " ") + std::to_string(id);
+    run.message = "ended on the set " + ids + ", beyond the linf kernel (nearly flat): its Q1 is not known";
+    run.elements.clear();
+  }
   run.visits = visits;
   run.evaluations = evaluations;
   run.bound_evaluations = bounds.bound_evaluations();
@@ -246,7 +259,12 @@ Result combine_walks(const Problem& problem, const std::vector<WalkOutcome>& out
   std::sort(result.visited_elements.begin(), result.visited_elements.end());
   result.visited_elements.erase(std::unique(result.visited_elements.begin(), result.visited_elements.end()),
                                 result.visited_elements.end());
-  if (!best) {  // the budget was gone before the first start
+  if (!best) {
+    // Every walk that ran ended on a set the kernel cannot evaluate: nothing to report but that.
+    for (const auto& outcome : outcomes) {
+      if (outcome.refusal) throw UnevaluableSet(*outcome.refusal);
+    }
+    // The budget was gone before the first start.
     result.status = never_started.front().value_or(Status::skipped);
     return result;
   }
