@@ -16,14 +16,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <exception>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace holdfast::cli {
@@ -154,8 +152,7 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out, std
   // are written.
   const std::atomic<bool>& interrupted = *InterruptGuard::flag();
   std::vector<Quality> qualities(sets.size());
-  const std::unique_ptr<std::atomic<bool>[]> ready(new std::atomic<bool>[sets.size()]);
-  for (std::size_t i = 0; i < sets.size(); ++i) ready[i].store(false);
+  std::vector<char> ready(sets.size(), 0);  // each set's own flag; parallel_for's join orders them
   std::exception_ptr evaluation_error;
   try {
     parallel_for(sets.size(), thread_count(0), [&](std::size_t i) {
@@ -174,7 +171,7 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out, std
       } catch (const std::invalid_argument& error) {  // input the kernel refuses: which set it was
         throw InputError(options.sets, set.line, error.what());
       }
-      ready[i].store(true, std::memory_order_release);
+      ready[i] = 1;
     });
   } catch (...) {
     evaluation_error = std::current_exception();
@@ -187,7 +184,7 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out, std
     rows = std::string("set,line,elements,contacts_file,contact_count,q1,q2,q3,signed_q1,force_closure") +
            (tasked ? ",task_factor,task_wrench\n" : "\n");
   }
-  for (; written < sets.size() && ready[written].load(std::memory_order_acquire); ++written) {
+  for (; written < sets.size() && ready[written]; ++written) {
     rows += row_text(written, qualities[written]);
     if (rows.size() >= kRowBatchBytes) {
       out << rows;
