@@ -247,7 +247,9 @@ TEST(LinfQuality, NearlyFlatSumsScaleWithMuAndMeetTheLp) {
       // Down to mu 1e-6 the fast kernel's iteration on the whitened sum decides (or the hull
       // does, within the same bound): to 1e-9. Below, the wrenches' own rounding, relative
       // 1e-16 against a thickness of mu, bounds any method to about 1e-16 / mu.
-      if (mu >= 1e-6) EXPECT_NEAR(sum_support(w, k, directions.front()), fast.q1, 1e-9 * fast.q1) << what;
+      if (mu >= 1e-6) {
+        EXPECT_NEAR(sum_support(w, k, directions.front()), fast.q1, 1e-9 * fast.q1) << what;
+      }
       // The LP's ray along it stops at Q1; along random directions, no nearer.
       const check::Ray critical = check::shoot_ray(w, directions.front(), {}, k);
       const double scale = std::sqrt(w.colwise().squaredNorm().maxCoeff());

@@ -2,6 +2,7 @@
 // setting, and the run settings declared with it.
 #include "test_support.h"
 
+#include <holdfast/case_settings.h>
 #include <holdfast/run_settings.h>
 #include <holdfast/sampling.h>
 #include <holdfast/settings.h>
@@ -309,4 +310,23 @@ TEST(Settings, FlagsAreOnOrOff) {
   EXPECT_EQ(values[0].data, SettingData(false));
   EXPECT_EQ(values[0].text(), "false");
   EXPECT_EQ(declared.parse({{"prune", values[0].text()}}, kOwner).prune, false);
+}
+
+// The declaration says which values read a file (the case's --task FILE and --candidates FILE):
+// what the server asks to refuse them, whatever else a request holds.
+TEST(Settings, TheDeclarationSaysWhichValuesNameAFile) {
+  const std::vector<Setting> settings = CaseSettings::settings();
+  const auto naming = [&](const ParamMap& given) {
+    const Setting* setting = file_naming_setting(given, settings);
+    return setting ? setting->name : std::string();
+  };
+  EXPECT_EQ(naming({{"task", "/etc/passwd"}}), "task");
+  EXPECT_EQ(naming({{"mu", "0.5"}, {"candidates", "ids.txt"}}), "candidates");
+  EXPECT_EQ(naming({{"task", "0,-1,0;1,0,0"}, {"candidates", "1,2,3"}}), "");
+  EXPECT_EQ(naming({{"task", "none"}, {"candidates", "all"}, {"measure", "q1"}}), "");
+  for (const auto& setting : settings) {
+    if (setting.names_file) {
+      EXPECT_FALSE(setting.inline_form.empty()) << setting.name;
+    }
+  }
 }

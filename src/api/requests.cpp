@@ -138,6 +138,15 @@ nlohmann::json search(const ModelSource& source, const Request& request, const R
   return run_search(source, parse_search_request(request), callbacks).json();
 }
 
+std::vector<Setting> every_setting() {
+  std::vector<Setting> every = CaseSettings::settings();
+  for (const auto& declared : {RunSettings::declaration().settings(), Termination::declaration().settings()}) {
+    every.insert(every.end(), declared.begin(), declared.end());
+  }
+  for (const auto& entry : solver_registry()) every.insert(every.end(), entry.settings.begin(), entry.settings.end());
+  return every;
+}
+
 nlohmann::json solvers() {
   nlohmann::json solvers = nlohmann::json::array();
   for (const auto& entry : solver_registry()) {

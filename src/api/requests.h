@@ -84,6 +84,10 @@ struct RunCallbacks {
 // the solver's own settings, the run's (seed, threads) and the limits.
 nlohmann::json search(const ModelSource& source, const Request& request, const RunCallbacks& callbacks = {});
 
+// Every declared setting: the case's, the run's, the limits' and each solver's (a name a few
+// solvers share appears once for each).
+std::vector<Setting> every_setting();
+
 // `solvers --json`, with the declarations of the case settings and the limits beside the
 // solvers', so that a front end builds its form from them.
 nlohmann::json solvers();

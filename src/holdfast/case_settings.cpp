@@ -126,6 +126,8 @@ const SettingsDeclaration<CaseSettings>& CaseSettings::production_contact_declar
                             "torque origin (or inline, ';' between wrenches: 0,0,-1;1,0,0, as Python's "
                             "task=[[0, 0, -1], [1, 0, 0]] arrives); every result then reports task_factor, the largest s with s t in the "
                             "wrench set for every task wrench t (0 when one is not resisted)")
+          .reads_file([](const std::string& text) { return !is_inline_task(text); },
+                      "the task wrenches inline (\"fx,fy,tz;fx,fy,tz\" or a list of rows)")
           .shaped<std::vector<double>>("gravity", &CaseSettings::gravity, "X,Y[,Z]", "x,y or x,y,z", "none",
                                        parse_gravity, join_numbers,
                                        "a task wrench: the force X,Y[,Z] (the weight) through the centroid, after "
@@ -153,6 +155,8 @@ const SettingsDeclaration<CaseSettings>& CaseSettings::production_search_declara
           .shaped<std::vector<int>>("candidates", &CaseSettings::candidates, "IDS|FILE", "element ids like 1,2,3 or a file of ids",
                                     "all", parse_candidates, join_element_ids,
                                     "elements that may be chosen: ids like 1,2,3 or a file of ids")
+          .reads_file([](const std::string& text) { return !typed_as_list(text); },
+                      "element ids (a list, or \"1,2,3\")")
           .shaped<std::vector<Region>>("region", &CaseSettings::regions, "KIND:ARGS",
                                        "normal:x,y,z:degrees, box:x0,y0,z0,x1,y1,z1 or group:NAME", "all",
                                        parse_region_list, regions_text,

@@ -30,9 +30,6 @@ bool typed_as_list(const std::string& text);
 // yet checked against a model.
 std::vector<int> read_element_id_text(const std::string& text, const std::string& flag);
 
-// Digits, commas and spaces: ids typed as a list rather than a file's path.
-bool typed_as_list(const std::string& text);
-
 // "1,2,3" or the path of a file of ids (separated by commas, spaces or lines; '#' comments),
 // checked against `model`: what --candidates takes. Files that cannot be read or hold other
 // things throw InputError naming the file and line.

@@ -67,6 +67,16 @@ ParamMap take_settings(ParamMap& given, const std::vector<Setting>& declared) {
   return taken;
 }
 
+const Setting* file_naming_setting(const ParamMap& given, const std::vector<Setting>& declared) {
+  for (const auto& setting : declared) {
+    const auto it = given.find(setting.name);
+    if (setting.names_file && it != given.end() && it->second != setting.absent && setting.names_file(it->second)) {
+      return &setting;
+    }
+  }
+  return nullptr;
+}
+
 bool ListItems::accepts(const std::string& item) const {
   for (const auto& name : names) {
     if (name == item) return true;

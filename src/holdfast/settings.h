@@ -46,6 +46,10 @@ const NameTable<SettingKind>& setting_kind_names();  // integer, number, choice,
 struct Setting;
 ParamMap take_settings(ParamMap& given, const std::vector<Setting>& declared);
 
+// The first of `declared` whose value in `given` names a file that it would read
+// (Setting::names_file), or nullptr.
+const Setting* file_naming_setting(const ParamMap& given, const std::vector<Setting>& declared);
+
 // A typed value, so that JSON prints numbers as numbers; whole numbers keep their signedness.
 using SettingData = std::variant<std::int64_t, std::uint64_t, double, std::string, bool>;
 // As typed on the command line: parsing the text gives the same value back.
@@ -104,6 +108,11 @@ struct Setting {
   bool repeatable = false;
   // A sweep may take a list of its values and run each, as it does m and mu (harness/sweep_case.h).
   bool axis = false;
+  // For a setting whose value may name a file that it reads (--task FILE): true for such a value.
+  // A front end that must read no file of its machine for its caller (the server) refuses those
+  // values, saying what the setting takes instead: `inline_form` ("element ids: a list, or 1,2,3").
+  std::function<bool(const std::string&)> names_file;
+  std::string inline_form;
 
   std::string placeholder() const;     // N, X, a|b|c, LIST, TEXT, or empty for a flag
   // On the command line: "--name", or for a flag on by default "--no-name".
@@ -339,6 +348,14 @@ class SettingsDeclaration {
   SettingsDeclaration& repeatable() {
     if (bound_.empty()) settings_detail::declaration_error("repeatable() follows the setting it marks");
     bound_.back().setting.repeatable = true;
+    return *this;
+  }
+
+  // The setting declared last reads a file when `names_file` holds for its value (Setting::names_file).
+  SettingsDeclaration& reads_file(std::function<bool(const std::string&)> names_file, std::string inline_form) {
+    if (bound_.empty()) settings_detail::declaration_error("reads_file() follows the setting it marks");
+    bound_.back().setting.names_file = std::move(names_file);
+    bound_.back().setting.inline_form = std::move(inline_form);
     return *this;
   }
 

@@ -1,7 +1,6 @@
 #include "serve/request_json.h"
 
 #include <holdfast/element_ids.h>
-#include <holdfast/task_factor.h>
 
 #include <algorithm>
 #include <cmath>
@@ -61,16 +60,11 @@ api::Request to_request(const nlohmann::json& body, const std::set<std::string>&
     if (request.count(name)) throw std::invalid_argument("--" + name + " is given twice (as '-' and as '_')");
     request[name] = setting_text(item.value(), item.key());
   }
-  // No setting names a file on the server: it would read any file it may, and quote it in its
-  // errors. The task's wrenches come inline, the candidates as ids.
-  if (const auto task = request.find("task"); task != request.end() && task->second != "none" &&
-                                              !is_inline_task(task->second)) {
-    throw std::invalid_argument("--task: over HTTP the task wrenches come inline (\"fx,fy,tz;fx,fy,tz\" or a list of "
-                                "rows), not as a file on the server");
-  }
-  if (const auto ids = request.find("candidates"); ids != request.end() && ids->second != "all" &&
-                                                   !typed_as_list(ids->second)) {
-    throw std::invalid_argument("--candidates: over HTTP element ids (a list, or \"1,2,3\"), not a file on the server");
+  // No setting reads a file on the server: it would read any file the server may, and quote it
+  // in its errors.
+  if (const Setting* setting = file_naming_setting(request, api::every_setting())) {
+    throw std::invalid_argument("--" + setting->name + ": over HTTP " + setting->inline_form +
+                                ", not a file on the server");
   }
   return request;
 }
