@@ -15,6 +15,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace holdfast {
@@ -61,6 +62,9 @@ class Model {
 
   int dimension() const { return dimension_; }
   const std::string& source() const { return source_; }
+  // Names the model `source` in messages from now on (a server names a file by what it serves
+  // it as, never by where it keeps it).
+  void rename(std::string source) { source_ = std::move(source); }
 
   // Vertices (z = 0 in 2D) and, in 3D, the triangles as given (their winding is not changed).
   const std::vector<Eigen::Vector3d>& vertices() const { return vertices_; }

@@ -109,7 +109,9 @@ std::shared_ptr<const Model> ModelCatalog::load(const std::string& name, const f
   } else {
     // Read outside the lock: a large mesh must not hold up the other requests.
     try {
-      loaded.model = api::load_model_source(path.string()).model;
+      Model model = load_model(path.string());
+      model.rename(name);  // its messages name it as served, never by the server's path
+      loaded.model = std::make_shared<const Model>(std::move(model));
     } catch (const InputError& bad) {
       loaded.error = renamed(bad, name).what();
     } catch (const std::invalid_argument& bad) {
@@ -120,18 +122,6 @@ std::shared_ptr<const Model> ModelCatalog::load(const std::string& name, const f
   loaded_[path.string()] = loaded;
   if (!loaded.model) throw InputError(loaded.error);
   return loaded.model;
-}
-
-std::string ModelCatalog::named(std::string message) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  // Longest first where one path begins another (a.off, a.off.obj): by name, backwards.
-  for (auto it = loaded_.rbegin(); it != loaded_.rend(); ++it) {
-    const auto& [path, loaded] = *it;
-    for (auto at = message.find(path); at != std::string::npos; at = message.find(path, at + loaded.name.size())) {
-      message.replace(at, path.size(), loaded.name);
-    }
-  }
-  return message;
 }
 
 nlohmann::json ModelCatalog::list() {

@@ -47,10 +47,6 @@ class ModelCatalog {
   // does not load is removed again and refused (400); past the limits, 413.
   nlohmann::json upload(const std::string& file_name, const std::string& content);
 
-  // `message` with the path of every model loaded replaced by its name: over HTTP a model is
-  // named by its name, never by where the server keeps it.
-  std::string named(std::string message);
-
   const std::filesystem::path& upload_folder() const { return upload_folder_; }
   const CatalogLimits& limits() const { return limits_; }
 

@@ -46,9 +46,9 @@ using Handler = std::function<void(const httplib::Request&, httplib::Response&)>
 // A route that takes a body: the body read by the route itself (read_body).
 using BodyHandler = std::function<void(const httplib::Request&, const std::string& body, httplib::Response&)>;
 
-// The one place that turns exceptions into answers; their messages name models by name.
-void answer_errors(ModelCatalog& models, httplib::Response& response, const std::function<void()>& handle) {
-  const auto refuse = [&](int status, const std::string& message) { send_error(response, status, models.named(message)); };
+// The one place that turns exceptions into answers (a served model names itself by its name).
+void answer_errors(httplib::Response& response, const std::function<void()>& handle) {
+  const auto refuse = [&](int status, const std::string& message) { send_error(response, status, message); };
   try {
     handle();
   } catch (const HttpError& error) {
@@ -69,9 +69,9 @@ void answer_errors(ModelCatalog& models, httplib::Response& response, const std:
   }
 }
 
-Handler guarded(ModelCatalog& models, Handler handler) {
-  return [&models, handler = std::move(handler)](const httplib::Request& request, httplib::Response& response) {
-    answer_errors(models, response, [&] { handler(request, response); });
+Handler guarded(Handler handler) {
+  return [handler = std::move(handler)](const httplib::Request& request, httplib::Response& response) {
+    answer_errors(response, [&] { handler(request, response); });
   };
 }
 
@@ -101,10 +101,10 @@ std::string read_body(const httplib::Request& request, const httplib::ContentRea
   return body;
 }
 
-httplib::Server::HandlerWithContentReader guarded(ModelCatalog& models, BodyHandler handler, std::size_t max_body) {
-  return [&models, handler = std::move(handler), max_body](const httplib::Request& request, httplib::Response& response,
+httplib::Server::HandlerWithContentReader guarded(BodyHandler handler, std::size_t max_body) {
+  return [handler = std::move(handler), max_body](const httplib::Request& request, httplib::Response& response,
                                                            const httplib::ContentReader& reader) {
-    answer_errors(models, response, [&] { handler(request, read_body(request, reader, max_body), response); });
+    answer_errors(response, [&] { handler(request, read_body(request, reader, max_body), response); });
   };
 }
 
@@ -227,7 +227,7 @@ void add_routes(httplib::Server& server, Services& services) {
   const std::size_t upload_limit = services.models.limits().max_upload_bytes;
   Services* s = &services;
 
-  server.Get("/api/models", guarded(s->models, [s](const httplib::Request&, httplib::Response& response) {
+  server.Get("/api/models", guarded([s](const httplib::Request&, httplib::Response& response) {
                json list = s->models.list();
                for (auto& model : list) {
                  if (model["name"] != s->first_model) continue;
@@ -237,32 +237,32 @@ void add_routes(httplib::Server& server, Services& services) {
                send(response, list);
              }));
   // An upload: the file's bytes as the body, its name in ?name=.
-  server.Post("/api/models", guarded(s->models, [s](const httplib::Request& request, const std::string& content, httplib::Response& response) {
+  server.Post("/api/models", guarded([s](const httplib::Request& request, const std::string& content, httplib::Response& response) {
                 send(response, s->models.upload(query_text(request, "name", ""), content));
               }, upload_limit));
-  server.Get(R"(/api/models/(.+))", guarded(s->models, [s](const httplib::Request& request, httplib::Response& response) {
+  server.Get(R"(/api/models/(.+))", guarded([s](const httplib::Request& request, httplib::Response& response) {
                send(response, model_view(s->models.get(request.matches[1], query_int(request, "refine", 0))));
              }));
-  server.Get("/api/distances", guarded(s->models, [s](const httplib::Request& request, httplib::Response& response) {
+  server.Get("/api/distances", guarded([s](const httplib::Request& request, httplib::Response& response) {
                const auto source = s->models.get(query_text(request, "model", ""), query_int(request, "refine", 0));
                send(response, distance_map(*source.model, required_query_int(request, "from"),
                                            query_text(request, "neighborhood", to_string(Neighborhood::extended)),
                                            query_text(request, "distance", to_string(DistanceKind::euclidean))));
              }));
-  server.Get("/api/sampling", guarded(s->models, [s](const httplib::Request& request, httplib::Response& response) {
+  server.Get("/api/sampling", guarded([s](const httplib::Request& request, httplib::Response& response) {
                const auto source = s->models.get(query_text(request, "model", ""), query_int(request, "refine", 0));
                send(response, sampling_order(*source.model, optional_query_int(request, "start"),
                                              query_text(request, "neighborhood", to_string(Neighborhood::extended)),
                                              query_text(request, "distance", to_string(DistanceKind::euclidean))));
              }));
-  server.Post("/api/contribution", guarded(s->models, [s](const httplib::Request&, const std::string& text, httplib::Response& response) {
+  server.Post("/api/contribution", guarded([s](const httplib::Request&, const std::string& text, httplib::Response& response) {
                 const json body = parse_body(text);
                 const auto source = s->models.get(required_text(body, "model"), body_refine(body));
                 const auto elements = element_ids(body.value("elements", json::array()), "elements");
                 const auto settings = to_request(body, {"model", "refine", "elements"});
                 send(response, contribution_map(source, elements, settings, s->stopping));
               }, limit));
-  server.Post("/api/evaluate", guarded(s->models, [s](const httplib::Request&, const std::string& text, httplib::Response& response) {
+  server.Post("/api/evaluate", guarded([s](const httplib::Request&, const std::string& text, httplib::Response& response) {
                 const json body = parse_body(text);
                 const auto source = s->models.get(required_text(body, "model"), body_refine(body));
                 const auto settings = to_request(body, {"model", "refine", "elements", "contacts"});
@@ -278,7 +278,7 @@ void add_routes(httplib::Server& server, Services& services) {
                 add_texts(result);
                 send(response, result);
               }, limit));
-  server.Post("/api/picture", guarded(s->models, [s](const httplib::Request&, const std::string& text, httplib::Response& response) {
+  server.Post("/api/picture", guarded([s](const httplib::Request&, const std::string& text, httplib::Response& response) {
                 const json body = parse_body(text);
                 const auto source = s->models.get(required_text(body, "model"), body_refine(body));
                 if (!body.contains("contacts")) throw std::invalid_argument("--contacts is required");
@@ -293,10 +293,10 @@ void add_routes(httplib::Server& server, Services& services) {
   // checks the settings its URL gives before it takes them. A URL may show a model without
   // naming points: its settings are then checked as for one point. The verdict is the answer
   // (200), a refusal with the status /api/search would give: a browser logs no failed request.
-  server.Post("/api/search/check", guarded(s->models, [s](const httplib::Request&, const std::string& text, httplib::Response& response) {
+  server.Post("/api/search/check", guarded([s](const httplib::Request&, const std::string& text, httplib::Response& response) {
                 const json body = parse_body(text);
                 httplib::Response verdict;
-                answer_errors(s->models, verdict, [&] {
+                answer_errors(verdict, [&] {
                   SearchBody search = checked_search(*s, body, /*needs_points=*/false);
                   search.parsed.case_settings.points = std::max(search.parsed.case_settings.points, 1);
                   (void)search.parsed.case_settings.problem(search.source.model, search.source.refine);
@@ -307,7 +307,7 @@ void add_routes(httplib::Server& server, Services& services) {
                   send(response, json{{"accepted", false}, {"status", verdict.status}, {"error", json::parse(verdict.body)["error"]}});
                 }
               }, limit));
-  server.Post("/api/search", guarded(s->models, [s](const httplib::Request&, const std::string& text, httplib::Response& response) {
+  server.Post("/api/search", guarded([s](const httplib::Request&, const std::string& text, httplib::Response& response) {
                 const SearchBody search = checked_search(*s, parse_body(text));
                 const std::string id = s->jobs.start([source = search.source, settings = search.settings](const api::RunCallbacks& callbacks) {
                   json result = api::search(source, settings, callbacks);
@@ -323,17 +323,16 @@ void add_routes(httplib::Server& server, Services& services) {
                 }
                 send(response, json{{"job", id}});
               }, limit));
-  server.Get(R"(/api/jobs/([^/]+))", guarded(s->models, [s](const httplib::Request& request, httplib::Response& response) {
+  server.Get(R"(/api/jobs/([^/]+))", guarded([s](const httplib::Request& request, httplib::Response& response) {
                auto status = s->jobs.status(request.matches[1]);
                if (!status) throw not_found("no job " + std::string(request.matches[1]));
-               if ((*status)["error"].is_string()) (*status)["error"] = s->models.named((*status)["error"]);
                send(response, *status);
              }));
-  server.Delete(R"(/api/jobs/([^/]+))", guarded(s->models, [s](const httplib::Request& request, httplib::Response& response) {
+  server.Delete(R"(/api/jobs/([^/]+))", guarded([s](const httplib::Request& request, httplib::Response& response) {
                   if (!s->jobs.cancel(request.matches[1])) throw not_found("no job " + std::string(request.matches[1]));
                   send(response, *s->jobs.status(request.matches[1]));
                 }));
-  server.Get("/api/solvers", guarded(s->models, [](const httplib::Request&, httplib::Response& response) {
+  server.Get("/api/solvers", guarded([](const httplib::Request&, httplib::Response& response) {
                json catalogue = api::solvers();
                // Which of the case's settings POST /api/evaluate takes (the contact's; a search's
                // points, measure... are refused there): the page sends only these with a set.
@@ -342,16 +341,16 @@ void add_routes(httplib::Server& server, Services& services) {
                catalogue["evaluate_settings"] = names;
                send(response, catalogue);
              }));
-  server.Get("/api/runs", guarded(s->models, [s](const httplib::Request&, httplib::Response& response) {
+  server.Get("/api/runs", guarded([s](const httplib::Request&, httplib::Response& response) {
                send(response, s->runs.list());
              }));
-  server.Get(R"(/api/runs/(.+))", guarded(s->models, [s](const httplib::Request& request, httplib::Response& response) {
+  server.Get(R"(/api/runs/(.+))", guarded([s](const httplib::Request& request, httplib::Response& response) {
                send(response, s->runs.get(request.matches[1]));
              }));
 
   // The page, by a fixed table (static_files.h).
   server.Get(R"(/|/index\.html|/[a-z]+\.js|/style\.css|/static/[A-Za-z.]+)",
-             guarded(s->models, [s](const httplib::Request& request, httplib::Response& response) {
+             guarded([s](const httplib::Request& request, httplib::Response& response) {
                serve_file(s->files, request, response);
              }));
 
