@@ -105,16 +105,16 @@ std::string scalar_text(const toml::node& node, const Origin& origin) {
 std::string list_text(const toml::node& node, const Origin& origin) {
   if (!node.is_array()) return scalar_text(node, origin);
   const toml::array& array = *node.as_array();
-  // An array of rows (task = [[0, 0, -1], [1, 0, 0]]): rows joined by ';', the inline form.
+  // An array of rows (task = [[0, 0, -1], [1, 0, 0]]): the rows' text (join_rows).
   if (!array.empty() && std::all_of(array.begin(), array.end(), [](const toml::node& row) { return row.is_array(); })) {
-    std::string rows;
+    std::vector<std::string> rows;
     for (const auto& row : array) {
       for (const auto& item : *row.as_array()) {
         if (item.is_array() || item.is_table()) origin.refuse("expected rows of numbers, found deeper arrays");
       }
-      rows += (rows.empty() ? "" : ";") + list_text(row, origin);
+      rows.push_back(list_text(row, origin));
     }
-    return rows;
+    return join_rows(rows);
   }
   std::string text;
   for (const auto& item : *node.as_array()) {

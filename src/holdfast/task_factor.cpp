@@ -71,14 +71,14 @@ std::vector<std::vector<double>> read_task_wrenches(const std::string& path) {
 
 bool is_inline_task(const std::string& text) {
   if (text.find_first_of("0123456789") == std::string::npos) return false;
-  if (text.find_first_not_of("0123456789eE+-.,; \t") != std::string::npos) return false;
+  if (text.find_first_not_of(std::string("0123456789eE+-., \t") + kRowSeparator) != std::string::npos) return false;
   std::error_code ignored;
   return !std::filesystem::exists(text, ignored);
 }
 
 std::vector<std::vector<double>> parse_inline_task(const std::string& text, const std::string& name) {
   std::string lines = text;
-  std::replace(lines.begin(), lines.end(), ';', '\n');
+  std::replace(lines.begin(), lines.end(), kRowSeparator, '\n');
   std::istringstream in(lines);
   return read_task_lines(in, name);
 }

@@ -40,6 +40,12 @@ void split_fields(const std::string& text, std::vector<std::string>& fields, boo
   fields.resize(count);
 }
 
+std::string join_rows(const std::vector<std::string>& rows) {
+  std::string text;
+  for (const auto& row : rows) text += (text.empty() ? "" : std::string(1, kRowSeparator)) + row;
+  return text;
+}
+
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> items;
   std::string::size_type begin = 0;

@@ -18,6 +18,11 @@ void split_fields(const std::string& text, std::vector<std::string>& fields, boo
 // "1,,2" can be refused by name): "a, b" gives {"a", "b"}, "" gives {""}.
 std::vector<std::string> split_list(const std::string& text);
 
+// A setting given as rows (a task's wrenches: Python's [[0, 0, -1], [1, 0, 0]], a JSON or TOML
+// array of arrays) is one text: each row a comma list, rows joined by kRowSeparator.
+constexpr char kRowSeparator = ';';
+std::string join_rows(const std::vector<std::string>& rows);
+
 // Parses the whole of `token` as a finite decimal double / a decimal integer, or throws
 // InputError(file, line).
 double parse_number(const std::string& token, const std::string& file, long line, const char* what);

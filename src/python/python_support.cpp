@@ -2,6 +2,7 @@
 
 #include <holdfast/case_settings.h>
 #include <holdfast/result_json.h>
+#include <holdfast/text_parsing.h>
 
 #include <pybind11/numpy.h>
 
@@ -64,8 +65,8 @@ std::string value_text(py::handle value, const std::string& key, bool in_list) {
     return PyList_Check(item.ptr()) || PyTuple_Check(item.ptr()) || py::isinstance<py::array>(item);
   };
   if (!in_list && is_sequence(value)) {
-    // A list of rows (task=[[0, 0, -1], [1, 0, 0]], a 2-D array): rows joined by ';', as the
-    // inline form of the settings that take rows reads them.
+    // A list of rows (task=[[0, 0, -1], [1, 0, 0]], a 2-D array): the rows' text (join_rows), as
+    // the inline form of the settings that take rows reads it.
     bool rows = py::len(value) > 0;
     for (py::handle item : value) rows = rows && is_sequence(item);
     for (py::handle item : value) {
@@ -74,12 +75,11 @@ std::string value_text(py::handle value, const std::string& key, bool in_list) {
         if (is_sequence(inner)) throw py::type_error(key + ": expected a list of rows of values, got deeper lists");
       }
     }
+    std::vector<std::string> items;
+    for (py::handle item : value) items.push_back(value_text(item, key, /*in_list=*/!rows));
+    if (rows) return join_rows(items);
     std::string text;
-    bool first = true;
-    for (py::handle item : value) {
-      text += (first ? "" : rows ? ";" : ",") + (rows ? value_text(item, key, false) : value_text(item, key, true));
-      first = false;
-    }
+    for (std::size_t i = 0; i < items.size(); ++i) text += (i ? "," : "") + items[i];
     return text;
   }
   if (py::hasattr(value, "__fspath__")) {

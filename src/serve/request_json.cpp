@@ -1,6 +1,7 @@
 #include "serve/request_json.h"
 
 #include <holdfast/element_ids.h>
+#include <holdfast/text_parsing.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,12 +29,12 @@ std::string setting_text(const nlohmann::json& value, const std::string& key) {
     case nlohmann::json::value_t::number_float:
       return value.dump();  // the shortest text that reads back as the same number
     case nlohmann::json::value_t::array: {
-      // A list of rows ("task": [[0, 0, -1], [1, 0, 0]]): rows joined by ';', as from Python.
+      // A list of rows ("task": [[0, 0, -1], [1, 0, 0]]): the rows' text (join_rows), as from Python.
       const bool rows = !value.empty() && std::all_of(value.begin(), value.end(), [](const auto& row) { return row.is_array(); });
       if (rows) {
-        std::string text;
-        for (const auto& row : value) text += (text.empty() ? "" : ";") + setting_text(row, key);
-        return text;
+        std::vector<std::string> texts;
+        for (const auto& row : value) texts.push_back(setting_text(row, key));
+        return join_rows(texts);
       }
       std::string text;
       for (const auto& item : value) {
