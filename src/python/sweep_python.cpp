@@ -217,6 +217,9 @@ py::object sweep(py::handle config, py::handle output, int jobs, bool resume, py
   } catch (py::error_already_set& error) {
     if (from_dict && error.matches(PyExc_ValueError)) throw py::value_error(renamed(py::str(error.value()), config_path));
     throw;
+  } catch (const UnreadableSettingFile& error) {
+    if (from_dict) throw UnreadableSettingFile(renamed(error.what(), config_path), error.file());
+    throw;
   } catch (const std::invalid_argument& error) {
     if (from_dict) throw py::value_error(renamed(error.what(), config_path));
     throw;

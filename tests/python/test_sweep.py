@@ -115,3 +115,18 @@ def test_bad_configs_raise_value_error(tmp_path):
         holdfast.sweep(str(tmp_path / "missing.toml"), output=tmp_path / "c")
     with pytest.raises(OSError):
         holdfast.read_runs(tmp_path / "nothing-here")
+
+
+def test_an_unreadable_task_file_raises_os_error(tmp_path):
+    # As for evaluate: a file that cannot be read is an OSError, naming where the config names it.
+    missing = str(tmp_path / "missing-task.txt")
+    with pytest.raises(FileNotFoundError, match="sweep config:.*missing-task.txt"):
+        holdfast.sweep(dict(CONFIG, root=ROOT, task=missing), output=tmp_path / "a")
+    config = tmp_path / "sweep.toml"
+    config.write_text(f'model = "{ROOT}/datasets/square.xy"\npoints = [4]\nmu = [0.5]\ntask = "{missing}"\n')
+    with pytest.raises(FileNotFoundError, match="sweep.toml:4: task"):
+        holdfast.sweep(str(config), output=tmp_path / "b")
+    bad = tmp_path / "bad-task.txt"
+    bad.write_text("1 2\n")
+    with pytest.raises(ValueError, match="bad-task.txt:1"):
+        holdfast.sweep(dict(CONFIG, root=ROOT, task=str(bad)), output=tmp_path / "c")
