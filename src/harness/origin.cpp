@@ -8,8 +8,8 @@ void Origin::refuse(const std::string& problem) const {
   throw InputError(file, line, field.empty() ? problem : field + ": " + problem);
 }
 
-std::string Origin::located(const std::string& problem) const {
-  return InputError(file, line, field.empty() ? problem : field + ": " + problem).what();
+void Origin::refuse_unreadable(const std::string& problem, const std::string& unreadable) const {
+  throw UnreadableNamedFile(file, line, field.empty() ? problem : field + ": " + problem, unreadable);
 }
 
 Origin Origin::child(const std::string& name, long at_line) const {

@@ -17,8 +17,8 @@ struct Origin {
   // Throws InputError(file, line, field + ": " + problem), which the command line turns into
   // exit status 2 and one line.
   [[noreturn]] void refuse(const std::string& problem) const;
-  // The text refuse() throws: "file:line: field: problem".
-  std::string located(const std::string& problem) const;
+  // The same, as an UnreadableNamedFile: `problem` is that the file `unreadable` cannot be read.
+  [[noreturn]] void refuse_unreadable(const std::string& problem, const std::string& unreadable) const;
   // This origin with ".name" appended to the field.
   Origin child(const std::string& name, long at_line = -1) const;
 };
@@ -31,14 +31,14 @@ struct GivenSetting {
 using GivenSettings = std::map<std::string, GivenSetting>;
 
 // What `parse` returns; a std::invalid_argument it throws, or an InputError of no file (a text
-// parser's), is refused through `origin` (an UnreadableSettingFile stays one, located).
+// parser's), is refused through `origin` (an UnreadableSettingFile as an
+// UnreadableNamedFile).
 template <typename Parse>
 auto parsed_at(const Origin& origin, Parse parse) {
   try {
     return parse();
   } catch (const UnreadableSettingFile& error) {
-    // Still which file could not be read (Python raises OSError for it), now with where it was named.
-    throw UnreadableSettingFile(origin.located(error.what()), error.file());
+    origin.refuse_unreadable(error.what(), error.file());
   } catch (const std::invalid_argument& error) {
     origin.refuse(error.what());
   } catch (const InputError& error) {

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace holdfast {
 
@@ -28,6 +29,19 @@ class InputError : public std::runtime_error {
 class UnreadableFile : public InputError {
  public:
   UnreadableFile(std::string file, std::string problem) : InputError(std::move(file), 0, std::move(problem)) {}
+};
+
+// An InputError (file:line: problem) whose problem is that a file it names cannot be read: a
+// sweep config's line naming a task file that is missing. Python raises OSError for it, as for
+// any file it cannot read.
+class UnreadableNamedFile : public InputError {
+ public:
+  UnreadableNamedFile(std::string file, long line, std::string problem, std::string unreadable)
+      : InputError(std::move(file), line, std::move(problem)), unreadable_(std::move(unreadable)) {}
+  const std::string& unreadable() const { return unreadable_; }
+
+ private:
+  std::string unreadable_;
 };
 
 // A setting that names a file the program cannot read (--task FILE): a bad setting, so an

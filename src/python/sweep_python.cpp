@@ -215,10 +215,11 @@ py::object sweep(py::handle config, py::handle output, int jobs, bool resume, py
     with_input_errors([&] { watch.run([&] { outcome = harness::run_sweep(spec, plan, options); }); },
                       /*file_errors=*/false);
   } catch (py::error_already_set& error) {
-    if (from_dict && error.matches(PyExc_ValueError)) throw py::value_error(renamed(py::str(error.value()), config_path));
-    throw;
-  } catch (const UnreadableSettingFile& error) {
-    if (from_dict) throw UnreadableSettingFile(renamed(error.what(), config_path), error.file());
+    // The same error (ValueError, or OSError for a file the config names), naming the dict.
+    if (from_dict && (error.matches(PyExc_ValueError) || error.matches(PyExc_OSError))) {
+      PyErr_SetString(error.type().ptr(), renamed(py::str(error.value()), config_path).c_str());
+      throw py::error_already_set();
+    }
     throw;
   } catch (const std::invalid_argument& error) {
     if (from_dict) throw py::value_error(renamed(error.what(), config_path));

@@ -63,7 +63,8 @@ api::Request to_request(const nlohmann::json& body, const std::set<std::string>&
   }
   // No setting reads a file on the server: it would read any file the server may, and quote it
   // in its errors.
-  if (const Setting* setting = file_naming_setting(request, api::every_setting())) {
+  const std::vector<Setting> every = api::every_setting();  // kept: the setting found points into it
+  if (const Setting* setting = file_naming_setting(request, every)) {
     throw std::invalid_argument("--" + setting->name + ": over HTTP " + setting->inline_form +
                                 ", not a file on the server");
   }

@@ -128,12 +128,14 @@ TEST_F(ServeApi, NoSettingReadsAFileOnTheServer) {
     const Answer refused = post(http, "/api/evaluate", body);
     EXPECT_EQ(refused.status, 400) << refused.body.dump();
     const std::string error = refused.body.value("error", "");
-    EXPECT_NE(error.find("--task: over HTTP"), std::string::npos) << error;
+    EXPECT_EQ(error, "--task: over HTTP the task wrenches inline (\"fx,fy,tz;fx,fy,tz\" or a list of rows), not a file "
+                     "on the server");
     EXPECT_EQ(error.find("password"), std::string::npos) << error;
   }
   const Answer ids = post(http, "/api/search", json{{"model", "square.xy"}, {"points", 3}, {"candidates", secret}});
   EXPECT_EQ(ids.status, 400) << ids.body.dump();
-  EXPECT_NE(ids.body.value("error", "").find("--candidates: over HTTP"), std::string::npos) << ids.body.dump();
+  EXPECT_EQ(ids.body.value("error", ""),
+            "--candidates: over HTTP element ids (a list, or \"1,2,3\"), not a file on the server");
   const Answer rows = post(http, "/api/evaluate", json{{"model", "square.xy"}, {"elements", {0, 1, 2, 3}}, {"mu", 0.5},
                                                        {"task", {{0, -1, 0}, {1, 0, 0}}}});
   ASSERT_EQ(rows.status, 200) << rows.body.dump();
