@@ -168,7 +168,8 @@ py::array_t<int, py::array::c_style | py::array::forcecast> integer_array(py::ha
   }
   if (array.size() > 0 && (kind == 'i' || kind == 'u') && array.dtype().itemsize() > 4 - (kind == 'u' ? 1 : 0)) {
     // Wider than int: each value must fit before the cast narrows it.
-    auto wide = py::array_t<long long, py::array::forcecast>::ensure(array);
+    // A C-order copy where needed: data() is then the values in order, whatever the view's strides.
+    auto wide = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(array);
     if (!wide) {  // uint64 beyond int64
       PyErr_Clear();
       throw py::value_error(std::string(what) + ": an id is too large");

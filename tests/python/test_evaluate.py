@@ -150,6 +150,13 @@ def test_evaluate_many_accepts_ragged_lists_and_int64():
     assert columns["q1"][1] == holdfast.evaluate(model, [0, 2], mu=0.5)["q1"]
     as64 = holdfast.evaluate_many(model, np.array([[0, 1, 2, 3]], dtype=np.int64), mu=0.5)
     assert as64["q1"][0] == columns["q1"][0]
+    # Views with negative strides, over a buffer large enough that reading past it would crash,
+    # are read in their own order.
+    rng = np.random.default_rng(7)
+    sets = np.array([rng.choice(4, 3, replace=False) for _ in range(20000)], dtype=np.int64)
+    forward = holdfast.evaluate_many(model, sets, mu=0.5, threads=1)
+    for view, order in ((sets[::-1], slice(None, None, -1)), (sets[:, ::-1], slice(None))):
+        assert list(holdfast.evaluate_many(model, view, mu=0.5, threads=1)["q1"]) == list(forward["q1"][order])
 
 
 @pytest.mark.parametrize(

@@ -95,6 +95,8 @@ def test_trimesh_style_arrays_are_accepted():
         (loaded.vertices.astype(np.float32).astype(np.float64), loaded.faces.astype(np.uint32)),
         (loaded.vertices.tolist(), loaded.faces.tolist()),
         (loaded.vertices[::-1][::-1], loaded.faces[:, [0, 1, 2]]),  # non-contiguous views
+        (vertices, faces64[:, ::-1]),  # negative strides (the triangles turned: inward, which the model notices)
+        (vertices, np.asfortranarray(faces64)[:, ::-1]),
     ]
     for v, f in variants:
         model = holdfast.Model(vertices=v, faces=f, name=loaded.name)
