@@ -101,12 +101,20 @@ std::string required_text(const nlohmann::json& body, const std::string& key) {
   return it->get<std::string>();
 }
 
+std::string plain_message(const nlohmann::json::exception& error) {
+  // "[json.exception.out_of_range.406] number overflow parsing '1e400'": the library's tag is
+  // for its developers, the rest for the caller.
+  const std::string what = error.what();
+  const auto tag_end = what.find("] ");
+  return what.rfind("[json.exception.", 0) == 0 && tag_end != std::string::npos ? what.substr(tag_end + 2) : what;
+}
+
 nlohmann::json parse_body(const std::string& body) {
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(body);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw std::invalid_argument(std::string("the request body is not JSON: ") + error.what());
+  } catch (const nlohmann::json::exception& error) {  // parse_error, or out_of_range for 1e400
+    throw std::invalid_argument("the request body is not JSON: " + plain_message(error));
   }
   if (!json.is_object()) throw std::invalid_argument("the request body must be a JSON object");
   return json;

@@ -32,6 +32,9 @@ std::string setting_text(const nlohmann::json& value, const std::string& key);
 // A required text member ("model"). Throws std::invalid_argument when missing or not a text.
 std::string required_text(const nlohmann::json& body, const std::string& key);
 
+// A JSON library error's message without the library's tag ("[json.exception.parse_error.101] ").
+std::string plain_message(const nlohmann::json::exception& error);
+
 // The body as a JSON object. Throws std::invalid_argument when it is not one.
 nlohmann::json parse_body(const std::string& body);
 

@@ -59,7 +59,7 @@ void answer_errors(httplib::Response& response, const std::function<void()>& han
     refuse(400, error.what());
   } catch (const json::exception& error) {
     // A member of the wrong type read from a body.
-    refuse(400, std::string("bad request: ") + error.what());
+    refuse(400, "bad request: " + plain_message(error));
   } catch (const std::bad_alloc&) {
     refuse(500, "out of memory");
   } catch (const std::exception& error) {

@@ -280,6 +280,12 @@ TEST_F(ServeApi, BadInputIs400WithTheCommandLinesMessage) {
   EXPECT_EQ(post(http, "/api/evaluate", json{{"model", "square.xy"}, {"elements", {0}}, {"mu", {{"a", 1}}}}).status, 400);
   EXPECT_EQ(post(http, "/api/evaluate", std::string("{not json")).status, 400);
   EXPECT_EQ(post(http, "/api/evaluate", std::string("[1,2]")).status, 400);
+  // A number beyond a double is refused as bad JSON, in the caller's words, not the library's.
+  const Answer huge = post(http, "/api/evaluate", std::string(R"({"model": "square.xy", "elements": [0, 1], "mu": 1e400})"));
+  EXPECT_EQ(huge.status, 400);
+  EXPECT_EQ(huge.body.value("error", ""), "the request body is not JSON: number overflow parsing '1e400'");
+  const Answer unparsed = post(http, "/api/evaluate", std::string("{not json"));
+  EXPECT_EQ(unparsed.body.value("error", "").find("[json.exception"), std::string::npos) << unparsed.body.dump();
   const Answer empty = post(http, "/api/evaluate", std::string(""));
   EXPECT_EQ(empty.status, 400);
   EXPECT_TRUE(empty.body.contains("error"));
