@@ -121,7 +121,9 @@ nlohmann::json check(const ModelSource& source, const std::vector<int>& elements
 std::vector<Quality> evaluate_many(const EvaluationCase& evaluation, const std::vector<std::vector<int>>& sets,
                                    QualityParts parts, int threads, const std::atomic<bool>* cancel) {
   const Model& model = *evaluation.source.model;
-  for (const auto& set : sets) check_element_ids(set, model, evaluation.source.refine, "sets");
+  for (std::size_t i = 0; i < sets.size(); ++i) {  // named by index: which of thousands of sets is wrong
+    check_element_ids(sets[i], model, evaluation.source.refine, "sets[" + std::to_string(i) + "]");
+  }
   const Evaluator evaluator(evaluation.elements, evaluation.settings.kernel);
   std::vector<Quality> qualities(sets.size());
   RunSettings run;

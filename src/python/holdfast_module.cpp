@@ -202,7 +202,7 @@ py::dict search(py::handle model, py::object points, py::object progress, py::kw
 }
 
 // The sets of evaluate_many: an N x m integer array, or a sequence of sequences (of any lengths).
-// The library checks each set's range and repeats ("sets: element 99 is out of range ...");
+// The library checks each set's range and repeats ("sets[0]: element 99 is out of range ...");
 // what the CLI's text reader refuses before (a negative id, an empty set) is refused here with
 // its words.
 std::vector<std::vector<int>> sets_of(py::handle object) {
@@ -217,11 +217,14 @@ std::vector<std::vector<int>> sets_of(py::handle object) {
     for (py::ssize_t i = 0; i < array.shape(0); ++i) {
       sets[i].assign(data + i * m, data + (i + 1) * m);
       for (int id : sets[i]) {
-        if (id < 0) throw py::value_error("sets: '" + std::to_string(id) + "' is not an element id (a whole number >= 0)");
+        if (id < 0) {
+          throw py::value_error("sets[" + std::to_string(i) + "]: '" + std::to_string(id) +
+                                "' is not an element id (a whole number >= 0)");
+        }
       }
     }
   } else {
-    for (py::handle set : py::iter(object)) sets.push_back(ids_of(set, "sets"));
+    for (py::handle set : py::iter(object)) sets.push_back(ids_of(set, ("sets[" + std::to_string(sets.size()) + "]").c_str()));
   }
   return sets;
 }

@@ -162,12 +162,12 @@ def test_evaluate_many_accepts_ragged_lists_and_int64():
 @pytest.mark.parametrize(
     "sets, message",
     [
-        ([[0, 1, 99]], r"^sets: element 99 is out of range: the model has 4 elements \(ids 0 to 3\)$"),
-        (np.array([[0, 1, 99]]), r"^sets: element 99 is out of range"),
-        ([[0, 1, 2], [1, 1, 2]], r"^sets: element 1 is repeated$"),
-        ([[0, -1, 2]], r"^sets: '-1' is not an element id \(a whole number >= 0\)$"),
-        (np.array([[0, -1, 2]]), r"^sets: '-1' is not an element id"),
-        ([[0, 1], []], r"^sets: no element ids given$"),
+        ([[0, 1, 99]], r"^sets\[0\]: element 99 is out of range: the model has 4 elements \(ids 0 to 3\)$"),
+        (np.array([[0, 1, 99]]), r"^sets\[0\]: element 99 is out of range"),
+        ([[0, 1, 2], [1, 1, 2]], r"^sets\[1\]: element 1 is repeated$"),
+        ([[0, -1, 2]], r"^sets\[0\]: '-1' is not an element id \(a whole number >= 0\)$"),
+        (np.array([[0, -1, 2]]), r"^sets\[0\]: '-1' is not an element id"),
+        ([[0, 1], []], r"^sets\[1\]: no element ids given$"),
         (np.array([[0.0, 1.0, 2.0]]), r"sets: expected integers"),
         (np.array([0, 1, 2]), r"sets: expected an N x m array"),
     ],
