@@ -224,6 +224,31 @@ TEST(HarnessConfig, BadFlagsAreRefusedByName) {
   EXPECT_FALSE(fs::exists(out + "/runs.csv"));
 }
 
+// A dataset of many scans, one of them corrupt: --skip-unreadable runs the others, naming the
+// file that was left out on standard error and in experiment.json; with no model readable it is
+// refused as without the flag.
+TEST(HarnessCli, SkipUnreadableRunsTheModelsThatCanBeRead) {
+  const std::string dir = temp_dir();
+  const std::string bad_model = dir + "/bad.xy";
+  write_text(bad_model, "0 0\n1 0\n1 x\n0 1\n");
+  const std::string out = dir + "/out";
+  const auto run = run_cli({"sweep", "--model", dataset("square.xy"), "--model", bad_model, "--points", "3", "--mu",
+                            "0.5", "--solver", "exhaustive", "--skip-unreadable", "--output", out, "--quiet"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(contains(run.err, "holdfast: sweep: skipped, cannot be read: " + bad_model + ":3")) << run.err;
+  const RunLog log = read_run_log(out);
+  ASSERT_EQ(log.experiment["unreadable_models"].size(), 1u) << log.experiment.dump();
+  EXPECT_TRUE(contains(log.experiment["unreadable_models"][0].get<std::string>(), bad_model + ":3"));
+  ASSERT_EQ(log.rows.size(), 1u);
+  EXPECT_TRUE(contains(log.rows.front().model, "square.xy"));
+  EXPECT_EQ(log.rows.front().status, "proved-optimal");
+  const auto alone = run_cli({"sweep", "--model", bad_model, "--points", "3", "--skip-unreadable", "--output",
+                              dir + "/alone"});
+  EXPECT_EQ(alone.status, 2);
+  EXPECT_TRUE(contains(alone.err, bad_model + ":3")) << alone.err;
+  EXPECT_FALSE(fs::exists(dir + "/alone/runs.csv"));
+}
+
 TEST(HarnessConfig, TheNamedConfigsAreValidAndPlanTheirRuns) {
   for (const std::string name : {"smoke", "optimum", "paper", "paper-all-elements", "regression"}) {
     const std::string path = source_path("bench/configs/" + name + ".toml");

@@ -200,6 +200,11 @@ HarnessCommands::HarnessCommands(CLI::App& app)
   sweep_->add_flag("--resume", sweep.resume, "continue the sweep in --output: runs recorded there are not run again")
       ->group(running);
   sweep_->add_flag("--quiet", sweep.quiet, "no progress line on standard error")->group(running);
+  sweep_->add_flag("--skip-unreadable", sweep.skip_unreadable,
+                   "run without the models whose file cannot be read (a corrupt scan among thousands), naming each "
+                   "on standard error and in experiment.json's unreadable_models; without it such a file is refused "
+                   "before any run")
+      ->group(running);
   const std::string checks = "regression checks";
   sweep_->add_option("--check", sweep.check, "run again the rows of a table of runs (the columns of runs.csv) and name "
                                              "every row whose q1 or q2 moved by more than 1e-9 relative or whose elements changed")
@@ -262,8 +267,10 @@ int sweep_command(const SweepCommandOptions& options, const std::vector<std::str
 
   // Everything is checked, and every model read, before the first run.
   const SweepSpec spec = sweep_to_run(options, run.config_text);
-  const Plan plan = plan_runs(spec, solver_registry());
+  const Plan plan =
+      plan_runs(spec, solver_registry(), options.skip_unreadable ? UnreadableModels::skip : UnreadableModels::refuse);
   for (const auto& skipped : plan.skipped) err << "holdfast: sweep: skipped, too few elements: " << skipped << '\n';
+  for (const auto& unreadable : plan.unreadable) err << "holdfast: sweep: skipped, cannot be read: " << unreadable << '\n';
   run.invocation = {{"command_line", command_line}, {"folder", fs::current_path().string()}};
 
   InterruptGuard interrupt_guard;

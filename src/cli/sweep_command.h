@@ -26,6 +26,7 @@ struct SweepCommandOptions {
   std::string root = ".";
   std::string output;
   bool quiet = false;
+  bool skip_unreadable = false;  // --skip-unreadable
   // sweep merge
   std::vector<std::string> merge_dirs;
   std::string merge_output;

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <tuple>
@@ -61,9 +62,19 @@ std::string readable_path(const std::string& path) {
   return text;
 }
 
-std::shared_ptr<const Model> load(const ModelSpec& spec) {
+// The model of `spec`, refined. When its file cannot be read and `unreadable` is given, null with
+// `unreadable` set to the file's error; otherwise that error is refused through the config.
+std::shared_ptr<const Model> load(const ModelSpec& spec, std::string* unreadable = nullptr) {
   try {
-    Model model = load_model(readable_path(spec.path));
+    std::optional<Model> read;
+    try {
+      read = load_model(readable_path(spec.path));
+    } catch (const InputError& error) {
+      if (!unreadable) throw;
+      *unreadable = error.what();
+      return nullptr;
+    }
+    const Model& model = *read;
     const double factor = std::pow(model.dimension() == 2 ? 2.0 : 4.0, spec.refine);
     if (model.element_count() * factor > 1e7) {
       spec.origin_of("refine").refuse("refine " + std::to_string(spec.refine) + " would make " +
@@ -159,16 +170,28 @@ CaseSettings case_of(const CaseSettings& base, const ModelSpec& model_spec, int 
 
 }  // namespace
 
-Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
+Plan plan_runs(const SweepSpec& spec, const SolverList& solvers, UnreadableModels unreadable) {
   Plan plan;
   const std::vector<CaseSettings> grid = case_grid(spec.case_settings, spec.case_axes);
   std::vector<std::pair<double, std::size_t>> mu_and_case;  // each mu, then each point of the grid
   for (const double mu : spec.mu) {
     for (std::size_t c_index = 0; c_index < grid.size(); ++c_index) mu_and_case.emplace_back(mu, c_index);
   }
+  std::set<std::pair<std::string, int>> unread;
   for (const auto& model_spec : spec.models) {
-    auto& model = plan.models[{model_spec.name, model_spec.refine}];
-    if (!model) model = load(model_spec);
+    const std::pair<std::string, int> key{model_spec.name, model_spec.refine};
+    if (unread.count(key)) continue;
+    auto& model = plan.models[key];
+    if (!model) {
+      std::string why;
+      model = load(model_spec, unreadable == UnreadableModels::skip ? &why : nullptr);
+      if (!model) {
+        plan.models.erase(key);
+        unread.insert(key);
+        plan.unreadable.push_back(why);
+        continue;
+      }
+    }
     check_candidates(model_spec, *model);
     check_points(spec, model_spec, *model, model_spec.points ? *model_spec.points : spec.points, &plan.skipped);
     // The case settings that depend on the model (a torque origin's coordinates).
@@ -178,6 +201,7 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
   std::map<ChainKey, std::size_t> chain_unit;
   for (std::size_t m_index = 0; m_index < spec.models.size(); ++m_index) {
     const ModelSpec& model_spec = spec.models[m_index];
+    if (unread.count({model_spec.name, model_spec.refine})) continue;  // in plan.unreadable
     const Model& model = *plan.models.at({model_spec.name, model_spec.refine});
     const auto& points = model_spec.points ? *model_spec.points : spec.points;
     for (std::size_t e_index = 0; e_index < spec.cone_edges.size(); ++e_index) {
@@ -223,7 +247,10 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers) {
       }
     }
   }
-  if (plan.runs.empty()) {  // every m skipped: refused as too large, naming the first
+  if (plan.runs.empty()) {  // no model read, or every m skipped: refused, naming the first
+    for (const auto& model_spec : spec.models) {
+      if (unread.count({model_spec.name, model_spec.refine})) load(model_spec);  // throws
+    }
     for (const auto& model_spec : spec.models) {
       check_points(spec, model_spec, *plan.models.at({model_spec.name, model_spec.refine}),
                    model_spec.points ? *model_spec.points : spec.points, nullptr);

@@ -49,6 +49,10 @@ struct Plan {
   // The m of the sweep's list that a model has too few candidates for, which it does not run:
   // "square.xy: m = 5, 6 (4 elements)".
   std::vector<std::string> skipped;
+  // Under UnreadableModels::skip, the models whose file cannot be read (missing, or not a model:
+  // "parts/005/part.off:1: expected an 'OFF' header"), which the sweep runs without, so that one
+  // corrupt scan does not stop a dataset.
+  std::vector<std::string> unreadable;
 
   std::shared_ptr<const Model> model_of(const RunSpec& run) const { return models.at({run.model, run.refine}); }
 };
@@ -58,8 +62,12 @@ struct Plan {
 // model, or mu = 0, with the first cone-edge count only (the others would repeat it). Throws
 // InputError naming the model for a file that cannot be read, an m larger than its candidates (an
 // m of the sweep's list is skipped for that model and named in `skipped`, unless no model can
-// take any) or a candidate beyond its elements.
-Plan plan_runs(const SweepSpec& spec, const SolverList& solvers);
+// take any) or a candidate beyond its elements. Under UnreadableModels::skip (sweep
+// --skip-unreadable) a model file that cannot be read is left out and named in `unreadable`,
+// unless no model can be read, which is refused naming the first.
+enum class UnreadableModels { refuse, skip };
+Plan plan_runs(const SweepSpec& spec, const SolverList& solvers,
+               UnreadableModels unreadable = UnreadableModels::refuse);
 
 // The canonical text of a run's case and settings (those that differ from the defaults of
 // `entry`, its solver), which its id hashes.

@@ -63,6 +63,7 @@ nlohmann::json new_experiment(const SweepSpec& spec, const Plan& plan, const Swe
   experiment["shard"] = {{"index", options.shard}, {"count", options.shards}};
   experiment["plan_runs"] = plan.runs.size();
   if (!plan.skipped.empty()) experiment["skipped"] = plan.skipped;  // cases a model is too small for
+  if (!plan.unreadable.empty()) experiment["unreadable_models"] = plan.unreadable;
   experiment["shard_runs"] = shard_runs;
   experiment["seeds"] = spec.seeds;
   experiment["limits"] = limits_json(spec.limits);

@@ -104,6 +104,7 @@ def sweep(
     *,
     jobs: int = 0,
     resume: bool = False,
+    skip_unreadable: bool = False,
     progress: Optional[Callable[[Dict[str, Any]], Any]] = None,
     as_dicts: bool = False,
 ) -> Any: ...  # a pandas.DataFrame when pandas is installed, else List[Dict[str, Any]]

@@ -495,12 +495,15 @@ Docs make_docs(const nlohmann::json& solvers) {
       "solvers() -> dict: `holdfast solvers --json`: every solver with its settings and the limits it\n"
       "honours, and the declarations of the case, run and limit settings.\n";
   docs.sweep =
-      "sweep(config, output, *, jobs=0, resume=False, progress=None) -> rows: `holdfast sweep CONFIG\n"
-      "--output DIR --jobs N [--resume]`. `config` is a TOML file (bench/configs/README.md) or a dict\n"
-      "of the same fields (model paths relative to its \"root\", by default the current folder).\n"
-      "Returns the rows of the run log (read_runs(output)). progress=callable receives dicts (done,\n"
-      "total, ran, failed, elapsed, text). Ctrl-C stops the runs and raises KeyboardInterrupt; the\n"
-      "finished rows are kept (resume=True continues).\n";
+      "sweep(config, output, *, jobs=0, resume=False, skip_unreadable=False, progress=None) -> rows:\n"
+      "`holdfast sweep CONFIG --output DIR --jobs N [--resume] [--skip-unreadable]`. `config` is a TOML\n"
+      "file (bench/configs/README.md) or a dict of the same fields (model paths relative to its \"root\",\n"
+      "by default the current folder). Returns the rows of the run log (read_runs(output)).\n"
+      "progress=callable receives dicts (done, total, ran, failed, elapsed, text). Ctrl-C stops the\n"
+      "runs and raises KeyboardInterrupt; the finished rows are kept (resume=True continues).\n"
+      "skip_unreadable=True runs without the models whose file cannot be read, a UserWarning naming\n"
+      "each (as m values a model is too small for are); otherwise such a file raises OSError or\n"
+      "ValueError before any run.\n";
   docs.read_runs =
       "read_runs(run_dir) -> the rows of a sweep's run log (runs.jsonl), in run order, one dict per run\n"
       "with the columns of runs.csv (and starts): a pandas.DataFrame when pandas is installed, else a\n"

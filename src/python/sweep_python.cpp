@@ -141,7 +141,8 @@ std::string renamed(std::string message, const std::string& temporary) {
   return message;
 }
 
-py::object sweep(py::handle config, py::handle output, int jobs, bool resume, py::handle progress, bool as_dicts) {
+py::object sweep(py::handle config, py::handle output, int jobs, bool resume, bool skip_unreadable, py::handle progress,
+                 bool as_dicts) {
   if (jobs < 0 || jobs > 1024) throw py::value_error("--jobs must be from 0 to 1024");
   if (output.is_none()) throw py::value_error("--output DIR is required: the folder of the run log");
   harness::SweepOptions options;
@@ -208,10 +209,22 @@ py::object sweep(py::handle config, py::handle output, int jobs, bool resume, py
               options.config_text = text.str();
             }
             harness::validate(spec, solver_registry());
-            plan = harness::plan_runs(spec, solver_registry());
+            plan = harness::plan_runs(spec, solver_registry(), skip_unreadable ? harness::UnreadableModels::skip
+                                                                                : harness::UnreadableModels::refuse);
           });
         },
         /*file_errors=*/true);
+    // What the command line says on standard error, as warnings.
+    for (const auto& skipped : plan.skipped) {
+      if (PyErr_WarnEx(PyExc_UserWarning, ("sweep: skipped, too few elements: " + skipped).c_str(), 1) < 0) {
+        throw py::error_already_set();
+      }
+    }
+    for (const auto& unreadable : plan.unreadable) {
+      if (PyErr_WarnEx(PyExc_UserWarning, ("sweep: skipped, cannot be read: " + unreadable).c_str(), 1) < 0) {
+        throw py::error_already_set();
+      }
+    }
     with_input_errors([&] { watch.run([&] { outcome = harness::run_sweep(spec, plan, options); }); },
                       /*file_errors=*/false);
   } catch (py::error_already_set& error) {
@@ -234,7 +247,8 @@ py::object sweep(py::handle config, py::handle output, int jobs, bool resume, py
 
 void define_sweep(py::module_& module, const Docs& docs) {
   module.def("sweep", &sweep, py::arg("config"), py::arg("output") = py::none(), py::kw_only(), py::arg("jobs") = 0,
-             py::arg("resume") = false, py::arg("progress") = py::none(), py::arg("as_dicts") = false,
+             py::arg("resume") = false, py::arg("skip_unreadable") = false, py::arg("progress") = py::none(),
+             py::arg("as_dicts") = false,
              docs.sweep.c_str());
   module.def("read_runs", &read_runs, py::arg("run_dir"), py::kw_only(), py::arg("as_dicts") = false,
              docs.read_runs.c_str());

@@ -130,3 +130,15 @@ def test_an_unreadable_task_file_raises_os_error(tmp_path):
     bad.write_text("1 2\n")
     with pytest.raises(ValueError, match="bad-task.txt:1"):
         holdfast.sweep(dict(CONFIG, root=ROOT, task=str(bad)), output=tmp_path / "c")
+
+
+def test_skip_unreadable_runs_the_readable_models_with_a_warning(tmp_path):
+    bad = tmp_path / "bad.xy"
+    bad.write_text("0 0\n1 0\n1 x\n0 1\n")
+    config = {"model": [{"path": f"{ROOT}/datasets/square.xy"}, {"path": str(bad)}], "points": [3], "mu": [0.5],
+              "solver": [{"id": "exhaustive"}]}
+    with pytest.raises(ValueError, match="bad.xy:3"):
+        holdfast.sweep(config, output=tmp_path / "a")
+    with pytest.warns(UserWarning, match="cannot be read: .*bad.xy:3"):
+        rows = holdfast.sweep(config, output=tmp_path / "b", skip_unreadable=True, as_dicts=True)
+    assert [row["status"] for row in rows] == ["proved-optimal"]
