@@ -724,6 +724,23 @@ TEST(CliSearch, SolverSettingsAreTypedAndRunSettingsPrinted) {
       << text.out;
 }
 
+// Standard error here is a pipe, as in a Slurm log: no progress unless --progress asks for it, and
+// then whole lines (no carriage returns redrawing one), each naming the program.
+TEST(CliSearch, ProgressComesAsLinesWhenAskedForOffATerminal) {
+  const std::vector<std::string> search = {"search", dataset("pawn-1248.off"), "--refine", "2", "--points", "7",
+                                           "--threads", "1", "--time-limit", "1.5", "--json"};
+  std::vector<std::string> asked = search;
+  asked.push_back("--progress");
+  const CliRun logged = run_cli(asked);
+  ASSERT_EQ(logged.status, 0) << logged.err;
+  EXPECT_EQ(logged.err.rfind("holdfast: swap: ", 0), 0u) << logged.err;
+  EXPECT_EQ(logged.err.back(), '\n');
+  EXPECT_EQ(logged.err.find('\r'), std::string::npos);
+  const CliRun silent = run_cli(search);
+  ASSERT_EQ(silent.status, 0) << silent.err;
+  EXPECT_EQ(silent.err, "");
+}
+
 TEST(CliSearch, ExhaustiveAgreesOnTheSquare) {
   const json result = run_json({"search", dataset("square.xy"), "--points", "4", "--mu", "0.5", "--solver",
                                 "exhaustive", "--json"});

@@ -81,6 +81,7 @@ struct SearchOptions {
   ParamMap run_settings;
   ParamMap limit_settings;  // parsed by Termination::declaration()
   bool quiet = false;
+  bool progress = false;  // --progress: lines of progress also when standard error is no terminal
   bool verify = false;  // also run the LP check on the result's set
   bool polish = false;  // polish the solver's result (solvers/polish), with the polish-* settings
 };

@@ -2,35 +2,47 @@
 
 #include <unistd.h>
 
-#include <cstdio>
+#include <string>
 
 namespace holdfast::cli {
 
-ProgressLine::ProgressLine(bool enabled)
-    : enabled_(enabled), start_(std::chrono::steady_clock::now()), last_(start_) {}
+std::string progress_flag_help() {
+  return "a line of progress every " + std::to_string(kLogSeconds) +
+         " s on standard error also when it is not a terminal (a Slurm log, a pipe)";
+}
+
+ProgressLine::Mode ProgressLine::mode(bool quiet, bool forced) {
+  if (quiet) return Mode::off;
+  if (stderr_is_terminal()) return Mode::redrawn;
+  return forced ? Mode::logged : Mode::off;
+}
+
+ProgressLine::ProgressLine(Mode mode, std::ostream& out)
+    : mode_(mode), out_(out), start_(std::chrono::steady_clock::now()), last_(start_) {}
 
 ProgressLine::~ProgressLine() { finish(); }
 
 bool ProgressLine::stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 void ProgressLine::update(const std::string& line) {
-  if (!enabled_) return;
+  if (mode_ == Mode::off) return;
   std::lock_guard<std::mutex> lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
-  if (now - start_ < std::chrono::seconds(1) || (shown_ && now - last_ < std::chrono::milliseconds(100))) return;
+  const auto interval = mode_ == Mode::redrawn ? std::chrono::milliseconds(100) : std::chrono::seconds(kLogSeconds);
+  if (now - start_ < std::chrono::seconds(1) || (shown_ && now - last_ < interval)) return;
   last_ = now;
   shown_ = true;
-  std::fprintf(stderr, "\r\033[K%s", line.c_str());
-  std::fflush(stderr);
+  if (mode_ == Mode::redrawn) {
+    out_ << "\r\033[K" << line << std::flush;
+  } else {
+    out_ << "holdfast: " << line << std::endl;
+  }
 }
 
 void ProgressLine::finish() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (shown_) {
-    std::fprintf(stderr, "\r\033[K");
-    std::fflush(stderr);
-    shown_ = false;
-  }
+  if (shown_ && mode_ == Mode::redrawn) out_ << "\r\033[K" << std::flush;
+  shown_ = false;
 }
 
 }  // namespace holdfast::cli

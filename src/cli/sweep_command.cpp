@@ -152,7 +152,7 @@ int check_command(const SweepCommandOptions& options, std::ostream& out, std::os
   if (!options.config.empty() || any_content_flag(options.flags) || options.resume || !options.shard.empty() ||
       !options.output.empty()) {
     throw std::invalid_argument("--check runs the rows of its table: it takes no config, sweep flags, --resume, "
-                                "--shard or --output (only --root, --jobs, --check-max-seconds, --refresh, --quiet)");
+                                "--shard or --output (only --root, --jobs, --check-max-seconds, --refresh, --quiet, --progress)");
   }
   CheckOptions check;
   check.table = options.check;
@@ -162,7 +162,7 @@ int check_command(const SweepCommandOptions& options, std::ostream& out, std::os
   check.refresh = options.refresh;
   InterruptGuard interrupt_guard;
   check.cancel = InterruptGuard::flag();
-  ProgressLine progress(!options.quiet && ProgressLine::stderr_is_terminal());
+  ProgressLine progress(ProgressLine::mode(options.quiet, options.progress), err);
   check.on_progress = [&](const SweepProgress& state) { progress.update("check: " + progress_text(state)); };
   const CheckOutcome outcome = check_regression(check);
   progress.finish();
@@ -200,6 +200,7 @@ HarnessCommands::HarnessCommands(CLI::App& app)
   sweep_->add_flag("--resume", sweep.resume, "continue the sweep in --output: runs recorded there are not run again")
       ->group(running);
   sweep_->add_flag("--quiet", sweep.quiet, "no progress line on standard error")->group(running);
+  sweep_->add_flag("--progress", sweep.progress, progress_flag_help())->group(running);
   sweep_->add_flag("--skip-unreadable", sweep.skip_unreadable,
                    "run without the models whose file cannot be read (a corrupt scan among thousands), naming each "
                    "on standard error and in experiment.json's unreadable_models; without it such a file is refused "
@@ -243,6 +244,7 @@ HarnessCommands::HarnessCommands(CLI::App& app)
       ->capture_default_str();
   recommend_->add_flag("--json", recommend.json, "print one JSON object on standard output");
   recommend_->add_flag("--quiet", recommend.quiet, "no progress line on standard error");
+  recommend_->add_flag("--progress", recommend.progress, progress_flag_help());
 }
 
 bool HarnessCommands::parsed() const { return sweep_->parsed() || recommend_->parsed(); }
@@ -275,7 +277,7 @@ int sweep_command(const SweepCommandOptions& options, const std::vector<std::str
 
   InterruptGuard interrupt_guard;
   run.cancel = InterruptGuard::flag();
-  ProgressLine progress(!options.quiet && ProgressLine::stderr_is_terminal());
+  ProgressLine progress(ProgressLine::mode(options.quiet, options.progress), err);
   run.on_progress = [&](const SweepProgress& state) { progress.update("sweep: " + progress_text(state)); };
   const auto started = std::chrono::steady_clock::now();
   const SweepOutcome outcome = run_sweep(spec, plan, run);
@@ -364,7 +366,7 @@ int recommend_command(const RecommendOptions& options, std::ostream& out, std::o
   validate(spec, solver_registry());
 
   InterruptGuard interrupt_guard;
-  ProgressLine progress(!options.quiet && ProgressLine::stderr_is_terminal());
+  ProgressLine progress(ProgressLine::mode(options.quiet, options.progress), err);
   const RecommendOutcome outcome = recommend(spec, options.target, options.jobs, InterruptGuard::flag(),
                                              [&](const SweepProgress& state) { progress.update("recommend: " + progress_text(state)); });
   progress.finish();

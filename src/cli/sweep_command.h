@@ -26,6 +26,7 @@ struct SweepCommandOptions {
   std::string root = ".";
   std::string output;
   bool quiet = false;
+  bool progress = false;  // --progress
   bool skip_unreadable = false;  // --skip-unreadable
   // sweep merge
   std::vector<std::string> merge_dirs;
@@ -40,6 +41,7 @@ struct RecommendOptions {
   int jobs = 1;
   bool json = false;
   bool quiet = false;
+  bool progress = false;  // --progress
 };
 
 // The subcommands, added to the program's parser; run() runs the one that was parsed.
