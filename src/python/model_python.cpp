@@ -120,6 +120,11 @@ std::string model_repr(const PyModel& model) {
 
 py::array_t<double, py::array::c_style | py::array::forcecast> rows_of_numbers(py::handle object, const char* what,
                                                                                int columns) {
+  // forcecast would drop an imaginary part with only numpy's ComplexWarning.
+  if (py::isinstance<py::array>(object) && py::reinterpret_borrow<py::array>(object).dtype().kind() == 'c') {
+    throw py::value_error(std::string(what) + ": expected real numbers, got an array of " +
+                          py::str(py::reinterpret_borrow<py::array>(object).dtype()).cast<std::string>());
+  }
   auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(object);
   if (!array) {
     PyErr_Clear();

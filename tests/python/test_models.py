@@ -105,6 +105,15 @@ def test_trimesh_style_arrays_are_accepted():
         assert result["elements"] == reference["elements"]
 
 
+def test_complex_coordinates_are_refused():
+    loaded = holdfast.load_model([m for m in MODELS if m.endswith("cube.off")][0])
+    with pytest.raises(ValueError, match="vertices: expected real numbers, got an array of complex128"):
+        holdfast.Model(vertices=loaded.vertices + 0j, faces=loaded.faces)
+    square = holdfast.load_model([m for m in MODELS if m.endswith("square.xy")][0])
+    with pytest.raises(ValueError, match="contour: expected real numbers"):
+        holdfast.Model(contour=np.asarray(square.vertices, dtype=np.complex64))
+
+
 def test_float_faces_are_refused():
     loaded = holdfast.load_model([m for m in MODELS if m.endswith("cube.off")][0])
     with pytest.raises(ValueError, match="faces: expected integers"):
