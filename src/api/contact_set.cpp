@@ -6,6 +6,7 @@
 #include <holdfast/result_json.h>
 
 #include <holdfast/element_ids.h>
+#include <holdfast/errors.h>
 
 namespace holdfast::api {
 namespace {
@@ -46,10 +47,18 @@ ContactSet pose_set(const ModelSource& source, const CaseSettings& settings, std
   ContactSet set = resolved(source, settings);
   set.by_elements = false;
   set.contacts_file = contacts_file;
-  if (lines.empty()) {
-    for (std::size_t i = 0; i < contacts.size(); ++i) lines.push_back(static_cast<long>(i + 1));
+  if (!contacts_file.empty() || !lines.empty()) {
+    check_contacts_on_surface(set.model(), contacts, contacts_file.empty() ? "contacts" : contacts_file, lines);
+  } else {
+    // Contacts given as an array (Python, JSON) are named by their index in it: "contacts[3]: ...".
+    std::vector<long> indices(contacts.size());
+    for (std::size_t i = 0; i < contacts.size(); ++i) indices[i] = static_cast<long>(i + 1);
+    try {
+      check_contacts_on_surface(set.model(), contacts, "contacts", indices);
+    } catch (const InputError& error) {
+      throw InputError("contacts[" + std::to_string(error.line() - 1) + "]: " + error.problem());
+    }
   }
-  check_contacts_on_surface(set.model(), contacts, contacts_file.empty() ? "contacts" : contacts_file, lines);
   set.contacts = std::move(contacts);
   build_table(set);
   return set;

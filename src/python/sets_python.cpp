@@ -85,7 +85,7 @@ std::vector<int> ids_of(py::handle object, const char* flag) {
 // reader from a temporary CSV of every digit (%.17g reads back exactly): the normals are then
 // normalised by the very code the CLI's --contacts runs, to the last bit (the same normalisation
 // compiled into this module gave other last bits), with its checks. Its messages name the
-// contacts as the library does for contacts without a file: "contacts:ROW: ...".
+// contacts by their row, from 0: "contacts[ROW]: ...".
 std::vector<Contact> contacts_of(py::handle points, py::handle normals, int dimension) {
   if (normals.is_none()) {
     // One n x 2d array, each row the point, then the inward normal: a result's contacts_array.
@@ -113,7 +113,7 @@ std::vector<Contact> contacts_of(py::handle points, py::handle normals, int dime
     for (int k = 0; k < 2 * dimension; ++k) {
       const double value = k < dimension ? p.at(i, k) : n.at(i, k - dimension);
       if (!std::isfinite(value)) {
-        throw py::value_error("contacts:" + std::to_string(i + 1) + ": coordinates must be finite numbers");
+        throw py::value_error("contacts[" + std::to_string(i) + "]: coordinates must be finite numbers");
       }
       std::snprintf(number, sizeof number, "%.17g", value);
       text += (k > 0 ? "," : "") + std::string(number);
@@ -136,6 +136,8 @@ std::vector<Contact> contacts_of(py::handle points, py::handle normals, int dime
   try {
     return read_contacts(path, dimension);
   } catch (const InputError& error) {
+    // The file's line is the array's row, from 0 as numpy counts: "contacts[3]: ...".
+    if (error.line() > 0) throw py::value_error("contacts[" + std::to_string(error.line() - 1) + "]: " + error.problem());
     std::string message = error.what();
     if (const auto at = message.find(path); at != std::string::npos) message.replace(at, std::strlen(path), "contacts");
     throw py::value_error(message);

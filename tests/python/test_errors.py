@@ -142,9 +142,10 @@ def test_contacts_off_the_surface_are_refused(tmp_path, cli_error):
     cli_line = cli_error("evaluate", dataset("cube.off"), "--contacts", csv)
     with pytest.raises(ValueError) as raised:
         holdfast.evaluate_contacts(model, points, normals)
-    # The same line, the contacts named "contacts" (the row is the file's line: no header)
-    assert str(raised.value) == cli_line.replace(str(csv), "contacts")
-    with pytest.raises(ValueError, match=r"^contacts:1: the contact normal is zero$"):
+    # The same problem, the contact named by its row from 0 (row 0 is the file's line 1)
+    assert str(raised.value) == cli_line.replace(str(csv) + ":1: ", "contacts[0]: ")
+    assert str(raised.value).startswith("contacts[0]: the contact is ")
+    with pytest.raises(ValueError, match=r"^contacts\[0\]: the contact normal is zero$"):
         holdfast.evaluate_contacts(model, model.centres[:3], np.zeros((3, 3)))
     with pytest.raises(ValueError, match="points and normals"):
         holdfast.evaluate_contacts(model, model.centres[:3], model.normals[:2])
