@@ -303,3 +303,18 @@ TEST(ReportSummary, ASweepSkipsTheCasesAModelIsTooSmallFor) {
                             "7", "--quiet", "--output", dir + "/none"},
                            {"m = 7 exceeds the 3 elements"});
 }
+
+// A model whose every run failed (an open mesh swept without --allow-open) has no Q1 to show:
+// its row says so with dashes, not with a 0 that would read as "not force closure".
+TEST(ReportSummary, ACaseWhoseRunsAllFailedShowsNoQ1) {
+  const std::string dir = temp_dir();
+  const std::string open = dir + "/open.off";
+  write_text(open, "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n");
+  const auto run = run_cli({"sweep", "--model", dataset("square.xy"), "--model", open, "--points", "3", "--mu", "0.5",
+                            "--solver", "exhaustive", "--quiet", "--output", dir + "/run"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  ASSERT_EQ(run_cli({"report", dir + "/run", "-o", dir + "/report", "--no-figures"}).status, 0);
+  const std::string summary = read_text(dir + "/report/summary.md");
+  EXPECT_TRUE(contains(summary, "| 3 | 0.5 | 0 (1 failed) | — | — | — |")) << summary;
+  EXPECT_FALSE(contains(summary, "| 0 (1 failed) | 0 |")) << summary;
+}

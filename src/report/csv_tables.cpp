@@ -34,7 +34,7 @@ std::string labels_csv(const std::vector<LabelRow>& labels) {
   if (task) header.insert(header.end() - 1, "task_factor_best");
   std::string text = csv(header);
   for (const auto& r : labels) {
-    const bool any = r.runs > 0;
+    const bool any = r.runs > 0;  // runs counts the runs that finished
     std::vector<std::string> fields = {
         r.model_label, r.label, r.solver, std::to_string(r.points), number(r.mu), std::to_string(r.runs),
         std::to_string(r.failed), any ? number(r.q1_best) : "", any ? number(r.q1_median) : "",

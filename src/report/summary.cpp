@@ -229,11 +229,13 @@ std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* 
     md += "| m | mu | runs | best Q1 | median Q1 | worst Q1 | best known | median gap | median evaluations | median "
           "seconds |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const LabelRow* row : rows) {
+      // No run that finished: no Q1 to show (a 0 would read as "not force closure").
+      const auto measured = [&](double value) { return row->runs > 0 ? short_number(value) : std::string("—"); };
       md += fmt::format("| {} | {} | {}{} | {} | {} | {} | {} | {} | {} | {} |\n", row->points, short_number(row->mu),
                         row->runs, row->failed ? fmt::format(" ({} failed)", row->failed) : "",
-                        short_number(row->q1_best), short_number(row->q1_median), short_number(row->q1_worst),
+                        measured(row->q1_best), measured(row->q1_median), measured(row->q1_worst),
                         short_number(row->best_known_q1), row->gap_median ? percent(*row->gap_median) : "—",
-                        short_number(row->evaluations_median), short_number(row->seconds_median));
+                        measured(row->evaluations_median), measured(row->seconds_median));
     }
   }
 
