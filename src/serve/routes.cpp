@@ -11,6 +11,7 @@
 #include <holdfast/element_graph.h>
 #include <holdfast/errors.h>
 #include <holdfast/model.h>
+#include <holdfast/parallel.h>
 
 #include <fmt/format.h>
 #include <httplib.h>
@@ -203,6 +204,11 @@ SearchBody checked_search(Services& services, const json& body, bool needs_point
   SearchBody search{services.models.get(required_text(body, "model"), body_refine(body)), to_request(body, {"model", "refine"}), {}};
   if (needs_points && !search.settings.count("points")) throw std::invalid_argument("--points is required");
   search.parsed = api::parse_search_request(search.settings);
+  // Callers share the server's cores: a search takes at most one thread per core it may run on.
+  if (const int cores = thread_count(0); search.parsed.run.threads > cores) {
+    throw std::invalid_argument(fmt::format("--threads: at most {} on this server (its cores), got {}", cores,
+                                            search.parsed.run.threads));
+  }
   return search;
 }
 

@@ -4,6 +4,8 @@
 // names in every message, and query parameters that are required or bounded.
 #include "serve_test_support.h"
 
+#include <holdfast/parallel.h>
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -160,6 +162,20 @@ TEST_F(ServeRequests, AModelViewNamesTheSettingsItRefuses) {
   auto http = client();
   EXPECT_EQ(get(http, "/api/models/square.xy").body["inapplicable_settings"], json{"cone-edges"});
   EXPECT_EQ(get(http, "/api/models/pawn-1248.off").body["inapplicable_settings"], json::array());
+}
+
+// A caller shares the server's cores: a search asks for at most one thread per core.
+TEST_F(ServeRequests, ASearchTakesAtMostOneThreadPerCore) {
+  auto http = client();
+  const int cores = thread_count(0);
+  const json body = {{"model", "square.xy"}, {"points", 3}, {"threads", cores + 1}};
+  const Answer refused = post(http, "/api/search", body);
+  EXPECT_EQ(refused.status, 400);
+  EXPECT_EQ(refused.body.value("error", ""), "--threads: at most " + std::to_string(cores) +
+                                                 " on this server (its cores), got " + std::to_string(cores + 1));
+  EXPECT_EQ(post(http, "/api/search/check", body).body.value("accepted", true), false);
+  const Answer taken = post(http, "/api/search", json{{"model", "square.xy"}, {"points", 3}, {"threads", cores}});
+  EXPECT_EQ(taken.status, 200) << taken.body.dump();
 }
 
 }  // namespace
