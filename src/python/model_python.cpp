@@ -31,7 +31,14 @@ Model built(Build build) {
   }
 }
 
-PyModel model_from_arrays(py::object vertices, py::object faces, py::object contour, py::object name) {
+PyModel model_from_arrays(py::object vertices, py::object faces, py::object contour, py::object name,
+                          py::kwargs others) {
+  // Named here, not in pybind11's list of signatures (which repeats the arrays given, in full).
+  for (const auto& item : others) {
+    throw py::type_error("Model() takes vertices=, faces=, contour= and name=, not " +
+                         py::str(item.first).cast<std::string>() +
+                         "=: settings go to the calls (evaluate, search, ...), e.g. search(model, allow_open=True)");
+  }
   const std::string label = name.is_none() ? std::string("<arrays>") : py::str(name).cast<std::string>();
   if (!contour.is_none()) {
     if (!vertices.is_none() || !faces.is_none()) {

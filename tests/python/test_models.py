@@ -105,6 +105,13 @@ def test_trimesh_style_arrays_are_accepted():
         assert result["elements"] == reference["elements"]
 
 
+def test_a_setting_given_to_model_is_named():
+    loaded = holdfast.load_model([m for m in MODELS if m.endswith("cube.off")][0])
+    with pytest.raises(TypeError, match=r"^Model\(\) takes vertices=, faces=, contour= and name=, not allow_open=") as raised:
+        holdfast.Model(vertices=loaded.vertices, faces=loaded.faces, allow_open=True)
+    assert "array" not in str(raised.value)
+
+
 def test_complex_coordinates_are_refused():
     loaded = holdfast.load_model([m for m in MODELS if m.endswith("cube.off")][0])
     with pytest.raises(ValueError, match="vertices: expected real numbers, got an array of complex128"):
