@@ -249,6 +249,32 @@ TEST(HarnessCli, SkipUnreadableRunsTheModelsThatCanBeRead) {
   EXPECT_FALSE(fs::exists(dir + "/alone/runs.csv"));
 }
 
+// What --skip-unreadable must not do: give shards plans that depend on their node's files, or
+// let a resume drop the rows of a model an earlier session could read.
+TEST(HarnessCli, SkipUnreadableLosesNoRecordedRun) {
+  const std::string dir = temp_dir();
+  const std::string second = dir + "/second.xy";
+  write_text(second, "0 0\n2 0\n2 1\n0 1\n");
+  const std::vector<std::string> sweep = {"sweep", "--model", dataset("square.xy"), "--model", second, "--points", "3",
+                                          "--mu", "0.5", "--solver", "exhaustive", "--quiet", "--skip-unreadable"};
+  std::vector<std::string> sharded = sweep;
+  for (const char* arg : {"--shard", "1/2", "--output", "unused"}) sharded.push_back(arg);
+  const auto refused = run_cli(sharded);
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_TRUE(contains(refused.err, "--skip-unreadable with --shard")) << refused.err;
+  std::vector<std::string> first = sweep;
+  for (const std::string arg : {std::string("--output"), dir + "/run"}) first.push_back(arg);
+  ASSERT_EQ(run_cli(first).status, 0);
+  ASSERT_EQ(read_run_log(dir + "/run").rows.size(), 2u);
+  write_text(second, "not a contour\n");
+  std::vector<std::string> resumed = first;
+  resumed.push_back("--resume");
+  const auto resume = run_cli(resumed);
+  EXPECT_EQ(resume.status, 2);
+  EXPECT_TRUE(contains(resume.err, "holds 1 runs of " + second + ", which cannot be read now")) << resume.err;
+  EXPECT_EQ(read_run_log(dir + "/run").rows.size(), 2u);
+}
+
 TEST(HarnessConfig, TheNamedConfigsAreValidAndPlanTheirRuns) {
   for (const std::string name : {"smoke", "optimum", "paper", "paper-all-elements", "regression"}) {
     const std::string path = source_path("bench/configs/" + name + ".toml");

@@ -317,7 +317,7 @@ TEST(Settings, FlagsAreOnOrOff) {
 TEST(Settings, TheDeclarationSaysWhichValuesNameAFile) {
   const std::vector<Setting> settings = CaseSettings::settings();
   const auto naming = [&](const ParamMap& given) {
-    const Setting* setting = file_naming_setting(given, settings);
+    const auto setting = setting_reading_a_file(given, settings);
     return setting ? setting->name : std::string();
   };
   EXPECT_EQ(naming({{"task", "/etc/passwd"}}), "task");
@@ -325,7 +325,7 @@ TEST(Settings, TheDeclarationSaysWhichValuesNameAFile) {
   EXPECT_EQ(naming({{"task", "0,-1,0;1,0,0"}, {"candidates", "1,2,3"}}), "");
   EXPECT_EQ(naming({{"task", "none"}, {"candidates", "all"}, {"measure", "q1"}}), "");
   for (const auto& setting : settings) {
-    if (setting.names_file) {
+    if (setting.reads_file) {
       EXPECT_FALSE(setting.inline_form.empty()) << setting.name;
     }
   }

@@ -149,8 +149,7 @@ void add_search_options(CLI::App& command, SearchOptions& search) {
   command.remove_option(command.get_option("--json"));
   command.add_flag("--json", search.model.json, json_help)->group("output");
   command.add_flag("--quiet", search.quiet, "no progress line on standard error")->group("output");
-  command.add_flag("--progress", search.progress, progress_flag_help())
-      ->group("output");
+  command.add_flag("--progress", search.progress, progress_flag_help())->group("output")->excludes("--quiet");
   add_verify_flag(command, search.verify);
   command.get_option("--verify")->group("output");
   add_contacts_out_option(command, search.contacts_out);

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <iostream>
 #include <string>
 
 namespace holdfast::cli {
@@ -11,9 +12,9 @@ std::string progress_flag_help() {
          " s on standard error also when it is not a terminal (a Slurm log, a pipe)";
 }
 
-ProgressLine::Mode ProgressLine::mode(bool quiet, bool forced) {
+ProgressLine::Mode ProgressLine::mode(bool quiet, bool forced, const std::ostream& out) {
   if (quiet) return Mode::off;
-  if (stderr_is_terminal()) return Mode::redrawn;
+  if (&out == &std::cerr && stderr_is_terminal()) return Mode::redrawn;
   return forced ? Mode::logged : Mode::off;
 }
 

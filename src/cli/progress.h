@@ -17,8 +17,9 @@ std::string progress_flag_help();
 class ProgressLine {
  public:
   enum class Mode { off, redrawn, logged };
-  // off under --quiet; redrawn on a terminal; logged with --progress elsewhere, else off.
-  static Mode mode(bool quiet, bool forced);
+  // off under --quiet; redrawn when `out` is standard error and that is a terminal; logged with
+  // --progress otherwise (a Slurm log, a pipe, a test's stream), else off.
+  static Mode mode(bool quiet, bool forced, const std::ostream& out);
   // Writes to `out`: standard error (std::cerr) in the program, a test's stream in a test.
   ProgressLine(Mode mode, std::ostream& out);
   ~ProgressLine();

@@ -218,7 +218,7 @@ int search_command(const SearchOptions& options, std::ostream& out, std::ostream
   const Model& model = *source.model;
   refuse_wrong_dimension(options.pictures, model);
 
-  ProgressLine progress(ProgressLine::mode(options.quiet, options.progress), err);
+  ProgressLine progress(ProgressLine::mode(options.quiet, options.progress, err), err);
   api::RunCallbacks callbacks;
   callbacks.progress = [&progress](const Progress& event) { progress.update(progress_line(event)); };
   callbacks.cancel = InterruptGuard::flag();

@@ -150,9 +150,10 @@ void print_sweep_summary(std::ostream& out, const SweepOutcome& outcome, const s
 
 int check_command(const SweepCommandOptions& options, std::ostream& out, std::ostream& err) {
   if (!options.config.empty() || any_content_flag(options.flags) || options.resume || !options.shard.empty() ||
-      !options.output.empty()) {
+      !options.output.empty() || options.skip_unreadable) {
     throw std::invalid_argument("--check runs the rows of its table: it takes no config, sweep flags, --resume, "
-                                "--shard or --output (only --root, --jobs, --check-max-seconds, --refresh, --quiet, --progress)");
+                                "--shard, --skip-unreadable or --output (only --root, --jobs, --check-max-seconds, "
+                                "--refresh, --quiet, --progress)");
   }
   CheckOptions check;
   check.table = options.check;
@@ -162,7 +163,7 @@ int check_command(const SweepCommandOptions& options, std::ostream& out, std::os
   check.refresh = options.refresh;
   InterruptGuard interrupt_guard;
   check.cancel = InterruptGuard::flag();
-  ProgressLine progress(ProgressLine::mode(options.quiet, options.progress), err);
+  ProgressLine progress(ProgressLine::mode(options.quiet, options.progress, err), err);
   check.on_progress = [&](const SweepProgress& state) { progress.update("check: " + progress_text(state)); };
   const CheckOutcome outcome = check_regression(check);
   progress.finish();
@@ -200,7 +201,7 @@ HarnessCommands::HarnessCommands(CLI::App& app)
   sweep_->add_flag("--resume", sweep.resume, "continue the sweep in --output: runs recorded there are not run again")
       ->group(running);
   sweep_->add_flag("--quiet", sweep.quiet, "no progress line on standard error")->group(running);
-  sweep_->add_flag("--progress", sweep.progress, progress_flag_help())->group(running);
+  sweep_->add_flag("--progress", sweep.progress, progress_flag_help())->group(running)->excludes("--quiet");
   sweep_->add_flag("--skip-unreadable", sweep.skip_unreadable,
                    "run without the models whose file cannot be read (a corrupt scan among thousands), naming each "
                    "on standard error and in experiment.json's unreadable_models; without it such a file is refused "
@@ -244,7 +245,7 @@ HarnessCommands::HarnessCommands(CLI::App& app)
       ->capture_default_str();
   recommend_->add_flag("--json", recommend.json, "print one JSON object on standard output");
   recommend_->add_flag("--quiet", recommend.quiet, "no progress line on standard error");
-  recommend_->add_flag("--progress", recommend.progress, progress_flag_help());
+  recommend_->add_flag("--progress", recommend.progress, progress_flag_help())->excludes("--quiet");
 }
 
 bool HarnessCommands::parsed() const { return sweep_->parsed() || recommend_->parsed(); }
@@ -266,18 +267,22 @@ int sweep_command(const SweepCommandOptions& options, const std::vector<std::str
   run.jobs = options.jobs;
   run.resume = options.resume;
   if (!options.shard.empty()) std::tie(run.shard, run.shards) = parse_shard(options.shard);
+  if (options.skip_unreadable && !options.shard.empty()) {
+    throw std::invalid_argument("--skip-unreadable with --shard: each shard's runs would depend on which files its "
+                                "node can read; make every model readable, or leave it out of the config");
+  }
 
   // Everything is checked, and every model read, before the first run.
   const SweepSpec spec = sweep_to_run(options, run.config_text);
   const Plan plan =
       plan_runs(spec, solver_registry(), options.skip_unreadable ? UnreadableModels::skip : UnreadableModels::refuse);
   for (const auto& skipped : plan.skipped) err << "holdfast: sweep: skipped, too few elements: " << skipped << '\n';
-  for (const auto& unreadable : plan.unreadable) err << "holdfast: sweep: skipped, cannot be read: " << unreadable << '\n';
+  for (const auto& unreadable : plan.unreadable) err << "holdfast: sweep: skipped, cannot be read: " << unreadable.error << '\n';
   run.invocation = {{"command_line", command_line}, {"folder", fs::current_path().string()}};
 
   InterruptGuard interrupt_guard;
   run.cancel = InterruptGuard::flag();
-  ProgressLine progress(ProgressLine::mode(options.quiet, options.progress), err);
+  ProgressLine progress(ProgressLine::mode(options.quiet, options.progress, err), err);
   run.on_progress = [&](const SweepProgress& state) { progress.update("sweep: " + progress_text(state)); };
   const auto started = std::chrono::steady_clock::now();
   const SweepOutcome outcome = run_sweep(spec, plan, run);
@@ -366,7 +371,7 @@ int recommend_command(const RecommendOptions& options, std::ostream& out, std::o
   validate(spec, solver_registry());
 
   InterruptGuard interrupt_guard;
-  ProgressLine progress(ProgressLine::mode(options.quiet, options.progress), err);
+  ProgressLine progress(ProgressLine::mode(options.quiet, options.progress, err), err);
   const RecommendOutcome outcome = recommend(spec, options.target, options.jobs, InterruptGuard::flag(),
                                              [&](const SweepProgress& state) { progress.update("recommend: " + progress_text(state)); });
   progress.finish();

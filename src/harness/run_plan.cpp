@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -62,30 +63,23 @@ std::string readable_path(const std::string& path) {
   return text;
 }
 
-// The model of `spec`, refined. When its file cannot be read and `unreadable` is given, null with
-// `unreadable` set to the file's error; otherwise that error is refused through the config.
-std::shared_ptr<const Model> load(const ModelSpec& spec, std::string* unreadable = nullptr) {
-  try {
-    std::optional<Model> read;
-    try {
-      read = load_model(readable_path(spec.path));
-    } catch (const InputError& error) {
-      if (!unreadable) throw;
-      *unreadable = error.what();
-      return nullptr;
-    }
-    const Model& model = *read;
-    const double factor = std::pow(model.dimension() == 2 ? 2.0 : 4.0, spec.refine);
-    if (model.element_count() * factor > 1e7) {
-      spec.origin_of("refine").refuse("refine " + std::to_string(spec.refine) + " would make " +
-                                      format_number(model.element_count() * factor) + " elements of " + spec.name +
-                                      " (at most 1e7)");
-    }
-    return std::make_shared<const Model>(refine(model, spec.refine));
-  } catch (const InputError& error) {
-    if (error.file() == spec.origin.file && !error.file().empty()) throw;  // already names the config
-    spec.origin_of("path").refuse(error.what());
+// Refuses, through the config's "path", what stopped the file of `spec` from being read (a
+// problem of the whole file as an UnreadableNamedFile: Python raises OSError when it cannot be
+// opened).
+[[noreturn]] void refuse_model_file(const ModelSpec& spec, const InputError& error) {
+  if (error.line() == 0 && !error.file().empty()) spec.origin_of("path").refuse_unreadable(error.what(), error.file());
+  spec.origin_of("path").refuse(error.what());
+}
+
+// `model` refined as `spec` says, refused past 1e7 elements.
+std::shared_ptr<const Model> refined(const ModelSpec& spec, const Model& model) {
+  const double factor = std::pow(model.dimension() == 2 ? 2.0 : 4.0, spec.refine);
+  if (model.element_count() * factor > 1e7) {
+    spec.origin_of("refine").refuse("refine " + std::to_string(spec.refine) + " would make " +
+                                    format_number(model.element_count() * factor) + " elements of " + spec.name +
+                                    " (at most 1e7)");
   }
+  return std::make_shared<const Model>(refine(model, spec.refine));
 }
 
 void check_candidates(const ModelSpec& spec, const Model& model) {
@@ -178,19 +172,28 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers, UnreadableModel
     for (std::size_t c_index = 0; c_index < grid.size(); ++c_index) mu_and_case.emplace_back(mu, c_index);
   }
   std::set<std::pair<std::string, int>> unread;
+  std::exception_ptr first_unread;  // refused after all when no model can be read
   for (const auto& model_spec : spec.models) {
     const std::pair<std::string, int> key{model_spec.name, model_spec.refine};
     if (unread.count(key)) continue;
     auto& model = plan.models[key];
     if (!model) {
-      std::string why;
-      model = load(model_spec, unreadable == UnreadableModels::skip ? &why : nullptr);
-      if (!model) {
+      std::optional<Model> read;
+      try {
+        read = load_model(readable_path(model_spec.path));
+      } catch (const InputError& error) {
+        try {
+          refuse_model_file(model_spec, error);
+        } catch (const InputError&) {
+          if (unreadable == UnreadableModels::refuse) throw;
+          if (!first_unread) first_unread = std::current_exception();
+        }
         plan.models.erase(key);
         unread.insert(key);
-        plan.unreadable.push_back(why);
+        plan.unreadable.push_back({model_spec.name, error.what()});
         continue;
       }
+      model = refined(model_spec, *read);
     }
     check_candidates(model_spec, *model);
     check_points(spec, model_spec, *model, model_spec.points ? *model_spec.points : spec.points, &plan.skipped);
@@ -248,9 +251,7 @@ Plan plan_runs(const SweepSpec& spec, const SolverList& solvers, UnreadableModel
     }
   }
   if (plan.runs.empty()) {  // no model read, or every m skipped: refused, naming the first
-    for (const auto& model_spec : spec.models) {
-      if (unread.count({model_spec.name, model_spec.refine})) load(model_spec);  // throws
-    }
+    if (first_unread) std::rethrow_exception(first_unread);
     for (const auto& model_spec : spec.models) {
       check_points(spec, model_spec, *plan.models.at({model_spec.name, model_spec.refine}),
                    model_spec.points ? *model_spec.points : spec.points, nullptr);

@@ -41,6 +41,9 @@ struct RunSpec {
   std::size_t unit = 0;  // what shards split: one run, or a whole warm-start chain
 };
 
+// What a sweep does with a model file it cannot read: refuse the sweep, or run without it.
+enum class UnreadableModels { refuse, skip };
+
 struct Plan {
   std::vector<RunSpec> runs;
   // The models read, by (name, refine).
@@ -52,7 +55,11 @@ struct Plan {
   // Under UnreadableModels::skip, the models whose file cannot be read (missing, or not a model:
   // "parts/005/part.off:1: expected an 'OFF' header"), which the sweep runs without, so that one
   // corrupt scan does not stop a dataset.
-  std::vector<std::string> unreadable;
+  struct Unreadable {
+    std::string model;  // as runs name it
+    std::string error;  // the file's own message: "parts/005/part.off:1: expected an 'OFF' header"
+  };
+  std::vector<Unreadable> unreadable;
 
   std::shared_ptr<const Model> model_of(const RunSpec& run) const { return models.at({run.model, run.refine}); }
 };
@@ -65,7 +72,6 @@ struct Plan {
 // take any) or a candidate beyond its elements. Under UnreadableModels::skip (sweep
 // --skip-unreadable) a model file that cannot be read is left out and named in `unreadable`,
 // unless no model can be read, which is refused naming the first.
-enum class UnreadableModels { refuse, skip };
 Plan plan_runs(const SweepSpec& spec, const SolverList& solvers,
                UnreadableModels unreadable = UnreadableModels::refuse);
 

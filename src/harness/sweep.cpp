@@ -63,7 +63,7 @@ nlohmann::json new_experiment(const SweepSpec& spec, const Plan& plan, const Swe
   experiment["shard"] = {{"index", options.shard}, {"count", options.shards}};
   experiment["plan_runs"] = plan.runs.size();
   if (!plan.skipped.empty()) experiment["skipped"] = plan.skipped;  // cases a model is too small for
-  if (!plan.unreadable.empty()) experiment["unreadable_models"] = plan.unreadable;
+  for (const auto& unread : plan.unreadable) experiment["unreadable_models"].push_back(unread.error);
   experiment["shard_runs"] = shard_runs;
   experiment["seeds"] = spec.seeds;
   experiment["limits"] = limits_json(spec.limits);
@@ -209,6 +209,19 @@ void execute_runs(const std::vector<RunSpec>& runs, const std::vector<std::size_
   if (failure) std::rethrow_exception(failure);
 }
 
+// A model an earlier session read that cannot be read now (--skip-unreadable): the rewrite of
+// the run log would drop its recorded rows, so the resume is refused instead.
+void refuse_lost_models(const RunLog& previous, const Plan& plan, const std::string& dir) {
+  for (const auto& unread : plan.unreadable) {
+    const auto rows = std::count_if(previous.rows.begin(), previous.rows.end(),
+                                    [&](const RunRow& row) { return row.model == unread.model; });
+    if (rows == 0) continue;
+    throw InputError(dir, 0, "holds " + std::to_string(rows) + " runs of " + unread.model +
+                                 ", which cannot be read now (" + unread.error +
+                                 "); resuming would drop them: make the file readable again");
+  }
+}
+
 SweepOutcome run_sweep(const SweepSpec& spec, const Plan& plan, const SweepOptions& options, const SolverList& solvers) {
   const std::string& dir = options.output;
   RunLog previous;
@@ -218,6 +231,7 @@ SweepOutcome run_sweep(const SweepSpec& spec, const Plan& plan, const SweepOptio
     }
     previous = read_run_log(dir);
     check_same_sweep(previous.experiment, dir, spec, options);
+    refuse_lost_models(previous, plan, dir);
   }
   make_folder(dir);
 

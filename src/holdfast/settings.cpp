@@ -67,14 +67,14 @@ ParamMap take_settings(ParamMap& given, const std::vector<Setting>& declared) {
   return taken;
 }
 
-const Setting* file_naming_setting(const ParamMap& given, const std::vector<Setting>& declared) {
+std::optional<Setting> setting_reading_a_file(const ParamMap& given, const std::vector<Setting>& declared) {
   for (const auto& setting : declared) {
     const auto it = given.find(setting.name);
-    if (setting.names_file && it != given.end() && it->second != setting.absent && setting.names_file(it->second)) {
-      return &setting;
+    if (setting.reads_file && it != given.end() && it->second != setting.absent && setting.reads_file(it->second)) {
+      return setting;
     }
   }
-  return nullptr;
+  return std::nullopt;
 }
 
 bool ListItems::accepts(const std::string& item) const {

@@ -47,8 +47,8 @@ struct Setting;
 ParamMap take_settings(ParamMap& given, const std::vector<Setting>& declared);
 
 // The first of `declared` whose value in `given` names a file that it would read
-// (Setting::names_file), or nullptr.
-const Setting* file_naming_setting(const ParamMap& given, const std::vector<Setting>& declared);
+// (Setting::reads_file), if any.
+std::optional<Setting> setting_reading_a_file(const ParamMap& given, const std::vector<Setting>& declared);
 
 // A typed value, so that JSON prints numbers as numbers; whole numbers keep their signedness.
 using SettingData = std::variant<std::int64_t, std::uint64_t, double, std::string, bool>;
@@ -110,8 +110,9 @@ struct Setting {
   bool axis = false;
   // For a setting whose value may name a file that it reads (--task FILE): true for such a value.
   // A front end that must read no file of its machine for its caller (the server) refuses those
-  // values, saying what the setting takes instead: `inline_form` ("element ids: a list, or 1,2,3").
-  std::function<bool(const std::string&)> names_file;
+  // values, saying what the setting takes instead: `inline_form` ("element ids (a list, or
+  // \"1,2,3\")").
+  std::function<bool(const std::string&)> reads_file;
   std::string inline_form;
 
   std::string placeholder() const;     // N, X, a|b|c, LIST, TEXT, or empty for a flag
@@ -351,10 +352,10 @@ class SettingsDeclaration {
     return *this;
   }
 
-  // The setting declared last reads a file when `names_file` holds for its value (Setting::names_file).
+  // The setting declared last reads a file when `names_file` holds for its value (Setting::reads_file).
   SettingsDeclaration& reads_file(std::function<bool(const std::string&)> names_file, std::string inline_form) {
     if (bound_.empty()) settings_detail::declaration_error("reads_file() follows the setting it marks");
-    bound_.back().setting.names_file = std::move(names_file);
+    bound_.back().setting.reads_file = std::move(names_file);
     bound_.back().setting.inline_form = std::move(inline_form);
     return *this;
   }

@@ -125,13 +125,22 @@ std::string model_repr(const PyModel& model) {
 
 }  // namespace
 
+void refuse_complex(py::handle object, const char* what) {
+  // A conversion to double would drop an imaginary part with only numpy's ComplexWarning.
+  const py::array array = py::array::ensure(object);
+  if (!array) {
+    PyErr_Clear();  // not array-like: the conversion that follows says so
+    return;
+  }
+  if (array.dtype().kind() == 'c') {
+    throw py::value_error(std::string(what) + ": expected real numbers, got an array of " +
+                          py::str(array.dtype()).cast<std::string>());
+  }
+}
+
 py::array_t<double, py::array::c_style | py::array::forcecast> rows_of_numbers(py::handle object, const char* what,
                                                                                int columns) {
-  // forcecast would drop an imaginary part with only numpy's ComplexWarning.
-  if (py::isinstance<py::array>(object) && py::reinterpret_borrow<py::array>(object).dtype().kind() == 'c') {
-    throw py::value_error(std::string(what) + ": expected real numbers, got an array of " +
-                          py::str(py::reinterpret_borrow<py::array>(object).dtype()).cast<std::string>());
-  }
+  refuse_complex(object, what);
   auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(object);
   if (!array) {
     PyErr_Clear();

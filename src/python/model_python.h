@@ -25,6 +25,9 @@ const PyModel* as_model(pybind11::handle object);
 // A float64 copy (or view) of `object` with `columns` columns, C order: numpy subclasses
 // (trimesh's TrackedArray), other dtypes, F order and nested lists are accepted as numpy
 // converts them.
+// Throws ValueError naming `what` for an array (or array-like) of complex numbers.
+void refuse_complex(pybind11::handle object, const char* what);
+
 pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast> rows_of_numbers(
     pybind11::handle object, const char* what, int columns);
 

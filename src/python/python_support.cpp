@@ -203,7 +203,9 @@ PyObject* unreadable_file_error(const std::string& file) {
 void raise_input_error(const InputError& error, bool file_errors) {
   PyObject* type = PyExc_ValueError;
   if (const auto* named = dynamic_cast<const UnreadableNamedFile*>(&error)) {
-    PyErr_SetString(unreadable_file_error(named->unreadable()), error.what());
+    type = unreadable_file_error(named->unreadable());
+    if (type == PyExc_OSError) type = PyExc_ValueError;  // readable after all: the data is wrong
+    PyErr_SetString(type, error.what());
     throw py::error_already_set();
   }
   // A file that cannot be read: the error names it and no line of it. A file that is read but

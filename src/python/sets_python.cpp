@@ -89,6 +89,7 @@ std::vector<int> ids_of(py::handle object, const char* flag) {
 std::vector<Contact> contacts_of(py::handle points, py::handle normals, int dimension) {
   if (normals.is_none()) {
     // One n x 2d array, each row the point, then the inward normal: a result's contacts_array.
+    refuse_complex(points, "contacts");
     const py::object rows = py::module_::import("numpy").attr("asarray")(points, "float64");
     const py::object shape = rows.attr("shape");
     if (py::len(shape) != 2 || py::int_(shape[py::int_(1)]).cast<long>() != 2 * dimension) {

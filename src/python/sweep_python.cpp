@@ -221,7 +221,7 @@ py::object sweep(py::handle config, py::handle output, int jobs, bool resume, bo
       }
     }
     for (const auto& unreadable : plan.unreadable) {
-      if (PyErr_WarnEx(PyExc_UserWarning, ("sweep: skipped, cannot be read: " + unreadable).c_str(), 1) < 0) {
+      if (PyErr_WarnEx(PyExc_UserWarning, ("sweep: skipped, cannot be read: " + unreadable.error).c_str(), 1) < 0) {
         throw py::error_already_set();
       }
     }

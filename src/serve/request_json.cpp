@@ -63,8 +63,7 @@ api::Request to_request(const nlohmann::json& body, const std::set<std::string>&
   }
   // No setting reads a file on the server: it would read any file the server may, and quote it
   // in its errors.
-  const std::vector<Setting> every = api::every_setting();  // kept: the setting found points into it
-  if (const Setting* setting = file_naming_setting(request, every)) {
+  if (const auto setting = setting_reading_a_file(request, api::every_setting())) {
     throw std::invalid_argument("--" + setting->name + ": over HTTP " + setting->inline_form +
                                 ", not a file on the server");
   }

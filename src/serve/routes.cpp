@@ -172,9 +172,9 @@ std::vector<Contact> body_contacts(const json& value, int dimension) {
       for (const auto& x : item) numbers.push_back(x.get<double>());
     }
     if (numbers.size() != static_cast<std::size_t>(2 * dimension)) {
-      throw std::invalid_argument(fmt::format("--contacts: a contact of a {}D model is {} numbers (point, inward "
+      throw std::invalid_argument(fmt::format("contacts[{}]: a contact of a {}D model is {} numbers (point, inward "
                                               "normal) or {{point, normal}}, got {}",
-                                              dimension, 2 * dimension, dumped(item)));
+                                              contacts.size(), dimension, 2 * dimension, dumped(item)));
     }
     Contact contact;
     contact.point = Eigen::Vector3d::Zero();

@@ -119,6 +119,11 @@ def test_complex_coordinates_are_refused():
     square = holdfast.load_model([m for m in MODELS if m.endswith("square.xy")][0])
     with pytest.raises(ValueError, match="contour: expected real numbers"):
         holdfast.Model(contour=np.asarray(square.vertices, dtype=np.complex64))
+    contacts = holdfast.evaluate(square, [0, 1, 2, 3], mu=0.5)["contacts_array"]
+    with pytest.raises(ValueError, match="contacts: expected real numbers"):
+        holdfast.evaluate_contacts(square, contacts + 0j)
+    with pytest.raises(ValueError, match="vertices: expected real numbers"):
+        holdfast.Model(vertices=(loaded.vertices + 0j).tolist(), faces=loaded.faces)
 
 
 def test_float_faces_are_refused():

@@ -142,3 +142,16 @@ def test_skip_unreadable_runs_the_readable_models_with_a_warning(tmp_path):
     with pytest.warns(UserWarning, match="cannot be read: .*bad.xy:3"):
         rows = holdfast.sweep(config, output=tmp_path / "b", skip_unreadable=True, as_dicts=True)
     assert [row["status"] for row in rows] == ["proved-optimal"]
+
+
+def test_a_missing_model_file_raises_file_not_found(tmp_path):
+    config = {"model": [{"path": str(tmp_path / "missing.off")}], "points": [3], "mu": [0.5]}
+    with pytest.raises(FileNotFoundError, match="missing.off"):
+        holdfast.sweep(config, output=tmp_path / "a")
+
+
+def test_cases_a_model_is_too_small_for_are_warned_of(tmp_path):
+    config = {"model": [{"path": f"{ROOT}/datasets/square.xy"}, {"path": f"{ROOT}/datasets/lshape.xy"}],
+              "points": [4, 5], "mu": [0.5], "solver": [{"id": "exhaustive"}]}
+    with pytest.warns(UserWarning, match=r"too few elements: .*square.xy: m = 5 \(4 elements\)"):
+        holdfast.sweep(config, output=tmp_path / "a", as_dicts=True)

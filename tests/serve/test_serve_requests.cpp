@@ -164,6 +164,23 @@ TEST_F(ServeRequests, AModelViewNamesTheSettingsItRefuses) {
   EXPECT_EQ(get(http, "/api/models/pawn-1248.off").body["inapplicable_settings"], json::array());
 }
 
+// Contacts sent as a list are named by their index in it, as Python names an array's rows; results
+// name the model as served.
+TEST_F(ServeRequests, ContactsAreNamedByTheirIndexAndModelsByTheirName) {
+  auto http = client();
+  const Answer off = post(http, "/api/evaluate", json{{"model", "square.xy"}, {"contacts", {{0, 0.5, 1, 0}, {5, 0.5, -1, 0}}}});
+  EXPECT_EQ(off.status, 400);
+  EXPECT_EQ(off.body.value("error", "").rfind("contacts[1]: the contact is 4 from the model's surface", 0), 0u)
+      << off.body.dump();
+  const Answer short_row = post(http, "/api/evaluate", json{{"model", "square.xy"}, {"contacts", {{0, 0.5, 1}}}});
+  EXPECT_EQ(short_row.status, 400);
+  EXPECT_EQ(short_row.body.value("error", "").rfind("contacts[0]: a contact of a 2D model is 4 numbers", 0), 0u)
+      << short_row.body.dump();
+  const Answer taken = post(http, "/api/evaluate", json{{"model", "square.xy"}, {"elements", {0, 1, 2, 3}}});
+  ASSERT_EQ(taken.status, 200) << taken.body.dump();
+  EXPECT_EQ(taken.body["model"], "square.xy");
+}
+
 // A caller shares the server's cores: a search asks for at most one thread per core.
 TEST_F(ServeRequests, ASearchTakesAtMostOneThreadPerCore) {
   auto http = client();
