@@ -249,6 +249,26 @@ TEST(HarnessCli, SkipUnreadableRunsTheModelsThatCanBeRead) {
   EXPECT_FALSE(fs::exists(dir + "/alone/runs.csv"));
 }
 
+// A sweep's progress in a Slurm log (standard error not a terminal): lines with --progress,
+// nothing without. Each run lasts its time limit, so the sweep outlasts the first second.
+TEST(HarnessCli, SweepProgressComesAsLinesWhenAskedFor) {
+  const std::string dir = temp_dir();
+  const std::vector<std::string> sweep = {"sweep", "--model", dataset("pawn-1248.off"), "--refine", "2", "--points", "7",
+                                          "--mu", "0.1,0.2", "--solver", "swap", "--time-limit", "0.7", "--jobs", "1"};
+  std::vector<std::string> logged = sweep;
+  for (const std::string arg : {std::string("--progress"), std::string("--output"), dir + "/logged"}) logged.push_back(arg);
+  const auto run = run_cli(logged);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err.rfind("holdfast: sweep: ", 0), 0u) << run.err;  // the line of a run finished after 1 s
+  EXPECT_TRUE(contains(run.err, "/2 runs, ")) << run.err;
+  EXPECT_EQ(run.err.find('\r'), std::string::npos);
+  std::vector<std::string> silent = sweep;
+  for (const std::string arg : {std::string("--output"), dir + "/silent"}) silent.push_back(arg);
+  const auto quiet = run_cli(silent);
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_FALSE(contains(quiet.err, "/2 runs, ")) << quiet.err;
+}
+
 // What --skip-unreadable must not do: give shards plans that depend on their node's files, or
 // let a resume drop the rows of a model an earlier session could read.
 TEST(HarnessCli, SkipUnreadableLosesNoRecordedRun) {
