@@ -317,4 +317,8 @@ TEST(ReportSummary, ACaseWhoseRunsAllFailedShowsNoQ1) {
   const std::string summary = read_text(dir + "/report/summary.md");
   EXPECT_TRUE(contains(summary, "| 3 | 0.5 | 0 (1 failed) | — | — | — |")) << summary;
   EXPECT_FALSE(contains(summary, "| 0 (1 failed) | 0 |")) << summary;
+  // The failure itself, once, with its message.
+  EXPECT_TRUE(contains(summary, "\n## Failed runs\n\n1 of the 2 runs failed (status `error`):")) << summary;
+  EXPECT_TRUE(contains(summary, "| " + open + " | 1 | ")) << summary;
+  EXPECT_TRUE(contains(summary, "--allow-open")) << summary;
 }

@@ -95,6 +95,32 @@ std::string baseline_markdown(const Report& r, const ReportOptions& options, con
   return md;
 }
 
+// The runs that failed, by model and message (each once, with its count): the tables show such a
+// case as dashes, and a dataset's corrupt or open scans are found here. Empty when none failed.
+std::string failed_runs_markdown(const harness::RunLog& log) {
+  std::map<std::pair<std::string, std::string>, int> failures;  // (model, error) -> runs
+  std::size_t failed = 0;
+  for (const auto& row : log.rows) {
+    if (!row.failed()) continue;
+    ++failed;
+    ++failures[{row.model, row.error}];
+  }
+  if (failed == 0) return "";
+  constexpr std::size_t kListed = 20;
+  std::string md = fmt::format("\n## Failed runs\n\n{} of the {} runs failed (status `error`):\n\n| model | runs | "
+                               "error |\n|---|---|---|\n",
+                               failed, log.rows.size());
+  std::size_t listed = 0;
+  for (const auto& [key, runs] : failures) {
+    if (listed++ == kListed) break;
+    md += fmt::format("| {} | {} | {} |\n", md_cell(key.first), runs, md_cell(key.second));
+  }
+  if (failures.size() > kListed) {
+    md += fmt::format("\nand {} more (model, error) pairs: runs.csv has every row's.\n", failures.size() - kListed);
+  }
+  return md;
+}
+
 }  // namespace
 
 std::string report_title(const harness::RunLog& log) {
@@ -201,6 +227,8 @@ std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* 
   }
 
   if (baseline_log) md += baseline_markdown(r, options, *baseline_log, figures);
+
+  md += failed_runs_markdown(log);
 
   md += "\n## Q1 against m and mu\n\n";
   // One section per model and solver label, its cases in one table: the label rows come case by
