@@ -49,15 +49,9 @@ ContactSet pose_set(const ModelSource& source, const CaseSettings& settings, std
   set.contacts_file = contacts_file;
   if (!contacts_file.empty() || !lines.empty()) {
     check_contacts_on_surface(set.model(), contacts, contacts_file.empty() ? "contacts" : contacts_file, lines);
-  } else {
+  } else if (const auto off = contact_off_surface(set.model(), contacts)) {
     // Contacts given as an array (Python, JSON) are named by their index in it: "contacts[3]: ...".
-    std::vector<long> indices(contacts.size());
-    for (std::size_t i = 0; i < contacts.size(); ++i) indices[i] = static_cast<long>(i + 1);
-    try {
-      check_contacts_on_surface(set.model(), contacts, "contacts", indices);
-    } catch (const InputError& error) {
-      throw InputError("contacts[" + std::to_string(error.line() - 1) + "]: " + error.problem());
-    }
+    throw InputError("contacts[" + std::to_string(off->index) + "]: " + off->problem);
   }
   set.contacts = std::move(contacts);
   build_table(set);

@@ -162,15 +162,13 @@ Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vecto
 
 }  // namespace
 
-void check_contacts_on_surface(const Model& model, const std::vector<Contact>& contacts, const std::string& path,
-                               const std::vector<long>& lines) {
+std::optional<OffSurface> contact_off_surface(const Model& model, const std::vector<Contact>& contacts) {
   const double rho = model.radius_about(model.centroid());
   const double tolerance = 1e-3 * rho;
   const auto& vertices = model.vertices();
   std::vector<double> distance(model.element_count());
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const Contact& contact = contacts[i];
-    const long line = i < lines.size() ? lines[i] : 0;
     double nearest = std::numeric_limits<double>::infinity();
     for (int e = 0; e < model.element_count(); ++e) {
       const auto ids = model.element_vertices(e);
@@ -185,7 +183,7 @@ void check_contacts_on_surface(const Model& model, const std::vector<Contact>& c
       char message[160];
       std::snprintf(message, sizeof message, "the contact is %.6g from the model's surface (at most 1e-3 rho = %.6g)",
                     nearest, tolerance);
-      throw InputError(path, line, message);
+      return OffSurface{i, message};
     }
     double best_alignment = -2.0;
     for (int e = 0; e < model.element_count(); ++e) {
@@ -194,8 +192,16 @@ void check_contacts_on_surface(const Model& model, const std::vector<Contact>& c
       }
     }
     if (best_alignment < 0.0) {
-      throw InputError(path, line, "the contact normal points out of the model (normals must point inward)");
+      return OffSurface{i, "the contact normal points out of the model (normals must point inward)"};
     }
+  }
+  return std::nullopt;
+}
+
+void check_contacts_on_surface(const Model& model, const std::vector<Contact>& contacts, const std::string& path,
+                               const std::vector<long>& lines) {
+  if (const auto off = contact_off_surface(model, contacts)) {
+    throw InputError(path, off->index < lines.size() ? lines[off->index] : 0, off->problem);
   }
 }
 

@@ -64,8 +64,16 @@ std::vector<Contact> read_contacts(const std::string& path, int dimension, std::
 
 // Given contacts must lie on the model: a contact farther from the surface than 1e-3 rho (rho the
 // largest distance from the centroid to a vertex), or whose normal points out of the model (its
-// dot product with the inward normal of every nearest element is negative), is refused, naming
-// the file and line. Contacts exactly at an edge or a vertex take the best of the elements there.
+// dot product with the inward normal of every nearest element is negative), is not. Contacts
+// exactly at an edge or a vertex take the best of the elements there. The first such contact,
+// by index, with the problem, if there is one.
+struct OffSurface {
+  std::size_t index = 0;
+  std::string problem;
+};
+std::optional<OffSurface> contact_off_surface(const Model& model, const std::vector<Contact>& contacts);
+
+// Throws InputError(path, lines[i], problem) for the first contact off the surface.
 void check_contacts_on_surface(const Model& model, const std::vector<Contact>& contacts, const std::string& path,
                                const std::vector<long>& lines);
 // Writes contacts in the format read_contacts reads (a header line naming the columns, every
