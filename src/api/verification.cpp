@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace holdfast::api {
 namespace {
@@ -64,10 +65,19 @@ std::optional<check::TaskCheck> verify_task_factor(const Problem& problem, const
   return task_check(set_wrenches(problem, result), problem.wrenches(), *result.quality.task_factor);
 }
 
-std::optional<check::TaskCheck> verify_task_factor(const WrenchTable& table, const Quality& quality,
-                                                   const std::atomic<bool>* cancel) {
-  if (!quality.task_factor) return std::nullopt;
-  return task_check(table.wrenches(), table, *quality.task_factor, cancel);
+SetVerification verify_whole_set(const WrenchTable& table, const check::Claim& claim, const Quality& quality,
+                                 const std::atomic<bool>* cancel) {
+  SetVerification verified;
+  verified.result = run_check(table.wrenches(), claim, table, cancel);
+  verified.cancelled = verified.result.cancelled;
+  if (!verified.cancelled && quality.task_factor) {
+    verified.task = task_check(table.wrenches(), table, *quality.task_factor, cancel);
+    if (verified.task->cancelled) {
+      verified.task.reset();
+      verified.cancelled = true;
+    }
+  }
+  return verified;
 }
 
 nlohmann::json task_check_json(const check::TaskCheck& task) {
@@ -148,13 +158,10 @@ SetCheck check_set(const ContactSet& set, std::optional<double> given_q1, const 
     claim.source = "given";
     checked.given = true;
   }
-  checked.result = run_check(set.table->wrenches(), claim, *set.table, cancel);
-  checked.cancelled = checked.result.cancelled;
-  if (!checked.cancelled) checked.task = verify_task_factor(*set.table, checked.kernel, cancel);
-  if (checked.task && checked.task->cancelled) {
-    checked.task.reset();
-    checked.cancelled = true;
-  }
+  SetVerification verified = verify_whole_set(*set.table, claim, checked.kernel, cancel);
+  checked.result = std::move(verified.result);
+  checked.task = std::move(verified.task);
+  checked.cancelled = verified.cancelled;
   return checked;
 }
 

@@ -32,10 +32,16 @@ check::CheckResult verify_result(const Problem& problem, const Result& result);
 // search --verify with task wrenches: the reported task factor of `result`'s set against a ray LP
 // per task wrench (check_task_factor); empty without a task.
 std::optional<check::TaskCheck> verify_task_factor(const Problem& problem, const Result& result);
-// evaluate --verify and check with task wrenches: the same for the whole of `table`'s set;
-// `cancel` as for run_check.
-std::optional<check::TaskCheck> verify_task_factor(const WrenchTable& table, const Quality& quality,
-                                                   const std::atomic<bool>* cancel = nullptr);
+// evaluate --verify and check: `claim` about the whole of `table`'s set checked (run_check) and,
+// with task wrenches, `quality`'s task factor against a ray LP per task wrench. `cancel`, when
+// set, stops either: the check is then unfinished (`cancelled`) and the task check left out.
+struct SetVerification {
+  check::CheckResult result;
+  std::optional<check::TaskCheck> task;
+  bool cancelled = false;
+};
+SetVerification verify_whole_set(const WrenchTable& table, const check::Claim& claim, const Quality& quality,
+                                 const std::atomic<bool>* cancel = nullptr);
 
 nlohmann::json check_json(const check::CheckResult& result);
 // The task check's part of the JSON: {"agrees", "lp_task_factor", "lp_task_wrench", ...}.

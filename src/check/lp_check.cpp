@@ -177,23 +177,26 @@ void summarise_rays(CheckResult& result) {
 
 std::string number(double value) { return fmt::format("{:.10g}", value); }
 
-// A cancelled check's verdict: how far the LPs got.
-std::string interrupted_verdict(const CheckResult& result) {
+}  // namespace
+
+std::string interrupted_progress(const CheckResult& result) {
   if (result.closure_status == LpStatus::cancelled) {
-    return "interrupted: Ipopt was still on the force-closure LP, and no ray was shot";
+    return "Ipopt was still on the force-closure LP, and no ray was shot";
   }
   const std::string closure = result.closure_status == LpStatus::failed
                                   ? "Ipopt failed on the force-closure LP"
                                   : fmt::format("the force-closure LP found s = {:.3g}", result.closure_s);
-  if (result.rays.empty()) return fmt::format("interrupted: {}; the first rays had not finished", closure);
+  if (result.rays.empty()) return fmt::format("{}; the first rays had not finished", closure);
   if (result.best_ray < 0) {
-    return fmt::format("interrupted: {}; {} rays were shot before the stop, Ipopt failed on each", closure,
+    return fmt::format("{}; {} rays were shot before the stop, Ipopt failed on each", closure,
                        result.rays.size());
   }
-  return fmt::format("interrupted: {}; {} rays were shot before the stop, and the smallest r(u) so far, {}, only "
+  return fmt::format("{}; {} rays were shot before the stop, and the smallest r(u) so far, {}, only "
                      "bounds Q1 from above",
                      closure, result.rays.size(), number(result.rays[static_cast<std::size_t>(result.best_ray)].distance));
 }
+
+namespace {
 
 // The verdict, once the LPs have run.
 void judge(CheckResult& result, const CheckOptions& options) {
@@ -201,7 +204,7 @@ void judge(CheckResult& result, const CheckOptions& options) {
     // No estimate, so no disagreement either (JSON null).
     result.agrees = false;
     result.lp_q1 = result.disagreement = std::numeric_limits<double>::quiet_NaN();
-    result.verdict = interrupted_verdict(result);
+    result.verdict = "interrupted: " + interrupted_progress(result);
     return;
   }
   const Claim& claim = result.claim;

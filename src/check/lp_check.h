@@ -133,6 +133,9 @@ struct CheckResult {
   bool flat() const { return span_dimension < wrench_dimension; }
 };
 
+// How far a cancelled check's LPs got (its verdict is "interrupted: " and this).
+std::string interrupted_progress(const CheckResult& result);
+
 // Checks `claim` against the LPs on `wrenches` (d x n columns); options.ipopt.cancel stops it
 // (CheckResult::cancelled).
 CheckResult check_q1(const Eigen::MatrixXd& wrenches, const Claim& claim, const CheckOptions& options = {});

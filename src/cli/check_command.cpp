@@ -67,17 +67,11 @@ std::string rays_summary(const check::CheckResult& result) {
   return text;
 }
 
-// How far a cancelled check's LPs got: its verdict reads "interrupted: " and that (lp_check.h).
-std::string lp_progress(const check::CheckResult& result) {
-  const std::string& verdict = result.verdict;
-  return verdict.substr(std::min(verdict.size(), verdict.find(": ") + 2));
-}
-
 }  // namespace
 
 void print_check(std::ostream& out, const check::CheckResult& result) {
   if (result.cancelled) {
-    out << fmt::format("verdict        INTERRUPTED: {}\n", lp_progress(result));
+    out << fmt::format("verdict        INTERRUPTED: {}\n", check::interrupted_progress(result));
     return;
   }
   const check::CheckOptions options;
@@ -117,7 +111,7 @@ std::string interrupted_summary(const api::SetCheck& checked) {
   const std::string kernel = fmt::format("the kernel's Q1 of the set is {} ({}force closure)", human(checked.kernel.q1),
                                          checked.kernel.force_closure ? "" : "not ");
   if (checked.result.cancelled) {
-    return kernel + "; the LP check had not finished, so it has no verdict (" + lp_progress(checked.result) + ")";
+    return kernel + "; the LP check had not finished, so it has no verdict (" + check::interrupted_progress(checked.result) + ")";
   }
   if (checked.cancelled) return kernel + "; the LP check of Q1 finished, the task check had not";
   return kernel + "; the LP check had finished, its verdict is printed";

@@ -84,20 +84,13 @@ int evaluate_command(const EvaluateOptions& options, std::ostream& out, std::ost
   write_result_distance_map(options.pictures, options.model, set.model(),
                             set.contacts.empty() ? -1 : set.contacts.front().element,
                             to_string(Neighborhood::extended), to_string(DistanceKind::euclidean), err);
-  std::optional<check::CheckResult> verification;
-  std::optional<check::TaskCheck> task_verification;
-  bool verify_cancelled = false;
+  std::optional<api::SetVerification> verified;
   if (options.verify) {
-    verification = run_check(set.table->wrenches(), claim_of(quality, directions), *set.table, InterruptGuard::flag());
-    verify_cancelled = verification->cancelled;
-    if (!verify_cancelled) {
-      task_verification = api::verify_task_factor(*set.table, quality, InterruptGuard::flag());
-      if (task_verification && task_verification->cancelled) {
-        task_verification.reset();  // as check drops it
-        verify_cancelled = true;
-      }
-    }
+    verified = api::verify_whole_set(*set.table, claim_of(quality, directions), quality, InterruptGuard::flag());
   }
+  const check::CheckResult* verification = verified ? &verified->result : nullptr;
+  const check::TaskCheck* task_verification = verified && verified->task ? &*verified->task : nullptr;
+  const bool verify_cancelled = verified && verified->cancelled;
   const bool agrees = !verify_cancelled && (!verification || verification->agrees) &&
                       (!task_verification || task_verification->agrees);
   const int interrupted_status = options.verify ? InterruptGuard::exit_status() : 0;

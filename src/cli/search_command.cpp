@@ -83,12 +83,16 @@ std::string search_picture_line(const Result& result, const Problem& problem) {
   return line;
 }
 
+// What the search text calls the value a measure ranks by.
+const char* measure_label(Measure measure) {
+  return measure == Measure::q1 ? "Q1" : measure == Measure::q2 ? "Q2" : "task factor";
+}
+
 void print_polished(std::ostream& out, const Problem& problem, const Result& start, const Result& polished,
                     const PolishOptions& options) {
   const Score before = problem.score(start.quality), after = problem.score(polished.quality);
   const auto measure = [&problem](const Score& score) {
-    if (!score.resists) return "signed Q1";
-    return problem.measure() == Measure::q1 ? "Q1" : problem.measure() == Measure::q2 ? "Q2" : "task factor";
+    return score.resists ? measure_label(problem.measure()) : "signed Q1";
   };
   const double gain = polish_gain(problem, start, polished);
   out << fmt::format("polished       {} ({}): {} {} -> {} {}, gain {}{}\n", polished.solver,
@@ -129,13 +133,12 @@ void print_search(std::ostream& out, const SearchOptions& options, const Problem
   }
   // Each start with the measure the search ranked it by, so the best start is visibly the best.
   const Measure measure = problem.measure();
-  const char* measure_label = measure == Measure::q2 ? "Q2" : measure == Measure::task ? "task factor" : "Q1";
   for (const auto& run : result.runs) {
     const double value = measure == Measure::q2     ? run.quality.q2
                          : measure == Measure::task ? run.quality.task_factor.value_or(0.0)
                                                     : run.quality.q1;
     out << fmt::format("  start {:<9} element {:<6} {} {:<16} {} after {}\n", run.start,
-                       run.start_element >= 0 ? std::to_string(run.start_element) : std::string("-"), measure_label,
+                       run.start_element >= 0 ? std::to_string(run.start_element) : std::string("-"), measure_label(measure),
                        run.contacts.empty() ? std::string("-") : human(value), to_string(run.status),
                        count_of(run.visits, "visit"));
   }

@@ -28,8 +28,7 @@ namespace holdfast {
   X(refine) X(dimension) X(element_count) X(elements) X(contacts) X(contacts_file) X(contact_count)    \
   X(wrenches) X(kernel) X(mu) X(cone_edges) X(edges_per_contact) X(cone_norm) X(force_norm) X(lambda) \
   X(lambda_setting) X(rho) X(torque_origin) X(torque_origin_setting) X(open_surface) X(boundary_edges) \
-  X(normals) X(torque_origin_default) X(hint) X(version) X(task_factor) X(task_wrench) X(task) X(gravity)    \
-  X(region) X(exclude_region)
+  X(normals) X(torque_origin_default) X(hint) X(version) X(task_factor) X(task_wrench) X(task) X(gravity)
 
 enum class ResultKey : int {
 #define HOLDFAST_RESULT_KEY_ENUM(name) name,

@@ -201,19 +201,17 @@ PyObject* unreadable_file_error(const std::string& file) {
 }
 
 void raise_input_error(const InputError& error, bool file_errors) {
-  PyObject* type = PyExc_ValueError;
+  // A file that cannot be read: one the error says it names (a config's line naming a model), or
+  // with `file_errors` the error's own file, named with no line. A file that is read but holds
+  // bad data (with or without a line) is a ValueError.
+  std::string file;
   if (const auto* named = dynamic_cast<const UnreadableNamedFile*>(&error)) {
-    type = unreadable_file_error(named->unreadable());
-    if (type == PyExc_OSError) type = PyExc_ValueError;  // readable after all: the data is wrong
-    PyErr_SetString(type, error.what());
-    throw py::error_already_set();
+    file = named->unreadable();
+  } else if (file_errors && error.line() == 0) {
+    file = error.file();
   }
-  // A file that cannot be read: the error names it and no line of it. A file that is read but
-  // holds bad data (with or without a line) is a ValueError.
-  if (file_errors && !error.file().empty() && error.line() == 0) {
-    type = unreadable_file_error(error.file());
-    if (type == PyExc_OSError) type = PyExc_ValueError;  // readable after all: the data is wrong
-  }
+  PyObject* type = file.empty() ? PyExc_ValueError : unreadable_file_error(file);
+  if (type == PyExc_OSError) type = PyExc_ValueError;  // readable after all: the data is wrong
   PyErr_SetString(type, error.what());
   throw py::error_already_set();
 }

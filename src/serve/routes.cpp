@@ -47,27 +47,37 @@ using Handler = std::function<void(const httplib::Request&, httplib::Response&)>
 // A route that takes a body: the body read by the route itself (read_body).
 using BodyHandler = std::function<void(const httplib::Request&, const std::string& body, httplib::Response&)>;
 
-// The one place that turns exceptions into answers (a served model names itself by its name).
-void answer_errors(httplib::Response& response, const std::function<void()>& handle) {
-  const auto refuse = [&](int status, const std::string& message) { send_error(response, status, message); };
+// What a route's exception means as an answer: its status and message; none when `handle`
+// returned. The one place that turns exceptions into answers.
+struct Refusal {
+  int status;
+  std::string message;
+};
+std::optional<Refusal> refusal_of(const std::function<void()>& handle) {
   try {
     handle();
+    return std::nullopt;
   } catch (const HttpError& error) {
-    refuse(error.status(), error.what());
+    return Refusal{error.status(), error.what()};
   } catch (const InputError& error) {
-    refuse(400, error.what());
+    return Refusal{400, error.what()};
   } catch (const std::invalid_argument& error) {
-    refuse(400, error.what());
+    return Refusal{400, error.what()};
   } catch (const json::exception& error) {
     // A member of the wrong type read from a body.
-    refuse(400, "bad request: " + plain_message(error));
+    return Refusal{400, "bad request: " + plain_message(error)};
   } catch (const std::bad_alloc&) {
-    refuse(500, "out of memory");
+    return Refusal{500, "out of memory"};
   } catch (const std::exception& error) {
-    refuse(500, std::string("internal error: ") + error.what());
+    return Refusal{500, std::string("internal error: ") + error.what()};
   } catch (...) {
-    refuse(500, "internal error");
+    return Refusal{500, "internal error"};
   }
+}
+
+// `handle` run, its refusal (if any) sent as the JSON error answer.
+void answer_errors(httplib::Response& response, const std::function<void()>& handle) {
+  if (const auto refusal = refusal_of(handle)) send_error(response, refusal->status, refusal->message);
 }
 
 Handler guarded(Handler handler) {
@@ -104,7 +114,7 @@ std::string read_body(const httplib::Request& request, const httplib::ContentRea
 
 httplib::Server::HandlerWithContentReader guarded(BodyHandler handler, std::size_t max_body) {
   return [handler = std::move(handler), max_body](const httplib::Request& request, httplib::Response& response,
-                                                           const httplib::ContentReader& reader) {
+                                                  const httplib::ContentReader& reader) {
     answer_errors(response, [&] { handler(request, read_body(request, reader, max_body), response); });
   };
 }
@@ -301,16 +311,15 @@ void add_routes(httplib::Server& server, Services& services) {
   // (200), a refusal with the status /api/search would give: a browser logs no failed request.
   server.Post("/api/search/check", guarded([s](const httplib::Request&, const std::string& text, httplib::Response& response) {
                 const json body = parse_body(text);
-                httplib::Response verdict;
-                answer_errors(verdict, [&] {
+                const auto refusal = refusal_of([&] {
                   SearchBody search = checked_search(*s, body, /*needs_points=*/false);
                   search.parsed.case_settings.points = std::max(search.parsed.case_settings.points, 1);
                   (void)search.parsed.case_settings.problem(search.source.model, search.source.refine);
                 });
-                if (verdict.body.empty()) {
+                if (!refusal) {
                   send(response, json{{"accepted", true}});
                 } else {
-                  send(response, json{{"accepted", false}, {"status", verdict.status}, {"error", json::parse(verdict.body)["error"]}});
+                  send(response, json{{"accepted", false}, {"status", refusal->status}, {"error", refusal->message}});
                 }
               }, limit));
   server.Post("/api/search", guarded([s](const httplib::Request&, const std::string& text, httplib::Response& response) {
@@ -330,7 +339,7 @@ void add_routes(httplib::Server& server, Services& services) {
                 send(response, json{{"job", id}});
               }, limit));
   server.Get(R"(/api/jobs/([^/]+))", guarded([s](const httplib::Request& request, httplib::Response& response) {
-               auto status = s->jobs.status(request.matches[1]);
+               const auto status = s->jobs.status(request.matches[1]);
                if (!status) throw not_found("no job " + std::string(request.matches[1]));
                send(response, *status);
              }));

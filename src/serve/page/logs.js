@@ -65,7 +65,8 @@ function updateUrl() {
 // the form has no field for, which the page then refuses too rather than run without them.
 function applyUrlSettings() {
   if (params.get('solver') && $('solver')) { $('solver').value = params.get('solver'); refreshConditions(); }
-  const settings = [...params.entries()].filter(([key]) => !['model', 'run', 'refine', 'solver', 'tab'].includes(key));
+  // Not the page's own keys (PAGE_KEYS), nor those set apart from the fields: model, refine, solver.
+  const settings = [...params.entries()].filter(([key]) => ![...PAGE_KEYS, 'model', 'refine', 'solver'].includes(key));
   // Twice: a setting whose condition another one sets appears after the first pass.
   for (let pass = 0; pass < 2; ++pass) {
     for (const [key, value] of settings) {
