@@ -137,6 +137,25 @@ TEST(Wrench, TableHoldsEveryContactsEdgesInOrder) {
   EXPECT_EQ(gathered.rightCols(5), table.wrenches().middleCols(10, 5));
 }
 
+TEST(Wrench, ATableOfSomeElementsGathersWhatTheWholeTableGathers) {
+  // A few sets of a big scan build the wrenches of their own elements alone: the same columns,
+  // bit for bit, by element id, in whatever order the elements were listed.
+  const Model pawn = load_model(test::dataset("pawn-312.off"));
+  const ContactSettings settings = friction(0.3, 6);
+  const TorqueFrame frame = torque_frame(pawn, settings);
+  const WrenchTable whole(element_contacts(pawn), 3, settings, frame);
+  const std::vector<int> some{pawn.element_count() - 1, 40, 3, 17};
+  const WrenchTable part = WrenchTable::of_elements(pawn, some, settings, frame);
+  EXPECT_EQ(part.contact_count(), 4);
+  EXPECT_EQ(part.wrenches().cols(), 4 * 6);
+  for (const std::vector<int>& set : {std::vector<int>{3, 17, 40}, std::vector<int>{pawn.element_count() - 1, 3}}) {
+    Eigen::MatrixXd expected, gathered;
+    whole.gather(set, expected);
+    part.gather(set, gathered);
+    EXPECT_EQ(gathered, expected);
+  }
+}
+
 TEST(Wrench, SettingsValidationNamesTheBadValue) {
   ContactSettings settings;
   settings.mu = -0.1;

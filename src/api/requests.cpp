@@ -76,9 +76,22 @@ EvaluationCase evaluation_case(const ModelSource& source, const Request& request
   const Model& model = *evaluation.source.model;
   evaluation.contact = evaluation.settings.contact(model);
   evaluation.frame = torque_frame(model, evaluation.contact);
-  evaluation.elements = std::make_shared<const WrenchTable>(element_contacts(model), model.dimension(),
-                                                            evaluation.contact, evaluation.frame);
+  // The table's checks of the settings (a task too large to compute with, ...) before any set is read.
+  WrenchTable({}, model.dimension(), evaluation.contact, evaluation.frame);
   return evaluation;
+}
+
+std::shared_ptr<const WrenchTable> EvaluationCase::element_table(const std::vector<std::vector<int>>& sets) const {
+  const Model& model = *source.model;
+  std::vector<char> used(static_cast<std::size_t>(model.element_count()), 0);
+  for (const auto& set : sets) {
+    for (int id : set) used[id] = 1;
+  }
+  std::vector<int> elements;
+  for (int e = 0; e < model.element_count(); ++e) {
+    if (used[e]) elements.push_back(e);
+  }
+  return std::make_shared<const WrenchTable>(WrenchTable::of_elements(model, elements, contact, frame));
 }
 
 Evaluation evaluation_of_elements(const ModelSource& source, const std::vector<int>& elements, const Request& request) {
@@ -124,7 +137,7 @@ std::vector<Quality> evaluate_many(const EvaluationCase& evaluation, const std::
   for (std::size_t i = 0; i < sets.size(); ++i) {  // named by index: which of thousands of sets is wrong
     check_element_ids(sets[i], model, evaluation.source.refine, "sets[" + std::to_string(i) + "]");
   }
-  const Evaluator evaluator(evaluation.elements, evaluation.settings.kernel);
+  const Evaluator evaluator(evaluation.element_table(sets), evaluation.settings.kernel);
   std::vector<Quality> qualities(sets.size());
   RunSettings run;
   run.threads = threads;

@@ -55,7 +55,11 @@ struct EvaluationCase {
   CaseSettings settings;
   ContactSettings contact;
   TorqueFrame frame;
-  std::shared_ptr<const WrenchTable> elements;  // every element's centre contact, in id order
+
+  // The wrenches of the centre contacts of the elements `sets` use, for evaluating those sets
+  // (ids checked already): on a scan of a million triangles a few sets cost what they cost, not
+  // every element's wrenches.
+  std::shared_ptr<const WrenchTable> element_table(const std::vector<std::vector<int>>& sets) const;
 };
 EvaluationCase evaluation_case(const ModelSource& source, const Request& request);
 

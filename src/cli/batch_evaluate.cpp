@@ -109,21 +109,26 @@ int evaluate_sets_command(const EvaluateOptions& options, std::ostream& out, std
   }
   // From here on, so that a signal while the model or the sets are read stops before the first set.
   InterruptGuard guard;
-  // One table of every element's centre contact serves all id sets.
+  // One table of the centre contacts of the elements the id sets use serves them all.
   const api::EvaluationCase evaluation = api::evaluation_case(load_refined_model(options.model), options.case_settings);
   const Model& model = *evaluation.source.model;
   const ContactSettings& settings = evaluation.contact;
   const TorqueFrame& frame = evaluation.frame;
   const Kernel kernel = evaluation.settings.kernel;
   const std::vector<SetLine> sets = read_sets(options.sets, model);
-  const Evaluator elements(evaluation.elements, kernel);
+  std::vector<std::vector<int>> id_sets;
+  for (const SetLine& set : sets) {
+    if (set.contacts_file.empty()) id_sets.push_back(set.ids);
+  }
+  const auto table = evaluation.element_table(id_sets);
+  const Evaluator elements(table, kernel);
   const QualityParts parts = evaluation.settings.quality;
   // Q2 and Q3 not computed (--quality q1) are empty fields, never 0.
   auto volume_field = [](const Quality& quality, double value) {
     return quality.volume_computed ? fmt::format("{:.17g}", value) : std::string();
   };
   // The task columns only with a task: without one the table is as before.
-  const bool tasked = evaluation.elements->tasks().cols() > 0;
+  const bool tasked = table->tasks().cols() > 0;
   auto row_text = [&](std::size_t i, const Quality& quality) {
     const SetLine& set = sets[i];
     const std::size_t count = set.contacts_file.empty() ? set.ids.size() : set.contacts.size();

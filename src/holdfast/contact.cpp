@@ -47,6 +47,15 @@ std::vector<Contact> element_contacts(const Model& model) {
   return contacts;
 }
 
+std::vector<Contact> element_contacts(const Model& model, const std::vector<int>& elements) {
+  std::vector<Contact> contacts(elements.size());
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    const int e = elements[i];
+    contacts[i] = {model.centre(e), model.inward_normal(e), e};
+  }
+  return contacts;
+}
+
 std::vector<Contact> read_contacts(const std::string& path, int dimension, std::vector<long>* lines) {
   std::error_code ignored;
   if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder, not a contacts file");

@@ -57,6 +57,8 @@ struct Contact {
 
 // The candidate contact of every element: its centre and inward normal, in element order.
 std::vector<Contact> element_contacts(const Model& model);
+// The same for the elements `elements` alone (ids in range), in the order given.
+std::vector<Contact> element_contacts(const Model& model, const std::vector<int>& elements);
 
 // Reads "x,y,nx,ny" (2D) or "x,y,z,nx,ny,nz" (3D) per line; normals are normalised. `lines`, if
 // given, receives each contact's file line.

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -104,12 +105,21 @@ Eigen::MatrixXd task_wrenches(const ContactSettings& settings, int dimension, co
   return tasks;
 }
 
+WrenchTable WrenchTable::of_elements(const Model& model, const std::vector<int>& elements,
+                                     const ContactSettings& settings, const TorqueFrame& frame) {
+  WrenchTable table(element_contacts(model, elements), model.dimension(), settings, frame);
+  table.column_of_element_.assign(static_cast<std::size_t>(model.element_count()), -1);
+  for (std::size_t c = 0; c < elements.size(); ++c) table.column_of_element_[elements[c]] = static_cast<int>(c);
+  return table;
+}
+
 void WrenchTable::gather(const std::vector<int>& contacts, Eigen::MatrixXd& out) const {
   const int k = edges_per_contact_;
   out.resize(wrenches_.rows(), static_cast<Eigen::Index>(contacts.size()) * k);
   for (std::size_t i = 0; i < contacts.size(); ++i) {
-    out.middleCols(static_cast<Eigen::Index>(i) * k, k) =
-        wrenches_.middleCols(static_cast<Eigen::Index>(contacts[i]) * k, k);
+    const int contact = column_of_element_.empty() ? contacts[i] : column_of_element_[contacts[i]];
+    assert(contact >= 0 && contact < contact_count_);
+    out.middleCols(static_cast<Eigen::Index>(i) * k, k) = wrenches_.middleCols(static_cast<Eigen::Index>(contact) * k, k);
   }
 }
 

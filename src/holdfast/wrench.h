@@ -30,6 +30,12 @@ class WrenchTable {
  public:
   WrenchTable(const std::vector<Contact>& contacts, int dimension, const ContactSettings& settings,
               const TorqueFrame& frame);
+  // The table of the centre contacts of the model's elements `elements` alone (distinct ids in
+  // range): gather() then takes element ids, of these elements only, and gives the columns the
+  // table of every element gives, bit for bit. What evaluating a few sets of a scan of a million
+  // triangles needs, instead of every element's wrenches. scale() is these elements' largest.
+  static WrenchTable of_elements(const Model& model, const std::vector<int>& elements,
+                                 const ContactSettings& settings, const TorqueFrame& frame);
 
   int dimension() const { return dimension_; }               // of the object: 2 or 3
   int wrench_dimension() const { return dimension_ == 2 ? 3 : 6; }
@@ -40,7 +46,8 @@ class WrenchTable {
   const TorqueFrame& frame() const { return frame_; }
 
   // wrench_dimension() x (contact_count() * edges_per_contact()): contact c owns the columns
-  // c * edges_per_contact() .. (c + 1) * edges_per_contact() - 1.
+  // c * edges_per_contact() .. (c + 1) * edges_per_contact() - 1 (the c-th of of_elements()'s
+  // elements, not element c, in a table of some elements).
   const Eigen::MatrixXd& wrenches() const { return wrenches_; }
   // task_wrenches(settings(), dimension(), frame()): no columns without a task.
   const Eigen::MatrixXd& tasks() const { return tasks_; }
@@ -49,7 +56,8 @@ class WrenchTable {
   // per contact: the swap heuristic compares these to decide which member a new point replaces.
   const Eigen::MatrixXd& normal_wrench_directions() const { return normal_directions_; }
 
-  // The wrenches of `contacts`, side by side, into `out` (resized as needed).
+  // The wrenches of `contacts` (element ids in a table of some elements), side by side, into
+  // `out` (resized as needed).
   void gather(const std::vector<int>& contacts, Eigen::MatrixXd& out) const;
 
  private:
@@ -62,6 +70,7 @@ class WrenchTable {
   Eigen::MatrixXd normal_directions_;
   Eigen::MatrixXd tasks_;
   double scale_ = 0.0;
+  std::vector<int> column_of_element_;  // of_elements(): element id -> contact (-1: not in it); else empty
 };
 
 }  // namespace holdfast
