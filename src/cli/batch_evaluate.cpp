@@ -41,9 +41,9 @@ bool is_id_list(const std::string& text) {
 
 std::vector<SetLine> read_sets(const std::string& path, const Model& model) {
   std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder, not a sets file");
+  if (std::filesystem::is_directory(path, ignored)) throw InputError::cannot_open(path, "is a folder, not a sets file");
   std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open the sets file");
+  if (!in) throw InputError::cannot_open(path, "cannot open the sets file");
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   LineReader reader(in, path);
   std::vector<SetLine> sets;

@@ -322,9 +322,9 @@ SweepSpec read_table(const toml::table& table, const std::string& path, const So
 }  // namespace
 
 SweepSpec read_sweep_config(const std::string& path, const SolverList& solvers) {
-  if (std::error_code ignored; fs::is_directory(path, ignored)) throw InputError(path, 0, "is a folder, not a sweep config");
+  if (std::error_code ignored; fs::is_directory(path, ignored)) throw InputError::cannot_open(path, "is a folder, not a sweep config");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the sweep config");
+  if (!in) throw InputError::cannot_open(path, "cannot open the sweep config");
   std::ostringstream text;
   text << in.rdbuf();
   toml::table table;

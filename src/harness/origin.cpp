@@ -9,7 +9,7 @@ void Origin::refuse(const std::string& problem) const {
 }
 
 void Origin::refuse_unreadable(const std::string& problem, const std::string& unreadable) const {
-  throw UnreadableNamedFile(file, line, field.empty() ? problem : field + ": " + problem, unreadable);
+  throw InputError::line_naming_unopened(file, line, field.empty() ? problem : field + ": " + problem, unreadable);
 }
 
 Origin Origin::child(const std::string& name, long at_line) const {

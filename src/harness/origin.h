@@ -17,7 +17,7 @@ struct Origin {
   // Throws InputError(file, line, field + ": " + problem), which the command line turns into
   // exit status 2 and one line.
   [[noreturn]] void refuse(const std::string& problem) const;
-  // The same, as an UnreadableNamedFile: `problem` is that the file `unreadable` cannot be read.
+  // The same, naming `unreadable` as the file that cannot be opened (InputError::unopened_file).
   [[noreturn]] void refuse_unreadable(const std::string& problem, const std::string& unreadable) const;
   // This origin with ".name" appended to the field.
   Origin child(const std::string& name, long at_line = -1) const;
@@ -31,8 +31,8 @@ struct GivenSetting {
 using GivenSettings = std::map<std::string, GivenSetting>;
 
 // What `parse` returns; a std::invalid_argument it throws, or an InputError of no file (a text
-// parser's), is refused through `origin` (an UnreadableSettingFile as an
-// UnreadableNamedFile).
+// parser's), is refused through `origin` (an UnreadableSettingFile naming its file as the one
+// that cannot be opened).
 template <typename Parse>
 auto parsed_at(const Origin& origin, Parse parse) {
   try {

@@ -143,7 +143,7 @@ void write_all(int fd, const std::string& text, const char* name) {
 
 int open_for_append(const std::string& path) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(path, 0, std::string("cannot open for writing: ") + std::strerror(errno));
+  if (fd < 0) throw InputError::cannot_open(path, std::string("cannot open for writing: ") + std::strerror(errno));
   return fd;
 }
 
@@ -187,9 +187,9 @@ RunLog read_run_log(const std::string& dir, int threads) {
 }
 
 std::vector<RunRow> read_runs_csv(const std::string& path, std::vector<long>* lines) {
-  if (std::error_code ignored; fs::is_directory(path, ignored)) throw InputError(path, 0, "is a folder, not a CSV table of runs");
+  if (std::error_code ignored; fs::is_directory(path, ignored)) throw InputError::cannot_open(path, "is a folder, not a CSV table of runs");
   std::ifstream probe(path);
-  if (!probe) throw InputError(path, 0, "cannot open the table of runs");
+  if (!probe) throw InputError::cannot_open(path, "cannot open the table of runs");
   bool torn = false;
   const auto records = parse_csv(read_whole(path), path, &torn);
   if (records.empty()) throw InputError(path, 0, "no header line (expected the columns of runs.csv)");

@@ -63,11 +63,10 @@ std::string readable_path(const std::string& path) {
   return text;
 }
 
-// Refuses, through the config's "path", what stopped the file of `spec` from being read (a
-// problem of the whole file as an UnreadableNamedFile: Python raises OSError when it cannot be
-// opened).
+// Refuses, through the config's "path", what stopped the file of `spec` from being read (naming
+// the file when it cannot be opened: Python raises OSError then).
 [[noreturn]] void refuse_model_file(const ModelSpec& spec, const InputError& error) {
-  if (error.line() == 0 && !error.file().empty()) spec.origin_of("path").refuse_unreadable(error.what(), error.file());
+  if (!error.unopened_file().empty()) spec.origin_of("path").refuse_unreadable(error.what(), error.unopened_file());
   spec.origin_of("path").refuse(error.what());
 }
 

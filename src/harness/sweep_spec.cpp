@@ -282,7 +282,7 @@ std::vector<ModelSpec> expand_models(const std::string& pattern, const std::stri
   std::vector<std::string> files;  // as found, the prefix included
   if (!has_glob_characters(pattern)) {
     if (std::error_code ignored; !fs::is_regular_file(prefix + pattern, ignored)) {
-      // An UnreadableNamedFile: Python raises FileNotFoundError (IsADirectoryError for a folder).
+      // Naming the file not opened: Python raises FileNotFoundError (IsADirectoryError for a folder).
       origin.refuse_unreadable("'" + pattern + "': no such file" +
                                    (absolute ? "" : " (relative to " + (root.empty() ? "." : root) + ")"),
                                prefix + pattern);

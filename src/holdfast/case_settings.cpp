@@ -52,9 +52,10 @@ TaskFile parse_task(const Setting& setting, const std::string& text) {
   }
   try {
     return {text, read_task_wrenches(text)};
-  } catch (const UnreadableFile& error) {
-    throw UnreadableSettingFile("--" + setting.name + " " + error.what(), error.file());
   } catch (const InputError& error) {
+    if (!error.unopened_file().empty()) {
+      throw UnreadableSettingFile("--" + setting.name + " " + error.what(), error.unopened_file());
+    }
     throw std::invalid_argument("--" + setting.name + " " + error.what());
   }
 }

@@ -58,9 +58,9 @@ std::vector<Contact> element_contacts(const Model& model, const std::vector<int>
 
 std::vector<Contact> read_contacts(const std::string& path, int dimension, std::vector<long>* lines) {
   std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder, not a contacts file");
+  if (std::filesystem::is_directory(path, ignored)) throw InputError::cannot_open(path, "is a folder, not a contacts file");
   std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open the contacts file");
+  if (!in) throw InputError::cannot_open(path, "cannot open the contacts file");
   LineReader reader(in, path);
   const std::size_t expected = dimension == 2 ? 4 : 6;
   const char* layout = dimension == 2 ? "x,y,nx,ny" : "x,y,z,nx,ny,nz";

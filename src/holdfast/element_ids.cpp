@@ -93,9 +93,9 @@ std::vector<int> read_element_id_text(const std::string& text, const std::string
     ids = parse_element_ids(text, flag);
   } else {
     std::error_code ignored;
-    if (std::filesystem::is_directory(text, ignored)) throw InputError(text, 0, "is a folder, not a " + flag.substr(2) + " file");
+    if (std::filesystem::is_directory(text, ignored)) throw InputError::cannot_open(text, "is a folder, not a " + flag.substr(2) + " file");
     std::ifstream in(text);
-    if (!in) throw InputError(text, 0, "cannot open the " + flag.substr(2) + " file (" + flag + " takes ids like 1,2,3 or a file)");
+    if (!in) throw InputError::cannot_open(text, "cannot open the " + flag.substr(2) + " file (" + flag + " takes ids like 1,2,3 or a file)");
     LineReader reader(in, text);
     std::string line;
     while (reader.next(line)) {

@@ -20,4 +20,15 @@ InputError::InputError(std::string file, long line, std::string problem)
 InputError::InputError(std::string problem)
     : std::runtime_error(problem), problem_(std::move(problem)) {}
 
+InputError InputError::cannot_open(std::string file, std::string problem) {
+  std::string unopened = file;
+  return line_naming_unopened(std::move(file), 0, std::move(problem), std::move(unopened));
+}
+
+InputError InputError::line_naming_unopened(std::string file, long line, std::string problem, std::string unopened) {
+  InputError error(std::move(file), line, std::move(problem));
+  error.unopened_file_ = std::move(unopened);
+  return error;
+}
+
 }  // namespace holdfast

@@ -13,35 +13,25 @@ class InputError : public std::runtime_error {
   // line 0 means the problem has no single line (a count of open edges, say).
   InputError(std::string file, long line, std::string problem);
   explicit InputError(std::string problem);
+  // A file that cannot be opened at all (missing, a folder, no permission; to read, or to write
+  // an output), as against one that holds bad data: the error of `file` alone.
+  static InputError cannot_open(std::string file, std::string problem);
+  // file:line: problem, where the problem is that the file the line names, `unopened`, cannot be
+  // opened (a sweep config's line naming a missing task file).
+  static InputError line_naming_unopened(std::string file, long line, std::string problem, std::string unopened);
 
   const std::string& file() const { return file_; }
   long line() const { return line_; }
   const std::string& problem() const { return problem_; }
+  // The file that could not be opened (of cannot_open() or line_naming_unopened()), else empty:
+  // Python raises OSError for it, ValueError for every other InputError.
+  const std::string& unopened_file() const { return unopened_file_; }
 
  private:
   std::string file_;
   long line_ = 0;
   std::string problem_;
-};
-
-// A file that cannot be read at all (missing, a folder, no permission), as against one that holds
-// bad data: a reader's InputError of the file alone.
-class UnreadableFile : public InputError {
- public:
-  UnreadableFile(std::string file, std::string problem) : InputError(std::move(file), 0, std::move(problem)) {}
-};
-
-// An InputError (file:line: problem) whose problem is that a file it names cannot be read: a
-// sweep config's line naming a task file that is missing. Python raises OSError for it, as for
-// any file it cannot read.
-class UnreadableNamedFile : public InputError {
- public:
-  UnreadableNamedFile(std::string file, long line, std::string problem, std::string unreadable)
-      : InputError(std::move(file), line, std::move(problem)), unreadable_(std::move(unreadable)) {}
-  const std::string& unreadable() const { return unreadable_; }
-
- private:
-  std::string unreadable_;
+  std::string unopened_file_;
 };
 
 // A setting that names a file the program cannot read (--task FILE): a bad setting, so an

@@ -54,7 +54,7 @@ void GroupLabels::finish() {
 RawMesh read_mesh_file(const std::string& path) {
   const std::string extension = file_extension(path);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the file");
+  if (!in) throw InputError::cannot_open(path, "cannot open the file");
 
   if (extension == "obj") return mesh_formats::read_obj(in, path);
   if (extension == "ply") return mesh_formats::read_ply(in, path);

@@ -30,11 +30,11 @@ std::string file_extension(const std::string& path) {
 Model load_model(const std::string& path) {
   // A folder opens as a stream on Linux and reads as empty: say what it is.
   std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder, not a model file");
+  if (std::filesystem::is_directory(path, ignored)) throw InputError::cannot_open(path, "is a folder, not a model file");
   const std::string extension = file_extension(path);
   if (extension == "xy" || extension == "csv") {
     std::ifstream in(path);
-    if (!in) throw InputError(path, 0, "cannot open the file");
+    if (!in) throw InputError::cannot_open(path, "cannot open the file");
     return read_polygon(in, path);
   }
   RawMesh mesh = read_mesh_file(path);
@@ -44,7 +44,7 @@ Model load_model(const std::string& path) {
 
 void save_model(const Model& model, const std::string& path) {
   std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder; name the output file");
+  if (std::filesystem::is_directory(path, ignored)) throw InputError::cannot_open(path, "is a folder; name the output file");
   const std::string extension = file_extension(path);
   const bool polygon_format = extension == "xy" || extension == "csv";
   if (polygon_format != (model.dimension() == 2)) {
@@ -75,14 +75,14 @@ void write_file_atomically(const std::string& path, const std::function<void(std
       // Say why: the folder missing, not a folder, not writable, or the path itself a folder.
       std::error_code ignored;
       const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-      if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder; name the output file");
+      if (std::filesystem::is_directory(path, ignored)) throw InputError::cannot_open(path, "is a folder; name the output file");
       if (!folder.empty() && !std::filesystem::exists(folder, ignored)) {
-        throw InputError(path, 0, "cannot create the output file: the folder " + folder.string() + " does not exist");
+        throw InputError::cannot_open(path, "cannot create the output file: the folder " + folder.string() + " does not exist");
       }
       if (!folder.empty() && !std::filesystem::is_directory(folder, ignored)) {
-        throw InputError(path, 0, "cannot create the output file: " + folder.string() + " is not a folder");
+        throw InputError::cannot_open(path, "cannot create the output file: " + folder.string() + " is not a folder");
       }
-      throw InputError(path, 0, std::string("cannot create the output file: ") + std::strerror(errno));
+      throw InputError::cannot_open(path, std::string("cannot create the output file: ") + std::strerror(errno));
     }
     try {
       write(out);

@@ -63,9 +63,9 @@ std::vector<std::vector<double>> read_task_lines(std::istream& in, const std::st
 
 std::vector<std::vector<double>> read_task_wrenches(const std::string& path) {
   std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw UnreadableFile(path, "is a folder, not a task file");
+  if (std::filesystem::is_directory(path, ignored)) throw InputError::cannot_open(path, "is a folder, not a task file");
   std::ifstream in(path);
-  if (!in) throw UnreadableFile(path, "cannot open the task file");
+  if (!in) throw InputError::cannot_open(path, "cannot open the task file");
   return read_task_lines(in, path);
 }
 

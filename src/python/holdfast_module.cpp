@@ -85,8 +85,7 @@ py::dict released_result(Call call, const PyModel& source) {
       [&] {
         py::gil_scoped_release release;
         json = call();
-      },
-      source.from_file);
+      });
   return result_dict(json);
 }
 
@@ -98,8 +97,7 @@ py::dict released_evaluation(Call call, const PyModel& source) {
       [&] {
         py::gil_scoped_release release;
         evaluation.emplace(call());
-      },
-      source.from_file);
+      });
   return evaluation_dict(*evaluation);
 }
 
@@ -194,8 +192,7 @@ py::dict search(py::handle model, py::object points, py::object progress, py::kw
   callbacks.progress = progress_callback(progress, watch);
   callbacks.cancel = watch.cancel_flag();
   nlohmann::json json;
-  with_input_errors([&] { watch.run([&] { json = api::search(source->source, request, callbacks); }); },
-                    source->from_file);
+  with_input_errors([&] { watch.run([&] { json = api::search(source->source, request, callbacks); }); });
   py::dict dict = result_dict(json);
   watch.raise_pending(dict);  // Ctrl-C or a failing callback: raised now, the result attached
   return dict;
@@ -243,8 +240,7 @@ py::dict evaluate_many(py::handle model, py::handle sets_object, bool q2, int th
           qualities = api::evaluate_many(evaluation, sets, q2 ? QualityParts::all : QualityParts::ball_only, threads,
                                          watch.cancel_flag());
         });
-      },
-      source->from_file);
+      });
   const auto n = static_cast<py::ssize_t>(qualities.size());
   py::array_t<double> q1(n), signed_q1(n);
   py::array_t<bool> force_closure(n);

@@ -47,7 +47,7 @@ PyModel model_from_arrays(py::object vertices, py::object faces, py::object cont
     const auto points = rows_of_numbers(contour, "contour", 2);
     std::vector<Eigen::Vector2d> polygon(points.shape(0));
     for (py::ssize_t i = 0; i < points.shape(0); ++i) polygon[i] = {points.at(i, 0), points.at(i, 1)};
-    return {api::model_source(built([&] { return Model::polygon(std::move(polygon), label); }), label), false};
+    return {api::model_source(built([&] { return Model::polygon(std::move(polygon), label); }), label)};
   }
   if (vertices.is_none() || faces.is_none()) {
     throw py::value_error("Model: give vertices= and faces= (a 3D mesh), or contour= (a 2D contour)");
@@ -64,8 +64,7 @@ PyModel model_from_arrays(py::object vertices, py::object faces, py::object cont
     mesh_triangles[t] = {triangles.at(t, 0), triangles.at(t, 1), triangles.at(t, 2)};
   }
   return {api::model_source(
-              built([&] { return Model::mesh(std::move(mesh_vertices), std::move(mesh_triangles), label); }), label),
-          false};
+      built([&] { return Model::mesh(std::move(mesh_vertices), std::move(mesh_triangles), label); }), label)};
 }
 
 std::string fspath(py::handle path) {
@@ -78,8 +77,7 @@ std::string fspath(py::handle path) {
 PyModel load(py::handle path, int refine) {
   const std::string text = fspath(path);
   PyModel model;
-  with_input_errors([&] { model.source = api::load_model_source(text, refine); }, /*file_errors=*/true);
-  model.from_file = true;
+  with_input_errors([&] { model.source = api::load_model_source(text, refine); });
   return model;
 }
 

@@ -16,7 +16,6 @@ struct Docs;
 // A model as Python holds it: the library's model and the name results give it.
 struct PyModel {
   api::ModelSource source;
-  bool from_file = false;  // loaded from source.name: errors naming that path are about the file
 };
 
 // The Model behind `object`, or nullptr when it is none.

@@ -57,8 +57,7 @@ double library_call(py::handle model, py::handle elements, bool as_json, py::kwa
         py::gil_scoped_release release;
         q1 = as_json ? api::evaluate(call.source->source, call.set, *call.request).at("q1").get<double>()
                      : api::evaluation_of_elements(call.source->source, call.set, *call.request).quality.q1;
-      },
-      call.source->from_file);
+      });
   return q1;
 }
 

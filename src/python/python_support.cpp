@@ -200,16 +200,10 @@ PyObject* unreadable_file_error(const std::string& file) {
   return PyExc_OSError;
 }
 
-void raise_input_error(const InputError& error, bool file_errors) {
-  // A file that cannot be read: one the error says it names (a config's line naming a model), or
-  // with `file_errors` the error's own file, named with no line. A file that is read but holds
-  // bad data (with or without a line) is a ValueError.
-  std::string file;
-  if (const auto* named = dynamic_cast<const UnreadableNamedFile*>(&error)) {
-    file = named->unreadable();
-  } else if (file_errors && error.line() == 0) {
-    file = error.file();
-  }
+void raise_input_error(const InputError& error) {
+  // A file that cannot be opened is an OSError; one that is read but holds bad data (with or
+  // without a line) a ValueError.
+  const std::string& file = error.unopened_file();
   PyObject* type = file.empty() ? PyExc_ValueError : unreadable_file_error(file);
   if (type == PyExc_OSError) type = PyExc_ValueError;  // readable after all: the data is wrong
   PyErr_SetString(type, error.what());

@@ -34,16 +34,16 @@ std::shared_ptr<const api::Request> cached_request_of(PyObject* names, PyObject*
 // OSError itself when it can be read after all.
 PyObject* unreadable_file_error(const std::string& file);
 // Raises the InputError as Python does for the same trouble: OSError (FileNotFoundError,
-// IsADirectoryError, PermissionError) when `file_errors` and it names a file that cannot be
-// read, else ValueError; the message is the CLI's line without its "holdfast: ".
-[[noreturn]] void raise_input_error(const InputError& error, bool file_errors);
+// IsADirectoryError, PermissionError) for a file that cannot be opened (unopened_file()), else
+// ValueError; the message is the CLI's line without its "holdfast: ".
+[[noreturn]] void raise_input_error(const InputError& error);
 
 template <typename Work>
-void with_input_errors(Work&& work, bool file_errors) {
+void with_input_errors(Work&& work) {
   try {
     work();
   } catch (const InputError& error) {
-    raise_input_error(error, file_errors);
+    raise_input_error(error);
   }
 }
 

@@ -116,11 +116,10 @@ py::object read_runs(py::handle run_dir, bool as_dicts) {
   with_input_errors(
       [&] {
         std::error_code failed;
-        if (!fs::is_directory(dir, failed)) throw InputError(dir, 0, "is not a run-log folder");
+        if (!fs::is_directory(dir, failed)) throw InputError::cannot_open(dir, "is not a run-log folder");
         if (!harness::holds_run_log(dir)) throw InputError(dir, 0, "holds no run log (runs.jsonl)");
         log = harness::read_run_log(dir);
-      },
-      /*file_errors=*/true);
+      });
   return rows_object(log.rows, as_dicts);
 }
 
@@ -212,8 +211,7 @@ py::object sweep(py::handle config, py::handle output, int jobs, bool resume, bo
             plan = harness::plan_runs(spec, solver_registry(), skip_unreadable ? harness::UnreadableModels::skip
                                                                                 : harness::UnreadableModels::refuse);
           });
-        },
-        /*file_errors=*/true);
+        });
     // What the command line says on standard error, as warnings.
     for (const auto& skipped : plan.skipped) {
       if (PyErr_WarnEx(PyExc_UserWarning, ("sweep: skipped, too few elements: " + skipped).c_str(), 1) < 0) {
@@ -225,8 +223,7 @@ py::object sweep(py::handle config, py::handle output, int jobs, bool resume, bo
         throw py::error_already_set();
       }
     }
-    with_input_errors([&] { watch.run([&] { outcome = harness::run_sweep(spec, plan, options); }); },
-                      /*file_errors=*/false);
+    with_input_errors([&] { watch.run([&] { outcome = harness::run_sweep(spec, plan, options); }); });
   } catch (py::error_already_set& error) {
     // The same error (ValueError, or OSError for a file the config names), naming the dict.
     if (from_dict && (error.matches(PyExc_ValueError) || error.matches(PyExc_OSError))) {

@@ -65,6 +65,23 @@ def test_folder_is_os_error(cli_error):
     assert str(raised.value) == cli_error("info", DATASETS)
 
 
+def test_a_file_a_setting_names_is_os_error_whatever_the_model(tmp_path):
+    # The error says which file it could not open; whether the model came from a file or from
+    # arrays does not matter. A file that is read but holds bad data stays a ValueError.
+    square = holdfast.Model(contour=[[0, 0], [1, 0], [1, 1], [0, 1]])
+    missing = str(tmp_path / "missing-ids.txt")
+    with pytest.raises(FileNotFoundError, match="missing-ids.txt: cannot open the candidates file"):
+        holdfast.search(square, 3, mu=0.5, candidates=missing)
+    with pytest.raises(IsADirectoryError, match="is a folder, not a candidates file"):
+        holdfast.search(dataset("square.xy"), 3, mu=0.5, candidates=str(tmp_path))
+    bad = tmp_path / "bad-ids.txt"
+    bad.write_text("0\nzero\n")
+    with pytest.raises(ValueError, match="bad-ids.txt:2"):
+        holdfast.search(square, 3, mu=0.5, candidates=str(bad))
+    with pytest.raises(FileNotFoundError, match="no-such-run"):
+        holdfast.read_runs(tmp_path / "no-such-run")
+
+
 # Settings the library refuses, each given to Python and to the CLI: the same line.
 SETTING_CASES = [
     ("evaluate", "square.xy", dict(elements=[0, 1, 2], mu=-1)),
