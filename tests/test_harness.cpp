@@ -818,4 +818,21 @@ TEST(HarnessRecommend, TheSmallestMReachingTheTarget) {
   EXPECT_TRUE(contains(reached.out, "recommended m = 4")) << reached.out;
 }
 
+// As a sweep's: lines in a Slurm log with --progress, nothing without (each run lasts its time limit).
+TEST(HarnessRecommend, ProgressComesAsLinesWhenAskedFor) {
+  const std::vector<std::string> recommend = {"recommend", dataset("pawn-1248.off"), "--refine", "2", "--mu", "0.1",
+                                              "--target", "10", "--points", "7-8", "--solver", "swap",
+                                              "--time-limit", "0.7", "--jobs", "1"};
+  std::vector<std::string> asked = recommend;
+  asked.push_back("--progress");
+  const auto logged = run_cli(asked);
+  ASSERT_EQ(logged.status, 1) << logged.err;  // no m reaches Q1 10
+  EXPECT_EQ(logged.err.rfind("holdfast: recommend: ", 0), 0u) << logged.err;
+  EXPECT_TRUE(contains(logged.err, "/2 runs, ")) << logged.err;
+  EXPECT_EQ(logged.err.find('\r'), std::string::npos);
+  const auto silent = run_cli(recommend);
+  ASSERT_EQ(silent.status, 1) << silent.err;
+  EXPECT_FALSE(contains(silent.err, "/2 runs, ")) << silent.err;
+}
+
 }  // namespace
