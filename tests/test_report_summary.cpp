@@ -10,6 +10,7 @@
 #include <harness/sweep.h>
 #include <report/run_report.h>
 #include <report/summary.h>
+#include <holdfast/text_parsing.h>
 
 #include <nlohmann/json.hpp>
 
@@ -321,4 +322,81 @@ TEST(ReportSummary, ACaseWhoseRunsAllFailedShowsNoQ1) {
   EXPECT_TRUE(contains(summary, "\n## Failed runs\n\n1 of the 2 runs failed (status `error`):")) << summary;
   EXPECT_TRUE(contains(summary, "| " + open + " | 1 | ")) << summary;
   EXPECT_TRUE(contains(summary, "--allow-open")) << summary;
+}
+
+namespace {
+
+// Type 7 quantile of sorted values (R's default), written out here rather than taken from the report.
+double type7(const std::vector<double>& sorted, double p) {
+  const double h = (static_cast<double>(sorted.size()) - 1) * p;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
+
+}  // namespace
+
+// A dataset of many objects: from kSpreadModels models on, the summary opens with the spread over
+// the models of each case, recomputed here from table.csv (each model's best Q1); below it, none.
+TEST(ReportSummary, ManyModelsGetTheirSpreadAcrossTheModels) {
+  const std::string dir = temp_dir();
+  std::vector<std::string> sweep = {"sweep", "--points", "3,4", "--mu", "0.2", "--solver", "exhaustive", "--quiet"};
+  for (int i = 0; i < report::kSpreadModels; ++i) {
+    // Ellipse-like polygons of 4 to 8 vertices, wider each time: Q1 differs from model to model.
+    const int n = 4 + i % 5;
+    std::string contour;
+    for (int k = 0; k < n; ++k) {
+      const double t = 2 * M_PI * k / n;
+      contour += format_number((1 + 0.3 * i) * std::cos(t)) + " " + format_number(std::sin(t)) + "\n";
+    }
+    const std::string path = dir + "/polygon" + std::to_string(i) + ".xy";
+    write_text(path, contour);
+    if (i > 0) {  // the first model is left out of the smaller sweep
+      sweep.push_back("--model");
+      sweep.push_back(path);
+    }
+  }
+  std::vector<std::string> fewer = sweep;
+  for (const std::string arg : {std::string("--output"), dir + "/fewer"}) fewer.push_back(arg);
+  ASSERT_EQ(run_cli(fewer).status, 0);
+  ASSERT_EQ(run_cli({"report", dir + "/fewer", "-o", dir + "/fewer-report", "--no-figures"}).status, 0);
+  EXPECT_FALSE(contains(read_text(dir + "/fewer-report/summary.md"), "## Across the models"));
+  EXPECT_FALSE(fs::exists(dir + "/fewer-report/across_models.csv"));
+
+  for (const std::string arg : {std::string("--model"), dir + "/polygon0.xy", std::string("--output"), dir + "/all"}) {
+    sweep.push_back(arg);
+  }
+  ASSERT_EQ(run_cli(sweep).status, 0);
+  ASSERT_EQ(run_cli({"report", dir + "/all", "-o", dir + "/report", "--no-figures"}).status, 0);
+  const std::string summary = read_text(dir + "/report/summary.md");
+  EXPECT_TRUE(contains(summary, "\n## Across the models\n")) << summary;
+  EXPECT_LT(summary.find("## Across the models"), summary.find("## Q1 against m and mu"));
+
+  std::map<int, std::vector<std::pair<double, std::string>>> best_of_m;  // m -> (best Q1, model) per model
+  for (const auto& row : read_csv_rows(dir + "/report/table.csv")) {
+    best_of_m[std::stoi(row.at("points"))].push_back({std::stod(row.at("q1_best")), row.at("model")});
+  }
+  const auto spread = read_csv_rows(dir + "/report/across_models.csv");
+  ASSERT_EQ(spread.size(), 2u);
+  for (const auto& row : spread) {
+    auto models = best_of_m.at(std::stoi(row.at("points")));
+    ASSERT_EQ(models.size(), static_cast<std::size_t>(report::kSpreadModels));
+    std::stable_sort(models.begin(), models.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<double> sorted;
+    int closure = 0;
+    for (const auto& [q1, model] : models) {
+      sorted.push_back(q1);
+      closure += q1 > 0;
+    }
+    EXPECT_EQ(std::stoi(row.at("models")), report::kSpreadModels);
+    EXPECT_EQ(std::stoi(row.at("force_closure")), closure);
+    EXPECT_EQ(row.at("weakest_model"), models.front().second);
+    EXPECT_NEAR(std::stod(row.at("q1_min")), sorted.front(), 1e-9 * sorted.back());
+    EXPECT_NEAR(std::stod(row.at("q1_q25")), type7(sorted, 0.25), 1e-9 * sorted.back());
+    EXPECT_NEAR(std::stod(row.at("q1_median")), type7(sorted, 0.5), 1e-9 * sorted.back());
+    EXPECT_NEAR(std::stod(row.at("q1_q75")), type7(sorted, 0.75), 1e-9 * sorted.back());
+    EXPECT_NEAR(std::stod(row.at("q1_max")), sorted.back(), 1e-9 * sorted.back());
+    EXPECT_EQ(std::stod(row.at("gap_median")), 0.0);  // exhaustive: every run is its case's optimum
+    EXPECT_GT(sorted.back(), sorted.front());
+  }
 }

@@ -179,6 +179,7 @@ ReportOutcome write_report(const ReportOptions& options) {
         {staged / "figures" / "render.gp", [&] { return render_script(figures); }},
     };
     if (baseline_log) files.push_back({staged / "baseline.csv", [&] { return baseline_csv(report.baseline); }});
+    if (!report.spread.empty()) files.push_back({staged / "across_models.csv", [&] { return spread_csv(report.spread); }});
     for (const auto& f : figures) {
       if (!f.data.empty()) files.push_back({staged / "figures" / (f.name + ".dat"), nullptr, &f.data});
       if (!f.script.empty()) {

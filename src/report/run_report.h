@@ -111,6 +111,26 @@ struct Drop {
 // exceeds the best known by rounding gives -4.4e-16, which would read as better than the best).
 double reported_gap(double gap);
 
+// One solver label's case (m, mu) over every model of the log that has it: the spread of the
+// models' best Q1, for a dataset of many objects ("Across the models", across_models.csv).
+struct SpreadRow {
+  std::string label, solver;
+  int points = 0;
+  double mu = 0.0;
+  int cone_edges = 8;                  // the contacts' settings, as the series tell them apart
+  std::string cone_norm, force_norm;
+  int models = 0;         // with a finished run
+  int force_closure = 0;  // of them, with a best Q1 above 0
+  double min = 0, q25 = 0, median = 0, q75 = 0, max = 0;  // of the models' best Q1
+  std::string weakest;    // the model of the least best Q1 (the first, in a tie)
+  std::optional<double> gap_median;  // the median over the models of their median gap
+};
+
+// From this many models on, a report opens its per-model sections with the spread over the
+// models: below it the sections are short enough to read model by model (and every committed
+// report, of five models, stays as it was).
+inline constexpr int kSpreadModels = 10;
+
 struct GapRow {
   std::string label, solver;
   int runs = 0;       // finished runs with a gap
@@ -228,6 +248,7 @@ struct Report {
   std::vector<LabelRow> labels;
   std::vector<Drop> drops;
   std::vector<GapRow> gaps;
+  std::vector<SpreadRow> spread;  // empty below kSpreadModels models
   std::vector<TargetRow> targets;
   std::vector<Finding> findings;
   std::vector<BaselineRow> baseline;  // empty without a baseline run log

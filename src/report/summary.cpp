@@ -121,6 +121,32 @@ std::string failed_runs_markdown(const harness::RunLog& log) {
   return md;
 }
 
+// The spread over the models of each case but its model (a dataset of many objects): which m and
+// mu hold most of them, and which object holds least.
+std::string spread_markdown(const std::vector<SpreadRow>& spread) {
+  if (spread.empty()) return "";
+  std::set<std::string> contacts;
+  for (const auto& s : spread) contacts.insert(fmt::format("{} {} {}", s.cone_edges, s.cone_norm, s.force_norm));
+  const bool several = contacts.size() > 1;
+  std::string md = fmt::format(
+      "\n## Across the models\n\nFor each solver label and case (m, mu{}): over the models that have it, the "
+      "spread of each model's best Q1 (the best of the label's runs), how many are force closure (best Q1 above 0), "
+      "the model with the least, and the median of the models' median gaps. `across_models.csv`; the sections below "
+      "give each model's.\n\n| label | m | mu |{} models | force closure | min | 25 % | median | 75 % | max | weakest "
+      "model | median gap |\n|---|---|---|{}---|---|---|---|---|---|---|---|---|\n",
+      several ? ", contacts" : "", several ? " contacts |" : "", several ? "---|" : "");
+  for (const auto& s : spread) {
+    const auto measured = [&](double value) { return s.models > 0 ? short_number(value) : std::string("—"); };
+    const std::string contact =
+        several ? fmt::format(" {} cone edges, {}, {} |", s.cone_edges, s.cone_norm, s.force_norm) : "";
+    md += fmt::format("| {} | {} | {} |{} {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(s.label), s.points,
+                      short_number(s.mu), contact, s.models, s.force_closure, measured(s.min), measured(s.q25),
+                      measured(s.median), measured(s.q75), measured(s.max),
+                      s.weakest.empty() ? "—" : md_cell(s.weakest), s.gap_median ? percent(*s.gap_median) : "—");
+  }
+  return md;
+}
+
 }  // namespace
 
 std::string report_title(const harness::RunLog& log) {
@@ -229,6 +255,7 @@ std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* 
   if (baseline_log) md += baseline_markdown(r, options, *baseline_log, figures);
 
   md += failed_runs_markdown(log);
+  md += spread_markdown(r.spread);
 
   md += "\n## Q1 against m and mu\n\n";
   // One section per model and solver label, its cases in one table: the label rows come case by

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <set>
 #include <tuple>
 #include <vector>
 
@@ -118,6 +119,55 @@ std::vector<Drop> drops_of(const std::vector<LabelRow>& labels) {
   return drops;
 }
 
+std::vector<SpreadRow> spread_of(const std::vector<LabelRow>& labels) {
+  std::set<std::string> models;
+  for (const auto& r : labels) models.insert(r.series.model);
+  if (static_cast<int>(models.size()) < kSpreadModels) return {};
+  // The label rows of each case but its model (label, m, mu and the contacts' settings), in the
+  // order each first appears.
+  std::vector<std::vector<const LabelRow*>> cases;
+  std::map<std::tuple<std::string, int, double, int, std::string, std::string>, std::size_t> case_of;
+  for (const auto& r : labels) {
+    const auto key = std::tuple{r.label, r.points, r.mu, r.series.cone_edges, r.series.cone_norm, r.series.force_norm};
+    const auto [it, fresh] = case_of.try_emplace(key, cases.size());
+    if (fresh) cases.emplace_back();
+    cases[it->second].push_back(&r);
+  }
+  std::vector<SpreadRow> out;
+  for (const auto& rows : cases) {
+    SpreadRow s;
+    s.label = rows.front()->label;
+    s.solver = rows.front()->solver;
+    s.points = rows.front()->points;
+    s.mu = rows.front()->mu;
+    s.cone_edges = rows.front()->series.cone_edges;
+    s.cone_norm = rows.front()->series.cone_norm;
+    s.force_norm = rows.front()->series.force_norm;
+    std::vector<double> best, gaps;
+    for (const LabelRow* r : rows) {
+      if (r->runs == 0) continue;
+      if (best.empty() || r->q1_best < s.min) {
+        s.min = r->q1_best;
+        s.weakest = r->model_label;
+      }
+      best.push_back(r->q1_best);
+      s.force_closure += r->q1_best > 0.0;
+      if (r->gap_median) gaps.push_back(*r->gap_median);
+    }
+    s.models = static_cast<int>(best.size());
+    if (s.models > 0) {
+      std::sort(best.begin(), best.end());
+      s.q25 = quantile(best, 0.25);
+      s.median = quantile(best, 0.5);
+      s.q75 = quantile(best, 0.75);
+      s.max = best.back();
+      s.gap_median = median(gaps);
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 std::vector<GapRow> gaps_of(const harness::RunLog& log) {
   std::vector<GapRow> out;
   for (const auto& label : label_order(log)) {
@@ -218,6 +268,7 @@ Report analyse(const harness::RunLog& log) {
       [&] {
         report.labels = labels_of(log, names);
         report.drops = drops_of(report.labels);
+        report.spread = spread_of(report.labels);
       },
       [&] { report.targets = targets_of(log, names); },
       [&] {
