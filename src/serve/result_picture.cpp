@@ -1,5 +1,7 @@
 #include "serve/result_picture.h"
 
+#include "serve/content_types.h"
+
 #include <api/contact_set.h>
 #include <report/pictures.h>
 
@@ -29,7 +31,7 @@ PictureFile result_picture(const api::ModelSource& source, const std::vector<Con
   std::ostringstream out;
   if (source.model->dimension() == 2) {
     report::write_result_svg(*source.model, picture, out);
-    return {"svg", "image/svg+xml", out.str()};
+    return {"svg", kSvgType, out.str()};
   }
   report::write_result_ply(*source.model, picture, out);
   return {"ply", "application/octet-stream", out.str()};

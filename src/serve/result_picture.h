@@ -11,7 +11,7 @@ namespace holdfast::serve {
 
 struct PictureFile {
   std::string extension;     // "svg" or "ply"
-  std::string content_type;  // "image/svg+xml" or "application/octet-stream"
+  std::string content_type;  // kSvgType or "application/octet-stream"
   std::string text;
 };
 

@@ -1,5 +1,6 @@
 #include "serve/routes.h"
 
+#include "serve/content_types.h"
 #include "serve/element_maps.h"
 #include "serve/http_error.h"
 #include "serve/model_view.h"
@@ -36,7 +37,7 @@ std::string dumped(const json& value) {
 void send(httplib::Response& response, const json& body, int status = 200) {
   response.status = status;
   response.set_header("Cache-Control", "no-store");
-  response.set_content(dumped(body), "application/json");
+  response.set_content(dumped(body), kJsonType);
 }
 
 void send_error(httplib::Response& response, int status, const std::string& message) {

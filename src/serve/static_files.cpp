@@ -1,5 +1,7 @@
 #include "serve/static_files.h"
 
+#include "serve/content_types.h"
+
 #include <system_error>
 
 namespace holdfast::serve {
@@ -29,7 +31,7 @@ fs::path default_page_folder() {
 
 StaticFiles::StaticFiles(fs::path page_folder)
     : page_folder_(page_folder.empty() ? default_page_folder() : std::move(page_folder)) {
-  const std::string js = "text/javascript; charset=utf-8";
+  const std::string js = kJavaScriptType;
   table_["/"] = {page_folder_ / "index.html", "text/html; charset=utf-8", "holdfast"};
   table_["/index.html"] = table_["/"];
   for (const char* script : {"app.js", "form.js", "view.js", "logs.js"}) {  // the page's, in index.html's order

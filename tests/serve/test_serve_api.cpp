@@ -473,6 +473,26 @@ TEST_F(ServeApi, UploadFolderIsRemovedWithTheServer) {
   EXPECT_FALSE(fs::exists(folder));
 }
 
+// The library would compress these with brotli at quality 11, 1 MB/s, for any browser (it asks
+// for br): minutes for the view of a scan (content_types.h). They come as they are.
+TEST_F(ServeApi, LargeAnswersComeUncompressedToABrowser) {
+  auto http = client();
+  const httplib::Headers browser{{"Accept-Encoding", "gzip, deflate, br"}};
+  std::vector<std::string> paths = {"/api/models/pawn-1248.off", "/api/models", "/api/solvers", "/app.js"};
+  for (const char* script : {"/static/three.min.js", "/static/chart.min.js"}) {
+    if (http.Get(script)->status == 200) paths.push_back(script);  // where the Debian package is installed
+  }
+  for (const auto& path : paths) {
+    const auto answer = http.Get(path.c_str(), browser);
+    ASSERT_TRUE(answer) << path;
+    EXPECT_EQ(answer->status, 200) << path;
+    EXPECT_FALSE(answer->has_header("Content-Encoding")) << path << ": " << answer->get_header_value("Content-Encoding");
+    EXPECT_GT(answer->body.size(), 0u) << path;
+  }
+  const auto view = http.Get("/api/models/pawn-1248.off", browser);
+  EXPECT_EQ(nlohmann::json::parse(view->body).at("element_count"), 1248);
+}
+
 TEST_F(ServeApi, PageAndItsScriptsAreServedLocally) {
   auto http = client();
   const auto page = http.Get("/");
