@@ -277,6 +277,9 @@ TEST(Report, CommittedReportsAreRegeneratedTableForTable) {
           << log << (baseline.empty() ? "" : " --baseline " + baseline) << " -o " << committed;
     }
     EXPECT_EQ(fs::exists(source(committed) + "/baseline.csv"), !baseline.empty()) << committed;
+    // The same files: a table the report writes now (across_models.csv, say) would be one the
+    // committed report lacks.
+    EXPECT_EQ(list_dir(out), list_dir(source(committed))) << committed;
     // The same figures, drawn from the same data.
     const auto names = list_dir(out + "/figures");
     for (const auto& name : names) {

@@ -399,4 +399,22 @@ TEST(ReportSummary, ManyModelsGetTheirSpreadAcrossTheModels) {
     EXPECT_EQ(std::stod(row.at("gap_median")), 0.0);  // exhaustive: every run is its case's optimum
     EXPECT_GT(sorted.back(), sorted.front());
   }
+
+  // Series apart in more than their model (two force norms) are spread apart, and said so.
+  std::vector<std::string> norms = {"sweep", "--points", "3", "--mu", "0.2", "--force-norm", "l1,linf", "--solver",
+                                    "exhaustive", "--quiet", "--output", dir + "/norms"};
+  for (int i = 0; i < report::kSpreadModels; ++i) {
+    norms.push_back("--model");
+    norms.push_back(dir + "/polygon" + std::to_string(i) + ".xy");
+  }
+  ASSERT_EQ(run_cli(norms).status, 0);
+  ASSERT_EQ(run_cli({"report", dir + "/norms", "-o", dir + "/norms-report", "--no-figures"}).status, 0);
+  const auto by_norm = read_csv_rows(dir + "/norms-report/across_models.csv");
+  ASSERT_EQ(by_norm.size(), 2u);
+  EXPECT_EQ(by_norm[0].at("force_norm"), "l1");
+  EXPECT_EQ(by_norm[1].at("force_norm"), "linf");
+  for (const auto& row : by_norm) EXPECT_EQ(std::stoi(row.at("models")), report::kSpreadModels);
+  EXPECT_LT(std::stod(by_norm[0].at("q1_median")), std::stod(by_norm[1].at("q1_median")));  // linf >= l1
+  const std::string norms_summary = read_text(dir + "/norms-report/summary.md");
+  EXPECT_TRUE(contains(norms_summary, "| 2D, unit-normal, linf |")) << norms_summary;
 }

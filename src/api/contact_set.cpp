@@ -37,7 +37,7 @@ ContactSet element_set(const ModelSource& source, const CaseSettings& settings, 
   ContactSet set = resolved(source, settings);
   check_element_ids(ids, set.model(), source.refine, "--elements");
   set.ids = std::move(ids);
-  for (int id : set.ids) set.contacts.push_back({set.model().centre(id), set.model().inward_normal(id), id});
+  set.contacts = element_contacts(set.model(), set.ids);
   build_table(set);
   return set;
 }

@@ -76,7 +76,8 @@ EvaluationCase evaluation_case(const ModelSource& source, const Request& request
   const Model& model = *evaluation.source.model;
   evaluation.contact = evaluation.settings.contact(model);
   evaluation.frame = torque_frame(model, evaluation.contact);
-  // The table's checks of the settings (a task too large to compute with, ...) before any set is read.
+  // The table's checks of the settings alone (a task too large to compute with, ...) before any set
+  // is read; the wrenches' own size is checked on the elements the sets use (element_table).
   WrenchTable({}, model.dimension(), evaluation.contact, evaluation.frame);
   return evaluation;
 }

@@ -36,7 +36,7 @@ std::string path_in(const std::string& dir, const char* name) { return (fs::path
 // With one allocation of the file's size (a string stream would copy the text twice).
 std::string read_whole(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return "";
+  if (!in) throw InputError::cannot_open(path, "cannot open the file");
   std::string text;
   std::error_code unknown_size;
   if (const auto size = fs::file_size(path, unknown_size); !unknown_size) text.reserve(size);
@@ -143,7 +143,7 @@ void write_all(int fd, const std::string& text, const char* name) {
 
 int open_for_append(const std::string& path) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError::cannot_open(path, std::string("cannot open for writing: ") + std::strerror(errno));
+  if (fd < 0) throw InputError(path, 0, std::string("cannot open for writing: ") + std::strerror(errno));
   return fd;
 }
 
@@ -167,8 +167,9 @@ RunLog read_run_log(const std::string& dir, int threads) {
   RunLog log;
   const std::string experiment = path_in(dir, kExperiment);
   if (std::error_code ignored; fs::exists(experiment, ignored)) {
+    const std::string text = read_whole(experiment);
     try {
-      log.experiment = nlohmann::json::parse(read_whole(experiment));
+      log.experiment = nlohmann::json::parse(text);
     } catch (const std::exception& error) {
       throw InputError(experiment, 0, std::string("not the JSON of an experiment header: ") + error.what());
     }

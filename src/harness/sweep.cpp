@@ -104,7 +104,7 @@ std::size_t count_failed(const std::vector<RunRow>& rows) {
 void make_folder(const std::string& dir) {
   std::error_code error;
   fs::create_directories(dir, error);
-  if (error || !fs::is_directory(dir, error)) throw InputError::cannot_open(dir, "cannot create the output folder: " + error.message());
+  if (error || !fs::is_directory(dir, error)) throw InputError(dir, 0, "cannot create the output folder: " + error.message());
 }
 
 }  // namespace

@@ -13,8 +13,9 @@ class InputError : public std::runtime_error {
   // line 0 means the problem has no single line (a count of open edges, say).
   InputError(std::string file, long line, std::string problem);
   explicit InputError(std::string problem);
-  // A file that cannot be opened at all (missing, a folder, no permission; to read, or to write
-  // an output), as against one that holds bad data: the error of `file` alone.
+  // A file that cannot be opened to read at all (missing, a folder, no permission), as against
+  // one that holds bad data: the error of `file` alone. (An output that cannot be written is a
+  // plain InputError: whether the file exists says nothing of why.)
   static InputError cannot_open(std::string file, std::string problem);
   // file:line: problem, where the problem is that the file the line names, `unopened`, cannot be
   // opened (a sweep config's line naming a missing task file).

@@ -44,7 +44,7 @@ Model load_model(const std::string& path) {
 
 void save_model(const Model& model, const std::string& path) {
   std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw InputError::cannot_open(path, "is a folder; name the output file");
+  if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder; name the output file");
   const std::string extension = file_extension(path);
   const bool polygon_format = extension == "xy" || extension == "csv";
   if (polygon_format != (model.dimension() == 2)) {
@@ -75,14 +75,14 @@ void write_file_atomically(const std::string& path, const std::function<void(std
       // Say why: the folder missing, not a folder, not writable, or the path itself a folder.
       std::error_code ignored;
       const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-      if (std::filesystem::is_directory(path, ignored)) throw InputError::cannot_open(path, "is a folder; name the output file");
+      if (std::filesystem::is_directory(path, ignored)) throw InputError(path, 0, "is a folder; name the output file");
       if (!folder.empty() && !std::filesystem::exists(folder, ignored)) {
-        throw InputError::cannot_open(path, "cannot create the output file: the folder " + folder.string() + " does not exist");
+        throw InputError(path, 0, "cannot create the output file: the folder " + folder.string() + " does not exist");
       }
       if (!folder.empty() && !std::filesystem::is_directory(folder, ignored)) {
-        throw InputError::cannot_open(path, "cannot create the output file: " + folder.string() + " is not a folder");
+        throw InputError(path, 0, "cannot create the output file: " + folder.string() + " is not a folder");
       }
-      throw InputError::cannot_open(path, std::string("cannot create the output file: ") + std::strerror(errno));
+      throw InputError(path, 0, std::string("cannot create the output file: ") + std::strerror(errno));
     }
     try {
       write(out);

@@ -117,6 +117,7 @@ void WrenchTable::gather(const std::vector<int>& contacts, Eigen::MatrixXd& out)
   const int k = edges_per_contact_;
   out.resize(wrenches_.rows(), static_cast<Eigen::Index>(contacts.size()) * k);
   for (std::size_t i = 0; i < contacts.size(); ++i) {
+    assert(column_of_element_.empty() || static_cast<std::size_t>(contacts[i]) < column_of_element_.size());
     const int contact = column_of_element_.empty() ? contacts[i] : column_of_element_[contacts[i]];
     assert(contact >= 0 && contact < contact_count_);
     out.middleCols(static_cast<Eigen::Index>(i) * k, k) = wrenches_.middleCols(static_cast<Eigen::Index>(contact) * k, k);

@@ -68,12 +68,13 @@ std::string gaps_csv(const std::vector<GapRow>& gaps) {
 }
 
 std::string spread_csv(const std::vector<SpreadRow>& spread) {
-  std::string text = csv({"label", "solver", "points", "mu", "cone_edges", "cone_norm", "force_norm", "models",
-                          "force_closure", "q1_min", "q1_q25", "q1_median", "q1_q75", "q1_max", "weakest_model",
-                          "gap_median"});
+  std::string text = csv({"label", "solver", "points", "mu", "dimension", "refine", "candidates", "cone_edges",
+                          "cone_norm", "force_norm", "models", "force_closure", "q1_min", "q1_q25", "q1_median",
+                          "q1_q75", "q1_max", "weakest_model", "gap_median"});
   for (const auto& s : spread) {
     const bool any = s.models > 0;
-    text += csv({s.label, s.solver, std::to_string(s.points), number(s.mu), std::to_string(s.cone_edges), s.cone_norm,
+    text += csv({s.label, s.solver, std::to_string(s.points), number(s.mu), std::to_string(s.dimension),
+                 std::to_string(s.refine), s.candidates, s.dimension == 3 ? std::to_string(s.cone_edges) : "", s.cone_norm,
                  s.force_norm, std::to_string(s.models), std::to_string(s.force_closure), any ? number(s.min) : "",
                  any ? number(s.q25) : "", any ? number(s.median) : "", any ? number(s.q75) : "",
                  any ? number(s.max) : "", s.weakest, number(s.gap_median)});

@@ -117,7 +117,11 @@ struct SpreadRow {
   std::string label, solver;
   int points = 0;
   double mu = 0.0;
-  int cone_edges = 8;                  // the contacts' settings, as the series tell them apart
+  // What else the series tell apart: each model's refinement and candidates, the contacts' settings.
+  int dimension = 0;
+  int refine = 0;
+  std::string candidates;
+  int cone_edges = 8;
   std::string cone_norm, force_norm;
   int models = 0;         // with a finished run
   int force_closure = 0;  // of them, with a best Q1 above 0

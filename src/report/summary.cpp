@@ -125,20 +125,27 @@ std::string failed_runs_markdown(const harness::RunLog& log) {
 // mu hold most of them, and which object holds least.
 std::string spread_markdown(const std::vector<SpreadRow>& spread) {
   if (spread.empty()) return "";
-  std::set<std::string> contacts;
-  for (const auto& s : spread) contacts.insert(fmt::format("{} {} {}", s.cone_edges, s.cone_norm, s.force_norm));
-  const bool several = contacts.size() > 1;
+  // What tells the rows of one label and case apart when the log has more than one kind of series.
+  auto series_text = [](const SpreadRow& s) {
+    std::string text = fmt::format("{}D", s.dimension);
+    if (s.refine > 0) text += fmt::format(", refined {} time{}", s.refine, s.refine == 1 ? "" : "s");
+    if (!s.candidates.empty()) text += ", candidates " + s.candidates;
+    if (s.dimension == 3) text += fmt::format(", {} cone edges", s.cone_edges);
+    return text + ", " + s.cone_norm + ", " + s.force_norm;
+  };
+  std::set<std::string> kinds;
+  for (const auto& s : spread) kinds.insert(series_text(s));
+  const bool several = kinds.size() > 1;
   std::string md = fmt::format(
       "\n## Across the models\n\nFor each solver label and case (m, mu{}): over the models that have it, the "
       "spread of each model's best Q1 (the best of the label's runs), how many are force closure (best Q1 above 0), "
       "the model with the least, and the median of the models' median gaps. `across_models.csv`; the sections below "
       "give each model's.\n\n| label | m | mu |{} models | force closure | min | 25 % | median | 75 % | max | weakest "
       "model | median gap |\n|---|---|---|{}---|---|---|---|---|---|---|---|---|\n",
-      several ? ", contacts" : "", several ? " contacts |" : "", several ? "---|" : "");
+      several ? "; and its series: dimension, refinement, candidates, contact settings" : "", several ? " series |" : "", several ? "---|" : "");
   for (const auto& s : spread) {
     const auto measured = [&](double value) { return s.models > 0 ? short_number(value) : std::string("—"); };
-    const std::string contact =
-        several ? fmt::format(" {} cone edges, {}, {} |", s.cone_edges, s.cone_norm, s.force_norm) : "";
+    const std::string contact = several ? " " + md_cell(series_text(s)) + " |" : "";
     md += fmt::format("| {} | {} | {} |{} {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(s.label), s.points,
                       short_number(s.mu), contact, s.models, s.force_closure, measured(s.min), measured(s.q25),
                       measured(s.median), measured(s.q75), measured(s.max),

@@ -123,12 +123,15 @@ std::vector<SpreadRow> spread_of(const std::vector<LabelRow>& labels) {
   std::set<std::string> models;
   for (const auto& r : labels) models.insert(r.series.model);
   if (static_cast<int>(models.size()) < kSpreadModels) return {};
-  // The label rows of each case but its model (label, m, mu and the contacts' settings), in the
-  // order each first appears.
+  // The label rows of each case but its model (label, m, mu and what else tells series apart:
+  // refinement, candidates, the contacts' settings), in the order each first appears.
   std::vector<std::vector<const LabelRow*>> cases;
-  std::map<std::tuple<std::string, int, double, int, std::string, std::string>, std::size_t> case_of;
+  std::map<std::tuple<std::string, int, double, int, int, std::string, int, std::string, std::string>, std::size_t>
+      case_of;
   for (const auto& r : labels) {
-    const auto key = std::tuple{r.label, r.points, r.mu, r.series.cone_edges, r.series.cone_norm, r.series.force_norm};
+    const SeriesKey& k = r.series;
+    const auto key = std::tuple{r.label,       r.points,     r.mu,        r.dimension, k.refine,
+                                k.candidates, k.cone_edges, k.cone_norm, k.force_norm};
     const auto [it, fresh] = case_of.try_emplace(key, cases.size());
     if (fresh) cases.emplace_back();
     cases[it->second].push_back(&r);
@@ -140,6 +143,9 @@ std::vector<SpreadRow> spread_of(const std::vector<LabelRow>& labels) {
     s.solver = rows.front()->solver;
     s.points = rows.front()->points;
     s.mu = rows.front()->mu;
+    s.dimension = rows.front()->dimension;
+    s.refine = rows.front()->series.refine;
+    s.candidates = rows.front()->series.candidates;
     s.cone_edges = rows.front()->series.cone_edges;
     s.cone_norm = rows.front()->series.cone_norm;
     s.force_norm = rows.front()->series.force_norm;
