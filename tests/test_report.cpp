@@ -316,8 +316,8 @@ TEST(Report, CasesAreTheBestRunOfEachCase) {
   for (const auto& g : report.gaps) {
     const auto runs = std::count_if(log.rows.begin(), log.rows.end(), [&](const auto& row) { return row.label == g.label; });
     EXPECT_EQ(g.runs, runs) << g.label;  // every run of the smoke sweep has a positive best known Q1
-    EXPECT_LE(g.min, g.median);
-    EXPECT_LE(g.median, g.max);
+    EXPECT_LE(g.gap.min, g.gap.median);
+    EXPECT_LE(g.gap.median, g.gap.max);
   }
 }
 

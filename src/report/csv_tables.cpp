@@ -60,8 +60,8 @@ std::string gaps_csv(const std::vector<GapRow>& gaps) {
   std::string text = csv({"label", "solver", "runs", "min", "q25", "median", "q75", "max", "mean", "at_best",
                           "within_1_percent", "within_5_percent"});
   for (const auto& g : gaps) {
-    text += csv({g.label, g.solver, std::to_string(g.runs), number(g.min), number(g.q25), number(g.median),
-                 number(g.q75), number(g.max), number(g.mean), std::to_string(g.at_best), std::to_string(g.within_1),
+    text += csv({g.label, g.solver, std::to_string(g.runs), number(g.gap.min), number(g.gap.q25),
+                 number(g.gap.median), number(g.gap.q75), number(g.gap.max), number(g.mean), std::to_string(g.at_best), std::to_string(g.within_1),
                  std::to_string(g.within_5)});
   }
   return text;
@@ -75,9 +75,9 @@ std::string spread_csv(const std::vector<SpreadRow>& spread) {
     const bool any = s.models > 0;
     text += csv({s.label, s.solver, std::to_string(s.points), number(s.mu), std::to_string(s.dimension),
                  std::to_string(s.refine), s.candidates, s.dimension == 3 ? std::to_string(s.cone_edges) : "", s.cone_norm,
-                 s.force_norm, std::to_string(s.models), std::to_string(s.force_closure), any ? number(s.min) : "",
-                 any ? number(s.q25) : "", any ? number(s.median) : "", any ? number(s.q75) : "",
-                 any ? number(s.max) : "", s.weakest, number(s.gap_median)});
+                 s.force_norm, std::to_string(s.models), std::to_string(s.force_closure), any ? number(s.q1.min) : "",
+                 any ? number(s.q1.q25) : "", any ? number(s.q1.median) : "", any ? number(s.q1.q75) : "",
+                 any ? number(s.q1.max) : "", s.weakest, number(s.gap_median)});
   }
   return text;
 }

@@ -18,6 +18,8 @@
 // run_report.cpp (write_report); grouping.h, statistics.h and format.h hold what they share.
 #pragma once
 
+#include "report/statistics.h"
+
 #include <harness/run_log.h>
 
 #include <map>
@@ -125,7 +127,7 @@ struct SpreadRow {
   std::string cone_norm, force_norm;
   int models = 0;         // with a finished run
   int force_closure = 0;  // of them, with a best Q1 above 0
-  double min = 0, q25 = 0, median = 0, q75 = 0, max = 0;  // of the models' best Q1
+  Quartiles q1;           // of the models' best Q1
   std::string weakest;    // the model of the least best Q1 (the first, in a tie)
   std::optional<double> gap_median;  // the median over the models of their median gap
 };
@@ -138,7 +140,8 @@ inline constexpr int kSpreadModels = 10;
 struct GapRow {
   std::string label, solver;
   int runs = 0;       // finished runs with a gap
-  double min = 0, q25 = 0, median = 0, q75 = 0, max = 0, mean = 0;
+  Quartiles gap;
+  double mean = 0;
   int at_best = 0;    // gap <= 1e-9
   int within_1 = 0, within_5 = 0;
   std::vector<double> sorted;  // every gap, ascending (for the figure)

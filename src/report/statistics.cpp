@@ -25,6 +25,11 @@ double quantile(const std::vector<double>& sorted, double p) {
   return sorted[low] + f * (sorted[high] - sorted[low]);
 }
 
+Quartiles quartiles(const std::vector<double>& sorted) {
+  if (sorted.empty()) return {};
+  return {sorted.front(), quantile(sorted, 0.25), quantile(sorted, 0.5), quantile(sorted, 0.75), sorted.back()};
+}
+
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
   const double n = static_cast<double>(x.size());
   double mx = 0, my = 0;

@@ -17,4 +17,11 @@ std::optional<double> median(std::vector<double> values);
 // Quantile by linear interpolation between order statistics (R's type 7) of sorted values.
 double quantile(const std::vector<double>& sorted, double p);
 
+// The least, the quartiles (as quantile() gives them) and the largest of sorted values; all 0
+// when there are none.
+struct Quartiles {
+  double min = 0, q25 = 0, median = 0, q75 = 0, max = 0;
+};
+Quartiles quartiles(const std::vector<double>& sorted);
+
 }  // namespace holdfast::report

@@ -147,8 +147,8 @@ std::string spread_markdown(const std::vector<SpreadRow>& spread) {
     const auto measured = [&](double value) { return s.models > 0 ? short_number(value) : std::string("—"); };
     const std::string contact = several ? " " + md_cell(series_text(s)) + " |" : "";
     md += fmt::format("| {} | {} | {} |{} {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(s.label), s.points,
-                      short_number(s.mu), contact, s.models, s.force_closure, measured(s.min), measured(s.q25),
-                      measured(s.median), measured(s.q75), measured(s.max),
+                      short_number(s.mu), contact, s.models, s.force_closure, measured(s.q1.min), measured(s.q1.q25),
+                      measured(s.q1.median), measured(s.q1.q75), measured(s.q1.max),
                       s.weakest.empty() ? "—" : md_cell(s.weakest), s.gap_median ? percent(*s.gap_median) : "—");
   }
   return md;
@@ -335,7 +335,8 @@ std::string summary_markdown(const harness::RunLog& log, const harness::RunLog* 
         "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& g : r.gaps) {
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(g.label), g.solver,
-                      g.runs, percent(g.min), percent(g.q25), percent(g.median), percent(g.q75), percent(g.max),
+                      g.runs, percent(g.gap.min), percent(g.gap.q25), percent(g.gap.median), percent(g.gap.q75),
+                      percent(g.gap.max),
                       percent(g.mean), g.at_best, g.within_1, g.within_5);
   }
 

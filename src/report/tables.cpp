@@ -150,10 +150,11 @@ std::vector<SpreadRow> spread_of(const std::vector<LabelRow>& labels) {
     s.cone_norm = rows.front()->series.cone_norm;
     s.force_norm = rows.front()->series.force_norm;
     std::vector<double> best, gaps;
+    double best_of_weakest = 0.0;
     for (const LabelRow* r : rows) {
       if (r->runs == 0) continue;
-      if (best.empty() || r->q1_best < s.min) {
-        s.min = r->q1_best;
+      if (best.empty() || r->q1_best < best_of_weakest) {
+        best_of_weakest = r->q1_best;
         s.weakest = r->model_label;
       }
       best.push_back(r->q1_best);
@@ -163,10 +164,7 @@ std::vector<SpreadRow> spread_of(const std::vector<LabelRow>& labels) {
     s.models = static_cast<int>(best.size());
     if (s.models > 0) {
       std::sort(best.begin(), best.end());
-      s.q25 = quantile(best, 0.25);
-      s.median = quantile(best, 0.5);
-      s.q75 = quantile(best, 0.75);
-      s.max = best.back();
+      s.q1 = quartiles(best);
       s.gap_median = median(gaps);
     }
     out.push_back(std::move(s));
@@ -187,11 +185,7 @@ std::vector<GapRow> gaps_of(const harness::RunLog& log) {
     std::sort(g.sorted.begin(), g.sorted.end());
     g.runs = static_cast<int>(g.sorted.size());
     if (g.runs > 0) {
-      g.min = g.sorted.front();
-      g.max = g.sorted.back();
-      g.q25 = quantile(g.sorted, 0.25);
-      g.median = quantile(g.sorted, 0.5);
-      g.q75 = quantile(g.sorted, 0.75);
+      g.gap = quartiles(g.sorted);
       double sum = 0;
       for (double gap : g.sorted) {
         sum += gap;
