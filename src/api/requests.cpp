@@ -138,7 +138,12 @@ std::vector<Quality> evaluate_many(const EvaluationCase& evaluation, const std::
   for (std::size_t i = 0; i < sets.size(); ++i) {  // named by index: which of thousands of sets is wrong
     check_element_ids(sets[i], model, evaluation.source.refine, "sets[" + std::to_string(i) + "]");
   }
-  const Evaluator evaluator(evaluation.element_table(sets), evaluation.settings.kernel);
+  return evaluate_many(Evaluator(evaluation.element_table(sets), evaluation.settings.kernel), sets, parts, threads,
+                       cancel);
+}
+
+std::vector<Quality> evaluate_many(const Evaluator& evaluator, const std::vector<std::vector<int>>& sets,
+                                   QualityParts parts, int threads, const std::atomic<bool>* cancel) {
   std::vector<Quality> qualities(sets.size());
   RunSettings run;
   run.threads = threads;

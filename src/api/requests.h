@@ -77,6 +77,9 @@ nlohmann::json check(const ModelSource& source, const std::vector<int>& elements
 // evaluated then are left default: check `cancel` after).
 std::vector<Quality> evaluate_many(const EvaluationCase& evaluation, const std::vector<std::vector<int>>& sets,
                                    QualityParts parts, int threads = 0, const std::atomic<bool>* cancel = nullptr);
+// The same through `evaluator`, whose table holds every element the sets use (ids not checked).
+std::vector<Quality> evaluate_many(const Evaluator& evaluator, const std::vector<std::vector<int>>& sets,
+                                   QualityParts parts, int threads = 0, const std::atomic<bool>* cancel = nullptr);
 
 // What a long run tells its front end, and how the front end stops it.
 struct RunCallbacks {

@@ -1,6 +1,8 @@
 #include "serve/element_maps.h"
 
 #include <holdfast/element_graph.h>
+#include <holdfast/problem.h>
+#include <holdfast/support_bound.h>
 #include <holdfast/sampling.h>
 
 #include <algorithm>
@@ -55,27 +57,51 @@ nlohmann::json contribution_map(const api::ModelSource& source, const std::vecto
     throw std::invalid_argument("--elements: an element is listed twice");
   }
   const auto evaluation = api::evaluation_case(source, request);
-  // The set itself first, then one set per element: with it added, or without it.
-  std::vector<std::vector<int>> sets{set};
+  const Model& model = *evaluation.source.model;
+  const auto table =
+      std::make_shared<const WrenchTable>(element_contacts(model), model.dimension(), evaluation.contact, evaluation.frame);
+  const Evaluator evaluator(table, evaluation.settings.kernel);
+  Directions critical;
+  const Quality base = evaluator.evaluate(set, QualityParts::ball_only, &critical);
+
+  // An element whose support along one of the set's critical directions u stays within the set's
+  // changes nothing: signed Q1 = min over u of h(u), h(u) is then the set's own, and adding an
+  // element never lowers it (support_bound.h). So only the others are evaluated: on a scan of a
+  // million triangles a few thousand sets instead of a million. The bound is widened for rounding
+  // as a search's is; a set short of force closure ranks by L1's signed Q1 under either norm.
+  SupportBounds bounds(*table);
+  bounds.set_directions(critical);
+  Eigen::MatrixXd member_supports;
+  bounds.contact_supports(set, member_supports);
+  const ForceNorm norm = base.force_closure ? evaluation.contact.force_norm : ForceNorm::l1;
+  const double unchanged = base.signed_q1 + kBoundMargin * table->scale();
+  std::vector<double> contribution(n, 0.0);
+  std::vector<int> evaluated;  // the elements whose set is evaluated, in id order
+  std::vector<std::vector<int>> sets;
+  Eigen::VectorXd added;
   for (int e = 0; e < n; ++e) {
     std::vector<int> changed = set;
     const auto it = std::lower_bound(changed.begin(), changed.end(), e);
     if (it != changed.end() && *it == e) {
       changed.erase(it);
     } else {
+      if (!critical.empty()) {
+        bounds.contact_supports(e, added);
+        if (support_bound(member_supports, -1, &added, norm) <= unchanged) continue;
+      }
       changed.insert(it, e);
     }
+    evaluated.push_back(e);
     sets.push_back(std::move(changed));
   }
-  const auto qualities = api::evaluate_many(evaluation, sets, QualityParts::ball_only, 0, cancel);
+  const auto qualities = api::evaluate_many(evaluator, sets, QualityParts::ball_only, 0, cancel);
   if (cancel && cancel->load()) throw std::runtime_error("the server is stopping");
-  const double base = qualities[0].signed_q1;
-  std::vector<double> contribution(n);
-  for (int e = 0; e < n; ++e) {
+  for (std::size_t i = 0; i < evaluated.size(); ++i) {
+    const int e = evaluated[i];
     const bool member = std::binary_search(set.begin(), set.end(), e);
-    contribution[e] = member ? base - qualities[e + 1].signed_q1 : qualities[e + 1].signed_q1 - base;
+    contribution[e] = member ? base.signed_q1 - qualities[i].signed_q1 : qualities[i].signed_q1 - base.signed_q1;
   }
-  return {{"signed_q1", base}, {"q1", qualities[0].q1}, {"elements", set}, {"contribution", contribution}};
+  return {{"signed_q1", base.signed_q1}, {"q1", base.q1}, {"elements", set}, {"contribution", contribution}};
 }
 
 }  // namespace holdfast::serve

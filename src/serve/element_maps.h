@@ -25,8 +25,9 @@ nlohmann::json sampling_order(const Model& model, std::optional<int> start, cons
 
 // {"q1", "signed_q1", "contribution": [...]}: for an element outside the set, the signed Q1 gained
 // by adding it (signed, so that sets short of force closure still say which element helps);
-// for a member, the signed Q1 lost by removing it. One
-// evaluation per element, on every core; `cancel` stops it (then throws std::runtime_error).
+// for a member, the signed Q1 lost by removing it. One evaluation per member and per element the
+// support bound cannot prove to add nothing (0 then), on every core; `cancel` stops it (then
+// throws std::runtime_error).
 nlohmann::json contribution_map(const api::ModelSource& source, const std::vector<int>& elements,
                                 const api::Request& request, const std::atomic<bool>* cancel);
 

@@ -4,6 +4,8 @@
 
 #include "../fake_case_setting.h"
 
+#include <api/requests.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -437,6 +439,48 @@ TEST_F(ServeApi, ContributionOfEveryElement) {
   // The four midpoints at mu 0.5: each member's removal costs Q1 (three contacts give less).
   for (const auto& value : map.body["contribution"]) EXPECT_GT(value.get<double>(), 0.0);
   EXPECT_EQ(post(http, "/api/contribution", json{{"model", "square.xy"}, {"elements", {0, 0}}}).status, 400);
+}
+
+// Each element's contribution against an evaluation of its own set (the set with the element
+// added, or without the member), for sets in and short of force closure under both norms: the
+// elements the support bound proves to add nothing are 0 without an evaluation, the rest as
+// evaluated, and both kinds occur.
+TEST_F(ServeApi, ContributionsAgreeWithEvaluatingEachSet) {
+  auto http = client();
+  const auto source = api::load_model_source(datasets() + "/pawn-312.off");
+  struct Case {
+    std::vector<int> set;
+    std::string norm;
+    bool force_closure;
+  };
+  for (const auto& [set, norm, force_closure] : {Case{{7, 13, 26, 43, 132, 165}, "l1", true},
+                                                 Case{{13, 18, 25, 30, 153, 285}, "linf", true},
+                                                 Case{{7, 13}, "l1", false},
+                                                 Case{{7, 13}, "linf", false}}) {
+    const Answer map = post(http, "/api/contribution",
+                            json{{"model", "pawn-312.off"}, {"elements", set}, {"mu", 0.5}, {"force_norm", norm}});
+    ASSERT_EQ(map.status, 200) << map.body.dump();
+    const double base = map.body["signed_q1"];
+    EXPECT_EQ(base > 0, force_closure) << norm;
+    const api::Request request{{"mu", "0.5"}, {"force-norm", norm}, {"quality", "q1"}};
+    int unchanged = 0, changed = 0;
+    for (int e = 0; e < 312; ++e) {
+      std::vector<int> other = set;
+      const bool member = std::find(set.begin(), set.end(), e) != set.end();
+      if (member) {
+        other.erase(std::find(other.begin(), other.end(), e));
+      } else {
+        other.push_back(e);
+      }
+      const double q = api::evaluate(source, other, request)["signed_q1"];
+      const double expected = member ? base - q : q - base;
+      const double value = map.body["contribution"][e];
+      EXPECT_NEAR(value, expected, 1e-12) << norm << ", element " << e;
+      (value == 0.0 ? unchanged : changed) += 1;
+    }
+    EXPECT_GT(unchanged, 0) << norm;
+    EXPECT_GT(changed, 0) << norm;
+  }
 }
 
 TEST_F(ServeApi, UploadsAreReadKeptApartAndListed) {
