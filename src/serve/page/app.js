@@ -17,6 +17,7 @@ const state = {
   colourValues: null,
   session: [],            // every finished search of this session
   progressChart: null,
+  colouring: 0,           // how many colourings were asked: only the latest answer is drawn
   charts: {},
   runLog: null,
 };
@@ -125,6 +126,11 @@ async function showModel(name, refine = params.get('refine')) {
   state.drawing = view.dimension === 3 ? new MeshView(container, view) : new ContourView(container, view);
   $('model-info').textContent = `${view.dimension}D, ${view.element_count} ${view.dimension === 3 ? 'triangles' : 'segments'}, rho ${short(view.rho)}`;
   clearResult();
+  setProgress(null);  // the last model's search is not this one's
+  if (state.progressChart) {
+    state.progressChart.destroy();
+    state.progressChart = null;
+  }
   showSet();
   say('');
 }
@@ -177,8 +183,12 @@ function redraw() {
 // ---------------------------------------------------------------- colourings
 
 async function applyColouring() {
+  // Only the latest choice is drawn: an answer that comes after a later choice (a contribution
+  // map takes seconds on a large mesh) is dropped, not drawn over it.
+  const asked = ++state.colouring, view = state.view;
+  const stale = () => asked !== state.colouring || state.view !== view;
   const mode = $('colour').value;
-  const name = state.view.name;
+  const name = view.name;
   const refine = state.view.refine ? `&refine=${state.view.refine}` : '';
   const graph = `&neighborhood=${encodeURIComponent(fieldValue('neighborhood', 'extended'))}&distance=${encodeURIComponent(fieldValue('distance', 'euclidean'))}`;
   try {
@@ -187,20 +197,25 @@ async function applyColouring() {
     } else if (mode === 'distance') {
       const from = state.picked !== null ? state.picked : (state.result ? state.result.start_element : null);
       const answer = await api('GET', `/api/distances?model=${encodeURIComponent(name)}&from=${from === null || from === undefined || from < 0 ? 0 : from}${graph}${refine}`);
+      if (stale()) return;
       state.colourValues = answer.distances;
       say(`distance from element ${answer.from}`);
     } else if (mode === 'sampling') {
       const start = state.picked !== null ? `&start=${state.picked}` : '';
       const answer = await api('GET', `/api/sampling?model=${encodeURIComponent(name)}${start}${graph}${refine}`);
+      if (stale()) return;
       state.colourValues = answer.rank;
       say(`deterministic sampling order from element ${answer.start}`);
     } else if (mode === 'contribution') {
       const elements = state.set.length ? state.set : (state.result ? state.result.elements : []);
+      say(`computing each element's contribution to {${elements.join(' ')}}…`);
       const answer = await api('POST', '/api/contribution', { model: name, refine: state.view.refine || undefined, elements, ...contactSettings() });
+      if (stale()) return;
       state.colourValues = answer.contribution;
       say(`signed Q1 gained by adding an element to {${answer.elements.join(' ')}} (lost by removing a member)`);
     }
   } catch (error) {
+    if (stale()) return;
     state.colourValues = null;
     say(error.message, true);
   }
