@@ -441,9 +441,11 @@ async function start() {
       for (const [key, value] of new URLSearchParams(first.first_settings)) params.set(key, value);
     }
     let refusal = await urlRefusal(asked === null ? first.name : asked);
-    const unplaced = refusal === null ? applyUrlSettings() : [];
-    if (unplaced.length) refusal = `the page has no field for ${unplaced.join(', ')} (given in the URL)`;
-    // Refused, the URL stays as given and the form at its defaults, on a model the server has.
+    // Refused too, the form takes what it has fields for, so that mending the one refused value (or
+    // ticking allow-open for an open scan) keeps the rest of the URL's settings.
+    const unplaced = applyUrlSettings();
+    if (refusal === null && unplaced.length) refusal = `the page has no field for ${unplaced.join(', ')} (given in the URL)`;
+    // Refused, the URL stays as given, nothing runs, on a model the server has.
     const name = refusal === null || state.models.some((m) => m.name === asked) ? asked || first.name : first.name;
     $('model').value = name;
     await showModel(name, refusal === null ? params.get('refine') : null);

@@ -64,7 +64,11 @@ function updateUrl() {
 // Fills the form from the URL (checked by the server first: urlRefusal). Returns the settings
 // the form has no field for, which the page then refuses too rather than run without them.
 function applyUrlSettings() {
-  if (params.get('solver') && $('solver')) { $('solver').value = params.get('solver'); refreshConditions(); }
+  const solver = params.get('solver');
+  if (solver && $('solver') && [...$('solver').options].some((option) => option.value === solver)) {
+    $('solver').value = solver;
+    refreshConditions();
+  }
   // Not the page's own keys (PAGE_KEYS), nor those set apart from the fields: model, refine, solver.
   const settings = [...params.entries()].filter(([key]) => ![...PAGE_KEYS, 'model', 'refine', 'solver'].includes(key));
   // Twice: a setting whose condition another one sets appears after the first pass.
