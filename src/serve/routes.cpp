@@ -90,8 +90,9 @@ Handler guarded(Handler handler) {
 // The body, read here rather than by httplib, whose own reading parses a body sent as
 // application/x-www-form-urlencoded (what curl -d and --data-binary send by default) and refuses
 // it past a compiled-in 8 KB. The whole body is read (the connection stays usable); past
-// `max_body` it is refused.
-std::string read_body(const httplib::Request& request, const httplib::ContentReader& reader, std::size_t max_body) {
+// `max_body` it is refused, with `past_limit` (what to do instead) after the sizes.
+std::string read_body(const httplib::Request& request, const httplib::ContentReader& reader, std::size_t max_body,
+                      const std::string& past_limit) {
   if (request.is_multipart_form_data()) {
     throw std::invalid_argument("a multipart form (curl -F) is not taken: send the file's bytes as the body "
                                 "(curl --data-binary @FILE)");
@@ -106,17 +107,19 @@ std::string read_body(const httplib::Request& request, const httplib::ContentRea
   // httplib refuses a declared length past its own cap (the largest of our limits) unread.
   const auto declared = request.get_header_value<std::uint64_t>("Content-Length");
   if (size > max_body || declared > max_body) {
-    throw HttpError(413, fmt::format("a request body is at most {} bytes here, got {}", max_body,
-                                     std::max<std::uint64_t>(size, declared)));
+    throw HttpError(413, fmt::format("a request body is at most {} bytes here, got {}{}", max_body,
+                                     std::max<std::uint64_t>(size, declared), past_limit));
   }
   if (!read) throw std::invalid_argument("the request body could not be read");
   return body;
 }
 
-httplib::Server::HandlerWithContentReader guarded(BodyHandler handler, std::size_t max_body) {
-  return [handler = std::move(handler), max_body](const httplib::Request& request, httplib::Response& response,
-                                                  const httplib::ContentReader& reader) {
-    answer_errors(response, [&] { handler(request, read_body(request, reader, max_body), response); });
+httplib::Server::HandlerWithContentReader guarded(BodyHandler handler, std::size_t max_body,
+                                                  std::string past_limit = "") {
+  return [handler = std::move(handler), max_body, past_limit](const httplib::Request& request,
+                                                              httplib::Response& response,
+                                                              const httplib::ContentReader& reader) {
+    answer_errors(response, [&] { handler(request, read_body(request, reader, max_body, past_limit), response); });
   };
 }
 
@@ -256,7 +259,7 @@ void add_routes(httplib::Server& server, Services& services) {
   // An upload: the file's bytes as the body, its name in ?name=.
   server.Post("/api/models", guarded([s](const httplib::Request& request, const std::string& content, httplib::Response& response) {
                 send(response, s->models.upload(query_text(request, "name", ""), content));
-              }, upload_limit));
+              }, upload_limit, ": a larger model (a scan) is served from its folder, holdfast serve --models DIR"));
   server.Get(R"(/api/models/(.+))", guarded([s](const httplib::Request& request, httplib::Response& response) {
                send(response, model_view(s->models.get(request.matches[1], query_int(request, "refine", 0))));
              }));

@@ -300,7 +300,10 @@ TEST_F(ServeApi, BodiesOverTheirLimitAre413) {
   EXPECT_EQ(answer.status, 413);
   EXPECT_TRUE(answer.body.contains("error"));
   const std::string huge(9 * 1024 * 1024, '1');
-  EXPECT_EQ(http.Post("/api/models?name=big.xy", huge, "text/plain")->status, 413);
+  const auto upload = http.Post("/api/models?name=big.xy", huge, "text/plain");
+  EXPECT_EQ(upload->status, 413);
+  // A scan over the upload limit: the refusal says how to serve it instead.
+  EXPECT_NE(upload->body.find("holdfast serve --models DIR"), std::string::npos) << upload->body;
 }
 
 TEST_F(ServeApi, SearchRunsAsAJobAndGivesTheCommandLinesResult) {

@@ -343,7 +343,9 @@ async function runSearch() {
         state.session.push({ body, result, state: status.state });
         saveSession();
         renderCompare();
-        say(`${status.state}: Q1 ${result.q1_text || formatG10(result.q1)} in ${short((Date.now() - started) / 1000)} s`);
+        // The search's own seconds, as the result table gives them (the page's wait adds the polling).
+        const seconds = typeof result.seconds === 'number' ? result.seconds : (Date.now() - started) / 1000;
+        say(`${status.state}: Q1 ${result.q1_text || formatG10(result.q1)} in ${short(seconds)} s`);
       }
       break;
     }

@@ -46,7 +46,7 @@ function elementColours(count) {
   const legend = $('legend');
   if (values && isFinite(lo)) {
     const [a, b, c] = [ramp(0), ramp(0.5), ramp(1)];
-    legend.innerHTML = `${legendBound(lo, lo, hi)} <span class="ramp" style="background:linear-gradient(90deg,rgb(${a}),rgb(${b}),rgb(${c}))"></span> ${legendBound(hi, lo, hi)}`;
+    legend.innerHTML = `${legendBound(lo, lo, hi)} <span class="ramp" style="background:linear-gradient(90deg,rgb(${a}),rgb(${b}),rgb(${c}))"></span> ${legendBound(hi, lo, hi)} <span title="a few extreme elements would flatten the rest">(2nd to 98th percentile)</span>`;
   } else {
     legend.textContent = '';
   }
