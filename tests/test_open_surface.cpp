@@ -178,6 +178,30 @@ TEST(OpenSurface, FlipTurnsTheContactsAndKeepsFrictionlessQ1) {
                      {"--flip-normals", "closed"});
 }
 
+// With friction the flip turns each cone's axis, and its edges n + mu (cos a t1 + sin a t2) become
+// -n + mu (cos a t1 - sin a t2): the old edges negated exactly when the angles a + pi are among
+// the -a, i.e. for an even number of edges. Then every wrench is negated and Q1 stays; with an
+// odd number the cones differ, and so does Q1.
+TEST(OpenSurface, FlipKeepsQ1WithAnEvenNumberOfConeEdges) {
+  const std::string path = test::shared_mesh("teapot.obj");
+  if (path.empty()) GTEST_SKIP() << "../shared/meshes is missing";
+  const auto teapot = api::load_model_source(path);
+  const std::vector<int> set = {1125, 1222, 2310, 2642, 3200, 3590, 6181};
+  for (const char* edges : {"8", "5"}) {
+    const api::Request as_wound = {{"allow-open", "true"}, {"mu", "0.3"}, {"cone-edges", edges}, {"quality", "q1"}};
+    api::Request flipped = as_wound;
+    flipped["flip-normals"] = "true";
+    const double a = api::evaluate(teapot, set, as_wound).at("q1");
+    const double b = api::evaluate(teapot, set, flipped).at("q1");
+    ASSERT_GT(a, 0.0);
+    if (std::string(edges) == "8") {
+      EXPECT_NEAR(b, a, 1e-12 * a);
+    } else {
+      EXPECT_GT(std::abs(b - a), 1e-3 * a) << a << " " << b;
+    }
+  }
+}
+
 TEST(OpenSurface, InfoSaysWhatAllowOpenUses) {
   const std::string path = lidless_file();
   const test::CliRun text = run_cli({"info", path});
