@@ -111,7 +111,7 @@ function renderCompare() {
       `<td>${escapeHtml(r.status || '')}</td><td>${r.evaluations ?? ''}</td><td>${short(r.seconds)}</td><td class="ids">${escapeHtml(r.elements_text || '')}</td></tr>`;
   }).join('');
   const datasets = state.session.map((entry, i) => ({
-    label: `#${i + 1} ${entry.result.solver} m=${entry.result.points} mu=${entry.result.mu}`,
+    label: `#${i + 1} ${entry.result.model || entry.body.model} ${entry.result.solver} m=${entry.result.points} mu=${entry.result.mu}`,
     data: bestSoFar(entry.result.trace || [], entry.result.seconds),
     showLine: true, stepped: true, pointRadius: 2, borderColor: palette(i), backgroundColor: palette(i),
   }));
