@@ -74,8 +74,8 @@ std::string spread_csv(const std::vector<SpreadRow>& spread) {
   for (const auto& s : spread) {
     const bool any = s.models > 0;
     text += csv({s.label, s.solver, std::to_string(s.points), number(s.mu), std::to_string(s.dimension),
-                 std::to_string(s.refine), s.candidates, s.dimension == 3 ? std::to_string(s.cone_edges) : "", s.cone_norm,
-                 s.force_norm, std::to_string(s.models), std::to_string(s.force_closure), any ? number(s.q1.min) : "",
+                 std::to_string(s.series.refine), s.series.candidates,
+                 s.dimension == 3 ? std::to_string(s.series.cone_edges) : "", s.series.cone_norm, s.series.force_norm, std::to_string(s.models), std::to_string(s.force_closure), any ? number(s.q1.min) : "",
                  any ? number(s.q1.q25) : "", any ? number(s.q1.median) : "", any ? number(s.q1.q75) : "",
                  any ? number(s.q1.max) : "", s.weakest, number(s.gap_median)});
   }

@@ -119,12 +119,10 @@ struct SpreadRow {
   std::string label, solver;
   int points = 0;
   double mu = 0.0;
-  // What else the series tell apart: each model's refinement and candidates, the contacts' settings.
+  // What else the series tell apart: each model's refinement and candidates, the contacts'
+  // settings (the series' key without its model).
   int dimension = 0;
-  int refine = 0;
-  std::string candidates;
-  int cone_edges = 8;
-  std::string cone_norm, force_norm;
+  SeriesKey series;
   int models = 0;         // with a finished run
   int force_closure = 0;  // of them, with a best Q1 above 0
   Quartiles q1;           // of the models' best Q1

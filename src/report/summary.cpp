@@ -127,11 +127,12 @@ std::string spread_markdown(const std::vector<SpreadRow>& spread) {
   if (spread.empty()) return "";
   // What tells the rows of one label and case apart when the log has more than one kind of series.
   auto series_text = [](const SpreadRow& s) {
+    const SeriesKey& k = s.series;
     std::string text = fmt::format("{}D", s.dimension);
-    if (s.refine > 0) text += fmt::format(", refined {} time{}", s.refine, s.refine == 1 ? "" : "s");
-    if (!s.candidates.empty()) text += ", candidates " + s.candidates;
-    if (s.dimension == 3) text += fmt::format(", {} cone edges", s.cone_edges);
-    return text + ", " + s.cone_norm + ", " + s.force_norm;
+    if (k.refine > 0) text += fmt::format(", refined {} time{}", k.refine, k.refine == 1 ? "" : "s");
+    if (!k.candidates.empty()) text += ", candidates " + k.candidates;
+    if (s.dimension == 3) text += fmt::format(", {} cone edges", k.cone_edges);
+    return text + ", " + k.cone_norm + ", " + k.force_norm;
   };
   std::set<std::string> kinds;
   for (const auto& s : spread) kinds.insert(series_text(s));

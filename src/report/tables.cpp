@@ -126,13 +126,11 @@ std::vector<SpreadRow> spread_of(const std::vector<LabelRow>& labels) {
   // The label rows of each case but its model (label, m, mu and what else tells series apart:
   // refinement, candidates, the contacts' settings), in the order each first appears.
   std::vector<std::vector<const LabelRow*>> cases;
-  std::map<std::tuple<std::string, int, double, int, int, std::string, int, std::string, std::string>, std::size_t>
-      case_of;
+  std::map<std::tuple<std::string, int, double, int, SeriesKey>, std::size_t> case_of;
   for (const auto& r : labels) {
-    const SeriesKey& k = r.series;
-    const auto key = std::tuple{r.label,       r.points,     r.mu,        r.dimension, k.refine,
-                                k.candidates, k.cone_edges, k.cone_norm, k.force_norm};
-    const auto [it, fresh] = case_of.try_emplace(key, cases.size());
+    SeriesKey series = r.series;
+    series.model.clear();
+    const auto [it, fresh] = case_of.try_emplace({r.label, r.points, r.mu, r.dimension, series}, cases.size());
     if (fresh) cases.emplace_back();
     cases[it->second].push_back(&r);
   }
@@ -144,11 +142,8 @@ std::vector<SpreadRow> spread_of(const std::vector<LabelRow>& labels) {
     s.points = rows.front()->points;
     s.mu = rows.front()->mu;
     s.dimension = rows.front()->dimension;
-    s.refine = rows.front()->series.refine;
-    s.candidates = rows.front()->series.candidates;
-    s.cone_edges = rows.front()->series.cone_edges;
-    s.cone_norm = rows.front()->series.cone_norm;
-    s.force_norm = rows.front()->series.force_norm;
+    s.series = rows.front()->series;
+    s.series.model.clear();
     std::vector<double> best, gaps;
     double best_of_weakest = 0.0;
     for (const LabelRow* r : rows) {

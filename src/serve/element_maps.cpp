@@ -80,15 +80,16 @@ nlohmann::json contribution_map(const api::ModelSource& source, const std::vecto
   std::vector<std::vector<int>> sets;
   Eigen::VectorXd added;
   for (int e = 0; e < n; ++e) {
+    const bool member = std::binary_search(set.begin(), set.end(), e);
+    if (!member && !critical.empty()) {
+      bounds.contact_supports(e, added);
+      if (support_bound(member_supports, -1, &added, norm) <= unchanged) continue;
+    }
     std::vector<int> changed = set;
     const auto it = std::lower_bound(changed.begin(), changed.end(), e);
-    if (it != changed.end() && *it == e) {
+    if (member) {
       changed.erase(it);
     } else {
-      if (!critical.empty()) {
-        bounds.contact_supports(e, added);
-        if (support_bound(member_supports, -1, &added, norm) <= unchanged) continue;
-      }
       changed.insert(it, e);
     }
     evaluated.push_back(e);
